@@ -1,0 +1,2 @@
+//! The `shimmy` command-line tool (see README).
+fn main() {}

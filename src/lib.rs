@@ -1,0 +1,9 @@
+//! Shimmy Explorer: the dynamics of towed wheels after D. Takács, *Dynamics of towed wheels:
+//! nonlinear theory and experiments* (PhD dissertation, 2010; `shared/seed`).
+//!
+//! The numerical core — [`model`], [`stability`] — depends on no UI or web crate and is tested
+//! natively and in wasm alike; `app` and `render` (feature `app`) are a thin view over it.
+
+pub mod model;
+pub mod stability;
+

@@ -1,0 +1,14 @@
+//! Linear stability of stationary rolling: characteristic functions, exact root counts, roots,
+//! stability charts and D-subdivision boundaries (seed chapters 3 and 4).
+
+pub mod charfn;
+pub mod count;
+pub mod dde;
+pub mod quasi;
+pub mod rigid;
+pub mod spectrum;
+
+pub use charfn::{CharFnInV, char_fn};
+pub use count::{CountError, unstable_count};
+pub use quasi::{C64, QuasiPoly};
+pub use spectrum::{Region, Root, Spectrum, spectrum};
