@@ -74,9 +74,12 @@ pub struct CharFnInV {
 impl CharFnInV {
     /// Splits D by exact interpolation at V = −1, 0, 1 (D is quadratic in V for every model).
     pub fn new(p: &ModelParams) -> Self {
-        let f0 = char_fn_unchecked(&p.at(0.0, p.l));
-        let fp = char_fn_unchecked(&p.at(1.0, p.l));
-        let fm = char_fn_unchecked(&p.at(-1.0, p.l));
+        Self::from_fn(|v| char_fn_unchecked(&p.at(v, p.l)))
+    }
+
+    /// Splits any D(V) that is quadratic in V.
+    pub fn from_fn(f: impl Fn(f64) -> QuasiPoly) -> Self {
+        let (f0, fp, fm) = (f(0.0), f(1.0), f(-1.0));
         let half_sum = fp.combine(0.5, &fm, 0.5);
         CharFnInV { d2: half_sum.combine(1.0, &f0, -1.0), d1: fp.combine(0.5, &fm, -0.5), d0: f0 }
     }

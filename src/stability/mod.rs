@@ -2,7 +2,10 @@
 //! stability charts and D-subdivision boundaries (seed chapters 3 and 4).
 
 pub mod charfn;
+pub mod asymptote;
+pub mod chart;
 pub mod count;
+pub mod crossings;
 pub mod dde;
 pub mod quasi;
 pub mod rigid;

@@ -77,7 +77,40 @@ fn poly(c: &[f64; MAX_DEGREE + 1], x: C64) -> (C64, C64) {
     (v, d)
 }
 
+/// The functions a quasi-polynomial combines, evaluated once at λ so that several
+/// quasi-polynomials (e.g. the V-coefficients of [`crate::stability::CharFnInV`]) share one `exp`.
+#[derive(Clone, Copy, Debug)]
+pub struct Basis {
+    pow: [C64; MAX_DEGREE + 1],
+    e: C64,
+    e1: C64,
+    e2: C64,
+}
+
+impl Basis {
+    /// λ^k, e^{−λ}, e1(λ), e2(λ).
+    pub fn new(lambda: C64) -> Basis {
+        let mut pow = [C64::new(1.0, 0.0); MAX_DEGREE + 1];
+        for k in 1..=MAX_DEGREE {
+            pow[k] = pow[k - 1] * lambda;
+        }
+        let (e1, e2, _, _) = e12(lambda);
+        Basis { pow, e: (-lambda).exp(), e1, e2 }
+    }
+}
+
 impl QuasiPoly {
+    /// D(λ) from a precomputed [`Basis`].
+    pub fn eval_basis(&self, b: &Basis) -> C64 {
+        let mut pv = C64::default();
+        let mut qv = C64::default();
+        for k in 0..=MAX_DEGREE {
+            pv += b.pow[k] * self.p[k];
+            qv += b.pow[k] * self.q[k];
+        }
+        pv + qv * b.e + b.e1 * self.r1 + b.e2 * self.r2
+    }
+
     /// Degree of P (index of the highest non-zero coefficient).
     pub fn degree(&self) -> usize {
         (0..=MAX_DEGREE).rev().find(|&k| self.p[k] != 0.0).unwrap_or(0)

@@ -1,0 +1,182 @@
+//! Stability charts: the number of unstable characteristic roots on a (V, L) grid.
+//!
+//! A chart is computed row by row (one row = fixed L), so a caller can spread the work over
+//! several frames ([`StabilityChart::compute_rows`]) and drop it when a parameter changes. Each row
+//! uses the D-subdivision crossings of [`crate::stability::crossings`] (one exact count at the first
+//! cell, then ±1/±2 at each crossing of a boundary) and checks the last cell by an independent exact
+//! count; a row that fails the check is recomputed cell by cell with [`unstable_count`].
+
+use super::charfn::char_fn;
+use super::count::unstable_count;
+use super::crossings::row_crossings;
+use crate::model::{ModelParams, ParamError};
+use serde::Serialize;
+
+/// Grid and parameters of a chart. Grid points are cell centres:
+/// `V_j = V_min + (j + ½)(V_max − V_min)/n_V`, likewise for L.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ChartSpec {
+    /// Parameters other than V, L.
+    pub base: ModelParams,
+    /// V range.
+    pub v_range: (f64, f64),
+    /// L range.
+    pub l_range: (f64, f64),
+    /// Cells along V.
+    pub n_v: usize,
+    /// Cells along L.
+    pub n_l: usize,
+}
+
+/// Largest grid side accepted.
+pub const MAX_CELLS_PER_SIDE: usize = 4000;
+
+impl ChartSpec {
+    /// Checks ranges and sizes, and the base parameters at a grid point.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let bad = |name, value, reason: &str| Err(ParamError { name, value, reason: reason.into() });
+        if !(self.v_range.0.is_finite() && self.v_range.1.is_finite() && self.v_range.1 > self.v_range.0) {
+            return bad("V-max", self.v_range.1, "V range must be finite with V-max > V-min");
+        }
+        if self.v_range.0 < 0.0 {
+            return bad("V-min", self.v_range.0, "towing speed must be ≥ 0");
+        }
+        if !(self.l_range.0.is_finite() && self.l_range.1.is_finite() && self.l_range.1 > self.l_range.0) {
+            return bad("L-max", self.l_range.1, "L range must be finite with L-max > L-min");
+        }
+        for (name, n) in [("nV", self.n_v), ("nL", self.n_l)] {
+            if n == 0 || n > MAX_CELLS_PER_SIDE {
+                return bad(name, n as f64, "grid size must be between 1 and 4000");
+            }
+        }
+        self.base.at(self.v_axis()[0], self.l_axis()[0]).validate()
+    }
+
+    /// V of each column.
+    pub fn v_axis(&self) -> Vec<f64> {
+        axis(self.v_range, self.n_v)
+    }
+
+    /// L of each row.
+    pub fn l_axis(&self) -> Vec<f64> {
+        axis(self.l_range, self.n_l)
+    }
+}
+
+fn axis((lo, hi): (f64, f64), n: usize) -> Vec<f64> {
+    let h = (hi - lo) / n as f64;
+    (0..n).map(|j| lo + (j as f64 + 0.5) * h).collect()
+}
+
+/// A (partially) computed chart.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StabilityChart {
+    /// V of each column.
+    #[serde(rename = "V")]
+    pub v_axis: Vec<f64>,
+    /// L of each row.
+    #[serde(rename = "L")]
+    pub l_axis: Vec<f64>,
+    /// Unstable roots per cell, one row per L; `None` for a cell on a boundary or not yet computed.
+    pub unstable: Vec<Vec<Option<u16>>>,
+    #[serde(skip)]
+    spec_base: Option<ModelParams>,
+    #[serde(skip)]
+    rows_done: usize,
+    /// Rows whose fast path failed its check and were recomputed cell by cell.
+    #[serde(skip)]
+    pub fallback_rows: usize,
+}
+
+impl StabilityChart {
+    /// An empty chart for a validated spec.
+    pub fn new(spec: &ChartSpec) -> Result<Self, ParamError> {
+        spec.validate()?;
+        let v_axis = spec.v_axis();
+        let l_axis = spec.l_axis();
+        Ok(StabilityChart {
+            unstable: vec![vec![None; v_axis.len()]; l_axis.len()],
+            v_axis,
+            l_axis,
+            spec_base: Some(spec.base),
+            rows_done: 0,
+            fallback_rows: 0,
+        })
+    }
+
+    /// Computes up to `max_rows` further rows; returns how many were done.
+    pub fn compute_rows(&mut self, max_rows: usize) -> usize {
+        let Some(base) = self.spec_base else { return 0 };
+        let mut done = 0;
+        while done < max_rows && self.rows_done < self.l_axis.len() {
+            let i = self.rows_done;
+            let (row, fell_back) = row_counts(&base, self.l_axis[i], &self.v_axis);
+            self.unstable[i] = row;
+            self.fallback_rows += usize::from(fell_back);
+            self.rows_done += 1;
+            done += 1;
+        }
+        done
+    }
+
+    /// Computes all remaining rows.
+    pub fn compute_all(mut self) -> Self {
+        let n = self.l_axis.len();
+        self.compute_rows(n);
+        self
+    }
+
+    /// Fraction of rows done, 0..=1.
+    pub fn progress(&self) -> f32 {
+        self.rows_done as f32 / self.l_axis.len().max(1) as f32
+    }
+
+    /// True when every row is computed.
+    pub fn is_complete(&self) -> bool {
+        self.rows_done == self.l_axis.len()
+    }
+
+    /// Rows computed so far.
+    pub fn rows_done(&self) -> usize {
+        self.rows_done
+    }
+}
+
+/// Exact count at one point, nudging V by a relative 1e-9 if the point lies on a boundary.
+pub fn count_at(base: &ModelParams, v: f64, l: f64) -> Option<u16> {
+    for nudge in [0.0, 1e-9, -1e-9] {
+        let p = base.at(v * (1.0 + nudge), l);
+        let Ok(d) = char_fn(&p) else { return None };
+        if let Ok(n) = unstable_count(&d) {
+            return u16::try_from(n).ok();
+        }
+    }
+    None
+}
+
+/// Counts along one row: crossings (fast) checked at the last cell, else cell by cell.
+pub fn row_counts(base: &ModelParams, l: f64, v_axis: &[f64]) -> (Vec<Option<u16>>, bool) {
+    let per_cell = || v_axis.iter().map(|&v| count_at(base, v, l)).collect::<Vec<_>>();
+    let (Some(&v0), Some(&v_last)) = (v_axis.first(), v_axis.last()) else { return (Vec::new(), false) };
+    if v_axis.len() < 3 {
+        return (per_cell(), false);
+    }
+    let Some(n0) = count_at(base, v0, l) else { return (per_cell(), true) };
+    let Ok(crossings) = row_crossings(&base.at(v0, l), v0, v_last) else { return (per_cell(), true) };
+    let mut out = Vec::with_capacity(v_axis.len());
+    let mut n = i32::from(n0);
+    let mut k = 0;
+    for &v in v_axis {
+        while k < crossings.len() && crossings[k].v <= v {
+            n += crossings[k].delta_unstable;
+            k += 1;
+        }
+        out.push(u16::try_from(n).ok());
+    }
+    let last = count_at(base, v_last, l);
+    if last.is_some() && last == out[out.len() - 1] && out.iter().all(Option::is_some) {
+        (out, false)
+    } else {
+        (per_cell(), true)
+    }
+}
