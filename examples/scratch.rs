@@ -1,8 +1,19 @@
-use shimmy::model::ModelKind;
-use shimmy::stability::asymptote::v_cr;
+use shimmy::model::{ModelKind, ModelParams};
+use shimmy::stability::count::winding;
+use shimmy::stability::char_fn;
 fn main() {
-    for j in 1..4 { println!("brush j={j} {:?}", v_cr(ModelKind::Brush, 0.0, 0.0, (0.5/(j as f64*std::f64::consts::PI), 1.5/(j as f64*std::f64::consts::PI)), (1.0, 30.0))); }
-    for sg in [0.5, 1.0, 2.0, 4.0, 10.0, 50.0, 1000.0, 1e5] {
-        println!("Σ={sg} {:?}", v_cr(ModelKind::String, 0.0, sg, (0.16, 0.4), (1.0, 8.0)));
-    }
+    let base = ModelParams { zeta: 0.02, sigma: 2.0, ..ModelParams::new(ModelKind::String) };
+    let n = 20000;
+    let t = std::time::Instant::now();
+    let mut s = 0usize;
+    for i in 0..n { let d = char_fn(&base.at(0.0025 + 0.5 * (i as f64) / n as f64, 3.0)).unwrap(); s += d.degree(); }
+    println!("char_fn {:?}/call {s}", t.elapsed() / n);
+    let t = std::time::Instant::now();
+    let mut r = 0.0;
+    for i in 0..n { let d = char_fn(&base.at(0.0025 + 0.5 * (i as f64) / n as f64, 3.0)).unwrap(); r += d.dominance_radius().unwrap(); }
+    println!("+radius {:?}/call {r}", t.elapsed() / n);
+    let t = std::time::Instant::now();
+    let mut steps = 0;
+    for i in 0..n { let d = char_fn(&base.at(0.0025 + 0.5 * (i as f64) / n as f64, 3.0)).unwrap(); steps += winding(&d).map(|w| w.steps).unwrap_or(0); }
+    println!("+winding {:?}/call, {} steps avg", t.elapsed() / n, steps / n as usize);
 }

@@ -11,26 +11,30 @@ fn spec(kind: ModelKind, zeta: f64, v: (f64, f64), l: (f64, f64), n: usize) -> C
 }
 
 #[test]
-fn fast_rows_equal_exact_per_cell_counts_for_every_model() {
+fn chart_counts_change_exactly_at_the_d_subdivision_crossings() {
     let cases = [
-        spec(ModelKind::Rigid, 0.1, (0.0, 25.0), (0.1, 20.0), 24),
-        spec(ModelKind::Brush, 0.02, (0.0, 0.6), (-1.0, 5.0), 24),
-        spec(ModelKind::String, 0.02, (0.0, 0.5), (0.0, 6.0), 24),
-        spec(ModelKind::String, 0.08, (0.0, 2.0), (-1.0, 1.0), 24),
-        spec(ModelKind::Steer, 0.02, (0.0, 0.5), (0.0, 6.0), 24),
+        spec(ModelKind::Rigid, 0.1, (0.0, 25.0), (0.1, 20.0), 30),
+        spec(ModelKind::Brush, 0.02, (0.0, 0.6), (-1.0, 5.0), 30),
+        spec(ModelKind::String, 0.02, (0.0, 0.5), (0.0, 6.0), 30),
+        spec(ModelKind::String, 0.08, (0.0, 2.0), (-1.0, 1.0), 30),
+        spec(ModelKind::Steer, 0.02, (0.0, 0.5), (0.0, 6.0), 30),
     ];
     for s in cases {
         let chart = StabilityChart::new(&s).unwrap().compute_all();
-        let mut nonzero = 0;
+        assert!(chart.is_complete());
+        let mut changes = 0;
         for (i, &l) in chart.l_axis.iter().enumerate() {
-            for (j, &v) in chart.v_axis.iter().enumerate() {
-                let exact = count_at(&s.base, v, l);
-                assert_eq!(chart.unstable[i][j], exact, "{} V={v} L={l}", s.base.kind);
-                nonzero += usize::from(exact.unwrap_or(0) > 0);
+            let row = &chart.unstable[i];
+            let v = &chart.v_axis;
+            let c = row_crossings(&s.base.at(v[0], l), v[0], v[v.len() - 1]).unwrap();
+            for j in 1..v.len() {
+                let jump: i32 = c.iter().filter(|x| x.v > v[j - 1] && x.v <= v[j]).map(|x| x.delta_unstable).sum();
+                let (a, b) = (row[j - 1].unwrap(), row[j].unwrap());
+                assert_eq!(i32::from(b) - i32::from(a), jump, "{} L={l} between V={} and V={}: {c:?}", s.base.kind, v[j - 1], v[j]);
+                changes += usize::from(jump != 0);
             }
         }
-        assert!(nonzero > 0, "{}: chart has unstable cells", s.base.kind);
-        assert_eq!(chart.fallback_rows, 0, "{}: no row needed the fallback", s.base.kind);
+        assert!(changes > 0, "{}: the chart has boundaries", s.base.kind);
     }
 }
 

@@ -1,14 +1,12 @@
 //! Stability charts: the number of unstable characteristic roots on a (V, L) grid.
 //!
-//! A chart is computed row by row (one row = fixed L), so a caller can spread the work over
-//! several frames ([`StabilityChart::compute_rows`]) and drop it when a parameter changes. Each row
-//! uses the D-subdivision crossings of [`crate::stability::crossings`] (one exact count at the first
-//! cell, then ±1/±2 at each crossing of a boundary) and checks the last cell by an independent exact
-//! count; a row that fails the check is recomputed cell by cell with [`unstable_count`].
+//! Every cell gets an exact argument-principle count ([`unstable_count`], ~1.5 µs native). A chart
+//! is computed row by row (one row = fixed L), so a caller can spread the work over several frames
+//! ([`StabilityChart::compute_rows`]) and drop it when a parameter changes. Tests check the counts
+//! against the D-subdivision crossings of [`crate::stability::crossings`].
 
 use super::charfn::char_fn;
 use super::count::unstable_count;
-use super::crossings::row_crossings;
 use crate::model::{ModelParams, ParamError};
 use serde::Serialize;
 
@@ -83,9 +81,6 @@ pub struct StabilityChart {
     spec_base: Option<ModelParams>,
     #[serde(skip)]
     rows_done: usize,
-    /// Rows whose fast path failed its check and were recomputed cell by cell.
-    #[serde(skip)]
-    pub fallback_rows: usize,
 }
 
 impl StabilityChart {
@@ -100,7 +95,6 @@ impl StabilityChart {
             l_axis,
             spec_base: Some(spec.base),
             rows_done: 0,
-            fallback_rows: 0,
         })
     }
 
@@ -110,9 +104,7 @@ impl StabilityChart {
         let mut done = 0;
         while done < max_rows && self.rows_done < self.l_axis.len() {
             let i = self.rows_done;
-            let (row, fell_back) = row_counts(&base, self.l_axis[i], &self.v_axis);
-            self.unstable[i] = row;
-            self.fallback_rows += usize::from(fell_back);
+            self.unstable[i] = row_counts(&base, self.l_axis[i], &self.v_axis);
             self.rows_done += 1;
             done += 1;
         }
@@ -154,29 +146,7 @@ pub fn count_at(base: &ModelParams, v: f64, l: f64) -> Option<u16> {
     None
 }
 
-/// Counts along one row: crossings (fast) checked at the last cell, else cell by cell.
-pub fn row_counts(base: &ModelParams, l: f64, v_axis: &[f64]) -> (Vec<Option<u16>>, bool) {
-    let per_cell = || v_axis.iter().map(|&v| count_at(base, v, l)).collect::<Vec<_>>();
-    let (Some(&v0), Some(&v_last)) = (v_axis.first(), v_axis.last()) else { return (Vec::new(), false) };
-    if v_axis.len() < 3 {
-        return (per_cell(), false);
-    }
-    let Some(n0) = count_at(base, v0, l) else { return (per_cell(), true) };
-    let Ok(crossings) = row_crossings(&base.at(v0, l), v0, v_last) else { return (per_cell(), true) };
-    let mut out = Vec::with_capacity(v_axis.len());
-    let mut n = i32::from(n0);
-    let mut k = 0;
-    for &v in v_axis {
-        while k < crossings.len() && crossings[k].v <= v {
-            n += crossings[k].delta_unstable;
-            k += 1;
-        }
-        out.push(u16::try_from(n).ok());
-    }
-    let last = count_at(base, v_last, l);
-    if last.is_some() && last == out[out.len() - 1] && out.iter().all(Option::is_some) {
-        (out, false)
-    } else {
-        (per_cell(), true)
-    }
+/// Exact counts along one row of fixed L.
+pub fn row_counts(base: &ModelParams, l: f64, v_axis: &[f64]) -> Vec<Option<u16>> {
+    v_axis.iter().map(|&v| count_at(base, v, l)).collect()
 }

@@ -44,6 +44,27 @@ impl std::error::Error for CountError {}
 
 const MAX_STEPS: usize = 2_000_000;
 
+/// Each step keeps |D(iω) − D(iω_k)| below this fraction of |D(iω_k)| (< 1: no zero inside, and a
+/// turn of less than π/2).
+const STEP_FRACTION: f64 = 0.9;
+
+/// Quadrant 0..4 of z (counter-clockwise from the positive real axis, boundaries included below).
+fn quadrant(z: C64) -> i64 {
+    match (z.re > 0.0 || (z.re == 0.0 && z.im < 0.0), z.im >= 0.0) {
+        (true, true) => 0,
+        (false, true) => 1,
+        (false, false) => 2,
+        (true, false) => 3,
+    }
+}
+
+/// arg z minus the angle where its quadrant starts, in [0, π/2).
+fn offset_in_quadrant(z: C64, q: i64) -> f64 {
+    let a = z.im.atan2(z.re); // (−π, π]
+    let start = q as f64 * std::f64::consts::FRAC_PI_2;
+    (a - start).rem_euclid(2.0 * std::f64::consts::PI)
+}
+
 /// The number of roots of D with Re λ > 0, conjugates counted separately (a pair counts 2).
 pub fn unstable_count(d: &QuasiPoly) -> Result<usize, CountError> {
     winding(d).map(|w| w.count)
@@ -73,7 +94,9 @@ pub fn winding(d: &QuasiPoly) -> Result<Winding, CountError> {
     }
     let mut omega = 0.0;
     let mut val = C64::new(d0, 0.0);
-    let mut arg = 0.0;
+    let start_quadrant = quadrant(val);
+    let mut q = start_quadrant;
+    let mut quarter_turns: i64 = 0;
     let mut h_try = radius.min(0.25);
     let mut steps = 0;
     let h_floor = 1e-12 * radius.max(1.0);
@@ -84,17 +107,25 @@ pub fn winding(d: &QuasiPoly) -> Result<Winding, CountError> {
         }
         let h_cand = h_try.min(radius - omega);
         let slope = d.axis_slope_bound(omega + h_cand);
-        let h = if slope > 0.0 { h_cand.min(0.5 * val.norm() / slope) } else { h_cand };
+        let h = if slope > 0.0 { h_cand.min(STEP_FRACTION * val.norm() / slope) } else { h_cand };
         if h < h_floor && h < radius - omega {
             return Err(CountError::OnBoundary { omega });
         }
         let next_omega = if h >= radius - omega { radius } else { omega + h };
-        let next = d.eval(C64::new(0.0, next_omega));
-        arg += (next / val).arg();
+        let next = d.eval_axis(next_omega);
+        // |next − val| < |val|: the step turns by less than π/2, so it crosses at most one axis.
+        let nq = quadrant(next);
+        match (nq + 4 - q) % 4 {
+            1 => quarter_turns += 1,
+            3 => quarter_turns -= 1,
+            _ => {}
+        }
+        q = nq;
         val = next;
         omega = next_omega;
         h_try = 2.0 * h.max(h_floor);
     }
+    let arg = quarter_turns as f64 * std::f64::consts::FRAC_PI_2 + (offset_in_quadrant(val, q) - offset_in_quadrant(C64::new(d0, 0.0), start_quadrant));
     let x = (n as f64 * std::f64::consts::PI - 2.0 * arg) / (2.0 * std::f64::consts::PI);
     let count = x.round();
     debug_assert!((x - count).abs() < 0.5);

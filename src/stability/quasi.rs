@@ -40,7 +40,7 @@ pub fn e12(lambda: C64) -> (C64, C64, C64, C64) {
         let mut fact = 1.0; // (k+1)!
         let (mut e1, mut e2, mut d1, mut d2) = (C64::default(), C64::default(), C64::default(), C64::default());
         let mut prev = C64::default(); // (−λ)^{k−1}
-        for k in 0..24 {
+        for k in 0..18 {
             let kf = k as f64;
             let f1 = fact; // (k+1)!
             let f2 = fact * (kf + 2.0); // (k+2)!
@@ -118,7 +118,7 @@ impl QuasiPoly {
 
     /// D(λ).
     pub fn eval(&self, lambda: C64) -> C64 {
-        self.eval_with_derivative(lambda).0
+        self.eval_basis(&Basis::new(lambda))
     }
 
     /// (D(λ), D'(λ)).
@@ -134,6 +134,38 @@ impl QuasiPoly {
             d += d1 * self.r1 + d2 * self.r2;
         }
         (v, d)
+    }
+
+    /// D(iω) in real arithmetic (one `sin_cos`): the inner loop of the argument-principle count.
+    pub fn eval_axis(&self, w: f64) -> C64 {
+        let w2 = w * w;
+        let p = &self.p;
+        let q = &self.q;
+        let p_re = p[0] - p[2] * w2;
+        let p_im = w * (p[1] - p[3] * w2);
+        let q_re = q[0] - q[2] * w2;
+        let q_im = w * (q[1] - q[3] * w2);
+        let (s, c) = w.sin_cos();
+        // e^{−iω} = c − i s
+        let mut re = p_re + q_re * c + q_im * s;
+        let mut im = p_im + q_im * c - q_re * s;
+        if self.r1 != 0.0 || self.r2 != 0.0 {
+            // e1(iω) = sin ω/ω + i (cos ω − 1)/ω ;  e2(iω) = (1 − cos ω)/ω² − i (ω − sin ω)/ω²
+            let (e1r, e1i, e2r, e2i) = if w.abs() < 0.1 {
+                let w4 = w2 * w2;
+                (
+                    1.0 - w2 / 6.0 + w4 / 120.0 - w4 * w2 / 5040.0,
+                    w * (-0.5 + w2 / 24.0 - w4 / 720.0 + w4 * w2 / 40320.0),
+                    0.5 - w2 / 24.0 + w4 / 720.0 - w4 * w2 / 40320.0,
+                    -w * (1.0 / 6.0 - w2 / 120.0 + w4 / 5040.0 - w4 * w2 / 362880.0),
+                )
+            } else {
+                (s / w, (c - 1.0) / w, (1.0 - c) / w2, -(w - s) / w2)
+            };
+            re += self.r1 * e1r + self.r2 * e2r;
+            im += self.r1 * e1i + self.r2 * e2i;
+        }
+        C64::new(re, im)
     }
 
     /// D(0), exactly (e1(0) = 1, e2(0) = ½).
@@ -205,7 +237,7 @@ impl QuasiPoly {
         if lo < 1.0 {
             return Some(hi);
         }
-        for _ in 0..30 {
+        for _ in 0..12 {
             let mid = 0.5 * (lo + hi);
             if ok(mid) {
                 hi = mid;
@@ -244,6 +276,16 @@ mod tests {
             let f2 = |z: C64| ((-z).exp() - 1.0 + z) / (z * z);
             let fd2 = (f2(l + h) - f2(l - h)) / (2.0 * h);
             assert!((d2 - fd2).norm() < 1e-8);
+        }
+    }
+
+    #[test]
+    fn axis_evaluation_equals_the_complex_one() {
+        let d = QuasiPoly { p: [2.0, 1.5, 0.7, 0.3], q: [-0.4, 0.2, 0.1, 0.0], r1: 0.9, r2: -1.1 };
+        for w in [0.0, 1e-4, 0.05, 0.0999, 0.1001, 0.7, 3.0, 41.0] {
+            let a = d.eval_axis(w);
+            let b = if w == 0.0 { C64::new(d.at_zero(), 0.0) } else { d.eval(C64::new(0.0, w)) };
+            assert!((a - b).norm() < 1e-13 * (1.0 + b.norm()), "ω = {w}: {a} vs {b}");
         }
     }
 
