@@ -4,6 +4,12 @@
 //! The numerical core — [`model`], [`stability`] — depends on no UI or web crate and is tested
 //! natively and in wasm alike; `app` and `render` (feature `app`) are a thin view over it.
 
+pub mod cli;
 pub mod model;
 pub mod stability;
+
+#[cfg(feature = "app")]
+pub mod app;
+#[cfg(feature = "app")]
+pub mod render;
 

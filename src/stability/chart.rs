@@ -150,3 +150,71 @@ pub fn count_at(base: &ModelParams, v: f64, l: f64) -> Option<u16> {
 pub fn row_counts(base: &ModelParams, l: f64, v_axis: &[f64]) -> Vec<Option<u16>> {
     v_axis.iter().map(|&v| count_at(base, v, l)).collect()
 }
+
+/// A connected domain of equal unstable-root count (4-neighbour connectivity).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct CountRegion {
+    /// Unstable roots in the domain.
+    pub unstable: u16,
+    /// Cells in it.
+    pub cells: usize,
+    /// A cell of the domain nearest its centroid: (V, L), where a label can go.
+    pub label_at: (f64, f64),
+}
+
+impl StabilityChart {
+    /// The connected domains of the computed chart with at least `min_cells` cells.
+    pub fn regions(&self, min_cells: usize) -> Vec<CountRegion> {
+        let (nl, nv) = (self.l_axis.len(), self.v_axis.len());
+        let mut seen = vec![false; nl * nv];
+        let mut out = Vec::new();
+        for start in 0..nl * nv {
+            let Some(n) = self.unstable[start / nv][start % nv] else { continue };
+            if seen[start] {
+                continue;
+            }
+            let mut stack = vec![start];
+            seen[start] = true;
+            let mut members = Vec::new();
+            while let Some(c) = stack.pop() {
+                members.push(c);
+                let (i, j) = (c / nv, c % nv);
+                let mut nb = Vec::with_capacity(4);
+                if i > 0 {
+                    nb.push(c - nv);
+                }
+                if i + 1 < nl {
+                    nb.push(c + nv);
+                }
+                if j > 0 {
+                    nb.push(c - 1);
+                }
+                if j + 1 < nv {
+                    nb.push(c + 1);
+                }
+                for d in nb {
+                    if !seen[d] && self.unstable[d / nv][d % nv] == Some(n) {
+                        seen[d] = true;
+                        stack.push(d);
+                    }
+                }
+            }
+            if members.len() < min_cells {
+                continue;
+            }
+            let (si, sj) = members.iter().fold((0.0, 0.0), |(a, b), &c| (a + (c / nv) as f64, b + (c % nv) as f64));
+            let (ci, cj) = (si / members.len() as f64, sj / members.len() as f64);
+            let best = members
+                .iter()
+                .copied()
+                .min_by(|&x, &y| {
+                    let dx = ((x / nv) as f64 - ci).powi(2) + ((x % nv) as f64 - cj).powi(2);
+                    let dy = ((y / nv) as f64 - ci).powi(2) + ((y % nv) as f64 - cj).powi(2);
+                    dx.total_cmp(&dy)
+                })
+                .unwrap_or(start);
+            out.push(CountRegion { unstable: n, cells: members.len(), label_at: (self.v_axis[best % nv], self.l_axis[best / nv]) });
+        }
+        out
+    }
+}

@@ -31,6 +31,11 @@ const SCAN_STEP: f64 = 0.03;
 
 /// Every crossing with V in (v_min, v_max] along the row through `p` (its V is ignored), ascending.
 pub fn row_crossings(p: &ModelParams, v_min: f64, v_max: f64) -> Result<Vec<Crossing>, ParamError> {
+    row_crossings_below(p, v_min, v_max, f64::INFINITY)
+}
+
+/// [`row_crossings`] restricted to frequencies ω ≤ `omega_max`.
+pub fn row_crossings_below(p: &ModelParams, v_min: f64, v_max: f64, omega_max: f64) -> Result<Vec<Crossing>, ParamError> {
     p.at(v_max, p.l).validate()?;
     let cv = CharFnInV::new(p);
     let mut out = Vec::new();
@@ -44,27 +49,37 @@ pub fn row_crossings(p: &ModelParams, v_min: f64, v_max: f64) -> Result<Vec<Cros
         }
     }
 
-    // ω > 0.
-    let Some(radius) = row_radius(&cv, v_min.max(0.0), v_max) else {
-        return Err(ParamError { name: "V-min", value: v_min, reason: "the row's leading coefficient vanishes in the range".into() });
-    };
+    // ω > 0, on geometric sub-intervals of V (the crossing frequencies scale like 1/V, so each
+    // sub-interval gets its own, much smaller, Rouché radius).
+    // With a finite ω_max one scan of (0, ω_max] covers every V of the row.
     let shape = Shape::of(&cv);
-    let start = 1e-4 * radius.min(1.0);
-    let mut w0 = start;
-    let mut r0 = v_roots(&cv, w0, shape);
-    while w0 < radius {
-        let w1 = (w0 + SCAN_STEP).min(radius);
-        let r1 = matched(&v_roots(&cv, w1, shape), &r0);
-        for k in 0..r0.len().min(r1.len()) {
-            if r0[k].im == 0.0 || r0[k].im.signum() != r1[k].im.signum() {
-                let (w, v) = refine(&cv, shape, w0, w1, r0[k]);
-                if in_range(v) && is_root(&cv, w, v) {
-                    out.push(Crossing { v, omega: w, delta_unstable: direction(&cv, v, C64::new(0.0, w), 2) });
+    let mut lo = v_min.max(1e-12 * v_max.abs().max(1e-300));
+    while lo < v_max {
+        let hi = if omega_max.is_finite() || lo * 2.0 >= v_max || lo <= 0.0 { v_max } else { lo * 2.0 };
+        let radius = match row_radius(&cv, lo, hi) {
+            Some(r) => r.min(omega_max),
+            None if omega_max.is_finite() => omega_max,
+            None => return Err(ParamError { name: "V-min", value: v_min, reason: "the row's leading coefficient vanishes in the range".into() }),
+        };
+        let in_sub = |v: f64| v > lo.max(v_min) && v <= hi;
+        let start = 1e-4 * radius.min(1.0);
+        let mut w0 = start;
+        let mut r0 = v_roots(&cv, w0, shape);
+        while w0 < radius {
+            let w1 = (w0 + SCAN_STEP).min(radius);
+            let r1 = matched(&v_roots(&cv, w1, shape), &r0);
+            for k in 0..r0.len().min(r1.len()) {
+                if r0[k].im == 0.0 || r0[k].im.signum() != r1[k].im.signum() {
+                    let (w, v) = refine(&cv, shape, w0, w1, r0[k]);
+                    if in_range(v) && in_sub(v) && is_root(&cv, w, v) {
+                        out.push(Crossing { v, omega: w, delta_unstable: direction(&cv, v, C64::new(0.0, w), 2) });
+                    }
                 }
             }
+            w0 = w1;
+            r0 = r1;
         }
-        w0 = w1;
-        r0 = r1;
+        lo = hi;
     }
     out.sort_by(|x, y| x.v.total_cmp(&y.v));
     Ok(out)

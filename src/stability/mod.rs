@@ -3,6 +3,7 @@
 
 pub mod charfn;
 pub mod asymptote;
+pub mod boundary;
 pub mod chart;
 pub mod count;
 pub mod crossings;

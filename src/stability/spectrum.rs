@@ -196,19 +196,23 @@ fn nodes_for(region: &Region) -> usize {
     ((0.75 * region.im_max).ceil() as usize + 16).clamp(16, 120)
 }
 
-/// All roots of D in the region, refined, deduplicated, Im ≥ 0, rightmost first.
+/// Fewest roots listed: when the region holds fewer, the rightmost ones outside it are added.
+pub const MIN_ROOTS: usize = 6;
+
+/// All roots of D in the region (at least the [`MIN_ROOTS`] rightmost), refined, deduplicated,
+/// Im ≥ 0, rightmost first.
 pub fn roots_in_region(p: &ModelParams, region: Region) -> Result<Vec<Root>, ParamError> {
     let d = char_fn(p)?;
     let sys = DdeSystem::new(p)?;
     let scale = d.p.iter().fold(1.0f64, |s, c| s.max(c.abs()));
     let mut out: Vec<Root> = Vec::new();
     for mu in pseudospectral_eigenvalues(&sys, nodes_for(&region)) {
-        if mu.re < region.re_min - 1.0 || mu.im.abs() > region.im_max + 2.0 || mu.im < -1e-9 {
+        if mu.im < -1e-9 || mu.im.abs() > region.im_max + 2.0 {
             continue;
         }
         let Some(z) = newton(&d, mu) else { continue };
         let z = if z.im.abs() < 1e-9 * (1.0 + z.re.abs()) { C64::new(z.re, 0.0) } else { C64::new(z.re, z.im.abs()) };
-        if z.re <= region.re_min || z.im >= region.im_max {
+        if z.im >= region.im_max {
             continue;
         }
         if out.iter().any(|r| (r.lambda() - z).norm() < 1e-7 * (1.0 + z.norm())) {
@@ -217,6 +221,8 @@ pub fn roots_in_region(p: &ModelParams, region: Region) -> Result<Vec<Root>, Par
         out.push(Root { re: z.re, im: z.im, residual: d.eval(z).norm() / scale });
     }
     out.sort_by(|a, b| b.re.total_cmp(&a.re).then(a.im.total_cmp(&b.im)));
+    let in_region = out.iter().filter(|r| r.re > region.re_min).count();
+    out.truncate(in_region.max(MIN_ROOTS));
     Ok(out)
 }
 

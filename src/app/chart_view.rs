@@ -1,0 +1,171 @@
+//! The stability chart in the (V, L) plane: shaded domains (a texture rebuilt only when a new
+//! chart arrives), domain counts, model-specific boundary lines and the draggable operating point.
+
+use super::chart_job::ChartJob;
+use super::state::ExplorerState;
+use crate::model::ModelKind;
+use crate::stability::boundary::{Boundaries, BoundaryKind, frequency_ratio};
+use crate::stability::chart::{CountRegion, StabilityChart};
+use crate::stability::rigid::{self, Rigid};
+use egui::{Color32, ColorImage, TextureHandle, TextureOptions};
+use egui_plot::{Line, MarkerShape, Plot, PlotImage, PlotPoint, PlotPoints, Points, Text, VLine};
+
+/// Colour of a cell with `n` unstable roots (stable domains shaded as in the seed's charts).
+pub fn count_color(n: Option<u16>) -> Color32 {
+    match n {
+        None => Color32::from_rgb(120, 120, 120),
+        Some(0) => Color32::from_rgb(120, 170, 215),
+        Some(1) => Color32::from_rgb(250, 226, 190),
+        Some(2) => Color32::from_rgb(248, 200, 170),
+        Some(3) => Color32::from_rgb(240, 170, 140),
+        Some(4) => Color32::from_rgb(232, 140, 120),
+        Some(k) => {
+            let t = (f32::from(k.min(12)) - 4.0) / 8.0;
+            Color32::from_rgb(225 - (60.0 * t) as u8, 115 - (60.0 * t) as u8, 105 - (50.0 * t) as u8)
+        }
+    }
+}
+
+/// The chart image: row 0 of the chart (smallest L) at the bottom.
+pub fn chart_image(chart: &StabilityChart) -> ColorImage {
+    let (w, h) = (chart.v_axis.len(), chart.l_axis.len());
+    let mut pixels = Vec::with_capacity(w * h);
+    for i in (0..h).rev() {
+        for j in 0..w {
+            pixels.push(count_color(chart.unstable[i][j]));
+        }
+    }
+    ColorImage::new([w, h], pixels)
+}
+
+/// View-side cache of the chart (texture and labels of the shown generation).
+#[derive(Default)]
+pub struct ChartView {
+    texture: Option<TextureHandle>,
+    generation: u64,
+    regions: Vec<CountRegion>,
+}
+
+impl ChartView {
+    /// Draws the chart; a click or drag on it moves the operating point (V, L). Returns true then.
+    pub fn chart_ui(&mut self, ui: &mut egui::Ui, job: &ChartJob, state: &mut ExplorerState) -> bool {
+        if let Some(chart) = &job.shown {
+            if self.texture.is_none() || self.generation != job.generation {
+                self.texture = Some(ui.ctx().load_texture("stability_chart", chart_image(chart), TextureOptions::NEAREST));
+                self.generation = job.generation;
+                let min_cells = (chart.v_axis.len() * chart.l_axis.len() / 400).max(2);
+                self.regions = chart.regions(min_cells);
+            }
+        }
+        let w = state.window;
+        let p = state.params;
+        let mut moved_to = None;
+        let response = Plot::new("stability_chart")
+            .x_axis_label("V (dimensionless towing speed)")
+            .y_axis_label("L (dimensionless caster length)")
+            .allow_drag(false)
+            .allow_zoom(false)
+            .allow_scroll(false)
+            .allow_boxed_zoom(false)
+            .allow_double_click_reset(false)
+            .show_grid(false)
+            .include_x(w.v.0)
+            .include_x(w.v.1)
+            .include_y(w.l.0)
+            .include_y(w.l.1)
+            .show(ui, |plot| {
+                if let Some(tex) = &self.texture {
+                    let centre = PlotPoint::new(0.5 * (w.v.0 + w.v.1), 0.5 * (w.l.0 + w.l.1));
+                    let size = egui::vec2((w.v.1 - w.v.0) as f32, (w.l.1 - w.l.0) as f32);
+                    plot.image(PlotImage::new("unstable roots", tex.id(), centre, size));
+                }
+                if p.kind == ModelKind::Rigid {
+                    rigid_overlay(plot, &state.params, w.v);
+                }
+                if let Some(b) = &job.boundaries {
+                    boundary_overlay(plot, b);
+                }
+                if state.show_counts {
+                    for r in &self.regions {
+                        plot.text(Text::new(
+                            "count",
+                            PlotPoint::new(r.label_at.0, r.label_at.1),
+                            egui::RichText::new(format!(" {} ", r.unstable)).size(15.0).strong().color(Color32::BLACK).background_color(Color32::from_rgba_unmultiplied(255, 255, 255, 190)),
+                        ));
+                    }
+                }
+                plot.points(Points::new("operating point", vec![[p.v, p.l]]).shape(MarkerShape::Circle).radius(6.0).color(Color32::from_rgb(20, 20, 20)));
+                let r = plot.response();
+                if r.clicked() || r.dragged() {
+                    moved_to = plot.pointer_coordinate();
+                }
+            });
+        let _ = response;
+        if let Some(pt) = moved_to {
+            let v = pt.x.clamp(w.v.0.max(1e-6), w.v.1);
+            let l = pt.y.clamp(w.l.0, w.l.1);
+            state.params.v = v;
+            state.params.l = l;
+            return true;
+        }
+        false
+    }
+}
+
+/// Hopf curves (dark red), saddle-node lines (green, dashed), double-Hopf points (black diamonds).
+fn boundary_overlay(plot: &mut egui_plot::PlotUi<'_>, b: &Boundaries) {
+    for c in &b.curves {
+        let pts: PlotPoints = c.points.iter().map(|q| [q.v, q.l]).collect();
+        let line = match c.kind {
+            BoundaryKind::Hopf => Line::new("Hopf boundary", pts).color(Color32::from_rgb(150, 20, 20)).width(1.5),
+            BoundaryKind::SaddleNode => Line::new("saddle-node boundary", pts).color(Color32::from_rgb(20, 120, 40)).width(2.0).style(egui_plot::LineStyle::dashed_dense()),
+        };
+        plot.line(line);
+    }
+    if !b.double_hopf.is_empty() {
+        let pts: Vec<[f64; 2]> = b.double_hopf.iter().map(|d| [d.v, d.l]).collect();
+        plot.points(Points::new("double Hopf", pts).shape(MarkerShape::Diamond).radius(5.0).color(Color32::BLACK));
+    }
+}
+
+/// The frequency panel (upper panels of Fig 4.4): ω/ω_n of the Hopf boundaries against V.
+pub fn frequency_panel_ui(ui: &mut egui::Ui, job: &ChartJob, state: &ExplorerState, height: f32) {
+    let base = job.key().0;
+    Plot::new("frequency_panel")
+        .height(height)
+        .x_axis_label("V")
+        .y_axis_label("ω/ω_n")
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .include_x(state.window.v.0)
+        .include_x(state.window.v.1)
+        .include_y(0.0)
+        .show(ui, |plot| {
+            if let Some(b) = &job.boundaries {
+                for c in b.curves.iter().filter(|c| c.kind == BoundaryKind::Hopf) {
+                    let pts: PlotPoints = c.points.iter().map(|q| [q.v, frequency_ratio(&base, q)]).collect();
+                    plot.line(Line::new("ω/ω_n", pts).color(Color32::from_rgb(150, 20, 20)).width(1.2));
+                }
+            }
+        });
+}
+
+/// L_cr(V) of (3.25) with V_ext and V_max of (3.27).
+fn rigid_overlay(plot: &mut egui_plot::PlotUi<'_>, p: &crate::model::ModelParams, v_range: (f64, f64)) {
+    let n = 300;
+    let pts: PlotPoints = (0..=n)
+        .map(|k| {
+            let v = v_range.0 + (v_range.1 - v_range.0) * k as f64 / n as f64;
+            [v, Rigid { v, zeta: p.zeta, kappa: p.kappa, chi: p.chi }.l_cr()]
+        })
+        .collect();
+    plot.line(Line::new("L_cr(V) (3.25)", pts).color(Color32::from_rgb(200, 30, 30)).width(2.0));
+    if p.kappa > 0.0 {
+        plot.vline(VLine::new("V_ext (3.27)", rigid::v_ext(p.zeta, p.kappa)).color(Color32::from_rgb(90, 90, 90)).style(egui_plot::LineStyle::dashed_loose()));
+        if p.zeta > 0.0 {
+            plot.vline(VLine::new("V_max (3.27)", rigid::v_max(p.zeta, p.kappa)).color(Color32::from_rgb(40, 40, 40)).style(egui_plot::LineStyle::dotted_dense()));
+        }
+    }
+}

@@ -1,0 +1,138 @@
+//! The explorer app shell: panels, the per-frame chart budget, persistence.
+
+use super::chart_job::ChartJob;
+use super::chart_view::{ChartView, frequency_panel_ui};
+use super::params_ui::params_ui;
+use super::state::ExplorerState;
+use crate::render::{TyreRenderer, TyreScene, tyre_view_ui};
+use crate::stability::{Region, spectrum};
+use web_time::Duration;
+
+const STATE_KEY: &str = "shimmy_explorer_state";
+
+/// Main-thread time given to chart refinement per frame.
+pub const CHART_BUDGET: Duration = Duration::from_millis(8);
+
+/// The app.
+pub struct ExplorerApp {
+    /// What the user set (persisted).
+    pub state: ExplorerState,
+    /// Chart work for the current state.
+    pub chart: ChartJob,
+    chart_view: ChartView,
+    /// Message for parameters that the model rejects.
+    pub notice: Option<String>,
+    /// Unstable roots at the operating point (recomputed only when it changes).
+    point_summary: String,
+    gpu: bool,
+}
+
+impl ExplorerApp {
+    /// Restores the state from storage (or defaults) and installs the GPU resources.
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        let state: ExplorerState = cc.storage.and_then(|s| eframe::get_value(s, STATE_KEY)).unwrap_or_default();
+        let gpu = if let Some(rs) = cc.wgpu_render_state.as_ref() {
+            TyreRenderer::install(rs);
+            true
+        } else {
+            false
+        };
+        Self::with_state(state, gpu)
+    }
+
+    /// An app over a given state (also used by tests without a window).
+    pub fn with_state(state: ExplorerState, gpu: bool) -> Self {
+        let chart = ChartJob::new(state.chart_key());
+        let mut app = ExplorerApp { state, chart, chart_view: ChartView::default(), notice: None, point_summary: String::new(), gpu };
+        app.on_params_changed();
+        app
+    }
+
+    /// Restarts the chart if its key changed and refreshes the operating-point summary.
+    pub fn on_params_changed(&mut self) {
+        if *self.chart.key() != self.state.chart_key() {
+            self.chart = ChartJob::new(self.state.chart_key());
+        }
+        match self.state.params.validate() {
+            Err(e) => {
+                self.notice = Some(format!("Parameters rejected: {e}"));
+                self.point_summary.clear();
+            }
+            Ok(()) => {
+                self.notice = None;
+                self.point_summary = match spectrum(&self.state.params, Region { re_min: -1.0, im_max: 30.0 }) {
+                    Ok(s) => {
+                        let top: Vec<String> = s.roots.iter().take(3).map(|r| format!("{:.4} {} {:.4}i", r.re, if r.im >= 0.0 { '+' } else { '-' }, r.im.abs())).collect();
+                        format!("{} unstable root(s). Rightmost: {}", s.unstable, top.join(",  "))
+                    }
+                    Err(e) => format!("{e}"),
+                };
+            }
+        }
+    }
+
+    fn side_panel_ui(&mut self, ui: &mut egui::Ui) {
+        egui::Panel::left("parameters").resizable(true).default_size(300.0).show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                if params_ui(ui, &mut self.state) {
+                    self.on_params_changed();
+                }
+                ui.separator();
+                ui.label(egui::RichText::new("Operating point").strong());
+                ui.label(&self.point_summary);
+                if let Some(n) = &self.notice {
+                    ui.colored_label(egui::Color32::from_rgb(220, 60, 40), n);
+                }
+            });
+        });
+    }
+
+    fn simulation_panel_ui(&mut self, ui: &mut egui::Ui) {
+        egui::Panel::bottom("simulation").resizable(true).default_size(230.0).show(ui, |ui| {
+            ui.label(egui::RichText::new("Tyre and caster from above (wgpu)").strong());
+            if self.gpu {
+                let a = 0.0395;
+                let scene = TyreScene { caster_m: self.state.params.l * a, relaxation_m: self.state.params.effective_sigma() * a, ..TyreScene::default() };
+                tyre_view_ui(ui, &scene, (ui.available_height() - 8.0).max(60.0));
+            } else {
+                ui.label("The tyre view needs the wgpu renderer.");
+            }
+        });
+    }
+
+    fn chart_panel_ui(&mut self, ui: &mut egui::Ui) {
+        egui::CentralPanel::default().show(ui, |ui| {
+            ui.horizontal(|ui| {
+                ui.heading(format!("Stability chart — {}", self.state.params.kind.label()));
+                if let Some((n, f)) = self.chart.progress() {
+                    ui.add(egui::ProgressBar::new(f).desired_width(120.0).text(format!("{n}×{n}")));
+                }
+            });
+            if let Some(e) = &self.chart.error {
+                ui.colored_label(egui::Color32::from_rgb(220, 60, 40), e);
+            }
+            let h = (ui.available_height() * 0.22).clamp(60.0, 160.0);
+            frequency_panel_ui(ui, &self.chart, &self.state, h);
+            if self.chart_view.chart_ui(ui, &self.chart, &mut self.state) {
+                self.on_params_changed();
+            }
+        });
+    }
+}
+
+impl eframe::App for ExplorerApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        if self.chart.advance(CHART_BUDGET) {
+            ui.ctx().request_repaint();
+        }
+        self.side_panel_ui(ui);
+        self.simulation_panel_ui(ui);
+        self.chart_panel_ui(ui);
+        #[cfg(target_arch = "wasm32")]
+        super::web_hooks::publish(self);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, STATE_KEY, &self.state);
+    }
+}

@@ -1,0 +1,16 @@
+//! The explorer app: a thin egui view over the numerical core.
+//!
+//! [`ExplorerState`] is what a user would call "the state" (persisted, serialisable); GPU
+//! resources live in egui-wgpu's callback resources and chart work in [`ChartJob`], never in the state.
+
+pub mod chart_job;
+pub mod chart_view;
+pub mod explorer;
+pub mod params_ui;
+pub mod state;
+#[cfg(target_arch = "wasm32")]
+pub mod web_hooks;
+
+pub use chart_job::ChartJob;
+pub use explorer::ExplorerApp;
+pub use state::ExplorerState;

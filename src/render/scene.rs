@@ -1,0 +1,189 @@
+//! The tyre seen from above as coloured triangles, built on the CPU (no GPU types here, so it is
+//! tested natively). World frame: metres, X along the towing direction, Y to the left; the king
+//! pin A is at the origin and the wheel trails behind it (caster length l > 0) at caster angle ψ.
+
+use bytemuck::{Pod, Zeroable};
+
+/// One vertex: position in normalised device coordinates of the view rect, and a colour.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Vertex {
+    /// x, y in [−1, 1].
+    pub pos: [f32; 2],
+    /// Linear RGBA.
+    pub color: [f32; 4],
+}
+
+/// What the tyre view shows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TyreScene {
+    /// Caster length l [m] (king pin to contact centre).
+    pub caster_m: f64,
+    /// Half contact length a [m].
+    pub half_contact_m: f64,
+    /// Relaxation length σ [m] (tails of the contact line, 0 for the brush tyre).
+    pub relaxation_m: f64,
+    /// Wheel radius [m] (drawing only).
+    pub wheel_radius_m: f64,
+    /// Caster angle ψ [rad].
+    pub psi_rad: f64,
+    /// Lateral deformation of the contact line at x ∈ [−a, a]: samples (x [m], q [m]).
+    pub contact_line_m: Vec<[f64; 2]>,
+    /// Per sample: sliding (true) or sticking.
+    pub sliding: Vec<bool>,
+    /// Drawing exaggeration of q.
+    pub exaggeration: f64,
+}
+
+impl Default for TyreScene {
+    /// Table 4.1 tyre (a = 0.0395 m, σ = 0.079 m) on a caster of l = 0.1975 m (point A), at rest.
+    fn default() -> Self {
+        TyreScene {
+            caster_m: 0.1975,
+            half_contact_m: 0.0395,
+            relaxation_m: 0.079,
+            wheel_radius_m: 0.15,
+            psi_rad: 0.0,
+            contact_line_m: Vec::new(),
+            sliding: Vec::new(),
+            exaggeration: 1.0,
+        }
+    }
+}
+
+const TYRE: [f32; 4] = [0.18, 0.18, 0.2, 1.0];
+const RIM: [f32; 4] = [0.55, 0.57, 0.62, 1.0];
+const CASTER: [f32; 4] = [0.85, 0.55, 0.12, 1.0];
+const KING_PIN: [f32; 4] = [0.9, 0.15, 0.15, 1.0];
+const CONTACT: [f32; 4] = [0.1, 0.75, 0.95, 1.0];
+const SLIDING: [f32; 4] = [1.0, 0.35, 0.1, 1.0];
+const TAIL: [f32; 4] = [0.1, 0.55, 0.7, 0.8];
+const GROUND: [f32; 4] = [0.35, 0.37, 0.33, 1.0];
+
+/// Builds the triangles for a view rect of `aspect` = width/height.
+pub struct SceneBuilder {
+    /// Output triangle list.
+    pub vertices: Vec<Vertex>,
+    scale: f64,
+    aspect: f64,
+    centre: [f64; 2],
+}
+
+impl SceneBuilder {
+    fn ndc(&self, p: [f64; 2]) -> [f32; 2] {
+        let x = (p[0] - self.centre[0]) * self.scale;
+        let y = (p[1] - self.centre[1]) * self.scale;
+        [(x / self.aspect.max(1.0)) as f32, (y * (self.aspect.min(1.0))) as f32]
+    }
+
+    fn tri(&mut self, a: [f64; 2], b: [f64; 2], c: [f64; 2], color: [f32; 4]) {
+        for p in [a, b, c] {
+            let pos = self.ndc(p);
+            self.vertices.push(Vertex { pos, color });
+        }
+    }
+
+    fn quad(&mut self, a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2], color: [f32; 4]) {
+        self.tri(a, b, c, color);
+        self.tri(a, c, d, color);
+    }
+
+    /// A segment of width `w` [m].
+    fn segment(&mut self, a: [f64; 2], b: [f64; 2], w: f64, color: [f32; 4]) {
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let len = (dx * dx + dy * dy).sqrt();
+        if len == 0.0 {
+            return;
+        }
+        let (nx, ny) = (-dy / len * w / 2.0, dx / len * w / 2.0);
+        self.quad([a[0] + nx, a[1] + ny], [b[0] + nx, b[1] + ny], [b[0] - nx, b[1] - ny], [a[0] - nx, a[1] - ny], color);
+    }
+
+    fn disc(&mut self, c: [f64; 2], r: f64, color: [f32; 4]) {
+        let n = 20;
+        for k in 0..n {
+            let t0 = std::f64::consts::TAU * k as f64 / n as f64;
+            let t1 = std::f64::consts::TAU * (k + 1) as f64 / n as f64;
+            self.tri(c, [c[0] + r * t0.cos(), c[1] + r * t0.sin()], [c[0] + r * t1.cos(), c[1] + r * t1.sin()], color);
+        }
+    }
+}
+
+impl TyreScene {
+    /// world_from_caster: a point (x along the wheel plane from the contact centre, q lateral) in
+    /// world coordinates. The wheel trails the king pin: contact centre at −l(cos ψ, sin ψ).
+    pub fn world_from_caster(&self, x: f64, q: f64) -> [f64; 2] {
+        let (s, c) = self.psi_rad.sin_cos();
+        let along = x - self.caster_m; // from the king pin, negative behind it
+        [along * c - q * s, along * s + q * c]
+    }
+
+    /// Triangles for a rect of the given aspect ratio (width / height).
+    pub fn triangles(&self, aspect: f64) -> Vec<Vertex> {
+        let r = self.wheel_radius_m.max(self.half_contact_m * 1.5);
+        let l = self.caster_m;
+        // half-size of what must fit: king pin to the far end of the wheel and its tails
+        let extent = (0.5 * (l.abs() + r + self.relaxation_m) + 0.05 * r).max(0.05);
+        let mut b = SceneBuilder { vertices: Vec::with_capacity(2048), scale: 0.92 / extent, aspect, centre: [-0.5 * (l + r.copysign(l) * 0.6), 0.0] };
+        // ground track line along the towing direction through the king pin
+        b.segment([-3.0 * extent, -0.0], [3.0 * extent, 0.0], extent * 0.004, GROUND);
+        // tyre body and rim
+        let w = r * 0.35;
+        let corners = [self.world_from_caster(-r, -w), self.world_from_caster(r, -w), self.world_from_caster(r, w), self.world_from_caster(-r, w)];
+        b.quad(corners[0], corners[1], corners[2], corners[3], TYRE);
+        let rim = [self.world_from_caster(-r * 0.6, -w * 0.4), self.world_from_caster(r * 0.6, -w * 0.4), self.world_from_caster(r * 0.6, w * 0.4), self.world_from_caster(-r * 0.6, w * 0.4)];
+        b.quad(rim[0], rim[1], rim[2], rim[3], RIM);
+        // caster arm from the king pin to the wheel centre, offset above the wheel
+        let arm = extent * 0.02;
+        b.segment([0.0, 0.0], self.world_from_caster(0.0, 0.0), arm, CASTER);
+        // contact line: tails (exponential, σ) and the patch
+        let ex = self.exaggeration;
+        let a = self.half_contact_m;
+        let line: Vec<[f64; 2]> = if self.contact_line_m.is_empty() { vec![[-a, 0.0], [a, 0.0]] } else { self.contact_line_m.clone() };
+        let lw = extent * 0.012;
+        if self.relaxation_m > 0.0 {
+            let (q_rear, q_front) = (line[0][1], line[line.len() - 1][1]);
+            let n = 24;
+            for k in 0..n {
+                let s0 = 2.0 * self.relaxation_m * k as f64 / n as f64;
+                let s1 = 2.0 * self.relaxation_m * (k + 1) as f64 / n as f64;
+                let f = |s: f64| (-s / self.relaxation_m).exp();
+                b.segment(self.world_from_caster(a + s0, ex * q_front * f(s0)), self.world_from_caster(a + s1, ex * q_front * f(s1)), lw * 0.7, TAIL);
+                b.segment(self.world_from_caster(-a - s0, ex * q_rear * f(s0)), self.world_from_caster(-a - s1, ex * q_rear * f(s1)), lw * 0.7, TAIL);
+            }
+        }
+        for k in 1..line.len() {
+            let sliding = self.sliding.get(k).copied().unwrap_or(false) || self.sliding.get(k - 1).copied().unwrap_or(false);
+            b.segment(self.world_from_caster(line[k - 1][0], ex * line[k - 1][1]), self.world_from_caster(line[k][0], ex * line[k][1]), lw, if sliding { SLIDING } else { CONTACT });
+        }
+        // king pin
+        b.disc([0.0, 0.0], extent * 0.03, KING_PIN);
+        b.vertices
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_wheel_trails_the_king_pin_and_turns_with_psi() {
+        let mut s = TyreScene::default();
+        let o = s.world_from_caster(0.0, 0.0);
+        assert!((o[0] + s.caster_m).abs() < 1e-12 && o[1].abs() < 1e-12);
+        s.psi_rad = 0.3;
+        let o = s.world_from_caster(0.0, 0.0);
+        assert!((o[0] + s.caster_m * 0.3f64.cos()).abs() < 1e-12 && (o[1] + s.caster_m * 0.3f64.sin()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn every_vertex_lies_in_the_view() {
+        let s = TyreScene { psi_rad: 0.6, ..TyreScene::default() };
+        let v = s.triangles(1.6);
+        assert!(v.len() % 3 == 0 && v.len() > 100);
+        // the ground track extends beyond the view on purpose; the tyre body and the king pin are inside
+        let inside = |x: &Vertex| x.pos[0].abs() <= 1.0 && x.pos[1].abs() <= 1.0;
+        assert!(v[6..18].iter().all(inside), "tyre and rim");
+        assert!(v[v.len() - 60..].iter().all(inside), "king pin");
+    }
+}

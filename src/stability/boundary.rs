@@ -1,0 +1,484 @@
+//! D-subdivision boundaries in the (V, L) plane (seed eqs 4.50–4.51, Figs 4.4, 4.8, 4.10):
+//! curves where D(iω; V, L) = 0 for some ω > 0 (Hopf) or D(0; V, L) = 0 (saddle-node), traced by
+//! pseudo-arclength continuation from the row crossings of [`crate::stability::crossings`], and
+//! their double-Hopf intersections.
+
+use super::charfn::{CharFnInV, char_fn_unchecked};
+use super::crossings::row_crossings_below;
+use super::quasi::C64;
+use crate::model::{ModelParams, ParamError};
+use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
+use serde::Serialize;
+
+/// Kind of a boundary.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BoundaryKind {
+    /// A pair ±iω crosses (ω > 0).
+    Hopf,
+    /// A real root crosses at λ = 0.
+    SaddleNode,
+}
+
+/// One point of a boundary curve.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct BoundaryPoint {
+    /// V.
+    #[serde(rename = "V")]
+    pub v: f64,
+    /// L.
+    #[serde(rename = "L")]
+    pub l: f64,
+    /// Dimensionless frequency ω (0 on saddle-node lines).
+    pub omega: f64,
+}
+
+/// A traced curve.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BoundaryCurve {
+    /// Hopf or saddle-node.
+    pub kind: BoundaryKind,
+    /// Its points, in order.
+    pub points: Vec<BoundaryPoint>,
+}
+
+/// A double-Hopf point: two pairs ±iω1, ±iω2 at once.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct DoubleHopf {
+    /// V.
+    #[serde(rename = "V")]
+    pub v: f64,
+    /// L.
+    #[serde(rename = "L")]
+    pub l: f64,
+    /// Lower frequency.
+    pub omega1: f64,
+    /// Higher frequency.
+    pub omega2: f64,
+}
+
+/// Boundaries of one window.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Boundaries {
+    /// The curves.
+    pub curves: Vec<BoundaryCurve>,
+    /// Their double-Hopf points.
+    pub double_hopf: Vec<DoubleHopf>,
+}
+
+/// What to trace.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoundarySpec {
+    /// Parameters other than V, L.
+    pub base: ModelParams,
+    /// V window.
+    pub v_range: (f64, f64),
+    /// L window.
+    pub l_range: (f64, f64),
+    /// Largest ω traced (default 8π).
+    pub omega_max: f64,
+    /// Rows of L scanned for seeds.
+    pub seed_rows: usize,
+}
+
+impl BoundarySpec {
+    /// Default: 8π and 32 seed rows.
+    pub fn new(base: ModelParams, v_range: (f64, f64), l_range: (f64, f64)) -> Self {
+        BoundarySpec { base, v_range, l_range, omega_max: 8.0 * std::f64::consts::PI, seed_rows: 32 }
+    }
+}
+
+/// Physical frequency relative to ω_n at a boundary point: ωV for the tyre models (T = vt/(2a)),
+/// ω for the rigid wheel (time in 1/ω_n). Dimensional f = this · ω_n/(2π).
+pub fn frequency_ratio(base: &ModelParams, pt: &BoundaryPoint) -> f64 {
+    if base.kind.is_tyre() { pt.omega * pt.v } else { pt.omega }
+}
+
+struct Problem<'a> {
+    spec: &'a BoundarySpec,
+    dv: f64,
+    dl: f64,
+}
+
+impl Problem<'_> {
+    fn d(&self, v: f64, l: f64, w: f64) -> (C64, C64, C64, C64, f64) {
+        // D, ∂D/∂V, ∂D/∂L, ∂D/∂ω at λ = iω, and a magnitude scale of D's terms
+        let p = self.spec.base.at(v, l);
+        let lam = C64::new(0.0, w);
+        let q = char_fn_unchecked(&p);
+        let (d, d_lam) = q.eval_with_derivative(lam);
+        let cv = CharFnInV::new(&p);
+        let d_v = cv.d2.eval(lam) * (2.0 * v) + cv.d1.eval(lam);
+        let h = 1e-6 * (1.0 + l.abs());
+        let d_l = (char_fn_unchecked(&p.at(v, l + h)).eval(lam) - char_fn_unchecked(&p.at(v, l - h)).eval(lam)) / (2.0 * h);
+        let scale = q.p.iter().enumerate().fold(0.0, |s, (k, c)| s + c.abs() * w.abs().max(1.0).powi(k as i32)) + q.q.iter().map(|c| c.abs()).sum::<f64>() + q.r1.abs() + q.r2.abs();
+        (d, d_v, d_l, d_lam * C64::new(0.0, 1.0), scale.max(1e-300))
+    }
+
+    fn inside(&self, v: f64, l: f64) -> bool {
+        let (v0, v1) = self.spec.v_range;
+        let (l0, l1) = self.spec.l_range;
+        v > v0.max(1e-9) && v <= v1 && l >= l0 && l <= l1
+    }
+}
+
+/// Traces every Hopf and saddle-node boundary in the window and finds their double-Hopf points.
+pub fn boundaries(spec: &BoundarySpec) -> Result<Boundaries, ParamError> {
+    let (v0, v1) = spec.v_range;
+    let (l0, l1) = spec.l_range;
+    spec.base.at(v1, l1).validate()?;
+    let pb = Problem { spec, dv: v1 - v0, dl: l1 - l0 };
+    let mut curves: Vec<BoundaryCurve> = Vec::new();
+    let v_start = v0 + 1e-3 * (v1 - v0);
+    for r in 0..spec.seed_rows {
+        let l = l0 + (r as f64 + 0.5) * (l1 - l0) / spec.seed_rows as f64;
+        let p = spec.base.at(v_start, l);
+        if p.validate().is_err() {
+            continue;
+        }
+        let Ok(cross) = row_crossings_below(&p, v_start, v1, spec.omega_max) else { continue };
+        for c in cross {
+            let seed = BoundaryPoint { v: c.v, l, omega: c.omega };
+            if curves.iter().any(|cv| near_curve(&pb, cv, &seed)) {
+                continue;
+            }
+            let curve = if c.omega == 0.0 { trace_sn(&pb, seed) } else { trace_hopf(&pb, seed) };
+            if curve.points.len() >= 2 {
+                curves.push(curve);
+            }
+        }
+    }
+    let double_hopf = double_hopf_points(&pb, &curves);
+    Ok(Boundaries { curves, double_hopf })
+}
+
+fn near_curve(pb: &Problem<'_>, c: &BoundaryCurve, p: &BoundaryPoint) -> bool {
+    let kind = if p.omega == 0.0 { BoundaryKind::SaddleNode } else { BoundaryKind::Hopf };
+    c.kind == kind
+        && c.points.windows(2).any(|w| {
+            let (a, b) = (w[0], w[1]);
+            seg_dist(pb, &a, &b, p) < 4e-3 && (kind == BoundaryKind::SaddleNode || (p.omega - 0.5 * (a.omega + b.omega)).abs() < 0.05 * p.omega.max(1.0))
+        })
+}
+
+fn seg_dist(pb: &Problem<'_>, a: &BoundaryPoint, b: &BoundaryPoint, p: &BoundaryPoint) -> f64 {
+    let (ax, ay) = (a.v / pb.dv, a.l / pb.dl);
+    let (bx, by) = (b.v / pb.dv, b.l / pb.dl);
+    let (px, py) = (p.v / pb.dv, p.l / pb.dl);
+    let (dx, dy) = (bx - ax, by - ay);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 > 0.0 { (((px - ax) * dx + (py - ay) * dy) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    ((ax + t * dx - px).powi(2) + (ay + t * dy - py).powi(2)).sqrt()
+}
+
+const H_MAX: f64 = 0.02;
+const H_MIN: f64 = 1e-6;
+const MAX_POINTS: usize = 6000;
+
+/// Pseudo-arclength continuation of D(iω; V, L) = 0 in scaled unknowns u = (V/ΔV, L/ΔL, ω/ω_max).
+fn trace_hopf(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
+    let wm = pb.spec.omega_max;
+    let scale = Vector3::new(pb.dv, pb.dl, wm);
+    let to_pt = |u: &Vector3<f64>| BoundaryPoint { v: u[0] * scale[0], l: u[1] * scale[1], omega: u[2] * scale[2] };
+    let jac = |u: &Vector3<f64>| {
+        let pt = to_pt(u);
+        let (d, dv, dl, dw, s) = pb.d(pt.v, pt.l, pt.omega);
+        let f = Vector2::new(d.re / s, d.im / s);
+        let j = nalgebra::Matrix2x3::new(dv.re * scale[0] / s, dl.re * scale[1] / s, dw.re * scale[2] / s, dv.im * scale[0] / s, dl.im * scale[1] / s, dw.im * scale[2] / s);
+        (f, j)
+    };
+    let tangent = |j: &nalgebra::Matrix2x3<f64>| {
+        let r0 = Vector3::new(j[(0, 0)], j[(0, 1)], j[(0, 2)]);
+        let r1 = Vector3::new(j[(1, 0)], j[(1, 1)], j[(1, 2)]);
+        let t = r0.cross(&r1);
+        let n = t.norm();
+        (n > 0.0).then(|| t / n)
+    };
+    let u0 = Vector3::new(seed.v / scale[0], seed.l / scale[1], seed.omega / scale[2]);
+    let mut halves: Vec<Vec<BoundaryPoint>> = Vec::new();
+    for dir in [1.0, -1.0] {
+        let mut pts = Vec::new();
+        let mut u = u0;
+        let Some(mut t) = tangent(&jac(&u).1).map(|t| t * dir) else { break };
+        let mut h = H_MAX * 0.5;
+        while pts.len() < MAX_POINTS {
+            let pred = u + t * h;
+            // Newton on [F(u); (u − pred)·t] = 0
+            let mut x = pred;
+            let mut ok = false;
+            for it in 0..8 {
+                let (f, j) = jac(&x);
+                let m = Matrix3::new(j[(0, 0)], j[(0, 1)], j[(0, 2)], j[(1, 0)], j[(1, 1)], j[(1, 2)], t[0], t[1], t[2]);
+                let rhs = Vector3::new(f[0], f[1], (x - pred).dot(&t));
+                let Some(dx) = m.lu().solve(&rhs) else { break };
+                x -= dx;
+                if dx.norm() < 1e-11 {
+                    ok = true;
+                    if it <= 2 {
+                        h = (h * 1.4).min(H_MAX);
+                    }
+                    break;
+                }
+            }
+            if !ok {
+                h *= 0.5;
+                if h < H_MIN {
+                    break;
+                }
+                continue;
+            }
+            let pt = to_pt(&x);
+            if !pb.inside(pt.v, pt.l) || pt.omega <= 0.0 || pt.omega > wm {
+                // end the curve on the window's edge (a corrected point), or drop the step
+                if let Some(e) = edge_point(pb, &u, &x, &scale, |y: &Vector3<f64>| jac(y)) {
+                    pts.push(e);
+                }
+                break;
+            }
+            let Some(tn) = tangent(&jac(&x).1) else { break };
+            t = if tn.dot(&t) < 0.0 { -tn } else { tn };
+            u = x;
+            pts.push(pt);
+            if pts.len() > 10 && (u - u0).norm() < 0.5 * h && dir > 0.0 {
+                break;
+            }
+        }
+        halves.push(pts);
+    }
+    join(seed, halves, BoundaryKind::Hopf)
+}
+
+/// Continuation of D(0; V, L) = 0 in scaled (V/ΔV, L/ΔL).
+fn trace_sn(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
+    let scale = Vector2::new(pb.dv, pb.dl);
+    let g = |u: &Vector2<f64>| {
+        let (v, l) = (u[0] * scale[0], u[1] * scale[1]);
+        let (d, dv, dl, _, s) = pb.d(v, l, 0.0);
+        (d.re / s, Vector2::new(dv.re * scale[0] / s, dl.re * scale[1] / s))
+    };
+    let u0 = Vector2::new(seed.v / scale[0], seed.l / scale[1]);
+    let mut halves = Vec::new();
+    for dir in [1.0, -1.0] {
+        let mut pts = Vec::new();
+        let mut u = u0;
+        let grad = g(&u).1;
+        let mut t = Vector2::new(-grad[1], grad[0]).normalize() * dir;
+        let mut h = H_MAX * 0.5;
+        while pts.len() < MAX_POINTS {
+            let pred = u + t * h;
+            let mut x = pred;
+            let mut ok = false;
+            for _ in 0..8 {
+                let (f, gr) = g(&x);
+                let m = Matrix2::new(gr[0], gr[1], t[0], t[1]);
+                let Some(dx) = m.lu().solve(&Vector2::new(f, (x - pred).dot(&t))) else { break };
+                x -= dx;
+                if dx.norm() < 1e-12 {
+                    ok = true;
+                    break;
+                }
+            }
+            if !ok || !t[0].is_finite() {
+                h *= 0.5;
+                if h < H_MIN {
+                    break;
+                }
+                continue;
+            }
+            h = (h * 1.3).min(H_MAX);
+            let gr = g(&x).1;
+            let tn = Vector2::new(-gr[1], gr[0]).normalize();
+            t = if tn.dot(&t) < 0.0 { -tn } else { tn };
+            u = x;
+            let pt = BoundaryPoint { v: u[0] * scale[0], l: u[1] * scale[1], omega: 0.0 };
+            if !pb.inside(pt.v, pt.l) {
+                if let Some(e) = sn_edge_point(pb, &pts, pt, &g, &scale) {
+                    pts.push(e);
+                }
+                break;
+            }
+            pts.push(pt);
+        }
+        halves.push(pts);
+    }
+    join(seed, halves, BoundaryKind::SaddleNode)
+}
+
+/// Where the segment from the last inside point `a` to `b` (scaled Hopf unknowns) leaves the
+/// window: the edge coordinate is fixed there and the other two are corrected by Newton.
+fn edge_point(
+    pb: &Problem<'_>,
+    a: &Vector3<f64>,
+    b: &Vector3<f64>,
+    scale: &Vector3<f64>,
+    jac: impl Fn(&Vector3<f64>) -> (Vector2<f64>, nalgebra::Matrix2x3<f64>),
+) -> Option<BoundaryPoint> {
+    let (v0, v1) = pb.spec.v_range;
+    let (l0, l1) = pb.spec.l_range;
+    let edges = [(0usize, v0.max(1e-9 * v1) / scale[0]), (0, v1 / scale[0]), (1, l0 / scale[1]), (1, l1 / scale[1])];
+    let mut best: Option<(f64, usize, f64)> = None;
+    for (k, e) in edges {
+        let d = b[k] - a[k];
+        if d != 0.0 {
+            let t = (e - a[k]) / d;
+            if (0.0..=1.0).contains(&t) && best.is_none_or(|x| t < x.0) {
+                best = Some((t, k, e));
+            }
+        }
+    }
+    let (t, k, e) = best?;
+    let mut x = a + (b - a) * t;
+    for _ in 0..20 {
+        let (f, j) = jac(&x);
+        let mut m = Matrix3::zeros();
+        for c in 0..3 {
+            m[(0, c)] = j[(0, c)];
+            m[(1, c)] = j[(1, c)];
+        }
+        m[(2, k)] = 1.0;
+        let dx = m.lu().solve(&Vector3::new(f[0], f[1], x[k] - e))?;
+        x -= dx;
+        if dx.norm() < 1e-12 {
+            let pt = BoundaryPoint { v: x[0] * scale[0], l: x[1] * scale[1], omega: x[2] * scale[2] };
+            return (pt.v > 0.0 && pt.omega > 0.0 && pt.omega <= pb.spec.omega_max).then_some(pt);
+        }
+    }
+    None
+}
+
+/// The saddle-node analogue of [`edge_point`].
+fn sn_edge_point(pb: &Problem<'_>, pts: &[BoundaryPoint], out: BoundaryPoint, g: &impl Fn(&Vector2<f64>) -> (f64, Vector2<f64>), scale: &Vector2<f64>) -> Option<BoundaryPoint> {
+    let a = pts.last()?;
+    let (v0, v1) = pb.spec.v_range;
+    let (l0, l1) = pb.spec.l_range;
+    let (ua, ub) = (Vector2::new(a.v / scale[0], a.l / scale[1]), Vector2::new(out.v / scale[0], out.l / scale[1]));
+    let edges = [(0usize, v0.max(1e-9 * v1) / scale[0]), (0, v1 / scale[0]), (1, l0 / scale[1]), (1, l1 / scale[1])];
+    let mut best: Option<(f64, usize, f64)> = None;
+    for (k, e) in edges {
+        let d = ub[k] - ua[k];
+        if d != 0.0 {
+            let t = (e - ua[k]) / d;
+            if (0.0..=1.0).contains(&t) && best.is_none_or(|x| t < x.0) {
+                best = Some((t, k, e));
+            }
+        }
+    }
+    let (t, k, e) = best?;
+    let mut x = ua + (ub - ua) * t;
+    x[k] = e;
+    let free = 1 - k;
+    for _ in 0..30 {
+        let (f, gr) = g(&x);
+        if gr[free] == 0.0 {
+            return None;
+        }
+        let dx = f / gr[free];
+        x[free] -= dx;
+        if dx.abs() < 1e-13 {
+            let pt = BoundaryPoint { v: x[0] * scale[0], l: x[1] * scale[1], omega: 0.0 };
+            return (pt.v > 0.0).then_some(pt);
+        }
+    }
+    None
+}
+
+fn join(seed: BoundaryPoint, mut halves: Vec<Vec<BoundaryPoint>>, kind: BoundaryKind) -> BoundaryCurve {
+    let back = if halves.len() > 1 { halves.remove(1) } else { Vec::new() };
+    let fwd = halves.pop().unwrap_or_default();
+    let mut points: Vec<BoundaryPoint> = back.into_iter().rev().collect();
+    points.push(seed);
+    points.extend(fwd);
+    BoundaryCurve { kind, points }
+}
+
+/// Intersections of Hopf curves at different frequencies, refined by Newton on
+/// D(iω1; V, L) = D(iω2; V, L) = 0.
+fn double_hopf_points(pb: &Problem<'_>, curves: &[BoundaryCurve]) -> Vec<DoubleHopf> {
+    let segs: Vec<(BoundaryPoint, BoundaryPoint)> = curves
+        .iter()
+        .filter(|c| c.kind == BoundaryKind::Hopf)
+        .flat_map(|c| c.points.windows(2).map(|w| (w[0], w[1])))
+        .filter(|(a, b)| pb.inside(a.v, a.l) && pb.inside(b.v, b.l))
+        .collect();
+    // bucket the segments on a grid of the window
+    let nb = 64usize;
+    let cell = |p: &BoundaryPoint| {
+        let x = (((p.v - pb.spec.v_range.0) / pb.dv) * nb as f64).clamp(0.0, nb as f64 - 1.0) as usize;
+        let y = (((p.l - pb.spec.l_range.0) / pb.dl) * nb as f64).clamp(0.0, nb as f64 - 1.0) as usize;
+        (x, y)
+    };
+    let mut buckets: Vec<Vec<usize>> = vec![Vec::new(); nb * nb];
+    for (k, (a, b)) in segs.iter().enumerate() {
+        let (ax, ay) = cell(a);
+        let (bx, by) = cell(b);
+        for x in ax.min(bx)..=ax.max(bx) {
+            for y in ay.min(by)..=ay.max(by) {
+                buckets[y * nb + x].push(k);
+            }
+        }
+    }
+    let mut out: Vec<DoubleHopf> = Vec::new();
+    for bucket in &buckets {
+        for (ii, &i) in bucket.iter().enumerate() {
+            for &j in &bucket[ii + 1..] {
+                let (a, b) = segs[i];
+                let (c, d) = segs[j];
+                let Some((s, t)) = intersect(pb, &a, &b, &c, &d) else { continue };
+                let w1 = a.omega + s * (b.omega - a.omega);
+                let w2 = c.omega + t * (d.omega - c.omega);
+                if (w1 - w2).abs() < 1e-3 * w1.max(w2) {
+                    continue;
+                }
+                let v = a.v + s * (b.v - a.v);
+                let l = a.l + s * (b.l - a.l);
+                if let Some(dh) = refine_double_hopf(pb, v, l, w1, w2) {
+                    if !out.iter().any(|o| ((o.v - dh.v) / pb.dv).abs() < 1e-6 && ((o.l - dh.l) / pb.dl).abs() < 1e-6) {
+                        out.push(dh);
+                    }
+                }
+            }
+        }
+    }
+    out.sort_by(|x, y| x.v.total_cmp(&y.v));
+    out
+}
+
+fn intersect(pb: &Problem<'_>, a: &BoundaryPoint, b: &BoundaryPoint, c: &BoundaryPoint, d: &BoundaryPoint) -> Option<(f64, f64)> {
+    let p = |q: &BoundaryPoint| (q.v / pb.dv, q.l / pb.dl);
+    let (a, b, c, d) = (p(a), p(b), p(c), p(d));
+    let r = (b.0 - a.0, b.1 - a.1);
+    let s = (d.0 - c.0, d.1 - c.1);
+    let den = r.0 * s.1 - r.1 * s.0;
+    if den.abs() < 1e-18 {
+        return None;
+    }
+    let qp = (c.0 - a.0, c.1 - a.1);
+    let t = (qp.0 * s.1 - qp.1 * s.0) / den;
+    let u = (qp.0 * r.1 - qp.1 * r.0) / den;
+    ((0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&u)).then_some((t, u))
+}
+
+fn refine_double_hopf(pb: &Problem<'_>, mut v: f64, mut l: f64, mut w1: f64, mut w2: f64) -> Option<DoubleHopf> {
+    for _ in 0..30 {
+        let (d1, dv1, dl1, dw1, s1) = pb.d(v, l, w1);
+        let (d2, dv2, dl2, dw2, s2) = pb.d(v, l, w2);
+        let f = nalgebra::Vector4::new(d1.re / s1, d1.im / s1, d2.re / s2, d2.im / s2);
+        #[rustfmt::skip]
+        let j = nalgebra::Matrix4::new(
+            dv1.re / s1, dl1.re / s1, dw1.re / s1, 0.0,
+            dv1.im / s1, dl1.im / s1, dw1.im / s1, 0.0,
+            dv2.re / s2, dl2.re / s2, 0.0, dw2.re / s2,
+            dv2.im / s2, dl2.im / s2, 0.0, dw2.im / s2,
+        );
+        let dx = j.lu().solve(&f)?;
+        v -= dx[0];
+        l -= dx[1];
+        w1 -= dx[2];
+        w2 -= dx[3];
+        if dx.norm() < 1e-12 * (1.0 + v.abs() + l.abs() + w1.abs() + w2.abs()) {
+            let (lo, hi) = if w1 < w2 { (w1, w2) } else { (w2, w1) };
+            return (pb.inside(v, l) && lo > 0.0 && (hi - lo) > 1e-6 * hi).then_some(DoubleHopf { v, l, omega1: lo, omega2: hi });
+        }
+    }
+    None
+}

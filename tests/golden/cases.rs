@@ -1,0 +1,89 @@
+//! Shared by tests/golden.rs (native) and tests/wasm_core.rs (browser): a fixed set of core
+//! computations whose results are stored in tests/golden/core.json.
+#![allow(dead_code)]
+
+use serde::{Deserialize, Serialize};
+use shimmy::model::presets::Presets;
+use shimmy::model::{ModelKind, ModelParams, stationary};
+use shimmy::stability::chart::{ChartSpec, StabilityChart};
+use shimmy::stability::crossings::row_crossings;
+use shimmy::stability::rigid::{self, Rigid};
+use shimmy::stability::{Region, spectrum};
+
+/// The golden results.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Golden {
+    /// Unstable counts of a 24×24 chart per model.
+    pub charts: Vec<Vec<Vec<Option<u16>>>>,
+    /// Rightmost roots (re, im) of Table 4.2's points A–K.
+    pub roots: Vec<Vec<(f64, f64)>>,
+    /// Crossings (V, ω) along L = 2.5 (string, ζ = 0.01).
+    pub crossings: Vec<(f64, f64)>,
+    /// ζ_cr at V = 8 (trolley) and ψs at K.
+    pub zeta_cr: f64,
+    pub psi_s: f64,
+}
+
+fn chart(kind: ModelKind, v: (f64, f64), l: (f64, f64)) -> Vec<Vec<Option<u16>>> {
+    let base = ModelParams { zeta: 0.02, ..ModelParams::new(kind) };
+    StabilityChart::new(&ChartSpec { base, v_range: v, l_range: l, n_v: 24, n_l: 24 }).expect("spec").compute_all().unstable
+}
+
+/// Computes everything on this target.
+pub fn compute() -> Golden {
+    let charts = vec![
+        chart(ModelKind::Rigid, (0.0, 25.0), (0.0, 5.0)),
+        chart(ModelKind::Brush, (0.0, 0.6), (-1.0, 4.0)),
+        chart(ModelKind::String, (0.0, 0.5), (0.0, 6.0)),
+        chart(ModelKind::Steer, (0.0, 0.5), (0.0, 6.0)),
+    ];
+    let roots = Presets::get()
+        .table_4_2
+        .iter()
+        .map(|t| {
+            let p = t.tyre.to_params(ModelKind::String).expect("preset");
+            spectrum(&p, Region::default()).expect("spectrum").roots.iter().take(4).map(|r| (r.re, r.im)).collect()
+        })
+        .collect();
+    let p = ModelParams { zeta: 0.01, l: 2.5, ..ModelParams::new(ModelKind::String) };
+    let crossings = row_crossings(&p.at(0.01, 2.5), 0.01, 0.6).expect("row").iter().map(|c| (c.v, c.omega)).collect();
+    let zeta_cr = rigid::zeta_cr(8.0, 0.203, 5.67, 0.01, 0.2).expect("ζ_cr");
+    let psi_s = stationary::psi_s(&Presets::get().tyre("K").expect("K").tyre).expect("ψs");
+    Golden { charts, roots, crossings, zeta_cr, psi_s }
+}
+
+/// Counts identical; floating-point results equal to 1e-10 (relative).
+pub fn assert_same(a: &Golden, b: &Golden) {
+    assert_eq!(a.charts, b.charts, "chart counts differ");
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-10 * (1.0 + x.abs().max(y.abs()));
+    assert_eq!(a.roots.len(), b.roots.len());
+    for (ra, rb) in a.roots.iter().zip(&b.roots) {
+        assert_eq!(ra.len(), rb.len());
+        for (x, y) in ra.iter().zip(rb) {
+            assert!(close(x.0, y.0) && close(x.1, y.1), "root {x:?} vs {y:?}");
+        }
+    }
+    assert_eq!(a.crossings.len(), b.crossings.len());
+    for (x, y) in a.crossings.iter().zip(&b.crossings) {
+        assert!(close(x.0, y.0) && close(x.1, y.1), "crossing {x:?} vs {y:?}");
+    }
+    assert!(close(a.zeta_cr, b.zeta_cr) && close(a.psi_s, b.psi_s));
+}
+
+/// A few of the seed's statements (also run natively by tests/seed_linear.rs in more detail).
+pub fn seed_statements() {
+    let z = rigid::zeta_cr(8.0, 0.203, 5.67, 0.01, 0.2).expect("ζ_cr");
+    assert!((z - 0.117).abs() < 0.001, "ζ_cr = {z}");
+    let est = Rigid { v: 8.0, zeta: 0.1, kappa: 0.203, chi: 5.67 }.zeta_cr_est();
+    assert!((est - 0.132).abs() < 5e-4);
+    let psi = stationary::psi_s(&Presets::get().tyre("K").expect("K").tyre).expect("ψs");
+    assert!((psi - 0.718).abs() < 5e-4, "ψs = {psi}");
+    let count = |n: &str| {
+        let p = Presets::get().tyre(n).expect("preset").tyre.to_params(ModelKind::String).expect("params");
+        spectrum(&p, Region::default()).expect("spectrum").unstable
+    };
+    assert!(count("A") > 0);
+    assert_eq!(count("B"), 0);
+    assert_eq!(count("J"), 0);
+    assert_eq!(count("K") % 2, 1);
+}

@@ -1,0 +1,35 @@
+//! The numerical core in the browser (wasm-bindgen-test, headless Chromium) against golden
+//! values written by the native run (`tests/golden/core.json`, checked natively by
+//! `tests/golden.rs`): integer counts must be identical, roots equal to 1e-10.
+#![cfg(target_arch = "wasm32")]
+
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+#[path = "golden/cases.rs"]
+mod cases;
+
+#[wasm_bindgen_test]
+fn core_results_in_the_browser_equal_the_native_golden_values() {
+    let golden: cases::Golden = serde_json::from_str(include_str!("golden/core.json")).expect("golden json");
+    let now = cases::compute();
+    cases::assert_same(&golden, &now);
+}
+
+#[wasm_bindgen_test]
+fn seed_statements_hold_in_the_browser() {
+    cases::seed_statements();
+}
+
+#[wasm_bindgen_test]
+fn wasm_bench_prints_figures() {
+    let perf = web_sys::window().and_then(|w| w.performance());
+    let Some(perf) = perf else { return };
+    let now = move || perf.now();
+    let figs = shimmy::cli::bench::run(&now, true);
+    let text = shimmy::cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread");
+    web_sys::console::log_1(&text.clone().into());
+    wasm_bindgen_test::console_log!("{}", text);
+    assert_eq!(figs.len(), 4);
+}

@@ -1,0 +1,107 @@
+// End-to-end test of the built page, as a person would use it: serve dist/ on 127.0.0.1, open it
+// in headless Chromium (Debian's, driven by playwright-core), wait for the app, check the console,
+// the canvas and that moving the ζ slider changes the chart. Screenshots go to web/screenshots/.
+// Prints "N passed, N failed" and exits non-zero on any failure.
+import http from 'node:http';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { decodePng, regionStats, diffFraction } from './png.mjs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const dist = path.resolve(process.env.SHIMMY_DIST || path.join(here, '..', 'dist'));
+const shots = path.join(here, 'screenshots');
+fs.mkdirSync(shots, { recursive: true });
+const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.svg': 'image/svg+xml', '.json': 'application/json' };
+
+const server = http.createServer((req, res) => {
+  const url = new URL(req.url, 'http://x');
+  let file = path.join(dist, decodeURIComponent(url.pathname));
+  if (!file.startsWith(dist)) { res.writeHead(403).end(); return; }
+  if (fs.existsSync(file) && fs.statSync(file).isDirectory()) file = path.join(file, 'index.html');
+  if (!fs.existsSync(file)) { res.writeHead(404).end(); return; }
+  res.writeHead(200, { 'content-type': types[path.extname(file)] || 'application/octet-stream' });
+  fs.createReadStream(file).pipe(res);
+});
+await new Promise((r) => server.listen(0, '127.0.0.1', r));
+const base = `http://127.0.0.1:${server.address().port}/`;
+
+const results = [];
+const check = (name, ok, detail = '') => { results.push({ name, ok }); console.log(`${ok ? 'ok  ' : 'FAIL'} ${name}${detail ? ' — ' + detail : ''}`); };
+
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+});
+const W = 1280, H = 800;
+const console_ = [];
+async function openPage(hash = '') {
+  const page = await browser.newPage({ viewport: { width: W, height: H } });
+  page.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
+  page.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
+  const t0 = Date.now();
+  await page.goto(base + hash);
+  await page.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
+  const readyMs = Date.now() - t0;
+  await page.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 120000 });
+  return { page, readyMs, doneMs: Date.now() - t0 };
+}
+const shot = async (page, name) => {
+  const buf = await page.screenshot({ path: path.join(shots, name) });
+  return decodePng(buf);
+};
+const data = (page) => page.evaluate(() => ({ ...document.body.dataset }));
+
+try {
+  const { page, readyMs, doneMs } = await openPage();
+  check('page loads and the app starts', true, `app ready ${readyMs} ms, chart refined ${doneMs} ms after navigation`);
+  const img1 = await shot(page, '01-loaded.png');
+  const chartBox = [330, 40, 1260, 560];
+  const stats = regionStats(img1, ...chartBox);
+  check('the canvas is not blank (chart area has many colours)', stats.colors > 8, `${stats.colors} colours`);
+  const tyre = regionStats(img1, 310, 620, 1270, 790);
+  check('the wgpu tyre view draws', tyre.colors > 3, `${tyre.colors} colours`);
+  const d1 = await data(page);
+  check('the app publishes its state', /^string:/.test(d1.params || '') && /sum=/.test(d1.chart || ''), `${d1.params} | ${d1.chart}`);
+
+  // drag the ζ slider (third slider of the parameter panel) to the right
+  await page.mouse.move(20, 138);
+  await page.mouse.down();
+  await page.mouse.move(60, 138, { steps: 8 });
+  await page.mouse.up();
+  await page.waitForFunction((old) => document.body.dataset.params !== old, d1.params, { timeout: 10000 }).catch(() => {});
+  await page.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 120000 });
+  const d2 = await data(page);
+  const zeta1 = Number((/zeta=([\d.]+)/.exec(d1.params) || [])[1]);
+  const zeta2 = Number((/zeta=([\d.]+)/.exec(d2.params) || [])[1]);
+  check('dragging the ζ slider raises ζ', zeta2 > zeta1, `ζ ${zeta1} → ${zeta2}`);
+  check('the chart is recomputed for the new ζ', d2.chart !== d1.chart, `${d1.chart} → ${d2.chart}`);
+  const img2 = await shot(page, '02-zeta-dragged.png');
+  const frac = diffFraction(img1, img2, ...chartBox);
+  check('the chart looks different after the drag', frac > 0.01, `${(100 * frac).toFixed(1)} % of chart pixels changed`);
+
+  // click on the chart: the operating point moves there
+  await page.mouse.click(500, 450);
+  await page.waitForTimeout(500);
+  const d3 = await data(page);
+  check('clicking the chart moves the operating point', d3.params !== d2.params, `${d2.params} → ${d3.params}`);
+  await shot(page, '03-point-moved.png');
+  await page.close();
+} catch (e) {
+  check('browser session', false, String(e && e.stack || e));
+}
+
+// Chromium's GL driver reports a "GPU stall due to ReadPixels" when the harness takes a screenshot
+// of a WebGL canvas (SwiftShader): that is the test's own doing, not the page's.
+const harness = /GPU stall due to ReadPixels/;
+const bad = console_.filter((m) => (m.type === 'error' || m.type === 'warning' || m.type === 'pageerror') && !harness.test(m.text));
+check('no console errors or warnings', bad.length === 0, bad.map((m) => `${m.type}: ${m.text}`).join(' | ').slice(0, 800));
+fs.writeFileSync(path.join(shots, 'console.log'), console_.map((m) => `${m.type}: ${m.text}`).join('\n') + '\n');
+
+await browser.close();
+server.close();
+const passed = results.filter((r) => r.ok).length, failed = results.length - passed;
+console.log(`e2e: ${passed} passed, ${failed} failed`);
+process.exit(failed ? 1 : 0);

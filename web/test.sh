@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# One command: every test of Shimmy Explorer. Installs what is missing first (web/setup.sh).
+#   web/test.sh            everything
+#   SHIMMY_SKIP_BROWSER=1  skip the wasm-in-browser and end-to-end suites
+# Ends with one line "N passed, N failed" summing all suites; exits non-zero on any failure.
+set -uo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+logs="$root/target/test-logs"
+mkdir -p "$logs"
+passed=0
+failed=0
+status=0
+step() { printf '\n=== %s\n' "$*"; }
+
+# Adds the "test result:" counts of a cargo/wasm-bindgen log to the totals.
+count_cargo() {
+  local p f
+  read -r p f < <(awk '/^test result: /{ for (i = 1; i <= NF; i++) { if ($(i+1) ~ /^passed/) p += $i; if ($(i+1) ~ /^failed/) f += $i } } END { print p + 0, f + 0 }' "$1")
+  passed=$((passed + p))
+  failed=$((failed + f))
+}
+# Runs a check that is one test (fmt, clippy, ...): pass or fail.
+one() {
+  local name="$1"; shift
+  if "$@" > "$logs/$name.log" 2>&1; then
+    passed=$((passed + 1)); echo "ok   $name"
+  else
+    failed=$((failed + 1)); status=1; echo "FAIL $name (log: target/test-logs/$name.log)"; tail -30 "$logs/$name.log"
+  fi
+}
+suite() {
+  local name="$1"; shift
+  "$@" 2>&1 | tee "$logs/$name.log" | grep -E '^(test result|test .* FAILED|failures:|error)' || true
+  local rc=${PIPESTATUS[0]}
+  count_cargo "$logs/$name.log"
+  if [ "$rc" != 0 ]; then
+    status=1
+    if ! grep -qE '^test result: .* [1-9][0-9]* failed' "$logs/$name.log"; then failed=$((failed + 1)); echo "FAIL $name (did not complete: target/test-logs/$name.log)"; tail -30 "$logs/$name.log"; fi
+  fi
+}
+
+step "tools"
+need_browser=1; [ "${SHIMMY_SKIP_BROWSER:-0}" = 1 ] && need_browser=0
+SHIMMY_NEED_BROWSER=$need_browser bash web/setup.sh || { echo "setup failed"; echo "0 passed, 1 failed"; exit 1; }
+
+step "format and lints"
+one fmt cargo fmt --all -- --check
+one clippy-native cargo clippy --all-targets --locked -- -D warnings
+one clippy-core-only cargo clippy --all-targets --no-default-features --locked -- -D warnings
+one clippy-wasm32 cargo clippy --target wasm32-unknown-unknown --lib --bins --tests --locked -- -D warnings
+
+step "the numerical core without any UI crate (native)"
+one core-has-no-ui-deps bash -c '! cargo tree --no-default-features -e normal --prefix none --locked | grep -E "^(egui|eframe|wgpu|web-sys|winit) "'
+suite core-tests cargo test --no-default-features --tests --locked
+
+step "everything natively (with the app)"
+suite app-tests cargo test --lib --bins --tests --locked
+
+if [ "$need_browser" = 1 ]; then
+  step "the core in headless Chromium (wasm-bindgen-test)"
+  suite wasm-tests wasm-pack test --headless --chrome --no-default-features -- --locked --test wasm_core
+  grep -A8 'shimmy bench (wasm32' "$logs/wasm-tests.log" || true
+
+  step "the page in headless Chromium (end to end)"
+  one build-dist bash web/build.sh
+  node web/e2e.mjs 2>&1 | tee "$logs/e2e.log"
+  e2e_rc=${PIPESTATUS[0]}
+  line=$(grep -E '^e2e: [0-9]+ passed, [0-9]+ failed' "$logs/e2e.log" | tail -1)
+  if [ -n "$line" ]; then
+    passed=$((passed + $(echo "$line" | sed -E 's/e2e: ([0-9]+) passed.*/\1/')))
+    failed=$((failed + $(echo "$line" | sed -E 's/.* ([0-9]+) failed/\1/')))
+  else
+    failed=$((failed + 1))
+  fi
+  [ "$e2e_rc" = 0 ] || status=1
+  echo "screenshots: web/screenshots/"
+fi
+
+[ "$failed" = 0 ] || status=1
+echo
+echo "$passed passed, $failed failed"
+exit $status
