@@ -12,4 +12,3 @@ pub mod stability;
 pub mod app;
 #[cfg(feature = "app")]
 pub mod render;
-

@@ -4,11 +4,17 @@
 fn main() -> eframe::Result {
     env_logger::init();
     let options = eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default().with_inner_size([1280.0, 820.0]).with_title("Shimmy Explorer"),
+        viewport: egui::ViewportBuilder::default()
+            .with_inner_size([1280.0, 820.0])
+            .with_title("Shimmy Explorer"),
         renderer: eframe::Renderer::Wgpu,
         ..Default::default()
     };
-    eframe::run_native("Shimmy Explorer", options, Box::new(|cc| Ok(Box::new(shimmy::app::ExplorerApp::new(cc)))))
+    eframe::run_native(
+        "Shimmy Explorer",
+        options,
+        Box::new(|cc| Ok(Box::new(shimmy::app::ExplorerApp::new(cc)))),
+    )
 }
 
 #[cfg(target_arch = "wasm32")]
@@ -20,13 +26,19 @@ fn main() {
     wasm_bindgen_futures::spawn_local(async {
         let document = web_sys::window().and_then(|w| w.document());
         let Some(document) = document else { return };
-        let canvas = document.get_element_by_id("the_canvas_id").and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok());
+        let canvas = document
+            .get_element_by_id("the_canvas_id")
+            .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok());
         let Some(canvas) = canvas else {
             log::error!("no <canvas id=the_canvas_id> on the page");
             return;
         };
         let result = eframe::WebRunner::new()
-            .start(canvas, eframe::WebOptions::default(), Box::new(|cc| Ok(Box::new(shimmy::app::ExplorerApp::new(cc)))))
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(|cc| Ok(Box::new(shimmy::app::ExplorerApp::new(cc)))),
+            )
             .await;
         if let Some(body) = document.body() {
             match result {

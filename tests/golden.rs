@@ -9,9 +9,12 @@ fn golden_file_matches_the_native_results() {
     let now = cases::compute();
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/core.json");
     if std::env::var("SHIMMY_BLESS").is_ok() {
-        std::fs::write(path, serde_json::to_string_pretty(&now).expect("json")).expect("write golden");
+        std::fs::write(path, serde_json::to_string_pretty(&now).expect("json"))
+            .expect("write golden");
     }
-    let golden: cases::Golden = serde_json::from_str(&std::fs::read_to_string(path).expect("golden file (bless it first)")).expect("parse");
+    let golden: cases::Golden =
+        serde_json::from_str(&std::fs::read_to_string(path).expect("golden file (bless it first)"))
+            .expect("parse");
     cases::assert_same(&golden, &now);
 }
 

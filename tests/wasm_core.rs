@@ -12,7 +12,8 @@ mod cases;
 
 #[wasm_bindgen_test]
 fn core_results_in_the_browser_equal_the_native_golden_values() {
-    let golden: cases::Golden = serde_json::from_str(include_str!("golden/core.json")).expect("golden json");
+    let golden: cases::Golden =
+        serde_json::from_str(include_str!("golden/core.json")).expect("golden json");
     let now = cases::compute();
     cases::assert_same(&golden, &now);
 }
@@ -27,7 +28,7 @@ fn wasm_bench_prints_figures() {
     let perf = web_sys::window().and_then(|w| w.performance());
     let Some(perf) = perf else { return };
     let now = move || perf.now();
-    let figs = shimmy::cli::bench::run(&now, true);
+    let figs = shimmy::cli::bench::run(&now, false);
     let text = shimmy::cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread");
     web_sys::console::log_1(&text.clone().into());
     wasm_bindgen_test::console_log!("{}", text);

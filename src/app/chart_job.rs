@@ -28,14 +28,28 @@ pub struct ChartJob {
 impl ChartJob {
     /// Starts a job for the chart key.
     pub fn new(key: (ModelParams, ChartWindow)) -> Self {
-        let mut job = ChartJob { key, level: 0, shown: None, working: None, generation: 0, error: None, boundaries: None };
+        let mut job = ChartJob {
+            key,
+            level: 0,
+            shown: None,
+            working: None,
+            generation: 0,
+            error: None,
+            boundaries: None,
+        };
         job.start_level();
         job
     }
 
     fn spec(&self, n: usize) -> ChartSpec {
         let (base, w) = self.key;
-        ChartSpec { base, v_range: w.v, l_range: w.l, n_v: n, n_l: n }
+        ChartSpec {
+            base,
+            v_range: w.v,
+            l_range: w.l,
+            n_v: n,
+            n_l: n,
+        }
     }
 
     fn start_level(&mut self) {
@@ -79,6 +93,8 @@ impl ChartJob {
 
     /// Progress of the refinement in progress (0..1), `None` when done.
     pub fn progress(&self) -> Option<(usize, f32)> {
-        self.working.as_ref().map(|c| (LEVELS[self.level], c.progress()))
+        self.working
+            .as_ref()
+            .map(|c| (LEVELS[self.level], c.progress()))
     }
 }

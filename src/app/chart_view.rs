@@ -21,7 +21,11 @@ pub fn count_color(n: Option<u16>) -> Color32 {
         Some(4) => Color32::from_rgb(232, 140, 120),
         Some(k) => {
             let t = (f32::from(k.min(12)) - 4.0) / 8.0;
-            Color32::from_rgb(225 - (60.0 * t) as u8, 115 - (60.0 * t) as u8, 105 - (50.0 * t) as u8)
+            Color32::from_rgb(
+                225 - (60.0 * t) as u8,
+                115 - (60.0 * t) as u8,
+                105 - (50.0 * t) as u8,
+            )
         }
     }
 }
@@ -48,14 +52,23 @@ pub struct ChartView {
 
 impl ChartView {
     /// Draws the chart; a click or drag on it moves the operating point (V, L). Returns true then.
-    pub fn chart_ui(&mut self, ui: &mut egui::Ui, job: &ChartJob, state: &mut ExplorerState) -> bool {
-        if let Some(chart) = &job.shown {
-            if self.texture.is_none() || self.generation != job.generation {
-                self.texture = Some(ui.ctx().load_texture("stability_chart", chart_image(chart), TextureOptions::NEAREST));
-                self.generation = job.generation;
-                let min_cells = (chart.v_axis.len() * chart.l_axis.len() / 400).max(2);
-                self.regions = chart.regions(min_cells);
-            }
+    pub fn chart_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        job: &ChartJob,
+        state: &mut ExplorerState,
+    ) -> bool {
+        if let Some(chart) = &job.shown
+            && (self.texture.is_none() || self.generation != job.generation)
+        {
+            self.texture = Some(ui.ctx().load_texture(
+                "stability_chart",
+                chart_image(chart),
+                TextureOptions::NEAREST,
+            ));
+            self.generation = job.generation;
+            let min_cells = (chart.v_axis.len() * chart.l_axis.len() / 400).max(2);
+            self.regions = chart.regions(min_cells);
         }
         let w = state.window;
         let p = state.params;
@@ -90,11 +103,22 @@ impl ChartView {
                         plot.text(Text::new(
                             "count",
                             PlotPoint::new(r.label_at.0, r.label_at.1),
-                            egui::RichText::new(format!(" {} ", r.unstable)).size(15.0).strong().color(Color32::BLACK).background_color(Color32::from_rgba_unmultiplied(255, 255, 255, 190)),
+                            egui::RichText::new(format!(" {} ", r.unstable))
+                                .size(15.0)
+                                .strong()
+                                .color(Color32::BLACK)
+                                .background_color(Color32::from_rgba_unmultiplied(
+                                    255, 255, 255, 190,
+                                )),
                         ));
                     }
                 }
-                plot.points(Points::new("operating point", vec![[p.v, p.l]]).shape(MarkerShape::Circle).radius(6.0).color(Color32::from_rgb(20, 20, 20)));
+                plot.points(
+                    Points::new("operating point", vec![[p.v, p.l]])
+                        .shape(MarkerShape::Circle)
+                        .radius(6.0)
+                        .color(Color32::from_rgb(20, 20, 20)),
+                );
                 let r = plot.response();
                 if r.clicked() || r.dragged() {
                     moved_to = plot.pointer_coordinate();
@@ -117,14 +141,24 @@ fn boundary_overlay(plot: &mut egui_plot::PlotUi<'_>, b: &Boundaries) {
     for c in &b.curves {
         let pts: PlotPoints = c.points.iter().map(|q| [q.v, q.l]).collect();
         let line = match c.kind {
-            BoundaryKind::Hopf => Line::new("Hopf boundary", pts).color(Color32::from_rgb(150, 20, 20)).width(1.5),
-            BoundaryKind::SaddleNode => Line::new("saddle-node boundary", pts).color(Color32::from_rgb(20, 120, 40)).width(2.0).style(egui_plot::LineStyle::dashed_dense()),
+            BoundaryKind::Hopf => Line::new("Hopf boundary", pts)
+                .color(Color32::from_rgb(150, 20, 20))
+                .width(1.5),
+            BoundaryKind::SaddleNode => Line::new("saddle-node boundary", pts)
+                .color(Color32::from_rgb(20, 120, 40))
+                .width(2.0)
+                .style(egui_plot::LineStyle::dashed_dense()),
         };
         plot.line(line);
     }
     if !b.double_hopf.is_empty() {
         let pts: Vec<[f64; 2]> = b.double_hopf.iter().map(|d| [d.v, d.l]).collect();
-        plot.points(Points::new("double Hopf", pts).shape(MarkerShape::Diamond).radius(5.0).color(Color32::BLACK));
+        plot.points(
+            Points::new("double Hopf", pts)
+                .shape(MarkerShape::Diamond)
+                .radius(5.0)
+                .color(Color32::BLACK),
+        );
     }
 }
 
@@ -145,27 +179,60 @@ pub fn frequency_panel_ui(ui: &mut egui::Ui, job: &ChartJob, state: &ExplorerSta
         .show(ui, |plot| {
             if let Some(b) = &job.boundaries {
                 for c in b.curves.iter().filter(|c| c.kind == BoundaryKind::Hopf) {
-                    let pts: PlotPoints = c.points.iter().map(|q| [q.v, frequency_ratio(&base, q)]).collect();
-                    plot.line(Line::new("ω/ω_n", pts).color(Color32::from_rgb(150, 20, 20)).width(1.2));
+                    let pts: PlotPoints = c
+                        .points
+                        .iter()
+                        .map(|q| [q.v, frequency_ratio(&base, q)])
+                        .collect();
+                    plot.line(
+                        Line::new("ω/ω_n", pts)
+                            .color(Color32::from_rgb(150, 20, 20))
+                            .width(1.2),
+                    );
                 }
             }
         });
 }
 
 /// L_cr(V) of (3.25) with V_ext and V_max of (3.27).
-fn rigid_overlay(plot: &mut egui_plot::PlotUi<'_>, p: &crate::model::ModelParams, v_range: (f64, f64)) {
+fn rigid_overlay(
+    plot: &mut egui_plot::PlotUi<'_>,
+    p: &crate::model::ModelParams,
+    v_range: (f64, f64),
+) {
     let n = 300;
     let pts: PlotPoints = (0..=n)
         .map(|k| {
             let v = v_range.0 + (v_range.1 - v_range.0) * k as f64 / n as f64;
-            [v, Rigid { v, zeta: p.zeta, kappa: p.kappa, chi: p.chi }.l_cr()]
+            [
+                v,
+                Rigid {
+                    v,
+                    zeta: p.zeta,
+                    kappa: p.kappa,
+                    chi: p.chi,
+                }
+                .l_cr(),
+            ]
         })
         .collect();
-    plot.line(Line::new("L_cr(V) (3.25)", pts).color(Color32::from_rgb(200, 30, 30)).width(2.0));
+    plot.line(
+        Line::new("L_cr(V) (3.25)", pts)
+            .color(Color32::from_rgb(200, 30, 30))
+            .width(2.0),
+    );
     if p.kappa > 0.0 {
-        plot.vline(VLine::new("V_ext (3.27)", rigid::v_ext(p.zeta, p.kappa)).color(Color32::from_rgb(90, 90, 90)).style(egui_plot::LineStyle::dashed_loose()));
+        plot.vline(
+            VLine::new("V_ext (3.27)", rigid::v_ext(p.zeta, p.kappa))
+                .color(Color32::from_rgb(90, 90, 90))
+                .style(egui_plot::LineStyle::dashed_loose()),
+        );
         if p.zeta > 0.0 {
-            plot.vline(VLine::new("V_max (3.27)", rigid::v_max(p.zeta, p.kappa)).color(Color32::from_rgb(40, 40, 40)).style(egui_plot::LineStyle::dotted_dense()));
+            plot.vline(
+                VLine::new("V_max (3.27)", rigid::v_max(p.zeta, p.kappa))
+                    .color(Color32::from_rgb(40, 40, 40))
+                    .style(egui_plot::LineStyle::dotted_dense()),
+            );
         }
     }
 }

@@ -30,7 +30,10 @@ pub struct ExplorerApp {
 impl ExplorerApp {
     /// Restores the state from storage (or defaults) and installs the GPU resources.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
-        let state: ExplorerState = cc.storage.and_then(|s| eframe::get_value(s, STATE_KEY)).unwrap_or_default();
+        let state: ExplorerState = cc
+            .storage
+            .and_then(|s| eframe::get_value(s, STATE_KEY))
+            .unwrap_or_default();
         let gpu = if let Some(rs) = cc.wgpu_render_state.as_ref() {
             TyreRenderer::install(rs);
             true
@@ -43,7 +46,14 @@ impl ExplorerApp {
     /// An app over a given state (also used by tests without a window).
     pub fn with_state(state: ExplorerState, gpu: bool) -> Self {
         let chart = ChartJob::new(state.chart_key());
-        let mut app = ExplorerApp { state, chart, chart_view: ChartView::default(), notice: None, point_summary: String::new(), gpu };
+        let mut app = ExplorerApp {
+            state,
+            chart,
+            chart_view: ChartView::default(),
+            notice: None,
+            point_summary: String::new(),
+            gpu,
+        };
         app.on_params_changed();
         app
     }
@@ -60,10 +70,32 @@ impl ExplorerApp {
             }
             Ok(()) => {
                 self.notice = None;
-                self.point_summary = match spectrum(&self.state.params, Region { re_min: -1.0, im_max: 30.0 }) {
+                self.point_summary = match spectrum(
+                    &self.state.params,
+                    Region {
+                        re_min: -1.0,
+                        im_max: 30.0,
+                    },
+                ) {
                     Ok(s) => {
-                        let top: Vec<String> = s.roots.iter().take(3).map(|r| format!("{:.4} {} {:.4}i", r.re, if r.im >= 0.0 { '+' } else { '-' }, r.im.abs())).collect();
-                        format!("{} unstable root(s). Rightmost: {}", s.unstable, top.join(",  "))
+                        let top: Vec<String> = s
+                            .roots
+                            .iter()
+                            .take(3)
+                            .map(|r| {
+                                format!(
+                                    "{:.4} {} {:.4}i",
+                                    r.re,
+                                    if r.im >= 0.0 { '+' } else { '-' },
+                                    r.im.abs()
+                                )
+                            })
+                            .collect();
+                        format!(
+                            "{} unstable root(s). Rightmost: {}",
+                            s.unstable,
+                            top.join(",  ")
+                        )
                     }
                     Err(e) => format!("{e}"),
                 };
@@ -72,40 +104,57 @@ impl ExplorerApp {
     }
 
     fn side_panel_ui(&mut self, ui: &mut egui::Ui) {
-        egui::Panel::left("parameters").resizable(true).default_size(300.0).show(ui, |ui| {
-            egui::ScrollArea::vertical().show(ui, |ui| {
-                if params_ui(ui, &mut self.state) {
-                    self.on_params_changed();
-                }
-                ui.separator();
-                ui.label(egui::RichText::new("Operating point").strong());
-                ui.label(&self.point_summary);
-                if let Some(n) = &self.notice {
-                    ui.colored_label(egui::Color32::from_rgb(220, 60, 40), n);
-                }
+        egui::Panel::left("parameters")
+            .resizable(true)
+            .default_size(300.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    if params_ui(ui, &mut self.state) {
+                        self.on_params_changed();
+                    }
+                    ui.separator();
+                    ui.label(egui::RichText::new("Operating point").strong());
+                    ui.label(&self.point_summary);
+                    if let Some(n) = &self.notice {
+                        ui.colored_label(egui::Color32::from_rgb(220, 60, 40), n);
+                    }
+                });
             });
-        });
     }
 
     fn simulation_panel_ui(&mut self, ui: &mut egui::Ui) {
-        egui::Panel::bottom("simulation").resizable(true).default_size(230.0).show(ui, |ui| {
-            ui.label(egui::RichText::new("Tyre and caster from above (wgpu)").strong());
-            if self.gpu {
-                let a = 0.0395;
-                let scene = TyreScene { caster_m: self.state.params.l * a, relaxation_m: self.state.params.effective_sigma() * a, ..TyreScene::default() };
-                tyre_view_ui(ui, &scene, (ui.available_height() - 8.0).max(60.0));
-            } else {
-                ui.label("The tyre view needs the wgpu renderer.");
-            }
-        });
+        egui::Panel::bottom("simulation")
+            .resizable(true)
+            .default_size(230.0)
+            .show(ui, |ui| {
+                ui.label(egui::RichText::new("Tyre and caster from above (wgpu)").strong());
+                if self.gpu {
+                    let a = 0.0395;
+                    let scene = TyreScene {
+                        caster_m: self.state.params.l * a,
+                        relaxation_m: self.state.params.effective_sigma() * a,
+                        ..TyreScene::default()
+                    };
+                    tyre_view_ui(ui, &scene, (ui.available_height() - 8.0).max(60.0));
+                } else {
+                    ui.label("The tyre view needs the wgpu renderer.");
+                }
+            });
     }
 
     fn chart_panel_ui(&mut self, ui: &mut egui::Ui) {
         egui::CentralPanel::default().show(ui, |ui| {
             ui.horizontal(|ui| {
-                ui.heading(format!("Stability chart — {}", self.state.params.kind.label()));
+                ui.heading(format!(
+                    "Stability chart — {}",
+                    self.state.params.kind.label()
+                ));
                 if let Some((n, f)) = self.chart.progress() {
-                    ui.add(egui::ProgressBar::new(f).desired_width(120.0).text(format!("{n}×{n}")));
+                    ui.add(
+                        egui::ProgressBar::new(f)
+                            .desired_width(120.0)
+                            .text(format!("{n}×{n}")),
+                    );
                 }
             });
             if let Some(e) = &self.chart.error {

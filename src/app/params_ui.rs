@@ -4,8 +4,22 @@ use super::state::ExplorerState;
 use crate::model::ModelKind;
 
 /// One slider row; returns true when the value changed.
-fn param_slider(ui: &mut egui::Ui, value: &mut f64, range: std::ops::RangeInclusive<f64>, label: &str, tip: &str, log: bool) -> bool {
-    let r = ui.add(egui::Slider::new(value, range).text(label).logarithmic(log).clamping(egui::SliderClamping::Never)).on_hover_text(tip);
+fn param_slider(
+    ui: &mut egui::Ui,
+    value: &mut f64,
+    range: std::ops::RangeInclusive<f64>,
+    label: &str,
+    tip: &str,
+    log: bool,
+) -> bool {
+    let r = ui
+        .add(
+            egui::Slider::new(value, range)
+                .text(label)
+                .logarithmic(log)
+                .clamping(egui::SliderClamping::Never),
+        )
+        .on_hover_text(tip);
     r.changed()
 }
 
@@ -31,27 +45,80 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
     let w = state.window;
     let p = &mut state.params;
     let (v_tip, l_tip, z_tip) = match p.kind {
-        ModelKind::Rigid => ("Towing speed V = v/(ω_n l_c) (3.20)", "Caster length L = l/l_c (3.20)", "Damping ratio ζ = b_l ω_n/(2k_l) (3.21)"),
-        _ => ("Towing speed V = v/(2aω_n) (4.38)", "Caster length L = l/a; negative: pushed tyre (4.38)", "Damping ratio ζ (4.37), (4.63), (4.77)"),
+        ModelKind::Rigid => (
+            "Towing speed V = v/(ω_n l_c) (3.20)",
+            "Caster length L = l/l_c (3.20)",
+            "Damping ratio ζ = b_l ω_n/(2k_l) (3.21)",
+        ),
+        _ => (
+            "Towing speed V = v/(2aω_n) (4.38)",
+            "Caster length L = l/a; negative: pushed tyre (4.38)",
+            "Damping ratio ζ (4.37), (4.63), (4.77)",
+        ),
     };
     changed |= param_slider(ui, &mut p.v, w.v.0.max(1e-4)..=w.v.1, "V", v_tip, false);
     changed |= param_slider(ui, &mut p.l, w.l.0..=w.l.1, "L", l_tip, false);
     changed |= param_slider(ui, &mut p.zeta, 0.0..=0.3, "ζ", z_tip, false);
     match p.kind {
         ModelKind::Rigid => {
-            changed |= param_slider(ui, &mut p.kappa, -0.5..=1.0, "κ", "κ = m_c l_c (l − l_c)/J_0 (3.22); Table 3.1: 0.203", false);
-            changed |= param_slider(ui, &mut p.chi, 0.0..=20.0, "χ", "χ = ((m_c+m_w) l² + J_wy l²/R²)/J_0 (3.22); Table 3.1: 5.67", false);
+            changed |= param_slider(
+                ui,
+                &mut p.kappa,
+                -0.5..=1.0,
+                "κ",
+                "κ = m_c l_c (l − l_c)/J_0 (3.22); Table 3.1: 0.203",
+                false,
+            );
+            changed |= param_slider(
+                ui,
+                &mut p.chi,
+                0.0..=20.0,
+                "χ",
+                "χ = ((m_c+m_w) l² + J_wy l²/R²)/J_0 (3.22); Table 3.1: 5.67",
+                false,
+            );
         }
         ModelKind::Brush => {}
         ModelKind::String => {
-            changed |= param_slider(ui, &mut p.sigma, 0.05..=20.0, "Σ", "Relaxation length Σ = σ/a (4.63)", true);
+            changed |= param_slider(
+                ui,
+                &mut p.sigma,
+                0.05..=20.0,
+                "Σ",
+                "Relaxation length Σ = σ/a (4.63)",
+                true,
+            );
         }
         ModelKind::Steer => {
-            changed |= param_slider(ui, &mut p.sigma, 0.05..=20.0, "Σ", "Relaxation length Σ = σ/a (4.63)", true);
-            changed |= param_slider(ui, &mut p.k, 0.0..=100.0, "K", "Steering spring K = k_t/(2a³k) (4.78)", false);
-            changed |= param_slider(ui, &mut p.b, 0.0..=1000.0, "B", "Shimmy damper B = b_t/(2a³b) (4.78)", false);
+            changed |= param_slider(
+                ui,
+                &mut p.sigma,
+                0.05..=20.0,
+                "Σ",
+                "Relaxation length Σ = σ/a (4.63)",
+                true,
+            );
+            changed |= param_slider(
+                ui,
+                &mut p.k,
+                0.0..=100.0,
+                "K",
+                "Steering spring K = k_t/(2a³k) (4.78)",
+                false,
+            );
+            changed |= param_slider(
+                ui,
+                &mut p.b,
+                0.0..=1000.0,
+                "B",
+                "Shimmy damper B = b_t/(2a³b) (4.78)",
+                false,
+            );
         }
     }
-    ui.checkbox(&mut state.show_counts, "Label domains with their unstable-root count");
+    ui.checkbox(
+        &mut state.show_counts,
+        "Label domains with their unstable-root count",
+    );
     changed
 }

@@ -16,9 +16,18 @@ impl ChartWindow {
     /// The seed's figure window for each model: Fig 3.2(a) rigid, Fig 4.4/4.6 brush, Fig 4.10 strings.
     pub fn default_for(kind: ModelKind) -> Self {
         match kind {
-            ModelKind::Rigid => ChartWindow { v: (0.0, 25.0), l: (0.0, 5.0) },
-            ModelKind::Brush => ChartWindow { v: (0.0, 0.6), l: (-1.0, 4.0) },
-            ModelKind::String | ModelKind::Steer => ChartWindow { v: (0.0, 0.5), l: (0.0, 6.0) },
+            ModelKind::Rigid => ChartWindow {
+                v: (0.0, 25.0),
+                l: (0.0, 5.0),
+            },
+            ModelKind::Brush => ChartWindow {
+                v: (0.0, 0.6),
+                l: (-1.0, 4.0),
+            },
+            ModelKind::String | ModelKind::Steer => ChartWindow {
+                v: (0.0, 0.5),
+                l: (0.0, 6.0),
+            },
         }
     }
 }
@@ -43,14 +52,21 @@ impl Default for ExplorerState {
 impl ExplorerState {
     /// Defaults for a model.
     pub fn for_model(kind: ModelKind) -> Self {
-        ExplorerState { params: ModelParams::new(kind), window: ChartWindow::default_for(kind), show_counts: true }
+        ExplorerState {
+            params: ModelParams::new(kind),
+            window: ChartWindow::default_for(kind),
+            show_counts: true,
+        }
     }
 
     /// Switches model, keeping ζ.
     pub fn set_model(&mut self, kind: ModelKind) {
         if kind != self.params.kind {
             let zeta = self.params.zeta;
-            *self = ExplorerState { show_counts: self.show_counts, ..ExplorerState::for_model(kind) };
+            *self = ExplorerState {
+                show_counts: self.show_counts,
+                ..ExplorerState::for_model(kind)
+            };
             self.params.zeta = zeta;
         }
     }

@@ -24,7 +24,7 @@ impl From<crate::model::ParamError> for CliError {
 }
 
 /// Flags that take no value.
-const SWITCHES: [&str; 3] = ["json", "csv", "quick"];
+const SWITCHES: [&str; 4] = ["json", "csv", "quick", "dimensional"];
 
 /// Parsed flags.
 #[derive(Clone, Debug, Default)]
@@ -40,7 +40,9 @@ impl Args {
         let mut it = argv.iter();
         while let Some(tok) = it.next() {
             let Some(name) = tok.strip_prefix("--") else {
-                return Err(CliError(format!("unexpected argument `{tok}` (flags are --name value)")));
+                return Err(CliError(format!(
+                    "unexpected argument `{tok}` (flags are --name value)"
+                )));
             };
             if SWITCHES.contains(&name) {
                 a.switches.push(name.to_string());
@@ -72,21 +74,28 @@ impl Args {
             None => Ok(None),
             Some(s) => match s.parse::<f64>() {
                 Ok(x) if x.is_finite() => Ok(Some(x)),
-                _ => Err(CliError(format!("--{name} must be a finite number, got `{s}`"))),
+                _ => Err(CliError(format!(
+                    "--{name} must be a finite number, got `{s}`"
+                ))),
             },
         }
     }
 
     /// A required number.
     pub fn req(&self, name: &str) -> Result<f64, CliError> {
-        self.num(name)?.ok_or_else(|| CliError(format!("missing --{name}")))
+        self.num(name)?
+            .ok_or_else(|| CliError(format!("missing --{name}")))
     }
 
     /// A count (positive integer) with a default.
     pub fn count(&self, name: &str, default: usize) -> Result<usize, CliError> {
         match self.get(name) {
             None => Ok(default),
-            Some(s) => s.parse::<usize>().ok().filter(|&n| n > 0).ok_or_else(|| CliError(format!("--{name} must be a positive integer, got `{s}`"))),
+            Some(s) => {
+                s.parse::<usize>().ok().filter(|&n| n > 0).ok_or_else(|| {
+                    CliError(format!("--{name} must be a positive integer, got `{s}`"))
+                })
+            }
         }
     }
 
@@ -94,7 +103,11 @@ impl Args {
     pub fn model(&self) -> Result<ModelKind, CliError> {
         match self.get("model") {
             None => Ok(ModelKind::String),
-            Some(s) => ModelKind::parse(s).ok_or_else(|| CliError(format!("unknown --model `{s}` (rigid, brush, string, steer)"))),
+            Some(s) => ModelKind::parse(s).ok_or_else(|| {
+                CliError(format!(
+                    "unknown --model `{s}` (rigid, brush, string, steer)"
+                ))
+            }),
         }
     }
 
@@ -104,13 +117,26 @@ impl Args {
         let kind = self.model()?;
         let mut p = ModelParams::new(kind);
         if let Some(name) = self.get("preset") {
-            let preset = Presets::get().tyre(name).ok_or_else(|| CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4)")))?;
+            let preset = Presets::get().tyre(name).ok_or_else(|| {
+                CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4)"))
+            })?;
             if kind == ModelKind::Rigid {
-                return Err(CliError("tyre presets need a tyre model (--model brush|string|steer)".into()));
+                return Err(CliError(
+                    "tyre presets need a tyre model (--model brush|string|steer)".into(),
+                ));
             }
             p = preset.tyre.to_params(kind)?;
         }
-        for (flag, field) in [("V", 0), ("L", 1), ("zeta", 2), ("Sigma", 3), ("K", 4), ("B", 5), ("kappa", 6), ("chi", 7)] {
+        for (flag, field) in [
+            ("V", 0),
+            ("L", 1),
+            ("zeta", 2),
+            ("Sigma", 3),
+            ("K", 4),
+            ("B", 5),
+            ("kappa", 6),
+            ("chi", 7),
+        ] {
             if let Some(x) = self.num(flag)? {
                 let slot = match field {
                     0 => &mut p.v,
@@ -132,7 +158,11 @@ impl Args {
                 }
             }
         }
-        let check = if need_vl { p } else { p.at(1.0, if kind == ModelKind::Rigid { 1.0 } else { p.l }) };
+        let check = if need_vl {
+            p
+        } else {
+            p.at(1.0, if kind == ModelKind::Rigid { 1.0 } else { p.l })
+        };
         check.validate()?;
         Ok(p)
     }

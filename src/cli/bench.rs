@@ -19,7 +19,11 @@ pub struct Figure {
 
 /// The stretched string with ζ = 0.02, Σ = 2 (the benchmark point).
 pub fn bench_params() -> ModelParams {
-    ModelParams { zeta: 0.02, sigma: 2.0, ..ModelParams::new(ModelKind::String) }
+    ModelParams {
+        zeta: 0.02,
+        sigma: 2.0,
+        ..ModelParams::new(ModelKind::String)
+    }
 }
 
 fn best_of(reps: usize, now_ms: &dyn Fn() -> f64, mut f: impl FnMut() -> usize) -> (f64, usize) {
@@ -39,16 +43,49 @@ pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
     let reps = if quick { 1 } else { 3 };
     let mut figs = Vec::new();
     for n in [100usize, 400] {
-        let spec = ChartSpec { base, v_range: (0.0, 0.5), l_range: (0.0, 6.0), n_v: n, n_l: n };
-        let (ms, cells) = best_of(reps, now_ms, || StabilityChart::new(&spec).map(|c| c.compute_all().unstable.len() * n).unwrap_or(0));
-        figs.push(Figure { name: format!("chart {n}x{n} exact counts (string ζ=0.02 Σ=2, V∈(0,0.5], L∈[0,6])"), ms, rate: Some((cells as f64 / ms * 1e3, "cells/s")) });
+        let spec = ChartSpec {
+            base,
+            v_range: (0.0, 0.5),
+            l_range: (0.0, 6.0),
+            n_v: n,
+            n_l: n,
+        };
+        let (ms, cells) = best_of(reps, now_ms, || {
+            StabilityChart::new(&spec)
+                .map(|c| c.compute_all().unstable.len() * n)
+                .unwrap_or(0)
+        });
+        figs.push(Figure {
+            name: format!("chart {n}x{n} exact counts (string ζ=0.02 Σ=2, V∈(0,0.5], L∈[0,6])"),
+            ms,
+            rate: Some((cells as f64 / ms * 1e3, "cells/s")),
+        });
     }
     let bspec = BoundarySpec::new(base, (0.0, 0.5), (0.0, 6.0));
-    let (ms, n) = best_of(reps, now_ms, || boundaries(&bspec).map(|b| b.curves.iter().map(|c| c.points.len()).sum()).unwrap_or(0));
-    figs.push(Figure { name: "boundary curves ω ∈ (0, 8π] (same window)".into(), ms, rate: Some((n as f64, "points")) });
-    let pts: Vec<ModelParams> = (0..20).map(|k| base.at(0.05 + 0.02 * k as f64, 0.3 + 0.25 * k as f64)).collect();
-    let (ms, nroots) = best_of(reps, now_ms, || pts.iter().filter_map(|p| spectrum(p, Region::default()).ok()).map(|s| s.roots.len()).sum());
-    figs.push(Figure { name: "roots in Re>−1, |Im|<60 (20 points)".into(), ms, rate: Some((nroots as f64 / ms * 1e3, "roots/s")) });
+    let (ms, n) = best_of(reps, now_ms, || {
+        boundaries(&bspec)
+            .map(|b| b.curves.iter().map(|c| c.points.len()).sum())
+            .unwrap_or(0)
+    });
+    figs.push(Figure {
+        name: "boundary curves ω ∈ (0, 8π] (same window)".into(),
+        ms,
+        rate: Some((n as f64, "points")),
+    });
+    let pts: Vec<ModelParams> = (0..20)
+        .map(|k| base.at(0.05 + 0.02 * k as f64, 0.3 + 0.25 * k as f64))
+        .collect();
+    let (ms, nroots) = best_of(reps, now_ms, || {
+        pts.iter()
+            .filter_map(|p| spectrum(p, Region::default()).ok())
+            .map(|s| s.roots.len())
+            .sum()
+    });
+    figs.push(Figure {
+        name: "roots in Re>−1, |Im|<60 (20 points)".into(),
+        ms,
+        rate: Some((nroots as f64 / ms * 1e3, "roots/s")),
+    });
     figs
 }
 
@@ -56,9 +93,10 @@ pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
 pub fn format(figs: &[Figure], label: &str) -> String {
     let mut s = format!("shimmy bench ({label})\n");
     for f in figs {
-        let rate = f.rate.map_or(String::new(), |(r, u)| format!("  ({r:.0} {u})"));
+        let rate = f
+            .rate
+            .map_or(String::new(), |(r, u)| format!("  ({r:.0} {u})"));
         s.push_str(&format!("{:>10.2} ms  {}{}\n", f.ms, f.name, rate));
     }
     s
 }
-

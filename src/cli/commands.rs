@@ -22,6 +22,8 @@ commands:
   roots       --V --L ...                       characteristic roots (Im ≥ 0), exact unstable count
   crossings   --L ... --V-min a --V-max b       V where the unstable count changes along the row
   chart       ... --V-min --V-max --nV --L-min --L-max --nL   unstable count per grid cell
+  chart --dimensional --preset trolley|rig|A..K|M1..S4 --v-min --v-max --l-min --l-max [--nV --nL]
+              (v [m/s], l [m]) chart; trolley: [--bl --kl] (Fig 3.4); rig: J_A(l) of (5.1) [--JA-plus]
   boundary    ... --V-min --V-max --L-min --L-max [--omega-max 8π]   Hopf / saddle-node curves, double-Hopf points
   locus       ... --vary V|L|zeta|Sigma|K|B --from a --to b [--n 50]   rightmost roots along a line
   asymptote   --model brush|string --Sigma s [--zeta z]   large-L Hopf asymptote V_cr (Fig 4.9, eq 4.53)
@@ -55,7 +57,10 @@ fn out(v: &Value) -> String {
 /// `shimmy roots`.
 pub fn roots(a: &Args) -> Result<String, CliError> {
     let p = a.params(true)?;
-    let region = Region { re_min: a.num("re-min")?.unwrap_or(-1.0), im_max: a.num("im-max")?.unwrap_or(60.0) };
+    let region = Region {
+        re_min: a.num("re-min")?.unwrap_or(-1.0),
+        im_max: a.num("im-max")?.unwrap_or(60.0),
+    };
     let s = spectrum(&p, region).map_err(|e| CliError(e.to_string()))?;
     if s.unstable != s.unstable_from_roots {
         return Err(CliError(format!(
@@ -63,8 +68,14 @@ pub fn roots(a: &Args) -> Result<String, CliError> {
             s.unstable, s.unstable_from_roots
         )));
     }
-    let roots: Vec<Value> = s.roots.iter().map(|r| json!({"re": r.re, "im": r.im})).collect();
-    Ok(out(&json!({"model": p.kind.name(), "params": params_json(&p), "unstable": s.unstable, "roots": roots})))
+    let roots: Vec<Value> = s
+        .roots
+        .iter()
+        .map(|r| json!({"re": r.re, "im": r.im}))
+        .collect();
+    Ok(out(
+        &json!({"model": p.kind.name(), "params": params_json(&p), "unstable": s.unstable, "roots": roots}),
+    ))
 }
 
 /// `shimmy crossings`.
@@ -79,7 +90,8 @@ pub fn crossings(a: &Args) -> Result<String, CliError> {
     // for ζ = 0 the Hopf curves accumulate at V → 0 (4.53), so (0, b] can hold infinitely many.
     let start = if v0 > 0.0 { v0 } else { 1e-3 * v1 };
     let c = row_crossings(&p.at(start, p.l), start, v1)?;
-    let n0 = crate::stability::chart::count_at(&p, start, p.l).ok_or_else(|| CliError(format!("the start V = {start} lies on a boundary")))?;
+    let n0 = crate::stability::chart::count_at(&p, start, p.l)
+        .ok_or_else(|| CliError(format!("the start V = {start} lies on a boundary")))?;
     let mut counts = vec![i64::from(n0)];
     let mut vs = Vec::new();
     for x in c.iter().filter(|x| x.delta_unstable != 0) {
@@ -87,19 +99,76 @@ pub fn crossings(a: &Args) -> Result<String, CliError> {
         vs.push(x.v);
         counts.push(last + i64::from(x.delta_unstable));
     }
-    let detail: Vec<Value> = c.iter().map(|x| json!({"V": x.v, "omega": x.omega, "delta": x.delta_unstable})).collect();
-    Ok(out(&json!({"model": p.kind.name(), "params": params_json(&p), "searched_from": start, "crossings": vs, "counts": counts, "detail": detail})))
+    let detail: Vec<Value> = c
+        .iter()
+        .map(|x| json!({"V": x.v, "omega": x.omega, "delta": x.delta_unstable}))
+        .collect();
+    Ok(out(
+        &json!({"model": p.kind.name(), "params": params_json(&p), "searched_from": start, "crossings": vs, "counts": counts, "detail": detail}),
+    ))
 }
 
-fn window(a: &Args) -> Result<((f64, f64), (f64, f64)), CliError> {
-    Ok(((a.req("V-min")?, a.req("V-max")?), (a.req("L-min")?, a.req("L-max")?)))
+/// A (V range, L range) window.
+type Window = ((f64, f64), (f64, f64));
+
+fn window(a: &Args) -> Result<Window, CliError> {
+    Ok((
+        (a.req("V-min")?, a.req("V-max")?),
+        (a.req("L-min")?, a.req("L-max")?),
+    ))
+}
+
+/// `shimmy chart --dimensional`: a (v, l) chart of a dimensional preset (Fig 3.4 for the trolley,
+/// the rig with J_A(l) of (5.1), or a Table 4.2 point with its J_A).
+fn dimensional_chart(a: &Args) -> Result<String, CliError> {
+    let name = a.get("preset").ok_or_else(|| CliError("--dimensional needs --preset (trolley, rig, A–K, M1–M4, S1–S4)".into()))?;
+    let (v, l) = ((a.req("v-min")?, a.req("v-max")?), (a.req("l-min")?, a.req("l-max")?));
+    let (nv, nl) = (a.count("nV", 100)?, a.count("nL", 100)?);
+    let ps = Presets::get();
+    let chart = if name.eq_ignore_ascii_case("trolley") {
+        let mut t = ps.trolley;
+        if let Some(bl) = a.num("bl")? {
+            t.lateral_damping_ns_per_m = bl;
+        }
+        if let Some(kl) = a.num("kl")? {
+            t.lateral_stiffness_n_per_m = kl;
+        }
+        crate::stability::chart::dimensional_chart(|vv, ll| crate::model::TrolleyDimensional { speed_m_per_s: vv, caster_m: ll, ..t }.to_params(), v, l, nv, nl)?
+    } else {
+        let kind = if a.get("model").is_some() { a.model()? } else { ModelKind::Steer };
+        if kind == ModelKind::Rigid {
+            return Err(CliError("tyre presets need a tyre model".into()));
+        }
+        let rig = ps.rig;
+        let is_rig = name.eq_ignore_ascii_case("rig") || ps.rig_points.iter().any(|p| p.name.eq_ignore_ascii_case(name));
+        if is_rig {
+            let ja_plus = match a.num("JA-plus")? {
+                Some(j) => j,
+                None => ps.rig_points.iter().find(|p| p.name.eq_ignore_ascii_case(name)).map_or(0.0, |p| p.tyre.inertia_kgm2 - rig.inertia_kgm2(p.tyre.caster_m, 0.0)),
+            };
+            crate::stability::chart::dimensional_chart(|vv, ll| rig.tyre(vv, ll, ja_plus).to_params(kind), v, l, nv, nl)?
+        } else {
+            let t = ps.tyre(name).ok_or_else(|| CliError(format!("unknown --preset `{name}`")))?.tyre;
+            crate::stability::chart::dimensional_chart(|vv, ll| crate::model::TyreDimensional { speed_m_per_s: vv, caster_m: ll, ..t }.to_params(kind), v, l, nv, nl)?
+        }
+    };
+    Ok(out(&json!({"preset": name, "v_m_per_s": chart.v_axis, "l_m": chart.l_axis, "unstable": chart.unstable})))
 }
 
 /// `shimmy chart`.
 pub fn chart(a: &Args) -> Result<String, CliError> {
+    if a.has("dimensional") {
+        return dimensional_chart(a);
+    }
     let p = a.params(false)?;
     let (v, l) = window(a)?;
-    let spec = ChartSpec { base: p, v_range: v, l_range: l, n_v: a.count("nV", 100)?, n_l: a.count("nL", 100)? };
+    let spec = ChartSpec {
+        base: p,
+        v_range: v,
+        l_range: l,
+        n_v: a.count("nV", 100)?,
+        n_l: a.count("nL", 100)?,
+    };
     let c = StabilityChart::new(&spec)?.compute_all();
     if a.has("csv") {
         let mut s = String::from("V,L,unstable\n");
@@ -111,7 +180,9 @@ pub fn chart(a: &Args) -> Result<String, CliError> {
         }
         return Ok(s);
     }
-    Ok(out(&json!({"model": p.kind.name(), "params": params_json(&p), "V": c.v_axis, "L": c.l_axis, "unstable": c.unstable})))
+    Ok(out(
+        &json!({"model": p.kind.name(), "params": params_json(&p), "V": c.v_axis, "L": c.l_axis, "unstable": c.unstable}),
+    ))
 }
 
 /// `shimmy boundary`.
@@ -138,13 +209,17 @@ pub fn boundary(a: &Args) -> Result<String, CliError> {
             "f1_over_omega_n": if p.kind.is_tyre() { d.omega1 * d.v } else { d.omega1 } / (2.0 * std::f64::consts::PI),
             "f2_over_omega_n": if p.kind.is_tyre() { d.omega2 * d.v } else { d.omega2 } / (2.0 * std::f64::consts::PI)}))
         .collect();
-    Ok(out(&json!({"model": p.kind.name(), "params": params_json(&p), "omega_max": spec.omega_max, "curves": curves, "double_hopf": dh})))
+    Ok(out(
+        &json!({"model": p.kind.name(), "params": params_json(&p), "omega_max": spec.omega_max, "curves": curves, "double_hopf": dh}),
+    ))
 }
 
 /// `shimmy locus`.
 pub fn locus(a: &Args) -> Result<String, CliError> {
     let p = a.params(false)?;
-    let vary = a.get("vary").ok_or_else(|| CliError("missing --vary (V, L, zeta, Sigma, K, B)".into()))?;
+    let vary = a
+        .get("vary")
+        .ok_or_else(|| CliError("missing --vary (V, L, zeta, Sigma, K, B)".into()))?;
     let (from, to) = (a.req("from")?, a.req("to")?);
     let n = a.count("n", 50)?.max(2);
     let keep = a.count("roots", 6)?;
@@ -161,11 +236,19 @@ pub fn locus(a: &Args) -> Result<String, CliError> {
             "B" => q.b = x,
             other => return Err(CliError(format!("cannot vary `{other}`"))),
         }
-        let s = spectrum(&q, Region::default()).map_err(|e| CliError(format!("at {vary} = {x}: {e}")))?;
-        let roots: Vec<Value> = s.roots.iter().take(keep).map(|r| json!({"re": r.re, "im": r.im})).collect();
+        let s = spectrum(&q, Region::default())
+            .map_err(|e| CliError(format!("at {vary} = {x}: {e}")))?;
+        let roots: Vec<Value> = s
+            .roots
+            .iter()
+            .take(keep)
+            .map(|r| json!({"re": r.re, "im": r.im}))
+            .collect();
         rows.push(json!({vary: x, "unstable": s.unstable, "roots": roots}));
     }
-    Ok(out(&json!({"model": p.kind.name(), "params": params_json(&p), "vary": vary, "locus": rows})))
+    Ok(out(
+        &json!({"model": p.kind.name(), "params": params_json(&p), "vary": vary, "locus": rows}),
+    ))
 }
 
 /// `shimmy asymptote`.
@@ -176,21 +259,40 @@ pub fn asymptote(a: &Args) -> Result<String, CliError> {
         ModelKind::Brush => {
             let j = a.count("j", 1)? as f64;
             let t = 1.0 / (2.0 * j * std::f64::consts::PI);
-            asymptote::v_cr(kind, zeta, 0.0, (0.7 * t, 1.3 * t), (1.0, 2.0 * j * std::f64::consts::PI + 6.0))
+            asymptote::v_cr(
+                kind,
+                zeta,
+                0.0,
+                (0.7 * t, 1.3 * t),
+                (1.0, 2.0 * j * std::f64::consts::PI + 6.0),
+            )
         }
         ModelKind::String => asymptote::v_cr(kind, zeta, a.req("Sigma")?, (0.16, 0.4), (1.0, 8.0)),
-        _ => return Err(CliError("asymptote is defined for --model brush or string".into())),
+        _ => {
+            return Err(CliError(
+                "asymptote is defined for --model brush or string".into(),
+            ));
+        }
     };
     let r = res.ok_or_else(|| CliError("no asymptote found in the search window".into()))?;
-    Ok(out(&json!({"model": kind.name(), "V_cr": r.v_cr, "omega": r.omega, "touch_residual": r.residual})))
+    Ok(out(
+        &json!({"model": kind.name(), "V_cr": r.v_cr, "omega": r.omega, "touch_residual": r.residual}),
+    ))
 }
 
 /// `shimmy stationary`.
 pub fn stationary(a: &Args) -> Result<String, CliError> {
-    let name = a.get("preset").ok_or_else(|| CliError("missing --preset (a tyre point, e.g. K)".into()))?;
-    let t = Presets::get().tyre(name).ok_or_else(|| CliError(format!("unknown --preset `{name}`")))?.tyre;
+    let name = a
+        .get("preset")
+        .ok_or_else(|| CliError("missing --preset (a tyre point, e.g. K)".into()))?;
+    let t = Presets::get()
+        .tyre(name)
+        .ok_or_else(|| CliError(format!("unknown --preset `{name}`")))?
+        .tyre;
     let psi = stationary::psi_s(&t);
-    Ok(out(&json!({"preset": name, "psi_s": psi, "psi_s_closed_form": stationary::psi_s_closed_form(&t)})))
+    Ok(out(
+        &json!({"preset": name, "psi_s": psi, "psi_s_closed_form": stationary::psi_s_closed_form(&t)}),
+    ))
 }
 
 /// `shimmy presets`.
@@ -198,12 +300,18 @@ pub fn presets(_a: &Args) -> Result<String, CliError> {
     let ps = Presets::get();
     let mut list = Vec::new();
     for t in ps.table_4_2.iter().chain(ps.rig_points.iter()) {
-        let kind = if t.tyre.torsional_damping_nms_per_rad > 0.0 { ModelKind::Steer } else { ModelKind::String };
+        let kind = if t.tyre.torsional_damping_nms_per_rad > 0.0 {
+            ModelKind::Steer
+        } else {
+            ModelKind::String
+        };
         let p = t.tyre.to_params(kind)?;
         list.push(json!({"name": t.name, "source": t.source, "model": kind.name(), "dimensional": t.tyre, "params": params_json(&p),
             "omega_n": t.tyre.omega_n_rad_per_s(kind)}));
     }
     let trolley = ps.trolley.to_params()?;
-    Ok(out(&json!({"tyre_points": list, "trolley": {"dimensional": ps.trolley, "params": params_json(&trolley),
-        "printed_kappa_chi": [ps.trolley_kappa_chi.0, ps.trolley_kappa_chi.1]}})))
+    Ok(out(
+        &json!({"tyre_points": list, "trolley": {"dimensional": ps.trolley, "params": params_json(&trolley),
+        "printed_kappa_chi": [ps.trolley_kappa_chi.0, ps.trolley_kappa_chi.1]}}),
+    ))
 }

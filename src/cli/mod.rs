@@ -23,8 +23,13 @@ pub fn run(argv: &[String], now_ms: &dyn Fn() -> f64) -> Result<String, CliError
         "asymptote" => commands::asymptote(&args),
         "stationary" => commands::stationary(&args),
         "presets" => commands::presets(&args),
-        "bench" => Ok(bench::format(&bench::run(now_ms, args.has("quick")), "1 thread")),
+        "bench" => Ok(bench::format(
+            &bench::run(now_ms, args.has("quick")),
+            "1 thread",
+        )),
         "help" | "--help" | "-h" => Ok(commands::HELP.to_string()),
-        other => Err(CliError(format!("unknown command `{other}` (try `shimmy help`)"))),
+        other => Err(CliError(format!(
+            "unknown command `{other}` (try `shimmy help`)"
+        ))),
     }
 }

@@ -91,7 +91,11 @@ impl TyreDimensional {
     fn s(&self, kind: ModelKind) -> f64 {
         let a = self.half_contact_m;
         let l = self.caster_m / a;
-        let sg = if matches!(kind, ModelKind::Brush) { 0.0 } else { self.relaxation_m / a };
+        let sg = if matches!(kind, ModelKind::Brush) {
+            0.0
+        } else {
+            self.relaxation_m / a
+        };
         l * l + 1.0 / 3.0 + sg * (l * l + 1.0 + sg)
     }
 
@@ -99,7 +103,11 @@ impl TyreDimensional {
     /// and ignores k_t, b_t; the plain string (4.63) ignores them too.
     pub fn omega_n_rad_per_s(&self, kind: ModelKind) -> f64 {
         let a3 = self.half_contact_m.powi(3);
-        let kt = if matches!(kind, ModelKind::Steer) { self.torsional_stiffness_nm_per_rad } else { 0.0 };
+        let kt = if matches!(kind, ModelKind::Steer) {
+            self.torsional_stiffness_nm_per_rad
+        } else {
+            0.0
+        };
         ((2.0 * self.stiffness_n_per_m2 * a3 * self.s(kind) + kt) / self.inertia_kgm2).sqrt()
     }
 
@@ -107,26 +115,51 @@ impl TyreDimensional {
     /// K = k_t/(2a³k), B = b_t/(2a³b) (4.76)–(4.78).
     pub fn to_params(&self, kind: ModelKind) -> Result<ModelParams, ParamError> {
         if kind == ModelKind::Rigid {
-            return Err(ParamError { name: "model", value: f64::NAN, reason: "a tyre parameter set has no rigid-wheel form".into() });
+            return Err(ParamError {
+                name: "model",
+                value: f64::NAN,
+                reason: "a tyre parameter set has no rigid-wheel form".into(),
+            });
         }
-        for (name, value) in [("a", self.half_contact_m), ("k", self.stiffness_n_per_m2), ("J_A", self.inertia_kgm2)] {
+        for (name, value) in [
+            ("a", self.half_contact_m),
+            ("k", self.stiffness_n_per_m2),
+            ("J_A", self.inertia_kgm2),
+        ] {
             if !(value > 0.0 && value.is_finite()) {
-                return Err(ParamError { name, value, reason: "must be positive".into() });
+                return Err(ParamError {
+                    name,
+                    value,
+                    reason: "must be positive".into(),
+                });
             }
         }
         let a = self.half_contact_m;
         let a3 = a.powi(3);
         let wn = self.omega_n_rad_per_s(kind);
         let steer = matches!(kind, ModelKind::Steer);
-        let bt = if steer { self.torsional_damping_nms_per_rad } else { 0.0 };
+        let bt = if steer {
+            self.torsional_damping_nms_per_rad
+        } else {
+            0.0
+        };
         let p = ModelParams {
             kind,
             v: self.speed_m_per_s / (2.0 * a * wn),
             l: self.caster_m / a,
-            zeta: (2.0 * self.damping_ns_per_m2 * a3 * self.s(kind) + bt) / (2.0 * wn * self.inertia_kgm2),
+            zeta: (2.0 * self.damping_ns_per_m2 * a3 * self.s(kind) + bt)
+                / (2.0 * wn * self.inertia_kgm2),
             sigma: self.relaxation_m / a,
-            k: if steer { self.torsional_stiffness_nm_per_rad / (2.0 * a3 * self.stiffness_n_per_m2) } else { 0.0 },
-            b: if steer && self.damping_ns_per_m2 > 0.0 { bt / (2.0 * a3 * self.damping_ns_per_m2) } else { 0.0 },
+            k: if steer {
+                self.torsional_stiffness_nm_per_rad / (2.0 * a3 * self.stiffness_n_per_m2)
+            } else {
+                0.0
+            },
+            b: if steer && self.damping_ns_per_m2 > 0.0 {
+                bt / (2.0 * a3 * self.damping_ns_per_m2)
+            } else {
+                0.0
+            },
             ..ModelParams::new(kind)
         };
         p.validate()?;

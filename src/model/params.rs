@@ -23,7 +23,12 @@ pub enum ModelKind {
 
 impl ModelKind {
     /// All models, in the seed's order.
-    pub const ALL: [ModelKind; 4] = [ModelKind::Rigid, ModelKind::Brush, ModelKind::String, ModelKind::Steer];
+    pub const ALL: [ModelKind; 4] = [
+        ModelKind::Rigid,
+        ModelKind::Brush,
+        ModelKind::String,
+        ModelKind::Steer,
+    ];
 
     /// The CLI / URL name.
     pub fn name(self) -> &'static str {
@@ -129,7 +134,17 @@ impl ModelParams {
             ModelKind::Rigid => (4.0, 3.0, 0.05),
             _ => (0.3, 2.0, 0.01),
         };
-        ModelParams { kind, v, l, zeta, sigma: 2.0, k: 0.0, b: 0.0, kappa: 0.203, chi: 5.67 }
+        ModelParams {
+            kind,
+            v,
+            l,
+            zeta,
+            sigma: 2.0,
+            k: 0.0,
+            b: 0.0,
+            kappa: 0.203,
+            chi: 5.67,
+        }
     }
 
     /// Same parameters at another (V, L).
@@ -153,13 +168,22 @@ impl ModelParams {
 
     /// Checks every parameter this model reads.
     pub fn validate(&self) -> Result<(), ParamError> {
-        let err = |name, value, reason: &str| Err(ParamError { name, value, reason: reason.to_string() });
-        let mut fields: Vec<(&'static str, f64)> = vec![("V", self.v), ("L", self.l), ("zeta", self.zeta)];
+        let err = |name, value, reason: &str| {
+            Err(ParamError {
+                name,
+                value,
+                reason: reason.to_string(),
+            })
+        };
+        let mut fields: Vec<(&'static str, f64)> =
+            vec![("V", self.v), ("L", self.l), ("zeta", self.zeta)];
         match self.kind {
             ModelKind::Rigid => fields.extend([("kappa", self.kappa), ("chi", self.chi)]),
             ModelKind::Brush => {}
             ModelKind::String => fields.push(("Sigma", self.sigma)),
-            ModelKind::Steer => fields.extend([("Sigma", self.sigma), ("K", self.k), ("B", self.b)]),
+            ModelKind::Steer => {
+                fields.extend([("Sigma", self.sigma), ("K", self.k), ("B", self.b)])
+            }
         }
         for (name, value) in fields {
             if !value.is_finite() {
@@ -176,10 +200,16 @@ impl ModelParams {
             return err("zeta", self.zeta, "damping ratio must be ≥ 0");
         }
         match self.kind {
-            ModelKind::Rigid if self.l == 0.0 => err("L", self.l, "the rigid-wheel equations (3.23) divide by L: L = 0 is singular"),
-            ModelKind::String | ModelKind::Steer if self.sigma <= 0.0 => {
-                err("Sigma", self.sigma, "relaxation length must be positive (Σ → 0 is the brush model)")
-            }
+            ModelKind::Rigid if self.l == 0.0 => err(
+                "L",
+                self.l,
+                "the rigid-wheel equations (3.23) divide by L: L = 0 is singular",
+            ),
+            ModelKind::String | ModelKind::Steer if self.sigma <= 0.0 => err(
+                "Sigma",
+                self.sigma,
+                "relaxation length must be positive (Σ → 0 is the brush model)",
+            ),
             ModelKind::Steer if self.k < 0.0 => err("K", self.k, "steering stiffness must be ≥ 0"),
             ModelKind::Steer if self.b < 0.0 => err("B", self.b, "shimmy damper must be ≥ 0"),
             _ => Ok(()),

@@ -55,7 +55,12 @@ impl Rig {
     }
 
     /// The rig at speed v, caster l and added inertia J_A+.
-    pub fn tyre(&self, speed_m_per_s: f64, caster_m: f64, extra_inertia_kgm2: f64) -> TyreDimensional {
+    pub fn tyre(
+        &self,
+        speed_m_per_s: f64,
+        caster_m: f64,
+        extra_inertia_kgm2: f64,
+    ) -> TyreDimensional {
         TyreDimensional {
             speed_m_per_s,
             caster_m,
@@ -122,7 +127,10 @@ impl Presets {
     /// The parsed presets (parsed once; the JSON is part of the binary and checked by tests).
     pub fn get() -> &'static Presets {
         static P: OnceLock<Presets> = OnceLock::new();
-        P.get_or_init(|| Self::parse(PRESETS_JSON).unwrap_or_else(|e| panic!("assets/presets.json is invalid: {e}")))
+        P.get_or_init(|| {
+            Self::parse(PRESETS_JSON)
+                .unwrap_or_else(|e| panic!("assets/presets.json is invalid: {e}"))
+        })
     }
 
     fn parse(text: &str) -> Result<Presets, serde_json::Error> {
@@ -132,13 +140,25 @@ impl Presets {
             .rig
             .points
             .into_iter()
-            .map(|p| TyrePreset { name: p.name, source: "Table 5.5", tyre: rig.tyre(p.speed_m_per_s, p.caster_m, p.extra_inertia_kgm2) })
+            .map(|p| TyrePreset {
+                name: p.name,
+                source: "Table 5.5",
+                tyre: rig.tyre(p.speed_m_per_s, p.caster_m, p.extra_inertia_kgm2),
+            })
             .collect();
         Ok(Presets {
             trolley: j.trolley.trolley,
             trolley_kappa_chi: (j.trolley.kappa_printed, j.trolley.chi_printed),
             trolley_jwy_chi_consistent_kgm2: j.trolley.wheel_jy_chi_consistent_kgm2,
-            table_4_2: j.table_4_2.into_iter().map(|t| TyrePreset { name: t.name, source: "Table 4.2", tyre: t.tyre }).collect(),
+            table_4_2: j
+                .table_4_2
+                .into_iter()
+                .map(|t| TyrePreset {
+                    name: t.name,
+                    source: "Table 4.2",
+                    tyre: t.tyre,
+                })
+                .collect(),
             rig,
             rig_points,
         })
@@ -146,6 +166,9 @@ impl Presets {
 
     /// A tyre preset by name (A–K, M1–M4, S1–S4).
     pub fn tyre(&self, name: &str) -> Option<&TyrePreset> {
-        self.table_4_2.iter().chain(self.rig_points.iter()).find(|p| p.name.eq_ignore_ascii_case(name))
+        self.table_4_2
+            .iter()
+            .chain(self.rig_points.iter())
+            .find(|p| p.name.eq_ignore_ascii_case(name))
     }
 }

@@ -6,8 +6,10 @@ use super::dimensional::TyreDimensional;
 /// `k_t ψ − 2bv(σ+a)² sin ψ + 2k[l(σ+a)² + σa(σ+a) + a³/3] tan ψ`.
 pub fn residual(t: &TyreDimensional, psi: f64) -> f64 {
     let (a, s, l) = (t.half_contact_m, t.relaxation_m, t.caster_m);
-    let stiff = 2.0 * t.stiffness_n_per_m2 * (l * (s + a).powi(2) + s * a * (s + a) + a.powi(3) / 3.0);
-    t.torsional_stiffness_nm_per_rad * psi - 2.0 * t.damping_ns_per_m2 * t.speed_m_per_s * (s + a).powi(2) * psi.sin()
+    let stiff =
+        2.0 * t.stiffness_n_per_m2 * (l * (s + a).powi(2) + s * a * (s + a) + a.powi(3) / 3.0);
+    t.torsional_stiffness_nm_per_rad * psi
+        - 2.0 * t.damping_ns_per_m2 * t.speed_m_per_s * (s + a).powi(2) * psi.sin()
         + stiff * psi.tan()
 }
 

@@ -51,7 +51,7 @@ impl Default for TyreScene {
     }
 }
 
-const TYRE: [f32; 4] = [0.18, 0.18, 0.2, 1.0];
+const TYRE: [f32; 4] = [0.33, 0.34, 0.37, 1.0];
 const RIM: [f32; 4] = [0.55, 0.57, 0.62, 1.0];
 const CASTER: [f32; 4] = [0.85, 0.55, 0.12, 1.0];
 const KING_PIN: [f32; 4] = [0.9, 0.15, 0.15, 1.0];
@@ -73,7 +73,10 @@ impl SceneBuilder {
     fn ndc(&self, p: [f64; 2]) -> [f32; 2] {
         let x = (p[0] - self.centre[0]) * self.scale;
         let y = (p[1] - self.centre[1]) * self.scale;
-        [(x / self.aspect.max(1.0)) as f32, (y * (self.aspect.min(1.0))) as f32]
+        [
+            (x / self.aspect.max(1.0)) as f32,
+            (y * (self.aspect.min(1.0))) as f32,
+        ]
     }
 
     fn tri(&mut self, a: [f64; 2], b: [f64; 2], c: [f64; 2], color: [f32; 4]) {
@@ -96,7 +99,13 @@ impl SceneBuilder {
             return;
         }
         let (nx, ny) = (-dy / len * w / 2.0, dx / len * w / 2.0);
-        self.quad([a[0] + nx, a[1] + ny], [b[0] + nx, b[1] + ny], [b[0] - nx, b[1] - ny], [a[0] - nx, a[1] - ny], color);
+        self.quad(
+            [a[0] + nx, a[1] + ny],
+            [b[0] + nx, b[1] + ny],
+            [b[0] - nx, b[1] - ny],
+            [a[0] - nx, a[1] - ny],
+            color,
+        );
     }
 
     fn disc(&mut self, c: [f64; 2], r: f64, color: [f32; 4]) {
@@ -104,7 +113,12 @@ impl SceneBuilder {
         for k in 0..n {
             let t0 = std::f64::consts::TAU * k as f64 / n as f64;
             let t1 = std::f64::consts::TAU * (k + 1) as f64 / n as f64;
-            self.tri(c, [c[0] + r * t0.cos(), c[1] + r * t0.sin()], [c[0] + r * t1.cos(), c[1] + r * t1.sin()], color);
+            self.tri(
+                c,
+                [c[0] + r * t0.cos(), c[1] + r * t0.sin()],
+                [c[0] + r * t1.cos(), c[1] + r * t1.sin()],
+                color,
+            );
         }
     }
 }
@@ -124,23 +138,47 @@ impl TyreScene {
         let l = self.caster_m;
         // half-size of what must fit: king pin to the far end of the wheel and its tails
         let extent = (0.5 * (l.abs() + r + self.relaxation_m) + 0.05 * r).max(0.05);
-        let mut b = SceneBuilder { vertices: Vec::with_capacity(2048), scale: 0.92 / extent, aspect, centre: [-0.5 * (l + r.copysign(l) * 0.6), 0.0] };
+        let mut b = SceneBuilder {
+            vertices: Vec::with_capacity(2048),
+            scale: 0.92 / extent,
+            aspect,
+            centre: [-0.5 * (l + r.copysign(l) * 0.6), 0.0],
+        };
         // ground track line along the towing direction through the king pin
-        b.segment([-3.0 * extent, -0.0], [3.0 * extent, 0.0], extent * 0.004, GROUND);
+        b.segment(
+            [-3.0 * extent, -0.0],
+            [3.0 * extent, 0.0],
+            extent * 0.004,
+            GROUND,
+        );
         // tyre body and rim
         let w = r * 0.35;
-        let corners = [self.world_from_caster(-r, -w), self.world_from_caster(r, -w), self.world_from_caster(r, w), self.world_from_caster(-r, w)];
+        let corners = [
+            self.world_from_caster(-r, -w),
+            self.world_from_caster(r, -w),
+            self.world_from_caster(r, w),
+            self.world_from_caster(-r, w),
+        ];
         b.quad(corners[0], corners[1], corners[2], corners[3], TYRE);
-        let rim = [self.world_from_caster(-r * 0.6, -w * 0.4), self.world_from_caster(r * 0.6, -w * 0.4), self.world_from_caster(r * 0.6, w * 0.4), self.world_from_caster(-r * 0.6, w * 0.4)];
+        let rim = [
+            self.world_from_caster(-r * 0.6, -w * 0.4),
+            self.world_from_caster(r * 0.6, -w * 0.4),
+            self.world_from_caster(r * 0.6, w * 0.4),
+            self.world_from_caster(-r * 0.6, w * 0.4),
+        ];
         b.quad(rim[0], rim[1], rim[2], rim[3], RIM);
         // caster arm from the king pin to the wheel centre, offset above the wheel
-        let arm = extent * 0.02;
+        let arm = extent * 0.045;
         b.segment([0.0, 0.0], self.world_from_caster(0.0, 0.0), arm, CASTER);
         // contact line: tails (exponential, σ) and the patch
         let ex = self.exaggeration;
         let a = self.half_contact_m;
-        let line: Vec<[f64; 2]> = if self.contact_line_m.is_empty() { vec![[-a, 0.0], [a, 0.0]] } else { self.contact_line_m.clone() };
-        let lw = extent * 0.012;
+        let line: Vec<[f64; 2]> = if self.contact_line_m.is_empty() {
+            vec![[-a, 0.0], [a, 0.0]]
+        } else {
+            self.contact_line_m.clone()
+        };
+        let lw = extent * 0.025;
         if self.relaxation_m > 0.0 {
             let (q_rear, q_front) = (line[0][1], line[line.len() - 1][1]);
             let n = 24;
@@ -148,16 +186,32 @@ impl TyreScene {
                 let s0 = 2.0 * self.relaxation_m * k as f64 / n as f64;
                 let s1 = 2.0 * self.relaxation_m * (k + 1) as f64 / n as f64;
                 let f = |s: f64| (-s / self.relaxation_m).exp();
-                b.segment(self.world_from_caster(a + s0, ex * q_front * f(s0)), self.world_from_caster(a + s1, ex * q_front * f(s1)), lw * 0.7, TAIL);
-                b.segment(self.world_from_caster(-a - s0, ex * q_rear * f(s0)), self.world_from_caster(-a - s1, ex * q_rear * f(s1)), lw * 0.7, TAIL);
+                b.segment(
+                    self.world_from_caster(a + s0, ex * q_front * f(s0)),
+                    self.world_from_caster(a + s1, ex * q_front * f(s1)),
+                    lw * 0.7,
+                    TAIL,
+                );
+                b.segment(
+                    self.world_from_caster(-a - s0, ex * q_rear * f(s0)),
+                    self.world_from_caster(-a - s1, ex * q_rear * f(s1)),
+                    lw * 0.7,
+                    TAIL,
+                );
             }
         }
         for k in 1..line.len() {
-            let sliding = self.sliding.get(k).copied().unwrap_or(false) || self.sliding.get(k - 1).copied().unwrap_or(false);
-            b.segment(self.world_from_caster(line[k - 1][0], ex * line[k - 1][1]), self.world_from_caster(line[k][0], ex * line[k][1]), lw, if sliding { SLIDING } else { CONTACT });
+            let sliding = self.sliding.get(k).copied().unwrap_or(false)
+                || self.sliding.get(k - 1).copied().unwrap_or(false);
+            b.segment(
+                self.world_from_caster(line[k - 1][0], ex * line[k - 1][1]),
+                self.world_from_caster(line[k][0], ex * line[k][1]),
+                lw,
+                if sliding { SLIDING } else { CONTACT },
+            );
         }
         // king pin
-        b.disc([0.0, 0.0], extent * 0.03, KING_PIN);
+        b.disc([0.0, 0.0], extent * 0.06, KING_PIN);
         b.vertices
     }
 }
@@ -173,14 +227,20 @@ mod tests {
         assert!((o[0] + s.caster_m).abs() < 1e-12 && o[1].abs() < 1e-12);
         s.psi_rad = 0.3;
         let o = s.world_from_caster(0.0, 0.0);
-        assert!((o[0] + s.caster_m * 0.3f64.cos()).abs() < 1e-12 && (o[1] + s.caster_m * 0.3f64.sin()).abs() < 1e-12);
+        assert!(
+            (o[0] + s.caster_m * 0.3f64.cos()).abs() < 1e-12
+                && (o[1] + s.caster_m * 0.3f64.sin()).abs() < 1e-12
+        );
     }
 
     #[test]
     fn every_vertex_lies_in_the_view() {
-        let s = TyreScene { psi_rad: 0.6, ..TyreScene::default() };
+        let s = TyreScene {
+            psi_rad: 0.6,
+            ..TyreScene::default()
+        };
         let v = s.triangles(1.6);
-        assert!(v.len() % 3 == 0 && v.len() > 100);
+        assert!(v.len().is_multiple_of(3) && v.len() > 100);
         // the ground track extends beyond the view on purpose; the tyre body and the king pin are inside
         let inside = |x: &Vertex| x.pos[0].abs() <= 1.0 && x.pos[1].abs() <= 1.0;
         assert!(v[6..18].iter().all(inside), "tyre and rim");

@@ -29,8 +29,15 @@ impl TyreRenderer {
     /// Creates the pipeline and stores it in the renderer's callback resources. Call once at start-up.
     pub fn install(render_state: &egui_wgpu::RenderState) {
         let device = &render_state.device;
-        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor { label: Some("tyre_view"), source: wgpu::ShaderSource::Wgsl(SHADER.into()) });
-        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor { label: Some("tyre_view"), bind_group_layouts: &[], immediate_size: 0 });
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("tyre_view"),
+            source: wgpu::ShaderSource::Wgsl(SHADER.into()),
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("tyre_view"),
+            bind_group_layouts: &[],
+            immediate_size: 0,
+        });
         let attributes = wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x4];
         let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("tyre_view"),
@@ -63,10 +70,20 @@ impl TyreRenderer {
         });
         let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("tyre_view_vertices"),
-            contents: bytemuck::cast_slice(&vec![Vertex { pos: [0.0; 2], color: [0.0; 4] }; MAX_VERTICES]),
+            contents: bytemuck::cast_slice(&vec![
+                Vertex {
+                    pos: [0.0; 2],
+                    color: [0.0; 4]
+                };
+                MAX_VERTICES
+            ]),
             usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
         });
-        render_state.renderer.write().callback_resources.insert(TyreRenderer { pipeline, vertices });
+        render_state
+            .renderer
+            .write()
+            .callback_resources
+            .insert(TyreRenderer { pipeline, vertices });
     }
 }
 
@@ -90,7 +107,12 @@ impl CallbackTrait for TyreCallback {
         Vec::new()
     }
 
-    fn paint(&self, _info: egui::PaintCallbackInfo, pass: &mut wgpu::RenderPass<'static>, resources: &egui_wgpu::CallbackResources) {
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
         if let Some(r) = resources.get::<TyreRenderer>() {
             let n = self.vertices.len().min(MAX_VERTICES) as u32;
             pass.set_pipeline(&r.pipeline);
@@ -104,9 +126,13 @@ impl CallbackTrait for TyreCallback {
 pub fn tyre_view_ui(ui: &mut egui::Ui, scene: &TyreScene, height: f32) -> egui::Response {
     let size = egui::vec2(ui.available_width(), height);
     let (rect, response) = ui.allocate_exact_size(size, egui::Sense::hover());
-    ui.painter().rect_filled(rect, 4.0, egui::Color32::from_rgb(24, 28, 34));
+    ui.painter()
+        .rect_filled(rect, 4.0, egui::Color32::from_rgb(24, 28, 34));
     let aspect = f64::from(rect.width() / rect.height().max(1.0));
     let vertices = scene.triangles(aspect);
-    ui.painter().add(egui_wgpu::Callback::new_paint_callback(rect, TyreCallback { vertices }));
+    ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+        rect,
+        TyreCallback { vertices },
+    ));
     response
 }

@@ -15,12 +15,21 @@ use crate::model::ModelKind;
 pub fn d_infinity(kind: ModelKind, v: f64, zeta: f64, sigma: f64) -> Option<QuasiPoly> {
     match kind {
         ModelKind::Rigid => None,
-        ModelKind::Brush => Some(QuasiPoly { p: [1.0, 2.0 * zeta * v, v * v, 0.0], r1: -1.0, ..Default::default() }),
+        ModelKind::Brush => Some(QuasiPoly {
+            p: [1.0, 2.0 * zeta * v, v * v, 0.0],
+            r1: -1.0,
+            ..Default::default()
+        }),
         ModelKind::String | ModelKind::Steer => {
             let g = 1.0 / (1.0 + sigma);
             let zv = zeta * v;
             Some(QuasiPoly {
-                p: [2.0 - (sigma + 4.0 * zv) * g, sigma + 4.0 * zv - 2.0 * sigma * zv * g, 2.0 * v * v + 2.0 * v * sigma * zeta, sigma * v * v],
+                p: [
+                    2.0 - (sigma + 4.0 * zv) * g,
+                    sigma + 4.0 * zv - 2.0 * sigma * zv * g,
+                    2.0 * v * v + 2.0 * v * sigma * zeta,
+                    sigma * v * v,
+                ],
                 q: [-(sigma - 4.0 * zv) * g, -2.0 * sigma * zv * g, 0.0, 0.0],
                 r1: -2.0 * g,
                 r2: 0.0,
@@ -35,7 +44,13 @@ pub fn d_infinity(kind: ModelKind, v: f64, zeta: f64, sigma: f64) -> Option<Quas
 /// *tangentially*: a root V(ω) of the quadratic-in-V equation D∞(iω; V) = 0 touches the real axis
 /// without crossing it. V_cr is found as the minimum of |Im V(ω)| (golden-section search after a
 /// scan); the returned residual |Im V| at the minimum measures how close the touch is.
-pub fn v_cr(kind: ModelKind, zeta: f64, sigma: f64, (v_lo, v_hi): (f64, f64), (w_lo, w_hi): (f64, f64)) -> Option<Asymptote> {
+pub fn v_cr(
+    kind: ModelKind,
+    zeta: f64,
+    sigma: f64,
+    (v_lo, v_hi): (f64, f64),
+    (w_lo, w_hi): (f64, f64),
+) -> Option<Asymptote> {
     d_infinity(kind, 1.0, zeta, sigma)?;
     let cv = CharFnInV::from_fn(|v| d_infinity(kind, v, zeta, sigma).unwrap_or_default());
     let shape = Shape::of(&cv);
@@ -57,10 +72,10 @@ pub fn v_cr(kind: ModelKind, zeta: f64, sigma: f64, (v_lo, v_hi): (f64, f64), (w
     let mut best: Option<(f64, f64)> = None; // (|Im V|, ω)
     for k in 0..=n {
         let w = w_lo + k as f64 * h;
-        if let Some((im, _)) = im_at(w) {
-            if best.is_none_or(|b| im < b.0) {
-                best = Some((im, w));
-            }
+        if let Some((im, _)) = im_at(w)
+            && best.is_none_or(|b| im < b.0)
+        {
+            best = Some((im, w));
         }
     }
     let (_, w0) = best?;
@@ -79,7 +94,11 @@ pub fn v_cr(kind: ModelKind, zeta: f64, sigma: f64, (v_lo, v_hi): (f64, f64), (w
     }
     let w = 0.5 * (a + b);
     let (residual, v) = im_at(w)?;
-    Some(Asymptote { v_cr: v, omega: w, residual })
+    Some(Asymptote {
+        v_cr: v,
+        omega: w,
+        residual,
+    })
 }
 
 /// A large-caster asymptote of a Hopf boundary.

@@ -84,14 +84,24 @@ pub struct BoundarySpec {
 impl BoundarySpec {
     /// Default: 8π and 32 seed rows.
     pub fn new(base: ModelParams, v_range: (f64, f64), l_range: (f64, f64)) -> Self {
-        BoundarySpec { base, v_range, l_range, omega_max: 8.0 * std::f64::consts::PI, seed_rows: 32 }
+        BoundarySpec {
+            base,
+            v_range,
+            l_range,
+            omega_max: 8.0 * std::f64::consts::PI,
+            seed_rows: 32,
+        }
     }
 }
 
 /// Physical frequency relative to ω_n at a boundary point: ωV for the tyre models (T = vt/(2a)),
 /// ω for the rigid wheel (time in 1/ω_n). Dimensional f = this · ω_n/(2π).
 pub fn frequency_ratio(base: &ModelParams, pt: &BoundaryPoint) -> f64 {
-    if base.kind.is_tyre() { pt.omega * pt.v } else { pt.omega }
+    if base.kind.is_tyre() {
+        pt.omega * pt.v
+    } else {
+        pt.omega
+    }
 }
 
 struct Problem<'a> {
@@ -110,8 +120,14 @@ impl Problem<'_> {
         let cv = CharFnInV::new(&p);
         let d_v = cv.d2.eval(lam) * (2.0 * v) + cv.d1.eval(lam);
         let h = 1e-6 * (1.0 + l.abs());
-        let d_l = (char_fn_unchecked(&p.at(v, l + h)).eval(lam) - char_fn_unchecked(&p.at(v, l - h)).eval(lam)) / (2.0 * h);
-        let scale = q.p.iter().enumerate().fold(0.0, |s, (k, c)| s + c.abs() * w.abs().max(1.0).powi(k as i32)) + q.q.iter().map(|c| c.abs()).sum::<f64>() + q.r1.abs() + q.r2.abs();
+        let d_l = (char_fn_unchecked(&p.at(v, l + h)).eval(lam)
+            - char_fn_unchecked(&p.at(v, l - h)).eval(lam))
+            / (2.0 * h);
+        let scale = q.p.iter().enumerate().fold(0.0, |s, (k, c)| {
+            s + c.abs() * w.abs().max(1.0).powi(k as i32)
+        }) + q.q.iter().map(|c| c.abs()).sum::<f64>()
+            + q.r1.abs()
+            + q.r2.abs();
         (d, d_v, d_l, d_lam * C64::new(0.0, 1.0), scale.max(1e-300))
     }
 
@@ -127,7 +143,11 @@ pub fn boundaries(spec: &BoundarySpec) -> Result<Boundaries, ParamError> {
     let (v0, v1) = spec.v_range;
     let (l0, l1) = spec.l_range;
     spec.base.at(v1, l1).validate()?;
-    let pb = Problem { spec, dv: v1 - v0, dl: l1 - l0 };
+    let pb = Problem {
+        spec,
+        dv: v1 - v0,
+        dl: l1 - l0,
+    };
     let mut curves: Vec<BoundaryCurve> = Vec::new();
     let v_start = v0 + 1e-3 * (v1 - v0);
     for r in 0..spec.seed_rows {
@@ -136,28 +156,47 @@ pub fn boundaries(spec: &BoundarySpec) -> Result<Boundaries, ParamError> {
         if p.validate().is_err() {
             continue;
         }
-        let Ok(cross) = row_crossings_below(&p, v_start, v1, spec.omega_max) else { continue };
+        let Ok(cross) = row_crossings_below(&p, v_start, v1, spec.omega_max) else {
+            continue;
+        };
         for c in cross {
-            let seed = BoundaryPoint { v: c.v, l, omega: c.omega };
+            let seed = BoundaryPoint {
+                v: c.v,
+                l,
+                omega: c.omega,
+            };
             if curves.iter().any(|cv| near_curve(&pb, cv, &seed)) {
                 continue;
             }
-            let curve = if c.omega == 0.0 { trace_sn(&pb, seed) } else { trace_hopf(&pb, seed) };
+            let curve = if c.omega == 0.0 {
+                trace_sn(&pb, seed)
+            } else {
+                trace_hopf(&pb, seed)
+            };
             if curve.points.len() >= 2 {
                 curves.push(curve);
             }
         }
     }
     let double_hopf = double_hopf_points(&pb, &curves);
-    Ok(Boundaries { curves, double_hopf })
+    Ok(Boundaries {
+        curves,
+        double_hopf,
+    })
 }
 
 fn near_curve(pb: &Problem<'_>, c: &BoundaryCurve, p: &BoundaryPoint) -> bool {
-    let kind = if p.omega == 0.0 { BoundaryKind::SaddleNode } else { BoundaryKind::Hopf };
+    let kind = if p.omega == 0.0 {
+        BoundaryKind::SaddleNode
+    } else {
+        BoundaryKind::Hopf
+    };
     c.kind == kind
         && c.points.windows(2).any(|w| {
             let (a, b) = (w[0], w[1]);
-            seg_dist(pb, &a, &b, p) < 4e-3 && (kind == BoundaryKind::SaddleNode || (p.omega - 0.5 * (a.omega + b.omega)).abs() < 0.05 * p.omega.max(1.0))
+            seg_dist(pb, &a, &b, p) < 4e-3
+                && (kind == BoundaryKind::SaddleNode
+                    || (p.omega - 0.5 * (a.omega + b.omega)).abs() < 0.05 * p.omega.max(1.0))
         })
 }
 
@@ -167,11 +206,15 @@ fn seg_dist(pb: &Problem<'_>, a: &BoundaryPoint, b: &BoundaryPoint, p: &Boundary
     let (px, py) = (p.v / pb.dv, p.l / pb.dl);
     let (dx, dy) = (bx - ax, by - ay);
     let len2 = dx * dx + dy * dy;
-    let t = if len2 > 0.0 { (((px - ax) * dx + (py - ay) * dy) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    let t = if len2 > 0.0 {
+        (((px - ax) * dx + (py - ay) * dy) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     ((ax + t * dx - px).powi(2) + (ay + t * dy - py).powi(2)).sqrt()
 }
 
-const H_MAX: f64 = 0.02;
+const H_MAX: f64 = 0.015;
 const H_MIN: f64 = 1e-6;
 const MAX_POINTS: usize = 6000;
 
@@ -179,12 +222,23 @@ const MAX_POINTS: usize = 6000;
 fn trace_hopf(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
     let wm = pb.spec.omega_max;
     let scale = Vector3::new(pb.dv, pb.dl, wm);
-    let to_pt = |u: &Vector3<f64>| BoundaryPoint { v: u[0] * scale[0], l: u[1] * scale[1], omega: u[2] * scale[2] };
+    let to_pt = |u: &Vector3<f64>| BoundaryPoint {
+        v: u[0] * scale[0],
+        l: u[1] * scale[1],
+        omega: u[2] * scale[2],
+    };
     let jac = |u: &Vector3<f64>| {
         let pt = to_pt(u);
         let (d, dv, dl, dw, s) = pb.d(pt.v, pt.l, pt.omega);
         let f = Vector2::new(d.re / s, d.im / s);
-        let j = nalgebra::Matrix2x3::new(dv.re * scale[0] / s, dl.re * scale[1] / s, dw.re * scale[2] / s, dv.im * scale[0] / s, dl.im * scale[1] / s, dw.im * scale[2] / s);
+        let j = nalgebra::Matrix2x3::new(
+            dv.re * scale[0] / s,
+            dl.re * scale[1] / s,
+            dw.re * scale[2] / s,
+            dv.im * scale[0] / s,
+            dl.im * scale[1] / s,
+            dw.im * scale[2] / s,
+        );
         (f, j)
     };
     let tangent = |j: &nalgebra::Matrix2x3<f64>| {
@@ -196,10 +250,17 @@ fn trace_hopf(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
     };
     let u0 = Vector3::new(seed.v / scale[0], seed.l / scale[1], seed.omega / scale[2]);
     let mut halves: Vec<Vec<BoundaryPoint>> = Vec::new();
+    let mut closed = false;
     for dir in [1.0, -1.0] {
+        if closed {
+            break;
+        }
         let mut pts = Vec::new();
         let mut u = u0;
-        let Some(mut t) = tangent(&jac(&u).1).map(|t| t * dir) else { break };
+        let Some(mut t) = tangent(&jac(&u).1).map(|t| t * dir) else {
+            break;
+        };
+        let mut travelled = 0.0;
         let mut h = H_MAX * 0.5;
         while pts.len() < MAX_POINTS {
             let pred = u + t * h;
@@ -208,7 +269,17 @@ fn trace_hopf(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
             let mut ok = false;
             for it in 0..8 {
                 let (f, j) = jac(&x);
-                let m = Matrix3::new(j[(0, 0)], j[(0, 1)], j[(0, 2)], j[(1, 0)], j[(1, 1)], j[(1, 2)], t[0], t[1], t[2]);
+                let m = Matrix3::new(
+                    j[(0, 0)],
+                    j[(0, 1)],
+                    j[(0, 2)],
+                    j[(1, 0)],
+                    j[(1, 1)],
+                    j[(1, 2)],
+                    t[0],
+                    t[1],
+                    t[2],
+                );
                 let rhs = Vector3::new(f[0], f[1], (x - pred).dot(&t));
                 let Some(dx) = m.lu().solve(&rhs) else { break };
                 x -= dx;
@@ -237,9 +308,13 @@ fn trace_hopf(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
             }
             let Some(tn) = tangent(&jac(&x).1) else { break };
             t = if tn.dot(&t) < 0.0 { -tn } else { tn };
+            travelled += (x - u).norm();
             u = x;
             pts.push(pt);
-            if pts.len() > 10 && (u - u0).norm() < 0.5 * h && dir > 0.0 {
+            // a closed curve (an unstable island): back at the seed after a real journey
+            if travelled > 10.0 * H_MAX && (u - u0).norm() < 1.5 * h.max(H_MAX * 0.25) {
+                pts.push(seed);
+                closed = true;
                 break;
             }
         }
@@ -254,7 +329,10 @@ fn trace_sn(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
     let g = |u: &Vector2<f64>| {
         let (v, l) = (u[0] * scale[0], u[1] * scale[1]);
         let (d, dv, dl, _, s) = pb.d(v, l, 0.0);
-        (d.re / s, Vector2::new(dv.re * scale[0] / s, dl.re * scale[1] / s))
+        (
+            d.re / s,
+            Vector2::new(dv.re * scale[0] / s, dl.re * scale[1] / s),
+        )
     };
     let u0 = Vector2::new(seed.v / scale[0], seed.l / scale[1]);
     let mut halves = Vec::new();
@@ -271,7 +349,9 @@ fn trace_sn(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
             for _ in 0..8 {
                 let (f, gr) = g(&x);
                 let m = Matrix2::new(gr[0], gr[1], t[0], t[1]);
-                let Some(dx) = m.lu().solve(&Vector2::new(f, (x - pred).dot(&t))) else { break };
+                let Some(dx) = m.lu().solve(&Vector2::new(f, (x - pred).dot(&t))) else {
+                    break;
+                };
                 x -= dx;
                 if dx.norm() < 1e-12 {
                     ok = true;
@@ -290,7 +370,11 @@ fn trace_sn(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
             let tn = Vector2::new(-gr[1], gr[0]).normalize();
             t = if tn.dot(&t) < 0.0 { -tn } else { tn };
             u = x;
-            let pt = BoundaryPoint { v: u[0] * scale[0], l: u[1] * scale[1], omega: 0.0 };
+            let pt = BoundaryPoint {
+                v: u[0] * scale[0],
+                l: u[1] * scale[1],
+                omega: 0.0,
+            };
             if !pb.inside(pt.v, pt.l) {
                 if let Some(e) = sn_edge_point(pb, &pts, pt, &g, &scale) {
                     pts.push(e);
@@ -315,7 +399,12 @@ fn edge_point(
 ) -> Option<BoundaryPoint> {
     let (v0, v1) = pb.spec.v_range;
     let (l0, l1) = pb.spec.l_range;
-    let edges = [(0usize, v0.max(1e-9 * v1) / scale[0]), (0, v1 / scale[0]), (1, l0 / scale[1]), (1, l1 / scale[1])];
+    let edges = [
+        (0usize, v0.max(1e-9 * v1) / scale[0]),
+        (0, v1 / scale[0]),
+        (1, l0 / scale[1]),
+        (1, l1 / scale[1]),
+    ];
     let mut best: Option<(f64, usize, f64)> = None;
     for (k, e) in edges {
         let d = b[k] - a[k];
@@ -339,7 +428,11 @@ fn edge_point(
         let dx = m.lu().solve(&Vector3::new(f[0], f[1], x[k] - e))?;
         x -= dx;
         if dx.norm() < 1e-12 {
-            let pt = BoundaryPoint { v: x[0] * scale[0], l: x[1] * scale[1], omega: x[2] * scale[2] };
+            let pt = BoundaryPoint {
+                v: x[0] * scale[0],
+                l: x[1] * scale[1],
+                omega: x[2] * scale[2],
+            };
             return (pt.v > 0.0 && pt.omega > 0.0 && pt.omega <= pb.spec.omega_max).then_some(pt);
         }
     }
@@ -347,12 +440,26 @@ fn edge_point(
 }
 
 /// The saddle-node analogue of [`edge_point`].
-fn sn_edge_point(pb: &Problem<'_>, pts: &[BoundaryPoint], out: BoundaryPoint, g: &impl Fn(&Vector2<f64>) -> (f64, Vector2<f64>), scale: &Vector2<f64>) -> Option<BoundaryPoint> {
+fn sn_edge_point(
+    pb: &Problem<'_>,
+    pts: &[BoundaryPoint],
+    out: BoundaryPoint,
+    g: &impl Fn(&Vector2<f64>) -> (f64, Vector2<f64>),
+    scale: &Vector2<f64>,
+) -> Option<BoundaryPoint> {
     let a = pts.last()?;
     let (v0, v1) = pb.spec.v_range;
     let (l0, l1) = pb.spec.l_range;
-    let (ua, ub) = (Vector2::new(a.v / scale[0], a.l / scale[1]), Vector2::new(out.v / scale[0], out.l / scale[1]));
-    let edges = [(0usize, v0.max(1e-9 * v1) / scale[0]), (0, v1 / scale[0]), (1, l0 / scale[1]), (1, l1 / scale[1])];
+    let (ua, ub) = (
+        Vector2::new(a.v / scale[0], a.l / scale[1]),
+        Vector2::new(out.v / scale[0], out.l / scale[1]),
+    );
+    let edges = [
+        (0usize, v0.max(1e-9 * v1) / scale[0]),
+        (0, v1 / scale[0]),
+        (1, l0 / scale[1]),
+        (1, l1 / scale[1]),
+    ];
     let mut best: Option<(f64, usize, f64)> = None;
     for (k, e) in edges {
         let d = ub[k] - ua[k];
@@ -375,15 +482,27 @@ fn sn_edge_point(pb: &Problem<'_>, pts: &[BoundaryPoint], out: BoundaryPoint, g:
         let dx = f / gr[free];
         x[free] -= dx;
         if dx.abs() < 1e-13 {
-            let pt = BoundaryPoint { v: x[0] * scale[0], l: x[1] * scale[1], omega: 0.0 };
+            let pt = BoundaryPoint {
+                v: x[0] * scale[0],
+                l: x[1] * scale[1],
+                omega: 0.0,
+            };
             return (pt.v > 0.0).then_some(pt);
         }
     }
     None
 }
 
-fn join(seed: BoundaryPoint, mut halves: Vec<Vec<BoundaryPoint>>, kind: BoundaryKind) -> BoundaryCurve {
-    let back = if halves.len() > 1 { halves.remove(1) } else { Vec::new() };
+fn join(
+    seed: BoundaryPoint,
+    mut halves: Vec<Vec<BoundaryPoint>>,
+    kind: BoundaryKind,
+) -> BoundaryCurve {
+    let back = if halves.len() > 1 {
+        halves.remove(1)
+    } else {
+        Vec::new()
+    };
     let fwd = halves.pop().unwrap_or_default();
     let mut points: Vec<BoundaryPoint> = back.into_iter().rev().collect();
     points.push(seed);
@@ -403,8 +522,10 @@ fn double_hopf_points(pb: &Problem<'_>, curves: &[BoundaryCurve]) -> Vec<DoubleH
     // bucket the segments on a grid of the window
     let nb = 64usize;
     let cell = |p: &BoundaryPoint| {
-        let x = (((p.v - pb.spec.v_range.0) / pb.dv) * nb as f64).clamp(0.0, nb as f64 - 1.0) as usize;
-        let y = (((p.l - pb.spec.l_range.0) / pb.dl) * nb as f64).clamp(0.0, nb as f64 - 1.0) as usize;
+        let x =
+            (((p.v - pb.spec.v_range.0) / pb.dv) * nb as f64).clamp(0.0, nb as f64 - 1.0) as usize;
+        let y =
+            (((p.l - pb.spec.l_range.0) / pb.dl) * nb as f64).clamp(0.0, nb as f64 - 1.0) as usize;
         (x, y)
     };
     let mut buckets: Vec<Vec<usize>> = vec![Vec::new(); nb * nb];
@@ -423,7 +544,9 @@ fn double_hopf_points(pb: &Problem<'_>, curves: &[BoundaryCurve]) -> Vec<DoubleH
             for &j in &bucket[ii + 1..] {
                 let (a, b) = segs[i];
                 let (c, d) = segs[j];
-                let Some((s, t)) = intersect(pb, &a, &b, &c, &d) else { continue };
+                let Some((s, t)) = intersect(pb, &a, &b, &c, &d) else {
+                    continue;
+                };
                 let w1 = a.omega + s * (b.omega - a.omega);
                 let w2 = c.omega + t * (d.omega - c.omega);
                 if (w1 - w2).abs() < 1e-3 * w1.max(w2) {
@@ -431,10 +554,12 @@ fn double_hopf_points(pb: &Problem<'_>, curves: &[BoundaryCurve]) -> Vec<DoubleH
                 }
                 let v = a.v + s * (b.v - a.v);
                 let l = a.l + s * (b.l - a.l);
-                if let Some(dh) = refine_double_hopf(pb, v, l, w1, w2) {
-                    if !out.iter().any(|o| ((o.v - dh.v) / pb.dv).abs() < 1e-6 && ((o.l - dh.l) / pb.dl).abs() < 1e-6) {
-                        out.push(dh);
-                    }
+                if let Some(dh) = refine_double_hopf(pb, v, l, w1, w2)
+                    && !out.iter().any(|o| {
+                        ((o.v - dh.v) / pb.dv).abs() < 1e-6 && ((o.l - dh.l) / pb.dl).abs() < 1e-6
+                    })
+                {
+                    out.push(dh);
                 }
             }
         }
@@ -443,7 +568,13 @@ fn double_hopf_points(pb: &Problem<'_>, curves: &[BoundaryCurve]) -> Vec<DoubleH
     out
 }
 
-fn intersect(pb: &Problem<'_>, a: &BoundaryPoint, b: &BoundaryPoint, c: &BoundaryPoint, d: &BoundaryPoint) -> Option<(f64, f64)> {
+fn intersect(
+    pb: &Problem<'_>,
+    a: &BoundaryPoint,
+    b: &BoundaryPoint,
+    c: &BoundaryPoint,
+    d: &BoundaryPoint,
+) -> Option<(f64, f64)> {
     let p = |q: &BoundaryPoint| (q.v / pb.dv, q.l / pb.dl);
     let (a, b, c, d) = (p(a), p(b), p(c), p(d));
     let r = (b.0 - a.0, b.1 - a.1);
@@ -458,7 +589,13 @@ fn intersect(pb: &Problem<'_>, a: &BoundaryPoint, b: &BoundaryPoint, c: &Boundar
     ((0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&u)).then_some((t, u))
 }
 
-fn refine_double_hopf(pb: &Problem<'_>, mut v: f64, mut l: f64, mut w1: f64, mut w2: f64) -> Option<DoubleHopf> {
+fn refine_double_hopf(
+    pb: &Problem<'_>,
+    mut v: f64,
+    mut l: f64,
+    mut w1: f64,
+    mut w2: f64,
+) -> Option<DoubleHopf> {
     for _ in 0..30 {
         let (d1, dv1, dl1, dw1, s1) = pb.d(v, l, w1);
         let (d2, dv2, dl2, dw2, s2) = pb.d(v, l, w2);
@@ -477,7 +614,12 @@ fn refine_double_hopf(pb: &Problem<'_>, mut v: f64, mut l: f64, mut w1: f64, mut
         w2 -= dx[3];
         if dx.norm() < 1e-12 * (1.0 + v.abs() + l.abs() + w1.abs() + w2.abs()) {
             let (lo, hi) = if w1 < w2 { (w1, w2) } else { (w2, w1) };
-            return (pb.inside(v, l) && lo > 0.0 && (hi - lo) > 1e-6 * hi).then_some(DoubleHopf { v, l, omega1: lo, omega2: hi });
+            return (pb.inside(v, l) && lo > 0.0 && (hi - lo) > 1e-6 * hi).then_some(DoubleHopf {
+                v,
+                l,
+                omega1: lo,
+                omega2: hi,
+            });
         }
     }
     None

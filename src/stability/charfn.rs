@@ -25,7 +25,10 @@ pub fn char_fn_unchecked(p: &ModelParams) -> QuasiPoly {
     match p.kind {
         ModelKind::Rigid => {
             let a = 2.0 * z + p.kappa * v;
-            QuasiPoly { p: [v / l, 1.0 + 2.0 * z * v / l, a, 1.0], ..Default::default() }
+            QuasiPoly {
+                p: [v / l, 1.0 + 2.0 * z * v / l, a, 1.0],
+                ..Default::default()
+            }
         }
         ModelKind::Brush => {
             let sb = l * l + 1.0 / 3.0;
@@ -39,7 +42,11 @@ pub fn char_fn_unchecked(p: &ModelParams) -> QuasiPoly {
         ModelKind::String | ModelKind::Steer => {
             let sg = p.sigma;
             let s = p.s();
-            let (kk, bb) = if p.kind == ModelKind::Steer { (p.k, p.b) } else { (0.0, 0.0) };
+            let (kk, bb) = if p.kind == ModelKind::Steer {
+                (p.k, p.b)
+            } else {
+                (0.0, 0.0)
+            };
             let sk = s + kk;
             let sbd = s + bb;
             let m = l - 1.0 - sg;
@@ -47,12 +54,21 @@ pub fn char_fn_unchecked(p: &ModelParams) -> QuasiPoly {
             let zv = z * v;
             QuasiPoly {
                 p: [
-                    2.0 - m * m * sg / sk - 8.0 * zv * l * (sg + 1.0) / sbd - 4.0 * zv * m * m / sbd,
-                    sg + 4.0 * zv - 4.0 * zv * l * (sg + 1.0) * sg / sbd - 2.0 * zv * m * m * sg / sbd,
+                    2.0 - m * m * sg / sk
+                        - 8.0 * zv * l * (sg + 1.0) / sbd
+                        - 4.0 * zv * m * m / sbd,
+                    sg + 4.0 * zv
+                        - 4.0 * zv * l * (sg + 1.0) * sg / sbd
+                        - 2.0 * zv * m * m * sg / sbd,
                     2.0 * v * v + 2.0 * zv * sg,
                     sg * v * v,
                 ],
-                q: [-m * n * sg / sk + 4.0 * zv * m * n / sbd, -2.0 * zv * m * n * sg / sbd, 0.0, 0.0],
+                q: [
+                    -m * n * sg / sk + 4.0 * zv * m * n / sbd,
+                    -2.0 * zv * m * n * sg / sbd,
+                    0.0,
+                    0.0,
+                ],
                 r1: -2.0 * m * (l + 1.0) / sk,
                 r2: 4.0 * m / sk,
             }
@@ -81,11 +97,17 @@ impl CharFnInV {
     pub fn from_fn(f: impl Fn(f64) -> QuasiPoly) -> Self {
         let (f0, fp, fm) = (f(0.0), f(1.0), f(-1.0));
         let half_sum = fp.combine(0.5, &fm, 0.5);
-        CharFnInV { d2: half_sum.combine(1.0, &f0, -1.0), d1: fp.combine(0.5, &fm, -0.5), d0: f0 }
+        CharFnInV {
+            d2: half_sum.combine(1.0, &f0, -1.0),
+            d1: fp.combine(0.5, &fm, -0.5),
+            d0: f0,
+        }
     }
 
     /// D at speed V.
     pub fn at(&self, v: f64) -> QuasiPoly {
-        self.d2.combine(v * v, &self.d1, v).combine(1.0, &self.d0, 1.0)
+        self.d2
+            .combine(v * v, &self.d1, v)
+            .combine(1.0, &self.d0, 1.0)
     }
 }

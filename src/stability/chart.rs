@@ -32,15 +32,35 @@ pub const MAX_CELLS_PER_SIDE: usize = 4000;
 impl ChartSpec {
     /// Checks ranges and sizes, and the base parameters at a grid point.
     pub fn validate(&self) -> Result<(), ParamError> {
-        let bad = |name, value, reason: &str| Err(ParamError { name, value, reason: reason.into() });
-        if !(self.v_range.0.is_finite() && self.v_range.1.is_finite() && self.v_range.1 > self.v_range.0) {
-            return bad("V-max", self.v_range.1, "V range must be finite with V-max > V-min");
+        let bad = |name, value, reason: &str| {
+            Err(ParamError {
+                name,
+                value,
+                reason: reason.into(),
+            })
+        };
+        if !(self.v_range.0.is_finite()
+            && self.v_range.1.is_finite()
+            && self.v_range.1 > self.v_range.0)
+        {
+            return bad(
+                "V-max",
+                self.v_range.1,
+                "V range must be finite with V-max > V-min",
+            );
         }
         if self.v_range.0 < 0.0 {
             return bad("V-min", self.v_range.0, "towing speed must be ≥ 0");
         }
-        if !(self.l_range.0.is_finite() && self.l_range.1.is_finite() && self.l_range.1 > self.l_range.0) {
-            return bad("L-max", self.l_range.1, "L range must be finite with L-max > L-min");
+        if !(self.l_range.0.is_finite()
+            && self.l_range.1.is_finite()
+            && self.l_range.1 > self.l_range.0)
+        {
+            return bad(
+                "L-max",
+                self.l_range.1,
+                "L range must be finite with L-max > L-min",
+            );
         }
         for (name, n) in [("nV", self.n_v), ("nL", self.n_l)] {
             if n == 0 || n > MAX_CELLS_PER_SIDE {
@@ -169,7 +189,9 @@ impl StabilityChart {
         let mut seen = vec![false; nl * nv];
         let mut out = Vec::new();
         for start in 0..nl * nv {
-            let Some(n) = self.unstable[start / nv][start % nv] else { continue };
+            let Some(n) = self.unstable[start / nv][start % nv] else {
+                continue;
+            };
             if seen[start] {
                 continue;
             }
@@ -202,7 +224,9 @@ impl StabilityChart {
             if members.len() < min_cells {
                 continue;
             }
-            let (si, sj) = members.iter().fold((0.0, 0.0), |(a, b), &c| (a + (c / nv) as f64, b + (c % nv) as f64));
+            let (si, sj) = members.iter().fold((0.0, 0.0), |(a, b), &c| {
+                (a + (c / nv) as f64, b + (c % nv) as f64)
+            });
             let (ci, cj) = (si / members.len() as f64, sj / members.len() as f64);
             let best = members
                 .iter()
@@ -213,8 +237,39 @@ impl StabilityChart {
                     dx.total_cmp(&dy)
                 })
                 .unwrap_or(start);
-            out.push(CountRegion { unstable: n, cells: members.len(), label_at: (self.v_axis[best % nv], self.l_axis[best / nv]) });
+            out.push(CountRegion {
+                unstable: n,
+                cells: members.len(),
+                label_at: (self.v_axis[best % nv], self.l_axis[best / nv]),
+            });
         }
         out
     }
+}
+
+/// A chart over dimensional (v [m/s], l [m]): each cell is converted to its own dimensionless
+/// point (ω_n and ζ change with l, e.g. through J_A(l) of (5.1)), then counted exactly.
+pub fn dimensional_chart(
+    to_params: impl Fn(f64, f64) -> Result<ModelParams, ParamError>,
+    v_range: (f64, f64),
+    l_range: (f64, f64),
+    n_v: usize,
+    n_l: usize,
+) -> Result<StabilityChart, ParamError> {
+    let probe = ChartSpec { base: to_params(0.5 * (v_range.0 + v_range.1), 0.5 * (l_range.0 + l_range.1))?, v_range, l_range, n_v, n_l };
+    let (v_axis, l_axis) = (probe.v_axis(), probe.l_axis());
+    if v_range.1 <= v_range.0 || l_range.1 <= l_range.0 || n_v == 0 || n_l == 0 || n_v > MAX_CELLS_PER_SIDE || n_l > MAX_CELLS_PER_SIDE {
+        return Err(ParamError { name: "grid", value: n_v as f64, reason: "need increasing ranges and 1..4000 cells per side".into() });
+    }
+    let unstable = l_axis
+        .iter()
+        .map(|&l| {
+            v_axis
+                .iter()
+                .map(|&v| to_params(v, l).ok().and_then(|p| count_at(&p, p.v, p.l)))
+                .collect()
+        })
+        .collect();
+    let rows_done = l_axis.len();
+    Ok(StabilityChart { v_axis, l_axis, unstable, spec_base: None, rows_done })
 }

@@ -33,9 +33,18 @@ pub enum CountError {
 impl fmt::Display for CountError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CountError::OnBoundary { omega } => write!(f, "a characteristic root lies on the imaginary axis at ω = {omega:.6} (stability boundary)"),
-            CountError::NoDominance => write!(f, "the characteristic function has no dominant leading term"),
-            CountError::TooManySteps { omega, radius } => write!(f, "argument-principle stepping stalled at ω = {omega:.6} of {radius:.3}"),
+            CountError::OnBoundary { omega } => write!(
+                f,
+                "a characteristic root lies on the imaginary axis at ω = {omega:.6} (stability boundary)"
+            ),
+            CountError::NoDominance => write!(
+                f,
+                "the characteristic function has no dominant leading term"
+            ),
+            CountError::TooManySteps { omega, radius } => write!(
+                f,
+                "argument-principle stepping stalled at ω = {omega:.6} of {radius:.3}"
+            ),
         }
     }
 }
@@ -88,7 +97,10 @@ pub fn winding(d: &QuasiPoly) -> Result<Winding, CountError> {
     let n = d.degree();
     let radius = d.dominance_radius().ok_or(CountError::NoDominance)?;
     let d0 = d.at_zero();
-    let scale = d.p.iter().chain(d.q.iter()).fold(d.r1.abs() + d.r2.abs(), |s, c| s + c.abs());
+    let scale =
+        d.p.iter()
+            .chain(d.q.iter())
+            .fold(d.r1.abs() + d.r2.abs(), |s, c| s + c.abs());
     if d0.abs() <= 1e-14 * scale {
         return Err(CountError::OnBoundary { omega: 0.0 });
     }
@@ -107,11 +119,19 @@ pub fn winding(d: &QuasiPoly) -> Result<Winding, CountError> {
         }
         let h_cand = h_try.min(radius - omega);
         let slope = d.axis_slope_bound(omega + h_cand);
-        let h = if slope > 0.0 { h_cand.min(STEP_FRACTION * val.norm() / slope) } else { h_cand };
+        let h = if slope > 0.0 {
+            h_cand.min(STEP_FRACTION * val.norm() / slope)
+        } else {
+            h_cand
+        };
         if h < h_floor && h < radius - omega {
             return Err(CountError::OnBoundary { omega });
         }
-        let next_omega = if h >= radius - omega { radius } else { omega + h };
+        let next_omega = if h >= radius - omega {
+            radius
+        } else {
+            omega + h
+        };
         let next = d.eval_axis(next_omega);
         // |next − val| < |val|: the step turns by less than π/2, so it crosses at most one axis.
         let nq = quadrant(next);
@@ -125,11 +145,17 @@ pub fn winding(d: &QuasiPoly) -> Result<Winding, CountError> {
         omega = next_omega;
         h_try = 2.0 * h.max(h_floor);
     }
-    let arg = quarter_turns as f64 * std::f64::consts::FRAC_PI_2 + (offset_in_quadrant(val, q) - offset_in_quadrant(C64::new(d0, 0.0), start_quadrant));
+    let arg = quarter_turns as f64 * std::f64::consts::FRAC_PI_2
+        + (offset_in_quadrant(val, q) - offset_in_quadrant(C64::new(d0, 0.0), start_quadrant));
     let x = (n as f64 * std::f64::consts::PI - 2.0 * arg) / (2.0 * std::f64::consts::PI);
     let count = x.round();
     debug_assert!((x - count).abs() < 0.5);
-    Ok(Winding { count: count.max(0.0) as usize, arg_change: arg, radius, steps })
+    Ok(Winding {
+        count: count.max(0.0) as usize,
+        arg_change: arg,
+        radius,
+        steps,
+    })
 }
 
 #[cfg(test)]
@@ -151,16 +177,43 @@ mod tests {
         for (k, ck) in c.iter().enumerate() {
             p[k] = ck.re;
         }
-        QuasiPoly { p, ..Default::default() }
+        QuasiPoly {
+            p,
+            ..Default::default()
+        }
     }
 
     #[test]
     fn counts_polynomial_roots_exactly() {
         let cases: [(&[C64], usize); 4] = [
-            (&[C64::new(-1.0, 0.0), C64::new(-0.1, 3.0), C64::new(-0.1, -3.0)], 0),
-            (&[C64::new(-1.0, 0.0), C64::new(0.01, 3.0), C64::new(0.01, -3.0)], 2),
-            (&[C64::new(2.0, 0.0), C64::new(0.5, 0.2), C64::new(0.5, -0.2)], 3),
-            (&[C64::new(1e-3, 0.0), C64::new(-5.0, 40.0), C64::new(-5.0, -40.0)], 1),
+            (
+                &[
+                    C64::new(-1.0, 0.0),
+                    C64::new(-0.1, 3.0),
+                    C64::new(-0.1, -3.0),
+                ],
+                0,
+            ),
+            (
+                &[
+                    C64::new(-1.0, 0.0),
+                    C64::new(0.01, 3.0),
+                    C64::new(0.01, -3.0),
+                ],
+                2,
+            ),
+            (
+                &[C64::new(2.0, 0.0), C64::new(0.5, 0.2), C64::new(0.5, -0.2)],
+                3,
+            ),
+            (
+                &[
+                    C64::new(1e-3, 0.0),
+                    C64::new(-5.0, 40.0),
+                    C64::new(-5.0, -40.0),
+                ],
+                1,
+            ),
         ];
         for (roots, n) in cases {
             assert_eq!(unstable_count(&from_roots(roots)).unwrap(), n, "{roots:?}");
@@ -170,6 +223,9 @@ mod tests {
     #[test]
     fn a_root_on_the_axis_is_reported_not_miscounted() {
         let d = from_roots(&[C64::new(-1.0, 0.0), C64::new(0.0, 2.0), C64::new(0.0, -2.0)]);
-        assert!(matches!(unstable_count(&d), Err(CountError::OnBoundary { .. })));
+        assert!(matches!(
+            unstable_count(&d),
+            Err(CountError::OnBoundary { .. })
+        ));
     }
 }

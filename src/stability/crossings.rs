@@ -35,7 +35,12 @@ pub fn row_crossings(p: &ModelParams, v_min: f64, v_max: f64) -> Result<Vec<Cros
 }
 
 /// [`row_crossings`] restricted to frequencies ω ≤ `omega_max`.
-pub fn row_crossings_below(p: &ModelParams, v_min: f64, v_max: f64, omega_max: f64) -> Result<Vec<Crossing>, ParamError> {
+pub fn row_crossings_below(
+    p: &ModelParams,
+    v_min: f64,
+    v_max: f64,
+    omega_max: f64,
+) -> Result<Vec<Crossing>, ParamError> {
     p.at(v_max, p.l).validate()?;
     let cv = CharFnInV::new(p);
     let mut out = Vec::new();
@@ -45,7 +50,11 @@ pub fn row_crossings_below(p: &ModelParams, v_min: f64, v_max: f64, omega_max: f
     let (a, b, c) = (cv.d2.at_zero(), cv.d1.at_zero(), cv.d0.at_zero());
     for v in real_quadratic_roots(a, b, c) {
         if in_range(v) {
-            out.push(Crossing { v, omega: 0.0, delta_unstable: direction(&cv, v, C64::new(0.0, 0.0), 1) });
+            out.push(Crossing {
+                v,
+                omega: 0.0,
+                delta_unstable: direction(&cv, v, C64::new(0.0, 0.0), 1),
+            });
         }
     }
 
@@ -55,11 +64,21 @@ pub fn row_crossings_below(p: &ModelParams, v_min: f64, v_max: f64, omega_max: f
     let shape = Shape::of(&cv);
     let mut lo = v_min.max(1e-12 * v_max.abs().max(1e-300));
     while lo < v_max {
-        let hi = if omega_max.is_finite() || lo * 2.0 >= v_max || lo <= 0.0 { v_max } else { lo * 2.0 };
+        let hi = if omega_max.is_finite() || lo * 2.0 >= v_max || lo <= 0.0 {
+            v_max
+        } else {
+            lo * 2.0
+        };
         let radius = match row_radius(&cv, lo, hi) {
             Some(r) => r.min(omega_max),
             None if omega_max.is_finite() => omega_max,
-            None => return Err(ParamError { name: "V-min", value: v_min, reason: "the row's leading coefficient vanishes in the range".into() }),
+            None => {
+                return Err(ParamError {
+                    name: "V-min",
+                    value: v_min,
+                    reason: "the row's leading coefficient vanishes in the range".into(),
+                });
+            }
         };
         let in_sub = |v: f64| v > lo.max(v_min) && v <= hi;
         let start = 1e-4 * radius.min(1.0);
@@ -72,7 +91,11 @@ pub fn row_crossings_below(p: &ModelParams, v_min: f64, v_max: f64, omega_max: f
                 if r0[k].im == 0.0 || r0[k].im.signum() != r1[k].im.signum() {
                     let (w, v) = refine(&cv, shape, w0, w1, r0[k]);
                     if in_range(v) && in_sub(v) && is_root(&cv, w, v) {
-                        out.push(Crossing { v, omega: w, delta_unstable: direction(&cv, v, C64::new(0.0, w), 2) });
+                        out.push(Crossing {
+                            v,
+                            omega: w,
+                            delta_unstable: direction(&cv, v, C64::new(0.0, w), 2),
+                        });
                     }
                 }
             }
@@ -87,7 +110,11 @@ pub fn row_crossings_below(p: &ModelParams, v_min: f64, v_max: f64, omega_max: f
 
 fn coefficients(cv: &CharFnInV, w: f64) -> (C64, C64, C64) {
     let basis = Basis::new(C64::new(0.0, w));
-    (cv.d2.eval_basis(&basis), cv.d1.eval_basis(&basis), cv.d0.eval_basis(&basis))
+    (
+        cv.d2.eval_basis(&basis),
+        cv.d1.eval_basis(&basis),
+        cv.d0.eval_basis(&basis),
+    )
 }
 
 /// Which powers of V the row's D contains.
@@ -124,7 +151,11 @@ pub(crate) fn v_roots(cv: &CharFnInV, w: f64, shape: Shape) -> Vec<C64> {
         Shape::Quadratic => {
             let disc = (b * b - a * c * 4.0).sqrt();
             // stable form: q = −(B + sgn·√disc)/2, roots q/A and C/q
-            let q = if (b.conj() * disc).re >= 0.0 { -(b + disc) * 0.5 } else { -(b - disc) * 0.5 };
+            let q = if (b.conj() * disc).re >= 0.0 {
+                -(b + disc) * 0.5
+            } else {
+                -(b - disc) * 0.5
+            };
             vec![q / a, c / q]
         }
     }
@@ -132,7 +163,11 @@ pub(crate) fn v_roots(cv: &CharFnInV, w: f64, shape: Shape) -> Vec<C64> {
 
 /// Reorders `new` to follow `old` (nearest match), so each index is one continuous branch.
 fn matched(new: &[C64], old: &[C64]) -> Vec<C64> {
-    if new.len() == 2 && old.len() == 2 && (new[0] - old[0]).norm() + (new[1] - old[1]).norm() > (new[1] - old[0]).norm() + (new[0] - old[1]).norm() {
+    if new.len() == 2
+        && old.len() == 2
+        && (new[0] - old[0]).norm() + (new[1] - old[1]).norm()
+            > (new[1] - old[0]).norm() + (new[0] - old[1]).norm()
+    {
         vec![new[1], new[0]]
     } else {
         new.to_vec()
@@ -143,7 +178,10 @@ fn matched(new: &[C64], old: &[C64]) -> Vec<C64> {
 /// returns (ω, V).
 fn refine(cv: &CharFnInV, shape: Shape, mut w0: f64, mut w1: f64, mut r0: C64) -> (f64, f64) {
     let pick = |w: f64, near: C64| {
-        v_roots(cv, w, shape).into_iter().min_by(|x, y| (*x - near).norm().total_cmp(&(*y - near).norm())).unwrap_or(near)
+        v_roots(cv, w, shape)
+            .into_iter()
+            .min_by(|x, y| (*x - near).norm().total_cmp(&(*y - near).norm()))
+            .unwrap_or(near)
     };
     let mut rm = r0;
     for _ in 0..60 {
@@ -225,8 +263,14 @@ fn row_radius(cv: &CharFnInV, v_lo: f64, v_hi: f64) -> Option<f64> {
     let parts = [&cv.d2, &cv.d1, &cv.d0];
     let n = parts.iter().map(|q| q.degree()).max().unwrap_or(0);
     let vb = v_lo.abs().max(v_hi.abs());
-    let bound = |f: &dyn Fn(&QuasiPoly) -> f64| f(&cv.d2).abs() * vb * vb + f(&cv.d1).abs() * vb + f(&cv.d0).abs();
-    let mut env = QuasiPoly { r1: bound(&|q| q.r1), r2: bound(&|q| q.r2), ..Default::default() };
+    let bound = |f: &dyn Fn(&QuasiPoly) -> f64| {
+        f(&cv.d2).abs() * vb * vb + f(&cv.d1).abs() * vb + f(&cv.d0).abs()
+    };
+    let mut env = QuasiPoly {
+        r1: bound(&|q| q.r1),
+        r2: bound(&|q| q.r2),
+        ..Default::default()
+    };
     for k in 0..=MAX_DEGREE {
         env.p[k] = bound(&|q| q.p[k]);
         env.q[k] = bound(&|q| q.q[k]);
@@ -242,7 +286,11 @@ fn row_radius(cv: &CharFnInV, v_lo: f64, v_hi: f64) -> Option<f64> {
         }
     }
     let vals: Vec<f64> = cands.iter().map(|&v| f(v)).collect();
-    if vals.iter().any(|x| x.signum() != vals[0].signum()) || real_quadratic_roots(a, b, c).iter().any(|&r| r >= v_lo && r <= v_hi) {
+    if vals.iter().any(|x| x.signum() != vals[0].signum())
+        || real_quadratic_roots(a, b, c)
+            .iter()
+            .any(|&r| r >= v_lo && r <= v_hi)
+    {
         return None;
     }
     env.p[n] = vals.iter().fold(f64::INFINITY, |m, x| m.min(x.abs()));

@@ -41,7 +41,11 @@ impl DdeSystem {
                 let a = 2.0 * z + p.kappa * v;
                 let zero = DMatrix::zeros(3, 3);
                 DdeSystem {
-                    a0: m3([[0.0, 1.0, 0.0], [-2.0 * z * v / l, -a, -1.0 / l], [v, l, 0.0]]),
+                    a0: m3([
+                        [0.0, 1.0, 0.0],
+                        [-2.0 * z * v / l, -a, -1.0 / l],
+                        [v, l, 0.0],
+                    ]),
                     aa: zero.clone(),
                     ab: zero.clone(),
                     a1: zero,
@@ -56,7 +60,16 @@ impl DdeSystem {
                 aa[(1, 0)] = g * (l - 1.0);
                 ab[(1, 0)] = -2.0 * g;
                 DdeSystem {
-                    a0: DMatrix::from_row_slice(2, 2, &[0.0, 1.0, -1.0 / (v * v) - 4.0 * z * l / (v * sb), -2.0 * z / v]),
+                    a0: DMatrix::from_row_slice(
+                        2,
+                        2,
+                        &[
+                            0.0,
+                            1.0,
+                            -1.0 / (v * v) - 4.0 * z * l / (v * sb),
+                            -2.0 * z / v,
+                        ],
+                    ),
                     aa,
                     ab,
                     a1: DMatrix::zeros(2, 2),
@@ -66,7 +79,11 @@ impl DdeSystem {
             ModelKind::String | ModelKind::Steer => {
                 let sg = p.sigma;
                 let s = p.s();
-                let (kk, bb) = if p.kind == ModelKind::Steer { (p.k, p.b) } else { (0.0, 0.0) };
+                let (kk, bb) = if p.kind == ModelKind::Steer {
+                    (p.k, p.b)
+                } else {
+                    (0.0, 0.0)
+                };
                 let c2 = 1.0 / (v * v * (s + kk));
                 let c3 = 2.0 * z / (v * (s + bb));
                 let m = l - 1.0 - sg;
@@ -80,10 +97,20 @@ impl DdeSystem {
                 let h = 0.5 * (l + 1.0 + sg);
                 let a1 = m3([
                     [0.0; 3],
-                    [h * ((l - 1.0) * (c2 * sg - 2.0 * c3) - 2.0 * c3 * sg), 0.0, h * (4.0 * c3 - c2 * sg)],
+                    [
+                        h * ((l - 1.0) * (c2 * sg - 2.0 * c3) - 2.0 * c3 * sg),
+                        0.0,
+                        h * (4.0 * c3 - c2 * sg),
+                    ],
                     [0.0; 3],
                 ]);
-                DdeSystem { aa: &g * (c2 * (l - 1.0)), ab: &g * (-2.0 * c2), a0, a1, scale: sg * v * v }
+                DdeSystem {
+                    aa: &g * (c2 * (l - 1.0)),
+                    ab: &g * (-2.0 * c2),
+                    a0,
+                    a1,
+                    scale: sg * v * v,
+                }
             }
         })
     }

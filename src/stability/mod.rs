@@ -1,9 +1,9 @@
 //! Linear stability of stationary rolling: characteristic functions, exact root counts, roots,
 //! stability charts and D-subdivision boundaries (seed chapters 3 and 4).
 
-pub mod charfn;
 pub mod asymptote;
 pub mod boundary;
+pub mod charfn;
 pub mod chart;
 pub mod count;
 pub mod crossings;

@@ -38,7 +38,12 @@ pub fn e12(lambda: C64) -> (C64, C64, C64, C64) {
         // e1 = Σ (−λ)^k/(k+1)!, e2 = Σ (−λ)^k/(k+2)!
         let mut term = C64::new(1.0, 0.0); // (−λ)^k
         let mut fact = 1.0; // (k+1)!
-        let (mut e1, mut e2, mut d1, mut d2) = (C64::default(), C64::default(), C64::default(), C64::default());
+        let (mut e1, mut e2, mut d1, mut d2) = (
+            C64::default(),
+            C64::default(),
+            C64::default(),
+            C64::default(),
+        );
         let mut prev = C64::default(); // (−λ)^{k−1}
         for k in 0..18 {
             let kf = k as f64;
@@ -95,7 +100,12 @@ impl Basis {
             pow[k] = pow[k - 1] * lambda;
         }
         let (e1, e2, _, _) = e12(lambda);
-        Basis { pow, e: (-lambda).exp(), e1, e2 }
+        Basis {
+            pow,
+            e: (-lambda).exp(),
+            e1,
+            e2,
+        }
     }
 }
 
@@ -113,7 +123,10 @@ impl QuasiPoly {
 
     /// Degree of P (index of the highest non-zero coefficient).
     pub fn degree(&self) -> usize {
-        (0..=MAX_DEGREE).rev().find(|&k| self.p[k] != 0.0).unwrap_or(0)
+        (0..=MAX_DEGREE)
+            .rev()
+            .find(|&k| self.p[k] != 0.0)
+            .unwrap_or(0)
     }
 
     /// D(λ).
@@ -175,7 +188,11 @@ impl QuasiPoly {
 
     /// Linear combination `a·self + b·other` (D is affine in each coefficient).
     pub fn combine(&self, a: f64, other: &QuasiPoly, b: f64) -> QuasiPoly {
-        let mut out = QuasiPoly { r1: a * self.r1 + b * other.r1, r2: a * self.r2 + b * other.r2, ..Default::default() };
+        let mut out = QuasiPoly {
+            r1: a * self.r1 + b * other.r1,
+            r2: a * self.r2 + b * other.r2,
+            ..Default::default()
+        };
         for k in 0..=MAX_DEGREE {
             out.p[k] = a * self.p[k] + b * other.p[k];
             out.q[k] = a * self.q[k] + b * other.q[k];
@@ -250,7 +267,9 @@ impl QuasiPoly {
 
     /// True when every coefficient is finite.
     pub fn is_finite(&self) -> bool {
-        self.p.iter().chain(self.q.iter()).all(|c| c.is_finite()) && self.r1.is_finite() && self.r2.is_finite()
+        self.p.iter().chain(self.q.iter()).all(|c| c.is_finite())
+            && self.r1.is_finite()
+            && self.r2.is_finite()
     }
 }
 
@@ -281,17 +300,34 @@ mod tests {
 
     #[test]
     fn axis_evaluation_equals_the_complex_one() {
-        let d = QuasiPoly { p: [2.0, 1.5, 0.7, 0.3], q: [-0.4, 0.2, 0.1, 0.0], r1: 0.9, r2: -1.1 };
+        let d = QuasiPoly {
+            p: [2.0, 1.5, 0.7, 0.3],
+            q: [-0.4, 0.2, 0.1, 0.0],
+            r1: 0.9,
+            r2: -1.1,
+        };
         for w in [0.0, 1e-4, 0.05, 0.0999, 0.1001, 0.7, 3.0, 41.0] {
             let a = d.eval_axis(w);
-            let b = if w == 0.0 { C64::new(d.at_zero(), 0.0) } else { d.eval(C64::new(0.0, w)) };
-            assert!((a - b).norm() < 1e-13 * (1.0 + b.norm()), "ω = {w}: {a} vs {b}");
+            let b = if w == 0.0 {
+                C64::new(d.at_zero(), 0.0)
+            } else {
+                d.eval(C64::new(0.0, w))
+            };
+            assert!(
+                (a - b).norm() < 1e-13 * (1.0 + b.norm()),
+                "ω = {w}: {a} vs {b}"
+            );
         }
     }
 
     #[test]
     fn derivative_matches_difference_quotient() {
-        let d = QuasiPoly { p: [2.0, 1.5, 0.7, 0.3], q: [-0.4, 0.2, 0.0, 0.0], r1: 0.9, r2: -1.1 };
+        let d = QuasiPoly {
+            p: [2.0, 1.5, 0.7, 0.3],
+            q: [-0.4, 0.2, 0.0, 0.0],
+            r1: 0.9,
+            r2: -1.1,
+        };
         let l = C64::new(0.7, 3.1);
         let (_, dd) = d.eval_with_derivative(l);
         let h = 1e-6;
@@ -301,7 +337,12 @@ mod tests {
 
     #[test]
     fn dominance_radius_excludes_all_right_half_plane_zeros() {
-        let d = QuasiPoly { p: [2.0, 1.5, 0.7, 0.3], q: [-0.4, 5.0, 0.0, 0.0], r1: 3.0, r2: -1.1 };
+        let d = QuasiPoly {
+            p: [2.0, 1.5, 0.7, 0.3],
+            q: [-0.4, 5.0, 0.0, 0.0],
+            r1: 3.0,
+            r2: -1.1,
+        };
         let r = d.dominance_radius().expect("radius");
         for k in 0..400 {
             let t = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / 399.0;

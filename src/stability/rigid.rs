@@ -25,7 +25,8 @@ impl Rigid {
 
     /// Routh–Hurwitz critical caster length L_cr(V) = V(1 − 4ζ² − 2ζκV)/(2ζ+κV) (3.25): stable for L > L_cr.
     pub fn l_cr(&self) -> f64 {
-        self.v * (1.0 - 4.0 * self.zeta * self.zeta - 2.0 * self.zeta * self.kappa * self.v) / self.a()
+        self.v * (1.0 - 4.0 * self.zeta * self.zeta - 2.0 * self.zeta * self.kappa * self.v)
+            / self.a()
     }
 
     /// κ_cr = −2ζ/V (3.26): (3.25) holds for κ > κ_cr.
@@ -47,7 +48,17 @@ impl Rigid {
     /// The linear matrix of (3.23) at caster length L.
     pub fn matrix(&self, l: f64) -> Matrix3<f64> {
         let (v, z) = (self.v, self.zeta);
-        Matrix3::new(0.0, 1.0, 0.0, -2.0 * z * v / l, -self.a(), -1.0 / l, v, l, 0.0)
+        Matrix3::new(
+            0.0,
+            1.0,
+            0.0,
+            -2.0 * z * v / l,
+            -self.a(),
+            -1.0 / l,
+            v,
+            l,
+            0.0,
+        )
     }
 
     /// Eigenvectors s1 (of iω) and s3 (of λ3) at L = L_cr (3.30).
@@ -75,7 +86,8 @@ impl Rigid {
         let (v, z, k, c) = (self.v, self.zeta, self.kappa, self.chi);
         let (psi, beta, q) = (y[0], y[1], y[2]);
         let a = self.a();
-        let db = -(a * (1.0 - c) + v * (c / l - k / 2.0)) * psi * psi * beta - c * psi * beta * beta
+        let db = -(a * (1.0 - c) + v * (c / l - k / 2.0)) * psi * psi * beta
+            - c * psi * beta * beta
             - (0.5 - c) / l * psi * psi * q
             - 2.0 * z * v / l * (5.0 / 6.0 - c) * psi.powi(3);
         let dq = v / 3.0 * psi.powi(3) + l / 2.0 * psi * psi * beta;
@@ -120,7 +132,7 @@ impl Rigid {
         let re = self.re_dlambda_dl()?;
         let delta = self.delta()?;
         let r2 = -re * (l - self.l_cr()) / delta;
-        if !(r2 > 0.0) {
+        if r2.is_nan() || r2 <= 0.0 {
             return None;
         }
         let r = r2.sqrt();
@@ -144,7 +156,15 @@ pub fn v_max(zeta: f64, kappa: f64) -> f64 {
 /// The damping ratio where Δ changes sign at speed V (degenerate Hopf point; 0.117 at V = 8 for the
 /// trolley, Fig 3.5), by bisection of Δ(ζ) on (lo, hi). `None` without a sign change.
 pub fn zeta_cr(v: f64, kappa: f64, chi: f64, lo: f64, hi: f64) -> Option<f64> {
-    let f = |z: f64| Rigid { v, zeta: z, kappa, chi }.delta();
+    let f = |z: f64| {
+        Rigid {
+            v,
+            zeta: z,
+            kappa,
+            chi,
+        }
+        .delta()
+    };
     let (mut a, mut b) = (lo, hi);
     let (mut fa, fb) = (f(a)?, f(b)?);
     if fa.signum() == fb.signum() {

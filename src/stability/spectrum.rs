@@ -49,7 +49,10 @@ pub struct Region {
 impl Default for Region {
     /// The region: Re λ > −1, |Im λ| < 60.
     fn default() -> Self {
-        Region { re_min: -1.0, im_max: 60.0 }
+        Region {
+            re_min: -1.0,
+            im_max: 60.0,
+        }
     }
 }
 
@@ -111,7 +114,7 @@ fn chebyshev(n: usize) -> (Vec<f64>, DMatrix<f64>, Vec<f64>) {
     let mut w = vec![0.0; n + 1];
     let theta: Vec<f64> = (0..=n).map(|j| PI * j as f64 / n as f64).collect();
     let nf = n as f64;
-    if n % 2 == 0 {
+    if n.is_multiple_of(2) {
         w[0] = 1.0 / (nf * nf - 1.0);
         w[n] = w[0];
         for i in 1..n {
@@ -139,7 +142,12 @@ fn chebyshev(n: usize) -> (Vec<f64>, DMatrix<f64>, Vec<f64>) {
 /// Eigenvalues of the pseudospectral generator with `nodes` + 1 collocation points on [−1, 0].
 pub fn pseudospectral_eigenvalues(sys: &DdeSystem, nodes: usize) -> Vec<C64> {
     let n = sys.dim();
-    let delayed = sys.aa.iter().chain(sys.ab.iter()).chain(sys.a1.iter()).any(|&x| x != 0.0);
+    let delayed = sys
+        .aa
+        .iter()
+        .chain(sys.ab.iter())
+        .chain(sys.a1.iter())
+        .any(|&x| x != 0.0);
     if !delayed || nodes == 0 {
         return sys.a0.complex_eigenvalues().iter().copied().collect();
     }
@@ -211,14 +219,25 @@ pub fn roots_in_region(p: &ModelParams, region: Region) -> Result<Vec<Root>, Par
             continue;
         }
         let Some(z) = newton(&d, mu) else { continue };
-        let z = if z.im.abs() < 1e-9 * (1.0 + z.re.abs()) { C64::new(z.re, 0.0) } else { C64::new(z.re, z.im.abs()) };
+        let z = if z.im.abs() < 1e-9 * (1.0 + z.re.abs()) {
+            C64::new(z.re, 0.0)
+        } else {
+            C64::new(z.re, z.im.abs())
+        };
         if z.im >= region.im_max {
             continue;
         }
-        if out.iter().any(|r| (r.lambda() - z).norm() < 1e-7 * (1.0 + z.norm())) {
+        if out
+            .iter()
+            .any(|r| (r.lambda() - z).norm() < 1e-7 * (1.0 + z.norm()))
+        {
             continue;
         }
-        out.push(Root { re: z.re, im: z.im, residual: d.eval(z).norm() / scale });
+        out.push(Root {
+            re: z.re,
+            im: z.im,
+            residual: d.eval(z).norm() / scale,
+        });
     }
     out.sort_by(|a, b| b.re.total_cmp(&a.re).then(a.im.total_cmp(&b.im)));
     let in_region = out.iter().filter(|r| r.re > region.re_min).count();
@@ -231,6 +250,14 @@ pub fn spectrum(p: &ModelParams, region: Region) -> Result<Spectrum, SpectrumErr
     let roots = roots_in_region(p, region)?;
     let d = char_fn(p)?;
     let unstable = unstable_count(&d).map_err(SpectrumError::Count)?;
-    let unstable_from_roots = roots.iter().filter(|r| r.re > 0.0).map(Root::multiplicity_with_conjugate).sum();
-    Ok(Spectrum { roots, unstable, unstable_from_roots })
+    let unstable_from_roots = roots
+        .iter()
+        .filter(|r| r.re > 0.0)
+        .map(Root::multiplicity_with_conjugate)
+        .sum();
+    Ok(Spectrum {
+        roots,
+        unstable,
+        unstable_from_roots,
+    })
 }

@@ -25,8 +25,20 @@ pub struct Golden {
 }
 
 fn chart(kind: ModelKind, v: (f64, f64), l: (f64, f64)) -> Vec<Vec<Option<u16>>> {
-    let base = ModelParams { zeta: 0.02, ..ModelParams::new(kind) };
-    StabilityChart::new(&ChartSpec { base, v_range: v, l_range: l, n_v: 24, n_l: 24 }).expect("spec").compute_all().unstable
+    let base = ModelParams {
+        zeta: 0.02,
+        ..ModelParams::new(kind)
+    };
+    StabilityChart::new(&ChartSpec {
+        base,
+        v_range: v,
+        l_range: l,
+        n_v: 24,
+        n_l: 24,
+    })
+    .expect("spec")
+    .compute_all()
+    .unstable
 }
 
 /// Computes everything on this target.
@@ -42,14 +54,34 @@ pub fn compute() -> Golden {
         .iter()
         .map(|t| {
             let p = t.tyre.to_params(ModelKind::String).expect("preset");
-            spectrum(&p, Region::default()).expect("spectrum").roots.iter().take(4).map(|r| (r.re, r.im)).collect()
+            spectrum(&p, Region::default())
+                .expect("spectrum")
+                .roots
+                .iter()
+                .take(4)
+                .map(|r| (r.re, r.im))
+                .collect()
         })
         .collect();
-    let p = ModelParams { zeta: 0.01, l: 2.5, ..ModelParams::new(ModelKind::String) };
-    let crossings = row_crossings(&p.at(0.01, 2.5), 0.01, 0.6).expect("row").iter().map(|c| (c.v, c.omega)).collect();
+    let p = ModelParams {
+        zeta: 0.01,
+        l: 2.5,
+        ..ModelParams::new(ModelKind::String)
+    };
+    let crossings = row_crossings(&p.at(0.01, 2.5), 0.01, 0.6)
+        .expect("row")
+        .iter()
+        .map(|c| (c.v, c.omega))
+        .collect();
     let zeta_cr = rigid::zeta_cr(8.0, 0.203, 5.67, 0.01, 0.2).expect("ζ_cr");
     let psi_s = stationary::psi_s(&Presets::get().tyre("K").expect("K").tyre).expect("ψs");
-    Golden { charts, roots, crossings, zeta_cr, psi_s }
+    Golden {
+        charts,
+        roots,
+        crossings,
+        zeta_cr,
+        psi_s,
+    }
 }
 
 /// Counts identical; floating-point results equal to 1e-10 (relative).
@@ -65,7 +97,10 @@ pub fn assert_same(a: &Golden, b: &Golden) {
     }
     assert_eq!(a.crossings.len(), b.crossings.len());
     for (x, y) in a.crossings.iter().zip(&b.crossings) {
-        assert!(close(x.0, y.0) && close(x.1, y.1), "crossing {x:?} vs {y:?}");
+        assert!(
+            close(x.0, y.0) && close(x.1, y.1),
+            "crossing {x:?} vs {y:?}"
+        );
     }
     assert!(close(a.zeta_cr, b.zeta_cr) && close(a.psi_s, b.psi_s));
 }
@@ -74,12 +109,23 @@ pub fn assert_same(a: &Golden, b: &Golden) {
 pub fn seed_statements() {
     let z = rigid::zeta_cr(8.0, 0.203, 5.67, 0.01, 0.2).expect("ζ_cr");
     assert!((z - 0.117).abs() < 0.001, "ζ_cr = {z}");
-    let est = Rigid { v: 8.0, zeta: 0.1, kappa: 0.203, chi: 5.67 }.zeta_cr_est();
+    let est = Rigid {
+        v: 8.0,
+        zeta: 0.1,
+        kappa: 0.203,
+        chi: 5.67,
+    }
+    .zeta_cr_est();
     assert!((est - 0.132).abs() < 5e-4);
     let psi = stationary::psi_s(&Presets::get().tyre("K").expect("K").tyre).expect("ψs");
     assert!((psi - 0.718).abs() < 5e-4, "ψs = {psi}");
     let count = |n: &str| {
-        let p = Presets::get().tyre(n).expect("preset").tyre.to_params(ModelKind::String).expect("params");
+        let p = Presets::get()
+            .tyre(n)
+            .expect("preset")
+            .tyre
+            .to_params(ModelKind::String)
+            .expect("params");
         spectrum(&p, Region::default()).expect("spectrum").unstable
     };
     assert!(count("A") > 0);
