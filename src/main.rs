@@ -33,10 +33,22 @@ fn main() {
             log::error!("no <canvas id=the_canvas_id> on the page");
             return;
         };
+        // wgpu on WebGL2 by default: asking for a WebGPU adapter where the browser has none makes
+        // Chromium print "No available adapters." on the console. `?webgpu` in the URL opts in.
+        let mut options = eframe::WebOptions::default();
+        let want_webgpu = web_sys::window()
+            .and_then(|w| w.location().search().ok())
+            .is_some_and(|q| q.contains("webgpu"));
+        if !want_webgpu
+            && let eframe::egui_wgpu::WgpuSetup::CreateNew(setup) =
+                &mut options.wgpu_options.wgpu_setup
+        {
+            setup.instance_descriptor.backends = eframe::wgpu::Backends::GL;
+        }
         let result = eframe::WebRunner::new()
             .start(
                 canvas,
-                eframe::WebOptions::default(),
+                options,
                 Box::new(|cc| Ok(Box::new(shimmy::app::ExplorerApp::new(cc)))),
             )
             .await;

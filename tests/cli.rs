@@ -5,7 +5,9 @@ use serde_json::Value;
 fn run(args: &str) -> Result<Value, String> {
     let argv: Vec<String> = args.split_whitespace().map(String::from).collect();
     let clock = || 0.0;
-    shimmy::cli::run(&argv, &clock).map_err(|e| e.0).map(|s| serde_json::from_str(&s).unwrap_or(Value::String(s)))
+    shimmy::cli::run(&argv, &clock)
+        .map_err(|e| e.0)
+        .map(|s| serde_json::from_str(&s).unwrap_or(Value::String(s)))
 }
 
 #[test]
@@ -24,17 +26,42 @@ fn roots_of_point_a_are_listed_rightmost_first_with_the_exact_count() {
 fn rigid_roots_are_in_units_of_omega_n() {
     // on L = L_cr the rigid wheel has ±iω with ω = 1/√(1 − 4ζ² − 2ζκV) (3.29)
     let (v, z, k) = (4.0, 0.1, 0.203);
-    let r = shimmy::stability::rigid::Rigid { v, zeta: z, kappa: k, chi: 5.67 };
-    let out = run(&format!("roots --model rigid --V {v} --L {} --zeta {z}", r.l_cr() * 1.001)).unwrap();
-    let w = out["roots"].as_array().unwrap().iter().map(|x| x["im"].as_f64().unwrap()).fold(0.0, f64::max);
+    let r = shimmy::stability::rigid::Rigid {
+        v,
+        zeta: z,
+        kappa: k,
+        chi: 5.67,
+    };
+    let out = run(&format!(
+        "roots --model rigid --V {v} --L {} --zeta {z}",
+        r.l_cr() * 1.001
+    ))
+    .unwrap();
+    let w = out["roots"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x["im"].as_f64().unwrap())
+        .fold(0.0, f64::max);
     assert!((w - r.hopf_omega().unwrap()).abs() < 1e-2, "{w}");
 }
 
 #[test]
 fn crossings_count_changes_match_the_chart() {
-    let c = run("crossings --model string --L 2.5 --zeta 0.01 --Sigma 2 --V-min 0.01 --V-max 0.6").unwrap();
-    let xs: Vec<f64> = c["crossings"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
-    let counts: Vec<i64> = c["counts"].as_array().unwrap().iter().map(|x| x.as_i64().unwrap()).collect();
+    let c = run("crossings --model string --L 2.5 --zeta 0.01 --Sigma 2 --V-min 0.01 --V-max 0.6")
+        .unwrap();
+    let xs: Vec<f64> = c["crossings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let counts: Vec<i64> = c["counts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_i64().unwrap())
+        .collect();
     assert_eq!(counts.len(), xs.len() + 1);
     assert!(!xs.is_empty());
     // C (V = 0.45) and D (V = 0.55) lie on L = 2.5 on opposite sides of a crossing (Table 4.2)
@@ -43,7 +70,10 @@ fn crossings_count_changes_match_the_chart() {
 
 #[test]
 fn chart_has_the_requested_shape() {
-    let c = run("chart --model brush --zeta 0.02 --V-min 0 --V-max 0.6 --nV 7 --L-min -1 --L-max 4 --nL 5").unwrap();
+    let c = run(
+        "chart --model brush --zeta 0.02 --V-min 0 --V-max 0.6 --nV 7 --L-min -1 --L-max 4 --nL 5",
+    )
+    .unwrap();
     assert_eq!(c["V"].as_array().unwrap().len(), 7);
     let rows = c["unstable"].as_array().unwrap();
     assert_eq!(rows.len(), 5);
@@ -54,7 +84,8 @@ fn chart_has_the_requested_shape() {
 
 #[test]
 fn boundary_and_stationary_and_asymptote_commands() {
-    let b = run("boundary --model string --zeta 0.01 --V-min 0 --V-max 0.5 --L-min 0 --L-max 6").unwrap();
+    let b = run("boundary --model string --zeta 0.01 --V-min 0 --V-max 0.5 --L-min 0 --L-max 6")
+        .unwrap();
     assert!(!b["curves"].as_array().unwrap().is_empty());
     assert!(!b["double_hopf"].as_array().unwrap().is_empty());
     let s = run("stationary --preset K").unwrap();
@@ -68,7 +99,15 @@ fn dimensional_rig_chart_stabilises_with_caster_length() {
     // Table 5.4 rig, J_A+ = 0: at v = 0.25 m/s short casters shimmy, long ones do not
     let c = run("chart --dimensional --preset rig --JA-plus 0 --v-min 0 --v-max 4 --l-min 0 --l-max 0.2 --nV 8 --nL 4").unwrap();
     let rows = c["unstable"].as_array().unwrap();
-    let last_col = |i: usize| rows[i].as_array().unwrap().last().unwrap().as_u64().unwrap();
+    let last_col = |i: usize| {
+        rows[i]
+            .as_array()
+            .unwrap()
+            .last()
+            .unwrap()
+            .as_u64()
+            .unwrap()
+    };
     assert!(last_col(0) > 0 && last_col(3) == 0, "{rows:?}");
 }
 
@@ -80,8 +119,14 @@ fn bad_input_gives_one_line_errors() {
         ("roots --model wobbly --V 1 --L 1", "unknown --model"),
         ("roots --model string --V 0.3", "missing --L"),
         ("roots --model string --V 0.3 --L 1 --Sigma 0", "Sigma"),
-        ("chart --model string --V-min 0 --V-max 0.5 --nV 0 --L-min 0 --L-max 1", "nV"),
-        ("chart --model string --V-min 1 --V-max 0.5 --L-min 0 --L-max 1", "V-max"),
+        (
+            "chart --model string --V-min 0 --V-max 0.5 --nV 0 --L-min 0 --L-max 1",
+            "nV",
+        ),
+        (
+            "chart --model string --V-min 1 --V-max 0.5 --L-min 0 --L-max 1",
+            "V-max",
+        ),
         ("roots --model rigid --V 1 --L 0", "L = 0"),
         ("frobnicate", "unknown command"),
         ("roots --V", "needs a value"),

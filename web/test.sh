@@ -59,7 +59,7 @@ suite app-tests cargo test --lib --bins --tests --locked
 
 if [ "$need_browser" = 1 ]; then
   step "the core in headless Chromium (wasm-bindgen-test)"
-  suite wasm-tests wasm-pack test --headless --chrome --no-default-features -- --locked --test wasm_core
+  suite wasm-tests wasm-pack test --release --headless --chrome --no-default-features --locked --test wasm_core -- --nocapture
   grep -A8 'shimmy bench (wasm32' "$logs/wasm-tests.log" || true
 
   step "the page in headless Chromium (end to end)"

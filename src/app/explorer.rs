@@ -125,7 +125,8 @@ impl ExplorerApp {
     fn simulation_panel_ui(&mut self, ui: &mut egui::Ui) {
         egui::Panel::bottom("simulation")
             .resizable(true)
-            .default_size(230.0)
+            .default_size(240.0)
+            .min_size(170.0)
             .show(ui, |ui| {
                 ui.label(egui::RichText::new("Tyre and caster from above (wgpu)").strong());
                 if self.gpu {

@@ -121,8 +121,13 @@ fn window(a: &Args) -> Result<Window, CliError> {
 /// `shimmy chart --dimensional`: a (v, l) chart of a dimensional preset (Fig 3.4 for the trolley,
 /// the rig with J_A(l) of (5.1), or a Table 4.2 point with its J_A).
 fn dimensional_chart(a: &Args) -> Result<String, CliError> {
-    let name = a.get("preset").ok_or_else(|| CliError("--dimensional needs --preset (trolley, rig, A–K, M1–M4, S1–S4)".into()))?;
-    let (v, l) = ((a.req("v-min")?, a.req("v-max")?), (a.req("l-min")?, a.req("l-max")?));
+    let name = a.get("preset").ok_or_else(|| {
+        CliError("--dimensional needs --preset (trolley, rig, A–K, M1–M4, S1–S4)".into())
+    })?;
+    let (v, l) = (
+        (a.req("v-min")?, a.req("v-max")?),
+        (a.req("l-min")?, a.req("l-max")?),
+    );
     let (nv, nl) = (a.count("nV", 100)?, a.count("nL", 100)?);
     let ps = Presets::get();
     let chart = if name.eq_ignore_ascii_case("trolley") {
@@ -133,26 +138,77 @@ fn dimensional_chart(a: &Args) -> Result<String, CliError> {
         if let Some(kl) = a.num("kl")? {
             t.lateral_stiffness_n_per_m = kl;
         }
-        crate::stability::chart::dimensional_chart(|vv, ll| crate::model::TrolleyDimensional { speed_m_per_s: vv, caster_m: ll, ..t }.to_params(), v, l, nv, nl)?
+        crate::stability::chart::dimensional_chart(
+            |vv, ll| {
+                crate::model::TrolleyDimensional {
+                    speed_m_per_s: vv,
+                    caster_m: ll,
+                    ..t
+                }
+                .to_params()
+            },
+            v,
+            l,
+            nv,
+            nl,
+        )?
     } else {
-        let kind = if a.get("model").is_some() { a.model()? } else { ModelKind::Steer };
+        let kind = if a.get("model").is_some() {
+            a.model()?
+        } else {
+            ModelKind::Steer
+        };
         if kind == ModelKind::Rigid {
             return Err(CliError("tyre presets need a tyre model".into()));
         }
         let rig = ps.rig;
-        let is_rig = name.eq_ignore_ascii_case("rig") || ps.rig_points.iter().any(|p| p.name.eq_ignore_ascii_case(name));
+        let is_rig = name.eq_ignore_ascii_case("rig")
+            || ps
+                .rig_points
+                .iter()
+                .any(|p| p.name.eq_ignore_ascii_case(name));
         if is_rig {
             let ja_plus = match a.num("JA-plus")? {
                 Some(j) => j,
-                None => ps.rig_points.iter().find(|p| p.name.eq_ignore_ascii_case(name)).map_or(0.0, |p| p.tyre.inertia_kgm2 - rig.inertia_kgm2(p.tyre.caster_m, 0.0)),
+                None => ps
+                    .rig_points
+                    .iter()
+                    .find(|p| p.name.eq_ignore_ascii_case(name))
+                    .map_or(0.0, |p| {
+                        p.tyre.inertia_kgm2 - rig.inertia_kgm2(p.tyre.caster_m, 0.0)
+                    }),
             };
-            crate::stability::chart::dimensional_chart(|vv, ll| rig.tyre(vv, ll, ja_plus).to_params(kind), v, l, nv, nl)?
+            crate::stability::chart::dimensional_chart(
+                |vv, ll| rig.tyre(vv, ll, ja_plus).to_params(kind),
+                v,
+                l,
+                nv,
+                nl,
+            )?
         } else {
-            let t = ps.tyre(name).ok_or_else(|| CliError(format!("unknown --preset `{name}`")))?.tyre;
-            crate::stability::chart::dimensional_chart(|vv, ll| crate::model::TyreDimensional { speed_m_per_s: vv, caster_m: ll, ..t }.to_params(kind), v, l, nv, nl)?
+            let t = ps
+                .tyre(name)
+                .ok_or_else(|| CliError(format!("unknown --preset `{name}`")))?
+                .tyre;
+            crate::stability::chart::dimensional_chart(
+                |vv, ll| {
+                    crate::model::TyreDimensional {
+                        speed_m_per_s: vv,
+                        caster_m: ll,
+                        ..t
+                    }
+                    .to_params(kind)
+                },
+                v,
+                l,
+                nv,
+                nl,
+            )?
         }
     };
-    Ok(out(&json!({"preset": name, "v_m_per_s": chart.v_axis, "l_m": chart.l_axis, "unstable": chart.unstable})))
+    Ok(out(
+        &json!({"preset": name, "v_m_per_s": chart.v_axis, "l_m": chart.l_axis, "unstable": chart.unstable}),
+    ))
 }
 
 /// `shimmy chart`.

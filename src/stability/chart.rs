@@ -256,10 +256,26 @@ pub fn dimensional_chart(
     n_v: usize,
     n_l: usize,
 ) -> Result<StabilityChart, ParamError> {
-    let probe = ChartSpec { base: to_params(0.5 * (v_range.0 + v_range.1), 0.5 * (l_range.0 + l_range.1))?, v_range, l_range, n_v, n_l };
+    let probe = ChartSpec {
+        base: to_params(0.5 * (v_range.0 + v_range.1), 0.5 * (l_range.0 + l_range.1))?,
+        v_range,
+        l_range,
+        n_v,
+        n_l,
+    };
     let (v_axis, l_axis) = (probe.v_axis(), probe.l_axis());
-    if v_range.1 <= v_range.0 || l_range.1 <= l_range.0 || n_v == 0 || n_l == 0 || n_v > MAX_CELLS_PER_SIDE || n_l > MAX_CELLS_PER_SIDE {
-        return Err(ParamError { name: "grid", value: n_v as f64, reason: "need increasing ranges and 1..4000 cells per side".into() });
+    if v_range.1 <= v_range.0
+        || l_range.1 <= l_range.0
+        || n_v == 0
+        || n_l == 0
+        || n_v > MAX_CELLS_PER_SIDE
+        || n_l > MAX_CELLS_PER_SIDE
+    {
+        return Err(ParamError {
+            name: "grid",
+            value: n_v as f64,
+            reason: "need increasing ranges and 1..4000 cells per side".into(),
+        });
     }
     let unstable = l_axis
         .iter()
@@ -271,5 +287,11 @@ pub fn dimensional_chart(
         })
         .collect();
     let rows_done = l_axis.len();
-    Ok(StabilityChart { v_axis, l_axis, unstable, spec_base: None, rows_done })
+    Ok(StabilityChart {
+        v_axis,
+        l_axis,
+        unstable,
+        spec_base: None,
+        rows_done,
+    })
 }

@@ -254,7 +254,7 @@ impl QuasiPoly {
         if lo < 1.0 {
             return Some(hi);
         }
-        for _ in 0..12 {
+        for _ in 0..4 {
             let mid = 0.5 * (lo + hi);
             if ok(mid) {
                 hi = mid;
