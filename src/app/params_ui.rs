@@ -59,6 +59,16 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
     changed |= param_slider(ui, &mut p.v, w.v.0.max(1e-4)..=w.v.1, "V", v_tip, false);
     changed |= param_slider(ui, &mut p.l, w.l.0..=w.l.1, "L", l_tip, false);
     changed |= param_slider(ui, &mut p.zeta, 0.0..=0.3, "ζ", z_tip, false);
+    if matches!(p.kind, ModelKind::String | ModelKind::Steer) {
+        changed |= param_slider(
+            ui,
+            &mut p.sigma,
+            0.05..=20.0,
+            "Σ",
+            "Relaxation length Σ = σ/a (4.63)",
+            true,
+        );
+    }
     match p.kind {
         ModelKind::Rigid => {
             changed |= param_slider(
@@ -78,26 +88,8 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
                 false,
             );
         }
-        ModelKind::Brush => {}
-        ModelKind::String => {
-            changed |= param_slider(
-                ui,
-                &mut p.sigma,
-                0.05..=20.0,
-                "Σ",
-                "Relaxation length Σ = σ/a (4.63)",
-                true,
-            );
-        }
+        ModelKind::Brush | ModelKind::String => {}
         ModelKind::Steer => {
-            changed |= param_slider(
-                ui,
-                &mut p.sigma,
-                0.05..=20.0,
-                "Σ",
-                "Relaxation length Σ = σ/a (4.63)",
-                true,
-            );
             changed |= param_slider(
                 ui,
                 &mut p.k,

@@ -160,6 +160,14 @@ impl ModelParams {
         }
     }
 
+    /// (K, B) as the model reads them: the steer model's, zero for every other model.
+    pub fn steering(&self) -> (f64, f64) {
+        match self.kind {
+            ModelKind::Steer => (self.k, self.b),
+            _ => (0.0, 0.0),
+        }
+    }
+
     /// S = L² + 1/3 + Σ(L² + 1 + Σ) (notation of EQUATIONS.md; S_b = L² + 1/3 for the brush).
     pub fn s(&self) -> f64 {
         let sg = self.effective_sigma();

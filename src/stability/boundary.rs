@@ -131,6 +131,36 @@ impl Problem<'_> {
         (d, d_v, d_l, d_lam * C64::new(0.0, 1.0), scale.max(1e-300))
     }
 
+    /// Where the scaled segment a → b first meets an edge of the window: (t ∈ [0, 1], index of
+    /// the fixed coordinate (0 = V, 1 = L), its scaled value there).
+    fn first_edge(
+        &self,
+        a: (f64, f64),
+        b: (f64, f64),
+        scale: (f64, f64),
+    ) -> Option<(f64, usize, f64)> {
+        let (v0, v1) = self.spec.v_range;
+        let (l0, l1) = self.spec.l_range;
+        let edges = [
+            (0usize, v0.max(1e-9 * v1) / scale.0),
+            (0, v1 / scale.0),
+            (1, l0 / scale.1),
+            (1, l1 / scale.1),
+        ];
+        let (pa, pb) = ([a.0, a.1], [b.0, b.1]);
+        let mut best: Option<(f64, usize, f64)> = None;
+        for (k, e) in edges {
+            let d = pb[k] - pa[k];
+            if d != 0.0 {
+                let t = (e - pa[k]) / d;
+                if (0.0..=1.0).contains(&t) && best.is_none_or(|x| t < x.0) {
+                    best = Some((t, k, e));
+                }
+            }
+        }
+        best
+    }
+
     fn inside(&self, v: f64, l: f64) -> bool {
         let (v0, v1) = self.spec.v_range;
         let (l0, l1) = self.spec.l_range;
@@ -397,25 +427,7 @@ fn edge_point(
     scale: &Vector3<f64>,
     jac: impl Fn(&Vector3<f64>) -> (Vector2<f64>, nalgebra::Matrix2x3<f64>),
 ) -> Option<BoundaryPoint> {
-    let (v0, v1) = pb.spec.v_range;
-    let (l0, l1) = pb.spec.l_range;
-    let edges = [
-        (0usize, v0.max(1e-9 * v1) / scale[0]),
-        (0, v1 / scale[0]),
-        (1, l0 / scale[1]),
-        (1, l1 / scale[1]),
-    ];
-    let mut best: Option<(f64, usize, f64)> = None;
-    for (k, e) in edges {
-        let d = b[k] - a[k];
-        if d != 0.0 {
-            let t = (e - a[k]) / d;
-            if (0.0..=1.0).contains(&t) && best.is_none_or(|x| t < x.0) {
-                best = Some((t, k, e));
-            }
-        }
-    }
-    let (t, k, e) = best?;
+    let (t, k, e) = pb.first_edge((a[0], a[1]), (b[0], b[1]), (scale[0], scale[1]))?;
     let mut x = a + (b - a) * t;
     for _ in 0..20 {
         let (f, j) = jac(&x);
@@ -448,29 +460,11 @@ fn sn_edge_point(
     scale: &Vector2<f64>,
 ) -> Option<BoundaryPoint> {
     let a = pts.last()?;
-    let (v0, v1) = pb.spec.v_range;
-    let (l0, l1) = pb.spec.l_range;
     let (ua, ub) = (
         Vector2::new(a.v / scale[0], a.l / scale[1]),
         Vector2::new(out.v / scale[0], out.l / scale[1]),
     );
-    let edges = [
-        (0usize, v0.max(1e-9 * v1) / scale[0]),
-        (0, v1 / scale[0]),
-        (1, l0 / scale[1]),
-        (1, l1 / scale[1]),
-    ];
-    let mut best: Option<(f64, usize, f64)> = None;
-    for (k, e) in edges {
-        let d = ub[k] - ua[k];
-        if d != 0.0 {
-            let t = (e - ua[k]) / d;
-            if (0.0..=1.0).contains(&t) && best.is_none_or(|x| t < x.0) {
-                best = Some((t, k, e));
-            }
-        }
-    }
-    let (t, k, e) = best?;
+    let (t, k, e) = pb.first_edge((ua[0], ua[1]), (ub[0], ub[1]), (scale[0], scale[1]))?;
     let mut x = ua + (ub - ua) * t;
     x[k] = e;
     let free = 1 - k;

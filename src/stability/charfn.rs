@@ -42,11 +42,7 @@ pub fn char_fn_unchecked(p: &ModelParams) -> QuasiPoly {
         ModelKind::String | ModelKind::Steer => {
             let sg = p.sigma;
             let s = p.s();
-            let (kk, bb) = if p.kind == ModelKind::Steer {
-                (p.k, p.b)
-            } else {
-                (0.0, 0.0)
-            };
+            let (kk, bb) = p.steering();
             let sk = s + kk;
             let sbd = s + bb;
             let m = l - 1.0 - sg;

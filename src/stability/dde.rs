@@ -79,11 +79,7 @@ impl DdeSystem {
             ModelKind::String | ModelKind::Steer => {
                 let sg = p.sigma;
                 let s = p.s();
-                let (kk, bb) = if p.kind == ModelKind::Steer {
-                    (p.k, p.b)
-                } else {
-                    (0.0, 0.0)
-                };
+                let (kk, bb) = p.steering();
                 let c2 = 1.0 / (v * v * (s + kk));
                 let c3 = 2.0 * z / (v * (s + bb));
                 let m = l - 1.0 - sg;
