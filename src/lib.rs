@@ -6,6 +6,7 @@
 
 pub mod cli;
 pub mod model;
+pub mod sim;
 pub mod stability;
 
 #[cfg(feature = "app")]

@@ -135,3 +135,17 @@ fn bad_input_gives_one_line_errors() {
         assert!(e.contains(needle) && !e.contains('\n'), "{args}: {e}");
     }
 }
+
+#[test]
+fn simulate_rigid_point_b_reports_the_stable_cycle() {
+    let v = run(
+        "simulate --model rigid --preset B3.8 --psi0 1.0 --psi-dot0 0 --t-end 20 --sample-hz 100",
+    )
+    .unwrap();
+    assert_eq!(v["status"], "ok");
+    let f = v["summary"]["frequency_hz"].as_f64().unwrap();
+    assert!((f - 3.40).abs() < 0.02, "{f}");
+    assert!((v["t"].as_array().unwrap().len() as i64 - 2000).abs() <= 2);
+    let e = run("simulate --model string --preset A --t-end 1").unwrap_err();
+    assert!(e.contains("not available yet"));
+}
