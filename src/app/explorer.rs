@@ -3,9 +3,10 @@
 use super::chart_job::ChartJob;
 use super::chart_view::{ChartView, frequency_panel_ui};
 use super::params_ui::params_ui;
+use super::point_view::{PointAnalysis, root_view_ui};
+use super::presets_ui::presets_ui;
 use super::state::ExplorerState;
 use crate::render::{TyreRenderer, TyreScene, tyre_view_ui};
-use crate::stability::{Region, spectrum};
 use web_time::Duration;
 
 const STATE_KEY: &str = "shimmy_explorer_state";
@@ -23,7 +24,7 @@ pub struct ExplorerApp {
     /// Message for parameters that the model rejects.
     pub notice: Option<String>,
     /// Unstable roots at the operating point (recomputed only when it changes).
-    point_summary: String,
+    point: PointAnalysis,
     gpu: bool,
 }
 
@@ -51,7 +52,7 @@ impl ExplorerApp {
             chart,
             chart_view: ChartView::default(),
             notice: None,
-            point_summary: String::new(),
+            point: PointAnalysis::default(),
             gpu,
         };
         app.on_params_changed();
@@ -66,39 +67,11 @@ impl ExplorerApp {
         match self.state.params.validate() {
             Err(e) => {
                 self.notice = Some(format!("Parameters rejected: {e}"));
-                self.point_summary.clear();
+                self.point = PointAnalysis::default();
             }
             Ok(()) => {
                 self.notice = None;
-                self.point_summary = match spectrum(
-                    &self.state.params,
-                    Region {
-                        re_min: -1.0,
-                        im_max: 30.0,
-                    },
-                ) {
-                    Ok(s) => {
-                        let top: Vec<String> = s
-                            .roots
-                            .iter()
-                            .take(3)
-                            .map(|r| {
-                                format!(
-                                    "{:.4} {} {:.4}i",
-                                    r.re,
-                                    if r.im >= 0.0 { '+' } else { '-' },
-                                    r.im.abs()
-                                )
-                            })
-                            .collect();
-                        format!(
-                            "{} unstable root(s). Rightmost: {}",
-                            s.unstable,
-                            top.join(",  ")
-                        )
-                    }
-                    Err(e) => format!("{e}"),
-                };
+                self.point = PointAnalysis::of(&self.state.params);
             }
         }
     }
@@ -114,7 +87,12 @@ impl ExplorerApp {
                     }
                     ui.separator();
                     ui.label(egui::RichText::new("Operating point").strong());
-                    ui.label(&self.point_summary);
+                    ui.label(self.point.summary());
+                    root_view_ui(ui, &self.point, 170.0);
+                    ui.separator();
+                    if presets_ui(ui, &mut self.state) {
+                        self.on_params_changed();
+                    }
                     if let Some(n) = &self.notice {
                         ui.colored_label(egui::Color32::from_rgb(220, 60, 40), n);
                     }

@@ -7,6 +7,8 @@ pub mod chart_job;
 pub mod chart_view;
 pub mod explorer;
 pub mod params_ui;
+pub mod point_view;
+pub mod presets_ui;
 pub mod state;
 #[cfg(target_arch = "wasm32")]
 pub mod web_hooks;

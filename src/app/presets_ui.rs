@@ -1,0 +1,100 @@
+//! One-click parameter sets of the seed.
+
+use super::state::{ChartWindow, ExplorerState};
+use crate::model::presets::Presets;
+use crate::model::{ModelKind, ModelParams};
+
+/// Preset buttons; returns true when one was applied.
+pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
+    let mut changed = false;
+    ui.label(egui::RichText::new("Presets").strong());
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Table 4.2:");
+        for t in &Presets::get().table_4_2 {
+            if ui
+                .button(&t.name)
+                .on_hover_text(format!(
+                    "v = {} m/s, l = {} m, b = {} N s/m², J_A = {} kg m², σ = {} m",
+                    t.tyre.speed_m_per_s,
+                    t.tyre.caster_m,
+                    t.tyre.damping_ns_per_m2,
+                    t.tyre.inertia_kgm2,
+                    t.tyre.relaxation_m
+                ))
+                .clicked()
+                && let Ok(p) = t.tyre.to_params(ModelKind::String)
+            {
+                apply(
+                    state,
+                    p,
+                    ChartWindow {
+                        v: (0.0, 0.5),
+                        l: if p.l < 0.0 { (-0.3, 0.3) } else { (0.0, 6.0) },
+                    },
+                );
+                if p.v > 0.5 {
+                    state.window.v = (0.0, 3.0);
+                }
+                changed = true;
+            }
+        }
+    });
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Fig 4.10 (Σ = 2):");
+        for z in [0.01, 0.02, 0.03, 0.04] {
+            if ui.button(format!("ζ = {z}")).clicked() {
+                let p = ModelParams {
+                    zeta: z,
+                    ..ModelParams::new(ModelKind::String)
+                };
+                apply(state, p, ChartWindow::default_for(ModelKind::String));
+                changed = true;
+            }
+        }
+    });
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Fig 4.8 (ζ = 0):");
+        for s in [1.0, 2.0, 3.0, 4.0] {
+            if ui.button(format!("Σ = {s}")).clicked() {
+                let p = ModelParams {
+                    zeta: 0.0,
+                    sigma: s,
+                    ..ModelParams::new(ModelKind::String)
+                };
+                apply(state, p, ChartWindow::default_for(ModelKind::String));
+                changed = true;
+            }
+        }
+    });
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .button("Trolley (Table 3.1), ζ = 0.1")
+            .on_hover_text("κ = 0.203, χ = 5.67: Fig 3.2(a)")
+            .clicked()
+        {
+            let (kappa, chi) = Presets::get().trolley_kappa_chi;
+            let p = ModelParams {
+                zeta: 0.1,
+                kappa,
+                chi,
+                ..ModelParams::new(ModelKind::Rigid)
+            };
+            apply(state, p, ChartWindow::default_for(ModelKind::Rigid));
+            changed = true;
+        }
+        if ui.button("Brush, ζ = 0 (Fig 4.4)").clicked() {
+            let p = ModelParams {
+                zeta: 0.0,
+                ..ModelParams::new(ModelKind::Brush)
+            };
+            apply(state, p, ChartWindow::default_for(ModelKind::Brush));
+            changed = true;
+        }
+    });
+    changed
+}
+
+fn apply(state: &mut ExplorerState, p: ModelParams, window: ChartWindow) {
+    state.params = p;
+    state.window = window;
+}
