@@ -19,9 +19,16 @@ fn a_chart_job_refines_to_the_finest_level_with_exact_counts() {
     let chart = job.shown.as_ref().expect("a chart");
     assert_eq!(chart.v_axis.len(), LEVELS[LEVELS.len() - 1]);
     assert_eq!(job.generation, LEVELS.len() as u64);
-    assert!(job.boundaries.as_ref().is_some_and(|b| !b.curves.is_empty()));
+    assert!(
+        job.boundaries
+            .as_ref()
+            .is_some_and(|b| !b.curves.is_empty())
+    );
     let (i, j) = (chart.l_axis.len() / 3, chart.v_axis.len() / 2);
-    assert_eq!(chart.unstable[i][j], count_at(&state.params, chart.v_axis[j], chart.l_axis[i]));
+    assert_eq!(
+        chart.unstable[i][j],
+        count_at(&state.params, chart.v_axis[j], chart.l_axis[i])
+    );
 }
 
 #[test]
@@ -31,7 +38,11 @@ fn changing_zeta_restarts_the_chart_but_moving_the_point_does_not() {
     app.state.params.v = 0.21;
     app.state.params.l = 4.0;
     app.on_params_changed();
-    assert_eq!(*app.chart.key(), key, "the operating point is not a chart input");
+    assert_eq!(
+        *app.chart.key(),
+        key,
+        "the operating point is not a chart input"
+    );
     app.state.params.zeta = 0.03;
     app.on_params_changed();
     assert_ne!(*app.chart.key(), key);
