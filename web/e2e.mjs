@@ -89,6 +89,23 @@ try {
   check('clicking the chart moves the operating point', d3.params !== d2.params, `${d2.params} → ${d3.params}`);
   await shot(page, '03-point-moved.png');
   await page.close();
+
+  // a shared link restores its state
+  {
+    const { page: p2 } = await openPage('#model=rigid&V=4&L=3&zeta=0.1&kappa=0.203&chi=5.67');
+    const d = await data(p2);
+    check('a link with state restores it', /^rigid:V=4\.000000:L=3\.000000:zeta=0\.100000/.test(d.params || '') && !d.notice, `${d.params} | notice: ${d.notice}`);
+    await shot(p2, '04-link-rigid.png');
+    await p2.close();
+  }
+  // a link with garbage opens the page anyway and says what it ignored
+  {
+    const { page: p3 } = await openPage('#model=rigid&V=abc&zeta=NaN&foo=%3Cscript%3E&Vmin=9&Vmax=1');
+    const d = await data(p3);
+    check('a link with garbage shows a notice and keeps working', /^rigid:/.test(d.params || '') && /not a number/.test(d.notice || '') && /foo/.test(d.notice || ''), `${d.params} | notice: ${d.notice}`);
+    await shot(p3, '05-link-garbage.png');
+    await p3.close();
+  }
 } catch (e) {
   check('browser session', false, String(e && e.stack || e));
 }

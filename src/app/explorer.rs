@@ -3,9 +3,11 @@
 use super::chart_job::ChartJob;
 use super::chart_view::{ChartView, frequency_panel_ui};
 use super::params_ui::params_ui;
+use super::platform;
 use super::point_view::{PointAnalysis, root_view_ui};
 use super::presets_ui::presets_ui;
 use super::state::ExplorerState;
+use super::url_state::from_fragment;
 use crate::render::{TyreRenderer, TyreScene, tyre_view_ui};
 use web_time::Duration;
 
@@ -23,6 +25,8 @@ pub struct ExplorerApp {
     chart_view: ChartView,
     /// Message for parameters that the model rejects.
     pub notice: Option<String>,
+    /// What was wrong with the link the page was opened with.
+    pub link_notice: Option<String>,
     /// Unstable roots at the operating point (recomputed only when it changes).
     point: PointAnalysis,
     gpu: bool,
@@ -31,17 +35,26 @@ pub struct ExplorerApp {
 impl ExplorerApp {
     /// Restores the state from storage (or defaults) and installs the GPU resources.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
-        let state: ExplorerState = cc
+        let stored: ExplorerState = cc
             .storage
             .and_then(|s| eframe::get_value(s, STATE_KEY))
             .unwrap_or_default();
+        // a link's fragment wins over the stored state; what it gets wrong is shown, not applied
+        let (state, link_notices) = match platform::initial_fragment() {
+            Some(f) => from_fragment(&f, &stored),
+            None => (stored, Vec::new()),
+        };
         let gpu = if let Some(rs) = cc.wgpu_render_state.as_ref() {
             TyreRenderer::install(rs);
             true
         } else {
             false
         };
-        Self::with_state(state, gpu)
+        let mut app = Self::with_state(state, gpu);
+        if !link_notices.is_empty() {
+            app.link_notice = Some(format!("Link: {}", link_notices.join("; ")));
+        }
+        app
     }
 
     /// An app over a given state (also used by tests without a window).
@@ -52,6 +65,7 @@ impl ExplorerApp {
             chart,
             chart_view: ChartView::default(),
             notice: None,
+            link_notice: None,
             point: PointAnalysis::default(),
             gpu,
         };
@@ -92,6 +106,9 @@ impl ExplorerApp {
                     ui.separator();
                     if presets_ui(ui, &mut self.state) {
                         self.on_params_changed();
+                    }
+                    if let Some(n) = &self.link_notice {
+                        ui.colored_label(egui::Color32::from_rgb(200, 120, 20), n);
                     }
                     if let Some(n) = &self.notice {
                         ui.colored_label(egui::Color32::from_rgb(220, 60, 40), n);
@@ -156,8 +173,7 @@ impl eframe::App for ExplorerApp {
         self.side_panel_ui(ui);
         self.simulation_panel_ui(ui);
         self.chart_panel_ui(ui);
-        #[cfg(target_arch = "wasm32")]
-        super::web_hooks::publish(self);
+        platform::publish(self);
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

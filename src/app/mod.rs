@@ -7,11 +7,18 @@ pub mod chart_job;
 pub mod chart_view;
 pub mod explorer;
 pub mod params_ui;
+/// What the app tells its host: the page (`web_hooks.rs`: URL fragment, `data-*` attributes) or nothing.
+#[cfg(target_arch = "wasm32")]
+#[path = "web_hooks.rs"]
+pub mod platform;
+/// What the app tells its host: the page (`web_hooks.rs`: URL fragment, `data-*` attributes) or nothing.
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "native_hooks.rs"]
+pub mod platform;
 pub mod point_view;
 pub mod presets_ui;
 pub mod state;
-#[cfg(target_arch = "wasm32")]
-pub mod web_hooks;
+pub mod url_state;
 
 pub use chart_job::ChartJob;
 pub use explorer::ExplorerApp;

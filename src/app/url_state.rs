@@ -1,0 +1,145 @@
+//! The explorer state in the URL fragment, so that a link reproduces what the sender saw:
+//! `#model=string&V=0.3&L=2&zeta=0.01&Sigma=2&K=0&B=0&kappa=0.203&chi=5.67&Vmin=0&Vmax=0.5&Lmin=0&Lmax=6`.
+//! Parsing never fails: unknown keys, unreadable numbers and parameters the model rejects are
+//! dropped (keeping the defaults) and reported in the returned notices.
+
+use super::state::{ChartWindow, ExplorerState};
+use crate::model::{ModelKind, ModelParams};
+
+/// Largest |value| accepted for a chart window bound.
+const WINDOW_LIMIT: f64 = 1e4;
+
+/// The fragment (without `#`) for a state.
+pub fn to_fragment(s: &ExplorerState) -> String {
+    let p = &s.params;
+    let w = &s.window;
+    format!(
+        "model={}&V={}&L={}&zeta={}&Sigma={}&K={}&B={}&kappa={}&chi={}&Vmin={}&Vmax={}&Lmin={}&Lmax={}",
+        p.kind.name(),
+        p.v,
+        p.l,
+        p.zeta,
+        p.sigma,
+        p.k,
+        p.b,
+        p.kappa,
+        p.chi,
+        w.v.0,
+        w.v.1,
+        w.l.0,
+        w.l.1
+    )
+}
+
+/// The state a fragment describes, starting from `base`, and what was wrong with it.
+pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Vec<String>) {
+    let fragment = fragment.trim_start_matches('#');
+    let mut notices = Vec::new();
+    let pairs: Vec<(&str, &str)> = fragment
+        .split('&')
+        .filter(|s| !s.is_empty())
+        .map(|kv| kv.split_once('=').unwrap_or((kv, "")))
+        .collect();
+    let mut state = base.clone();
+    if let Some((_, m)) = pairs.iter().find(|(k, _)| *k == "model") {
+        match ModelKind::parse(m) {
+            Some(kind) => {
+                state = ExplorerState {
+                    show_counts: base.show_counts,
+                    ..ExplorerState::for_model(kind)
+                }
+            }
+            None => notices.push(format!("unknown model `{}` in the link", truncate(m))),
+        }
+    }
+    let defaults = state.clone();
+    let mut p: ModelParams = state.params;
+    let mut w: ChartWindow = state.window;
+    for (k, v) in pairs {
+        if k == "model" {
+            continue;
+        }
+        let slot: Option<&mut f64> = match k {
+            "V" => Some(&mut p.v),
+            "L" => Some(&mut p.l),
+            "zeta" => Some(&mut p.zeta),
+            "Sigma" => Some(&mut p.sigma),
+            "K" => Some(&mut p.k),
+            "B" => Some(&mut p.b),
+            "kappa" => Some(&mut p.kappa),
+            "chi" => Some(&mut p.chi),
+            "Vmin" => Some(&mut w.v.0),
+            "Vmax" => Some(&mut w.v.1),
+            "Lmin" => Some(&mut w.l.0),
+            "Lmax" => Some(&mut w.l.1),
+            _ => None,
+        };
+        match (slot, v.parse::<f64>()) {
+            (None, _) => notices.push(format!("ignored unknown key `{}`", truncate(k))),
+            (Some(_), Err(_)) => notices.push(format!(
+                "{k} = `{}` is not a number: kept the default",
+                truncate(v)
+            )),
+            (Some(_), Ok(x)) if !x.is_finite() => {
+                notices.push(format!("{k} = {x} is not finite: kept the default"))
+            }
+            (Some(slot), Ok(x)) => *slot = x,
+        }
+    }
+    let window_ok = [w.v.0, w.v.1, w.l.0, w.l.1]
+        .iter()
+        .all(|x| x.abs() <= WINDOW_LIMIT)
+        && w.v.1 > w.v.0
+        && w.v.0 >= 0.0
+        && w.l.1 > w.l.0;
+    if !window_ok {
+        notices.push("the chart window in the link is not usable: kept the model's window".into());
+        w = defaults.window;
+    }
+    if let Err(e) = p.validate() {
+        notices.push(format!(
+            "parameters in the link rejected ({e}): kept the defaults"
+        ));
+        p = defaults.params;
+    }
+    state.params = p;
+    state.window = w;
+    (state, notices)
+}
+
+fn truncate(s: &str) -> String {
+    s.chars().take(24).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_state_survives_the_round_trip_exactly() {
+        let mut s = ExplorerState::for_model(ModelKind::Steer);
+        s.params.v = 0.123456789012345;
+        s.params.k = 3.5;
+        s.params.b = 260.0;
+        s.window.l = (-1.0, 7.5);
+        let (back, notices) = from_fragment(&to_fragment(&s), &ExplorerState::default());
+        assert!(notices.is_empty(), "{notices:?}");
+        assert_eq!(back, s);
+    }
+
+    #[test]
+    fn garbage_is_reported_and_never_applied() {
+        let base = ExplorerState::default();
+        let (s, n) = from_fragment("#model=rigid&V=abc&zeta=NaN&L=0&foo=1&Vmin=5&Vmax=1", &base);
+        assert_eq!(s.params.kind, ModelKind::Rigid);
+        assert!(s.params.validate().is_ok());
+        assert_eq!(s.window, ChartWindow::default_for(ModelKind::Rigid));
+        assert!(n.len() >= 4, "{n:?}");
+        assert!(
+            n.iter().any(|x| x.contains("foo")) && n.iter().any(|x| x.contains("not a number"))
+        );
+        let (s2, n2) = from_fragment("model=hovercraft&V=1e308&L=-1e308", &base);
+        assert_eq!(s2.params.kind, base.params.kind);
+        assert!(!n2.is_empty() && s2.params.validate().is_ok());
+    }
+}
