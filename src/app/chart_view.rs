@@ -221,15 +221,21 @@ fn rigid_overlay(
             .color(Color32::from_rgb(200, 30, 30))
             .width(2.0),
     );
+    // only inside the window: a line outside would stretch the plot's bounds
+    let inside = |v: f64| v.is_finite() && v > v_range.0 && v < v_range.1;
     if p.kappa > 0.0 {
-        plot.vline(
-            VLine::new("V_ext (3.27)", rigid::v_ext(p.zeta, p.kappa))
-                .color(Color32::from_rgb(90, 90, 90))
-                .style(egui_plot::LineStyle::dashed_loose()),
-        );
-        if p.zeta > 0.0 {
+        let ve = rigid::v_ext(p.zeta, p.kappa);
+        if inside(ve) {
             plot.vline(
-                VLine::new("V_max (3.27)", rigid::v_max(p.zeta, p.kappa))
+                VLine::new("V_ext (3.27)", ve)
+                    .color(Color32::from_rgb(90, 90, 90))
+                    .style(egui_plot::LineStyle::dashed_loose()),
+            );
+        }
+        let vm = rigid::v_max(p.zeta, p.kappa);
+        if p.zeta > 0.0 && inside(vm) {
+            plot.vline(
+                VLine::new("V_max (3.27)", vm)
                     .color(Color32::from_rgb(40, 40, 40))
                     .style(egui_plot::LineStyle::dotted_dense()),
             );
