@@ -167,6 +167,19 @@ impl ExplorerApp {
 
 impl eframe::App for ExplorerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
+        let want = if self.state.dark {
+            egui::Theme::Dark
+        } else {
+            egui::Theme::Light
+        };
+        if ctx.theme() != want {
+            ctx.set_theme(want);
+        }
+        let zoom = if self.state.projector { 1.6 } else { 1.0 };
+        if (ctx.zoom_factor() - zoom).abs() > 1e-3 {
+            ctx.set_zoom_factor(zoom);
+        }
         if self.chart.advance(CHART_BUDGET) {
             ui.ctx().request_repaint();
         }

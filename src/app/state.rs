@@ -41,6 +41,12 @@ pub struct ExplorerState {
     pub window: ChartWindow,
     /// Label regions with their unstable-root count.
     pub show_counts: bool,
+    /// Dark theme.
+    #[serde(default)]
+    pub dark: bool,
+    /// Large fonts for a classroom projector.
+    #[serde(default)]
+    pub projector: bool,
 }
 
 impl Default for ExplorerState {
@@ -56,6 +62,8 @@ impl ExplorerState {
             params: ModelParams::new(kind),
             window: ChartWindow::default_for(kind),
             show_counts: true,
+            dark: false,
+            projector: false,
         }
     }
 
@@ -65,6 +73,8 @@ impl ExplorerState {
             let zeta = self.params.zeta;
             *self = ExplorerState {
                 show_counts: self.show_counts,
+                dark: self.dark,
+                projector: self.projector,
                 ..ExplorerState::for_model(kind)
             };
             self.params.zeta = zeta;
