@@ -108,9 +108,24 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
             );
         }
     }
+    if p.kind.is_tyre() {
+        // Table 4.1's tyre: a = 39.5 mm, ω_n = 4π rad/s (4.38): v = 2aω_n V, l = aL, σ = aΣ
+        let (a, wn) = (0.0395, 4.0 * std::f64::consts::PI);
+        ui.label(format!(
+            "Table 4.1 tyre (a = 39.5 mm, ω_n = 4π): v = {:.3} m/s, l = {:.1} mm, σ = {:.1} mm",
+            2.0 * a * wn * p.v,
+            1e3 * a * p.l,
+            1e3 * a * p.effective_sigma()
+        ))
+        .on_hover_text("V = v/(2aω_n), L = l/a, Σ = σ/a (4.38), (4.63)");
+    }
     ui.checkbox(
         &mut state.show_counts,
         "Label domains with their unstable-root count",
     );
+    ui.horizontal(|ui| {
+        ui.checkbox(&mut state.dark, "Dark theme");
+        ui.checkbox(&mut state.projector, "Projector (large text)");
+    });
     changed
 }
