@@ -27,6 +27,8 @@ pub struct ExplorerApp {
     pub notice: Option<String>,
     /// What was wrong with the link the page was opened with.
     pub link_notice: Option<String>,
+    /// Result of the last export.
+    export_notice: Option<String>,
     /// Unstable roots at the operating point (recomputed only when it changes).
     point: PointAnalysis,
     gpu: bool,
@@ -66,6 +68,7 @@ impl ExplorerApp {
             chart_view: ChartView::default(),
             notice: None,
             link_notice: None,
+            export_notice: None,
             point: PointAnalysis::default(),
             gpu,
         };
@@ -145,6 +148,19 @@ impl ExplorerApp {
                     "Stability chart — {}",
                     self.state.params.kind.label()
                 ));
+                if let Some(chart) = &self.chart.shown
+                    && ui
+                        .button("Export chart CSV")
+                        .on_hover_text("V, L and the unstable-root count of every cell")
+                        .clicked()
+                {
+                    let name = format!("shimmy-chart-{}.csv", self.state.params.kind.name());
+                    self.export_notice =
+                        Some(platform::save_text(&name, &chart.to_csv()).unwrap_or_else(|e| e));
+                }
+                if let Some(n) = &self.export_notice {
+                    ui.label(n);
+                }
                 if let Some((n, f)) = self.chart.progress() {
                     ui.add(
                         egui::ProgressBar::new(f)

@@ -4,6 +4,30 @@
 use super::explorer::ExplorerApp;
 use super::url_state::to_fragment;
 
+/// Offers `text` as a download called `name` (a Blob URL clicked through a temporary `<a>`).
+pub fn save_text(name: &str, text: &str) -> Result<String, String> {
+    use wasm_bindgen::JsCast as _;
+    let err = |e: wasm_bindgen::JsValue| format!("download failed: {e:?}");
+    let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
+    let opts = web_sys::BlobPropertyBag::new();
+    opts.set_type("text/csv");
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &opts).map_err(err)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(err)?;
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let a = document
+        .create_element("a")
+        .map_err(err)?
+        .dyn_into::<web_sys::HtmlAnchorElement>()
+        .map_err(|_| "no <a>".to_string())?;
+    a.set_href(&url);
+    a.set_download(name);
+    a.click();
+    let _ = web_sys::Url::revoke_object_url(&url);
+    Ok(format!("downloaded {name}"))
+}
+
 /// The URL fragment at start-up, if any.
 pub fn initial_fragment() -> Option<String> {
     let hash = web_sys::window()?.location().hash().ok()?;

@@ -229,14 +229,7 @@ pub fn chart(a: &Args) -> Result<String, CliError> {
     };
     let c = StabilityChart::new(&spec)?.compute_all();
     if a.has("csv") {
-        let mut s = String::from("V,L,unstable\n");
-        for (i, &li) in c.l_axis.iter().enumerate() {
-            for (j, &vj) in c.v_axis.iter().enumerate() {
-                let n = c.unstable[i][j].map_or(String::from(""), |n| n.to_string());
-                s.push_str(&format!("{vj},{li},{n}\n"));
-            }
-        }
-        return Ok(s);
+        return Ok(c.to_csv());
     }
     Ok(out(
         &json!({"model": p.kind.name(), "params": params_json(&p), "V": c.v_axis, "L": c.l_axis, "unstable": c.unstable}),

@@ -152,6 +152,18 @@ impl StabilityChart {
     pub fn rows_done(&self) -> usize {
         self.rows_done
     }
+
+    /// `V,L,unstable` lines, one per cell (an empty count: on a boundary or not computed).
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from("V,L,unstable\n");
+        for (i, &l) in self.l_axis.iter().enumerate() {
+            for (j, &v) in self.v_axis.iter().enumerate() {
+                let n = self.unstable[i][j].map_or(String::new(), |n| n.to_string());
+                s.push_str(&format!("{v},{l},{n}\n"));
+            }
+        }
+        s
+    }
 }
 
 /// Exact count at one point, nudging V by a relative 1e-9 if the point lies on a boundary.
