@@ -66,6 +66,17 @@ try {
   const d1 = await data(page);
   check('the app publishes its state', /^string:/.test(d1.params || '') && /sum=/.test(d1.chart || ''), `${d1.params} | ${d1.chart}`);
 
+  // the chart's CSV export downloads one line per cell
+  try {
+    const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 10000 }), page.mouse.click(675, 19)]);
+    const text = fs.readFileSync(await dl.path(), 'utf8').trim().split('\n');
+    const sumCsv = text.slice(1).reduce((s, line) => s + (Number(line.split(',')[2]) || 0), 0);
+    const sumApp = Number((/sum=(\d+)/.exec(d1.chart) || [])[1]);
+    check('the chart exports as CSV', text[0] === 'V,L,unstable' && text.length === 1 + 300 * 300 && sumCsv === sumApp, `${dl.suggestedFilename()}: ${text.length} lines, count sum ${sumCsv} (app ${sumApp})`);
+  } catch (e) {
+    check('the chart exports as CSV', false, String(e));
+  }
+
   // drag the ζ slider (third slider of the parameter panel) to the right
   await page.mouse.move(20, 138);
   await page.mouse.down();
