@@ -39,33 +39,33 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
             }
         }
     });
-    ui.horizontal_wrapped(|ui| {
-        ui.label("Fig 4.10 (Σ = 2):");
-        for z in [0.01, 0.02, 0.03, 0.04] {
-            if ui.button(format!("ζ = {z}")).clicked() {
-                let p = ModelParams {
-                    zeta: z,
-                    ..ModelParams::new(ModelKind::String)
-                };
-                apply(state, p, ChartWindow::default_for(ModelKind::String));
-                changed = true;
+    // figure series of the stretched string: one row of buttons per figure
+    let string = |zeta: f64, sigma: f64| ModelParams {
+        zeta,
+        sigma,
+        ..ModelParams::new(ModelKind::String)
+    };
+    let series: [(&str, [(String, ModelParams); 4]); 2] = [
+        (
+            "Fig 4.10 (Σ = 2):",
+            [0.01, 0.02, 0.03, 0.04].map(|z| (format!("ζ = {z}"), string(z, 2.0))),
+        ),
+        (
+            "Fig 4.8 (ζ = 0):",
+            [1.0, 2.0, 3.0, 4.0].map(|s| (format!("Σ = {s}"), string(0.0, s))),
+        ),
+    ];
+    for (label, buttons) in series {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(label);
+            for (text, p) in buttons {
+                if ui.button(text).clicked() {
+                    apply(state, p, ChartWindow::default_for(ModelKind::String));
+                    changed = true;
+                }
             }
-        }
-    });
-    ui.horizontal_wrapped(|ui| {
-        ui.label("Fig 4.8 (ζ = 0):");
-        for s in [1.0, 2.0, 3.0, 4.0] {
-            if ui.button(format!("Σ = {s}")).clicked() {
-                let p = ModelParams {
-                    zeta: 0.0,
-                    sigma: s,
-                    ..ModelParams::new(ModelKind::String)
-                };
-                apply(state, p, ChartWindow::default_for(ModelKind::String));
-                changed = true;
-            }
-        }
-    });
+        });
+    }
     ui.horizontal_wrapped(|ui| {
         if ui
             .button("Trolley (Table 3.1), ζ = 0.1")
