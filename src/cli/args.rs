@@ -24,7 +24,7 @@ impl From<crate::model::ParamError> for CliError {
 }
 
 /// Flags that take no value.
-const SWITCHES: [&str; 4] = ["json", "csv", "quick", "dimensional"];
+const SWITCHES: [&str; 6] = ["json", "csv", "quick", "dimensional", "sliding", "coupled"];
 
 /// Parsed flags.
 #[derive(Clone, Debug, Default)]

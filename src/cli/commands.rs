@@ -52,7 +52,7 @@ fn params_json(p: &crate::model::ModelParams) -> Value {
     v
 }
 
-fn out(v: &Value) -> String {
+pub(super) fn out(v: &Value) -> String {
     serde_json::to_string(v).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
 }
 
@@ -343,89 +343,6 @@ pub fn stationary(a: &Args) -> Result<String, CliError> {
     let psi = stationary::psi_s(&t);
     Ok(out(
         &json!({"preset": name, "psi_s": psi, "psi_s_closed_form": stationary::psi_s_closed_form(&t)}),
-    ))
-}
-
-/// `shimmy simulate` (so far the rigid wheel (3.19); the tyre models are issue 4's remaining work).
-pub fn simulate(a: &Args) -> Result<String, CliError> {
-    use crate::sim::Status;
-    use crate::sim::rigid::RigidSim;
-    use crate::sim::signal::amplitude_and_frequency;
-    let kind = a.model()?;
-    if kind != ModelKind::Rigid {
-        return Err(CliError(format!(
-            "simulate --model {} is not available yet: only the rigid wheel (--model rigid) is simulated so far",
-            kind.name()
-        )));
-    }
-    let ps = Presets::get();
-    // Table 3.1 with the inferred k_l = 100 N/m; `--preset B3.8` is point B of Fig 3.8
-    // (v = 3 m/s, l = 0.1 m, b_l = 0.5 N s/m) with the χ-consistent J_wy.
-    let mut t = crate::model::TrolleyDimensional {
-        wheel_jy_kgm2: ps.trolley_jwy_chi_consistent_kgm2,
-        ..ps.trolley
-    };
-    match a.get("preset") {
-        None => {}
-        Some(p) if p.eq_ignore_ascii_case("B3.8") => {
-            t.speed_m_per_s = 3.0;
-            t.caster_m = 0.1;
-            t.lateral_damping_ns_per_m = 0.5;
-        }
-        Some(p) => {
-            return Err(CliError(format!(
-                "unknown rigid-wheel --preset `{p}` (B3.8)"
-            )));
-        }
-    }
-    if let Some(x) = a.num("v")? {
-        t.speed_m_per_s = x;
-    }
-    if let Some(x) = a.num("l")? {
-        t.caster_m = x;
-    }
-    if let Some(x) = a.num("bl")? {
-        t.lateral_damping_ns_per_m = x;
-    }
-    if let Some(x) = a.num("kl")? {
-        t.lateral_stiffness_n_per_m = x;
-    }
-    let y0 = [
-        a.num("psi0")?.unwrap_or(0.0),
-        a.num("psi-dot0")?.unwrap_or(-2.0),
-        a.num("q0")?.unwrap_or(0.0),
-    ];
-    let t_end = a.req("t-end")?;
-    if !(t_end > 0.0 && t_end <= 3600.0) {
-        return Err(CliError("--t-end must be in (0, 3600] s".into()));
-    }
-    let sample_hz = a.num("sample-hz")?.unwrap_or(200.0);
-    if !(sample_hz > 0.0 && sample_hz <= 1e5) {
-        return Err(CliError("--sample-hz must be in (0, 1e5]".into()));
-    }
-    let mut sim =
-        RigidSim::new(t, y0, a.num("dt")?.unwrap_or(1e-4)).map_err(|e| CliError(e.to_string()))?;
-    let (mut ts, mut psi, mut all_t, mut all_psi) =
-        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    let mut next_sample = 0.0;
-    let status = sim.run_until(t_end, |tt, y| {
-        all_t.push(tt);
-        all_psi.push(y[0]);
-        if tt + 1e-12 >= next_sample {
-            ts.push(tt);
-            psi.push(y[0]);
-            next_sample += 1.0 / sample_hz;
-        }
-    });
-    let settled = amplitude_and_frequency(&all_t, &all_psi, 0.7 * t_end);
-    let (status_s, reason) = match &status {
-        Status::Running => ("ok", Value::Null),
-        Status::Diverged { reason, t } => ("diverged", json!(format!("{reason} (t = {t:.4} s)"))),
-    };
-    Ok(out(
-        &json!({"model": "rigid", "status": status_s, "reason": reason,
-        "summary": {"psi_final": sim.state[0], "amplitude": settled.map(|x| x.0), "frequency_hz": settled.map(|x| x.1), "q_final_m": sim.state[2]},
-        "t": ts, "psi": psi}),
     ))
 }
 

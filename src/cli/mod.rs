@@ -4,6 +4,7 @@
 pub mod args;
 pub mod bench;
 pub mod commands;
+pub mod simulate;
 
 pub use args::{Args, CliError};
 
@@ -23,7 +24,7 @@ pub fn run(argv: &[String], now_ms: &dyn Fn() -> f64) -> Result<String, CliError
         "asymptote" => commands::asymptote(&args),
         "stationary" => commands::stationary(&args),
         "presets" => commands::presets(&args),
-        "simulate" => commands::simulate(&args),
+        "simulate" => simulate::simulate(&args),
         "bench" => Ok(bench::format(
             &bench::run(now_ms, args.has("quick")),
             "1 thread",

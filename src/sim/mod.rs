@@ -1,7 +1,11 @@
-//! Nonlinear simulations (seed sec. 3.1, 4.1–4.3, 4.7–4.9). So far: the rigid wheel (3.19).
+//! Nonlinear simulations (seed sec. 3.1, 4.1–4.3, 4.7–4.9): the rigid wheel (3.19) and the caster
+//! with an elastic tyre (4.20), pure rolling or partially sliding.
 
 pub mod rigid;
 pub mod signal;
+pub mod spectrum;
+pub mod trace;
+pub mod tyre;
 
 use std::fmt;
 
@@ -10,6 +14,11 @@ use std::fmt;
 pub enum Status {
     /// Still going.
     Running,
+    /// At rest on a stationary state (straight rolling or the ψs of (4.88)); stepping on is allowed.
+    Settled {
+        /// When it was first seen at rest [s].
+        t: f64,
+    },
     /// Stopped: the motion left the model's domain or blew up.
     Diverged {
         /// Why, with the numbers.

@@ -1,0 +1,247 @@
+//! `shimmy simulate`: the nonlinear engines from the command line — the rigid wheel (3.19) and the
+//! caster with an elastic tyre (4.20), pure rolling or partially sliding (sec. 4.9).
+
+use super::args::{Args, CliError};
+use super::commands::out;
+use crate::model::presets::Presets;
+use crate::model::{ModelKind, TyreDimensional};
+use crate::sim::Status;
+use crate::sim::trace::record;
+use crate::sim::tyre::{
+    ContactModel, Friction, Reversal, SlidingMethod, TailTransport, TyreSim, TyreSimConfig,
+};
+use serde_json::{Value, json};
+
+/// `shimmy simulate`.
+pub fn simulate(a: &Args) -> Result<String, CliError> {
+    match a.model()? {
+        ModelKind::Rigid => simulate_rigid(a),
+        kind => simulate_tyre(a, kind),
+    }
+}
+
+/// (status, reason) as printed.
+fn status_json(status: &Status) -> (&'static str, Value) {
+    match status {
+        Status::Running | Status::Settled { .. } => ("ok", Value::Null),
+        Status::Diverged { reason, t } => ("diverged", json!(format!("{reason} (t = {t:.4} s)"))),
+    }
+}
+
+fn t_end_and_rate(a: &Args) -> Result<(f64, f64), CliError> {
+    let t_end = a.req("t-end")?;
+    if !(t_end > 0.0 && t_end <= 3600.0) {
+        return Err(CliError("--t-end must be in (0, 3600] s".into()));
+    }
+    let sample_hz = a.num("sample-hz")?.unwrap_or(200.0);
+    if !(sample_hz > 0.0 && sample_hz <= 1e5) {
+        return Err(CliError("--sample-hz must be in (0, 1e5]".into()));
+    }
+    Ok((t_end, sample_hz))
+}
+
+/// The tyre configuration a command line describes: `--preset` (Table 4.2 A–K, Table 5.5 M1–M4,
+/// S1–S4; default A), then the dimensional flags, the options and the initial kick.
+pub fn tyre_config(a: &Args, kind: ModelKind) -> Result<TyreSimConfig, CliError> {
+    let ps = Presets::get();
+    let name = a.get("preset").unwrap_or("A");
+    let preset = ps
+        .tyre(name)
+        .ok_or_else(|| CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4)")))?;
+    let rig = preset.source == "Table 5.5";
+    let mut t: TyreDimensional = preset.tyre;
+    for (flag, slot) in [
+        ("v", &mut t.speed_m_per_s as &mut f64),
+        ("l", &mut t.caster_m),
+        ("a", &mut t.half_contact_m),
+        ("k", &mut t.stiffness_n_per_m2),
+        ("b", &mut t.damping_ns_per_m2),
+        ("sigma", &mut t.relaxation_m),
+        ("JA", &mut t.inertia_kgm2),
+        ("kt", &mut t.torsional_stiffness_nm_per_rad),
+        ("bt", &mut t.torsional_damping_nms_per_rad),
+    ] {
+        if let Some(x) = a.num(flag)? {
+            *slot = x;
+        }
+    }
+    let mut cfg = TyreSimConfig::new(t);
+    cfg.contact = if kind == ModelKind::Brush {
+        ContactModel::Brush
+    } else {
+        ContactModel::String
+    };
+    // Chapter 5's runs start with ψ̇(0) = −0.1 rad/s, chapter 4's with −2 rad/s.
+    cfg.psi_dot0_rad_per_s = a.num("psi-dot0")?.unwrap_or(if rig { -0.1 } else { -2.0 });
+    cfg.psi0_rad = a.num("psi0")?.unwrap_or(0.0);
+    cfg.mesh = a.count("mesh", 100)?;
+    cfg.dt_s = a.num("dt")?.unwrap_or(cfg.dt_s);
+    cfg.tails = match a.get("tails").unwrap_or("edge") {
+        "rim" => TailTransport::Rim,
+        "local" => TailTransport::TailLocal,
+        "edge" => TailTransport::Edge,
+        "straight" => TailTransport::Straight,
+        o => {
+            return Err(CliError(format!(
+                "unknown --tails `{o}` (rim, local, edge, straight)"
+            )));
+        }
+    };
+    cfg.reversal = match a.get("reversal").unwrap_or("inflow") {
+        "inflow" => Reversal::InflowEdge,
+        "rim" => Reversal::RimSpeed,
+        o => return Err(CliError(format!("unknown --reversal `{o}` (inflow, rim)"))),
+    };
+    if a.has("sliding") {
+        let base = if rig {
+            Friction::rig()
+        } else {
+            Friction::fig_4_17()
+        };
+        cfg.friction = Some(Friction {
+            normal_load_n: a.num("Fz")?.unwrap_or(base.normal_load_n),
+            mu_static: a.num("mu-s")?.unwrap_or(base.mu_static),
+            mu_dynamic: a.num("mu-d")?.unwrap_or(base.mu_dynamic),
+            method: if a.has("coupled") {
+                SlidingMethod::Coupled
+            } else {
+                SlidingMethod::Split
+            },
+        });
+    }
+    cfg.validate().map_err(|e| CliError(e.to_string()))?;
+    Ok(cfg)
+}
+
+/// `shimmy simulate --model brush|string|steer`.
+fn simulate_tyre(a: &Args, kind: ModelKind) -> Result<String, CliError> {
+    let cfg = tyre_config(a, kind)?;
+    let (t_end, sample_hz) = t_end_and_rate(a)?;
+    let mut sim = TyreSim::new(cfg).map_err(|e| CliError(e.to_string()))?;
+    let every = ((1.0 / sample_hz) / cfg.dt_s).round().max(1.0) as u64;
+    let (status, trace) = record(&mut sim, t_end, every);
+    let (status_s, reason) = status_json(&status);
+    let summary = trace.summary();
+    if a.has("csv") {
+        let mut s = String::from(
+            "t_s,psi_rad,psi_dot_rad_per_s,psi_ddot_rad_per_s2,a_t_m_per_s2,max_q_m,sliding_power_w,sliding_fraction\n",
+        );
+        let at = trace.tangential_acceleration_m_per_s2();
+        for (i, at_i) in at.iter().enumerate() {
+            s.push_str(&format!(
+                "{},{},{},{},{at_i},{},{},{}\n",
+                trace.t_s[i],
+                trace.psi_rad[i],
+                trace.psi_dot_rad_per_s[i],
+                trace.psi_ddot_rad_per_s2[i],
+                trace.max_deformation_m[i],
+                trace.sliding_power_w[i],
+                trace.sliding_fraction[i]
+            ));
+        }
+        return Ok(s);
+    }
+    let line = sim.line();
+    let x_snap: Vec<f64> = (0..=120)
+        .map(|j| -3.0 * line.a + 4.5 * line.a * j as f64 / 120.0)
+        .collect();
+    let q_snap: Vec<f64> = x_snap.iter().map(|&x| sim.deformation_at_m(x)).collect();
+    Ok(out(&json!({
+        "model": kind.name(),
+        "status": status_s,
+        "reason": reason,
+        "settled": matches!(status, Status::Settled { .. }),
+        "summary": summary.map(|s| json!({
+            "psi_final": s.psi_final_rad,
+            "amplitude": s.amplitude_rad,
+            "frequency_hz": s.frequency_hz,
+            "max_deformation_m": s.max_deformation_m,
+            "max_tangential_acceleration_m_per_s2": s.max_tangential_acceleration_m_per_s2,
+            "mean_sliding_power_w": s.mean_sliding_power_w,
+        })),
+        "t_end": sim.t(),
+        "energy_residual_j": sim.caster_energy_residual_j(),
+        "sliding_heat_j": sim.sliding_heat_j(),
+        "steps": sim.step_counts().0,
+        "substeps": sim.step_counts().1,
+        "snapshot": {"x_m": x_snap, "q_m": q_snap},
+        "t": trace.t_s,
+        "psi": trace.psi_rad,
+    })))
+}
+
+/// `shimmy simulate --model rigid`: the rigid wheel (3.19).
+fn simulate_rigid(a: &Args) -> Result<String, CliError> {
+    use crate::sim::Status;
+    use crate::sim::rigid::RigidSim;
+    use crate::sim::signal::amplitude_and_frequency;
+    let ps = Presets::get();
+    // Table 3.1 with the inferred k_l = 100 N/m; `--preset B3.8` is point B of Fig 3.8
+    // (v = 3 m/s, l = 0.1 m, b_l = 0.5 N s/m) with the χ-consistent J_wy.
+    let mut t = crate::model::TrolleyDimensional {
+        wheel_jy_kgm2: ps.trolley_jwy_chi_consistent_kgm2,
+        ..ps.trolley
+    };
+    match a.get("preset") {
+        None => {}
+        Some(p) if p.eq_ignore_ascii_case("B3.8") => {
+            t.speed_m_per_s = 3.0;
+            t.caster_m = 0.1;
+            t.lateral_damping_ns_per_m = 0.5;
+        }
+        Some(p) => {
+            return Err(CliError(format!(
+                "unknown rigid-wheel --preset `{p}` (B3.8)"
+            )));
+        }
+    }
+    if let Some(x) = a.num("v")? {
+        t.speed_m_per_s = x;
+    }
+    if let Some(x) = a.num("l")? {
+        t.caster_m = x;
+    }
+    if let Some(x) = a.num("bl")? {
+        t.lateral_damping_ns_per_m = x;
+    }
+    if let Some(x) = a.num("kl")? {
+        t.lateral_stiffness_n_per_m = x;
+    }
+    let y0 = [
+        a.num("psi0")?.unwrap_or(0.0),
+        a.num("psi-dot0")?.unwrap_or(-2.0),
+        a.num("q0")?.unwrap_or(0.0),
+    ];
+    let t_end = a.req("t-end")?;
+    if !(t_end > 0.0 && t_end <= 3600.0) {
+        return Err(CliError("--t-end must be in (0, 3600] s".into()));
+    }
+    let sample_hz = a.num("sample-hz")?.unwrap_or(200.0);
+    if !(sample_hz > 0.0 && sample_hz <= 1e5) {
+        return Err(CliError("--sample-hz must be in (0, 1e5]".into()));
+    }
+    let mut sim =
+        RigidSim::new(t, y0, a.num("dt")?.unwrap_or(1e-4)).map_err(|e| CliError(e.to_string()))?;
+    let (mut ts, mut psi, mut all_t, mut all_psi) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut next_sample = 0.0;
+    let status = sim.run_until(t_end, |tt, y| {
+        all_t.push(tt);
+        all_psi.push(y[0]);
+        if tt + 1e-12 >= next_sample {
+            ts.push(tt);
+            psi.push(y[0]);
+            next_sample += 1.0 / sample_hz;
+        }
+    });
+    let settled = amplitude_and_frequency(&all_t, &all_psi, 0.7 * t_end);
+    let (status_s, reason) = match &status {
+        Status::Running | Status::Settled { .. } => ("ok", Value::Null),
+        Status::Diverged { reason, t } => ("diverged", json!(format!("{reason} (t = {t:.4} s)"))),
+    };
+    Ok(out(
+        &json!({"model": "rigid", "status": status_s, "reason": reason,
+        "summary": {"psi_final": sim.state[0], "amplitude": settled.map(|x| x.0), "frequency_hz": settled.map(|x| x.1), "q_final_m": sim.state[2]},
+        "t": ts, "psi": psi}),
+    ))
+}

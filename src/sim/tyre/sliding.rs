@@ -1,0 +1,220 @@
+//! Partial sliding of the contact line (sec. 4.9): parabolic pressure (4.90), the required lateral
+//! force (4.92), the sliding velocity (4.93), the damped string (4.94) with the sliding force (4.95).
+//!
+//! After each rolling sub-step (every node advanced by (4.5)) the stick/slip state is updated:
+//! a node whose required force exceeds the static limit, |p_req| > p_cr, starts sliding with
+//! p_slide = sign(p_req) p_d. The sliding zones are then solved as tridiagonal systems of
+//! `b(q − q*)/h = p_slide − k(q − σ²q″) − b(v sin ψ + (l − x) ψ̇)` — that is b v_Py = p_slide − p_req
+//! from (4.92)–(4.94) — implicitly in the stiff diffusion kσ²/b (coupled), or with b/h → 0, the
+//! instant relaxation of the seed's fast/slow split. Neighbouring sticking nodes hold their values
+//! (continuity); a zone reaching R or L uses q′(−a) = q(−a)/σ or q′(a) = −q(a)/σ.
+#![allow(clippy::needless_range_loop)] // mesh stencils read best with the node index
+
+use super::config::{Friction, SlidingMethod};
+use super::contact::ContactLine;
+
+/// Stick/slip state of the nodes.
+#[derive(Clone, Debug)]
+pub struct SlipState {
+    friction: Friction,
+    /// Static limit p_cr(x_i) [N/m] (4.90).
+    pub p_cr: Vec<f64>,
+    /// Sliding force magnitude p_d(x_i) [N/m] (4.90).
+    pub p_d: Vec<f64>,
+    /// Direction of the sliding force (+1, −1), 0 while sticking.
+    pub dir: Vec<f64>,
+    /// Sliding velocity v_Py (4.93) of the last sub-step [m/s] (the jump rate for the split).
+    pub v_py: Vec<f64>,
+    /// Heat: ∫ p_d |v_Py| dx of the last sub-step [W].
+    pub heat_w: f64,
+    // Scratch for the tridiagonal solves.
+    diag: Vec<f64>,
+    rhs: Vec<f64>,
+    q_star: Vec<f64>,
+}
+
+impl SlipState {
+    /// All nodes sticking.
+    pub fn new(line: &ContactLine, friction: Friction) -> Self {
+        let n = line.n + 1;
+        let base = 3.0 * friction.normal_load_n / (4.0 * line.a);
+        let shape: Vec<f64> = line
+            .x
+            .iter()
+            .map(|x| (1.0 - (x / line.a).powi(2)).max(0.0))
+            .collect();
+        SlipState {
+            friction,
+            p_cr: shape
+                .iter()
+                .map(|s| friction.mu_static * base * s)
+                .collect(),
+            p_d: shape
+                .iter()
+                .map(|s| friction.mu_dynamic * base * s)
+                .collect(),
+            dir: vec![0.0; n],
+            v_py: vec![0.0; n],
+            heat_w: 0.0,
+            diag: vec![0.0; n],
+            rhs: vec![0.0; n],
+            q_star: vec![0.0; n],
+        }
+    }
+
+    /// Whether node i slid in the last sub-step.
+    pub fn sliding(&self, i: usize) -> bool {
+        self.dir[i] != 0.0
+    }
+
+    /// Required force (4.92) at node i if it sticks, p_req = k(q − σ²q″) + b(v sin ψ + (l − x)ψ̇) [N/m].
+    pub fn required_force(line: &ContactLine, q: &[f64], s: f64, psi_dot: f64, i: usize) -> f64 {
+        line.k * (q[i] - line.sigma * line.sigma * line.curvature(q, i))
+            + line.b * line.rolling_rate(s, psi_dot, i)
+    }
+
+    /// b∫(l − x) v_Py dx: the damping moment of the sliding points beyond rolling [N m]
+    /// (coupled method only; the split's jumps carry no moment).
+    pub fn slip_moment_nm(&self, line: &ContactLine) -> f64 {
+        if self.friction.method == SlidingMethod::Split {
+            return 0.0;
+        }
+        (0..=line.n)
+            .map(|i| line.w[i] * (line.l - line.x[i]) * self.v_py[i])
+            .sum::<f64>()
+            * line.b
+    }
+
+    /// Updates stick/slip after a rolling sub-step of length h that left `q` (= q*).
+    pub fn update(&mut self, line: &ContactLine, q: &mut [f64], psi: f64, psi_dot: f64, h: f64) {
+        let s = libm::sin(psi);
+        let n = line.n;
+        self.q_star.copy_from_slice(q);
+        let coupled = self.friction.method == SlidingMethod::Coupled;
+        if !coupled {
+            self.dir.iter_mut().for_each(|d| *d = 0.0);
+        }
+        // Onset: sticking nodes beyond the static limit.
+        let onset = self.onset(line, q, s, psi_dot);
+        let mut changed = onset || self.dir.iter().any(|d| *d != 0.0);
+        for _ in 0..(n + 2) {
+            if !changed {
+                break;
+            }
+            self.solve(line, q, s, psi_dot, h, coupled);
+            changed = false;
+            if coupled {
+                // A sliding node whose solved velocity would reverse sticks again.
+                for i in 0..=n {
+                    if self.dir[i] != 0.0 && (q[i] - self.q_star[i]) * self.dir[i] > 0.0 {
+                        self.dir[i] = 0.0;
+                        q[i] = self.q_star[i];
+                        changed = true;
+                    }
+                }
+            }
+            changed |= self.onset(line, q, s, psi_dot);
+        }
+        self.heat_w = 0.0;
+        for i in 0..=n {
+            self.v_py[i] = if self.dir[i] != 0.0 {
+                (q[i] - self.q_star[i]) / h
+            } else {
+                0.0
+            };
+            self.heat_w += line.w[i] * self.p_d[i] * self.v_py[i].abs();
+        }
+    }
+
+    /// Marks sticking nodes with |p_req| > p_cr as sliding; true if any.
+    fn onset(&mut self, line: &ContactLine, q: &[f64], s: f64, psi_dot: f64) -> bool {
+        let mut any = false;
+        for i in 0..=line.n {
+            if self.dir[i] == 0.0 {
+                let p = Self::required_force(line, q, s, psi_dot, i);
+                if p.abs() > self.p_cr[i] {
+                    self.dir[i] = if p >= 0.0 { 1.0 } else { -1.0 };
+                    any = true;
+                }
+            }
+        }
+        any
+    }
+
+    /// Solves every run of sliding nodes (Thomas algorithm), sticking neighbours held.
+    fn solve(
+        &mut self,
+        line: &ContactLine,
+        q: &mut [f64],
+        s: f64,
+        psi_dot: f64,
+        h: f64,
+        coupled: bool,
+    ) {
+        let n = line.n;
+        let sg2 = line.sigma * line.sigma;
+        let off = line.k * sg2 / (line.dx * line.dx);
+        let inertia = if coupled { line.b / h } else { 0.0 };
+        let mut i = 0;
+        while i <= n {
+            if self.dir[i] == 0.0 {
+                i += 1;
+                continue;
+            }
+            let start = i;
+            while i <= n && self.dir[i] != 0.0 {
+                i += 1;
+            }
+            let end = i - 1;
+            // Rows start..=end: diag q_j − lo q_{j−1} − up q_{j+1} = rhs; neighbours outside the
+            // run are sticking and go to the right-hand side.
+            let m = end - start + 1;
+            let mut lo = vec![0.0; m];
+            let mut up = vec![0.0; m];
+            for (r, j) in (start..=end).enumerate() {
+                self.diag[r] = inertia + line.k + 2.0 * off;
+                self.rhs[r] = self.dir[j] * self.p_d[j] - line.b * line.rolling_rate(s, psi_dot, j)
+                    + inertia * self.q_star[j];
+                let (mut left, mut right) = (off, off);
+                if line.sigma > 0.0 && j == 0 {
+                    // q′(−a) = q(−a)/σ: ghost q_{−1} = q_1 − 2dx q_0/σ.
+                    self.diag[r] += 2.0 * off * line.dx / line.sigma;
+                    (left, right) = (0.0, 2.0 * off);
+                }
+                if line.sigma > 0.0 && j == n {
+                    // q′(a) = −q(a)/σ: ghost q_{n+1} = q_{n−1} − 2dx q_n/σ.
+                    self.diag[r] += 2.0 * off * line.dx / line.sigma;
+                    (left, right) = (2.0 * off, 0.0);
+                }
+                if j > start {
+                    lo[r] = left;
+                } else if j > 0 {
+                    self.rhs[r] += left * q[j - 1];
+                }
+                if j < end {
+                    up[r] = right;
+                } else if j < n {
+                    self.rhs[r] += right * q[j + 1];
+                }
+            }
+            // Thomas algorithm: q_r = d_r + c_r q_{r+1}.
+            let mut c = vec![0.0; m];
+            let mut d = vec![0.0; m];
+            for r in 0..m {
+                let (c_prev, d_prev) = if r == 0 {
+                    (0.0, 0.0)
+                } else {
+                    (c[r - 1], d[r - 1])
+                };
+                let denom = self.diag[r] - lo[r] * c_prev;
+                c[r] = up[r] / denom;
+                d[r] = (self.rhs[r] + lo[r] * d_prev) / denom;
+            }
+            let mut next = 0.0;
+            for r in (0..m).rev() {
+                next = d[r] + c[r] * next;
+                q[start + r] = next;
+            }
+        }
+    }
+}
