@@ -146,6 +146,48 @@ fn simulate_rigid_point_b_reports_the_stable_cycle() {
     let f = v["summary"]["frequency_hz"].as_f64().unwrap();
     assert!((f - 3.40).abs() < 0.02, "{f}");
     assert!((v["t"].as_array().unwrap().len() as i64 - 2000).abs() <= 2);
-    let e = run("simulate --model string --preset A --t-end 1").unwrap_err();
-    assert!(e.contains("not available yet"));
+    let e = run("simulate --model rigid --preset A --t-end 1").unwrap_err();
+    assert!(e.contains("B3.8"), "{e}");
+}
+
+#[test]
+fn simulate_tyre_preset_k_is_ok_with_psi_final_psi_s() {
+    let out = run("simulate --preset K --t-end 8 --sample-hz 50").unwrap();
+    let v = out;
+    assert_eq!(v["status"], "ok");
+    let psi = v["summary"]["psi_final"].as_f64().unwrap();
+    assert!((psi.abs() - 0.718).abs() < 1e-3, "{psi}");
+    assert_eq!(v["t"].as_array().unwrap().len(), 401);
+}
+
+#[test]
+fn simulate_tyre_preset_e_reports_divergence_and_csv_has_columns() {
+    let out = run("simulate --preset E --t-end 32").unwrap();
+    let v = out;
+    assert_eq!(v["status"], "diverged");
+    assert!(v["reason"].as_str().unwrap().contains("near-vertical"));
+    let csv = run("simulate --preset A --sliding --t-end 1 --csv").unwrap();
+    let csv = csv.as_str().unwrap();
+    let mut lines = csv.lines();
+    assert!(
+        lines
+            .next()
+            .unwrap()
+            .starts_with("t_s,psi_rad,psi_dot_rad_per_s,psi_ddot_rad_per_s2,a_t_m_per_s2")
+    );
+    assert_eq!(lines.count(), 201);
+}
+
+#[test]
+fn simulate_rejects_bad_tyre_input_in_one_line() {
+    for bad in [
+        "simulate --preset A --t-end 1 --mesh 7",
+        "simulate --preset Z --t-end 1",
+        "simulate --preset A --t-end 1 --v nan",
+        "simulate --preset A --t-end 1 --tails wobbly",
+        "simulate --preset A --t-end 1 --sliding --mu-d 3",
+    ] {
+        let e = run(bad).unwrap_err();
+        assert!(!e.contains('\n') && !e.is_empty(), "{bad}: {e}");
+    }
 }

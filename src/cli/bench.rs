@@ -86,6 +86,52 @@ pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
         ms,
         rate: Some((nroots as f64 / ms * 1e3, "roots/s")),
     });
+    figs.extend(simulation_figures(now_ms, reps));
+    figs
+}
+
+/// Simulated seconds per wall second of the string model at Table 4.2 point A (the settled large
+/// cycle, 8 s), pure rolling and with sliding (Fig 4.17's friction, split and coupled), 100 and 400
+/// mesh intervals.
+fn simulation_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
+    use crate::model::presets::Presets;
+    use crate::sim::tyre::{Friction, SlidingMethod, TyreSim, TyreSimConfig};
+    let Some(a) = Presets::get().tyre("A") else {
+        return Vec::new();
+    };
+    let t_sim = 8.0;
+    let mut figs = Vec::new();
+    let cases: [(&str, Option<SlidingMethod>); 3] = [
+        ("pure rolling", None),
+        ("sliding, split", Some(SlidingMethod::Split)),
+        ("sliding, coupled", Some(SlidingMethod::Coupled)),
+    ];
+    for (label, method) in cases {
+        for mesh in [100usize, 400] {
+            let cfg = TyreSimConfig {
+                mesh,
+                friction: method.map(|m| Friction {
+                    method: m,
+                    ..Friction::fig_4_17()
+                }),
+                ..TyreSimConfig::new(a.tyre)
+            };
+            let (ms, steps) = best_of(reps, now_ms, || match TyreSim::new(cfg) {
+                Ok(mut sim) => {
+                    sim.advance(t_sim, || true);
+                    sim.step_counts().1 as usize
+                }
+                Err(_) => 0,
+            });
+            figs.push(Figure {
+                name: format!(
+                    "simulate string A {t_sim} s, {label}, mesh {mesh} ({steps} sub-steps)"
+                ),
+                ms,
+                rate: Some((t_sim / (ms * 1e-3), "× real time")),
+            });
+        }
+    }
     figs
 }
 

@@ -77,7 +77,7 @@ impl RigidSim {
     /// D(ψ) of (3.18).
     pub fn inertia(&self, psi: f64) -> f64 {
         let p = &self.p;
-        let (s, c) = psi.sin_cos();
+        let (s, c) = (libm::sin(psi), libm::cos(psi));
         let (l, lc) = (p.caster_m, p.caster_cg_m);
         let r2 = p.wheel_radius_m * p.wheel_radius_m;
         (p.wheel_jz_kgm2 + p.caster_jz_kgm2 + p.caster_mass_kg * lc * (lc - 2.0 * l)
@@ -91,7 +91,7 @@ impl RigidSim {
     pub fn rhs(&self, y: &State) -> State {
         let p = &self.p;
         let (psi, beta, q) = (y[0], y[1], y[2]);
-        let (s, c) = psi.sin_cos();
+        let (s, c) = (libm::sin(psi), libm::cos(psi));
         let tan = s / c;
         let (l, lc, v) = (p.caster_m, p.caster_cg_m, p.speed_m_per_s);
         let (mw, mc) = (p.wheel_mass_kg, p.caster_mass_kg);

@@ -5,6 +5,8 @@
 use serde::{Deserialize, Serialize};
 use shimmy::model::presets::Presets;
 use shimmy::model::{ModelKind, ModelParams, stationary};
+use shimmy::sim::rigid::RigidSim;
+use shimmy::sim::tyre::{ContactModel, Friction, SlidingMethod, TyreSim, TyreSimConfig};
 use shimmy::stability::chart::{ChartSpec, StabilityChart};
 use shimmy::stability::crossings::row_crossings;
 use shimmy::stability::rigid::{self, Rigid};
@@ -22,6 +24,9 @@ pub struct Golden {
     /// ζ_cr at V = 8 (trolley) and ψs at K.
     pub zeta_cr: f64,
     pub psi_s: f64,
+    /// Bits of short nonlinear runs (ψ every 0.1 s, then the final ψ̇ and q on the nodes): native and
+    /// wasm must agree exactly (sin/cos/exp from `libm`).
+    pub sims: Vec<Vec<u64>>,
 }
 
 fn chart(kind: ModelKind, v: (f64, f64), l: (f64, f64)) -> Vec<Vec<Option<u16>>> {
@@ -39,6 +44,69 @@ fn chart(kind: ModelKind, v: (f64, f64), l: (f64, f64)) -> Vec<Vec<Option<u16>>>
     .expect("spec")
     .compute_all()
     .unstable
+}
+
+fn tyre_bits(cfg: TyreSimConfig, t_end: f64) -> Vec<u64> {
+    let mut sim = TyreSim::new(cfg).expect("config");
+    let mut bits = Vec::new();
+    let mut next = 0.0;
+    while sim.t() < t_end {
+        sim.step();
+        if sim.t() >= next {
+            bits.push(sim.psi_rad().to_bits());
+            next += 0.1;
+        }
+    }
+    bits.push(sim.psi_dot_rad_per_s().to_bits());
+    bits.extend(sim.deformation_m().iter().map(|q| q.to_bits()));
+    bits
+}
+
+/// Short runs of each nonlinear engine.
+fn sims() -> Vec<Vec<u64>> {
+    let ps = Presets::get();
+    let tyre = |n: &str| TyreSimConfig::new(ps.tyre(n).expect("preset").tyre);
+    let mut rigid = RigidSim::new(
+        shimmy::model::TrolleyDimensional {
+            speed_m_per_s: 3.0,
+            caster_m: 0.1,
+            lateral_damping_ns_per_m: 0.5,
+            wheel_jy_kgm2: ps.trolley_jwy_chi_consistent_kgm2,
+            ..ps.trolley
+        },
+        [1.0, 0.0, 0.0],
+        1e-4,
+    )
+    .expect("rigid");
+    rigid.run_until(0.5, |_, _| {});
+    vec![
+        tyre_bits(tyre("A"), 2.0),
+        tyre_bits(
+            TyreSimConfig {
+                friction: Some(Friction::fig_4_17()),
+                ..tyre("A")
+            },
+            1.0,
+        ),
+        tyre_bits(
+            TyreSimConfig {
+                friction: Some(Friction {
+                    method: SlidingMethod::Coupled,
+                    ..Friction::rig()
+                }),
+                ..tyre("S3")
+            },
+            1.0,
+        ),
+        tyre_bits(
+            TyreSimConfig {
+                contact: ContactModel::Brush,
+                ..tyre("I")
+            },
+            0.5,
+        ),
+        rigid.state.iter().map(|x| x.to_bits()).collect(),
+    ]
 }
 
 /// Computes everything on this target.
@@ -81,6 +149,7 @@ pub fn compute() -> Golden {
         crossings,
         zeta_cr,
         psi_s,
+        sims: sims(),
     }
 }
 
@@ -103,6 +172,10 @@ pub fn assert_same(a: &Golden, b: &Golden) {
         );
     }
     assert!(close(a.zeta_cr, b.zeta_cr) && close(a.psi_s, b.psi_s));
+    assert_eq!(a.sims.len(), b.sims.len());
+    for (k, (x, y)) in a.sims.iter().zip(&b.sims).enumerate() {
+        assert_eq!(x, y, "simulation {k} differs in its bits");
+    }
 }
 
 /// A few of the seed's statements (also run natively by tests/seed_linear.rs in more detail).

@@ -30,6 +30,10 @@ pub struct SlipState {
     // Scratch for the tridiagonal solves.
     diag: Vec<f64>,
     rhs: Vec<f64>,
+    lo: Vec<f64>,
+    up: Vec<f64>,
+    c: Vec<f64>,
+    d: Vec<f64>,
     q_star: Vec<f64>,
 }
 
@@ -58,6 +62,10 @@ impl SlipState {
             heat_w: 0.0,
             diag: vec![0.0; n],
             rhs: vec![0.0; n],
+            lo: vec![0.0; n],
+            up: vec![0.0; n],
+            c: vec![0.0; n],
+            d: vec![0.0; n],
             q_star: vec![0.0; n],
         }
     }
@@ -97,6 +105,7 @@ impl SlipState {
         // Onset: sticking nodes beyond the static limit.
         let onset = self.onset(line, q, s, psi_dot);
         let mut changed = onset || self.dir.iter().any(|d| *d != 0.0);
+        // Each pass can grow a zone by a node at either end; n + 2 passes always finish.
         for _ in 0..(n + 2) {
             if !changed {
                 break;
@@ -169,8 +178,9 @@ impl SlipState {
             // Rows start..=end: diag q_j − lo q_{j−1} − up q_{j+1} = rhs; neighbours outside the
             // run are sticking and go to the right-hand side.
             let m = end - start + 1;
-            let mut lo = vec![0.0; m];
-            let mut up = vec![0.0; m];
+            let (lo, up) = (&mut self.lo[..m], &mut self.up[..m]);
+            lo.fill(0.0);
+            up.fill(0.0);
             for (r, j) in (start..=end).enumerate() {
                 self.diag[r] = inertia + line.k + 2.0 * off;
                 self.rhs[r] = self.dir[j] * self.p_d[j] - line.b * line.rolling_rate(s, psi_dot, j)
@@ -198,8 +208,7 @@ impl SlipState {
                 }
             }
             // Thomas algorithm: q_r = d_r + c_r q_{r+1}.
-            let mut c = vec![0.0; m];
-            let mut d = vec![0.0; m];
+            let (c, d) = (&mut self.c[..m], &mut self.d[..m]);
             for r in 0..m {
                 let (c_prev, d_prev) = if r == 0 {
                     (0.0, 0.0)
