@@ -6,15 +6,19 @@ use super::params_ui::params_ui;
 use super::platform;
 use super::point_view::{PointAnalysis, root_view_ui};
 use super::presets_ui::presets_ui;
+use super::sim_job::SimJob;
+use super::sim_view::simulation_panel_ui;
 use super::state::ExplorerState;
 use super::url_state::from_fragment;
-use crate::render::{TyreRenderer, TyreScene, tyre_view_ui};
+use crate::render::TyreRenderer;
 use web_time::Duration;
 
 const STATE_KEY: &str = "shimmy_explorer_state";
 
 /// Main-thread time given to chart refinement per frame.
 pub const CHART_BUDGET: Duration = Duration::from_millis(8);
+/// Main-thread time given to the live simulation per frame.
+pub const SIM_BUDGET: Duration = Duration::from_millis(5);
 
 /// The app.
 pub struct ExplorerApp {
@@ -31,6 +35,8 @@ pub struct ExplorerApp {
     export_notice: Option<String>,
     /// Unstable roots at the operating point (recomputed only when it changes).
     point: PointAnalysis,
+    /// The live simulation at the operating point.
+    pub sim: SimJob,
     gpu: bool,
 }
 
@@ -70,6 +76,7 @@ impl ExplorerApp {
             link_notice: None,
             export_notice: None,
             point: PointAnalysis::default(),
+            sim: SimJob::default(),
             gpu,
         };
         app.on_params_changed();
@@ -91,6 +98,7 @@ impl ExplorerApp {
                 self.point = PointAnalysis::of(&self.state.params);
             }
         }
+        self.sim.sync(&self.state);
     }
 
     fn side_panel_ui(&mut self, ui: &mut egui::Ui) {
@@ -123,20 +131,14 @@ impl ExplorerApp {
     fn simulation_panel_ui(&mut self, ui: &mut egui::Ui) {
         egui::Panel::bottom("simulation")
             .resizable(true)
-            .default_size(240.0)
-            .min_size(170.0)
+            .default_size(330.0)
+            .min_size(220.0)
             .show(ui, |ui| {
-                ui.label(egui::RichText::new("Tyre and caster from above (wgpu)").strong());
-                if self.gpu {
-                    let a = 0.0395;
-                    let scene = TyreScene {
-                        caster_m: self.state.params.l * a,
-                        relaxation_m: self.state.params.effective_sigma() * a,
-                        ..TyreScene::default()
-                    };
-                    tyre_view_ui(ui, &scene, (ui.available_height() - 8.0).max(60.0));
-                } else {
-                    ui.label("The tyre view needs the wgpu renderer.");
+                let act = simulation_panel_ui(ui, &mut self.sim, &mut self.state, self.gpu);
+                if act.reset {
+                    self.sim.reset(&self.state);
+                } else if act.restart {
+                    self.sim.sync(&self.state);
                 }
             });
     }
@@ -197,6 +199,14 @@ impl eframe::App for ExplorerApp {
             ctx.set_zoom_factor(zoom);
         }
         if self.chart.advance(CHART_BUDGET) {
+            ui.ctx().request_repaint();
+        }
+        if ctx.input(|i| i.key_pressed(egui::Key::Space)) && ctx.memory(|m| m.focused().is_none()) {
+            self.sim.playing = !self.sim.playing;
+        }
+        let wall_dt = f64::from(ctx.input(|i| i.stable_dt));
+        self.sim.frame(&self.state.sim, wall_dt, SIM_BUDGET);
+        if self.sim.playing {
             ui.ctx().request_repaint();
         }
         self.side_panel_ui(ui);

@@ -17,6 +17,8 @@ pub mod platform;
 pub mod platform;
 pub mod point_view;
 pub mod presets_ui;
+pub mod sim_job;
+pub mod sim_view;
 pub mod state;
 pub mod url_state;
 

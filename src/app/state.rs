@@ -47,6 +47,60 @@ pub struct ExplorerState {
     /// Large fonts for a classroom projector.
     #[serde(default)]
     pub projector: bool,
+    /// The live simulation's settings.
+    #[serde(default)]
+    pub sim: SimSettings,
+}
+
+/// Settings of the live simulation (persisted with the state).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SimSettings {
+    /// Simulated seconds per wall second.
+    pub speed: f64,
+    /// Partial sliding (sec. 4.9) on.
+    pub sliding: bool,
+    /// Coupled sliding integration instead of the seed's fast/slow split.
+    pub coupled: bool,
+    /// Normal load F_z [N].
+    pub normal_load_n: f64,
+    /// µ_s.
+    pub mu_static: f64,
+    /// µ_d.
+    pub mu_dynamic: f64,
+    /// ψ̇ at the start and the size of a kick [rad/s] (the seed: −2).
+    pub kick_rad_per_s: f64,
+    /// Drawing exaggeration of q in the tyre view.
+    pub exaggeration: f64,
+    /// Mesh intervals on the patch.
+    pub mesh: usize,
+}
+
+impl Default for SimSettings {
+    fn default() -> Self {
+        SimSettings {
+            speed: 1.0,
+            sliding: false,
+            coupled: false,
+            normal_load_n: 200.0,
+            mu_static: 1.0,
+            mu_dynamic: 0.7,
+            kick_rad_per_s: -2.0,
+            exaggeration: 1.0,
+            mesh: 100,
+        }
+    }
+}
+
+impl SimSettings {
+    /// The settings a restart depends on (speed and drawing do not restart the run).
+    pub fn physics_key(&self) -> SimSettings {
+        SimSettings {
+            speed: 0.0,
+            exaggeration: 0.0,
+            ..*self
+        }
+    }
 }
 
 impl Default for ExplorerState {
@@ -64,6 +118,7 @@ impl ExplorerState {
             show_counts: true,
             dark: false,
             projector: false,
+            sim: SimSettings::default(),
         }
     }
 
@@ -75,6 +130,7 @@ impl ExplorerState {
                 show_counts: self.show_counts,
                 dark: self.dark,
                 projector: self.projector,
+                sim: self.sim,
                 ..ExplorerState::for_model(kind)
             };
             self.params.zeta = zeta;

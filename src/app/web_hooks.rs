@@ -78,11 +78,32 @@ pub fn publish(app: &ExplorerApp) {
         .or_else(|| app.notice.clone())
         .unwrap_or_default();
     let done = app.chart.progress().is_none().to_string();
+    // The live simulation: time, the largest |ψ| of the recent samples, playing, status.
+    let sim = match app.sim.sim() {
+        Some(s) => format!(
+            "t={:.3}:psimax={:.5}:psirecent={:.5}:playing={}:status={}",
+            s.t(),
+            app.sim
+                .trace
+                .psi_rad
+                .iter()
+                .fold(0.0f64, |m, x| m.max(x.abs())),
+            app.sim.recent_amplitude_rad(1.0),
+            app.sim.playing,
+            match &app.sim.status {
+                crate::sim::Status::Running => "running",
+                crate::sim::Status::Settled { .. } => "settled",
+                crate::sim::Status::Diverged { .. } => "diverged",
+            }
+        ),
+        None => app.sim.error.clone().unwrap_or_default(),
+    };
     for (key, value) in [
         ("params", params),
         ("chart", chart),
         ("chartDone", done),
         ("notice", notice),
+        ("sim", sim),
     ] {
         if ds.get(key).as_deref() != Some(value.as_str()) {
             let _ = ds.set(key, &value);

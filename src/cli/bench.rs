@@ -90,16 +90,15 @@ pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
     figs
 }
 
-/// Simulated seconds per wall second of the string model at Table 4.2 point A (the settled large
-/// cycle, 8 s), pure rolling and with sliding (Fig 4.17's friction, split and coupled), 100 and 400
-/// mesh intervals.
+/// Simulated seconds per wall second of the string model at Table 4.2 point A from the seed's kick
+/// (4 s at 100 mesh intervals, 1 s at 400: short enough that the browser stays responsive), pure
+/// rolling and with sliding (Fig 4.17's friction, split and coupled).
 fn simulation_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
     use crate::model::presets::Presets;
     use crate::sim::tyre::{Friction, SlidingMethod, TyreSim, TyreSimConfig};
     let Some(a) = Presets::get().tyre("A") else {
         return Vec::new();
     };
-    let t_sim = 8.0;
     let mut figs = Vec::new();
     let cases: [(&str, Option<SlidingMethod>); 3] = [
         ("pure rolling", None),
@@ -107,7 +106,7 @@ fn simulation_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
         ("sliding, coupled", Some(SlidingMethod::Coupled)),
     ];
     for (label, method) in cases {
-        for mesh in [100usize, 400] {
+        for (mesh, t_sim) in [(100usize, 4.0), (400, 1.0)] {
             let cfg = TyreSimConfig {
                 mesh,
                 friction: method.map(|m| Friction {

@@ -111,6 +111,51 @@ impl TyreDimensional {
         ((2.0 * self.stiffness_n_per_m2 * a3 * self.s(kind) + kt) / self.inertia_kgm2).sqrt()
     }
 
+    /// The inverse of [`Self::to_params`] for a tyre of half contact length `a`, stiffness `k` and
+    /// natural angular frequency `ω_n` (Table 4.1: 0.0395 m, 62600 N/m², 4π rad/s): l = La, σ = Σa,
+    /// v = 2aω_nV, J_A = (2ka³S + k_t)/ω_n², b = ζω_nJ_A/(a³(S + B)), k_t = 2a³kK, b_t = 2a³bB.
+    pub fn from_params(
+        p: &ModelParams,
+        half_contact_m: f64,
+        stiffness_n_per_m2: f64,
+        omega_n_rad_per_s: f64,
+    ) -> Result<Self, ParamError> {
+        p.validate()?;
+        if !p.kind.is_tyre() {
+            return Err(ParamError {
+                name: "model",
+                value: f64::NAN,
+                reason: "the rigid wheel has no tyre".into(),
+            });
+        }
+        let a = half_contact_m;
+        let a3 = a.powi(3);
+        let steer = matches!(p.kind, ModelKind::Steer);
+        let mut t = TyreDimensional {
+            speed_m_per_s: 2.0 * a * omega_n_rad_per_s * p.v,
+            caster_m: p.l * a,
+            half_contact_m: a,
+            stiffness_n_per_m2,
+            damping_ns_per_m2: 0.0,
+            relaxation_m: if matches!(p.kind, ModelKind::Brush) {
+                0.0
+            } else {
+                p.sigma * a
+            },
+            inertia_kgm2: 1.0,
+            torsional_stiffness_nm_per_rad: 0.0,
+            torsional_damping_nms_per_rad: 0.0,
+        };
+        let s = t.s(p.kind);
+        let (k_cap, b_cap) = if steer { (p.k, p.b) } else { (0.0, 0.0) };
+        t.torsional_stiffness_nm_per_rad = 2.0 * a3 * stiffness_n_per_m2 * k_cap;
+        t.inertia_kgm2 = (2.0 * stiffness_n_per_m2 * a3 * s + t.torsional_stiffness_nm_per_rad)
+            / (omega_n_rad_per_s * omega_n_rad_per_s);
+        t.damping_ns_per_m2 = p.zeta * omega_n_rad_per_s * t.inertia_kgm2 / (a3 * (s + b_cap));
+        t.torsional_damping_nms_per_rad = 2.0 * a3 * t.damping_ns_per_m2 * b_cap;
+        Ok(t)
+    }
+
     /// The dimensionless point: ζ = (2ba³S + b_t)/(2ω_n J_A), V = v/(2aω_n), L = l/a, Σ = σ/a,
     /// K = k_t/(2a³k), B = b_t/(2a³b) (4.76)–(4.78).
     pub fn to_params(&self, kind: ModelKind) -> Result<ModelParams, ParamError> {

@@ -33,6 +33,8 @@ pub struct TyreScene {
     pub sliding: Vec<bool>,
     /// Drawing exaggeration of q.
     pub exaggeration: f64,
+    /// The track the contact line left on the ground, in world coordinates [m].
+    pub track_m: Vec<[f64; 2]>,
 }
 
 impl Default for TyreScene {
@@ -47,6 +49,7 @@ impl Default for TyreScene {
             contact_line_m: Vec::new(),
             sliding: Vec::new(),
             exaggeration: 1.0,
+            track_m: Vec::new(),
         }
     }
 }
@@ -59,6 +62,7 @@ const CONTACT: [f32; 4] = [0.1, 0.75, 0.95, 1.0];
 const SLIDING: [f32; 4] = [1.0, 0.35, 0.1, 1.0];
 const TAIL: [f32; 4] = [0.1, 0.55, 0.7, 0.8];
 const GROUND: [f32; 4] = [0.35, 0.37, 0.33, 1.0];
+const TRACK: [f32; 4] = [0.75, 0.7, 0.45, 0.9];
 
 /// Builds the triangles for a view rect of `aspect` = width/height.
 pub struct SceneBuilder {
@@ -151,6 +155,10 @@ impl TyreScene {
             extent * 0.004,
             GROUND,
         );
+        // the track left on the ground
+        for k in 1..self.track_m.len() {
+            b.segment(self.track_m[k - 1], self.track_m[k], extent * 0.006, TRACK);
+        }
         // tyre body and rim
         let w = r * 0.35;
         let corners = [

@@ -1,0 +1,226 @@
+//! The live simulation behind the page: a [`TyreSim`] for the operating point (Table 4.1 tyre with
+//! the chart's V, L, ζ, Σ, K, B), advanced under a per-frame wall-clock budget, decoupled from the
+//! frame rate (fixed macro steps, as many per frame as the speed asks and the budget allows).
+
+use super::state::{ExplorerState, SimSettings};
+use crate::model::{ModelParams, TyreDimensional};
+use crate::sim::Status;
+use crate::sim::trace::Trace;
+use crate::sim::tyre::{ContactModel, Friction, SlidingMethod, TyreSim, TyreSimConfig};
+use web_time::{Duration, Instant};
+
+/// Table 4.1: half contact length a [m], stiffness k [N/m²], natural angular frequency ω_n [rad/s].
+pub const TABLE_4_1: (f64, f64, f64) = (0.0395, 62600.0, 4.0 * std::f64::consts::PI);
+/// Samples kept for the plots (at 200 Hz: 20 s).
+const KEEP_SAMPLES: usize = 4000;
+/// Samples of the ground track drawn (3 s at 200 Hz).
+const TRACK_SAMPLES: usize = 600;
+/// Macro steps per sample (1 ms steps → 200 Hz).
+const SAMPLE_EVERY: u64 = 5;
+
+/// The running simulation and what the plots show.
+pub struct SimJob {
+    key: Option<(ModelParams, SimSettings)>,
+    sim: Option<TyreSim>,
+    /// Samples of the recent past.
+    pub trace: Trace,
+    /// Advancing with the frames.
+    pub playing: bool,
+    /// Why there is no simulation (rigid model, rejected parameters).
+    pub error: Option<String>,
+    /// The last step's status.
+    pub status: Status,
+    /// Simulated seconds per wall second achieved over the last frame.
+    pub achieved_speed: f64,
+    /// (t, ψ, q(−a)) of recent samples: the rear point's track on the ground.
+    track: std::collections::VecDeque<[f64; 3]>,
+    /// The spectrum of a_t and the trace length it was computed for.
+    spectrum: std::cell::RefCell<(usize, f64, crate::sim::spectrum::Spectrum)>,
+}
+
+impl Default for SimJob {
+    fn default() -> Self {
+        SimJob {
+            key: None,
+            sim: None,
+            trace: Trace::default(),
+            playing: false,
+            error: None,
+            status: Status::Running,
+            achieved_speed: 0.0,
+            track: Default::default(),
+            spectrum: Default::default(),
+        }
+    }
+}
+
+/// The simulation configuration for a state: the dimensional tyre of the operating point.
+pub fn config_for(state: &ExplorerState) -> Result<TyreSimConfig, String> {
+    let p = &state.params;
+    if !p.kind.is_tyre() {
+        return Err(
+            "The live contact-line simulation needs a tyre model (brush, string or string with \
+                    steering): the rigid wheel has a single contact point."
+                .into(),
+        );
+    }
+    let (a, k, wn) = TABLE_4_1;
+    let tyre = TyreDimensional::from_params(p, a, k, wn).map_err(|e| format!("Simulation: {e}"))?;
+    let s = &state.sim;
+    let mut cfg = TyreSimConfig::new(tyre);
+    cfg.contact = if p.kind == crate::model::ModelKind::Brush {
+        ContactModel::Brush
+    } else {
+        ContactModel::String
+    };
+    cfg.mesh = s.mesh;
+    cfg.psi_dot0_rad_per_s = s.kick_rad_per_s;
+    cfg.friction = s.sliding.then_some(Friction {
+        normal_load_n: s.normal_load_n,
+        mu_static: s.mu_static,
+        mu_dynamic: s.mu_dynamic,
+        method: if s.coupled {
+            SlidingMethod::Coupled
+        } else {
+            SlidingMethod::Split
+        },
+    });
+    cfg.validate().map_err(|e| format!("Simulation: {e}"))?;
+    Ok(cfg)
+}
+
+impl SimJob {
+    /// Restarts the simulation if the parameters it depends on changed.
+    pub fn sync(&mut self, state: &ExplorerState) {
+        let key = (state.params, state.sim.physics_key());
+        if self.key.as_ref() == Some(&key) {
+            return;
+        }
+        self.key = Some(key);
+        self.reset(state);
+    }
+
+    /// Starts again from q = 0, ψ = 0, ψ̇ = kick.
+    pub fn reset(&mut self, state: &ExplorerState) {
+        self.trace = Trace::default();
+        self.track.clear();
+        self.status = Status::Running;
+        match config_for(state)
+            .and_then(|c| TyreSim::new(c).map_err(|e| format!("Simulation: {e}")))
+        {
+            Ok(sim) => {
+                self.trace.push(&sim);
+                self.sim = Some(sim);
+                self.error = None;
+            }
+            Err(e) => {
+                self.sim = None;
+                self.error = Some(e);
+            }
+        }
+    }
+
+    /// The simulation, if one runs.
+    pub fn sim(&self) -> Option<&TyreSim> {
+        self.sim.as_ref()
+    }
+
+    /// Adds a ψ̇ impulse.
+    pub fn kick(&mut self, delta_rad_per_s: f64) {
+        if let Some(sim) = self.sim.as_mut() {
+            sim.kick(delta_rad_per_s);
+            self.status = sim.status().clone();
+        }
+    }
+
+    /// Advances by `sim_s` simulated seconds, spending at most `budget` of wall time; returns the
+    /// simulated time actually advanced.
+    pub fn advance(&mut self, sim_s: f64, budget: Duration) -> f64 {
+        let Some(sim) = self.sim.as_mut() else {
+            return 0.0;
+        };
+        if matches!(self.status, Status::Diverged { .. }) {
+            return 0.0;
+        }
+        let start = Instant::now();
+        let t0 = sim.t();
+        let target = t0 + sim_s.clamp(0.0, 10.0);
+        while sim.t() + 0.5 * sim.config().dt_s < target {
+            self.status = sim.step();
+            if sim.step_counts().0.is_multiple_of(SAMPLE_EVERY)
+                || matches!(self.status, Status::Diverged { .. })
+            {
+                self.trace.push(sim);
+                self.track
+                    .push_back([sim.t(), sim.psi_rad(), sim.deformation_m()[0]]);
+                if self.track.len() > TRACK_SAMPLES {
+                    self.track.pop_front();
+                }
+            }
+            if matches!(self.status, Status::Diverged { .. }) {
+                self.playing = false;
+                break;
+            }
+            if start.elapsed() >= budget {
+                break;
+            }
+        }
+        self.trace.keep_last(KEEP_SAMPLES);
+        sim.t() - t0
+    }
+
+    /// Largest |ψ| over the last `window_s` seconds of samples [rad].
+    pub fn recent_amplitude_rad(&self, window_s: f64) -> f64 {
+        let t_last = self.trace.t_s.last().copied().unwrap_or(0.0);
+        self.trace
+            .t_s
+            .iter()
+            .zip(&self.trace.psi_rad)
+            .filter(|(t, _)| **t >= t_last - window_s)
+            .fold(0.0f64, |m, (_, p)| m.max(p.abs()))
+    }
+
+    /// The rear point's track on the ground in the current king-pin frame (world coordinates [m]):
+    /// a point laid at time t_i has fallen behind by v(t − t_i). q is drawn `exaggeration` times.
+    pub fn track_m(&self, exaggeration: f64) -> Vec<[f64; 2]> {
+        let Some(sim) = self.sim.as_ref() else {
+            return Vec::new();
+        };
+        let line = sim.line();
+        let now = sim.t();
+        self.track
+            .iter()
+            .map(|&[t, psi, q]| {
+                let (s, c) = (libm::sin(psi), libm::cos(psi));
+                let arm = line.l + line.a;
+                let q = exaggeration * q;
+                [-arm * c - q * s - line.v * (now - t), -arm * s + q * c]
+            })
+            .collect()
+    }
+
+    /// The amplitude spectrum of a_t = l_p ψ̈ over the last 10 s (recomputed only when new samples
+    /// arrived).
+    pub fn spectrum(&self) -> crate::sim::spectrum::Spectrum {
+        let key = (
+            self.trace.len(),
+            self.trace.t_s.last().copied().unwrap_or(0.0),
+        );
+        let mut cache = self.spectrum.borrow_mut();
+        if (cache.0, cache.1) != key {
+            *cache = (key.0, key.1, super::sim_view::spectrum_of(self));
+        }
+        cache.2.clone()
+    }
+
+    /// One frame while playing: `wall_dt_s` of wall time at the chosen speed.
+    pub fn frame(&mut self, settings: &SimSettings, wall_dt_s: f64, budget: Duration) {
+        if !self.playing {
+            self.achieved_speed = 0.0;
+            return;
+        }
+        let wall = wall_dt_s.clamp(0.0, 0.1);
+        let done = self.advance(settings.speed * wall, budget);
+        self.achieved_speed = if wall > 0.0 { done / wall } else { 0.0 };
+    }
+}
