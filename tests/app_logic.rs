@@ -69,3 +69,72 @@ fn switching_model_keeps_zeta_and_takes_the_model_window() {
     assert_eq!(s.params.zeta, 0.07);
     assert_eq!(s.window.v, (0.0, 25.0));
 }
+
+/// The live simulation follows the operating point: preset A's chart state gives the Table 4.2 tyre.
+#[test]
+fn the_live_simulation_runs_the_operating_point_and_restarts_only_on_physics() {
+    use shimmy::app::sim_job::SimJob;
+    use shimmy::model::presets::Presets;
+    let a = Presets::get().tyre("A").unwrap().tyre;
+    let mut state = ExplorerState {
+        params: a.to_params(ModelKind::String).unwrap(),
+        ..Default::default()
+    };
+    let mut job = SimJob::default();
+    job.sync(&state);
+    let cfg = *job.sim().expect("a simulation").config();
+    let rel = |x: f64, y: f64| (x - y).abs() / y.abs();
+    assert!(rel(cfg.tyre.speed_m_per_s, a.speed_m_per_s) < 1e-3);
+    assert!(rel(cfg.tyre.caster_m, a.caster_m) < 1e-3);
+    assert!(rel(cfg.tyre.damping_ns_per_m2, a.damping_ns_per_m2) < 1e-3);
+    assert!(rel(cfg.tyre.inertia_kgm2, a.inertia_kgm2) < 1e-3);
+    job.playing = true;
+    for _ in 0..60 {
+        job.frame(&state.sim, 1.0 / 60.0, Duration::from_millis(50));
+    }
+    let t = job.sim().unwrap().t();
+    assert!((t - 1.0).abs() < 0.01, "t = {t}");
+    // speed and drawing do not restart; sliding does
+    state.sim.speed = 4.0;
+    state.sim.exaggeration = 5.0;
+    job.sync(&state);
+    assert_eq!(job.sim().unwrap().t(), t);
+    state.sim.sliding = true;
+    job.sync(&state);
+    assert_eq!(job.sim().unwrap().t(), 0.0);
+    assert!(job.sim().unwrap().config().friction.is_some());
+    // the rigid wheel has no contact line: a message, no panic
+    state.set_model(ModelKind::Rigid);
+    job.sync(&state);
+    assert!(job.sim().is_none() && job.error.as_deref().unwrap_or("").contains("tyre model"));
+}
+
+/// A run that leaves the model's domain stops playing and keeps its reason.
+#[test]
+fn a_diverging_live_simulation_stops_with_a_reason() {
+    use shimmy::app::sim_job::SimJob;
+    use shimmy::model::presets::Presets;
+    use shimmy::sim::Status;
+    let mut state = ExplorerState {
+        params: Presets::get()
+            .tyre("E")
+            .unwrap()
+            .tyre
+            .to_params(ModelKind::String)
+            .unwrap(),
+        ..Default::default()
+    };
+    let mut job = SimJob::default();
+    job.sync(&state);
+    job.playing = true;
+    state.sim.speed = 20.0;
+    for _ in 0..200 {
+        job.frame(&state.sim, 0.1, Duration::from_millis(500));
+    }
+    assert!(!job.playing);
+    assert!(
+        matches!(job.status, Status::Diverged { .. }),
+        "{:?}",
+        job.status
+    );
+}

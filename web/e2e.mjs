@@ -94,12 +94,51 @@ try {
   check('the chart looks different after the drag', frac > 0.01, `${(100 * frac).toFixed(1)} % of chart pixels changed`);
 
   // click on the chart: the operating point moves there
-  await page.mouse.click(500, 450);
+  await page.mouse.click(500, 330);
   await page.waitForTimeout(500);
   const d3 = await data(page);
   check('clicking the chart moves the operating point', d3.params !== d2.params, `${d2.params} → ${d3.params}`);
   await shot(page, '03-point-moved.png');
   await page.close();
+
+  // preset A, then play (space bar): the caster angle grows (A is linearly unstable, Fig 4.15)
+  {
+    const { page: p4 } = await openPage();
+    await p4.mouse.click(83, 523); // Table 4.2 preset "A" in the left panel
+    await p4.waitForTimeout(300);
+    await p4.mouse.click(150, 770); // empty panel area: nothing keeps the keyboard focus
+    await p4.keyboard.press('Space');
+    const sim = async () => {
+      const d = await data(p4);
+      const m = /t=([\d.]+):psimax=([\d.]+):psirecent=([\d.]+):playing=(\w+):status=(\w+)/.exec(d.sim || '') || [];
+      return { raw: d.sim, params: d.params, t: Number(m[1]), recent: Number(m[3]), playing: m[4], status: m[5] };
+    };
+    await p4.waitForTimeout(1500);
+    const s1 = await sim();
+    check('preset A sets the operating point and Space starts the simulation', /^string:V=0\.2999\d+:L=5\.0+/.test(s1.params || '') && s1.playing === 'true', `${s1.params} | ${s1.raw}`);
+    // frames per second while the simulation runs and a new chart refines (ζ slider moved)
+    await p4.mouse.move(20, 138);
+    await p4.mouse.down();
+    await p4.mouse.move(30, 138, { steps: 4 });
+    await p4.mouse.up();
+    await p4.mouse.click(150, 770);
+    const fps = await p4.evaluate(() => new Promise((resolve) => {
+      let n = 0; const t0 = performance.now();
+      const f = () => { n++; if (performance.now() - t0 < 3000) requestAnimationFrame(f); else resolve(n / ((performance.now() - t0) / 1000)); };
+      requestAnimationFrame(f);
+    }));
+    const d4 = await data(p4);
+    console.log(`measure: ${fps.toFixed(1)} frames/s in headless Chromium (SwiftShader, software GL) while the simulation plays and the chart refines; app CPU per frame ${d4.frameMs} ms`);
+    await p4.waitForTimeout(3000);
+    const s2 = await sim();
+    check('playing makes ψ(t) grow at point A', s2.t > s1.t + 2 && s2.recent > 1.15 * s1.recent && s2.status === 'running', `t ${s1.t} → ${s2.t} s, max|ψ| over the last second ${s1.recent} → ${s2.recent} rad`);
+    await shot(p4, '06-simulation-A.png');
+    await p4.keyboard.press('Space');
+    await p4.waitForTimeout(300);
+    const s3 = await sim();
+    check('Space pauses the simulation', s3.playing === 'false', s3.raw);
+    await p4.close();
+  }
 
   // a shared link restores its state
   {

@@ -73,9 +73,27 @@ impl ChartView {
         let w = state.window;
         let p = state.params;
         let mut moved_to = None;
+        let (v_per_v, l_per_l) = state.dimensional_scale();
+        let dim = state.dimensional_axes;
         let response = Plot::new("stability_chart")
-            .x_axis_label("V (dimensionless towing speed)")
-            .y_axis_label("L (dimensionless caster length)")
+            .x_axis_label(if dim {
+                "v [m/s] (towing speed)"
+            } else {
+                "V (dimensionless towing speed)"
+            })
+            .y_axis_label(if dim {
+                "l [mm] (caster length)"
+            } else {
+                "L (dimensionless caster length)"
+            })
+            .x_axis_formatter(move |m, _| {
+                let f = if dim { v_per_v } else { 1.0 };
+                tick_label(m.value * f, m.step_size * f)
+            })
+            .y_axis_formatter(move |m, _| {
+                let f = if dim { l_per_l * 1e3 } else { 1.0 };
+                tick_label(m.value * f, m.step_size * f)
+            })
             .allow_drag(false)
             .allow_zoom(false)
             .allow_scroll(false)
@@ -160,6 +178,16 @@ fn boundary_overlay(plot: &mut egui_plot::PlotUi<'_>, b: &Boundaries) {
                 .color(Color32::BLACK),
         );
     }
+}
+
+/// A tick label with as many decimals as the tick spacing needs.
+fn tick_label(value: f64, step: f64) -> String {
+    let decimals = if step > 0.0 && step.is_finite() {
+        (-step.log10().floor()).clamp(0.0, 8.0) as usize
+    } else {
+        2
+    };
+    format!("{value:.decimals$}")
 }
 
 /// The frequency panel (upper panels of Fig 4.4): ω/ω_n of the Hopf boundaries against V.

@@ -37,6 +37,8 @@ pub struct ExplorerApp {
     point: PointAnalysis,
     /// The live simulation at the operating point.
     pub sim: SimJob,
+    /// CPU time of the last frame, as eframe measures it [s].
+    pub frame_cpu_s: f32,
     gpu: bool,
 }
 
@@ -77,6 +79,7 @@ impl ExplorerApp {
             export_notice: None,
             point: PointAnalysis::default(),
             sim: SimJob::default(),
+            frame_cpu_s: 0.0,
             gpu,
         };
         app.on_params_changed();
@@ -140,6 +143,12 @@ impl ExplorerApp {
                 } else if act.restart {
                     self.sim.sync(&self.state);
                 }
+                if act.export_csv {
+                    let name = format!("shimmy-simulation-{}.csv", self.state.params.kind.name());
+                    self.export_notice = Some(
+                        platform::save_text(&name, &self.sim.trace.to_csv()).unwrap_or_else(|e| e),
+                    );
+                }
             });
     }
 
@@ -184,7 +193,8 @@ impl ExplorerApp {
 }
 
 impl eframe::App for ExplorerApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        self.frame_cpu_s = frame.info().cpu_usage.unwrap_or(0.0);
         let ctx = ui.ctx().clone();
         let want = if self.state.dark {
             egui::Theme::Dark

@@ -123,6 +123,11 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
         &mut state.show_counts,
         "Label domains with their unstable-root count",
     );
+    ui.checkbox(&mut state.dimensional_axes, "Chart axes in v [m/s], l [mm]")
+        .on_hover_text(
+            "Label the chart in dimensional units: the Table 4.1 tyre (v = 2aω_nV, l = aL) or the \
+             Table 3.1 trolley (v = ω_n l_c V, l = l_c L, k_l = 100 N/m inferred)",
+        );
     ui.horizontal(|ui| {
         ui.checkbox(&mut state.dark, "Dark theme");
         ui.checkbox(&mut state.projector, "Projector (large text)");

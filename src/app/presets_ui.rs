@@ -66,6 +66,73 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
             }
         });
     }
+    // the steering spring and the shimmy damper (string with steering, Σ = 2)
+    let steer = |zeta: f64, k: f64, b: f64| ModelParams {
+        zeta,
+        sigma: 2.0,
+        k,
+        b,
+        ..ModelParams::new(ModelKind::Steer)
+    };
+    let steer_series: [(&str, [(String, ModelParams); 4]); 2] = [
+        (
+            "Fig 4.12 (ζ = 0, Σ = 2):",
+            [1.0, 2.0, 4.0, 8.0].map(|k| (format!("K = {k}"), steer(0.0, k, 0.0))),
+        ),
+        (
+            "Fig 4.13 set (ζ = 0.08, Σ = 2, K = 1):",
+            [0.0, 0.5, 1.0, 2.0].map(|b| (format!("B = {b}"), steer(0.08, 1.0, b))),
+        ),
+    ];
+    for (label, buttons) in steer_series {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(label);
+            for (text, p) in buttons {
+                if ui.button(text).clicked() {
+                    apply(state, p, ChartWindow::default_for(ModelKind::Steer));
+                    changed = true;
+                }
+            }
+        });
+    }
+    // the rig of Table 5.4 at the points of Table 5.5; S points switch sliding on (sec. 5.3.2)
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Rig (Table 5.5):");
+        for t in &Presets::get().rig_points {
+            let hover = format!(
+                "v = {} m/s, l = {} m, J_A = {:.4} kg m² (5.1){}",
+                t.tyre.speed_m_per_s,
+                t.tyre.caster_m,
+                t.tyre.inertia_kgm2,
+                if t.name.starts_with('S') {
+                    "; simulated with sliding: F_z = 180 N, µs = 1.5, µd = 1.0, kick −0.1 rad/s"
+                } else {
+                    "; measured point"
+                }
+            );
+            if ui.button(&t.name).on_hover_text(hover).clicked()
+                && let Ok(p) = t.tyre.to_params(ModelKind::Steer)
+            {
+                apply(
+                    state,
+                    p,
+                    ChartWindow {
+                        v: (0.0, (2.0 * p.v).max(0.5)),
+                        l: (0.0, (1.5 * p.l).max(4.0)),
+                    },
+                );
+                state.sim.omega_n_rad_per_s = t.tyre.omega_n_rad_per_s(ModelKind::Steer);
+                if t.name.starts_with('S') {
+                    state.sim.sliding = true;
+                    state.sim.normal_load_n = 180.0;
+                    state.sim.mu_static = 1.5;
+                    state.sim.mu_dynamic = 1.0;
+                    state.sim.kick_rad_per_s = -0.1;
+                }
+                changed = true;
+            }
+        }
+    });
     ui.horizontal_wrapped(|ui| {
         if ui
             .button("Trolley (Table 3.1), ζ = 0.1")
@@ -94,7 +161,10 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
     changed
 }
 
+/// Sets the point and window; the simulated tyre goes back to Table 4.1's ω_n = 4π (rig presets set
+/// their own afterwards).
 fn apply(state: &mut ExplorerState, p: ModelParams, window: ChartWindow) {
     state.params = p;
     state.window = window;
+    state.sim.omega_n_rad_per_s = 4.0 * std::f64::consts::PI;
 }

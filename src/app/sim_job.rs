@@ -32,6 +32,8 @@ pub struct SimJob {
     pub status: Status,
     /// Simulated seconds per wall second achieved over the last frame.
     pub achieved_speed: f64,
+    /// Simulated time the frames have asked for so far [s].
+    clock_s: f64,
     /// (t, ψ, q(−a)) of recent samples: the rear point's track on the ground.
     track: std::collections::VecDeque<[f64; 3]>,
     /// The spectrum of a_t and the trace length it was computed for.
@@ -50,6 +52,7 @@ impl Default for SimJob {
             achieved_speed: 0.0,
             track: Default::default(),
             spectrum: Default::default(),
+            clock_s: 0.0,
         }
     }
 }
@@ -64,7 +67,11 @@ pub fn config_for(state: &ExplorerState) -> Result<TyreSimConfig, String> {
                 .into(),
         );
     }
-    let (a, k, wn) = TABLE_4_1;
+    let (a, k, _) = TABLE_4_1;
+    let wn = state.sim.omega_n_rad_per_s;
+    if !(wn.is_finite() && wn > 0.0 && wn < 1e4) {
+        return Err(format!("Simulation: ω_n = {wn} rad/s must be positive"));
+    }
     let tyre = TyreDimensional::from_params(p, a, k, wn).map_err(|e| format!("Simulation: {e}"))?;
     let s = &state.sim;
     let mut cfg = TyreSimConfig::new(tyre);
@@ -104,6 +111,7 @@ impl SimJob {
     pub fn reset(&mut self, state: &ExplorerState) {
         self.trace = Trace::default();
         self.track.clear();
+        self.clock_s = 0.0;
         self.status = Status::Running;
         match config_for(state)
             .and_then(|c| TyreSim::new(c).map_err(|e| format!("Simulation: {e}")))
@@ -136,6 +144,13 @@ impl SimJob {
     /// Advances by `sim_s` simulated seconds, spending at most `budget` of wall time; returns the
     /// simulated time actually advanced.
     pub fn advance(&mut self, sim_s: f64, budget: Duration) -> f64 {
+        let t0 = self.sim.as_ref().map_or(0.0, |s| s.t());
+        self.advance_to(t0 + sim_s.clamp(0.0, 10.0), budget)
+    }
+
+    /// Advances to simulated time `target` [s] (or as far as `budget` allows); returns the
+    /// simulated time actually advanced.
+    fn advance_to(&mut self, target: f64, budget: Duration) -> f64 {
         let Some(sim) = self.sim.as_mut() else {
             return 0.0;
         };
@@ -144,7 +159,6 @@ impl SimJob {
         }
         let start = Instant::now();
         let t0 = sim.t();
-        let target = t0 + sim_s.clamp(0.0, 10.0);
         while sim.t() + 0.5 * sim.config().dt_s < target {
             self.status = sim.step();
             if sim.step_counts().0.is_multiple_of(SAMPLE_EVERY)
@@ -220,7 +234,14 @@ impl SimJob {
             return;
         }
         let wall = wall_dt_s.clamp(0.0, 0.1);
-        let done = self.advance(settings.speed * wall, budget);
+        let t_now = self.sim.as_ref().map_or(0.0, |s| s.t());
+        // The clock runs at the chosen speed; a frame that could not keep up drops the backlog.
+        self.clock_s = self.clock_s.max(t_now - 0.1) + settings.speed.clamp(0.0, 100.0) * wall;
+        let done = self.advance_to(self.clock_s, budget);
+        let behind = self.clock_s - self.sim.as_ref().map_or(0.0, |s| s.t());
+        if behind > 0.05 {
+            self.clock_s -= behind - 0.05;
+        }
         self.achieved_speed = if wall > 0.0 { done / wall } else { 0.0 };
     }
 }

@@ -15,6 +15,8 @@ pub struct SimActions {
     pub reset: bool,
     /// Settings that restart the run changed.
     pub restart: bool,
+    /// Export the samples as CSV.
+    pub export_csv: bool,
 }
 
 /// Play/pause, step, reset, kick, speed, sliding; returns what needs the app's attention.
@@ -86,6 +88,13 @@ pub fn sim_controls_ui(
             s.mu_dynamic = s.mu_dynamic.min(s.mu_static);
             ui.checkbox(&mut s.coupled, "coupled")
                 .on_hover_text("Integrate the sliding zone (4.94) in time instead of the seed's instant relaxation");
+        }
+        if ui
+            .button("Export CSV")
+            .on_hover_text("t, ψ, dψ/dt, ψ'', a_t, max |q|, sliding power and share of the samples shown")
+            .clicked()
+        {
+            act.export_csv = true;
         }
         ui.label("exaggeration");
         ui.add(egui::Slider::new(&mut s.exaggeration, 1.0..=20.0).logarithmic(true));

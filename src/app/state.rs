@@ -50,6 +50,9 @@ pub struct ExplorerState {
     /// The live simulation's settings.
     #[serde(default)]
     pub sim: SimSettings,
+    /// Chart axes in dimensional units (v [m/s], l [mm]).
+    #[serde(default)]
+    pub dimensional_axes: bool,
 }
 
 /// Settings of the live simulation (persisted with the state).
@@ -74,6 +77,8 @@ pub struct SimSettings {
     pub exaggeration: f64,
     /// Mesh intervals on the patch.
     pub mesh: usize,
+    /// ω_n of the simulated tyre [rad/s] (Table 4.1: 4π; the rig of Table 5.4 has its own).
+    pub omega_n_rad_per_s: f64,
 }
 
 impl Default for SimSettings {
@@ -88,6 +93,7 @@ impl Default for SimSettings {
             kick_rad_per_s: -2.0,
             exaggeration: 1.0,
             mesh: 100,
+            omega_n_rad_per_s: 4.0 * std::f64::consts::PI,
         }
     }
 }
@@ -119,6 +125,7 @@ impl ExplorerState {
             dark: false,
             projector: false,
             sim: SimSettings::default(),
+            dimensional_axes: false,
         }
     }
 
@@ -131,9 +138,22 @@ impl ExplorerState {
                 dark: self.dark,
                 projector: self.projector,
                 sim: self.sim,
+                dimensional_axes: self.dimensional_axes,
                 ..ExplorerState::for_model(kind)
             };
             self.params.zeta = zeta;
+        }
+    }
+
+    /// (v per V [m/s], l per L [m]) of the dimensional axes: the simulated tyre (a = 39.5 mm, the
+    /// simulation's ω_n) or the Table 3.1 trolley.
+    pub fn dimensional_scale(&self) -> (f64, f64) {
+        if self.params.kind.is_tyre() {
+            let a = 0.0395;
+            (2.0 * a * self.sim.omega_n_rad_per_s, a)
+        } else {
+            let t = crate::model::presets::Presets::get().trolley;
+            (t.omega_n_rad_per_s() * t.caster_cg_m, t.caster_cg_m)
         }
     }
 

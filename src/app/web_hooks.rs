@@ -104,6 +104,7 @@ pub fn publish(app: &ExplorerApp) {
         ("chartDone", done),
         ("notice", notice),
         ("sim", sim),
+        ("frameMs", format!("{:.2}", 1e3 * app.frame_cpu_s)),
     ] {
         if ds.get(key).as_deref() != Some(value.as_str()) {
             let _ = ds.set(key, &value);

@@ -123,23 +123,7 @@ fn simulate_tyre(a: &Args, kind: ModelKind) -> Result<String, CliError> {
     let (status_s, reason) = status_json(&status);
     let summary = trace.summary();
     if a.has("csv") {
-        let mut s = String::from(
-            "t_s,psi_rad,psi_dot_rad_per_s,psi_ddot_rad_per_s2,a_t_m_per_s2,max_q_m,sliding_power_w,sliding_fraction\n",
-        );
-        let at = trace.tangential_acceleration_m_per_s2();
-        for (i, at_i) in at.iter().enumerate() {
-            s.push_str(&format!(
-                "{},{},{},{},{at_i},{},{},{}\n",
-                trace.t_s[i],
-                trace.psi_rad[i],
-                trace.psi_dot_rad_per_s[i],
-                trace.psi_ddot_rad_per_s2[i],
-                trace.max_deformation_m[i],
-                trace.sliding_power_w[i],
-                trace.sliding_fraction[i]
-            ));
-        }
-        return Ok(s);
+        return Ok(trace.to_csv());
     }
     let line = sim.line();
     let x_snap: Vec<f64> = (0..=120)

@@ -87,6 +87,27 @@ impl Trace {
         }
     }
 
+    /// The samples as CSV with a header row (SI units in the column names).
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from(
+            "t_s,psi_rad,psi_dot_rad_per_s,psi_ddot_rad_per_s2,a_t_m_per_s2,max_q_m,sliding_power_w,sliding_fraction\n",
+        );
+        for i in 0..self.len() {
+            s.push_str(&format!(
+                "{},{},{},{},{},{},{},{}\n",
+                self.t_s[i],
+                self.psi_rad[i],
+                self.psi_dot_rad_per_s[i],
+                self.psi_ddot_rad_per_s2[i],
+                ARM_LP_M * self.psi_ddot_rad_per_s2[i],
+                self.max_deformation_m[i],
+                self.sliding_power_w[i],
+                self.sliding_fraction[i]
+            ));
+        }
+        s
+    }
+
     /// a_t = l_p ψ̈ [m/s²] (sec. 5.3.2).
     pub fn tangential_acceleration_m_per_s2(&self) -> Vec<f64> {
         self.psi_ddot_rad_per_s2
