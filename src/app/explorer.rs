@@ -39,6 +39,9 @@ pub struct ExplorerApp {
     pub sim: SimJob,
     /// CPU time of the last frame, as eframe measures it [s].
     pub frame_cpu_s: f32,
+    /// A PNG export waiting for its screenshot.
+    shot: super::png_export::PendingShot,
+    waterfall: super::waterfall_view::WaterfallView,
     gpu: bool,
 }
 
@@ -80,6 +83,8 @@ impl ExplorerApp {
             point: PointAnalysis::default(),
             sim: SimJob::default(),
             frame_cpu_s: 0.0,
+            shot: Default::default(),
+            waterfall: Default::default(),
             gpu,
         };
         app.on_params_changed();
@@ -137,7 +142,13 @@ impl ExplorerApp {
             .default_size(330.0)
             .min_size(220.0)
             .show(ui, |ui| {
-                let act = simulation_panel_ui(ui, &mut self.sim, &mut self.state, self.gpu);
+                let act = simulation_panel_ui(
+                    ui,
+                    &mut self.sim,
+                    &mut self.state,
+                    &mut self.waterfall,
+                    self.gpu,
+                );
                 if act.reset {
                     self.sim.reset(&self.state);
                 } else if act.restart {
@@ -168,6 +179,13 @@ impl ExplorerApp {
                     let name = format!("shimmy-chart-{}.csv", self.state.params.kind.name());
                     self.export_notice =
                         Some(platform::save_text(&name, &chart.to_csv()).unwrap_or_else(|e| e));
+                }
+                if ui
+                    .button("Export PNG")
+                    .on_hover_text("The whole view as an image")
+                    .clicked()
+                {
+                    self.shot.request(ui.ctx());
                 }
                 if let Some(n) = &self.export_notice {
                     ui.label(n);
@@ -218,6 +236,14 @@ impl eframe::App for ExplorerApp {
         self.sim.frame(&self.state.sim, wall_dt, SIM_BUDGET);
         if self.sim.playing {
             ui.ctx().request_repaint();
+        }
+        if let Some(image) = self.shot.take() {
+            let name = format!("shimmy-{}.png", self.state.params.kind.name());
+            self.export_notice = Some(
+                super::png_export::encode_png(&image)
+                    .and_then(|bytes| platform::save_bytes(&name, "image/png", &bytes))
+                    .unwrap_or_else(|e| e),
+            );
         }
         self.side_panel_ui(ui);
         self.simulation_panel_ui(ui);

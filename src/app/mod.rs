@@ -15,12 +15,14 @@ pub mod platform;
 #[cfg(not(target_arch = "wasm32"))]
 #[path = "native_hooks.rs"]
 pub mod platform;
+pub mod png_export;
 pub mod point_view;
 pub mod presets_ui;
 pub mod sim_job;
 pub mod sim_view;
 pub mod state;
 pub mod url_state;
+pub mod waterfall_view;
 
 pub use chart_job::ChartJob;
 pub use explorer::ExplorerApp;

@@ -7,7 +7,12 @@ pub fn publish(_app: &ExplorerApp) {}
 
 /// Writes `text` to `name` in the working directory; returns where it went.
 pub fn save_text(name: &str, text: &str) -> Result<String, String> {
-    std::fs::write(name, text).map_err(|e| format!("could not write {name}: {e}"))?;
+    save_bytes(name, "text/csv", text.as_bytes())
+}
+
+/// Writes `bytes` to `name` in the working directory; returns where it went.
+pub fn save_bytes(name: &str, _mime: &str, bytes: &[u8]) -> Result<String, String> {
+    std::fs::write(name, bytes).map_err(|e| format!("could not write {name}: {e}"))?;
     Ok(format!("saved {name} in the working directory"))
 }
 

@@ -3,6 +3,7 @@
 
 use super::sim_job::SimJob;
 use super::state::ExplorerState;
+use super::waterfall_view::WaterfallView;
 use crate::render::{TyreScene, tyre_view_ui};
 use crate::sim::Status;
 use crate::sim::spectrum::Spectrum;
@@ -96,8 +97,13 @@ pub fn sim_controls_ui(
         {
             act.export_csv = true;
         }
+        ui.checkbox(&mut s.waterfall, "waterfall")
+            .on_hover_text("Short-time spectra of a_t in the last plot instead of one spectrum");
         ui.label("exaggeration");
         ui.add(egui::Slider::new(&mut s.exaggeration, 1.0..=20.0).logarithmic(true));
+        ui.label("3-D tilt");
+        ui.add(egui::Slider::new(&mut s.tilt_deg, 0.0..=70.0).suffix("°"))
+            .on_hover_text("0°: from above; tilted: the wheel stands up as a disc");
         if s.physics_key() != before {
             act.restart = true;
         }
@@ -151,6 +157,7 @@ pub fn tyre_scene(job: &SimJob, state: &ExplorerState) -> TyreScene {
         caster_m: state.params.l * a,
         relaxation_m: state.params.effective_sigma() * a,
         exaggeration: state.sim.exaggeration,
+        tilt_rad: state.sim.tilt_deg.clamp(0.0, 80.0).to_radians(),
         ..TyreScene::default()
     };
     if let Some(sim) = job.sim() {
@@ -169,7 +176,12 @@ pub fn tyre_scene(job: &SimJob, state: &ExplorerState) -> TyreScene {
 }
 
 /// The four plots beside the tyre view.
-pub fn sim_plots_ui(ui: &mut egui::Ui, job: &SimJob, height: f32) {
+pub fn sim_plots_ui(
+    ui: &mut egui::Ui,
+    job: &SimJob,
+    waterfall: Option<&mut WaterfallView>,
+    height: f32,
+) {
     let tr = &job.trace;
     let w = ((ui.available_width() - 24.0) / 4.0).max(120.0);
     ui.horizontal_top(|ui| {
@@ -230,6 +242,10 @@ pub fn sim_plots_ui(ui: &mut egui::Ui, job: &SimJob, height: f32) {
             .x_axis_label("ψ [rad]")
             .y_axis_label("dψ/dt [rad/s]")
             .show(ui, |p| p.line(Line::new("(ψ, dψ/dt)", phase)));
+        if let Some(w_view) = waterfall {
+            w_view.ui(ui, job, w, height);
+            return;
+        }
         let spec = job.spectrum();
         let pts: PlotPoints = spec
             .freq_hz
@@ -263,6 +279,7 @@ pub fn simulation_panel_ui(
     ui: &mut egui::Ui,
     job: &mut SimJob,
     state: &mut ExplorerState,
+    waterfall: &mut WaterfallView,
     gpu: bool,
 ) -> SimActions {
     let act = sim_controls_ui(ui, job, state);
@@ -277,7 +294,8 @@ pub fn simulation_panel_ui(
                 ui.label("The tyre view needs the wgpu renderer.");
             }
         });
-        sim_plots_ui(ui, job, h);
+        let wf = state.sim.waterfall.then_some(waterfall);
+        sim_plots_ui(ui, job, wf, h);
     });
     act
 }

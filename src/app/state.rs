@@ -79,6 +79,10 @@ pub struct SimSettings {
     pub mesh: usize,
     /// ω_n of the simulated tyre [rad/s] (Table 4.1: 4π; the rig of Table 5.4 has its own).
     pub omega_n_rad_per_s: f64,
+    /// Show the waterfall of a_t instead of its spectrum.
+    pub waterfall: bool,
+    /// Camera tilt of the tyre view [deg] (0: from above).
+    pub tilt_deg: f64,
 }
 
 impl Default for SimSettings {
@@ -94,6 +98,8 @@ impl Default for SimSettings {
             exaggeration: 1.0,
             mesh: 100,
             omega_n_rad_per_s: 4.0 * std::f64::consts::PI,
+            waterfall: false,
+            tilt_deg: 0.0,
         }
     }
 }
@@ -104,6 +110,8 @@ impl SimSettings {
         SimSettings {
             speed: 0.0,
             exaggeration: 0.0,
+            waterfall: false,
+            tilt_deg: 0.0,
             ..*self
         }
     }

@@ -6,12 +6,18 @@ use super::url_state::to_fragment;
 
 /// Offers `text` as a download called `name` (a Blob URL clicked through a temporary `<a>`).
 pub fn save_text(name: &str, text: &str) -> Result<String, String> {
+    save_bytes(name, "text/csv", text.as_bytes())
+}
+
+/// Offers `bytes` as a download named `name` of type `mime`; returns what happened.
+pub fn save_bytes(name: &str, mime: &str, bytes: &[u8]) -> Result<String, String> {
     use wasm_bindgen::JsCast as _;
     let err = |e: wasm_bindgen::JsValue| format!("download failed: {e:?}");
-    let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
+    let array = js_sys::Uint8Array::from(bytes);
+    let parts = js_sys::Array::of1(&array);
     let opts = web_sys::BlobPropertyBag::new();
-    opts.set_type("text/csv");
-    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &opts).map_err(err)?;
+    opts.set_type(mime);
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &opts).map_err(err)?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(err)?;
     let document = web_sys::window()
         .and_then(|w| w.document())

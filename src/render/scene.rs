@@ -35,6 +35,9 @@ pub struct TyreScene {
     pub exaggeration: f64,
     /// The track the contact line left on the ground, in world coordinates [m].
     pub track_m: Vec<[f64; 2]>,
+    /// Tilt of the camera from straight above [rad]: 0 is the top view; above 0 the wheel shows as
+    /// a vertical disc (an oblique 3-D view: screen y = Y cos tilt + Z sin tilt).
+    pub tilt_rad: f64,
 }
 
 impl Default for TyreScene {
@@ -50,6 +53,7 @@ impl Default for TyreScene {
             sliding: Vec::new(),
             exaggeration: 1.0,
             track_m: Vec::new(),
+            tilt_rad: 0.0,
         }
     }
 }
@@ -71,10 +75,21 @@ pub struct SceneBuilder {
     scale: f64,
     aspect: f64,
     centre: [f64; 2],
+    /// (cos, sin) of the camera tilt.
+    tilt: (f64, f64),
 }
 
 impl SceneBuilder {
+    /// Screen position of a point raised `z` [m] above the ground point `p`.
+    fn ndc3(&self, p: [f64; 2], z: f64) -> [f32; 2] {
+        self.ndc_flat([p[0], p[1] * self.tilt.0 + z * self.tilt.1])
+    }
+
     fn ndc(&self, p: [f64; 2]) -> [f32; 2] {
+        self.ndc_flat([p[0], p[1] * self.tilt.0])
+    }
+
+    fn ndc_flat(&self, p: [f64; 2]) -> [f32; 2] {
         let x = (p[0] - self.centre[0]) * self.scale;
         let y = (p[1] - self.centre[1]) * self.scale;
         [
@@ -146,8 +161,13 @@ impl TyreScene {
             vertices: Vec::with_capacity(2048),
             scale: 0.92 / extent,
             aspect,
-            centre: [-0.5 * (l + r.copysign(l) * 0.6), 0.0],
+            centre: [
+                -0.5 * (l + r.copysign(l) * 0.6),
+                0.5 * r * self.tilt_rad.sin(),
+            ],
+            tilt: (self.tilt_rad.cos(), self.tilt_rad.sin()),
         };
+        let tilted = self.tilt_rad > 1e-3;
         // ground track line along the towing direction through the king pin
         b.segment(
             [-3.0 * extent, -0.0],
@@ -159,7 +179,26 @@ impl TyreScene {
         for k in 1..self.track_m.len() {
             b.segment(self.track_m[k - 1], self.track_m[k], extent * 0.006, TRACK);
         }
-        // tyre body and rim
+        if tilted {
+            // the wheel as a vertical disc in its plane, axle at height r
+            let n = 40;
+            let at = |phi: f64, rr: f64| {
+                let p = self.world_from_caster(rr * phi.cos(), 0.0);
+                (p, r + rr * phi.sin())
+            };
+            for (rr, color) in [(r, TYRE), (0.6 * r, RIM)] {
+                let (c, zc) = (self.world_from_caster(0.0, 0.0), r);
+                for k in 0..n {
+                    let (p0, z0) = at(std::f64::consts::TAU * k as f64 / n as f64, rr);
+                    let (p1, z1) = at(std::f64::consts::TAU * (k + 1) as f64 / n as f64, rr);
+                    let v = [b.ndc3(c, zc), b.ndc3(p0, z0), b.ndc3(p1, z1)];
+                    for pos in v {
+                        b.vertices.push(Vertex { pos, color });
+                    }
+                }
+            }
+        }
+        // tyre body and rim (seen from above; in the tilted view its footprint)
         let w = r * 0.35;
         let corners = [
             self.world_from_caster(-r, -w),
@@ -167,14 +206,18 @@ impl TyreScene {
             self.world_from_caster(r, w),
             self.world_from_caster(-r, w),
         ];
-        b.quad(corners[0], corners[1], corners[2], corners[3], TYRE);
+        if !tilted {
+            b.quad(corners[0], corners[1], corners[2], corners[3], TYRE);
+        }
         let rim = [
             self.world_from_caster(-r * 0.6, -w * 0.4),
             self.world_from_caster(r * 0.6, -w * 0.4),
             self.world_from_caster(r * 0.6, w * 0.4),
             self.world_from_caster(-r * 0.6, w * 0.4),
         ];
-        b.quad(rim[0], rim[1], rim[2], rim[3], RIM);
+        if !tilted {
+            b.quad(rim[0], rim[1], rim[2], rim[3], RIM);
+        }
         // caster arm from the king pin to the wheel centre, offset above the wheel
         let arm = extent * 0.045;
         b.segment([0.0, 0.0], self.world_from_caster(0.0, 0.0), arm, CASTER);
@@ -238,6 +281,24 @@ mod tests {
         assert!(
             (o[0] + s.caster_m * 0.3f64.cos()).abs() < 1e-12
                 && (o[1] + s.caster_m * 0.3f64.sin()).abs() < 1e-12
+        );
+    }
+
+    #[test]
+    fn the_tilted_view_stands_the_wheel_up_and_keeps_it_in_view() {
+        let flat = TyreScene::default();
+        let tilted = TyreScene {
+            tilt_rad: 0.8,
+            ..TyreScene::default()
+        };
+        let (vf, vt) = (flat.triangles(1.6), tilted.triangles(1.6));
+        let top = |v: &[Vertex]| v.iter().map(|x| x.pos[1]).fold(f32::MIN, f32::max);
+        // the disc of radius r rises above the flat view's half-width footprint
+        assert!(top(&vt) > top(&vf) + 0.1, "{} vs {}", top(&vt), top(&vf));
+        let disc = &vt[6..6 + 240];
+        assert!(
+            disc.iter()
+                .all(|x| x.pos[0].abs() <= 1.0 && x.pos[1].abs() <= 1.0)
         );
     }
 
