@@ -77,6 +77,16 @@ try {
     check('the chart exports as CSV', false, String(e));
   }
 
+  // the view exports as a PNG image (egui's screenshot, encoded in the page)
+  try {
+    const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 15000 }), page.mouse.click(780, 19)]);
+    const buf = fs.readFileSync(await dl.path());
+    const png = decodePng(buf);
+    check('the view exports as PNG', buf.slice(1, 4).toString() === 'PNG' && png.width >= 1000 && png.height >= 600, `${dl.suggestedFilename()}: ${png.width}×${png.height}, ${buf.length} bytes`);
+  } catch (e) {
+    check('the view exports as PNG', false, String(e));
+  }
+
   // drag the ζ slider (third slider of the parameter panel) to the right
   await page.mouse.move(20, 138);
   await page.mouse.down();
@@ -103,33 +113,31 @@ try {
 
   // preset A, then play (space bar): the caster angle grows (A is linearly unstable, Fig 4.15)
   {
-    const { page: p4 } = await openPage();
-    await p4.mouse.click(83, 523); // Table 4.2 preset "A" in the left panel
-    await p4.waitForTimeout(300);
-    await p4.mouse.click(150, 770); // empty panel area: nothing keeps the keyboard focus
+    const p4 = await browser.newPage({ viewport: { width: W, height: H } });
+    p4.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
+    p4.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
+    await p4.goto(base + '#model=string&zeta=0.012');
+    await p4.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
+    await p4.mouse.click(83, 546); // Table 4.2 preset "A" in the left panel (ζ = 0.01: a new chart refines)
+    await p4.waitForTimeout(200);
+    await p4.mouse.click(220, 525); // empty panel area: nothing keeps the keyboard focus
     await p4.keyboard.press('Space');
     const sim = async () => {
       const d = await data(p4);
       const m = /t=([\d.]+):psimax=([\d.]+):psirecent=([\d.]+):playing=(\w+):status=(\w+)/.exec(d.sim || '') || [];
-      return { raw: d.sim, params: d.params, t: Number(m[1]), recent: Number(m[3]), playing: m[4], status: m[5] };
+      return { raw: d.sim, params: d.params, done: d.chartDone, t: Number(m[1]), recent: Number(m[3]), playing: m[4], status: m[5] };
     };
-    await p4.waitForTimeout(1500);
-    const s1 = await sim();
-    check('preset A sets the operating point and Space starts the simulation', /^string:V=0\.2999\d+:L=5\.0+/.test(s1.params || '') && s1.playing === 'true', `${s1.params} | ${s1.raw}`);
-    // frames per second while the simulation runs and a new chart refines (ζ slider moved)
-    await p4.mouse.move(20, 138);
-    await p4.mouse.down();
-    await p4.mouse.move(30, 138, { steps: 4 });
-    await p4.mouse.up();
-    await p4.mouse.click(150, 770);
+    // frames per second while the simulation plays and the new chart refines
     const fps = await p4.evaluate(() => new Promise((resolve) => {
       let n = 0; const t0 = performance.now();
       const f = () => { n++; if (performance.now() - t0 < 3000) requestAnimationFrame(f); else resolve(n / ((performance.now() - t0) / 1000)); };
       requestAnimationFrame(f);
     }));
+    const s1 = await sim();
     const d4 = await data(p4);
-    console.log(`measure: ${fps.toFixed(1)} frames/s in headless Chromium (SwiftShader, software GL) while the simulation plays and the chart refines; app CPU per frame ${d4.frameMs} ms`);
-    await p4.waitForTimeout(3000);
+    console.log(`measure: ${fps.toFixed(1)} frames/s in headless Chromium (SwiftShader, software GL) while the simulation plays and the chart refines (chart done: ${s1.done}); app CPU per frame ${d4.frameMs} ms`);
+    check('preset A sets the operating point and Space starts the simulation', /^string:V=0\.2999\d+:L=5\.0+:zeta=0\.010/.test(s1.params || '') && s1.playing === 'true', `${s1.params} | ${s1.raw}`);
+    await p4.waitForTimeout(4000);
     const s2 = await sim();
     check('playing makes ψ(t) grow at point A', s2.t > s1.t + 2 && s2.recent > 1.15 * s1.recent && s2.status === 'running', `t ${s1.t} → ${s2.t} s, max|ψ| over the last second ${s1.recent} → ${s2.recent} rad`);
     await shot(p4, '06-simulation-A.png');

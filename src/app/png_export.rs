@@ -10,10 +10,13 @@ impl PendingShot {
     /// Asks the integration for a screenshot of the viewport (it arrives after a frame or two).
     pub fn request(&self, ctx: &egui::Context) {
         let slot = self.0.clone();
+        let wake = ctx.clone();
         ctx.request_screenshot(move |image| {
             if let Ok(mut s) = slot.lock() {
                 *s = Some(image);
             }
+            // the integration does not repaint when the pixels arrive: ask for the frame that saves them
+            wake.request_repaint();
         });
         ctx.request_repaint();
     }

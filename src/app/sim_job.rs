@@ -233,7 +233,7 @@ impl SimJob {
             self.achieved_speed = 0.0;
             return;
         }
-        let wall = wall_dt_s.clamp(0.0, 0.1);
+        let wall = wall_dt_s.clamp(0.0, 0.25);
         let t_now = self.sim.as_ref().map_or(0.0, |s| s.t());
         // The clock runs at the chosen speed; a frame that could not keep up drops the backlog.
         self.clock_s = self.clock_s.max(t_now - 0.1) + settings.speed.clamp(0.0, 100.0) * wall;
