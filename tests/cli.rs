@@ -191,3 +191,22 @@ fn simulate_rejects_bad_tyre_input_in_one_line() {
         assert!(!e.contains('\n') && !e.is_empty(), "{bad}: {e}");
     }
 }
+
+#[test]
+fn simulate_rigid_cubic_follows_the_full_model_at_small_amplitude() {
+    let cmd = "simulate --model rigid --preset B3.8 --psi0 0.02 --psi-dot0 0 --t-end 2";
+    let full = run(cmd).unwrap();
+    let cubic = run(&format!("{cmd} --cubic")).unwrap();
+    assert_eq!(cubic["form"], "cubic (3.23)");
+    let (a, b) = (
+        full["psi"].as_array().unwrap(),
+        cubic["psi"].as_array().unwrap(),
+    );
+    assert_eq!(a.len(), b.len());
+    let gap = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| (x.as_f64().unwrap() - y.as_f64().unwrap()).abs())
+        .fold(0.0f64, f64::max);
+    assert!(gap < 1e-6, "largest |Δψ| = {gap} rad");
+}

@@ -94,3 +94,39 @@ fn bad_input_is_rejected_and_blow_up_is_reported() {
     }
     assert!(sim.state.iter().all(|x| x.is_finite()));
 }
+
+/// The cubic truncation (3.23) follows the full model (3.19) at small amplitude, in T = ω_n t and
+/// q/l_c, and departs from it at large amplitude.
+#[test]
+fn cubic_truncation_matches_the_full_model_at_small_amplitude() {
+    use shimmy::sim::rigid_cubic::CubicRigidSim;
+    use shimmy::stability::rigid::Rigid;
+    let t = point_b();
+    let p = t.to_params().unwrap();
+    let wn = t.omega_n_rad_per_s();
+    let rigid = Rigid {
+        v: p.v,
+        zeta: p.zeta,
+        kappa: p.kappa,
+        chi: p.chi,
+    };
+    let gap = |psi0: f64| {
+        let mut full = RigidSim::new(t, [psi0, 0.0, 0.0], 1e-5).unwrap();
+        let mut cubic = CubicRigidSim::new(rigid, p.l, [psi0, 0.0, 0.0], 1e-5 * wn).unwrap();
+        let mut worst = 0.0f64;
+        for _ in 0..50_000 {
+            assert_eq!(full.step(), Status::Running);
+            if cubic.step() != Status::Running {
+                return f64::INFINITY; // the truncation left its range: as far apart as it gets
+            }
+            worst = worst.max((full.state[0] - cubic.state[0]).abs());
+            let q = (full.state[2] / t.caster_cg_m - cubic.state[2]).abs();
+            worst = worst.max(q * 1e-3);
+        }
+        worst
+    };
+    let small = gap(0.02);
+    assert!(small < 2e-6, "ψ0 = 0.02: {small}");
+    let large = gap(0.3);
+    assert!(large > 1e3 * small, "ψ0 = 0.3: {large} vs {small}");
+}

@@ -45,27 +45,6 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
         sigma,
         ..ModelParams::new(ModelKind::String)
     };
-    let series: [(&str, [(String, ModelParams); 4]); 2] = [
-        (
-            "Fig 4.10 (Σ = 2):",
-            [0.01, 0.02, 0.03, 0.04].map(|z| (format!("ζ = {z}"), string(z, 2.0))),
-        ),
-        (
-            "Fig 4.8 (ζ = 0):",
-            [1.0, 2.0, 3.0, 4.0].map(|s| (format!("Σ = {s}"), string(0.0, s))),
-        ),
-    ];
-    for (label, buttons) in series {
-        ui.horizontal_wrapped(|ui| {
-            ui.label(label);
-            for (text, p) in buttons {
-                if ui.button(text).clicked() {
-                    apply(state, p, ChartWindow::default_for(ModelKind::String));
-                    changed = true;
-                }
-            }
-        });
-    }
     // the steering spring and the shimmy damper (string with steering, Σ = 2)
     let steer = |zeta: f64, k: f64, b: f64| ModelParams {
         zeta,
@@ -74,7 +53,15 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
         b,
         ..ModelParams::new(ModelKind::Steer)
     };
-    let steer_series: [(&str, [(String, ModelParams); 4]); 2] = [
+    let series: [(&str, [(String, ModelParams); 4]); 4] = [
+        (
+            "Fig 4.10 (Σ = 2):",
+            [0.01, 0.02, 0.03, 0.04].map(|z| (format!("ζ = {z}"), string(z, 2.0))),
+        ),
+        (
+            "Fig 4.8 (ζ = 0):",
+            [1.0, 2.0, 3.0, 4.0].map(|s| (format!("Σ = {s}"), string(0.0, s))),
+        ),
         (
             "Fig 4.12 (ζ = 0, Σ = 2):",
             [1.0, 2.0, 4.0, 8.0].map(|k| (format!("K = {k}"), steer(0.0, k, 0.0))),
@@ -84,12 +71,12 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
             [0.0, 0.5, 1.0, 2.0].map(|b| (format!("B = {b}"), steer(0.08, 1.0, b))),
         ),
     ];
-    for (label, buttons) in steer_series {
+    for (label, buttons) in series {
         ui.horizontal_wrapped(|ui| {
             ui.label(label);
             for (text, p) in buttons {
                 if ui.button(text).clicked() {
-                    apply(state, p, ChartWindow::default_for(ModelKind::Steer));
+                    apply(state, p, ChartWindow::default_for(p.kind));
                     changed = true;
                 }
             }

@@ -24,7 +24,15 @@ impl From<crate::model::ParamError> for CliError {
 }
 
 /// Flags that take no value.
-const SWITCHES: [&str; 6] = ["json", "csv", "quick", "dimensional", "sliding", "coupled"];
+const SWITCHES: [&str; 7] = [
+    "json",
+    "csv",
+    "quick",
+    "dimensional",
+    "sliding",
+    "coupled",
+    "cubic",
+];
 
 /// Parsed flags.
 #[derive(Clone, Debug, Default)]

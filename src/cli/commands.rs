@@ -29,7 +29,7 @@ commands:
   asymptote   --model brush|string --Sigma s [--zeta z]   large-L Hopf asymptote V_cr (Fig 4.9, eq 4.53)
   stationary  --preset K                        non-trivial stationary caster angle ψs (4.88)-(4.89)
   simulate    --model rigid [--preset B3.8] [--v --l --bl --kl] [--psi0 --psi-dot0 --q0] --t-end T [--sample-hz 200]
-              nonlinear rigid-wheel motion (3.19)
+              [--cubic]   nonlinear rigid-wheel motion (3.19), or its third-order truncation (3.23)
   simulate    --model brush|string|steer [--preset A..K|M1..M4|S1..S4 (default A)] [--v --l --a --k --b --sigma
               --JA --kt --bt (SI)] [--sliding [--coupled] --Fz --mu-s --mu-d] [--psi0 --psi-dot0] --t-end T
               [--mesh 100] [--dt 0.001] [--tails edge|rim|local|straight] [--reversal inflow|rim]

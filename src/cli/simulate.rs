@@ -196,13 +196,9 @@ fn simulate_rigid(a: &Args) -> Result<String, CliError> {
         a.num("psi-dot0")?.unwrap_or(-2.0),
         a.num("q0")?.unwrap_or(0.0),
     ];
-    let t_end = a.req("t-end")?;
-    if !(t_end > 0.0 && t_end <= 3600.0) {
-        return Err(CliError("--t-end must be in (0, 3600] s".into()));
-    }
-    let sample_hz = a.num("sample-hz")?.unwrap_or(200.0);
-    if !(sample_hz > 0.0 && sample_hz <= 1e5) {
-        return Err(CliError("--sample-hz must be in (0, 1e5]".into()));
+    let (t_end, sample_hz) = t_end_and_rate(a)?;
+    if a.has("cubic") {
+        return simulate_rigid_cubic(&t, y0, t_end, sample_hz);
     }
     let mut sim =
         RigidSim::new(t, y0, a.num("dt")?.unwrap_or(1e-4)).map_err(|e| CliError(e.to_string()))?;
@@ -226,6 +222,57 @@ fn simulate_rigid(a: &Args) -> Result<String, CliError> {
     Ok(out(
         &json!({"model": "rigid", "status": status_s, "reason": reason,
         "summary": {"psi_final": sim.state[0], "amplitude": settled.map(|x| x.0), "frequency_hz": settled.map(|x| x.1), "q_final_m": sim.state[2]},
+        "t": ts, "psi": psi}),
+    ))
+}
+
+/// `shimmy simulate --model rigid --cubic`: the third-order truncation (3.23) of the same trolley,
+/// integrated in T = ω_n t with q/l_c and reported in seconds and metres.
+fn simulate_rigid_cubic(
+    t: &crate::model::TrolleyDimensional,
+    y0: [f64; 3],
+    t_end: f64,
+    sample_hz: f64,
+) -> Result<String, CliError> {
+    use crate::sim::rigid_cubic::CubicRigidSim;
+    use crate::sim::signal::amplitude_and_frequency;
+    use crate::stability::rigid::Rigid;
+    let p = t.to_params()?;
+    let wn = t.omega_n_rad_per_s();
+    let lc = t.caster_cg_m;
+    let rigid = Rigid {
+        v: p.v,
+        zeta: p.zeta,
+        kappa: p.kappa,
+        chi: p.chi,
+    };
+    let dt_dimless = 1e-4 * wn;
+    let mut sim = CubicRigidSim::new(rigid, p.l, [y0[0], y0[1] / wn, y0[2] / lc], dt_dimless)
+        .map_err(|e| CliError(e.to_string()))?;
+    let (mut ts, mut psi, mut all_t, mut all_psi) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut next_sample = 0.0;
+    let mut status = Status::Running;
+    while sim.t / wn + 0.5 * 1e-4 < t_end {
+        status = sim.step();
+        if status != Status::Running {
+            break;
+        }
+        let tt = sim.t / wn;
+        all_t.push(tt);
+        all_psi.push(sim.state[0]);
+        if tt + 1e-12 >= next_sample {
+            ts.push(tt);
+            psi.push(sim.state[0]);
+            next_sample += 1.0 / sample_hz;
+        }
+    }
+    let settled = amplitude_and_frequency(&all_t, &all_psi, 0.7 * t_end);
+    let (status_s, reason) = status_json(&status);
+    Ok(out(
+        &json!({"model": "rigid", "form": "cubic (3.23)", "status": status_s, "reason": reason,
+        "summary": {"psi_final": sim.state[0], "amplitude": settled.map(|x| x.0),
+            "frequency_hz": settled.map(|x| x.1), "q_final_m": sim.state[2] * lc},
         "t": ts, "psi": psi}),
     ))
 }

@@ -2,6 +2,7 @@
 //! with an elastic tyre (4.20), pure rolling or partially sliding.
 
 pub mod rigid;
+pub mod rigid_cubic;
 pub mod signal;
 pub mod spectrum;
 pub mod trace;
