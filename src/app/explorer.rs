@@ -17,6 +17,8 @@ const STATE_KEY: &str = "shimmy_explorer_state";
 
 /// Main-thread time given to chart refinement per frame.
 pub const CHART_BUDGET: Duration = Duration::from_millis(8);
+/// Shortest time between two root computations of a moving operating point.
+pub const POINT_INTERVAL: Duration = Duration::from_millis(150);
 /// Main-thread time given to the live simulation per frame.
 pub const SIM_BUDGET: Duration = Duration::from_millis(5);
 
@@ -35,6 +37,9 @@ pub struct ExplorerApp {
     export_notice: Option<String>,
     /// Unstable roots at the operating point (recomputed only when it changes).
     point: PointAnalysis,
+    /// The operating point changed and its roots are not recomputed yet; when they were last.
+    point_stale: bool,
+    point_at: Option<web_time::Instant>,
     /// The live simulation at the operating point.
     pub sim: SimJob,
     /// CPU time of the last frame, as eframe measures it [s].
@@ -81,6 +86,8 @@ impl ExplorerApp {
             link_notice: None,
             export_notice: None,
             point: PointAnalysis::default(),
+            point_stale: false,
+            point_at: None,
             sim: SimJob::default(),
             frame_cpu_s: 0.0,
             shot: Default::default(),
@@ -103,10 +110,26 @@ impl ExplorerApp {
             }
             Ok(()) => {
                 self.notice = None;
-                self.point = PointAnalysis::of(&self.state.params);
+                self.point_stale = true;
             }
         }
         self.sim.sync(&self.state);
+    }
+
+    /// Recomputes the operating point's roots if it changed, at most every [`POINT_INTERVAL`] while
+    /// it keeps moving (a drag would otherwise spend ≈ 10 ms of every frame on them).
+    fn refresh_point(&mut self, ctx: &egui::Context) {
+        if !self.point_stale {
+            return;
+        }
+        let due = self.point_at.is_none_or(|t| t.elapsed() >= POINT_INTERVAL);
+        if due {
+            self.point = PointAnalysis::of(&self.state.params);
+            self.point_stale = false;
+            self.point_at = Some(web_time::Instant::now());
+        } else {
+            ctx.request_repaint_after(POINT_INTERVAL);
+        }
     }
 
     fn side_panel_ui(&mut self, ui: &mut egui::Ui) {
@@ -237,6 +260,7 @@ impl eframe::App for ExplorerApp {
         if self.sim.playing {
             ui.ctx().request_repaint();
         }
+        self.refresh_point(&ctx);
         if let Some(image) = self.shot.take() {
             let name = format!("shimmy-{}.png", self.state.params.kind.name());
             self.export_notice = Some(

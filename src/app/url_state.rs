@@ -1,9 +1,11 @@
 //! The explorer state in the URL fragment, so that a link reproduces what the sender saw:
-//! `#model=string&V=0.3&L=2&zeta=0.01&Sigma=2&K=0&B=0&kappa=0.203&chi=5.67&Vmin=0&Vmax=0.5&Lmin=0&Lmax=6`.
+//! `#model=string&V=0.3&L=2&zeta=0.01&Sigma=2&K=0&B=0&kappa=0.203&chi=5.67&Vmin=0&Vmax=0.5&Lmin=0&Lmax=6`
+//! followed by the live simulation's settings (`speed`, `sliding`, `coupled`, `Fz`, `mus`, `mud`, `kick`,
+//! `wn`, `tilt`, `exag`, `waterfall`) and `dim` (dimensional chart axes).
 //! Parsing never fails: unknown keys, unreadable numbers and parameters the model rejects are
 //! dropped (keeping the defaults) and reported in the returned notices.
 
-use super::state::{ChartWindow, ExplorerState};
+use super::state::{ChartWindow, ExplorerState, SimSettings};
 use crate::model::{ModelKind, ModelParams};
 
 /// Largest |value| accepted for a chart window bound.
@@ -13,8 +15,11 @@ const WINDOW_LIMIT: f64 = 1e4;
 pub fn to_fragment(s: &ExplorerState) -> String {
     let p = &s.params;
     let w = &s.window;
+    let m = &s.sim;
+    let flag = |b: bool| u8::from(b);
     format!(
-        "model={}&V={}&L={}&zeta={}&Sigma={}&K={}&B={}&kappa={}&chi={}&Vmin={}&Vmax={}&Lmin={}&Lmax={}",
+        "model={}&V={}&L={}&zeta={}&Sigma={}&K={}&B={}&kappa={}&chi={}&Vmin={}&Vmax={}&Lmin={}&Lmax={}\
+         &speed={}&sliding={}&coupled={}&Fz={}&mus={}&mud={}&kick={}&wn={}&tilt={}&exag={}&waterfall={}&dim={}",
         p.kind.name(),
         p.v,
         p.l,
@@ -27,8 +32,42 @@ pub fn to_fragment(s: &ExplorerState) -> String {
         w.v.0,
         w.v.1,
         w.l.0,
-        w.l.1
+        w.l.1,
+        m.speed,
+        flag(m.sliding),
+        flag(m.coupled),
+        m.normal_load_n,
+        m.mu_static,
+        m.mu_dynamic,
+        m.kick_rad_per_s,
+        m.omega_n_rad_per_s,
+        m.tilt_deg,
+        m.exaggeration,
+        flag(m.waterfall),
+        flag(s.dimensional_axes)
     )
+}
+
+/// Whether the simulation settings of a link can be used; the reason if not.
+fn check_sim(m: &SimSettings) -> Result<(), String> {
+    let within = |x: f64, lo: f64, hi: f64| x.is_finite() && x >= lo && x <= hi;
+    let ok = within(m.speed, 0.01, 100.0)
+        && within(m.normal_load_n, 1e-3, 1e6)
+        && within(m.mu_static, 1e-3, 10.0)
+        && within(m.mu_dynamic, 1e-3, m.mu_static)
+        && within(m.kick_rad_per_s, -100.0, 100.0)
+        && within(m.omega_n_rad_per_s, 1e-3, 1e4)
+        && within(m.tilt_deg, 0.0, 80.0)
+        && within(m.exaggeration, 0.1, 100.0);
+    if ok {
+        Ok(())
+    } else {
+        Err(
+            "the simulation settings in the link are out of range (speed 0.01–100, F_z > 0, \
+             0 < µd ≤ µs ≤ 10, |kick| ≤ 100, tilt 0–80°): kept the defaults"
+                .into(),
+        )
+    }
 }
 
 /// The state a fragment describes, starting from `base`, and what was wrong with it.
@@ -55,6 +94,14 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
     let defaults = state.clone();
     let mut p: ModelParams = state.params;
     let mut w: ChartWindow = state.window;
+    let mut m: SimSettings = state.sim;
+    let flag = |b: bool| f64::from(u8::from(b));
+    let (mut sliding, mut coupled, mut waterfall, mut dim) = (
+        flag(m.sliding),
+        flag(m.coupled),
+        flag(m.waterfall),
+        flag(state.dimensional_axes),
+    );
     for (k, v) in pairs {
         if k == "model" {
             continue;
@@ -72,6 +119,18 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
             "Vmax" => Some(&mut w.v.1),
             "Lmin" => Some(&mut w.l.0),
             "Lmax" => Some(&mut w.l.1),
+            "speed" => Some(&mut m.speed),
+            "sliding" => Some(&mut sliding),
+            "coupled" => Some(&mut coupled),
+            "Fz" => Some(&mut m.normal_load_n),
+            "mus" => Some(&mut m.mu_static),
+            "mud" => Some(&mut m.mu_dynamic),
+            "kick" => Some(&mut m.kick_rad_per_s),
+            "wn" => Some(&mut m.omega_n_rad_per_s),
+            "tilt" => Some(&mut m.tilt_deg),
+            "exag" => Some(&mut m.exaggeration),
+            "waterfall" => Some(&mut waterfall),
+            "dim" => Some(&mut dim),
             _ => None,
         };
         match (slot, v.parse::<f64>()) {
@@ -102,8 +161,17 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
         ));
         p = defaults.params;
     }
+    m.sliding = sliding != 0.0;
+    m.coupled = coupled != 0.0;
+    m.waterfall = waterfall != 0.0;
+    if let Err(e) = check_sim(&m) {
+        notices.push(e);
+        m = defaults.sim;
+    }
     state.params = p;
     state.window = w;
+    state.sim = m;
+    state.dimensional_axes = dim != 0.0;
     (state, notices)
 }
 
@@ -122,6 +190,14 @@ mod tests {
         s.params.k = 3.5;
         s.params.b = 260.0;
         s.window.l = (-1.0, 7.5);
+        s.sim.sliding = true;
+        s.sim.normal_load_n = 180.0;
+        s.sim.mu_static = 1.5;
+        s.sim.mu_dynamic = 1.0;
+        s.sim.kick_rad_per_s = -0.1;
+        s.sim.omega_n_rad_per_s = 7.25;
+        s.sim.tilt_deg = 35.0;
+        s.dimensional_axes = true;
         let (back, notices) = from_fragment(&to_fragment(&s), &ExplorerState::default());
         assert!(notices.is_empty(), "{notices:?}");
         assert_eq!(back, s);
@@ -137,6 +213,12 @@ mod tests {
         assert!(n.len() >= 4, "{n:?}");
         assert!(
             n.iter().any(|x| x.contains("foo")) && n.iter().any(|x| x.contains("not a number"))
+        );
+        let (s3, n3) = from_fragment("#sliding=1&mus=0.5&mud=0.9&speed=1e9", &base);
+        assert_eq!(s3.sim, base.sim);
+        assert!(
+            n3.iter().any(|x| x.contains("simulation settings")),
+            "{n3:?}"
         );
         let (s2, n2) = from_fragment("model=hovercraft&V=1e308&L=-1e308", &base);
         assert_eq!(s2.params.kind, base.params.kind);
