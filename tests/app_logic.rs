@@ -103,10 +103,23 @@ fn the_live_simulation_runs_the_operating_point_and_restarts_only_on_physics() {
     job.sync(&state);
     assert_eq!(job.sim().unwrap().t(), 0.0);
     assert!(job.sim().unwrap().config().friction.is_some());
-    // the rigid wheel has no contact line: a message, no panic
+    // the rigid wheel runs its cubic form (3.23) at the chart's parameters
     state.set_model(ModelKind::Rigid);
     job.sync(&state);
-    assert!(job.sim().is_none() && job.error.as_deref().unwrap_or("").contains("tyre model"));
+    assert!(job.sim().is_none() && job.error.is_none());
+    let r = job.rigid().expect("rigid motion").clone();
+    state.sim.speed = 1.0;
+    job.playing = true;
+    for _ in 0..30 {
+        job.frame(&state.sim, 1.0 / 60.0, Duration::from_millis(50));
+    }
+    assert!((job.time_s().unwrap() - 0.5).abs() < 0.01);
+    // same ψ as the dimensionless model stepped by hand over T = ω_n · 0.5 s
+    let mut by_hand = r.sim.clone();
+    for _ in 0..500 {
+        by_hand.step();
+    }
+    assert_eq!(job.rigid().unwrap().psi_rad(), by_hand.state[0]);
 }
 
 /// A run that leaves the model's domain stops playing and keeps its reason.

@@ -18,6 +18,7 @@ pub mod platform;
 pub mod png_export;
 pub mod point_view;
 pub mod presets_ui;
+pub mod rigid_live;
 pub mod sim_job;
 pub mod sim_view;
 pub mod state;

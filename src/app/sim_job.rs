@@ -1,7 +1,8 @@
 //! The live simulation behind the page: a [`TyreSim`] for the operating point (Table 4.1 tyre with
-//! the chart's V, L, ζ, Σ, K, B), advanced under a per-frame wall-clock budget, decoupled from the
+//! the chart's V, L, ζ, Σ, K, B), or for the rigid wheel its cubic form (3.23) ([`RigidLive`]), advanced under a per-frame wall-clock budget, decoupled from the
 //! frame rate (fixed macro steps, as many per frame as the speed asks and the budget allows).
 
+use super::rigid_live::RigidLive;
 use super::state::{ExplorerState, SimSettings};
 use crate::model::{ModelParams, TyreDimensional};
 use crate::sim::Status;
@@ -22,6 +23,7 @@ const SAMPLE_EVERY: u64 = 5;
 pub struct SimJob {
     key: Option<(ModelParams, SimSettings)>,
     sim: Option<TyreSim>,
+    rigid: Option<RigidLive>,
     /// Samples of the recent past.
     pub trace: Trace,
     /// Advancing with the frames.
@@ -45,6 +47,7 @@ impl Default for SimJob {
         SimJob {
             key: None,
             sim: None,
+            rigid: None,
             trace: Trace::default(),
             playing: false,
             error: None,
@@ -113,6 +116,23 @@ impl SimJob {
         self.track.clear();
         self.clock_s = 0.0;
         self.status = Status::Running;
+        self.rigid = None;
+        if !state.params.kind.is_tyre() {
+            self.sim = None;
+            match RigidLive::new(&state.params, state.sim.kick_rad_per_s) {
+                Ok(r) => {
+                    self.trace.push_caster(
+                        0.0,
+                        [r.psi_rad(), r.psi_dot_rad_per_s(), r.psi_ddot_rad_per_s2()],
+                        0.0,
+                    );
+                    self.rigid = Some(r);
+                    self.error = None;
+                }
+                Err(e) => self.error = Some(e),
+            }
+            return;
+        }
         match config_for(state)
             .and_then(|c| TyreSim::new(c).map_err(|e| format!("Simulation: {e}")))
         {
@@ -128,9 +148,22 @@ impl SimJob {
         }
     }
 
-    /// The simulation, if one runs.
+    /// The tyre simulation, if one runs.
     pub fn sim(&self) -> Option<&TyreSim> {
         self.sim.as_ref()
+    }
+
+    /// The rigid-wheel motion, if that runs.
+    pub fn rigid(&self) -> Option<&RigidLive> {
+        self.rigid.as_ref()
+    }
+
+    /// Simulated time of whichever runs [s].
+    pub fn time_s(&self) -> Option<f64> {
+        self.sim
+            .as_ref()
+            .map(|s| s.t())
+            .or_else(|| self.rigid.as_ref().map(|r| r.t_s()))
     }
 
     /// Adds a ψ̇ impulse.
@@ -139,18 +172,59 @@ impl SimJob {
             sim.kick(delta_rad_per_s);
             self.status = sim.status().clone();
         }
+        if let Some(r) = self.rigid.as_mut()
+            && !matches!(self.status, Status::Diverged { .. })
+        {
+            r.kick(delta_rad_per_s);
+        }
     }
 
     /// Advances by `sim_s` simulated seconds, spending at most `budget` of wall time; returns the
     /// simulated time actually advanced.
     pub fn advance(&mut self, sim_s: f64, budget: Duration) -> f64 {
-        let t0 = self.sim.as_ref().map_or(0.0, |s| s.t());
+        let t0 = self.time_s().unwrap_or(0.0);
         self.advance_to(t0 + sim_s.clamp(0.0, 10.0), budget)
+    }
+
+    /// The rigid wheel's share of [`Self::advance_to`].
+    fn advance_rigid_to(&mut self, target: f64, budget: Duration) -> f64 {
+        let Some(r) = self.rigid.as_mut() else {
+            return 0.0;
+        };
+        if matches!(self.status, Status::Diverged { .. }) {
+            return 0.0;
+        }
+        let start = Instant::now();
+        let t0 = r.t_s();
+        while r.t_s() + 0.5 * super::rigid_live::DT_S < target {
+            self.status = r.step();
+            let diverged = matches!(self.status, Status::Diverged { .. });
+            if r.steps.is_multiple_of(SAMPLE_EVERY) || diverged {
+                let q = r.q_m().abs();
+                self.trace.push_caster(
+                    r.t_s(),
+                    [r.psi_rad(), r.psi_dot_rad_per_s(), r.psi_ddot_rad_per_s2()],
+                    q,
+                );
+            }
+            if diverged {
+                self.playing = false;
+                break;
+            }
+            if start.elapsed() >= budget {
+                break;
+            }
+        }
+        self.trace.keep_last(KEEP_SAMPLES);
+        r.t_s() - t0
     }
 
     /// Advances to simulated time `target` [s] (or as far as `budget` allows); returns the
     /// simulated time actually advanced.
     fn advance_to(&mut self, target: f64, budget: Duration) -> f64 {
+        if self.rigid.is_some() {
+            return self.advance_rigid_to(target, budget);
+        }
         let Some(sim) = self.sim.as_mut() else {
             return 0.0;
         };
@@ -234,11 +308,11 @@ impl SimJob {
             return;
         }
         let wall = wall_dt_s.clamp(0.0, 0.25);
-        let t_now = self.sim.as_ref().map_or(0.0, |s| s.t());
+        let t_now = self.time_s().unwrap_or(0.0);
         // The clock runs at the chosen speed; a frame that could not keep up drops the backlog.
         self.clock_s = self.clock_s.max(t_now - 0.1) + settings.speed.clamp(0.0, 100.0) * wall;
         let done = self.advance_to(self.clock_s, budget);
-        let behind = self.clock_s - self.sim.as_ref().map_or(0.0, |s| s.t());
+        let behind = self.clock_s - self.time_s().unwrap_or(0.0);
         if behind > 0.05 {
             self.clock_s -= behind - 0.05;
         }

@@ -7,7 +7,7 @@ use super::waterfall_view::WaterfallView;
 use crate::render::{TyreScene, tyre_view_ui};
 use crate::sim::Status;
 use crate::sim::spectrum::Spectrum;
-use egui_plot::{Line, Plot, PlotPoints, Points};
+use egui_plot::{Line, Plot, PlotPoint, PlotPoints, Points, Text};
 
 /// What the user did in the controls row.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -117,6 +117,21 @@ pub fn sim_status_ui(ui: &mut egui::Ui, job: &SimJob) {
         ui.label(e);
         return;
     }
+    if let Some(r) = job.rigid() {
+        ui.label(format!(
+            "Rigid wheel, cubic form (3.23) at this chart's V, L, ζ, κ, χ; seconds and metres of the \
+             Table 3.1 trolley (ω_n = {:.1} rad/s, l_c = {} mm).   t = {:.2} s   ψ = {:+.4} rad   \
+             dψ/dt = {:+.3} rad/s   q = {:+.2} mm",
+            r.omega_n_rad_per_s,
+            1e3 * r.length_m,
+            r.t_s(),
+            r.psi_rad(),
+            r.psi_dot_rad_per_s(),
+            1e3 * r.q_m()
+        ));
+        status_line_ui(ui, &job.status);
+        return;
+    }
     let Some(sim) = job.sim() else { return };
     let mut text = format!(
         "t = {:.2} s   ψ = {:+.4} rad   dψ/dt = {:+.3} rad/s   a_t = {:+.2} m/s²",
@@ -136,7 +151,12 @@ pub fn sim_status_ui(ui: &mut egui::Ui, job: &SimJob) {
         ));
     }
     ui.label(text);
-    match &job.status {
+    status_line_ui(ui, &job.status);
+}
+
+/// Why a run stopped, or that it came to rest.
+fn status_line_ui(ui: &mut egui::Ui, status: &Status) {
+    match status {
         Status::Diverged { reason, t } => {
             ui.colored_label(
                 egui::Color32::from_rgb(220, 60, 40),
@@ -160,6 +180,14 @@ pub fn tyre_scene(job: &SimJob, state: &ExplorerState) -> TyreScene {
         tilt_rad: state.sim.tilt_deg.clamp(0.0, 80.0).to_radians(),
         ..TyreScene::default()
     };
+    if let Some(r) = job.rigid() {
+        scene.caster_m = state.params.l * r.length_m;
+        scene.half_contact_m = 0.002;
+        scene.relaxation_m = 0.0;
+        scene.wheel_radius_m = 0.04;
+        scene.psi_rad = r.psi_rad();
+        scene.pin_offset_m = r.q_m();
+    }
     if let Some(sim) = job.sim() {
         let line = sim.line();
         scene.psi_rad = sim.psi_rad();
@@ -228,6 +256,12 @@ pub fn sim_plots_ui(
                                 .color(egui::Color32::from_rgb(255, 90, 30)),
                         );
                     }
+                } else if job.rigid().is_some() {
+                    p.text(Text::new(
+                        "note",
+                        PlotPoint::new(0.0, 0.0),
+                        "rigid wheel: a single contact point",
+                    ));
                 }
             });
         let phase: PlotPoints = tr

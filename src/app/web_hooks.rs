@@ -85,10 +85,10 @@ pub fn publish(app: &ExplorerApp) {
         .unwrap_or_default();
     let done = app.chart.progress().is_none().to_string();
     // The live simulation: time, the largest |ψ| of the recent samples, playing, status.
-    let sim = match app.sim.sim() {
-        Some(s) => format!(
+    let sim = match app.sim.time_s() {
+        Some(t) => format!(
             "t={:.3}:psimax={:.5}:psirecent={:.5}:playing={}:status={}",
-            s.t(),
+            t,
             app.sim
                 .trace
                 .psi_rad

@@ -35,6 +35,8 @@ pub struct TyreScene {
     pub exaggeration: f64,
     /// The track the contact line left on the ground, in world coordinates [m].
     pub track_m: Vec<[f64; 2]>,
+    /// Lateral displacement of the king pin from the towing line [m] (the rigid wheel's q).
+    pub pin_offset_m: f64,
     /// Tilt of the camera from straight above [rad]: 0 is the top view; above 0 the wheel shows as
     /// a vertical disc (an oblique 3-D view: screen y = Y cos tilt + Z sin tilt).
     pub tilt_rad: f64,
@@ -54,6 +56,7 @@ impl Default for TyreScene {
             exaggeration: 1.0,
             track_m: Vec::new(),
             tilt_rad: 0.0,
+            pin_offset_m: 0.0,
         }
     }
 }
@@ -148,7 +151,7 @@ impl TyreScene {
     pub fn world_from_caster(&self, x: f64, q: f64) -> [f64; 2] {
         let (s, c) = self.psi_rad.sin_cos();
         let along = x - self.caster_m; // from the king pin, negative behind it
-        [along * c - q * s, along * s + q * c]
+        [along * c - q * s, along * s + q * c + self.pin_offset_m]
     }
 
     /// Triangles for a rect of the given aspect ratio (width / height).
@@ -220,7 +223,8 @@ impl TyreScene {
         }
         // caster arm from the king pin to the wheel centre, offset above the wheel
         let arm = extent * 0.045;
-        b.segment([0.0, 0.0], self.world_from_caster(0.0, 0.0), arm, CASTER);
+        let pin = [0.0, self.pin_offset_m];
+        b.segment(pin, self.world_from_caster(0.0, 0.0), arm, CASTER);
         // contact line: tails (exponential, σ) and the patch
         let ex = self.exaggeration;
         let a = self.half_contact_m;
@@ -262,7 +266,7 @@ impl TyreScene {
             );
         }
         // king pin
-        b.disc([0.0, 0.0], extent * 0.06, KING_PIN);
+        b.disc(pin, extent * 0.06, KING_PIN);
         b.vertices
     }
 }

@@ -45,17 +45,38 @@ pub struct Summary {
 impl Trace {
     /// Appends the current state of `sim`.
     pub fn push(&mut self, sim: &TyreSim) {
-        self.t_s.push(sim.t());
-        self.psi_rad.push(sim.psi_rad());
-        self.psi_dot_rad_per_s.push(sim.psi_dot_rad_per_s());
-        self.psi_ddot_rad_per_s2.push(sim.psi_ddot_rad_per_s2());
-        self.max_deformation_m.push(
-            sim.deformation_m()
-                .iter()
-                .fold(0.0f64, |m, q| m.max(q.abs())),
+        let max_q = sim
+            .deformation_m()
+            .iter()
+            .fold(0.0f64, |m, q| m.max(q.abs()));
+        self.push_caster(
+            sim.t(),
+            [
+                sim.psi_rad(),
+                sim.psi_dot_rad_per_s(),
+                sim.psi_ddot_rad_per_s2(),
+            ],
+            max_q,
         );
-        self.sliding_power_w.push(sim.sliding_power_w());
-        self.sliding_fraction.push(sim.sliding_fraction());
+        if let (Some(p), Some(f)) = (
+            self.sliding_power_w.last_mut(),
+            self.sliding_fraction.last_mut(),
+        ) {
+            *p = sim.sliding_power_w();
+            *f = sim.sliding_fraction();
+        }
+    }
+
+    /// Appends a sample of the caster alone: time [s], (ψ, dψ/dt, d²ψ/dt²) and the largest |q| [m]
+    /// (no sliding).
+    pub fn push_caster(&mut self, t_s: f64, psi: [f64; 3], max_q_m: f64) {
+        self.t_s.push(t_s);
+        self.psi_rad.push(psi[0]);
+        self.psi_dot_rad_per_s.push(psi[1]);
+        self.psi_ddot_rad_per_s2.push(psi[2]);
+        self.max_deformation_m.push(max_q_m);
+        self.sliding_power_w.push(0.0);
+        self.sliding_fraction.push(0.0);
     }
 
     /// Number of samples.
