@@ -166,7 +166,8 @@ impl TyreScene {
             aspect,
             centre: [
                 -0.5 * (l + r.copysign(l) * 0.6),
-                0.5 * r * self.tilt_rad.sin(),
+                // the view follows the king pin sideways
+                0.5 * r * self.tilt_rad.sin() + self.pin_offset_m * self.tilt_rad.cos(),
             ],
             tilt: (self.tilt_rad.cos(), self.tilt_rad.sin()),
         };
