@@ -129,7 +129,14 @@ impl ContactLine {
             (q[0], q[1], -j)
         };
         match self.contact {
-            ContactModel::String => edge * libm::pow(self.tail_decay, steps as f64),
+            ContactModel::String => {
+                let decay = self.tail_decay;
+                if steps == 1 {
+                    edge * decay
+                } else {
+                    edge * decay * decay
+                }
+            }
             ContactModel::Brush => edge + steps as f64 * (edge - inner),
         }
     }

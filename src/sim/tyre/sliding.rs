@@ -122,7 +122,8 @@ impl SlipState {
                     }
                 }
             }
-            changed |= self.onset(line, q, s, psi_dot);
+            // a solve changes p_req only next to the zones it moved
+            changed |= self.onset_beside_zones(line, q, s, psi_dot);
         }
         self.heat_w = 0.0;
         for i in 0..=n {
@@ -140,6 +141,26 @@ impl SlipState {
         let mut any = false;
         for i in 0..=line.n {
             if self.dir[i] == 0.0 {
+                let p = Self::required_force(line, q, s, psi_dot, i);
+                if p.abs() > self.p_cr[i] {
+                    self.dir[i] = if p >= 0.0 { 1.0 } else { -1.0 };
+                    any = true;
+                }
+            }
+        }
+        any
+    }
+
+    /// [`Self::onset`] for the sticking nodes next to a sliding one only.
+    fn onset_beside_zones(&mut self, line: &ContactLine, q: &[f64], s: f64, psi_dot: f64) -> bool {
+        let n = line.n;
+        let mut any = false;
+        for i in 0..=n {
+            if self.dir[i] != 0.0 {
+                continue;
+            }
+            let beside = (i > 0 && self.dir[i - 1] != 0.0) || (i < n && self.dir[i + 1] != 0.0);
+            if beside {
                 let p = Self::required_force(line, q, s, psi_dot, i);
                 if p.abs() > self.p_cr[i] {
                     self.dir[i] = if p >= 0.0 { 1.0 } else { -1.0 };
