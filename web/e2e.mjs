@@ -148,6 +148,20 @@ try {
     await p4.close();
   }
 
+  // keyboard only: Tab reaches the V slider (after the model selector), the arrow keys move it
+  {
+    const { page: p5 } = await openPage();
+    const before = (await data(p5)).params;
+    await p5.keyboard.press('Tab');
+    await p5.keyboard.press('Tab');
+    await p5.keyboard.press('ArrowRight');
+    await p5.keyboard.press('ArrowRight');
+    await p5.waitForTimeout(300);
+    const after = (await data(p5)).params;
+    check('the controls are keyboard-reachable (Tab, arrow keys)', /V=0\.3[1-9]/.test(after || '') && before !== after, `${before} → ${after}`);
+    await p5.close();
+  }
+
   // a shared link restores its state
   {
     const { page: p2 } = await openPage('#model=rigid&V=4&L=3&zeta=0.1&kappa=0.203&chi=5.67');

@@ -96,7 +96,7 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
                 0.0..=100.0,
                 "K",
                 "Steering spring K = k_t/(2a³k) (4.78)",
-                false,
+                true,
             );
             changed |= param_slider(
                 ui,
@@ -104,20 +104,12 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
                 0.0..=1000.0,
                 "B",
                 "Shimmy damper B = b_t/(2a³b) (4.78)",
-                false,
+                true,
             );
         }
     }
     if p.kind.is_tyre() {
-        // Table 4.1's tyre: a = 39.5 mm, ω_n = 4π rad/s (4.38): v = 2aω_n V, l = aL, σ = aΣ
-        let (a, wn) = (0.0395, 4.0 * std::f64::consts::PI);
-        ui.label(format!(
-            "Table 4.1 tyre (a = 39.5 mm, ω_n = 4π): v = {:.3} m/s, l = {:.1} mm, σ = {:.1} mm",
-            2.0 * a * wn * p.v,
-            1e3 * a * p.l,
-            1e3 * a * p.effective_sigma()
-        ))
-        .on_hover_text("V = v/(2aω_n), L = l/a, Σ = σ/a (4.38), (4.63)");
+        changed |= tyre_more_ui(ui, state);
     }
     ui.checkbox(
         &mut state.show_counts,
@@ -132,5 +124,84 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
         ui.checkbox(&mut state.dark, "Dark theme");
         ui.checkbox(&mut state.projector, "Projector (large text)");
     });
+    changed
+}
+
+/// The dimensional tyre behind the dimensionless point (what the simulation runs): a, k and ω_n
+/// typed in, and v, l, σ, b, J_A, k_t, b_t read off (4.38), (4.63), (4.76)–(4.78).
+fn tyre_more_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
+    let mut changed = false;
+    let m = &mut state.sim;
+    let (a, wn) = (m.half_contact_m, m.omega_n_rad_per_s);
+    let p = state.params;
+    ui.label(format!(
+        "Tyre: v = {:.3} m/s, l = {:.1} mm, σ = {:.1} mm",
+        2.0 * a * wn * p.v,
+        1e3 * a * p.l,
+        1e3 * a * p.effective_sigma()
+    ))
+    .on_hover_text("V = v/(2aω_n), L = l/a, Σ = σ/a (4.38), (4.63)");
+    egui::CollapsingHeader::new("More: the dimensional tyre")
+        .id_salt("tyre_more")
+        .show(ui, |ui| {
+            ui.horizontal(|ui| {
+                let mut a_mm = a * 1e3;
+                ui.label("a");
+                if ui
+                    .add(egui::DragValue::new(&mut a_mm).range(1.0..=500.0).speed(0.1).suffix(" mm"))
+                    .on_hover_text("Half contact length (Table 4.1: 39.5 mm)")
+                    .changed()
+                {
+                    m.half_contact_m = a_mm * 1e-3;
+                    changed = true;
+                }
+                ui.label("k");
+                changed |= ui
+                    .add(
+                        egui::DragValue::new(&mut m.stiffness_n_per_m2)
+                            .range(1.0..=1e8)
+                            .speed(100.0)
+                            .suffix(" N/m²"),
+                    )
+                    .on_hover_text("Lateral tyre stiffness per length (Table 4.1: 62 600 N/m²)")
+                    .changed();
+            });
+            ui.horizontal(|ui| {
+                ui.label("ω_n");
+                changed |= ui
+                    .add(
+                        egui::DragValue::new(&mut m.omega_n_rad_per_s)
+                            .range(0.1..=1000.0)
+                            .speed(0.05)
+                            .suffix(" rad/s"),
+                    )
+                    .on_hover_text("Natural angular frequency (4.37), (4.63), (4.76); Table 4.1: 4π")
+                    .changed();
+                if ui.button("Table 4.1").clicked() {
+                    (m.half_contact_m, m.stiffness_n_per_m2, m.omega_n_rad_per_s) = super::sim_job::TABLE_4_1;
+                    changed = true;
+                }
+            });
+            match crate::model::TyreDimensional::from_params(
+                &p,
+                m.half_contact_m,
+                m.stiffness_n_per_m2,
+                m.omega_n_rad_per_s,
+            ) {
+                Ok(t) => {
+                    ui.label(format!(
+                        "b = {:.2} N s/m², J_A = {:.4} kg m², k_t = {:.3} N m/rad, b_t = {:.4} N m s/rad",
+                        t.damping_ns_per_m2,
+                        t.inertia_kgm2,
+                        t.torsional_stiffness_nm_per_rad,
+                        t.torsional_damping_nms_per_rad
+                    ))
+                    .on_hover_text("J_A = (2ka³S + k_t)/ω_n², b = ζω_nJ_A/(a³(S + B)) (4.76)–(4.78)");
+                }
+                Err(e) => {
+                    ui.colored_label(egui::Color32::from_rgb(220, 60, 40), e.to_string());
+                }
+            }
+        });
     changed
 }

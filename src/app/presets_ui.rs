@@ -148,10 +148,14 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
     changed
 }
 
-/// Sets the point and window; the simulated tyre goes back to Table 4.1's ω_n = 4π (rig presets set
-/// their own afterwards).
+/// Sets the point and window; the simulated tyre goes back to Table 4.1's a, k, ω_n (rig presets set
+/// their ω_n afterwards).
 fn apply(state: &mut ExplorerState, p: ModelParams, window: ChartWindow) {
     state.params = p;
     state.window = window;
-    state.sim.omega_n_rad_per_s = 4.0 * std::f64::consts::PI;
+    (
+        state.sim.half_contact_m,
+        state.sim.stiffness_n_per_m2,
+        state.sim.omega_n_rad_per_s,
+    ) = super::sim_job::TABLE_4_1;
 }

@@ -70,10 +70,16 @@ pub fn config_for(state: &ExplorerState) -> Result<TyreSimConfig, String> {
                 .into(),
         );
     }
-    let (a, k, _) = TABLE_4_1;
-    let wn = state.sim.omega_n_rad_per_s;
-    if !(wn.is_finite() && wn > 0.0 && wn < 1e4) {
-        return Err(format!("Simulation: ω_n = {wn} rad/s must be positive"));
+    let (a, k, wn) = (
+        state.sim.half_contact_m,
+        state.sim.stiffness_n_per_m2,
+        state.sim.omega_n_rad_per_s,
+    );
+    let ok = |x: f64, hi: f64| x.is_finite() && x > 0.0 && x <= hi;
+    if !(ok(wn, 1e4) && ok(a, 1.0) && ok(k, 1e9)) {
+        return Err(format!(
+            "Simulation: need 0 < ω_n ≤ 1e4 rad/s, 0 < a ≤ 1 m, 0 < k ≤ 1e9 N/m² (got {wn}, {a}, {k})"
+        ));
     }
     let tyre = TyreDimensional::from_params(p, a, k, wn).map_err(|e| format!("Simulation: {e}"))?;
     let s = &state.sim;

@@ -65,6 +65,15 @@ pub fn sim_controls_ui(
         )
         .on_hover_text("Simulated seconds per wall second");
         let before = s.physics_key();
+        egui::ComboBox::from_id_salt("mesh")
+            .selected_text(format!("mesh {}", s.mesh))
+            .show_ui(ui, |ui| {
+                for m in [50usize, 100, 200, 400] {
+                    ui.selectable_value(&mut s.mesh, m, format!("{m} intervals"));
+                }
+            })
+            .response
+            .on_hover_text("Mesh intervals on the contact patch (the seed: 100)");
         ui.checkbox(&mut s.sliding, "sliding")
             .on_hover_text("Partial sliding with Coulomb friction (4.90)–(4.95)");
         if s.sliding {
@@ -172,7 +181,7 @@ fn status_line_ui(ui: &mut egui::Ui, status: &Status) {
 
 /// The tyre seen from above with the current contact line and the track.
 pub fn tyre_scene(job: &SimJob, state: &ExplorerState) -> TyreScene {
-    let a = super::sim_job::TABLE_4_1.0;
+    let a = state.sim.half_contact_m;
     let mut scene = TyreScene {
         caster_m: state.params.l * a,
         relaxation_m: state.params.effective_sigma() * a,

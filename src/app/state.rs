@@ -79,6 +79,10 @@ pub struct SimSettings {
     pub mesh: usize,
     /// ω_n of the simulated tyre [rad/s] (Table 4.1: 4π; the rig of Table 5.4 has its own).
     pub omega_n_rad_per_s: f64,
+    /// Half contact length a of the simulated tyre [m] (Table 4.1: 0.0395).
+    pub half_contact_m: f64,
+    /// Lateral stiffness k of the simulated tyre [N/m²] (Table 4.1: 62600).
+    pub stiffness_n_per_m2: f64,
     /// Show the waterfall of a_t instead of its spectrum.
     pub waterfall: bool,
     /// Camera tilt of the tyre view [deg] (0: from above).
@@ -98,6 +102,8 @@ impl Default for SimSettings {
             exaggeration: 1.0,
             mesh: 100,
             omega_n_rad_per_s: 4.0 * std::f64::consts::PI,
+            half_contact_m: 0.0395,
+            stiffness_n_per_m2: 62600.0,
             waterfall: false,
             tilt_deg: 0.0,
         }
@@ -157,7 +163,7 @@ impl ExplorerState {
     /// simulation's ω_n) or the Table 3.1 trolley.
     pub fn dimensional_scale(&self) -> (f64, f64) {
         if self.params.kind.is_tyre() {
-            let a = 0.0395;
+            let a = self.sim.half_contact_m;
             (2.0 * a * self.sim.omega_n_rad_per_s, a)
         } else {
             let t = crate::model::presets::Presets::get().trolley;

@@ -19,7 +19,8 @@ pub fn to_fragment(s: &ExplorerState) -> String {
     let flag = |b: bool| u8::from(b);
     format!(
         "model={}&V={}&L={}&zeta={}&Sigma={}&K={}&B={}&kappa={}&chi={}&Vmin={}&Vmax={}&Lmin={}&Lmax={}\
-         &speed={}&sliding={}&coupled={}&Fz={}&mus={}&mud={}&kick={}&wn={}&tilt={}&exag={}&waterfall={}&dim={}",
+         &speed={}&sliding={}&coupled={}&Fz={}&mus={}&mud={}&kick={}&wn={}&a={}&ktyre={}&mesh={}\
+         &tilt={}&exag={}&waterfall={}&dim={}",
         p.kind.name(),
         p.v,
         p.l,
@@ -41,6 +42,9 @@ pub fn to_fragment(s: &ExplorerState) -> String {
         m.mu_dynamic,
         m.kick_rad_per_s,
         m.omega_n_rad_per_s,
+        m.half_contact_m,
+        m.stiffness_n_per_m2,
+        m.mesh,
         m.tilt_deg,
         m.exaggeration,
         flag(m.waterfall),
@@ -57,6 +61,10 @@ fn check_sim(m: &SimSettings) -> Result<(), String> {
         && within(m.mu_dynamic, 1e-3, m.mu_static)
         && within(m.kick_rad_per_s, -100.0, 100.0)
         && within(m.omega_n_rad_per_s, 1e-3, 1e4)
+        && within(m.half_contact_m, 1e-4, 1.0)
+        && within(m.stiffness_n_per_m2, 1.0, 1e9)
+        && (4..=1000).contains(&m.mesh)
+        && m.mesh.is_multiple_of(2)
         && within(m.tilt_deg, 0.0, 80.0)
         && within(m.exaggeration, 0.1, 100.0);
     if ok {
@@ -64,7 +72,7 @@ fn check_sim(m: &SimSettings) -> Result<(), String> {
     } else {
         Err(
             "the simulation settings in the link are out of range (speed 0.01–100, F_z > 0, \
-             0 < µd ≤ µs ≤ 10, |kick| ≤ 100, tilt 0–80°): kept the defaults"
+             0 < µd ≤ µs ≤ 10, |kick| ≤ 100, 0 < a ≤ 1 m, even mesh 4–1000, tilt 0–80°): kept the defaults"
                 .into(),
         )
     }
@@ -96,6 +104,7 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
     let mut w: ChartWindow = state.window;
     let mut m: SimSettings = state.sim;
     let flag = |b: bool| f64::from(u8::from(b));
+    let mut mesh = m.mesh as f64;
     let (mut sliding, mut coupled, mut waterfall, mut dim) = (
         flag(m.sliding),
         flag(m.coupled),
@@ -127,6 +136,9 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
             "mud" => Some(&mut m.mu_dynamic),
             "kick" => Some(&mut m.kick_rad_per_s),
             "wn" => Some(&mut m.omega_n_rad_per_s),
+            "a" => Some(&mut m.half_contact_m),
+            "ktyre" => Some(&mut m.stiffness_n_per_m2),
+            "mesh" => Some(&mut mesh),
             "tilt" => Some(&mut m.tilt_deg),
             "exag" => Some(&mut m.exaggeration),
             "waterfall" => Some(&mut waterfall),
@@ -161,6 +173,11 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
         ));
         p = defaults.params;
     }
+    m.mesh = if mesh.fract() == 0.0 && (0.0..=1e6).contains(&mesh) {
+        mesh as usize
+    } else {
+        0 // rejected by check_sim below
+    };
     m.sliding = sliding != 0.0;
     m.coupled = coupled != 0.0;
     m.waterfall = waterfall != 0.0;
