@@ -158,7 +158,8 @@ try {
     await p5.keyboard.press('ArrowRight');
     await p5.waitForTimeout(300);
     const after = (await data(p5)).params;
-    check('the controls are keyboard-reachable (Tab, arrow keys)', /V=0\.3[1-9]/.test(after || '') && before !== after, `${before} → ${after}`);
+    const v = (t) => Number((/V=([\d.]+)/.exec(t || '') || [])[1]);
+    check('the controls are keyboard-reachable (Tab, arrow keys)', v(after) > v(before), `${before} → ${after}`);
     await p5.close();
   }
 
