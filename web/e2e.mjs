@@ -133,9 +133,11 @@ try {
       const f = () => { n++; if (performance.now() - t0 < 3000) requestAnimationFrame(f); else resolve(n / ((performance.now() - t0) / 1000)); };
       requestAnimationFrame(f);
     }));
+    const cpu = [];
+    for (let i = 0; i < 10; i++) { cpu.push(Number((await data(p4)).frameMs)); await p4.waitForTimeout(150); }
+    cpu.sort((x, y) => x - y);
     const s1 = await sim();
-    const d4 = await data(p4);
-    console.log(`measure: ${fps.toFixed(1)} frames/s in headless Chromium (SwiftShader, software GL) while the simulation plays and the chart refines (chart done: ${s1.done}); app CPU per frame ${d4.frameMs} ms`);
+    console.log(`measure: ${fps.toFixed(1)} frames/s in headless Chromium (SwiftShader, software GL) while the simulation plays and the chart refines (chart done: ${s1.done}); app CPU per frame median ${cpu[5]} ms (min ${cpu[0]}, max ${cpu[9]})`);
     check('preset A sets the operating point and Space starts the simulation', /^string:V=0\.2999\d+:L=5\.0+:zeta=0\.010/.test(s1.params || '') && s1.playing === 'true', `${s1.params} | ${s1.raw}`);
     await p4.waitForTimeout(4000);
     const s2 = await sim();

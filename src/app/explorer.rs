@@ -16,11 +16,11 @@ use web_time::Duration;
 const STATE_KEY: &str = "shimmy_explorer_state";
 
 /// Main-thread time given to chart refinement per frame.
-pub const CHART_BUDGET: Duration = Duration::from_millis(8);
+pub const CHART_BUDGET: Duration = Duration::from_millis(6);
 /// Shortest time between two root computations of a moving operating point.
 pub const POINT_INTERVAL: Duration = Duration::from_millis(150);
 /// Main-thread time given to the live simulation per frame.
-pub const SIM_BUDGET: Duration = Duration::from_millis(5);
+pub const SIM_BUDGET: Duration = Duration::from_millis(4);
 
 /// The app.
 pub struct ExplorerApp {

@@ -9,6 +9,9 @@ use crate::sim::Status;
 use crate::sim::spectrum::Spectrum;
 use egui_plot::{Line, Plot, PlotPoint, PlotPoints, Points, Text};
 
+/// Most points drawn per plotted line.
+const MAX_DRAWN: usize = 1000;
+
 /// What the user did in the controls row.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SimActions {
@@ -222,10 +225,13 @@ pub fn sim_plots_ui(
     let tr = &job.trace;
     let w = ((ui.available_width() - 24.0) / 4.0).max(120.0);
     ui.horizontal_top(|ui| {
+        // at most MAX_DRAWN points per line: the samples are 200 Hz, a line needs far fewer
+        let k = tr.len().div_ceil(MAX_DRAWN).max(1);
         let psi: PlotPoints = tr
             .t_s
             .iter()
             .zip(&tr.psi_rad)
+            .step_by(k)
             .map(|(t, p)| [*t, *p])
             .collect();
         Plot::new("psi_t")
@@ -277,6 +283,7 @@ pub fn sim_plots_ui(
             .psi_rad
             .iter()
             .zip(&tr.psi_dot_rad_per_s)
+            .step_by(k)
             .map(|(a, b)| [*a, *b])
             .collect();
         Plot::new("phase")
