@@ -104,6 +104,13 @@ impl SlipState {
         }
         // Onset: sticking nodes beyond the static limit.
         let onset = self.onset(line, q, s, psi_dot);
+        if !coupled && self.only_edge_zones(n) {
+            // With no interior zone the passes below would grow the two edge zones independently,
+            // a node per pass: grow each in one sweep instead (same zones, same values). With an
+            // interior zone the order of growth matters, so the passes keep it.
+            self.grow_from_rear(line, q, s, psi_dot);
+            self.grow_from_front(line, q, s, psi_dot);
+        }
         let mut changed = onset || self.dir.iter().any(|d| *d != 0.0);
         // Each pass can grow a zone by a node at either end; n + 2 passes always finish.
         for _ in 0..(n + 2) {
@@ -134,6 +141,13 @@ impl SlipState {
             };
             self.heat_w += line.w[i] * self.p_d[i] * self.v_py[i].abs();
         }
+    }
+
+    /// Whether every sliding node belongs to the run at R or the run at L.
+    fn only_edge_zones(&self, n: usize) -> bool {
+        let rear = self.dir.iter().take_while(|d| **d != 0.0).count();
+        let front = self.dir.iter().rev().take_while(|d| **d != 0.0).count();
+        rear + front > n || self.dir[rear..=n - front].iter().all(|d| *d == 0.0)
     }
 
     /// Marks sticking nodes with |p_req| > p_cr as sliding; true if any.
@@ -171,6 +185,116 @@ impl SlipState {
         any
     }
 
+    /// Row j of a sliding zone, `diag q_j − left q_{j−1} − right q_{j+1} = rhs`: the discrete
+    /// b(q − q*)/h + k(q − σ²q″) = p_slide − b(v sin ψ + (l − x)ψ̇), with the no-kink ghosts at R and L.
+    fn row(
+        &self,
+        line: &ContactLine,
+        j: usize,
+        s: f64,
+        psi_dot: f64,
+        inertia: f64,
+        off: f64,
+    ) -> (f64, f64, f64, f64) {
+        let mut diag = inertia + line.k + 2.0 * off;
+        let rhs = self.dir[j] * self.p_d[j] - line.b * line.rolling_rate(s, psi_dot, j)
+            + inertia * self.q_star[j];
+        let (mut left, mut right) = (off, off);
+        if line.sigma > 0.0 && j == 0 {
+            // q′(−a) = q(−a)/σ: ghost q_{−1} = q_1 − 2dx q_0/σ.
+            diag += 2.0 * off * line.dx / line.sigma;
+            (left, right) = (0.0, 2.0 * off);
+        }
+        if line.sigma > 0.0 && j == line.n {
+            // q′(a) = −q(a)/σ: ghost q_{n+1} = q_{n−1} − 2dx q_n/σ.
+            diag += 2.0 * off * line.dx / line.sigma;
+            (left, right) = (2.0 * off, 0.0);
+        }
+        (diag, left, right, rhs)
+    }
+
+    /// The split's zone at R grown in one sweep. Relaxing a zone pushes its sticking neighbour over
+    /// the static limit, so [`Self::update`]'s passes would grow it a node per tridiagonal solve;
+    /// here the zone [0, e] is forward-eliminated (q_r = d_r + c_r q_{r+1}), the value at its end with
+    /// the neighbour held is d_e + c_e q_{e+1}, and each node added costs O(1); one back substitution
+    /// at the end. The zone and the values are those the passes reach.
+    fn grow_from_rear(&mut self, line: &ContactLine, q: &mut [f64], s: f64, psi_dot: f64) {
+        let n = line.n;
+        if self.dir[0] == 0.0 || line.sigma <= 0.0 {
+            return;
+        }
+        let off = line.k * line.sigma * line.sigma / (line.dx * line.dx);
+        let (mut c_prev, mut d_prev) = (0.0, 0.0);
+        let mut r = 0;
+        loop {
+            let (diag, left, right, rhs) = self.row(line, r, s, psi_dot, 0.0, off);
+            let lo = if r == 0 { 0.0 } else { left };
+            let denom = diag - lo * c_prev;
+            self.c[r] = if r < n { right / denom } else { 0.0 };
+            self.d[r] = (rhs + lo * d_prev) / denom;
+            (c_prev, d_prev) = (self.c[r], self.d[r]);
+            if r == n {
+                break;
+            }
+            if self.dir[r + 1] == 0.0 {
+                // would the sticking neighbour hold, with this zone relaxed?
+                let saved = q[r];
+                q[r] = self.d[r] + self.c[r] * q[r + 1];
+                let p = Self::required_force(line, q, s, psi_dot, r + 1);
+                q[r] = saved;
+                if p.abs() <= self.p_cr[r + 1] {
+                    break;
+                }
+                self.dir[r + 1] = if p >= 0.0 { 1.0 } else { -1.0 };
+            }
+            r += 1;
+        }
+        let mut next = if r < n { q[r + 1] } else { 0.0 };
+        for j in (0..=r).rev() {
+            next = self.d[j] + self.c[j] * next;
+            q[j] = next;
+        }
+    }
+
+    /// The mirror of [`Self::grow_from_rear`] for the zone at L, eliminated from x = a
+    /// (q_r = d_r + c_r q_{r−1}).
+    fn grow_from_front(&mut self, line: &ContactLine, q: &mut [f64], s: f64, psi_dot: f64) {
+        let n = line.n;
+        if self.dir[n] == 0.0 || line.sigma <= 0.0 {
+            return;
+        }
+        let off = line.k * line.sigma * line.sigma / (line.dx * line.dx);
+        let (mut c_next, mut d_next) = (0.0, 0.0);
+        let mut r = n;
+        loop {
+            let (diag, left, right, rhs) = self.row(line, r, s, psi_dot, 0.0, off);
+            let up = if r == n { 0.0 } else { right };
+            let denom = diag - up * c_next;
+            self.c[r] = if r > 0 { left / denom } else { 0.0 };
+            self.d[r] = (rhs + up * d_next) / denom;
+            (c_next, d_next) = (self.c[r], self.d[r]);
+            if r == 0 {
+                break;
+            }
+            if self.dir[r - 1] == 0.0 {
+                let saved = q[r];
+                q[r] = self.d[r] + self.c[r] * q[r - 1];
+                let p = Self::required_force(line, q, s, psi_dot, r - 1);
+                q[r] = saved;
+                if p.abs() <= self.p_cr[r - 1] {
+                    break;
+                }
+                self.dir[r - 1] = if p >= 0.0 { 1.0 } else { -1.0 };
+            }
+            r -= 1;
+        }
+        let mut prev = if r > 0 { q[r - 1] } else { 0.0 };
+        for j in r..=n {
+            prev = self.d[j] + self.c[j] * prev;
+            q[j] = prev;
+        }
+    }
+
     /// Solves every run of sliding nodes (Thomas algorithm), sticking neighbours held.
     fn solve(
         &mut self,
@@ -199,36 +323,25 @@ impl SlipState {
             // Rows start..=end: diag q_j − lo q_{j−1} − up q_{j+1} = rhs; neighbours outside the
             // run are sticking and go to the right-hand side.
             let m = end - start + 1;
-            let (lo, up) = (&mut self.lo[..m], &mut self.up[..m]);
-            lo.fill(0.0);
-            up.fill(0.0);
+            self.lo[..m].fill(0.0);
+            self.up[..m].fill(0.0);
             for (r, j) in (start..=end).enumerate() {
-                self.diag[r] = inertia + line.k + 2.0 * off;
-                self.rhs[r] = self.dir[j] * self.p_d[j] - line.b * line.rolling_rate(s, psi_dot, j)
-                    + inertia * self.q_star[j];
-                let (mut left, mut right) = (off, off);
-                if line.sigma > 0.0 && j == 0 {
-                    // q′(−a) = q(−a)/σ: ghost q_{−1} = q_1 − 2dx q_0/σ.
-                    self.diag[r] += 2.0 * off * line.dx / line.sigma;
-                    (left, right) = (0.0, 2.0 * off);
-                }
-                if line.sigma > 0.0 && j == n {
-                    // q′(a) = −q(a)/σ: ghost q_{n+1} = q_{n−1} − 2dx q_n/σ.
-                    self.diag[r] += 2.0 * off * line.dx / line.sigma;
-                    (left, right) = (2.0 * off, 0.0);
-                }
+                let (diag, left, right, rhs) = self.row(line, j, s, psi_dot, inertia, off);
+                self.diag[r] = diag;
+                self.rhs[r] = rhs;
                 if j > start {
-                    lo[r] = left;
+                    self.lo[r] = left;
                 } else if j > 0 {
                     self.rhs[r] += left * q[j - 1];
                 }
                 if j < end {
-                    up[r] = right;
+                    self.up[r] = right;
                 } else if j < n {
                     self.rhs[r] += right * q[j + 1];
                 }
             }
             // Thomas algorithm: q_r = d_r + c_r q_{r+1}.
+            let (lo, up) = (&self.lo[..m], &self.up[..m]);
             let (c, d) = (&mut self.c[..m], &mut self.d[..m]);
             for r in 0..m {
                 let (c_prev, d_prev) = if r == 0 {
