@@ -104,12 +104,7 @@ fn cubic_truncation_matches_the_full_model_at_small_amplitude() {
     let t = point_b();
     let p = t.to_params().unwrap();
     let wn = t.omega_n_rad_per_s();
-    let rigid = Rigid {
-        v: p.v,
-        zeta: p.zeta,
-        kappa: p.kappa,
-        chi: p.chi,
-    };
+    let rigid = Rigid::of(&p);
     let gap = |psi0: f64| {
         let mut full = RigidSim::new(t, [psi0, 0.0, 0.0], 1e-5).unwrap();
         let mut cubic = CubicRigidSim::new(rigid, p.l, [psi0, 0.0, 0.0], 1e-5 * wn).unwrap();

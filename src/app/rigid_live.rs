@@ -29,12 +29,7 @@ impl RigidLive {
     pub fn new(p: &ModelParams, kick_rad_per_s: f64) -> Result<Self, String> {
         let t = Presets::get().trolley;
         let wn = t.omega_n_rad_per_s();
-        let rigid = Rigid {
-            v: p.v,
-            zeta: p.zeta,
-            kappa: p.kappa,
-            chi: p.chi,
-        };
+        let rigid = Rigid::of(p);
         let sim = CubicRigidSim::new(rigid, p.l, [0.0, kick_rad_per_s / wn, 0.0], DT_S * wn)
             .map_err(|e| format!("Simulation: {e}"))?;
         Ok(RigidLive {

@@ -240,12 +240,7 @@ fn simulate_rigid_cubic(
     let p = t.to_params()?;
     let wn = t.omega_n_rad_per_s();
     let lc = t.caster_cg_m;
-    let rigid = Rigid {
-        v: p.v,
-        zeta: p.zeta,
-        kappa: p.kappa,
-        chi: p.chi,
-    };
+    let rigid = Rigid::of(&p);
     let dt_dimless = 1e-4 * wn;
     let mut sim = CubicRigidSim::new(rigid, p.l, [y0[0], y0[1] / wn, y0[2] / lc], dt_dimless)
         .map_err(|e| CliError(e.to_string()))?;

@@ -18,6 +18,16 @@ pub struct Rigid {
 }
 
 impl Rigid {
+    /// The rigid-wheel part of a parameter point (V, ζ, κ, χ; L is passed where it is needed).
+    pub fn of(p: &crate::model::ModelParams) -> Self {
+        Rigid {
+            v: p.v,
+            zeta: p.zeta,
+            kappa: p.kappa,
+            chi: p.chi,
+        }
+    }
+
     /// a = 2ζ + κV.
     pub fn a(&self) -> f64 {
         2.0 * self.zeta + self.kappa * self.v
