@@ -192,26 +192,27 @@ impl SimJob {
         self.advance_to(t0 + sim_s.clamp(0.0, 10.0), budget)
     }
 
-    /// The rigid wheel's share of [`Self::advance_to`].
-    fn advance_rigid_to(&mut self, target: f64, budget: Duration) -> f64 {
-        let Some(r) = self.rigid.as_mut() else {
-            return 0.0;
-        };
+    /// Advances to simulated time `target` [s] (or as far as `budget` allows); returns the
+    /// simulated time actually advanced.
+    fn advance_to(&mut self, target: f64, budget: Duration) -> f64 {
         if matches!(self.status, Status::Diverged { .. }) {
             return 0.0;
         }
+        let engine: &mut dyn Engine = match (self.sim.as_mut(), self.rigid.as_mut()) {
+            (Some(sim), _) => sim,
+            (None, Some(r)) => r,
+            (None, None) => return 0.0,
+        };
         let start = Instant::now();
-        let t0 = r.t_s();
-        while r.t_s() + 0.5 * super::rigid_live::DT_S < target {
-            self.status = r.step();
+        let t0 = engine.time_s();
+        while engine.time_s() + 0.5 * engine.dt_s() < target {
+            self.status = engine.step();
             let diverged = matches!(self.status, Status::Diverged { .. });
-            if r.steps.is_multiple_of(SAMPLE_EVERY) || diverged {
-                let q = r.q_m().abs();
-                self.trace.push_caster(
-                    r.t_s(),
-                    [r.psi_rad(), r.psi_dot_rad_per_s(), r.psi_ddot_rad_per_s2()],
-                    q,
-                );
+            if engine.steps().is_multiple_of(SAMPLE_EVERY) || diverged {
+                engine.sample(&mut self.trace, &mut self.track);
+                if self.track.len() > TRACK_SAMPLES {
+                    self.track.pop_front();
+                }
             }
             if diverged {
                 self.playing = false;
@@ -222,45 +223,7 @@ impl SimJob {
             }
         }
         self.trace.keep_last(KEEP_SAMPLES);
-        r.t_s() - t0
-    }
-
-    /// Advances to simulated time `target` [s] (or as far as `budget` allows); returns the
-    /// simulated time actually advanced.
-    fn advance_to(&mut self, target: f64, budget: Duration) -> f64 {
-        if self.rigid.is_some() {
-            return self.advance_rigid_to(target, budget);
-        }
-        let Some(sim) = self.sim.as_mut() else {
-            return 0.0;
-        };
-        if matches!(self.status, Status::Diverged { .. }) {
-            return 0.0;
-        }
-        let start = Instant::now();
-        let t0 = sim.t();
-        while sim.t() + 0.5 * sim.config().dt_s < target {
-            self.status = sim.step();
-            if sim.step_counts().0.is_multiple_of(SAMPLE_EVERY)
-                || matches!(self.status, Status::Diverged { .. })
-            {
-                self.trace.push(sim);
-                self.track
-                    .push_back([sim.t(), sim.psi_rad(), sim.deformation_m()[0]]);
-                if self.track.len() > TRACK_SAMPLES {
-                    self.track.pop_front();
-                }
-            }
-            if matches!(self.status, Status::Diverged { .. }) {
-                self.playing = false;
-                break;
-            }
-            if start.elapsed() >= budget {
-                break;
-            }
-        }
-        self.trace.keep_last(KEEP_SAMPLES);
-        sim.t() - t0
+        engine.time_s() - t0
     }
 
     /// Largest |ψ| over the last `window_s` seconds of samples [rad].
@@ -323,5 +286,60 @@ impl SimJob {
             self.clock_s -= behind - 0.05;
         }
         self.achieved_speed = if wall > 0.0 { done / wall } else { 0.0 };
+    }
+}
+
+/// What [`SimJob`] steps: the tyre (4.20)/(4.5) or the rigid wheel's (3.23).
+trait Engine {
+    fn time_s(&self) -> f64;
+    fn dt_s(&self) -> f64;
+    fn steps(&self) -> u64;
+    fn step(&mut self) -> Status;
+    /// Appends the current state to the plots' samples and the ground track.
+    fn sample(&self, trace: &mut Trace, track: &mut std::collections::VecDeque<[f64; 3]>);
+}
+
+impl Engine for TyreSim {
+    fn time_s(&self) -> f64 {
+        self.t()
+    }
+    fn dt_s(&self) -> f64 {
+        self.config().dt_s
+    }
+    fn steps(&self) -> u64 {
+        self.step_counts().0
+    }
+    fn step(&mut self) -> Status {
+        TyreSim::step(self)
+    }
+    fn sample(&self, trace: &mut Trace, track: &mut std::collections::VecDeque<[f64; 3]>) {
+        trace.push(self);
+        track.push_back([self.t(), self.psi_rad(), self.deformation_m()[0]]);
+    }
+}
+
+impl Engine for RigidLive {
+    fn time_s(&self) -> f64 {
+        self.t_s()
+    }
+    fn dt_s(&self) -> f64 {
+        super::rigid_live::DT_S
+    }
+    fn steps(&self) -> u64 {
+        self.steps
+    }
+    fn step(&mut self) -> Status {
+        RigidLive::step(self)
+    }
+    fn sample(&self, trace: &mut Trace, _track: &mut std::collections::VecDeque<[f64; 3]>) {
+        trace.push_caster(
+            self.t_s(),
+            [
+                self.psi_rad(),
+                self.psi_dot_rad_per_s(),
+                self.psi_ddot_rad_per_s2(),
+            ],
+            self.q_m().abs(),
+        );
     }
 }
