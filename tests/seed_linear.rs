@@ -334,3 +334,44 @@ fn root_lists_and_argument_principle_counts_agree_on_a_grid() {
     }
     assert!(checked > 90);
 }
+
+/// `TyreDimensional::from_params` inverts (4.76)–(4.78): every Table 4.2 and Table 5.5 point comes back
+/// from its dimensionless form, given a, k and its ω_n.
+#[test]
+fn the_dimensional_tyre_is_recovered_from_the_dimensionless_point() {
+    use shimmy::model::TyreDimensional;
+    let ps = Presets::get();
+    for t in ps.table_4_2.iter().chain(ps.rig_points.iter()) {
+        let kind = if t.tyre.torsional_damping_nms_per_rad > 0.0 {
+            ModelKind::Steer
+        } else {
+            ModelKind::String
+        };
+        let p = t.tyre.to_params(kind).unwrap();
+        let back = TyreDimensional::from_params(
+            &p,
+            t.tyre.half_contact_m,
+            t.tyre.stiffness_n_per_m2,
+            t.tyre.omega_n_rad_per_s(kind),
+        )
+        .unwrap();
+        let pairs = [
+            (back.speed_m_per_s, t.tyre.speed_m_per_s),
+            (back.caster_m, t.tyre.caster_m),
+            (back.damping_ns_per_m2, t.tyre.damping_ns_per_m2),
+            (back.inertia_kgm2, t.tyre.inertia_kgm2),
+            (back.relaxation_m, t.tyre.relaxation_m),
+            (
+                back.torsional_damping_nms_per_rad,
+                t.tyre.torsional_damping_nms_per_rad,
+            ),
+        ];
+        for (x, y) in pairs {
+            assert!(
+                (x - y).abs() <= 1e-12 * (1.0 + y.abs()),
+                "{}: {x} vs {y}",
+                t.name
+            );
+        }
+    }
+}
