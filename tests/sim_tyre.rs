@@ -182,6 +182,18 @@ fn point_k_settles_on_psi_s_with_a_straight_contact_line() {
         let qs = (preset.relaxation_m + preset.half_contact_m - x) * tan;
         assert!((q - qs).abs() < 1e-5, "x = {x}: {q} vs {qs}");
     }
+    // (4.92) on the straight line: q″ = 0 and dq/dt = v sin ψs, so p = k q + b v sin ψs inside (the
+    // last few nodes before L hold the discrete inflow condition's slight bend, which kσ²q″ magnifies)
+    let p = sim.force_density_n_per_m();
+    let damping = preset.damping_ns_per_m2 * preset.speed_m_per_s * sim.psi_rad().sin();
+    for i in 2..line.n - 5 {
+        let want = preset.stiffness_n_per_m2 * sim.deformation_m()[i] + damping;
+        assert!(
+            (p[i] - want).abs() < 1e-4 * want.abs(),
+            "node {i}: {} vs {want}",
+            p[i]
+        );
+    }
 }
 
 /// 100, 200 and 400 intervals agree on the settled cycle at A.

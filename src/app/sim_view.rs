@@ -109,6 +109,8 @@ pub fn sim_controls_ui(
         {
             act.export_csv = true;
         }
+        ui.checkbox(&mut s.force_plot, "force p(x)")
+            .on_hover_text("Show the lateral force density (4.92) and ±p_cr (4.90) instead of q*(x)");
         ui.checkbox(&mut s.waterfall, "waterfall")
             .on_hover_text("Short-time spectra of a_t in the last plot instead of one spectrum");
         ui.label("exaggeration");
@@ -220,6 +222,7 @@ pub fn sim_plots_ui(
     ui: &mut egui::Ui,
     job: &SimJob,
     waterfall: Option<&mut WaterfallView>,
+    force: bool,
     height: f32,
 ) {
     let tr = &job.trace;
@@ -240,45 +243,7 @@ pub fn sim_plots_ui(
             .x_axis_label("t [s]")
             .y_axis_label("ψ [rad]")
             .show(ui, |p| p.line(Line::new("ψ(t)", psi)));
-        Plot::new("contact_line")
-            .width(w)
-            .height(height)
-            .x_axis_label("x [mm]")
-            .y_axis_label("q* [mm]")
-            .show(ui, |p| {
-                if let Some(sim) = job.sim() {
-                    let line = sim.line();
-                    let span = 3.0 * line.sigma.max(line.a);
-                    let n = 160;
-                    let pts: PlotPoints = (0..=n)
-                        .map(|j| {
-                            let x = -line.a - span + (2.0 * (line.a + span)) * j as f64 / n as f64;
-                            [x * 1e3, sim.deformation_at_m(x) * 1e3]
-                        })
-                        .collect();
-                    p.line(Line::new("q*(x)", pts));
-                    let sliding: Vec<[f64; 2]> = line
-                        .x
-                        .iter()
-                        .enumerate()
-                        .filter(|(i, _)| sim.sliding(*i))
-                        .map(|(i, x)| [x * 1e3, sim.deformation_m()[i] * 1e3])
-                        .collect();
-                    if !sliding.is_empty() {
-                        p.points(
-                            Points::new("sliding", sliding)
-                                .radius(2.5)
-                                .color(egui::Color32::from_rgb(255, 90, 30)),
-                        );
-                    }
-                } else if job.rigid().is_some() {
-                    p.text(Text::new(
-                        "note",
-                        PlotPoint::new(0.0, 0.0),
-                        "rigid wheel: a single contact point",
-                    ));
-                }
-            });
+        contact_plot_ui(ui, job, force, w, height);
         let phase: PlotPoints = tr
             .psi_rad
             .iter()
@@ -313,6 +278,72 @@ pub fn sim_plots_ui(
     });
 }
 
+/// The contact line q*(x) with its tails and sliding points, or (`force`) the lateral force density
+/// p(x) = k(q − σ²q″) + b dq/dt of (4.92) on the patch with the static limit ±p_cr(x) of (4.90).
+fn contact_plot_ui(ui: &mut egui::Ui, job: &SimJob, force: bool, w: f32, height: f32) {
+    Plot::new("contact_line")
+        .width(w)
+        .height(height)
+        .x_axis_label("x [mm]")
+        .y_axis_label(if force { "p [N/m]" } else { "q* [mm]" })
+        .show(ui, |p| {
+            let Some(sim) = job.sim() else {
+                if job.rigid().is_some() {
+                    p.text(Text::new(
+                        "note",
+                        PlotPoint::new(0.0, 0.0),
+                        "rigid wheel: a single contact point",
+                    ));
+                }
+                return;
+            };
+            let line = sim.line();
+            let orange = egui::Color32::from_rgb(255, 90, 30);
+            if force {
+                // the edge nodes carry a kink's concentrated force: left out of the curve
+                let f = sim.force_density_n_per_m();
+                let inner = 1..line.n;
+                let pts: PlotPoints = inner.clone().map(|i| [line.x[i] * 1e3, f[i]]).collect();
+                p.line(Line::new("p(x) (4.92)", pts));
+                if sim.static_limit_n_per_m(0).is_some() {
+                    for sign in [1.0, -1.0] {
+                        let env: PlotPoints = (0..=line.n)
+                            .map(|i| {
+                                let lim = sim.static_limit_n_per_m(i).unwrap_or(0.0);
+                                [line.x[i] * 1e3, sign * lim]
+                            })
+                            .collect();
+                        p.line(
+                            Line::new("±p_cr(x) (4.90)", env)
+                                .style(egui_plot::LineStyle::dashed_dense())
+                                .color(orange),
+                        );
+                    }
+                }
+                return;
+            }
+            let span = 3.0 * line.sigma.max(line.a);
+            let n = 160;
+            let pts: PlotPoints = (0..=n)
+                .map(|j| {
+                    let x = -line.a - span + (2.0 * (line.a + span)) * j as f64 / n as f64;
+                    [x * 1e3, sim.deformation_at_m(x) * 1e3]
+                })
+                .collect();
+            p.line(Line::new("q*(x)", pts));
+            let sliding: Vec<[f64; 2]> = line
+                .x
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| sim.sliding(*i))
+                .map(|(i, x)| [x * 1e3, sim.deformation_m()[i] * 1e3])
+                .collect();
+            if !sliding.is_empty() {
+                p.points(Points::new("sliding", sliding).radius(2.5).color(orange));
+            }
+        });
+}
+
 /// The spectrum shown: a_t over the last 10 s of samples.
 pub fn spectrum_of(job: &SimJob) -> Spectrum {
     let tr = &job.trace;
@@ -345,7 +376,7 @@ pub fn simulation_panel_ui(
             }
         });
         let wf = state.sim.waterfall.then_some(waterfall);
-        sim_plots_ui(ui, job, wf, h);
+        sim_plots_ui(ui, job, wf, state.sim.force_plot, h);
     });
     act
 }

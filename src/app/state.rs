@@ -85,6 +85,8 @@ pub struct SimSettings {
     pub stiffness_n_per_m2: f64,
     /// Show the waterfall of a_t instead of its spectrum.
     pub waterfall: bool,
+    /// Show the force density p(x) instead of the contact line q*(x).
+    pub force_plot: bool,
     /// Camera tilt of the tyre view [deg] (0: from above).
     pub tilt_deg: f64,
 }
@@ -105,6 +107,7 @@ impl Default for SimSettings {
             half_contact_m: 0.0395,
             stiffness_n_per_m2: 62600.0,
             waterfall: false,
+            force_plot: false,
             tilt_deg: 0.0,
         }
     }
@@ -117,6 +120,7 @@ impl SimSettings {
             speed: 0.0,
             exaggeration: 0.0,
             waterfall: false,
+            force_plot: false,
             tilt_deg: 0.0,
             ..*self
         }
