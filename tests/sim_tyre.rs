@@ -186,12 +186,12 @@ fn point_k_settles_on_psi_s_with_a_straight_contact_line() {
     // last few nodes before L hold the discrete inflow condition's slight bend, which kσ²q″ magnifies)
     let p = sim.force_density_n_per_m();
     let damping = preset.damping_ns_per_m2 * preset.speed_m_per_s * sim.psi_rad().sin();
-    for i in 2..line.n - 5 {
-        let want = preset.stiffness_n_per_m2 * sim.deformation_m()[i] + damping;
+    let q = sim.deformation_m();
+    for (i, (pi, qi)) in p.iter().zip(q).enumerate().take(line.n - 5).skip(2) {
+        let want = preset.stiffness_n_per_m2 * qi + damping;
         assert!(
-            (p[i] - want).abs() < 1e-4 * want.abs(),
-            "node {i}: {} vs {want}",
-            p[i]
+            (pi - want).abs() < 1e-4 * want.abs(),
+            "node {i}: {pi} vs {want}"
         );
     }
 }
