@@ -24,8 +24,9 @@ impl From<crate::model::ParamError> for CliError {
 }
 
 /// Flags that take no value.
-const SWITCHES: [&str; 7] = [
+const SWITCHES: [&str; 8] = [
     "json",
+    "boundaries",
     "csv",
     "quick",
     "dimensional",

@@ -7,6 +7,7 @@ use crate::stability::asymptote;
 use crate::stability::boundary::{BoundarySpec, boundaries, frequency_ratio};
 use crate::stability::chart::{ChartSpec, StabilityChart};
 use crate::stability::crossings::row_crossings;
+use crate::stability::plane::DimensionalPlane;
 use crate::stability::{Region, spectrum};
 use serde_json::{Value, json};
 
@@ -136,7 +137,7 @@ fn dimensional_chart(a: &Args) -> Result<String, CliError> {
     );
     let (nv, nl) = (a.count("nV", 100)?, a.count("nL", 100)?);
     let ps = Presets::get();
-    let chart = if name.eq_ignore_ascii_case("trolley") {
+    let plane = if name.eq_ignore_ascii_case("trolley") {
         let mut t = ps.trolley;
         if let Some(bl) = a.num("bl")? {
             t.lateral_damping_ns_per_m = bl;
@@ -144,20 +145,7 @@ fn dimensional_chart(a: &Args) -> Result<String, CliError> {
         if let Some(kl) = a.num("kl")? {
             t.lateral_stiffness_n_per_m = kl;
         }
-        crate::stability::chart::dimensional_chart(
-            |vv, ll| {
-                crate::model::TrolleyDimensional {
-                    speed_m_per_s: vv,
-                    caster_m: ll,
-                    ..t
-                }
-                .to_params()
-            },
-            v,
-            l,
-            nv,
-            nl,
-        )?
+        DimensionalPlane::Trolley(t)
     } else {
         let kind = if a.get("model").is_some() {
             a.model()?
@@ -174,7 +162,7 @@ fn dimensional_chart(a: &Args) -> Result<String, CliError> {
                 .iter()
                 .any(|p| p.name.eq_ignore_ascii_case(name));
         if is_rig {
-            let ja_plus = match a.num("JA-plus")? {
+            let extra_inertia_kgm2 = match a.num("JA-plus")? {
                 Some(j) => j,
                 None => ps
                     .rig_points
@@ -184,34 +172,30 @@ fn dimensional_chart(a: &Args) -> Result<String, CliError> {
                         p.tyre.inertia_kgm2 - rig.inertia_kgm2(p.tyre.caster_m, 0.0)
                     }),
             };
-            crate::stability::chart::dimensional_chart(
-                |vv, ll| rig.tyre(vv, ll, ja_plus).to_params(kind),
-                v,
-                l,
-                nv,
-                nl,
-            )?
+            DimensionalPlane::Rig {
+                rig,
+                extra_inertia_kgm2,
+                kind,
+            }
         } else {
-            let t = ps
+            let tyre = ps
                 .tyre(name)
                 .ok_or_else(|| CliError(format!("unknown --preset `{name}`")))?
                 .tyre;
-            crate::stability::chart::dimensional_chart(
-                |vv, ll| {
-                    crate::model::TyreDimensional {
-                        speed_m_per_s: vv,
-                        caster_m: ll,
-                        ..t
-                    }
-                    .to_params(kind)
-                },
-                v,
-                l,
-                nv,
-                nl,
-            )?
+            DimensionalPlane::Tyre { tyre, kind }
         }
     };
+    let chart = StabilityChart::new_dimensional(plane, v, l, nv, nl)?.compute_all();
+    if a.has("csv") {
+        return Ok(chart.to_csv());
+    }
+    if a.has("boundaries") {
+        let rows = a.count("rows", 100)?;
+        let crossings = plane.crossings(v, l, rows);
+        return Ok(out(
+            &json!({"preset": name, "v_m_per_s": chart.v_axis, "l_m": chart.l_axis, "unstable": chart.unstable, "crossings": crossings}),
+        ));
+    }
     Ok(out(
         &json!({"preset": name, "v_m_per_s": chart.v_axis, "l_m": chart.l_axis, "unstable": chart.unstable}),
     ))

@@ -7,6 +7,7 @@
 
 use super::charfn::char_fn;
 use super::count::unstable_count;
+use super::plane::DimensionalPlane;
 use crate::model::{ModelParams, ParamError};
 use serde::Serialize;
 
@@ -98,9 +99,18 @@ pub struct StabilityChart {
     /// Unstable roots per cell, one row per L; `None` for a cell on a boundary or not yet computed.
     pub unstable: Vec<Vec<Option<u16>>>,
     #[serde(skip)]
-    spec_base: Option<ModelParams>,
+    source: Option<RowSource>,
     #[serde(skip)]
     rows_done: usize,
+}
+
+/// What a row of the chart is counted from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum RowSource {
+    /// (V, L) with the other dimensionless parameters fixed.
+    Dimensionless(ModelParams),
+    /// (v [m/s], l [m]) of a dimensional parameter set.
+    Plane(DimensionalPlane),
 }
 
 impl StabilityChart {
@@ -113,18 +123,47 @@ impl StabilityChart {
             unstable: vec![vec![None; v_axis.len()]; l_axis.len()],
             v_axis,
             l_axis,
-            spec_base: Some(spec.base),
+            source: Some(RowSource::Dimensionless(spec.base)),
             rows_done: 0,
         })
     }
 
+    /// An empty chart over the dimensional (v [m/s], l [m]) window of `plane`, cell-centred like
+    /// [`ChartSpec`]'s grid; rows are computed by [`Self::compute_rows`] as for (V, L) charts.
+    pub fn new_dimensional(
+        plane: DimensionalPlane,
+        v_range: (f64, f64),
+        l_range: (f64, f64),
+        n_v: usize,
+        n_l: usize,
+    ) -> Result<Self, ParamError> {
+        let spec = ChartSpec {
+            base: plane.params_at(0.5 * (v_range.0 + v_range.1), 0.5 * (l_range.0 + l_range.1))?,
+            v_range,
+            l_range,
+            n_v,
+            n_l,
+        };
+        let mut chart = StabilityChart::new(&spec)?;
+        chart.source = Some(RowSource::Plane(plane));
+        Ok(chart)
+    }
+
+    /// True for a chart over dimensional (v [m/s], l [m]).
+    pub fn is_dimensional(&self) -> bool {
+        matches!(self.source, Some(RowSource::Plane(_)))
+    }
+
     /// Computes up to `max_rows` further rows; returns how many were done.
     pub fn compute_rows(&mut self, max_rows: usize) -> usize {
-        let Some(base) = self.spec_base else { return 0 };
+        let Some(source) = self.source else { return 0 };
         let mut done = 0;
         while done < max_rows && self.rows_done < self.l_axis.len() {
             let i = self.rows_done;
-            self.unstable[i] = row_counts(&base, self.l_axis[i], &self.v_axis);
+            self.unstable[i] = match &source {
+                RowSource::Dimensionless(base) => row_counts(base, self.l_axis[i], &self.v_axis),
+                RowSource::Plane(plane) => plane.row_counts(self.l_axis[i], &self.v_axis),
+            };
             self.rows_done += 1;
             done += 1;
         }
@@ -153,9 +192,14 @@ impl StabilityChart {
         self.rows_done
     }
 
-    /// `V,L,unstable` lines, one per cell (an empty count: on a boundary or not computed).
+    /// `V,L,unstable` lines (`v_m_per_s,l_m,unstable` for a dimensional chart), one per cell (an
+    /// empty count: on a boundary or not computed).
     pub fn to_csv(&self) -> String {
-        let mut s = String::from("V,L,unstable\n");
+        let mut s = String::from(if self.is_dimensional() {
+            "v_m_per_s,l_m,unstable\n"
+        } else {
+            "V,L,unstable\n"
+        });
         for (i, &l) in self.l_axis.iter().enumerate() {
             for (j, &v) in self.v_axis.iter().enumerate() {
                 let n = self.unstable[i][j].map_or(String::new(), |n| n.to_string());
@@ -257,53 +301,4 @@ impl StabilityChart {
         }
         out
     }
-}
-
-/// A chart over dimensional (v [m/s], l [m]): each cell is converted to its own dimensionless
-/// point (ω_n and ζ change with l, e.g. through J_A(l) of (5.1)), then counted exactly.
-pub fn dimensional_chart(
-    to_params: impl Fn(f64, f64) -> Result<ModelParams, ParamError>,
-    v_range: (f64, f64),
-    l_range: (f64, f64),
-    n_v: usize,
-    n_l: usize,
-) -> Result<StabilityChart, ParamError> {
-    let probe = ChartSpec {
-        base: to_params(0.5 * (v_range.0 + v_range.1), 0.5 * (l_range.0 + l_range.1))?,
-        v_range,
-        l_range,
-        n_v,
-        n_l,
-    };
-    let (v_axis, l_axis) = (probe.v_axis(), probe.l_axis());
-    if v_range.1 <= v_range.0
-        || l_range.1 <= l_range.0
-        || n_v == 0
-        || n_l == 0
-        || n_v > MAX_CELLS_PER_SIDE
-        || n_l > MAX_CELLS_PER_SIDE
-    {
-        return Err(ParamError {
-            name: "grid",
-            value: n_v as f64,
-            reason: "need increasing ranges and 1..4000 cells per side".into(),
-        });
-    }
-    let unstable = l_axis
-        .iter()
-        .map(|&l| {
-            v_axis
-                .iter()
-                .map(|&v| to_params(v, l).ok().and_then(|p| count_at(&p, p.v, p.l)))
-                .collect()
-        })
-        .collect();
-    let rows_done = l_axis.len();
-    Ok(StabilityChart {
-        v_axis,
-        l_axis,
-        unstable,
-        spec_base: None,
-        rows_done,
-    })
 }
