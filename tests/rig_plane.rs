@@ -124,3 +124,26 @@ fn a_dimensional_chart_refines_row_by_row() {
         "an empty speed range is rejected"
     );
 }
+
+/// Point Q (sec. 5.3.4, Fig 5.18: quasi-periodic vibration measured at l = 0.015 m, v = 0.28 m/s,
+/// J_A+ = 0) lies just on the stable side of the theory's lower Hopf boundary, whose frequency is
+/// near the seed's f1 ≈ 0.23 f_n (theory here ≈ 0.17 f_n).
+#[test]
+fn point_q_is_next_to_the_low_frequency_hopf_boundary() {
+    let q = Presets::get().tyre("Q").unwrap();
+    assert_eq!(q.source, "Fig 5.18");
+    let (v, l) = (q.tyre.speed_m_per_s, q.tyre.caster_m);
+    let plane = DimensionalPlane::rig(extra_inertia(&q.tyre));
+    assert_eq!(extra_inertia(&q.tyre), 0.0);
+    assert_eq!(plane.count_at(v, l), Some(0));
+    let first = plane.row_crossings(l, (0.0, 4.0)).unwrap()[0];
+    assert_eq!(first.kind, BoundaryKind::Hopf);
+    assert!(
+        first.speed_m_per_s > v && first.speed_m_per_s < 1.06 * v,
+        "{first:?}"
+    );
+    assert!(
+        first.frequency_ratio > 0.15 && first.frequency_ratio < 0.23,
+        "{first:?}"
+    );
+}

@@ -2,8 +2,9 @@
 //! chart arrives), domain counts, model-specific boundary lines and the draggable operating point.
 
 use super::chart_job::ChartJob;
-use super::state::ExplorerState;
+use super::state::{ChartKey, ChartWindow, ExplorerState, RigChart};
 use crate::model::ModelKind;
+use crate::model::presets::Presets;
 use crate::stability::boundary::{Boundaries, BoundaryKind, frequency_ratio};
 use crate::stability::chart::{CountRegion, StabilityChart};
 use crate::stability::rigid::{self, Rigid};
@@ -46,46 +47,63 @@ pub fn chart_image(chart: &StabilityChart) -> ColorImage {
 #[derive(Default)]
 pub struct ChartView {
     texture: Option<TextureHandle>,
-    generation: u64,
+    shown: Option<(ChartKey, u64)>,
     regions: Vec<CountRegion>,
 }
 
 impl ChartView {
-    /// Draws the chart; a click or drag on it moves the operating point (V, L). Returns true then.
+    /// Draws the chart; a click or drag on it moves the operating point ((V, L), or (v, l) on the
+    /// rig chart). Returns true then.
     pub fn chart_ui(
         &mut self,
         ui: &mut egui::Ui,
         job: &ChartJob,
         state: &mut ExplorerState,
     ) -> bool {
+        let stamp = (*job.key(), job.generation);
         if let Some(chart) = &job.shown
-            && (self.texture.is_none() || self.generation != job.generation)
+            && (self.texture.is_none() || self.shown != Some(stamp))
         {
             self.texture = Some(ui.ctx().load_texture(
                 "stability_chart",
                 chart_image(chart),
                 TextureOptions::NEAREST,
             ));
-            self.generation = job.generation;
+            self.shown = Some(stamp);
             let min_cells = (chart.v_axis.len() * chart.l_axis.len() / 400).max(2);
             self.regions = chart.regions(min_cells);
         }
-        let w = state.window;
+        let rig = match job.key() {
+            ChartKey::Rig(r) => Some(*r),
+            ChartKey::Dimensionless(..) => None,
+        };
+        let w = match rig {
+            Some(r) => ChartWindow {
+                v: r.v_m_per_s,
+                l: r.l_m,
+            },
+            None => state.window,
+        };
         let p = state.params;
+        let point = if rig.is_some() {
+            state.point_m()
+        } else {
+            (p.v, p.l)
+        };
         let mut moved_to = None;
         let (v_per_v, l_per_l) = state.dimensional_scale();
-        let dim = state.dimensional_axes;
+        let dim = state.dimensional_axes && rig.is_none();
+        let (x_label, y_label) = match (rig, dim) {
+            (Some(_), _) => ("v [m/s] (belt speed)", "l [m] (caster length)"),
+            (None, true) => ("v [m/s] (towing speed)", "l [mm] (caster length)"),
+            (None, false) => (
+                "V (dimensionless towing speed)",
+                "L (dimensionless caster length)",
+            ),
+        };
         let response = Plot::new("stability_chart")
-            .x_axis_label(if dim {
-                "v [m/s] (towing speed)"
-            } else {
-                "V (dimensionless towing speed)"
-            })
-            .y_axis_label(if dim {
-                "l [mm] (caster length)"
-            } else {
-                "L (dimensionless caster length)"
-            })
+            .x_axis_label(x_label)
+            .y_axis_label(y_label)
             .x_axis_formatter(move |m, _| {
                 let f = if dim { v_per_v } else { 1.0 };
                 tick_label(m.value * f, m.step_size * f)
@@ -116,6 +134,9 @@ impl ChartView {
                 if let Some(b) = &job.boundaries {
                     boundary_overlay(plot, b);
                 }
+                if let Some(r) = rig {
+                    rig_overlay(plot, job, &r);
+                }
                 if state.show_counts {
                     for r in &self.regions {
                         plot.text(Text::new(
@@ -132,7 +153,7 @@ impl ChartView {
                     }
                 }
                 plot.points(
-                    Points::new("operating point", vec![[p.v, p.l]])
+                    Points::new("operating point", vec![[point.0, point.1]])
                         .shape(MarkerShape::Circle)
                         .radius(6.0)
                         .color(Color32::from_rgb(20, 20, 20)),
@@ -146,12 +167,89 @@ impl ChartView {
         if let Some(pt) = moved_to {
             let v = pt.x.clamp(w.v.0.max(1e-6), w.v.1);
             let l = pt.y.clamp(w.l.0, w.l.1);
-            state.params.v = v;
-            state.params.l = l;
-            return true;
+            return match rig {
+                Some(r) => state.set_rig_point(&r, v, l),
+                None => {
+                    state.params.v = v;
+                    state.params.l = l;
+                    true
+                }
+            };
         }
         false
     }
+}
+
+/// The rig chart's boundary crossings (Hopf dark red, saddle-node green), the belt's slowest speed
+/// (dashed, as in Fig 5.9) and the seed's points of Fig 5.10 at this J_A+ (M measured, S simulated,
+/// Q quasi-periodic).
+fn rig_overlay(plot: &mut egui_plot::PlotUi<'_>, job: &ChartJob, r: &RigChart) {
+    let pick = |kind: BoundaryKind| -> Vec<[f64; 2]> {
+        job.crossings
+            .iter()
+            .filter(|c| c.kind == kind)
+            .map(|c| [c.speed_m_per_s, c.caster_m])
+            .collect()
+    };
+    plot.points(
+        Points::new("Hopf boundary", pick(BoundaryKind::Hopf))
+            .radius(1.6)
+            .color(Color32::from_rgb(150, 20, 20)),
+    );
+    plot.points(
+        Points::new("saddle-node boundary", pick(BoundaryKind::SaddleNode))
+            .radius(1.6)
+            .color(Color32::from_rgb(20, 120, 40)),
+    );
+    if RigChart::BELT_MIN_M_PER_S > r.v_m_per_s.0 {
+        plot.vline(
+            VLine::new("belt minimum 0.5 km/h", RigChart::BELT_MIN_M_PER_S)
+                .color(Color32::from_rgb(200, 40, 40))
+                .style(egui_plot::LineStyle::dashed_loose()),
+        );
+    }
+    for (name, v, l, extra) in rig_points() {
+        if (extra - r.extra_inertia_kgm2).abs() > 1e-9 {
+            continue;
+        }
+        let colour = if name.starts_with('M') {
+            Color32::from_rgb(200, 20, 20)
+        } else {
+            Color32::from_rgb(20, 20, 160)
+        };
+        plot.points(
+            Points::new(name.clone(), vec![[v, l]])
+                .shape(MarkerShape::Cross)
+                .radius(5.0)
+                .color(colour),
+        );
+        plot.text(
+            Text::new(
+                name.clone(),
+                PlotPoint::new(v, l),
+                egui::RichText::new(format!("  {name}"))
+                    .size(13.0)
+                    .color(colour),
+            )
+            .anchor(egui::Align2::LEFT_BOTTOM),
+        );
+    }
+}
+
+/// (name, v [m/s], l [m], J_A+ [kg m²]) of Table 5.5's points and of Q (sec. 5.3.4, Fig 5.18).
+pub fn rig_points() -> Vec<(String, f64, f64, f64)> {
+    let ps = Presets::get();
+    ps.rig_points
+        .iter()
+        .map(|t| {
+            (
+                t.name.clone(),
+                t.tyre.speed_m_per_s,
+                t.tyre.caster_m,
+                t.tyre.inertia_kgm2 - ps.rig.inertia_kgm2(t.tyre.caster_m, 0.0),
+            )
+        })
+        .collect()
 }
 
 /// Hopf curves (dark red), saddle-node lines (green, dashed), double-Hopf points (black diamonds).
@@ -190,22 +288,27 @@ fn tick_label(value: f64, step: f64) -> String {
     format!("{value:.decimals$}")
 }
 
-/// The frequency panel (upper panels of Fig 4.4): ω/ω_n of the Hopf boundaries against V.
+/// The frequency panel (upper panels of Fig 4.4): ω/ω_n of the Hopf boundaries against V; for the
+/// rig chart f/f_n of its Hopf crossings against v (upper panels of Fig 5.10).
 pub fn frequency_panel_ui(ui: &mut egui::Ui, job: &ChartJob, state: &ExplorerState, height: f32) {
-    let base = job.key().0;
+    let (rig, base) = match job.key() {
+        ChartKey::Rig(r) => (Some(*r), None),
+        ChartKey::Dimensionless(base, _) => (None, Some(*base)),
+    };
+    let x_range = rig.map_or(state.window.v, |r| r.v_m_per_s);
     Plot::new("frequency_panel")
         .height(height)
-        .x_axis_label("V")
-        .y_axis_label("ω/ω_n")
+        .x_axis_label(if rig.is_some() { "v [m/s]" } else { "V" })
+        .y_axis_label(if rig.is_some() { "f/f_n" } else { "ω/ω_n" })
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
         .allow_boxed_zoom(false)
-        .include_x(state.window.v.0)
-        .include_x(state.window.v.1)
+        .include_x(x_range.0)
+        .include_x(x_range.1)
         .include_y(0.0)
         .show(ui, |plot| {
-            if let Some(b) = &job.boundaries {
+            if let (Some(b), Some(base)) = (&job.boundaries, base) {
                 for c in b.curves.iter().filter(|c| c.kind == BoundaryKind::Hopf) {
                     let pts: PlotPoints = c
                         .points
@@ -218,6 +321,19 @@ pub fn frequency_panel_ui(ui: &mut egui::Ui, job: &ChartJob, state: &ExplorerSta
                             .width(1.2),
                     );
                 }
+            }
+            if rig.is_some() {
+                let pts: Vec<[f64; 2]> = job
+                    .crossings
+                    .iter()
+                    .filter(|c| c.kind == BoundaryKind::Hopf)
+                    .map(|c| [c.speed_m_per_s, c.frequency_ratio])
+                    .collect();
+                plot.points(
+                    Points::new("f/f_n", pts)
+                        .radius(1.6)
+                        .color(Color32::from_rgb(150, 20, 20)),
+                );
             }
         });
 }

@@ -1,6 +1,6 @@
 //! The parameter panel: model choice and one slider per dimensionless parameter.
 
-use super::state::ExplorerState;
+use super::state::{ExplorerState, RigChart};
 use crate::model::ModelKind;
 
 /// One slider row; returns true when the value changed.
@@ -120,6 +120,9 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
             "Label the chart in dimensional units: the Table 4.1 tyre (v = 2aω_nV, l = aL) or the \
              Table 3.1 trolley (v = ω_n l_c V, l = l_c L, k_l = 100 N/m inferred)",
         );
+    if state.params.kind.is_tyre() {
+        changed |= rig_chart_ui(ui, state);
+    }
     ui.horizontal(|ui| {
         ui.checkbox(&mut state.dark, "Dark theme");
         ui.checkbox(&mut state.projector, "Projector (large text)");
@@ -204,4 +207,53 @@ fn tyre_more_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
             }
         });
     changed
+}
+
+/// The rig's (v, l) chart on or off, and its added inertia J_A+ (sec. 5.3, Figs 5.9–5.10).
+fn rig_chart_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
+    let mut on = state.rig_chart.is_some();
+    let toggled = ui
+        .checkbox(&mut on, "Rig chart in (v, l) (Table 5.4, Figs 5.9–5.10)")
+        .on_hover_text(
+            "The experimental rig's stability chart: on every row of caster length l the rig's own \
+             J_A(l) of (5.1), ω_n(l) and ζ(l) of (4.76)–(4.78), with Σ = 3.29, K = 0, B = 260. \
+             Click it to put the operating point on the rig.",
+        )
+        .changed();
+    let Some(mut rig) = state.rig_chart.or(on.then(|| RigChart::fig_5_10(3.17))) else {
+        return toggled;
+    };
+    if !on {
+        state.rig_chart = None;
+        return true;
+    }
+    let moved = ui
+        .add(
+            egui::Slider::new(
+                &mut rig.extra_inertia_kgm2,
+                0.0..=RigChart::MAX_EXTRA_INERTIA_KGM2,
+            )
+            .text("J_A+ [kg m²]"),
+        )
+        .on_hover_text("Added yaw inertia on the caster (5.1); Fig 5.10: 0 and 3.17")
+        .changed();
+    if toggled || moved {
+        let (v, l) = state.point_m();
+        let (v, l) = (
+            v.clamp(rig.v_m_per_s.0.max(0.01), rig.v_m_per_s.1),
+            l.clamp(rig.l_m.0, rig.l_m.1),
+        );
+        if state.set_rig_point(&rig, v, l) {
+            state.rig_chart = Some(rig);
+        }
+        return true;
+    }
+    ui.label(
+        egui::RichText::new(
+            "ζ, Σ, K, B of the chart follow the rig row by row; the sliders move only the \
+             operating point.",
+        )
+        .small(),
+    );
+    false
 }

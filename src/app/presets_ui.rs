@@ -1,6 +1,6 @@
 //! One-click parameter sets of the seed.
 
-use super::state::{ChartWindow, ExplorerState};
+use super::state::{ChartWindow, ExplorerState, RigChart};
 use crate::model::presets::Presets;
 use crate::model::{ModelKind, ModelParams};
 
@@ -82,34 +82,52 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
             }
         });
     }
-    // the rig of Table 5.4 at the points of Table 5.5; S points switch sliding on (sec. 5.3.2)
+    // the rig of Table 5.4 in its (v, l) plane (Figs 5.9–5.10) at the points of Table 5.5 and Q;
+    // S points and Q switch sliding on (sec. 5.3.2)
     ui.horizontal_wrapped(|ui| {
-        ui.label("Rig (Table 5.5):");
-        for t in &Presets::get().rig_points {
-            let hover = format!(
-                "v = {} m/s, l = {} m, J_A = {:.4} kg m² (5.1){}",
-                t.tyre.speed_m_per_s,
-                t.tyre.caster_m,
-                t.tyre.inertia_kgm2,
-                if t.name.starts_with('S') {
-                    "; simulated with sliding: F_z = 180 N, µs = 1.5, µd = 1.0, kick −0.1 rad/s"
-                } else {
-                    "; measured point"
+        ui.label("Rig (v, l) chart, J_A+ [kg m²]:");
+        for (text, extra) in [
+            ("0", 0.0),
+            ("0.25", 0.25),
+            ("1", 1.0),
+            ("3", 3.0),
+            ("3.17", 3.17),
+        ] {
+            if ui
+                .button(text)
+                .on_hover_text(
+                    "Fig 5.9 (0, 0.25, 1, 3) and Fig 5.10 (0, 3.17): the rig of Table 5.4",
+                )
+                .clicked()
+            {
+                let (v, l) = state.point_m();
+                changed |= apply_rig(state, extra, v.clamp(0.05, 4.0), l.clamp(0.005, 0.3));
+            }
+        }
+    });
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Rig points:");
+        let ps = Presets::get();
+        for t in &ps.rig_points {
+            let extra = t.tyre.inertia_kgm2 - ps.rig.inertia_kgm2(t.tyre.caster_m, 0.0);
+            let what = match t.name.chars().next() {
+                Some('S') => {
+                    "simulated with sliding (Table 5.5): F_z = 180 N, µs = 1.5, µd = 1.0, kick −0.1 rad/s"
                 }
+                Some('Q') => {
+                    "quasi-periodic vibration measured here (Fig 5.18); the theory puts Q just on the \
+                     stable side of the Hopf boundary (v ≈ 0.295 m/s, f ≈ 0.17 f_n); sliding on"
+                }
+                _ => "measured point (Table 5.5)",
+            };
+            let hover = format!(
+                "v = {} m/s, l = {} m, J_A+ = {extra:.2} kg m², J_A = {:.4} kg m² (5.1); {what}",
+                t.tyre.speed_m_per_s, t.tyre.caster_m, t.tyre.inertia_kgm2,
             );
             if ui.button(&t.name).on_hover_text(hover).clicked()
-                && let Ok(p) = t.tyre.to_params(ModelKind::Steer)
+                && apply_rig(state, extra, t.tyre.speed_m_per_s, t.tyre.caster_m)
             {
-                apply(
-                    state,
-                    p,
-                    ChartWindow {
-                        v: (0.0, (2.0 * p.v).max(0.5)),
-                        l: (0.0, (1.5 * p.l).max(4.0)),
-                    },
-                );
-                state.sim.omega_n_rad_per_s = t.tyre.omega_n_rad_per_s(ModelKind::Steer);
-                if t.name.starts_with('S') {
+                if !t.name.starts_with('M') {
                     state.sim.sliding = true;
                     state.sim.normal_load_n = 180.0;
                     state.sim.mu_static = 1.5;
@@ -148,11 +166,22 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
     changed
 }
 
-/// Sets the point and window; the simulated tyre goes back to Table 4.1's a, k, ω_n (rig presets set
-/// their ω_n afterwards).
+/// Shows the rig's (v, l) chart with added inertia J_A+ and puts the point on the rig at (v, l).
+fn apply_rig(state: &mut ExplorerState, extra_inertia_kgm2: f64, v: f64, l: f64) -> bool {
+    let rig = RigChart::fig_5_10(extra_inertia_kgm2);
+    if !state.set_rig_point(&rig, v, l) {
+        return false;
+    }
+    state.rig_chart = Some(rig);
+    true
+}
+
+/// Sets the point and the (V, L) window (leaving the rig chart); the simulated tyre goes back to
+/// Table 4.1's a, k, ω_n.
 fn apply(state: &mut ExplorerState, p: ModelParams, window: ChartWindow) {
     state.params = p;
     state.window = window;
+    state.rig_chart = None;
     (
         state.sim.half_contact_m,
         state.sim.stiffness_n_per_m2,

@@ -1,7 +1,63 @@
 //! The persisted state of the explorer.
 
 use crate::model::{ModelKind, ModelParams};
+use crate::stability::plane::DimensionalPlane;
 use serde::{Deserialize, Serialize};
+
+/// The rig's chart in the dimensional (v, l) plane (sec. 5.3, Figs 5.9–5.10): every row of caster
+/// length l has the rig's own J_A(l) (5.1), ω_n(l) and ζ(l) (4.76)–(4.78).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RigChart {
+    /// The added yaw inertia J_A+ [kg m²] (Fig 5.10: 0 and 3.17).
+    pub extra_inertia_kgm2: f64,
+    /// Towing speed window [m/s].
+    pub v_m_per_s: (f64, f64),
+    /// Caster length window [m].
+    pub l_m: (f64, f64),
+}
+
+impl RigChart {
+    /// The belt's slowest speed, 0.5 km/h (sec. 5.1), drawn on the chart as in Fig 5.9.
+    pub const BELT_MIN_M_PER_S: f64 = 0.5 / 3.6;
+    /// Largest J_A+ offered [kg m²].
+    pub const MAX_EXTRA_INERTIA_KGM2: f64 = 10.0;
+
+    /// The window of Figs 5.9–5.10 (0–4 m/s, 0–0.3 m) with added inertia J_A+.
+    pub fn fig_5_10(extra_inertia_kgm2: f64) -> Self {
+        RigChart {
+            extra_inertia_kgm2,
+            v_m_per_s: (0.0, 4.0),
+            l_m: (0.0, 0.3),
+        }
+    }
+
+    /// The plane charted: the Table 5.4 rig, string with steering.
+    pub fn plane(&self) -> DimensionalPlane {
+        DimensionalPlane::rig(self.extra_inertia_kgm2)
+    }
+
+    /// Whether a link's values can be used (the belt's 0–5 m/s, the rig's −0.02–0.36 m, 0 ≤ J_A+ ≤ 10).
+    pub fn is_usable(&self) -> bool {
+        let (v, l) = (self.v_m_per_s, self.l_m);
+        self.extra_inertia_kgm2.is_finite()
+            && (0.0..=Self::MAX_EXTRA_INERTIA_KGM2).contains(&self.extra_inertia_kgm2)
+            && v.0 >= 0.0
+            && v.1 > v.0
+            && v.1 <= 20.0
+            && l.0 >= -0.1
+            && l.1 > l.0
+            && l.1 <= 1.0
+    }
+}
+
+/// What a stability chart depends on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ChartKey {
+    /// A (V, L) chart: the parameters other than V, L and the window.
+    Dimensionless(ModelParams, ChartWindow),
+    /// The rig's (v, l) chart.
+    Rig(RigChart),
+}
 
 /// The (V, L) window of a stability chart.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -53,6 +109,9 @@ pub struct ExplorerState {
     /// Chart axes in dimensional units (v [m/s], l [mm]).
     #[serde(default)]
     pub dimensional_axes: bool,
+    /// The rig's (v, l) chart in place of the (V, L) one (tyre models only).
+    #[serde(default)]
+    pub rig_chart: Option<RigChart>,
 }
 
 /// Settings of the live simulation (persisted with the state).
@@ -144,6 +203,7 @@ impl ExplorerState {
             projector: false,
             sim: SimSettings::default(),
             dimensional_axes: false,
+            rig_chart: None,
         }
     }
 
@@ -175,8 +235,51 @@ impl ExplorerState {
         }
     }
 
-    /// The parameters a chart depends on (V and L are the chart's axes, not inputs).
-    pub fn chart_key(&self) -> (ModelParams, ChartWindow) {
-        (self.params.at(1.0, 1.0), self.window)
+    /// The rig chart shown, if any (it needs a tyre model).
+    pub fn rig_chart(&self) -> Option<RigChart> {
+        self.rig_chart.filter(|_| self.params.kind.is_tyre())
+    }
+
+    /// What the chart depends on (V and L are the chart's axes, not inputs; the rig chart depends
+    /// on J_A+ and its window only).
+    pub fn chart_key(&self) -> ChartKey {
+        match self.rig_chart() {
+            Some(r) => ChartKey::Rig(r),
+            None => ChartKey::Dimensionless(self.params.at(1.0, 1.0), self.window),
+        }
+    }
+
+    /// The operating point in the rig chart's (v [m/s], l [m]): the simulated tyre's v = 2aω_nV,
+    /// l = aL (a rig preset or a click on the rig chart sets a and ω_n to the rig's).
+    pub fn point_m(&self) -> (f64, f64) {
+        let a = self.sim.half_contact_m;
+        (
+            2.0 * a * self.sim.omega_n_rad_per_s * self.params.v,
+            a * self.params.l,
+        )
+    }
+
+    /// Puts the operating point on the rig at (v, l): its dimensionless point (5.1), (4.76)–(4.78)
+    /// and the simulated tyre's a, k and ω_n(l). Returns false (nothing changed) where the rig
+    /// rejects the point.
+    pub fn set_rig_point(&mut self, rig: &RigChart, speed_m_per_s: f64, caster_m: f64) -> bool {
+        let plane = rig.plane();
+        let (Ok(p), Some(t)) = (
+            plane.params_at(speed_m_per_s, caster_m),
+            plane.tyre_at(speed_m_per_s, caster_m),
+        ) else {
+            return false;
+        };
+        self.params = p;
+        self.sim.half_contact_m = t.half_contact_m;
+        self.sim.stiffness_n_per_m2 = t.stiffness_n_per_m2;
+        self.sim.omega_n_rad_per_s = plane.omega_n_rad_per_s(caster_m);
+        // the sliders' (V, L) ranges cover the rig window at this ω_n
+        let per_v = 1.0 / (2.0 * t.half_contact_m * self.sim.omega_n_rad_per_s);
+        self.window = ChartWindow {
+            v: (rig.v_m_per_s.0 * per_v, rig.v_m_per_s.1 * per_v),
+            l: (rig.l_m.0 / t.half_contact_m, rig.l_m.1 / t.half_contact_m),
+        };
+        true
     }
 }

@@ -1,11 +1,12 @@
 //! The explorer state in the URL fragment, so that a link reproduces what the sender saw:
 //! `#model=string&V=0.3&L=2&zeta=0.01&Sigma=2&K=0&B=0&kappa=0.203&chi=5.67&Vmin=0&Vmax=0.5&Lmin=0&Lmax=6`
 //! followed by the live simulation's settings (`speed`, `sliding`, `coupled`, `Fz`, `mus`, `mud`, `kick`,
-//! `wn`, `tilt`, `exag`, `waterfall`) and `dim` (dimensional chart axes).
+//! `wn`, `tilt`, `exag`, `waterfall`), `dim` (dimensional chart axes) and, for the rig's (v, l) chart,
+//! `rig` (its added inertia J_A+ in kg m²).
 //! Parsing never fails: unknown keys, unreadable numbers and parameters the model rejects are
 //! dropped (keeping the defaults) and reported in the returned notices.
 
-use super::state::{ChartWindow, ExplorerState, SimSettings};
+use super::state::{ChartWindow, ExplorerState, RigChart, SimSettings};
 use crate::model::{ModelKind, ModelParams};
 
 /// Largest |value| accepted for a chart window bound.
@@ -20,7 +21,7 @@ pub fn to_fragment(s: &ExplorerState) -> String {
     format!(
         "model={}&V={}&L={}&zeta={}&Sigma={}&K={}&B={}&kappa={}&chi={}&Vmin={}&Vmax={}&Lmin={}&Lmax={}\
          &speed={}&sliding={}&coupled={}&Fz={}&mus={}&mud={}&kick={}&wn={}&a={}&ktyre={}&mesh={}\
-         &tilt={}&exag={}&waterfall={}&dim={}",
+         &tilt={}&exag={}&waterfall={}&dim={}{}",
         p.kind.name(),
         p.v,
         p.l,
@@ -48,7 +49,9 @@ pub fn to_fragment(s: &ExplorerState) -> String {
         m.tilt_deg,
         m.exaggeration,
         flag(m.waterfall),
-        flag(s.dimensional_axes)
+        flag(s.dimensional_axes),
+        s.rig_chart
+            .map_or(String::new(), |r| format!("&rig={}", r.extra_inertia_kgm2))
     )
 }
 
@@ -105,6 +108,8 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
     let mut m: SimSettings = state.sim;
     let flag = |b: bool| f64::from(u8::from(b));
     let mut mesh = m.mesh as f64;
+    // J_A+ of the rig chart; NaN: no rig chart
+    let mut rig = state.rig_chart.map_or(f64::NAN, |r| r.extra_inertia_kgm2);
     let (mut sliding, mut coupled, mut waterfall, mut dim) = (
         flag(m.sliding),
         flag(m.coupled),
@@ -143,6 +148,7 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
             "exag" => Some(&mut m.exaggeration),
             "waterfall" => Some(&mut waterfall),
             "dim" => Some(&mut dim),
+            "rig" => Some(&mut rig),
             _ => None,
         };
         match (slot, v.parse::<f64>()) {
@@ -189,6 +195,20 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
     state.window = w;
     state.sim = m;
     state.dimensional_axes = dim != 0.0;
+    state.rig_chart = if rig.is_nan() {
+        None
+    } else {
+        let r = RigChart::fig_5_10(rig);
+        if r.is_usable() {
+            Some(r)
+        } else {
+            notices.push(format!(
+                "rig = {rig} is not a usable added inertia (0–{} kg m²): no rig chart",
+                RigChart::MAX_EXTRA_INERTIA_KGM2
+            ));
+            None
+        }
+    };
     (state, notices)
 }
 
@@ -218,6 +238,20 @@ mod tests {
         let (back, notices) = from_fragment(&to_fragment(&s), &ExplorerState::default());
         assert!(notices.is_empty(), "{notices:?}");
         assert_eq!(back, s);
+    }
+
+    #[test]
+    fn the_rig_chart_survives_the_round_trip_and_a_bad_inertia_is_refused() {
+        let mut s = ExplorerState::for_model(ModelKind::Steer);
+        let rig = RigChart::fig_5_10(3.17);
+        assert!(s.set_rig_point(&rig, 0.7, 0.14));
+        s.rig_chart = Some(rig);
+        let (back, notices) = from_fragment(&to_fragment(&s), &ExplorerState::default());
+        assert!(notices.is_empty(), "{notices:?}");
+        assert_eq!(back, s);
+        let (bad, notices) = from_fragment("#model=steer&rig=-4", &ExplorerState::default());
+        assert_eq!(bad.rig_chart, None);
+        assert!(notices.iter().any(|n| n.contains("rig")), "{notices:?}");
     }
 
     #[test]

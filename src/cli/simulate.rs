@@ -41,14 +41,14 @@ fn t_end_and_rate(a: &Args) -> Result<(f64, f64), CliError> {
 }
 
 /// The tyre configuration a command line describes: `--preset` (Table 4.2 A–K, Table 5.5 M1–M4,
-/// S1–S4; default A), then the dimensional flags, the options and the initial kick.
+/// S1–S4, Fig 5.18 Q; default A), then the dimensional flags, the options and the initial kick.
 pub fn tyre_config(a: &Args, kind: ModelKind) -> Result<TyreSimConfig, CliError> {
     let ps = Presets::get();
     let name = a.get("preset").unwrap_or("A");
     let preset = ps
         .tyre(name)
-        .ok_or_else(|| CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4)")))?;
-    let rig = preset.source == "Table 5.5";
+        .ok_or_else(|| CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4, Q)")))?;
+    let rig = preset.source != "Table 4.2";
     let mut t: TyreDimensional = preset.tyre;
     for (flag, slot) in [
         ("v", &mut t.speed_m_per_s as &mut f64),

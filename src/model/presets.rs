@@ -119,7 +119,7 @@ pub struct Presets {
     pub table_4_2: Vec<TyrePreset>,
     /// The rig of Table 5.4.
     pub rig: Rig,
-    /// Table 5.5 points M1–M4, S1–S4.
+    /// Table 5.5 points M1–M4, S1–S4 and point Q of Fig 5.10(a).
     pub rig_points: Vec<TyrePreset>,
 }
 
@@ -141,8 +141,12 @@ impl Presets {
             .points
             .into_iter()
             .map(|p| TyrePreset {
+                source: if p.name == "Q" {
+                    "Fig 5.18"
+                } else {
+                    "Table 5.5"
+                },
                 name: p.name,
-                source: "Table 5.5",
                 tyre: rig.tyre(p.speed_m_per_s, p.caster_m, p.extra_inertia_kgm2),
             })
             .collect();
