@@ -202,3 +202,34 @@ fn the_rig_chart_job_follows_the_rig_plane() {
     app.state.set_model(ModelKind::Rigid);
     assert_eq!(app.state.rig_chart, None);
 }
+
+/// The rig chart's texture carries its boundaries (it has no traced curves): Hopf edge cells where
+/// the count jumps by a pair, and none in a (V, L) chart's texture.
+#[test]
+fn the_rig_chart_image_draws_its_boundaries_into_the_texture() {
+    use shimmy::app::chart_view::chart_image;
+    use shimmy::stability::chart::{ChartSpec, StabilityChart};
+    use shimmy::stability::plane::DimensionalPlane;
+    let hopf = egui::Color32::from_rgb(150, 20, 20);
+    let rig =
+        StabilityChart::new_dimensional(DimensionalPlane::rig(0.0), (0.0, 4.0), (0.0, 0.3), 40, 30)
+            .unwrap()
+            .compute_all();
+    let edge = chart_image(&rig)
+        .pixels
+        .iter()
+        .filter(|&&c| c == hopf)
+        .count();
+    assert!(edge >= 30 && edge < 200, "{edge} boundary cells");
+    let state = ExplorerState::default();
+    let plain = StabilityChart::new(&ChartSpec {
+        base: state.params,
+        v_range: state.window.v,
+        l_range: state.window.l,
+        n_v: 40,
+        n_l: 30,
+    })
+    .unwrap()
+    .compute_all();
+    assert!(!chart_image(&plain).pixels.contains(&hopf));
+}

@@ -79,10 +79,18 @@ try {
 
   // the view exports as a PNG image (egui's screenshot, encoded in the page)
   try {
-    const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 15000 }), page.mouse.click(780, 19)]);
+    // the file is written a few frames after the click; on SwiftShader (≈ 5 frames/s) Chromium has
+    // now and then dropped it, so a second click is allowed (and reported)
+    let dl = null;
+    let tries = 0;
+    while (!dl && tries < 2) {
+      tries += 1;
+      [dl] = await Promise.all([page.waitForEvent('download', { timeout: 15000 }).catch(() => null), page.mouse.click(780, 19)]);
+    }
+    if (!dl) throw new Error('no download after two clicks on Export PNG');
     const buf = fs.readFileSync(await dl.path());
     const png = decodePng(buf);
-    check('the view exports as PNG', buf.slice(1, 4).toString() === 'PNG' && png.width >= 1000 && png.height >= 600, `${dl.suggestedFilename()}: ${png.width}×${png.height}, ${buf.length} bytes`);
+    check('the view exports as PNG', buf.slice(1, 4).toString() === 'PNG' && png.width >= 1000 && png.height >= 600, `${dl.suggestedFilename()}: ${png.width}×${png.height}, ${buf.length} bytes${tries > 1 ? ' (second click)' : ''}`);
   } catch (e) {
     check('the view exports as PNG', false, String(e));
   }
@@ -118,9 +126,9 @@ try {
     p4.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
     await p4.goto(base + '#model=string&zeta=0.012');
     await p4.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
-    await p4.mouse.click(83, 546); // Table 4.2 preset "A" in the left panel (ζ = 0.01: a new chart refines)
+    await p4.mouse.click(83, 577); // Table 4.2 preset "A" in the left panel (ζ = 0.01: a new chart refines)
     await p4.waitForTimeout(200);
-    await p4.mouse.click(220, 525); // empty panel area: nothing keeps the keyboard focus
+    await p4.mouse.click(200, 556); // empty panel area (right of "Presets"): nothing keeps the keyboard focus
     await p4.keyboard.press('Space');
     const sim = async () => {
       const d = await data(p4);
@@ -180,6 +188,23 @@ try {
     check('a link with garbage shows a notice and keeps working', /^rigid:/.test(d.params || '') && /not a number/.test(d.notice || '') && /foo/.test(d.notice || ''), `${d.params} | notice: ${d.notice}`);
     await shot(p3, '05-link-garbage.png');
     await p3.close();
+  }
+  // the rig's (v, l) chart of Fig 5.10(b) from a link; a click on its upper island puts the point on
+  // the rig there (L = l/a with a = 39.5 mm) without restarting the chart
+  {
+    const { page: p6 } = await openPage('#model=steer&V=0.2&L=3.54&zeta=0.1&Sigma=3.29&K=0&B=260&rig=3.17');
+    const d = await data(p6);
+    const crossings = Number((/crossings=(\d+)/.exec(d.chart || '') || [])[1]);
+    check('a link opens the rig chart of Fig 5.10(b) with its boundary crossings', /:rig=3\.17:/.test(d.chart || '') && crossings > 100, d.chart);
+    await shot(p6, '07-rig-chart.png');
+    // v = 0.5 m/s, l = 0.27 m in the 1280×800 layout (v: 394 + 209 px per m/s, l: 520 − 1163 px per m)
+    await p6.mouse.click(394 + 209 * 0.5, 520 - 1163 * 0.27);
+    await p6.waitForTimeout(500);
+    const e = await data(p6);
+    const L = Number((/L=([-\d.]+)/.exec(e.params || '') || [])[1]);
+    check('clicking the rig chart puts the point on the rig', Math.abs(L - 0.27 / 0.0395) < 0.1 && e.chart === d.chart, `${d.params} → ${e.params} | ${e.chart}`);
+    await shot(p6, '08-rig-point.png');
+    await p6.close();
   }
 } catch (e) {
   check('browser session', false, String(e && e.stack || e));

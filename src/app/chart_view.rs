@@ -31,13 +31,34 @@ pub fn count_color(n: Option<u16>) -> Color32 {
     }
 }
 
-/// The chart image: row 0 of the chart (smallest L) at the bottom.
+/// The chart image: row 0 of the chart (smallest L) at the bottom. A dimensional chart has no
+/// traced curves, so its boundaries are drawn into the image: a cell whose count differs from its
+/// right or upper neighbour's by an even number (a pair crossed: Hopf) is dark red, by an odd one
+/// (a real root: saddle-node) green.
 pub fn chart_image(chart: &StabilityChart) -> ColorImage {
     let (w, h) = (chart.v_axis.len(), chart.l_axis.len());
+    let edges = chart.is_dimensional();
+    let cell = |i: usize, j: usize| {
+        chart
+            .unstable
+            .get(i)
+            .and_then(|r| r.get(j))
+            .copied()
+            .flatten()
+    };
     let mut pixels = Vec::with_capacity(w * h);
     for i in (0..h).rev() {
         for j in 0..w {
-            pixels.push(count_color(chart.unstable[i][j]));
+            let n = chart.unstable[i][j];
+            let jump = [cell(i, j + 1), cell(i + 1, j)]
+                .into_iter()
+                .filter_map(|m| Some(i32::from(m?) - i32::from(n?)))
+                .find(|d| *d != 0);
+            pixels.push(match jump {
+                Some(d) if edges && d % 2 == 0 => Color32::from_rgb(150, 20, 20),
+                Some(_) if edges => Color32::from_rgb(20, 120, 40),
+                _ => count_color(n),
+            });
         }
     }
     ColorImage::new([w, h], pixels)
@@ -223,15 +244,23 @@ fn rig_overlay(plot: &mut egui_plot::PlotUi<'_>, job: &ChartJob, r: &RigChart) {
                 .radius(5.0)
                 .color(colour),
         );
+        // measured points labelled on the left, simulated ones on the right (M4, S4 nearly coincide)
+        let (text, anchor) = if name.starts_with('M') {
+            (format!("{name}  "), egui::Align2::RIGHT_BOTTOM)
+        } else {
+            (format!("  {name}"), egui::Align2::LEFT_BOTTOM)
+        };
         plot.text(
             Text::new(
                 name.clone(),
                 PlotPoint::new(v, l),
-                egui::RichText::new(format!("  {name}"))
+                egui::RichText::new(text)
                     .size(13.0)
-                    .color(colour),
+                    .strong()
+                    .color(colour)
+                    .background_color(Color32::from_rgba_unmultiplied(255, 255, 255, 170)),
             )
-            .anchor(egui::Align2::LEFT_BOTTOM),
+            .anchor(anchor),
         );
     }
 }

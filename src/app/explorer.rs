@@ -189,17 +189,24 @@ impl ExplorerApp {
     fn chart_panel_ui(&mut self, ui: &mut egui::Ui) {
         egui::CentralPanel::default().show(ui, |ui| {
             ui.horizontal(|ui| {
-                ui.heading(format!(
-                    "Stability chart — {}",
-                    self.state.params.kind.label()
-                ));
+                ui.heading(match self.state.rig_chart() {
+                    Some(r) => format!(
+                        "Stability chart — the rig of Table 5.4 in (v, l), J_A+ = {:.2} kg m²",
+                        r.extra_inertia_kgm2
+                    ),
+                    None => format!("Stability chart — {}", self.state.params.kind.label()),
+                });
                 if let Some(chart) = &self.chart.shown
                     && ui
                         .button("Export chart CSV")
-                        .on_hover_text("V, L and the unstable-root count of every cell")
+                        .on_hover_text("V, L (or v, l) and the unstable-root count of every cell")
                         .clicked()
                 {
-                    let name = format!("shimmy-chart-{}.csv", self.state.params.kind.name());
+                    let name = if chart.is_dimensional() {
+                        "shimmy-chart-rig.csv".to_string()
+                    } else {
+                        format!("shimmy-chart-{}.csv", self.state.params.kind.name())
+                    };
                     self.export_notice =
                         Some(platform::save_text(&name, &chart.to_csv()).unwrap_or_else(|e| e));
                 }

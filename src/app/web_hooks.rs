@@ -2,6 +2,7 @@
 //! and a few `data-*` attributes on `<body>` that the end-to-end tests (and curious users) read.
 
 use super::explorer::ExplorerApp;
+use super::state::ChartKey;
 use super::url_state::to_fragment;
 
 /// Offers `text` as a download called `name` (a Blob URL clicked through a temporary `<a>`).
@@ -68,8 +69,16 @@ pub fn publish(app: &ExplorerApp) {
                 .flatten()
                 .map(|x| x.map_or(0, u64::from))
                 .sum();
+            let plane = match app.chart.key() {
+                ChartKey::Rig(r) => format!(
+                    ":rig={}:crossings={}",
+                    r.extra_inertia_kgm2,
+                    app.chart.crossings.len()
+                ),
+                ChartKey::Dimensionless(..) => String::new(),
+            };
             format!(
-                "{}x{}:sum={}:gen={}",
+                "{}x{}:sum={}:gen={}{plane}",
                 c.v_axis.len(),
                 c.l_axis.len(),
                 cells,
@@ -83,7 +92,7 @@ pub fn publish(app: &ExplorerApp) {
         .clone()
         .or_else(|| app.notice.clone())
         .unwrap_or_default();
-    let done = app.chart.progress().is_none().to_string();
+    let done = (app.chart.progress().is_none() && !app.chart.crossings_pending()).to_string();
     // The live simulation: time, the largest |ψ| of the recent samples, playing, status.
     let sim = match app.sim.time_s() {
         Some(t) => format!(
