@@ -32,5 +32,5 @@ fn wasm_bench_prints_figures() {
     let text = shimmy::cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread");
     web_sys::console::log_1(&text.clone().into());
     wasm_bindgen_test::console_log!("{}", text);
-    assert_eq!(figs.len(), 10);
+    assert_eq!(figs.len(), 12);
 }

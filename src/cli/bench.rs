@@ -4,6 +4,7 @@
 use crate::model::{ModelKind, ModelParams};
 use crate::stability::boundary::{BoundarySpec, boundaries};
 use crate::stability::chart::{ChartSpec, StabilityChart};
+use crate::stability::plane::DimensionalPlane;
 use crate::stability::{Region, spectrum};
 
 /// One measured figure.
@@ -61,6 +62,26 @@ pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
             rate: Some((cells as f64 / ms * 1e3, "cells/s")),
         });
     }
+    // the rig's (v, l) chart of Fig 5.10(b): every cell converted through J_A(l) (5.1) first
+    let plane = DimensionalPlane::rig(3.17);
+    let (ms, cells) = best_of(reps, now_ms, || {
+        StabilityChart::new_dimensional(plane, (0.0, 4.0), (0.0, 0.3), 100, 100)
+            .map(|c| c.compute_all().unstable.len() * 100)
+            .unwrap_or(0)
+    });
+    figs.push(Figure {
+        name: "rig chart 100x100 in (v, l), J_A+ = 3.17 (Fig 5.10b)".into(),
+        ms,
+        rate: Some((cells as f64 / ms * 1e3, "cells/s")),
+    });
+    let (ms, n) = best_of(reps, now_ms, || {
+        plane.crossings((0.0, 4.0), (0.0, 0.3), 150).len()
+    });
+    figs.push(Figure {
+        name: "rig chart crossings, 150 rows".into(),
+        ms,
+        rate: Some((n as f64, "crossings")),
+    });
     let bspec = BoundarySpec::new(base, (0.0, 0.5), (0.0, 6.0));
     let (ms, n) = best_of(reps, now_ms, || {
         boundaries(&bspec)
