@@ -220,7 +220,7 @@ fn the_rig_chart_image_draws_its_boundaries_into_the_texture() {
         .iter()
         .filter(|&&c| c == hopf)
         .count();
-    assert!(edge >= 30 && edge < 200, "{edge} boundary cells");
+    assert!((30..200).contains(&edge), "{edge} boundary cells");
     let state = ExplorerState::default();
     let plain = StabilityChart::new(&ChartSpec {
         base: state.params,

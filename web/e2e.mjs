@@ -206,6 +206,23 @@ try {
     await shot(p6, '08-rig-point.png');
     await p6.close();
   }
+  // a touch tablet (1024×768, touch events only): a tap on the chart moves the operating point
+  {
+    const ctx = await browser.newContext({ viewport: { width: 1024, height: 768 }, hasTouch: true });
+    const p7 = await ctx.newPage();
+    p7.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
+    p7.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
+    await p7.goto(base);
+    await p7.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
+    await p7.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 120000 });
+    const before = (await data(p7)).params;
+    await p7.touchscreen.tap(560, 300);
+    await p7.waitForTimeout(800);
+    const after = (await data(p7)).params;
+    check('on a touch tablet a tap on the chart moves the operating point', after !== before, `${before} → ${after}`);
+    await p7.screenshot({ path: path.join(shots, '09-tablet-tap.png') });
+    await ctx.close();
+  }
 } catch (e) {
   check('browser session', false, String(e && e.stack || e));
 }

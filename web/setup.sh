@@ -33,6 +33,14 @@ if [ "$need_browser" = 1 ] && { ! command -v chromium >/dev/null || ! command -v
   apt-get install -y -qq chromium chromium-driver >/dev/null
 fi
 
+# the native window's smoke test: Xvfb, ImageMagick's import, Mesa's software Vulkan/GL for wgpu
+if [ "$need_browser" = 1 ] && { ! command -v Xvfb >/dev/null || ! command -v import >/dev/null; }; then
+  log "installing Xvfb, ImageMagick and Mesa's software drivers (native window test)"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq xvfb xauth imagemagick mesa-vulkan-drivers libgl1-mesa-dri >/dev/null
+fi
+
 # npm tools (binaryen's wasm-opt 132, playwright-core), pinned by web/package-lock.json.
 if [ ! -x "$here/node_modules/.bin/wasm-opt" ] || [ ! -d "$here/node_modules/playwright-core" ]; then
   log "installing npm tools from web/package-lock.json"

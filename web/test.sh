@@ -75,6 +75,10 @@ if [ "$need_browser" = 1 ]; then
   fi
   [ "$e2e_rc" = 0 ] || status=1
   echo "screenshots: web/screenshots/"
+
+  step "the native app in a window (Xvfb)"
+  one native-window bash web/native_smoke.sh "$root/target/debug/shimmy-explorer" 40
+  grep -h '^native window' "$logs/native-window.log" || true
 fi
 
 [ "$failed" = 0 ] || status=1
