@@ -210,3 +210,25 @@ fn simulate_rigid_cubic_follows_the_full_model_at_small_amplitude() {
         .fold(0.0f64, f64::max);
     assert!(gap < 1e-6, "largest |Δψ| = {gap} rad");
 }
+
+/// `locus --rig`: the modal view of Figs 5.15–5.17 (roots against the belt speed at a fixed caster).
+/// At S4's caster (l = 0.14 m, J_A+ = 3.17) the rightmost pair crosses where the rig chart's row
+/// crossing is (v ≈ 0.572 m/s) with the same f/f_n (≈ 0.97), and f_hz = f/f_n · f_n.
+#[test]
+fn rig_locus_crosses_at_the_rig_charts_hopf_boundary() {
+    let d = run("locus --rig 3.17 --l 0.14 --from 0.5 --to 0.65 --n 16 --roots 2").unwrap();
+    let fn_hz = d["f_n_hz"].as_f64().unwrap();
+    let rows = d["locus"].as_array().unwrap();
+    let first_unstable = rows
+        .iter()
+        .position(|r| r["unstable"].as_u64() == Some(2))
+        .unwrap();
+    assert!(first_unstable > 0);
+    let v = |i: usize| rows[i]["v_m_per_s"].as_f64().unwrap();
+    assert!(v(first_unstable - 1) < 0.5721 && v(first_unstable) > 0.5721);
+    let top = &rows[first_unstable]["roots"][0];
+    let ratio = top["f_over_fn"].as_f64().unwrap();
+    assert!((ratio - 0.972).abs() < 0.01, "f/f_n = {ratio}");
+    assert!((top["f_hz"].as_f64().unwrap() - ratio * fn_hz).abs() < 1e-9);
+    assert!(run("locus --rig -1 --l 0.1 --from 0.1 --to 1").is_err());
+}

@@ -255,6 +255,9 @@ pub fn boundary(a: &Args) -> Result<String, CliError> {
 
 /// `shimmy locus`.
 pub fn locus(a: &Args) -> Result<String, CliError> {
+    if a.get("rig").is_some() {
+        return rig_locus(a);
+    }
     let p = a.params(false)?;
     let vary = a
         .get("vary")
@@ -288,6 +291,52 @@ pub fn locus(a: &Args) -> Result<String, CliError> {
     Ok(out(
         &json!({"model": p.kind.name(), "params": params_json(&p), "vary": vary, "locus": rows}),
     ))
+}
+
+/// `shimmy locus --rig J_A+ --l <m> --from <m/s> --to <m/s>`: the rightmost roots of the Table 5.4
+/// rig at a fixed caster length against the belt speed, as the modal tests of Figs 5.15–5.17 show
+/// them: each root's real part and its frequency f = Im λ · v/(4πa) [Hz] and f/f_n = Im λ · V.
+fn rig_locus(a: &Args) -> Result<String, CliError> {
+    let extra = a.req("rig")?;
+    if !(0.0..=100.0).contains(&extra) {
+        return Err(CliError(format!(
+            "--rig {extra}: J_A+ must be in 0..100 kg m²"
+        )));
+    }
+    let plane = DimensionalPlane::rig(extra);
+    let l = a.req("l")?;
+    let (from, to) = (a.req("from")?, a.req("to")?);
+    if !(from > 0.0 && to > from) {
+        return Err(CliError(
+            "need 0 < --from < --to (belt speeds in m/s)".into(),
+        ));
+    }
+    let n = a.count("n", 50)?.max(2);
+    let keep = a.count("roots", 6)?;
+    let omega_n = plane.omega_n_rad_per_s(l);
+    let mut rows = Vec::new();
+    for k in 0..n {
+        let v = from + (to - from) * k as f64 / (n - 1) as f64;
+        let p = plane.params_at(v, l)?;
+        let s = spectrum(&p, Region::default())
+            .map_err(|e| CliError(format!("at v = {v} m/s: {e}")))?;
+        let roots: Vec<Value> = s
+            .roots
+            .iter()
+            .filter(|r| r.im >= 0.0)
+            .take(keep)
+            .map(|r| {
+                json!({"re": r.re, "im": r.im, "f_hz": r.im * p.v * omega_n / (2.0 * std::f64::consts::PI),
+                       "f_over_fn": r.im * p.v})
+            })
+            .collect();
+        rows.push(json!({"v_m_per_s": v, "unstable": s.unstable, "roots": roots}));
+    }
+    Ok(out(&json!({
+        "rig_extra_inertia_kgm2": extra, "l_m": l, "omega_n_rad_per_s": omega_n,
+        "f_n_hz": omega_n / (2.0 * std::f64::consts::PI), "params": params_json(&plane.params_at(1.0, l)?),
+        "locus": rows
+    })))
 }
 
 /// `shimmy asymptote`.
