@@ -9,6 +9,7 @@ use shimmy::sim::rigid::RigidSim;
 use shimmy::sim::tyre::{ContactModel, Friction, SlidingMethod, TyreSim, TyreSimConfig};
 use shimmy::stability::chart::{ChartSpec, StabilityChart};
 use shimmy::stability::crossings::row_crossings;
+use shimmy::stability::plane::DimensionalPlane;
 use shimmy::stability::rigid::{self, Rigid};
 use shimmy::stability::{Region, spectrum};
 
@@ -21,6 +22,10 @@ pub struct Golden {
     pub roots: Vec<Vec<(f64, f64)>>,
     /// Crossings (V, ω) along L = 2.5 (string, ζ = 0.01).
     pub crossings: Vec<(f64, f64)>,
+    /// The rig's (v, l) chart (J_A+ = 3.17, Fig 5.10b window, 24×24) and its crossings
+    /// (v [m/s], f/f_n) along l = 0.04 m.
+    pub rig_chart: Vec<Vec<Option<u16>>>,
+    pub rig_crossings: Vec<(f64, f64)>,
     /// ζ_cr at V = 8 (trolley) and ψs at K.
     pub zeta_cr: f64,
     pub psi_s: f64,
@@ -143,10 +148,23 @@ pub fn compute() -> Golden {
         .collect();
     let zeta_cr = rigid::zeta_cr(8.0, 0.203, 5.67, 0.01, 0.2).expect("ζ_cr");
     let psi_s = stationary::psi_s(&Presets::get().tyre("K").expect("K").tyre).expect("ψs");
+    let plane = DimensionalPlane::rig(3.17);
+    let rig_chart = StabilityChart::new_dimensional(plane, (0.0, 4.0), (0.0, 0.3), 24, 24)
+        .expect("rig chart")
+        .compute_all()
+        .unstable;
+    let rig_crossings = plane
+        .row_crossings(0.04, (0.0, 1.0))
+        .expect("rig row")
+        .iter()
+        .map(|c| (c.speed_m_per_s, c.frequency_ratio))
+        .collect();
     Golden {
         charts,
         roots,
         crossings,
+        rig_chart,
+        rig_crossings,
         zeta_cr,
         psi_s,
         sims: sims(),
@@ -169,6 +187,14 @@ pub fn assert_same(a: &Golden, b: &Golden) {
         assert!(
             close(x.0, y.0) && close(x.1, y.1),
             "crossing {x:?} vs {y:?}"
+        );
+    }
+    assert_eq!(a.rig_chart, b.rig_chart, "rig chart counts differ");
+    assert_eq!(a.rig_crossings.len(), b.rig_crossings.len());
+    for (x, y) in a.rig_crossings.iter().zip(&b.rig_crossings) {
+        assert!(
+            close(x.0, y.0) && close(x.1, y.1),
+            "rig crossing {x:?} vs {y:?}"
         );
     }
     assert!(close(a.zeta_cr, b.zeta_cr) && close(a.psi_s, b.psi_s));
