@@ -1,17 +1,17 @@
 //! The rig's stability chart in the dimensional (v, l) plane (sec. 5.3, Figs 5.9–5.10, Table 5.5).
 
-use shimmy::model::presets::Presets;
+use shimmy::model::presets::{Presets, Rig};
 use shimmy::model::{ModelKind, TyreDimensional};
 use shimmy::stability::boundary::BoundaryKind;
 use shimmy::stability::chart::{StabilityChart, count_at};
 use shimmy::stability::plane::DimensionalPlane;
 
 /// The belt's slowest speed, 0.5 km/h (sec. 5.1).
-const V_MIN_M_PER_S: f64 = 0.5 / 3.6;
+const V_MIN_M_PER_S: f64 = Rig::BELT_MIN_M_PER_S;
 
 fn extra_inertia(t: &TyreDimensional) -> f64 {
     let rig = Presets::get().rig;
-    t.inertia_kgm2 - rig.inertia_kgm2(t.caster_m, 0.0)
+    rig.extra_inertia_kgm2(t)
 }
 
 /// Table 5.5 / sec. 5.3.2: M1 and M2 lie in the theoretically stable domain, S1–S4 in the unstable

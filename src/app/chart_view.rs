@@ -4,7 +4,7 @@
 use super::chart_job::ChartJob;
 use super::state::{ChartKey, ChartWindow, ExplorerState, RigChart};
 use crate::model::ModelKind;
-use crate::model::presets::Presets;
+use crate::model::presets::{Presets, Rig};
 use crate::stability::boundary::{Boundaries, BoundaryKind, frequency_ratio};
 use crate::stability::chart::{CountRegion, StabilityChart};
 use crate::stability::rigid::{self, Rigid};
@@ -222,9 +222,9 @@ fn rig_overlay(plot: &mut egui_plot::PlotUi<'_>, job: &ChartJob, r: &RigChart) {
             .radius(1.6)
             .color(Color32::from_rgb(20, 120, 40)),
     );
-    if RigChart::BELT_MIN_M_PER_S > r.v_m_per_s.0 {
+    if Rig::BELT_MIN_M_PER_S > r.v_m_per_s.0 {
         plot.vline(
-            VLine::new("belt minimum 0.5 km/h", RigChart::BELT_MIN_M_PER_S)
+            VLine::new("belt minimum 0.5 km/h", Rig::BELT_MIN_M_PER_S)
                 .color(Color32::from_rgb(200, 40, 40))
                 .style(egui_plot::LineStyle::dashed_loose()),
         );
@@ -275,7 +275,7 @@ pub fn rig_points() -> Vec<(String, f64, f64, f64)> {
                 t.name.clone(),
                 t.tyre.speed_m_per_s,
                 t.tyre.caster_m,
-                t.tyre.inertia_kgm2 - ps.rig.inertia_kgm2(t.tyre.caster_m, 0.0),
+                ps.rig.extra_inertia_kgm2(&t.tyre),
             )
         })
         .collect()

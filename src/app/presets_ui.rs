@@ -109,7 +109,7 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
         ui.label("Rig points:");
         let ps = Presets::get();
         for t in &ps.rig_points {
-            let extra = t.tyre.inertia_kgm2 - ps.rig.inertia_kgm2(t.tyre.caster_m, 0.0);
+            let extra = ps.rig.extra_inertia_kgm2(&t.tyre);
             let what = match t.name.chars().next() {
                 Some('S') => {
                     "simulated with sliding (Table 5.5): F_z = 180 N, µs = 1.5, µd = 1.0, kick −0.1 rad/s"

@@ -17,8 +17,6 @@ pub struct RigChart {
 }
 
 impl RigChart {
-    /// The belt's slowest speed, 0.5 km/h (sec. 5.1), drawn on the chart as in Fig 5.9.
-    pub const BELT_MIN_M_PER_S: f64 = 0.5 / 3.6;
     /// Largest J_A+ offered [kg m²].
     pub const MAX_EXTRA_INERTIA_KGM2: f64 = 10.0;
 

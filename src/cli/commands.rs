@@ -168,9 +168,7 @@ fn dimensional_chart(a: &Args) -> Result<String, CliError> {
                     .rig_points
                     .iter()
                     .find(|p| p.name.eq_ignore_ascii_case(name))
-                    .map_or(0.0, |p| {
-                        p.tyre.inertia_kgm2 - rig.inertia_kgm2(p.tyre.caster_m, 0.0)
-                    }),
+                    .map_or(0.0, |p| rig.extra_inertia_kgm2(&p.tyre)),
             };
             DimensionalPlane::Rig {
                 rig,

@@ -54,6 +54,14 @@ impl Rig {
         self.inertia_base_kgm2 + self.inertia_slope_kg * d * d + extra_inertia_kgm2
     }
 
+    /// The belt's slowest speed, 0.5 km/h (sec. 5.1; the dashed line of Fig 5.9).
+    pub const BELT_MIN_M_PER_S: f64 = 0.5 / 3.6;
+
+    /// The added inertia J_A+ of a rig point: its J_A less (5.1)'s J_A(l) without additions.
+    pub fn extra_inertia_kgm2(&self, t: &TyreDimensional) -> f64 {
+        t.inertia_kgm2 - self.inertia_kgm2(t.caster_m, 0.0)
+    }
+
     /// The rig at speed v, caster l and added inertia J_A+.
     pub fn tyre(
         &self,
