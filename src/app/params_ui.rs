@@ -243,9 +243,7 @@ fn rig_chart_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
             v.clamp(rig.v_m_per_s.0.max(0.01), rig.v_m_per_s.1),
             l.clamp(rig.l_m.0, rig.l_m.1),
         );
-        if state.set_rig_point(&rig, v, l) {
-            state.rig_chart = Some(rig);
-        }
+        state.show_rig_chart(rig, v, l);
         return true;
     }
     ui.label(

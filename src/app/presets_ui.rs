@@ -101,7 +101,11 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
                 .clicked()
             {
                 let (v, l) = state.point_m();
-                changed |= apply_rig(state, extra, v.clamp(0.05, 4.0), l.clamp(0.005, 0.3));
+                changed |= state.show_rig_chart(
+                    RigChart::fig_5_10(extra),
+                    v.clamp(0.05, 4.0),
+                    l.clamp(0.005, 0.3),
+                );
             }
         }
     });
@@ -125,7 +129,11 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
                 t.tyre.speed_m_per_s, t.tyre.caster_m, t.tyre.inertia_kgm2,
             );
             if ui.button(&t.name).on_hover_text(hover).clicked()
-                && apply_rig(state, extra, t.tyre.speed_m_per_s, t.tyre.caster_m)
+                && state.show_rig_chart(
+                    RigChart::fig_5_10(extra),
+                    t.tyre.speed_m_per_s,
+                    t.tyre.caster_m,
+                )
             {
                 if !t.name.starts_with('M') {
                     state.sim.sliding = true;
@@ -164,16 +172,6 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
         }
     });
     changed
-}
-
-/// Shows the rig's (v, l) chart with added inertia J_A+ and puts the point on the rig at (v, l).
-fn apply_rig(state: &mut ExplorerState, extra_inertia_kgm2: f64, v: f64, l: f64) -> bool {
-    let rig = RigChart::fig_5_10(extra_inertia_kgm2);
-    if !state.set_rig_point(&rig, v, l) {
-        return false;
-    }
-    state.rig_chart = Some(rig);
-    true
 }
 
 /// Sets the point and the (V, L) window (leaving the rig chart); the simulated tyre goes back to

@@ -280,4 +280,14 @@ impl ExplorerState {
         };
         true
     }
+
+    /// Shows the rig chart `rig` with the operating point put on the rig at (v, l) (see
+    /// [`Self::set_rig_point`]); nothing changes where the rig rejects the point.
+    pub fn show_rig_chart(&mut self, rig: RigChart, speed_m_per_s: f64, caster_m: f64) -> bool {
+        if !self.set_rig_point(&rig, speed_m_per_s, caster_m) {
+            return false;
+        }
+        self.rig_chart = Some(rig);
+        true
+    }
 }
