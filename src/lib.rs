@@ -5,7 +5,9 @@
 //! natively and in wasm alike; `app` and `render` (feature `app`) are a thin view over it.
 
 pub mod cli;
+pub mod continuation;
 pub mod model;
+pub mod orbit;
 pub mod sim;
 pub mod stability;
 

@@ -6,12 +6,13 @@
 
 use super::{SimError, Status};
 use crate::model::TrolleyDimensional;
+use crate::orbit::dual::Real;
 
 /// State (ψ [rad], β = ψ̇ [rad/s], q [m]).
 pub type State = [f64; 3];
 
-/// Closest approach to ψ = ±π/2, where (3.19) is singular.
-const PSI_LIMIT: f64 = std::f64::consts::FRAC_PI_2 - 1e-3;
+/// Closest approach to ψ = ±π/2, where (3.19) is singular [rad].
+pub const PSI_LIMIT: f64 = std::f64::consts::FRAC_PI_2 - 1e-3;
 
 /// A running simulation.
 #[derive(Clone, Debug, PartialEq)]
@@ -76,36 +77,12 @@ impl RigidSim {
 
     /// D(ψ) of (3.18).
     pub fn inertia(&self, psi: f64) -> f64 {
-        let p = &self.p;
-        let (s, c) = (libm::sin(psi), libm::cos(psi));
-        let (l, lc) = (p.caster_m, p.caster_cg_m);
-        let r2 = p.wheel_radius_m * p.wheel_radius_m;
-        (p.wheel_jz_kgm2 + p.caster_jz_kgm2 + p.caster_mass_kg * lc * (lc - 2.0 * l)
-            - p.wheel_mass_kg * l * l
-            + ((p.wheel_mass_kg + p.caster_mass_kg) * l * l + p.wheel_jy_kgm2 * l * l / r2 * s * s)
-                / (c * c))
-            * c
+        inertia(&self.p, psi)
     }
 
     /// The right-hand side of (3.19).
     pub fn rhs(&self, y: &State) -> State {
-        let p = &self.p;
-        let (psi, beta, q) = (y[0], y[1], y[2]);
-        let (s, c) = (libm::sin(psi), libm::cos(psi));
-        let tan = s / c;
-        let (l, lc, v) = (p.caster_m, p.caster_cg_m, p.speed_m_per_s);
-        let (mw, mc) = (p.wheel_mass_kg, p.caster_mass_kg);
-        let r2 = p.wheel_radius_m * p.wheel_radius_m;
-        let (kl, bl) = (p.lateral_stiffness_n_per_m, p.lateral_damping_ns_per_m);
-        let n = (-(mw * l + mc * lc) * v
-            + p.wheel_jy_kgm2 * l * v / r2 * tan * tan
-            + (mw + mc) * l * v / (c * c)
-            + bl * l * l / c)
-            * beta
-            + ((mw + mc) * l * l + p.wheel_jy_kgm2 * l * l / r2) * (s / (c * c)) * beta * beta
-            + kl * l * q
-            + bl * l * v * tan;
-        [beta, -n / self.inertia(psi), v * tan + l * beta / c]
+        rhs(&self.p, y)
     }
 
     /// One RK4 step.
@@ -150,4 +127,48 @@ impl RigidSim {
         }
         Status::Running
     }
+}
+
+/// D(ψ) of (3.18), the effective yaw inertia (carries the factor cos ψ).
+pub fn inertia(p: &TrolleyDimensional, psi: f64) -> f64 {
+    inertia_of(p, psi)
+}
+
+/// D(ψ) of (3.18) over any [`Real`] (f64 or a dual number), in the same operation order.
+fn inertia_of<T: Real>(p: &TrolleyDimensional, psi: T) -> T {
+    let (s, c) = (psi.sin(), psi.cos());
+    let (l, lc) = (p.caster_m, p.caster_cg_m);
+    let r2 = p.wheel_radius_m * p.wheel_radius_m;
+    let e0 = p.wheel_jz_kgm2 + p.caster_jz_kgm2 + p.caster_mass_kg * lc * (lc - 2.0 * l)
+        - p.wheel_mass_kg * l * l;
+    let k8 = (p.wheel_mass_kg + p.caster_mass_kg) * l * l;
+    let k9 = p.wheel_jy_kgm2 * l * l / r2;
+    (T::cst(e0) + (T::cst(k8) + T::cst(k9) * s * s) / (c * c)) * c
+}
+
+/// The right-hand side of (3.19): (ψ̇, β̇, q̇) = (β, −N/D, v tan ψ + lβ/cos ψ) with N of (3.17)
+/// (β-coefficient b_l l²/cos ψ, NONLINEAR.md correction 1) and D of (3.18).
+pub fn rhs(p: &TrolleyDimensional, y: &State) -> State {
+    rhs_of(p, [y[0], y[1], y[2]])
+}
+
+/// (3.19) over any [`Real`]: with dual numbers it gives the Jacobian exactly.
+pub fn rhs_of<T: Real>(p: &TrolleyDimensional, y: [T; 3]) -> [T; 3] {
+    let (psi, beta, q) = (y[0], y[1], y[2]);
+    let (s, c) = (psi.sin(), psi.cos());
+    let tan = s / c;
+    let (l, lc, v) = (p.caster_m, p.caster_cg_m, p.speed_m_per_s);
+    let (mw, mc) = (p.wheel_mass_kg, p.caster_mass_kg);
+    let r2 = p.wheel_radius_m * p.wheel_radius_m;
+    let (kl, bl) = (p.lateral_stiffness_n_per_m, p.lateral_damping_ns_per_m);
+    let k = T::cst;
+    let n = (k(-(mw * l + mc * lc) * v)
+        + k(p.wheel_jy_kgm2 * l * v / r2) * tan * tan
+        + k((mw + mc) * l * v) / (c * c)
+        + k(bl * l * l) / c)
+        * beta
+        + k((mw + mc) * l * l + p.wheel_jy_kgm2 * l * l / r2) * (s / (c * c)) * beta * beta
+        + k(kl * l) * q
+        + k(bl * l * v) * tan;
+    [beta, -n / inertia_of(p, psi), k(v) * tan + k(l) * beta / c]
 }

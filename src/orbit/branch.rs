@@ -1,0 +1,478 @@
+//! Branches of periodic orbits in one parameter (as AUTO97 in seed sec. 3.4): the shooting system
+//! continued by the shared pseudo-arclength stepper, each point with its Floquet multipliers and
+//! stability; folds (limit points of cycles) found where the tangent's parameter component changes
+//! sign, period doublings and tori where multipliers leave the unit circle at −1 or as a complex
+//! pair. One point per [`Branch::step`], so the page can spread a branch over frames.
+
+use super::field::Family;
+use super::flow::FlowSettings;
+use super::shooting::{Orbit, Shot, align_to_section, orbit_samples, shooting_system, solve_orbit_on};
+use crate::continuation::{Arclength, ArclengthSettings, Curve, EvalError, NewtonSettings, SolveError};
+use crate::stability::C64;
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
+
+/// One computed orbit of a branch.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BranchPoint {
+    /// All the family's parameters here.
+    pub params: Vec<f64>,
+    /// Period [s].
+    pub period_s: f64,
+    /// A point on the orbit.
+    pub x0: Vec<f64>,
+    /// max |x_i − x_eq,i| over the orbit, per state component (amplitudes).
+    pub amplitude: Vec<f64>,
+    /// Largest |μ| of the nontrivial Floquet multipliers.
+    pub floquet_max_abs: f64,
+    /// Nontrivial multipliers outside the unit circle.
+    pub unstable_multipliers: usize,
+    /// Orbitally stable.
+    pub stable: bool,
+    /// The nontrivial multipliers.
+    #[serde(skip)]
+    pub multipliers: Vec<C64>,
+}
+
+/// Something met between two consecutive points.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum BranchEvent {
+    /// A limit point of cycles: the branch turns back in the parameter.
+    Fold {
+        /// Index of the point before it.
+        after: usize,
+        /// The parameter there (quadratic estimate).
+        value: f64,
+    },
+    /// A multiplier leaves (or enters) the unit circle through −1.
+    PeriodDoubling {
+        /// Index of the point before it.
+        after: usize,
+        /// The parameter there (linear estimate).
+        value: f64,
+    },
+    /// A complex pair crosses the unit circle (Neimark–Sacker: a torus).
+    Torus {
+        /// Index of the point before it.
+        after: usize,
+        /// The parameter there (linear estimate).
+        value: f64,
+    },
+}
+
+/// Why a branch ended.
+#[derive(Clone, Debug, PartialEq)]
+pub enum BranchEnd {
+    /// The parameter left the window.
+    Window {
+        /// The parameter's value outside.
+        value: f64,
+    },
+    /// The point bound was reached.
+    MaxPoints,
+    /// The orbit shrank to the equilibrium (the branch came back to a Hopf point).
+    Equilibrium {
+        /// The parameter there.
+        value: f64,
+    },
+    /// The period grew beyond the bound (a homoclinic orbit, or an orbit leaving the domain).
+    PeriodBound {
+        /// The period [s].
+        period_s: f64,
+    },
+    /// The branch closed on itself (an isola, or a loop through two Hopf points' branches).
+    Closed,
+    /// The corrector failed even with the smallest step (the reason carries the numbers), e.g.
+    /// the orbit reached |ψ| → π/2.
+    Failed(SolveError),
+}
+
+impl std::fmt::Display for BranchEnd {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            BranchEnd::Window { value } => write!(f, "left the window at {value:.6}"),
+            BranchEnd::MaxPoints => f.write_str("reached the point bound"),
+            BranchEnd::Closed => f.write_str("closed on itself (an isola)"),
+            BranchEnd::Equilibrium { value } => {
+                write!(f, "shrank to the equilibrium (a Hopf point) at {value:.6}")
+            }
+            BranchEnd::PeriodBound { period_s } => write!(f, "period grew to {period_s:.3} s"),
+            BranchEnd::Failed(e) => write!(f, "continuation failed: {e}"),
+        }
+    }
+}
+
+/// What to continue and how far.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BranchSettings {
+    /// Index of the free parameter.
+    pub param: usize,
+    /// Its window.
+    pub range: (f64, f64),
+    /// Point bound.
+    pub max_points: usize,
+    /// Period bound [s].
+    pub period_max_s: f64,
+    /// The integrator.
+    pub flow: FlowSettings,
+    /// Step control (the scale is set from the field if left empty).
+    pub arclength: ArclengthSettings,
+}
+
+impl BranchSettings {
+    /// Defaults for parameter `param` over `range`.
+    pub fn new(param: usize, range: (f64, f64)) -> Self {
+        BranchSettings {
+            param,
+            range,
+            max_points: 400,
+            period_max_s: 60.0,
+            flow: FlowSettings::default(),
+            arclength: ArclengthSettings {
+                h_start: 0.01,
+                h_min: 1e-5,
+                h_max: 0.08,
+                newton: NewtonSettings {
+                    max_iterations: 7,
+                    tol: 1e-6,
+                    damped: false,
+                },
+                ..ArclengthSettings::default()
+            },
+        }
+    }
+}
+
+/// The shooting system in (x0, T, p) as a [`Curve`], with a fixed Poincaré section through the
+/// equilibrium as phase condition ([`super::shooting::Section`]): a reference that moved with each
+/// point would let x0 slide along the orbits and the branch turn back where it has no fold.
+#[derive(Clone, Debug)]
+pub struct OrbitCurve<F: Family> {
+    f: F,
+    free: usize,
+    x_ref: Vec<f64>,
+    f_ref: Vec<f64>,
+    flow: FlowSettings,
+    last: Option<(DVector<f64>, Shot)>,
+    accepted_monodromy: Option<DMatrix<f64>>,
+    /// Shots integrated so far (work counter for benchmarks).
+    pub shots: usize,
+    /// Integrator steps taken so far.
+    pub flow_steps: usize,
+}
+
+impl<F: Family> OrbitCurve<F> {
+    /// The curve of orbits of `f` in parameter `free`.
+    pub fn new(f: F, free: usize, flow: FlowSettings) -> Self {
+        let n = f.dim();
+        OrbitCurve {
+            f,
+            free,
+            x_ref: vec![0.0; n],
+            f_ref: vec![0.0; n],
+            flow,
+            last: None,
+            accepted_monodromy: None,
+            shots: 0,
+            flow_steps: 0,
+        }
+    }
+
+    /// The field (at the parameters of the last accepted point).
+    pub fn field(&self) -> &F {
+        &self.f
+    }
+}
+
+impl<F: Family> Curve for OrbitCurve<F> {
+    fn eval(&mut self, u: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), EvalError> {
+        let (r, j, shot, _) =
+            shooting_system(&self.f, u, &[self.free], &self.x_ref, &self.f_ref, &self.flow)?;
+        self.shots += 1;
+        self.flow_steps += shot.steps;
+        self.last = Some((u.clone(), shot));
+        Ok((r, j))
+    }
+
+    fn accept(&mut self, u: &DVector<f64>) {
+        let n = self.f.dim();
+        if self.f.set_param(self.free, u[n + 1]).is_err() {
+            return;
+        }
+        self.accepted_monodromy = match &self.last {
+            Some((lu, shot)) if lu == u => shot.monodromy.clone(),
+            _ => None,
+        };
+    }
+}
+
+/// A branch being computed.
+#[derive(Debug)]
+pub struct Branch<F: Family> {
+    stepper: Arclength<OrbitCurve<F>>,
+    /// The points so far.
+    pub points: Vec<BranchPoint>,
+    /// Folds, period doublings and tori met so far.
+    pub events: Vec<BranchEvent>,
+    /// Set when the branch has ended.
+    pub end: Option<BranchEnd>,
+    s: BranchSettings,
+    equilibrium: Vec<f64>,
+    last_tangent_p: f64,
+}
+
+/// Scales of the unknowns (x0, T, p): the field's state scale, the period, and for the parameter
+/// the larger of its own scale and a tenth of the window (so wide windows take long steps).
+fn unknown_scale<F: Family>(f: &F, period_s: f64, param: usize, range: (f64, f64)) -> Vec<f64> {
+    let mut s = f.state_scale();
+    s.push(period_s.abs().max(1e-6));
+    let w = (range.1 - range.0).abs();
+    s.push(f.param_scale(param).max(if w.is_finite() { 0.1 * w } else { 0.0 }));
+    s
+}
+
+impl<F: Family> Branch<F> {
+    /// Starts at a solved orbit of `f` (at f's current parameters), heading towards larger
+    /// (`sense` > 0) or smaller values of the free parameter. `equilibrium` is the state the
+    /// amplitudes are measured from.
+    pub fn from_orbit(
+        f: F,
+        orbit: &Orbit,
+        equilibrium: Vec<f64>,
+        sense: f64,
+        s: BranchSettings,
+    ) -> Result<Self, SolveError> {
+        let n = f.dim();
+        let mut u = DVector::zeros(n + 2);
+        u.rows_mut(0, n).copy_from_slice(&orbit.x0);
+        u[n] = orbit.period_s;
+        u[n + 1] = f.param(s.param);
+        let mut dir = DVector::zeros(n + 2);
+        dir[n + 1] = sense.signum();
+        Self::from_point(f, u, dir, equilibrium, s)
+    }
+
+    /// Starts at u = (x0, T, p) on the branch, heading along `direction` (in u's units).
+    pub fn from_point(
+        f: F,
+        u: DVector<f64>,
+        direction: DVector<f64>,
+        equilibrium: Vec<f64>,
+        mut s: BranchSettings,
+    ) -> Result<Self, SolveError> {
+        let n = f.dim();
+        if u.len() != n + 2 || equilibrium.len() != n {
+            return Err(SolveError::BadStart(format!(
+                "{} unknowns for a field of dimension {n}",
+                u.len()
+            )));
+        }
+        if s.arclength.scale.is_empty() {
+            s.arclength.scale = unknown_scale(&f, u[n], s.param, s.range);
+        }
+        let mut f0 = f.clone();
+        f0.set_param(s.param, u[n + 1])?;
+        let mut curve = OrbitCurve::new(f0.clone(), s.param, s.flow);
+        let x0: Vec<f64> = u.rows(0, n).iter().copied().collect();
+        // the phase condition: the section through the equilibrium, and the start moved onto it
+        let (xs, sec) = align_to_section(&f0, &equilibrium, &x0, u[n], &s.flow)?;
+        let orbit = solve_orbit_on(
+            &f0,
+            &xs,
+            u[n],
+            &sec,
+            &s.flow,
+            &NewtonSettings { max_iterations: 10, tol: 1e-9, damped: true },
+        )?;
+        let (normal, point) = sec.normal_and_point(n);
+        curve.x_ref = point;
+        curve.f_ref = normal;
+        let mut u = u;
+        u.rows_mut(0, n).copy_from_slice(&orbit.x0);
+        u[n] = orbit.period_s;
+        let stepper = Arclength::new(curve, u.clone(), &direction, s.arclength.clone())?;
+        let mut b = Branch {
+            last_tangent_p: stepper.tangent_scaled()[n + 1],
+            stepper,
+            points: Vec::new(),
+            events: Vec::new(),
+            end: None,
+            s,
+            equilibrium,
+        };
+        // the start point: its monodromy from one more evaluation
+        let p0 = b.point_here(&u, None)?;
+        b.points.push(p0);
+        Ok(b)
+    }
+
+    /// The equilibrium the amplitudes are measured from.
+    pub fn equilibrium(&self) -> &[f64] {
+        &self.equilibrium
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &BranchSettings {
+        &self.s
+    }
+
+    /// The shooting curve (work counters).
+    pub fn curve(&self) -> &OrbitCurve<F> {
+        self.stepper.curve()
+    }
+
+    /// The field at the last accepted point.
+    pub fn field(&self) -> &F {
+        self.stepper.curve().field()
+    }
+
+    fn point_here(
+        &mut self,
+        u: &DVector<f64>,
+        m: Option<DMatrix<f64>>,
+    ) -> Result<BranchPoint, SolveError> {
+        let n = self.field().dim();
+        let m = match m {
+            Some(m) => m,
+            None => {
+                let (_, j) = self.stepper.curve_mut().eval(u)?;
+                j.view((0, 0), (n, n)).into_owned() + DMatrix::identity(n, n)
+            }
+        };
+        let x0: Vec<f64> = u.rows(0, n).iter().copied().collect();
+        let orbit = Orbit::from_monodromy(x0.clone(), u[n], m)?;
+        let mut g = self.field().clone();
+        g.set_param(self.s.param, u[n + 1])?;
+        let samples = orbit_samples(&g, &x0, u[n], 4, &self.s.flow)?;
+        let mut amp = vec![0.0f64; n];
+        for (_, x) in &samples {
+            for i in 0..n {
+                amp[i] = amp[i].max((x[i] - self.equilibrium[i]).abs());
+            }
+        }
+        let params = g.param_names().iter().enumerate().map(|(i, _)| g.param(i)).collect();
+        Ok(BranchPoint {
+            params,
+            period_s: u[n],
+            x0,
+            amplitude: amp,
+            floquet_max_abs: orbit.floquet_max_abs(),
+            unstable_multipliers: orbit.unstable_multipliers(),
+            stable: orbit.stable(),
+            multipliers: orbit.nontrivial_multipliers(),
+        })
+    }
+
+    /// Computes one more point; returns `false` once the branch has ended (see [`Self::end`]).
+    pub fn step(&mut self) -> bool {
+        if self.end.is_some() {
+            return false;
+        }
+        if self.points.len() >= self.s.max_points {
+            self.end = Some(BranchEnd::MaxPoints);
+            return false;
+        }
+        let n = self.field().dim();
+        if let Err(e) = self.stepper.step() {
+            self.end = Some(BranchEnd::Failed(e));
+            return false;
+        }
+        let u = self.stepper.point();
+        let p = u[n + 1];
+        if p < self.s.range.0 || p > self.s.range.1 {
+            self.end = Some(BranchEnd::Window { value: p });
+            return false;
+        }
+        if u[n] > self.s.period_max_s {
+            self.end = Some(BranchEnd::PeriodBound { period_s: u[n] });
+            return false;
+        }
+        let m = self.stepper.curve_mut().accepted_monodromy.take();
+        let pt = match self.point_here(&u, m) {
+            Ok(pt) => pt,
+            Err(e) => {
+                self.end = Some(BranchEnd::Failed(e));
+                return false;
+            }
+        };
+        let scale = self.s.arclength.scale.clone();
+        let tp = self.stepper.tangent_scaled()[n + 1];
+        let after = self.points.len() - 1;
+        if let Some(prev) = self.points.last() {
+            let pa = prev.params[self.s.param];
+            if tp.signum() != self.last_tangent_p.signum() && tp != 0.0 {
+                // p(s) quadratic between the two points: p' linear, zero at s*
+                let h = ((&u - self.prev_u(prev)).component_div(&DVector::from_column_slice(&scale))).norm();
+                let (ta, tb) = (self.last_tangent_p, tp);
+                let ds = h * ta / (ta - tb);
+                let value = pa + 0.5 * ta * ds * scale[n + 1];
+                self.events.push(BranchEvent::Fold { after, value });
+            } else if prev.unstable_multipliers != pt.unstable_multipliers {
+                let value = 0.5 * (pa + p);
+                let near = pt
+                    .multipliers
+                    .iter()
+                    .chain(prev.multipliers.iter())
+                    .min_by(|a, b| (a.norm() - 1.0).abs().total_cmp(&(b.norm() - 1.0).abs()));
+                match near {
+                    Some(m) if m.im.abs() > 1e-3 * m.norm() => {
+                        self.events.push(BranchEvent::Torus { after, value })
+                    }
+                    Some(m) if m.re < 0.0 => {
+                        self.events.push(BranchEvent::PeriodDoubling { after, value })
+                    }
+                    _ => {}
+                }
+            }
+        }
+        self.last_tangent_p = tp;
+        let collapsed = pt
+            .amplitude
+            .iter()
+            .zip(self.field().state_scale())
+            .all(|(a, s)| *a < 1e-4 * s);
+        let first = &self.points[0];
+        let h = self.stepper.step_length();
+        // back at the start (scaled distance in p, T and the amplitudes below two steps)
+        let sc = self.field().state_scale();
+        let gap = ((p - first.params[self.s.param]) / scale[n + 1])
+            .abs()
+            .max((pt.period_s - first.period_s).abs() / scale[n])
+            .max(
+                pt.amplitude
+                    .iter()
+                    .zip(&first.amplitude)
+                    .zip(&sc)
+                    .fold(0.0f64, |m, ((a, b), s)| m.max((a - b).abs() / s)),
+            );
+        let closed = self.events.len() >= 2 && self.points.len() > 8 && gap < 2.0 * h.max(self.s.arclength.h_max * 0.1);
+        self.points.push(pt);
+        if closed {
+            self.end = Some(BranchEnd::Closed);
+            return false;
+        }
+        if collapsed {
+            self.end = Some(BranchEnd::Equilibrium { value: p });
+            return false;
+        }
+        true
+    }
+
+    fn prev_u(&self, prev: &BranchPoint) -> DVector<f64> {
+        let n = prev.x0.len();
+        let mut u = DVector::zeros(n + 2);
+        u.rows_mut(0, n).copy_from_slice(&prev.x0);
+        u[n] = prev.period_s;
+        u[n + 1] = prev.params[self.s.param];
+        u
+    }
+
+    /// Steps until the branch ends.
+    pub fn run(&mut self) -> &BranchEnd {
+        while self.step() {}
+        self.end.as_ref().unwrap_or(&BranchEnd::MaxPoints)
+    }
+}
+
+

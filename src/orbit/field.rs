@@ -1,0 +1,81 @@
+//! The vector fields whose periodic orbits the layer computes: an autonomous ODE ẋ = f(x; p)
+//! with a handful of named parameters p. The rigid wheel (3.19), n = 3, and the semi-discretised
+//! contact line of the elastic tyre (4.5), (4.20), n ≈ 100–400, implement these traits.
+
+use crate::continuation::EvalError;
+
+/// An autonomous vector field ẋ = f(x).
+pub trait VectorField {
+    /// State dimension n.
+    fn dim(&self) -> usize;
+
+    /// f(x) into `out`; an error where x is outside the model's domain (e.g. |ψ| → π/2).
+    fn rhs(&self, x: &[f64], out: &mut [f64]) -> Result<(), EvalError>;
+
+    /// The Jacobian–vector product J(x)·v. Default: a central difference of [`Self::rhs`]
+    /// (two evaluations, relative error ≈ 1e-10 for smooth fields).
+    fn jvp(&self, x: &[f64], v: &[f64], out: &mut [f64]) -> Result<(), EvalError> {
+        let n = self.dim();
+        let vn = v.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+        if vn == 0.0 {
+            out.iter_mut().for_each(|o| *o = 0.0);
+            return Ok(());
+        }
+        let xn = x.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+        let eps = 6e-6 * (1.0 + xn) / vn;
+        let mut xp = vec![0.0; n];
+        let mut fm = vec![0.0; n];
+        for i in 0..n {
+            xp[i] = x[i] + eps * v[i];
+        }
+        self.rhs(&xp, out)?;
+        for i in 0..n {
+            xp[i] = x[i] - eps * v[i];
+        }
+        self.rhs(&xp, &mut fm)?;
+        for i in 0..n {
+            out[i] = (out[i] - fm[i]) / (2.0 * eps);
+        }
+        Ok(())
+    }
+
+    /// The dense Jacobian J(x), row-major n × n into `out`, where the field has a cheap exact one
+    /// (then `Ok(true)`); `Ok(false)` makes the variational equations use [`Self::jvp`] instead.
+    fn jacobian(&self, _x: &[f64], _out: &mut [f64]) -> Result<bool, EvalError> {
+        Ok(false)
+    }
+
+    /// Typical size of each state component, for scaling continuation steps (default 1).
+    fn state_scale(&self) -> Vec<f64> {
+        vec![1.0; self.dim()]
+    }
+}
+
+/// A vector field with named parameters that continuation may vary.
+pub trait Family: VectorField + Clone {
+    /// The parameters' names (index = position), e.g. `["v", "l", "bl", "kl"]`.
+    fn param_names(&self) -> &'static [&'static str];
+
+    /// The value of parameter `i`.
+    fn param(&self, i: usize) -> f64;
+
+    /// Sets parameter `i`; an error outside the model's range.
+    fn set_param(&mut self, i: usize, value: f64) -> Result<(), EvalError>;
+
+    /// Typical size of parameter `i` (for scaling and difference steps).
+    fn param_scale(&self, i: usize) -> f64 {
+        self.param(i).abs().max(1e-3)
+    }
+
+    /// The index of the parameter called `name`.
+    fn param_index(&self, name: &str) -> Option<usize> {
+        self.param_names().iter().position(|n| *n == name)
+    }
+
+    /// A copy with parameter `i` set to `value`.
+    fn with_param(&self, i: usize, value: f64) -> Result<Self, EvalError> {
+        let mut f = self.clone();
+        f.set_param(i, value)?;
+        Ok(f)
+    }
+}

@@ -1,0 +1,257 @@
+//! The flow x(t) = Φ(t; x0) of a [`VectorField`] with its variational equations: Dormand–Prince
+//! 5(4) with error control on the state alone, so the tangents (columns of the monodromy matrix
+//! ∂Φ/∂x0, and parameter sensitivities ∂Φ/∂p) follow the same steps. Bounded in steps; a field
+//! that leaves its domain makes the step shrink, then stops the integration with the reason.
+
+use super::field::VectorField;
+use crate::continuation::EvalError;
+
+/// Tolerances and bounds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FlowSettings {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance (in the state's units).
+    pub atol: f64,
+    /// Step bound.
+    pub max_steps: usize,
+}
+
+impl Default for FlowSettings {
+    fn default() -> Self {
+        FlowSettings {
+            rtol: 1e-7,
+            atol: 1e-9,
+            max_steps: 200_000,
+        }
+    }
+}
+
+/// A forced tangent w' = J w + g(x), g(x) = (f₊(x) − f₋(x))/`two_h`: the sensitivity ∂Φ/∂p when
+/// f₊, f₋ are the field at p ± h.
+pub struct Forcing<'a, F: VectorField> {
+    /// The field at p + h.
+    pub plus: &'a F,
+    /// The field at p − h.
+    pub minus: &'a F,
+    /// 2h.
+    pub two_h: f64,
+}
+
+/// The end of an integration.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FlowEnd {
+    /// Φ(t_end; x0).
+    pub x: Vec<f64>,
+    /// The images of the tangents, in the order given (free ones first, then forced ones).
+    pub tangents: Vec<Vec<f64>>,
+    /// Accepted steps.
+    pub steps: usize,
+}
+
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [
+        19372.0 / 6561.0,
+        -25360.0 / 2187.0,
+        64448.0 / 6561.0,
+        -212.0 / 729.0,
+        0.0,
+        0.0,
+    ],
+    [
+        9017.0 / 3168.0,
+        -355.0 / 33.0,
+        46732.0 / 5247.0,
+        49.0 / 176.0,
+        -5103.0 / 18656.0,
+        0.0,
+    ],
+    [
+        35.0 / 384.0,
+        0.0,
+        500.0 / 1113.0,
+        125.0 / 192.0,
+        -2187.0 / 6784.0,
+        11.0 / 84.0,
+    ],
+];
+/// 5th-order minus 4th-order weights.
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+
+/// Integrates ẋ = f(x) from `x0` over [0, `t_end`] with `tangents` (v' = J v) and `forced`
+/// tangents (w' = J w + g(x), starting at 0). `on_step(t, x)` sees every accepted step (and the
+/// start) and may stop the integration early by returning `false`.
+pub fn integrate<F: VectorField>(
+    f: &F,
+    x0: &[f64],
+    t_end: f64,
+    tangents: &[Vec<f64>],
+    forced: &[Forcing<'_, F>],
+    s: &FlowSettings,
+    mut on_step: impl FnMut(f64, &[f64]) -> bool,
+) -> Result<FlowEnd, EvalError> {
+    let n = f.dim();
+    if x0.len() != n || tangents.iter().any(|v| v.len() != n) {
+        return Err(EvalError(format!(
+            "state of {} components for a field of dimension {n}",
+            x0.len()
+        )));
+    }
+    if !(t_end.is_finite() && t_end > 0.0) || x0.iter().any(|v| !v.is_finite()) {
+        return Err(EvalError(format!(
+            "cannot integrate over {t_end} s from {x0:?}"
+        )));
+    }
+    let kf = tangents.len();
+    let k = kf + forced.len();
+    // y = [x, v_1 .. v_k], each block n long
+    let len = n * (1 + k);
+    let mut y = vec![0.0; len];
+    y[..n].copy_from_slice(x0);
+    for (i, v) in tangents.iter().enumerate() {
+        y[n * (1 + i)..n * (2 + i)].copy_from_slice(v);
+    }
+    let mut ks: Vec<Vec<f64>> = vec![vec![0.0; len]; 7];
+    let mut stage = vec![0.0; len];
+    let mut ynew = vec![0.0; len];
+    let mut tmp = vec![0.0; n];
+    let mut tmp2 = vec![0.0; n];
+    let mut jac = vec![0.0; if k > 0 { n * n } else { 0 }];
+    let mut eval = |yv: &[f64], out: &mut [f64], tmp: &mut [f64], tmp2: &mut [f64]| {
+        let (x, vs) = yv.split_at(n);
+        let (fx, fv) = out.split_at_mut(n);
+        f.rhs(x, fx)?;
+        let dense = k > 0 && f.jacobian(x, &mut jac)?;
+        for i in 0..k {
+            let v = &vs[n * i..n * (i + 1)];
+            let o = &mut fv[n * i..n * (i + 1)];
+            if dense {
+                for (r, oo) in o.iter_mut().enumerate() {
+                    let row = &jac[n * r..n * (r + 1)];
+                    *oo = row.iter().zip(v).map(|(a, b)| a * b).sum();
+                }
+            } else {
+                f.jvp(x, v, o)?;
+            }
+            if i >= kf {
+                let g = &forced[i - kf];
+                g.plus.rhs(x, tmp)?;
+                g.minus.rhs(x, tmp2)?;
+                for j in 0..n {
+                    o[j] += (tmp[j] - tmp2[j]) / g.two_h;
+                }
+            }
+        }
+        Ok::<(), EvalError>(())
+    };
+    eval(&y, &mut ks[0], &mut tmp, &mut tmp2)?;
+    if !on_step(0.0, &y[..n]) {
+        return Ok(end(&y, n, k, 0));
+    }
+    let mut t = 0.0;
+    let mut h = t_end / 100.0;
+    let h_min = 1e-12 * t_end;
+    let mut steps = 0usize;
+    let mut attempts = 0usize;
+    let mut last_err: Option<EvalError> = None;
+    while t < t_end {
+        attempts += 1;
+        if attempts > 4 * s.max_steps {
+            return Err(EvalError(format!(
+                "the integrator gave up after {attempts} attempts ({steps} steps) at t = {t:.6} s"
+            )));
+        }
+        if steps >= s.max_steps {
+            return Err(EvalError(format!(
+                "the integration took more than {} steps (t = {t:.6} of {t_end:.6} s)",
+                s.max_steps
+            )));
+        }
+        let last = t + h >= t_end * (1.0 - 1e-12);
+        let hs = if last { t_end - t } else { h };
+        let mut ok = true;
+        for st in 1..7 {
+            for j in 0..len {
+                let mut acc = 0.0;
+                for (m, a) in A[st].iter().enumerate().take(st) {
+                    acc += a * ks[m][j];
+                }
+                stage[j] = y[j] + hs * acc;
+            }
+            if let Err(e) = eval(&stage, &mut ks[st], &mut tmp, &mut tmp2) {
+                last_err = Some(e);
+                ok = false;
+                break;
+            }
+        }
+        let mut err = f64::INFINITY;
+        if ok {
+            // stage 6 (index 6) was evaluated at the 5th-order solution: that is y_new
+            ynew.copy_from_slice(&stage);
+            err = 0.0;
+            for j in 0..n {
+                let mut e = 0.0;
+                for (m, w) in E.iter().enumerate() {
+                    e += w * ks[m][j];
+                }
+                let sc = s.atol + s.rtol * y[j].abs().max(ynew[j].abs());
+                err += (hs * e / sc).powi(2);
+            }
+            err = (err / n as f64).sqrt();
+            if !err.is_finite() || ynew.iter().any(|v| !v.is_finite()) {
+                err = f64::INFINITY;
+            }
+        }
+        if err <= 1.0 {
+            t = if last { t_end } else { t + hs };
+            y.copy_from_slice(&ynew);
+            ks.swap(0, 6);
+            steps += 1;
+            let fac = if err == 0.0 {
+                5.0
+            } else {
+                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+            };
+            h = hs * fac;
+            if !on_step(t, &y[..n]) {
+                break;
+            }
+        } else {
+            let fac = if err.is_finite() {
+                (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
+            } else {
+                0.25
+            };
+            h = hs * fac;
+            if h < h_min {
+                let why = last_err
+                    .map(|e| e.0)
+                    .unwrap_or_else(|| "the local error stayed above tolerance".into());
+                return Err(EvalError(format!(
+                    "the step fell below {h_min:.1e} s at t = {t:.6} s: {why}"
+                )));
+            }
+        }
+    }
+    Ok(end(&y, n, k, steps))
+}
+
+fn end(y: &[f64], n: usize, k: usize, steps: usize) -> FlowEnd {
+    FlowEnd {
+        x: y[..n].to_vec(),
+        tangents: (0..k).map(|i| y[n * (1 + i)..n * (2 + i)].to_vec()).collect(),
+        steps,
+    }
+}

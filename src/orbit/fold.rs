@@ -1,0 +1,299 @@
+//! Folds (limit points) of periodic orbits and their curves in two parameters (the Fold 1–3
+//! curves of seed Fig 3.8). A fold is where the shooting system's Jacobian in (x0, T),
+//! A = [[M − I, f(Φ)], [f_refᵀ, 0]], is singular. Minimally augmented: the bordered system
+//! [[A, b], [cᵀ, 0]] [v; g] = [0; 1] defines a scalar g that vanishes exactly at folds; its
+//! derivatives are −wᵀ(∂A/∂z)v with w from the transposed system, where (∂A/∂z)v needs only one
+//! extra tangent integration per unknown. Newton refines a fold at fixed second parameter; the
+//! shared pseudo-arclength stepper continues it in two.
+
+use super::branch::{Branch, BranchEvent};
+use super::field::Family;
+use super::flow::{FlowSettings, integrate};
+use super::shooting::{align_to_section, shooting_system};
+use crate::continuation::{Arclength, ArclengthSettings, Curve, EvalError, NewtonSettings, SolveError, newton};
+use nalgebra::{DMatrix, DVector};
+use serde::Serialize;
+
+/// A fold of cycles.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FoldPoint {
+    /// All the family's parameters there.
+    pub params: Vec<f64>,
+    /// The period [s].
+    pub period_s: f64,
+    /// A point on the orbit.
+    pub x0: Vec<f64>,
+}
+
+/// The fold system in z = (x0, T, p_free...).
+#[derive(Clone, Debug)]
+pub struct FoldSystem<F: Family> {
+    f: F,
+    free: Vec<usize>,
+    x_ref: Vec<f64>,
+    f_ref: Vec<f64>,
+    b: DVector<f64>,
+    c: DVector<f64>,
+    flow: FlowSettings,
+    last: Option<(DVector<f64>, DVector<f64>, DVector<f64>)>,
+}
+
+fn bordered(a: &DMatrix<f64>, b: &DVector<f64>, c: &DVector<f64>) -> DMatrix<f64> {
+    let m = a.nrows();
+    let mut k = DMatrix::zeros(m + 1, m + 1);
+    k.view_mut((0, 0), (m, m)).copy_from(a);
+    k.view_mut((0, m), (m, 1)).copy_from(b);
+    k.view_mut((m, 0), (1, m)).copy_from(&c.transpose());
+    k
+}
+
+impl<F: Family> FoldSystem<F> {
+    /// The fold system of `f` near the orbit (x0, T) at f's parameters, with `free` parameters
+    /// (one to refine a fold, two to continue it). The borders come from the SVD of A there.
+    pub fn new(f: F, free: Vec<usize>, eq: &[f64], x0: &[f64], period_s: f64, flow: FlowSettings) -> Result<(Self, Vec<f64>), SolveError> {
+        let n = f.dim();
+        let (xs, sec) = align_to_section(&f, eq, x0, period_s, &flow)?;
+        let (fr, xr) = sec.normal_and_point(n);
+        let mut u = DVector::zeros(n + 1);
+        u.rows_mut(0, n).copy_from_slice(&xs);
+        u[n] = period_s;
+        let (_, j, _, _) = shooting_system(&f, &u, &[], &xr, &fr, &flow)?;
+        let svd = nalgebra::linalg::SVD::try_new(j, true, true, 1e-15, 10_000)
+            .ok_or(SolveError::Singular)?;
+        let k = (0..svd.singular_values.len())
+            .min_by(|&a, &b| svd.singular_values[a].total_cmp(&svd.singular_values[b]))
+            .ok_or(SolveError::Singular)?;
+        let (Some(uu), Some(vt)) = (svd.u.as_ref(), svd.v_t.as_ref()) else {
+            return Err(SolveError::Singular);
+        };
+        let b = uu.column(k).into_owned();
+        let c = vt.row(k).transpose();
+        Ok((
+            FoldSystem {
+                f,
+                free,
+                x_ref: xr,
+                f_ref: fr,
+                b,
+                c,
+                flow,
+                last: None,
+            },
+            xs,
+        ))
+    }
+
+    /// The field (at the last accepted point's parameters).
+    pub fn field(&self) -> &F {
+        &self.f
+    }
+
+    fn eval_z(&mut self, z: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), EvalError> {
+        let n = self.f.dim();
+        let nf = self.free.len();
+        let (r, j, shot, g) = shooting_system(&self.f, z, &self.free, &self.x_ref, &self.f_ref, &self.flow)?;
+        let a = j.view((0, 0), (n + 1, n + 1)).into_owned();
+        let k = bordered(&a, &self.b, &self.c);
+        let mut e = DVector::zeros(n + 2);
+        e[n + 1] = 1.0;
+        let vg = k.clone().lu().solve(&e).ok_or_else(|| EvalError("singular bordered fold system".into()))?;
+        let wg = k.transpose().lu().solve(&e).ok_or_else(|| EvalError("singular bordered fold system".into()))?;
+        let gval = vg[n + 1];
+        let v = vg.rows(0, n + 1).into_owned();
+        let w = wg.rows(0, n + 1).into_owned();
+        // (∂A/∂z_j) v by forward differences of M v_x + f(Φ) v_T
+        let vx: Vec<f64> = v.rows(0, n).iter().copied().collect();
+        let m = shot.monodromy.as_ref().ok_or_else(|| EvalError("no monodromy".into()))?;
+        let base: Vec<f64> = (0..n)
+            .map(|i| (0..n).map(|c| m[(i, c)] * vx[c]).sum::<f64>() + shot.f_end[i] * v[n])
+            .collect();
+        let mut dg = DVector::zeros(n + 1 + nf);
+        let scale_x = g.state_scale();
+        for jz in 0..n + 1 + nf {
+            let mut zp = z.clone();
+            let h = if jz < n {
+                1e-7 * scale_x[jz]
+            } else if jz == n {
+                1e-7 * z[n].abs().max(1e-3)
+            } else {
+                1e-7 * g.param_scale(self.free[jz - n - 1])
+            };
+            zp[jz] += h;
+            let mut gp = g.clone();
+            if jz > n {
+                gp.set_param(self.free[jz - n - 1], zp[jz])?;
+            }
+            let x0p: Vec<f64> = zp.rows(0, n).iter().copied().collect();
+            let end = integrate(&gp, &x0p, zp[n], std::slice::from_ref(&vx), &[], &self.flow, |_, _| true)?;
+            let mut fe = vec![0.0; n];
+            gp.rhs(&end.x, &mut fe)?;
+            let mut d = 0.0;
+            for i in 0..n {
+                let now = end.tangents[0][i] + fe[i] * v[n];
+                d += w[i] * (now - base[i]) / h;
+            }
+            dg[jz] = -d;
+        }
+        let mut res = DVector::zeros(n + 2);
+        res.rows_mut(0, n + 1).copy_from(&r);
+        res[n + 1] = gval;
+        let mut jac = DMatrix::zeros(n + 2, n + 1 + nf);
+        jac.view_mut((0, 0), (n + 1, n + 1 + nf)).copy_from(&j);
+        jac.row_mut(n + 1).copy_from(&dg.transpose());
+        self.last = Some((z.clone(), v, w));
+        Ok((res, jac))
+    }
+
+    fn accept_z(&mut self, z: &DVector<f64>) {
+        let n = self.f.dim();
+        let mut g = self.f.clone();
+        for (k, &i) in self.free.iter().enumerate() {
+            if g.set_param(i, z[n + 1 + k]).is_err() {
+                return;
+            }
+        }
+        self.f = g;
+        if let Some((lz, v, w)) = &self.last
+            && lz == z
+        {
+            let (vn, wn) = (v.norm(), w.norm());
+            if vn > 0.0 && wn > 0.0 {
+                self.c = v / vn;
+                self.b = w / wn;
+            }
+        }
+    }
+
+    /// The fold at z (after a solve) as a [`FoldPoint`].
+    fn point(&self, z: &DVector<f64>) -> FoldPoint {
+        let n = self.f.dim();
+        let mut g = self.f.clone();
+        for (k, &i) in self.free.iter().enumerate() {
+            let _ = g.set_param(i, z[n + 1 + k]);
+        }
+        FoldPoint {
+            params: (0..g.param_names().len()).map(|i| g.param(i)).collect(),
+            period_s: z[n],
+            x0: z.rows(0, n).iter().copied().collect(),
+        }
+    }
+}
+
+impl<F: Family> Curve for FoldSystem<F> {
+    fn eval(&mut self, u: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), EvalError> {
+        self.eval_z(u)
+    }
+    fn accept(&mut self, u: &DVector<f64>) {
+        self.accept_z(u);
+    }
+}
+
+/// Refines the fold a branch passed between points `after` and `after + 1` (free parameter: the
+/// branch's), by Newton on the fold system.
+pub fn refine_fold<F: Family>(branch: &Branch<F>, event: &BranchEvent) -> Result<FoldPoint, SolveError> {
+    let BranchEvent::Fold { after, value } = *event else {
+        return Err(SolveError::BadStart("not a fold event".into()));
+    };
+    let p = branch.settings().param;
+    let (a, b) = match (branch.points.get(after), branch.points.get(after + 1)) {
+        (Some(a), Some(b)) => (a, b),
+        _ => return Err(SolveError::BadStart(format!("no points around index {after}"))),
+    };
+    let n = a.x0.len();
+    let x0: Vec<f64> = (0..n).map(|i| 0.5 * (a.x0[i] + b.x0[i])).collect();
+    let period = 0.5 * (a.period_s + b.period_s);
+    let f = branch.field().with_param(p, value)?;
+    let flow = branch.settings().flow;
+    let (mut sys, xs) = FoldSystem::new(f, vec![p], branch.equilibrium(), &x0, period, flow)?;
+    let mut z = DVector::zeros(n + 2);
+    z.rows_mut(0, n).copy_from_slice(&xs);
+    z[n] = period;
+    z[n + 1] = value;
+    let sol = newton(|z| sys.eval_z(z), z, &NewtonSettings { max_iterations: 15, tol: 1e-8, damped: true })?;
+    Ok(sys.point(&sol.x))
+}
+
+/// Why a fold curve ended, and its points.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FoldCurve {
+    /// The points in order.
+    pub points: Vec<FoldPoint>,
+    /// Why it ended, in words with the numbers.
+    pub end: String,
+}
+
+/// Continues a fold in the two parameters `(p1, p2)` within the windows `range1`, `range2`, both
+/// ways from `start`, at most `max_points` points.
+pub fn fold_curve<F: Family>(
+    f: &F,
+    eq: &[f64],
+    start: &FoldPoint,
+    params: (usize, usize),
+    range1: (f64, f64),
+    range2: (f64, f64),
+    max_points: usize,
+    flow: FlowSettings,
+) -> Result<FoldCurve, SolveError> {
+    let n = f.dim();
+    let mut g = f.clone();
+    for (i, v) in start.params.iter().enumerate() {
+        g.set_param(i, *v)?;
+    }
+    let (_, xs) = FoldSystem::new(g.clone(), vec![params.0, params.1], eq, &start.x0, start.period_s, flow)?;
+    let mut z0 = DVector::zeros(n + 3);
+    z0.rows_mut(0, n).copy_from_slice(&xs);
+    z0[n] = start.period_s;
+    z0[n + 1] = g.param(params.0);
+    z0[n + 2] = g.param(params.1);
+    let mut scale = g.state_scale();
+    scale.push(start.period_s.max(1e-6));
+    scale.push(g.param_scale(params.0));
+    scale.push(g.param_scale(params.1));
+    let settings = ArclengthSettings {
+        h_start: 0.02,
+        h_min: 1e-5,
+        h_max: 0.1,
+        newton: NewtonSettings { max_iterations: 7, tol: 1e-7, damped: false },
+        scale,
+        ..ArclengthSettings::default()
+    };
+    let mut halves: Vec<(Vec<FoldPoint>, String)> = Vec::new();
+    for sense in [1.0, -1.0] {
+        let (sys, _) = FoldSystem::new(g.clone(), vec![params.0, params.1], eq, &start.x0, start.period_s, flow)?;
+        let mut dir = DVector::zeros(n + 3);
+        dir[n + 2] = sense;
+        dir[n + 1] = sense * 1e-3;
+        let mut st = match Arclength::new(sys, z0.clone(), &dir, settings.clone()) {
+            Ok(s) => s,
+            Err(e) => {
+                halves.push((Vec::new(), format!("could not start: {e}")));
+                continue;
+            }
+        };
+        let mut pts = Vec::new();
+        let end = loop {
+            if pts.len() >= max_points {
+                break format!("reached {max_points} points");
+            }
+            if let Err(e) = st.step() {
+                break format!("{e}");
+            }
+            let z = st.point();
+            let (a, b) = (z[n + 1], z[n + 2]);
+            if a < range1.0 || a > range1.1 || b < range2.0 || b > range2.1 {
+                break format!("left the window at ({a:.5}, {b:.5})");
+            }
+            pts.push(st.curve().point(&z));
+        };
+        halves.push((pts, end));
+    }
+    let (back, end_b) = halves.pop().unwrap_or_default();
+    let (fwd, end_f) = halves.pop().unwrap_or_default();
+    let mut points: Vec<FoldPoint> = back.into_iter().rev().collect();
+    points.push(start.clone());
+    points.extend(fwd);
+    Ok(FoldCurve {
+        points,
+        end: format!("one way: {end_f}; the other: {end_b}"),
+    })
+}

@@ -1,0 +1,266 @@
+//! Hopf points of a family's equilibrium, found from its linearisation (independent of the
+//! closed forms of `stability`), and the start of a periodic-orbit branch there: the orbit of
+//! small amplitude ε along the critical eigenvector, x0 = x_eq + ε Re s1, T = 2π/ω (the linear
+//! part of (3.40)), corrected by Newton with the amplitude fixed and the parameter free, so that
+//! the branch leaves on whichever side the cycles exist (sub- or supercritical).
+
+use super::branch::{Branch, BranchSettings};
+use super::field::Family;
+use super::shooting::{align_to_section, shoot};
+use crate::continuation::{EvalError, NewtonSettings, SolveError, newton};
+use crate::stability::C64;
+use nalgebra::{DMatrix, DVector};
+
+/// A Hopf point in one parameter.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HopfPoint {
+    /// Parameter index.
+    pub param: usize,
+    /// Its value at the Hopf point.
+    pub value: f64,
+    /// The critical frequency ω [rad/s].
+    pub omega_rad_per_s: f64,
+    /// d(Re λ)/dp there (sign: which side is unstable).
+    pub re_dlambda_dp: f64,
+}
+
+/// J(x) as a dense matrix, column by column from the field's Jacobian–vector products.
+pub fn jacobian_matrix<F: Family>(f: &F, x: &[f64]) -> Result<DMatrix<f64>, EvalError> {
+    let n = f.dim();
+    let mut j = DMatrix::zeros(n, n);
+    let mut e = vec![0.0; n];
+    let mut col = vec![0.0; n];
+    for c in 0..n {
+        e.iter_mut().for_each(|v| *v = 0.0);
+        e[c] = 1.0;
+        f.jvp(x, &e, &mut col)?;
+        for r in 0..n {
+            j[(r, c)] = col[r];
+        }
+    }
+    Ok(j)
+}
+
+/// The rightmost complex eigenvalue (Im > 0) of J and its eigenvector.
+pub fn critical_pair(j: &DMatrix<f64>) -> Option<(C64, Vec<C64>)> {
+    let n = j.nrows();
+    let schur = nalgebra::Schur::try_new(j.clone(), 1e-14, 20_000)?;
+    let ev = schur.complex_eigenvalues();
+    let lam = ev
+        .iter()
+        .filter(|c| c.im > 1e-9 * (1.0 + c.norm()))
+        .max_by(|a, b| a.re.total_cmp(&b.re))?;
+    let lam = C64::new(lam.re, lam.im);
+    // (J − λI) v = 0 with v_k = 1 for the k that gives the best-conditioned system
+    let mut best: Option<(f64, Vec<C64>)> = None;
+    for k in 0..n {
+        let mut a = DMatrix::<C64>::from_fn(n, n, |r, c| {
+            C64::new(j[(r, c)], 0.0) - if r == c { lam } else { C64::new(0.0, 0.0) }
+        });
+        let mut rhs = nalgebra::DVector::<C64>::zeros(n);
+        for c in 0..n {
+            a[(k, c)] = C64::new(if c == k { 1.0 } else { 0.0 }, 0.0);
+        }
+        rhs[k] = C64::new(1.0, 0.0);
+        if let Some(v) = a.lu().solve(&rhs) {
+            let res = {
+                let jm = DMatrix::<C64>::from_fn(n, n, |r, c| C64::new(j[(r, c)], 0.0));
+                (jm * &v - &v * lam).norm() / v.norm()
+            };
+            if res.is_finite() && best.as_ref().is_none_or(|b| res < b.0) {
+                best = Some((res, v.iter().copied().collect()));
+            }
+        }
+    }
+    best.map(|(_, v)| {
+        let nrm = v.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
+        (lam, v.into_iter().map(|c| c / nrm).collect())
+    })
+}
+
+/// Hopf points of the equilibrium `eq` in parameter `param` over `range`: sign changes of the
+/// rightmost complex eigenvalue's real part on `samples` values (geometrically spaced where the
+/// window spans more than a decade), refined by the secant method.
+pub fn find_hopf_points<F: Family>(
+    f: &F,
+    eq: &[f64],
+    param: usize,
+    range: (f64, f64),
+    samples: usize,
+) -> Result<Vec<HopfPoint>, EvalError> {
+    let re_at = |p: f64| -> Result<Option<(f64, f64)>, EvalError> {
+        let g = f.with_param(param, p)?;
+        let j = jacobian_matrix(&g, eq)?;
+        Ok(critical_pair(&j).map(|(l, _)| (l.re, l.im)))
+    };
+    let samples = samples.clamp(2, 10_000);
+    let mut out = Vec::new();
+    let mut prev: Option<(f64, f64)> = None;
+    for k in 0..=samples {
+        let frac = k as f64 / samples as f64;
+        // geometric spacing over windows spanning decades (caster lengths, speeds from near 0)
+        let p = if range.0 > 0.0 && range.1 > 10.0 * range.0 {
+            range.0 * (range.1 / range.0).powf(frac)
+        } else {
+            range.0 + (range.1 - range.0) * frac
+        };
+        let Some((re, _)) = re_at(p)? else {
+            prev = None;
+            continue;
+        };
+        if let Some((pa, ra)) = prev
+            && ra.signum() != re.signum()
+        {
+            let (mut a, mut fa, mut b, mut fb) = (pa, ra, p, re);
+            for _ in 0..60 {
+                let m = if fb != fa { b - fb * (b - a) / (fb - fa) } else { 0.5 * (a + b) };
+                let m = if m > a.min(b) && m < a.max(b) { m } else { 0.5 * (a + b) };
+                let Some((fm, _)) = re_at(m)? else { break };
+                if fm.signum() == fa.signum() {
+                    a = m;
+                    fa = fm;
+                } else {
+                    b = m;
+                    fb = fm;
+                }
+                if (b - a).abs() < 1e-13 * (1.0 + b.abs()) || fm == 0.0 {
+                    break;
+                }
+            }
+            let v = if fa.abs() < fb.abs() { a } else { b };
+            if let Some((_, w)) = re_at(v)? {
+                out.push(HopfPoint {
+                    param,
+                    value: v,
+                    omega_rad_per_s: w,
+                    re_dlambda_dp: (re - ra) / (p - pa),
+                });
+            }
+        }
+        prev = Some((p, re));
+    }
+    Ok(out)
+}
+
+/// The orbit of amplitude ε (in the field's scaled state) near Hopf point `h`: Newton on
+/// [Φ(T; x0) − x0; ⟨Im s1, x0 − x_eq⟩; ⟨Re s1, x0 − x_eq⟩ − ε|Re s1|²] in (x0, T, p).
+pub fn small_orbit<F: Family>(
+    f: &F,
+    eq: &[f64],
+    h: &HopfPoint,
+    eps: f64,
+    settings: &BranchSettings,
+) -> Result<DVector<f64>, SolveError> {
+    let n = f.dim();
+    let g = f.with_param(h.param, h.value)?;
+    let j = jacobian_matrix(&g, eq)?;
+    let (lam, v) = critical_pair(&j).ok_or(SolveError::Singular)?;
+    // in scaled coordinates (x / state_scale): rotate s1 so that Re s1 ⟂ Im s1, |Re s1| = 1
+    let sc = f.state_scale();
+    let a0: Vec<f64> = v.iter().zip(&sc).map(|(c, s)| c.re / s).collect();
+    let b0: Vec<f64> = v.iter().zip(&sc).map(|(c, s)| c.im / s).collect();
+    let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(a, b)| a * b).sum::<f64>();
+    let th = 0.5 * (-2.0 * dot(&a0, &b0)).atan2(dot(&a0, &a0) - dot(&b0, &b0));
+    let (c, s) = (th.cos(), th.sin());
+    let mut re: Vec<f64> = (0..n).map(|i| a0[i] * c - b0[i] * s).collect();
+    let mut im: Vec<f64> = (0..n).map(|i| a0[i] * s + b0[i] * c).collect();
+    let rn = dot(&re, &re).sqrt();
+    if !(rn.is_finite() && rn > 0.0) {
+        return Err(SolveError::Singular);
+    }
+    re.iter_mut().for_each(|x| *x /= rn);
+    im.iter_mut().for_each(|x| *x /= rn);
+    // condition rows act on x (unscaled): weights re_i / sc_i, im_i / sc_i
+    let re_w: Vec<f64> = re.iter().zip(&sc).map(|(a, s)| a / s).collect();
+    let im_w: Vec<f64> = im.iter().zip(&sc).map(|(a, s)| a / s).collect();
+    let mut u = DVector::zeros(n + 2);
+    for i in 0..n {
+        u[i] = eq[i] + eps * re[i] * sc[i];
+    }
+    u[n] = 2.0 * std::f64::consts::PI / lam.im;
+    u[n + 1] = h.value;
+    let flow = settings.flow;
+    let sol = newton(
+        |u: &DVector<f64>| {
+            let gf = f.with_param(h.param, u[n + 1])?;
+            let x0: Vec<f64> = u.rows(0, n).iter().copied().collect();
+            let shot = shoot(&gf, &x0, u[n], true, &[h.param], &flow)?;
+            let m = shot.monodromy.as_ref().ok_or_else(|| EvalError("no monodromy".into()))?;
+            let mut r = DVector::zeros(n + 2);
+            let mut jm = DMatrix::zeros(n + 2, n + 2);
+            for a in 0..n {
+                r[a] = shot.x_end[a] - x0[a];
+                r[n] += im_w[a] * (x0[a] - eq[a]);
+                r[n + 1] += re_w[a] * (x0[a] - eq[a]);
+                for b in 0..n {
+                    jm[(a, b)] = m[(a, b)] - if a == b { 1.0 } else { 0.0 };
+                }
+                jm[(a, n)] = shot.f_end[a];
+                jm[(a, n + 1)] = shot.sensitivities[0][a];
+                jm[(n, a)] = im_w[a];
+                jm[(n + 1, a)] = re_w[a];
+            }
+            r[n + 1] -= eps;
+            Ok((r, jm))
+        },
+        u,
+        &NewtonSettings {
+            max_iterations: 20,
+            tol: 1e-10,
+            damped: true,
+        },
+    )?;
+    Ok(sol.x)
+}
+
+/// The branch of periodic orbits born at Hopf point `h`, started from the orbits of amplitude ε
+/// and 2ε (their secant gives the first direction).
+pub fn branch_from_hopf<F: Family>(
+    f: &F,
+    eq: &[f64],
+    h: &HopfPoint,
+    eps: f64,
+    settings: BranchSettings,
+) -> Result<Branch<F>, SolveError> {
+    let n = f.dim();
+    let mut u = [small_orbit(f, eq, h, eps, &settings)?, small_orbit(f, eq, h, 2.0 * eps, &settings)?];
+    // both on the branch's section, so that their secant is a direction along the branch
+    for ui in u.iter_mut() {
+        let g = f.with_param(h.param, ui[n + 1])?;
+        let x0: Vec<f64> = ui.rows(0, n).iter().copied().collect();
+        let (xs, _) = align_to_section(&g, eq, &x0, ui[n], &settings.flow)?;
+        ui.rows_mut(0, n).copy_from_slice(&xs);
+    }
+    let [u1, u2] = u;
+    let g = f.with_param(h.param, u1[n + 1])?;
+    Branch::from_point(g, u1.clone(), &u2 - &u1, eq.to_vec(), settings)
+}
+
+#[cfg(test)]
+mod debug {
+    #[test]
+    fn dbg_small_orbit() {
+        use super::*;
+        use crate::model::TrolleyDimensional;
+        use crate::model::presets::Presets;
+        use crate::orbit::rigid::{RigidFamily, param};
+        let ps = Presets::get();
+        let t = TrolleyDimensional { speed_m_per_s: 3.0, caster_m: 0.1, lateral_damping_ns_per_m: 0.5, lateral_stiffness_n_per_m: 100.0, wheel_jy_kgm2: ps.trolley_jwy_chi_consistent_kgm2, ..ps.trolley };
+        let f = RigidFamily::new(t).unwrap();
+        let hs = find_hopf_points(&f, &[0.0;3], param::L, (0.002, 0.3), 60).unwrap();
+        let h = &hs[0];
+        let g = f.with_param(h.param, h.value).unwrap();
+        let j = jacobian_matrix(&g, &[0.0;3]).unwrap();
+        let (lam, v) = critical_pair(&j).unwrap();
+        eprintln!("J = {j}\nlam {lam} v {v:?}");
+        let x0: Vec<f64> = v.iter().map(|c| 0.001 * c.re).collect();
+        let s = shoot(&g, &x0, 2.0*std::f64::consts::PI/lam.im, true, &[1], &Default::default()).unwrap();
+        eprintln!("x0 {x0:?} end {:?} steps {}", s.x_end, s.steps);
+        eprintln!("M {}", s.monodromy.unwrap());
+        let t0 = std::time::Instant::now();
+        let _ = find_hopf_points(&f, &[0.0;3], param::L, (0.002, 0.3), 60).unwrap();
+        eprintln!("find {:?}", t0.elapsed());
+        let r = small_orbit(&f, &[0.0;3], h, 0.01, &crate::orbit::BranchSettings::new(1, (0.001, 0.5)));
+        eprintln!("{r:?}");
+    }
+}

@@ -1,0 +1,21 @@
+//! The nonlinear theory: periodic orbits of an autonomous vector field, their Floquet stability,
+//! their branches in one parameter and the folds of those branches in two (seed sec. 3.3–3.4,
+//! Figs 3.6–3.10; the open question of sec. 5.3.5 for the tyre). Generic over [`Family`], so the
+//! rigid wheel (3.19) and the tyre's semi-discretised contact line use the same code; continued
+//! by the one pseudo-arclength routine of [`crate::continuation`].
+
+pub mod branch;
+pub mod census;
+pub mod dual;
+pub mod field;
+pub mod flow;
+pub mod fold;
+pub mod hopf;
+pub mod rigid;
+pub mod shooting;
+
+pub use branch::{Branch, BranchEnd, BranchEvent, BranchPoint, BranchSettings};
+pub use field::{Family, VectorField};
+pub use flow::{FlowSettings, integrate};
+pub use hopf::{HopfPoint, branch_from_hopf, find_hopf_points};
+pub use shooting::{Orbit, solve_orbit};

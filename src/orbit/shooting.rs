@@ -1,0 +1,343 @@
+//! Single shooting for periodic orbits: x0 on the orbit and the period T solve
+//! Φ(T; x0) − x0 = 0 with a phase condition ⟨f(x_ref), x0 − x_ref⟩ = 0. The Jacobian comes from
+//! the variational equations: M = ∂Φ/∂x0 (the monodromy matrix at a solution), ∂Φ/∂T = f(Φ), and
+//! ∂Φ/∂p by a forced tangent. Floquet multipliers are M's eigenvalues.
+
+use super::field::Family;
+use super::flow::{FlowSettings, Forcing, integrate};
+use crate::continuation::{EvalError, NewtonSettings, SolveError, newton};
+use crate::stability::C64;
+use nalgebra::{DMatrix, DVector};
+
+/// One shot over a period candidate.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shot {
+    /// Φ(T; x0).
+    pub x_end: Vec<f64>,
+    /// f(Φ(T; x0)) = ∂Φ/∂T.
+    pub f_end: Vec<f64>,
+    /// ∂Φ/∂x0 (n × n), if asked for.
+    pub monodromy: Option<DMatrix<f64>>,
+    /// ∂Φ/∂p_i for each parameter asked for.
+    pub sensitivities: Vec<Vec<f64>>,
+    /// Integrator steps.
+    pub steps: usize,
+}
+
+/// Integrates one shot from `x0` over `period_s`, with the monodromy matrix if `monodromy` and the
+/// sensitivities to the parameters `params` (forward differences of the field at p ± 1e-6·scale).
+pub fn shoot<F: Family>(
+    f: &F,
+    x0: &[f64],
+    period_s: f64,
+    monodromy: bool,
+    params: &[usize],
+    s: &FlowSettings,
+) -> Result<Shot, EvalError> {
+    let n = f.dim();
+    let tangents: Vec<Vec<f64>> = if monodromy {
+        (0..n)
+            .map(|i| {
+                let mut e = vec![0.0; n];
+                e[i] = 1.0;
+                e
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let mut pm = Vec::with_capacity(params.len());
+    for &i in params {
+        let h = 1e-6 * f.param_scale(i);
+        let p = f.param(i);
+        pm.push((f.with_param(i, p + h)?, f.with_param(i, p - h)?, 2.0 * h));
+    }
+    let forced: Vec<Forcing<'_, F>> = pm
+        .iter()
+        .map(|(a, b, h)| Forcing {
+            plus: a,
+            minus: b,
+            two_h: *h,
+        })
+        .collect();
+    let end = integrate(f, x0, period_s, &tangents, &forced, s, |_, _| true)?;
+    let mut f_end = vec![0.0; n];
+    f.rhs(&end.x, &mut f_end)?;
+    let monodromy = monodromy.then(|| {
+        DMatrix::from_fn(n, n, |r, c| end.tangents[c][r])
+    });
+    Ok(Shot {
+        x_end: end.x,
+        f_end,
+        monodromy,
+        sensitivities: end.tangents[if tangents.is_empty() { 0 } else { n }..].to_vec(),
+        steps: end.steps,
+    })
+}
+
+/// A periodic orbit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Orbit {
+    /// A point on it (on the phase condition's plane).
+    pub x0: Vec<f64>,
+    /// Its period [s].
+    pub period_s: f64,
+    /// The monodromy matrix at x0.
+    pub monodromy: DMatrix<f64>,
+    /// All n Floquet multipliers, the trivial one (= 1) included.
+    pub multipliers: Vec<C64>,
+}
+
+/// Floquet multipliers of a monodromy matrix (bounded Schur iteration); `None` if it fails.
+pub fn floquet_multipliers(m: &DMatrix<f64>) -> Option<Vec<C64>> {
+    if m.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let schur = nalgebra::Schur::try_new(m.clone(), 1e-14, 20_000)?;
+    Some(
+        schur
+            .complex_eigenvalues()
+            .iter()
+            .map(|c| C64::new(c.re, c.im))
+            .collect(),
+    )
+}
+
+impl Orbit {
+    /// The multipliers without the trivial one (the one closest to 1).
+    pub fn nontrivial_multipliers(&self) -> Vec<C64> {
+        let mut m = self.multipliers.clone();
+        if let Some(i) = (0..m.len()).min_by(|&a, &b| {
+            (m[a] - C64::new(1.0, 0.0))
+                .norm()
+                .total_cmp(&(m[b] - C64::new(1.0, 0.0)).norm())
+        }) {
+            m.remove(i);
+        }
+        m
+    }
+
+    /// The largest |μ| of the nontrivial multipliers.
+    pub fn floquet_max_abs(&self) -> f64 {
+        self.nontrivial_multipliers()
+            .iter()
+            .fold(0.0f64, |a, m| a.max(m.norm()))
+    }
+
+    /// Nontrivial multipliers outside the unit circle.
+    pub fn unstable_multipliers(&self) -> usize {
+        self.nontrivial_multipliers()
+            .iter()
+            .filter(|m| m.norm() > 1.0)
+            .count()
+    }
+
+    /// Orbitally asymptotically stable: every nontrivial multiplier inside the unit circle.
+    pub fn stable(&self) -> bool {
+        self.unstable_multipliers() == 0
+    }
+
+    /// Builds the orbit from a converged shot's monodromy matrix.
+    pub fn from_monodromy(x0: Vec<f64>, period_s: f64, m: DMatrix<f64>) -> Result<Self, SolveError> {
+        let multipliers = floquet_multipliers(&m).ok_or_else(|| {
+            SolveError::Eval(EvalError(
+                "the Floquet multipliers could not be computed (Schur iteration bound)".into(),
+            ))
+        })?;
+        Ok(Orbit {
+            x0,
+            period_s,
+            monodromy: m,
+            multipliers,
+        })
+    }
+}
+
+/// Residual and Jacobian of the shooting system in unknowns u = (x0, T, p_free...), equations
+/// [Φ(T; x0) − x0; ⟨f_ref, x0 − x_ref⟩]. Returns the shot as well.
+pub fn shooting_system<F: Family>(
+    f: &F,
+    u: &DVector<f64>,
+    free: &[usize],
+    x_ref: &[f64],
+    f_ref: &[f64],
+    s: &FlowSettings,
+) -> Result<(DVector<f64>, DMatrix<f64>, Shot, F), EvalError> {
+    let n = f.dim();
+    let mut g = f.clone();
+    for (k, &i) in free.iter().enumerate() {
+        g.set_param(i, u[n + 1 + k])?;
+    }
+    let x0: Vec<f64> = u.rows(0, n).iter().copied().collect();
+    let period = u[n];
+    if !(period.is_finite() && period > 0.0) {
+        return Err(EvalError(format!("period {period} s is not positive")));
+    }
+    let shot = shoot(&g, &x0, period, true, free, s)?;
+    let mut r = DVector::zeros(n + 1);
+    let mut j = DMatrix::zeros(n + 1, n + 1 + free.len());
+    let m = shot.monodromy.as_ref().ok_or_else(|| EvalError("no monodromy".into()))?;
+    for a in 0..n {
+        r[a] = shot.x_end[a] - x0[a];
+        r[n] += f_ref[a] * (x0[a] - x_ref[a]);
+        for b in 0..n {
+            j[(a, b)] = m[(a, b)] - if a == b { 1.0 } else { 0.0 };
+        }
+        j[(a, n)] = shot.f_end[a];
+        for (k, w) in shot.sensitivities.iter().enumerate() {
+            j[(a, n + 1 + k)] = w[a];
+        }
+        j[(n, a)] = f_ref[a];
+    }
+    Ok((r, j, shot, g))
+}
+
+/// Newton on the shooting system at fixed parameters from a guess (x0, T); the phase condition's
+/// reference is the guess itself. Damped, bounded by `newton`'s settings.
+pub fn solve_orbit<F: Family>(
+    f: &F,
+    x0: &[f64],
+    period_s: f64,
+    flow: &FlowSettings,
+    ns: &NewtonSettings,
+) -> Result<Orbit, SolveError> {
+    let n = f.dim();
+    let mut f_ref = vec![0.0; n];
+    f.rhs(x0, &mut f_ref)?;
+    let x_ref = x0.to_vec();
+    let mut u = DVector::zeros(n + 1);
+    u.rows_mut(0, n).copy_from_slice(x0);
+    u[n] = period_s;
+    let sol = newton(
+        |u| shooting_system(f, u, &[], &x_ref, &f_ref, flow).map(|(r, j, _, _)| (r, j)),
+        u,
+        ns,
+    )?;
+    let x: Vec<f64> = sol.x.rows(0, n).iter().copied().collect();
+    let m = sol.jacobian.view((0, 0), (n, n)).into_owned() + DMatrix::identity(n, n);
+    Orbit::from_monodromy(x, sol.x[n], m)
+}
+
+/// A Poincaré section x_k = value, the phase condition of branches: through the equilibrium,
+/// crossed upwards, in the component that oscillates most (so the orbit crosses it transversally;
+/// a section through an orbit's own extremum would be tangent to it and end the branch early).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Section {
+    /// The component.
+    pub k: usize,
+    /// Its value on the section.
+    pub value: f64,
+}
+
+impl Section {
+    /// The section as the phase row's normal e_k and a point on it.
+    pub fn normal_and_point(&self, n: usize) -> (Vec<f64>, Vec<f64>) {
+        let mut e = vec![0.0; n];
+        let mut x = vec![0.0; n];
+        if self.k < n {
+            e[self.k] = 1.0;
+            x[self.k] = self.value;
+        }
+        (e, x)
+    }
+}
+
+/// Moves the start of the orbit (x0, T) of `f` to its upward crossing of the section through
+/// `eq` in the most oscillating (scaled) component; returns the new start and the section.
+pub fn align_to_section<F: Family>(
+    f: &F,
+    eq: &[f64],
+    x0: &[f64],
+    period_s: f64,
+    flow: &FlowSettings,
+) -> Result<(Vec<f64>, Section), EvalError> {
+    let n = f.dim();
+    let samples = orbit_samples(f, x0, period_s, 8, flow)?;
+    let sc = f.state_scale();
+    let mut amp = vec![0.0f64; n];
+    for (_, x) in &samples {
+        for i in 0..n {
+            amp[i] = amp[i].max(((x[i] - eq[i]) / sc[i]).abs());
+        }
+    }
+    let k = (0..n).max_by(|&a, &b| amp[a].total_cmp(&amp[b])).unwrap_or(0);
+    let sec = Section { k, value: eq[k] };
+    for w in samples.windows(2) {
+        let (a, b) = (&w[0].1, &w[1].1);
+        if a[k] < eq[k] && b[k] >= eq[k] {
+            let t = (eq[k] - a[k]) / (b[k] - a[k]);
+            let x: Vec<f64> = (0..n).map(|i| a[i] + t * (b[i] - a[i])).collect();
+            return Ok((x, sec));
+        }
+    }
+    Err(EvalError(format!(
+        "the orbit (period {period_s:.4} s) does not cross the equilibrium's value in component {k}"
+    )))
+}
+
+/// Newton on the shooting system at fixed parameters with `section` as phase condition.
+pub fn solve_orbit_on<F: Family>(
+    f: &F,
+    x0: &[f64],
+    period_s: f64,
+    section: &Section,
+    flow: &FlowSettings,
+    ns: &NewtonSettings,
+) -> Result<Orbit, SolveError> {
+    let n = f.dim();
+    let (normal, point) = section.normal_and_point(n);
+    let mut u = DVector::zeros(n + 1);
+    u.rows_mut(0, n).copy_from_slice(x0);
+    u[n] = period_s;
+    let sol = newton(
+        |u| shooting_system(f, u, &[], &point, &normal, flow).map(|(r, j, _, _)| (r, j)),
+        u,
+        ns,
+    )?;
+    let x: Vec<f64> = sol.x.rows(0, n).iter().copied().collect();
+    let m = sol.jacobian.view((0, 0), (n, n)).into_owned() + DMatrix::identity(n, n);
+    Orbit::from_monodromy(x, sol.x[n], m)
+}
+
+/// Samples along an orbit for drawing and amplitudes: the integrator's steps, each subdivided
+/// by cubic Hermite interpolation into `sub` pieces. Returns (t, x) pairs over one period.
+pub fn orbit_samples<F: Family>(
+    f: &F,
+    x0: &[f64],
+    period_s: f64,
+    sub: usize,
+    s: &FlowSettings,
+) -> Result<Vec<(f64, Vec<f64>)>, EvalError> {
+    let n = f.dim();
+    let mut steps: Vec<(f64, Vec<f64>)> = Vec::new();
+    integrate(f, x0, period_s, &[], &[], s, |t, x| {
+        steps.push((t, x.to_vec()));
+        true
+    })?;
+    let mut out = Vec::with_capacity(steps.len() * sub.max(1));
+    let mut fa = vec![0.0; n];
+    let mut fb = vec![0.0; n];
+    for w in steps.windows(2) {
+        let ((ta, xa), (tb, xb)) = (&w[0], &w[1]);
+        f.rhs(xa, &mut fa)?;
+        f.rhs(xb, &mut fb)?;
+        let h = tb - ta;
+        for k in 0..sub.max(1) {
+            let th = k as f64 / sub.max(1) as f64;
+            let (h00, h10, h01, h11) = (
+                2.0 * th.powi(3) - 3.0 * th * th + 1.0,
+                th.powi(3) - 2.0 * th * th + th,
+                -2.0 * th.powi(3) + 3.0 * th * th,
+                th.powi(3) - th * th,
+            );
+            let x: Vec<f64> = (0..n)
+                .map(|i| h00 * xa[i] + h10 * h * fa[i] + h01 * xb[i] + h11 * h * fb[i])
+                .collect();
+            out.push((ta + th * h, x));
+        }
+    }
+    if let Some(last) = steps.last() {
+        out.push(last.clone());
+    }
+    Ok(out)
+}
