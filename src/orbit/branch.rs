@@ -6,8 +6,12 @@
 
 use super::field::Family;
 use super::flow::FlowSettings;
-use super::shooting::{Orbit, Shot, align_to_section, orbit_samples, shooting_system, solve_orbit_on};
-use crate::continuation::{Arclength, ArclengthSettings, Curve, EvalError, NewtonSettings, SolveError};
+use super::shooting::{
+    Orbit, Shot, align_to_section, orbit_samples, shooting_system, solve_orbit_on,
+};
+use crate::continuation::{
+    Arclength, ArclengthSettings, Curve, EvalError, NewtonSettings, SolveError,
+};
 use crate::stability::C64;
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
@@ -187,8 +191,14 @@ impl<F: Family> OrbitCurve<F> {
 
 impl<F: Family> Curve for OrbitCurve<F> {
     fn eval(&mut self, u: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), EvalError> {
-        let (r, j, shot, _) =
-            shooting_system(&self.f, u, &[self.free], &self.x_ref, &self.f_ref, &self.flow)?;
+        let (r, j, shot, _) = shooting_system(
+            &self.f,
+            u,
+            &[self.free],
+            &self.x_ref,
+            &self.f_ref,
+            &self.flow,
+        )?;
         self.shots += 1;
         self.flow_steps += shot.steps;
         self.last = Some((u.clone(), shot));
@@ -228,7 +238,10 @@ fn unknown_scale<F: Family>(f: &F, period_s: f64, param: usize, range: (f64, f64
     let mut s = f.state_scale();
     s.push(period_s.abs().max(1e-6));
     let w = (range.1 - range.0).abs();
-    s.push(f.param_scale(param).max(if w.is_finite() { 0.1 * w } else { 0.0 }));
+    s.push(
+        f.param_scale(param)
+            .max(if w.is_finite() { 0.1 * w } else { 0.0 }),
+    );
     s
 }
 
@@ -283,7 +296,11 @@ impl<F: Family> Branch<F> {
             u[n],
             &sec,
             &s.flow,
-            &NewtonSettings { max_iterations: 10, tol: 1e-9, damped: true },
+            &NewtonSettings {
+                max_iterations: 10,
+                tol: 1e-9,
+                damped: true,
+            },
         )?;
         let (normal, point) = sec.normal_and_point(n);
         curve.x_ref = point;
@@ -351,7 +368,12 @@ impl<F: Family> Branch<F> {
                 amp[i] = amp[i].max((x[i] - self.equilibrium[i]).abs());
             }
         }
-        let params = g.param_names().iter().enumerate().map(|(i, _)| g.param(i)).collect();
+        let params = g
+            .param_names()
+            .iter()
+            .enumerate()
+            .map(|(i, _)| g.param(i))
+            .collect();
         Ok(BranchPoint {
             params,
             period_s: u[n],
@@ -403,7 +425,9 @@ impl<F: Family> Branch<F> {
             let pa = prev.params[self.s.param];
             if tp.signum() != self.last_tangent_p.signum() && tp != 0.0 {
                 // p(s) quadratic between the two points: p' linear, zero at s*
-                let h = ((&u - self.prev_u(prev)).component_div(&DVector::from_column_slice(&scale))).norm();
+                let h = ((&u - self.prev_u(prev))
+                    .component_div(&DVector::from_column_slice(&scale)))
+                .norm();
                 let (ta, tb) = (self.last_tangent_p, tp);
                 let ds = h * ta / (ta - tb);
                 let value = pa + 0.5 * ta * ds * scale[n + 1];
@@ -419,9 +443,9 @@ impl<F: Family> Branch<F> {
                     Some(m) if m.im.abs() > 1e-3 * m.norm() => {
                         self.events.push(BranchEvent::Torus { after, value })
                     }
-                    Some(m) if m.re < 0.0 => {
-                        self.events.push(BranchEvent::PeriodDoubling { after, value })
-                    }
+                    Some(m) if m.re < 0.0 => self
+                        .events
+                        .push(BranchEvent::PeriodDoubling { after, value }),
                     _ => {}
                 }
             }
@@ -446,7 +470,9 @@ impl<F: Family> Branch<F> {
                     .zip(&sc)
                     .fold(0.0f64, |m, ((a, b), s)| m.max((a - b).abs() / s)),
             );
-        let closed = self.events.len() >= 2 && self.points.len() > 8 && gap < 2.0 * h.max(self.s.arclength.h_max * 0.1);
+        let closed = self.events.len() >= 2
+            && self.points.len() > 8
+            && gap < 2.0 * h.max(self.s.arclength.h_max * 0.1);
         self.points.push(pt);
         if closed {
             self.end = Some(BranchEnd::Closed);
@@ -474,5 +500,3 @@ impl<F: Family> Branch<F> {
         self.end.as_ref().unwrap_or(&BranchEnd::MaxPoints)
     }
 }
-
-

@@ -58,7 +58,13 @@ pub struct CensusSettings {
 }
 
 /// Where the branch crosses parameter value `p`: Newton from the interpolated orbit.
-fn crossings<F: Family>(f: &F, pts: &[BranchPoint], param: usize, p: f64, flow: &FlowSettings) -> Vec<Orbit> {
+fn crossings<F: Family>(
+    f: &F,
+    pts: &[BranchPoint],
+    param: usize,
+    p: f64,
+    flow: &FlowSettings,
+) -> Vec<Orbit> {
     let mut out = Vec::new();
     for w in pts.windows(2) {
         let (a, b) = (&w[0], &w[1]);
@@ -67,9 +73,23 @@ fn crossings<F: Family>(f: &F, pts: &[BranchPoint], param: usize, p: f64, flow: 
             continue;
         }
         let t = (p - pa) / (pb - pa);
-        let x0: Vec<f64> = a.x0.iter().zip(&b.x0).map(|(x, y)| x + t * (y - x)).collect();
+        let x0: Vec<f64> =
+            a.x0.iter()
+                .zip(&b.x0)
+                .map(|(x, y)| x + t * (y - x))
+                .collect();
         let per = a.period_s + t * (b.period_s - a.period_s);
-        if let Ok(o) = solve_orbit(f, &x0, per, flow, &NewtonSettings { max_iterations: 12, tol: 1e-8, damped: true }) {
+        if let Ok(o) = solve_orbit(
+            f,
+            &x0,
+            per,
+            flow,
+            &NewtonSettings {
+                max_iterations: 12,
+                tol: 1e-8,
+                damped: true,
+            },
+        ) {
             out.push(o);
         }
     }
@@ -79,16 +99,41 @@ fn crossings<F: Family>(f: &F, pts: &[BranchPoint], param: usize, p: f64, flow: 
 /// The settled cycle of a simulation from `x0`: the state at an upward crossing of component 0
 /// through `eq[0]` once consecutive crossings repeat (period and state to 1e-4), or `None` if
 /// the motion decays, leaves the domain or does not settle within `t_max_s`.
-pub fn settle<F: Family>(f: &F, eq: &[f64], x0: &[f64], t_max_s: f64, flow: &FlowSettings) -> Option<(Vec<f64>, f64)> {
+pub fn settle<F: Family>(
+    f: &F,
+    eq: &[f64],
+    x0: &[f64],
+    t_max_s: f64,
+    flow: &FlowSettings,
+) -> Option<(Vec<f64>, f64)> {
+    match crossing_guess(f, eq, x0, t_max_s, flow) {
+        Some((x, p, true)) => Some((x, p)),
+        _ => None,
+    }
+}
+
+/// The last upward crossing of component 0 through `eq[0]` of a simulation from `x0` and the
+/// time since the one before, once they repeat (then `true`) or at `t_max_s`; `None` if the
+/// motion decays or leaves the domain first.
+pub fn crossing_guess<F: Family>(
+    f: &F,
+    eq: &[f64],
+    x0: &[f64],
+    t_max_s: f64,
+    flow: &FlowSettings,
+) -> Option<(Vec<f64>, f64, bool)> {
     let n = f.dim();
     let sc = f.state_scale();
     let mut prev: Option<(f64, Vec<f64>)> = None;
     let mut last: Option<(f64, Vec<f64>)> = None;
-    let mut found: Option<(Vec<f64>, f64)> = None;
+    let mut found: Option<(Vec<f64>, f64, bool)> = None;
+    let mut decayed = false;
     let mut lastx = x0.to_vec();
     let mut lastt = 0.0;
     let _ = integrate(f, x0, t_max_s, &[], &[], flow, |t, x| {
-        let d = (0..n).map(|i| ((x[i] - eq[i]) / sc[i]).abs()).fold(0.0, f64::max);
+        let d = (0..n)
+            .map(|i| ((x[i] - eq[i]) / sc[i]).abs())
+            .fold(0.0, f64::max);
         if t > 0.0 && lastx[0] - eq[0] < 0.0 && x[0] - eq[0] >= 0.0 {
             // linear interpolation to the crossing
             let s = (eq[0] - lastx[0]) / (x[0] - lastx[0]);
@@ -96,11 +141,14 @@ pub fn settle<F: Family>(f: &F, eq: &[f64], x0: &[f64], t_max_s: f64, flow: &Flo
             let xc: Vec<f64> = (0..n).map(|i| lastx[i] + s * (x[i] - lastx[i])).collect();
             if let (Some((t1, _)), Some((t2, x2))) = (&prev, &last) {
                 let (p1, p2) = (t2 - t1, tc - t2);
-                let dx = (0..n).map(|i| ((xc[i] - x2[i]) / sc[i]).abs()).fold(0.0, f64::max);
+                let dx = (0..n)
+                    .map(|i| ((xc[i] - x2[i]) / sc[i]).abs())
+                    .fold(0.0, f64::max);
                 if (p2 - p1).abs() < 1e-4 * p2 && dx < 1e-4 {
-                    found = Some((xc.clone(), p2));
+                    found = Some((xc.clone(), p2, true));
                     return false;
                 }
+                found = Some((xc.clone(), p2, false));
             }
             prev = last.take();
             last = Some((tc, xc));
@@ -108,20 +156,28 @@ pub fn settle<F: Family>(f: &F, eq: &[f64], x0: &[f64], t_max_s: f64, flow: &Flo
         lastx.copy_from_slice(x);
         lastt = t;
         // decayed to the equilibrium
-        !(t > 0.2 * t_max_s && d < 1e-6)
+        decayed = t > 0.2 * t_max_s && d < 1e-6;
+        !decayed
     });
-    found
+    if decayed { None } else { found }
 }
 
 /// The same orbit, whatever point on it x0 is: equal periods and amplitudes.
 fn same(a: &Cycle, period_s: f64, amp: &[f64]) -> bool {
     (a.orbit.period_s - period_s).abs() < 1e-4 * period_s
-        && a.amplitude.iter().zip(amp).all(|(x, y)| (x - y).abs() <= 1e-3 * x.abs().max(y.abs()))
+        && a.amplitude
+            .iter()
+            .zip(amp)
+            .all(|(x, y)| (x - y).abs() <= 1e-3 * x.abs().max(y.abs()))
 }
 
 /// Every periodic orbit of `f` at its current parameters, as described in the module docs, and
 /// the branches computed on the way (each with its end).
-pub fn cycles_at<F: Family>(f: &F, eq: &[f64], s: &CensusSettings) -> Result<(Vec<Cycle>, Vec<Branch<F>>), EvalError> {
+pub fn cycles_at<F: Family>(
+    f: &F,
+    eq: &[f64],
+    s: &CensusSettings,
+) -> Result<(Vec<Cycle>, Vec<Branch<F>>), EvalError> {
     let p = f.param(s.param);
     let mut found: Vec<Cycle> = Vec::new();
     let mut branches: Vec<Branch<F>> = Vec::new();
@@ -134,7 +190,11 @@ pub fn cycles_at<F: Family>(f: &F, eq: &[f64], s: &CensusSettings) -> Result<(Ve
             }
         }
         if !found.iter().any(|c| same(c, o.period_s, &amp)) {
-            found.push(Cycle { orbit: o, amplitude: amp, found: how });
+            found.push(Cycle {
+                orbit: o,
+                amplitude: amp,
+                found: how,
+            });
         }
         Ok(())
     };
@@ -154,7 +214,17 @@ pub fn cycles_at<F: Family>(f: &F, eq: &[f64], s: &CensusSettings) -> Result<(Ve
         let Some((xc, per)) = settle(f, eq, x0, s.t_max_s, &s.flow) else {
             continue;
         };
-        let Ok(o) = solve_orbit(f, &xc, per, &s.flow, &NewtonSettings { max_iterations: 12, tol: 1e-8, damped: true }) else {
+        let Ok(o) = solve_orbit(
+            f,
+            &xc,
+            per,
+            &s.flow,
+            &NewtonSettings {
+                max_iterations: 12,
+                tol: 1e-8,
+                damped: true,
+            },
+        ) else {
             continue;
         };
         let known = found.len();

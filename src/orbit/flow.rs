@@ -251,7 +251,9 @@ pub fn integrate<F: VectorField>(
 fn end(y: &[f64], n: usize, k: usize, steps: usize) -> FlowEnd {
     FlowEnd {
         x: y[..n].to_vec(),
-        tangents: (0..k).map(|i| y[n * (1 + i)..n * (2 + i)].to_vec()).collect(),
+        tangents: (0..k)
+            .map(|i| y[n * (1 + i)..n * (2 + i)].to_vec())
+            .collect(),
         steps,
     }
 }

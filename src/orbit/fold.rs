@@ -10,7 +10,9 @@ use super::branch::{Branch, BranchEvent};
 use super::field::Family;
 use super::flow::{FlowSettings, integrate};
 use super::shooting::{align_to_section, shooting_system};
-use crate::continuation::{Arclength, ArclengthSettings, Curve, EvalError, NewtonSettings, SolveError, newton};
+use crate::continuation::{
+    Arclength, ArclengthSettings, Curve, EvalError, NewtonSettings, SolveError, newton,
+};
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
@@ -50,7 +52,14 @@ fn bordered(a: &DMatrix<f64>, b: &DVector<f64>, c: &DVector<f64>) -> DMatrix<f64
 impl<F: Family> FoldSystem<F> {
     /// The fold system of `f` near the orbit (x0, T) at f's parameters, with `free` parameters
     /// (one to refine a fold, two to continue it). The borders come from the SVD of A there.
-    pub fn new(f: F, free: Vec<usize>, eq: &[f64], x0: &[f64], period_s: f64, flow: FlowSettings) -> Result<(Self, Vec<f64>), SolveError> {
+    pub fn new(
+        f: F,
+        free: Vec<usize>,
+        eq: &[f64],
+        x0: &[f64],
+        period_s: f64,
+        flow: FlowSettings,
+    ) -> Result<(Self, Vec<f64>), SolveError> {
         let n = f.dim();
         let (xs, sec) = align_to_section(&f, eq, x0, period_s, &flow)?;
         let (fr, xr) = sec.normal_and_point(n);
@@ -91,19 +100,31 @@ impl<F: Family> FoldSystem<F> {
     fn eval_z(&mut self, z: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), EvalError> {
         let n = self.f.dim();
         let nf = self.free.len();
-        let (r, j, shot, g) = shooting_system(&self.f, z, &self.free, &self.x_ref, &self.f_ref, &self.flow)?;
+        let (r, j, shot, g) =
+            shooting_system(&self.f, z, &self.free, &self.x_ref, &self.f_ref, &self.flow)?;
         let a = j.view((0, 0), (n + 1, n + 1)).into_owned();
         let k = bordered(&a, &self.b, &self.c);
         let mut e = DVector::zeros(n + 2);
         e[n + 1] = 1.0;
-        let vg = k.clone().lu().solve(&e).ok_or_else(|| EvalError("singular bordered fold system".into()))?;
-        let wg = k.transpose().lu().solve(&e).ok_or_else(|| EvalError("singular bordered fold system".into()))?;
+        let vg = k
+            .clone()
+            .lu()
+            .solve(&e)
+            .ok_or_else(|| EvalError("singular bordered fold system".into()))?;
+        let wg = k
+            .transpose()
+            .lu()
+            .solve(&e)
+            .ok_or_else(|| EvalError("singular bordered fold system".into()))?;
         let gval = vg[n + 1];
         let v = vg.rows(0, n + 1).into_owned();
         let w = wg.rows(0, n + 1).into_owned();
         // (∂A/∂z_j) v by forward differences of M v_x + f(Φ) v_T
         let vx: Vec<f64> = v.rows(0, n).iter().copied().collect();
-        let m = shot.monodromy.as_ref().ok_or_else(|| EvalError("no monodromy".into()))?;
+        let m = shot
+            .monodromy
+            .as_ref()
+            .ok_or_else(|| EvalError("no monodromy".into()))?;
         let base: Vec<f64> = (0..n)
             .map(|i| (0..n).map(|c| m[(i, c)] * vx[c]).sum::<f64>() + shot.f_end[i] * v[n])
             .collect();
@@ -124,7 +145,15 @@ impl<F: Family> FoldSystem<F> {
                 gp.set_param(self.free[jz - n - 1], zp[jz])?;
             }
             let x0p: Vec<f64> = zp.rows(0, n).iter().copied().collect();
-            let end = integrate(&gp, &x0p, zp[n], std::slice::from_ref(&vx), &[], &self.flow, |_, _| true)?;
+            let end = integrate(
+                &gp,
+                &x0p,
+                zp[n],
+                std::slice::from_ref(&vx),
+                &[],
+                &self.flow,
+                |_, _| true,
+            )?;
             let mut fe = vec![0.0; n];
             gp.rhs(&end.x, &mut fe)?;
             let mut d = 0.0;
@@ -165,7 +194,7 @@ impl<F: Family> FoldSystem<F> {
     }
 
     /// The fold at z (after a solve) as a [`FoldPoint`].
-    fn point(&self, z: &DVector<f64>) -> FoldPoint {
+    pub fn point(&self, z: &DVector<f64>) -> FoldPoint {
         let n = self.f.dim();
         let mut g = self.f.clone();
         for (k, &i) in self.free.iter().enumerate() {
@@ -190,14 +219,21 @@ impl<F: Family> Curve for FoldSystem<F> {
 
 /// Refines the fold a branch passed between points `after` and `after + 1` (free parameter: the
 /// branch's), by Newton on the fold system.
-pub fn refine_fold<F: Family>(branch: &Branch<F>, event: &BranchEvent) -> Result<FoldPoint, SolveError> {
+pub fn refine_fold<F: Family>(
+    branch: &Branch<F>,
+    event: &BranchEvent,
+) -> Result<FoldPoint, SolveError> {
     let BranchEvent::Fold { after, value } = *event else {
         return Err(SolveError::BadStart("not a fold event".into()));
     };
     let p = branch.settings().param;
     let (a, b) = match (branch.points.get(after), branch.points.get(after + 1)) {
         (Some(a), Some(b)) => (a, b),
-        _ => return Err(SolveError::BadStart(format!("no points around index {after}"))),
+        _ => {
+            return Err(SolveError::BadStart(format!(
+                "no points around index {after}"
+            )));
+        }
     };
     let n = a.x0.len();
     let x0: Vec<f64> = (0..n).map(|i| 0.5 * (a.x0[i] + b.x0[i])).collect();
@@ -209,21 +245,191 @@ pub fn refine_fold<F: Family>(branch: &Branch<F>, event: &BranchEvent) -> Result
     z.rows_mut(0, n).copy_from_slice(&xs);
     z[n] = period;
     z[n + 1] = value;
-    let sol = newton(|z| sys.eval_z(z), z, &NewtonSettings { max_iterations: 15, tol: 1e-8, damped: true })?;
+    let sol = newton(
+        |z| sys.eval_z(z),
+        z,
+        &NewtonSettings {
+            max_iterations: 15,
+            tol: 1e-8,
+            damped: true,
+        },
+    )?;
     Ok(sys.point(&sol.x))
 }
 
-/// Why a fold curve ended, and its points.
+/// A traced fold curve: its points in order and why each end ended.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FoldCurve {
     /// The points in order.
     pub points: Vec<FoldPoint>,
-    /// Why it ended, in words with the numbers.
+    /// Why it ended, in words with the numbers (both ways).
     pub end: String,
+    /// Generalized Hopf (Bautin) points where it ended on the Hopf boundary.
+    pub bautin: Vec<FoldPoint>,
 }
 
-/// Continues a fold in the two parameters `(p1, p2)` within the windows `range1`, `range2`, both
-/// ways from `start`, at most `max_points` points.
+/// Continues a fold in two parameters both ways from a start, one point per [`Self::step`].
+#[derive(Debug)]
+pub struct FoldTracer<F: Family> {
+    params: (usize, usize),
+    range1: (f64, f64),
+    range2: (f64, f64),
+    max_points: usize,
+    eq: Vec<f64>,
+    start: FoldPoint,
+    halves: Vec<(Vec<FoldPoint>, String)>,
+    current: Option<(Arclength<FoldSystem<F>>, Vec<FoldPoint>)>,
+    pending: Vec<FoldSystem<F>>,
+    z0: DVector<f64>,
+    settings: ArclengthSettings,
+    bautin: Vec<FoldPoint>,
+}
+
+impl<F: Family> FoldTracer<F> {
+    /// Prepares the continuation of the fold `start` of `f` in `(p1, p2)` within the windows.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        f: &F,
+        eq: &[f64],
+        start: &FoldPoint,
+        params: (usize, usize),
+        range1: (f64, f64),
+        range2: (f64, f64),
+        max_points: usize,
+        flow: FlowSettings,
+    ) -> Result<Self, SolveError> {
+        let n = f.dim();
+        let mut g = f.clone();
+        for (i, v) in start.params.iter().enumerate() {
+            g.set_param(i, *v)?;
+        }
+        let (sys, xs) = FoldSystem::new(
+            g.clone(),
+            vec![params.0, params.1],
+            eq,
+            &start.x0,
+            start.period_s,
+            flow,
+        )?;
+        let mut z0 = DVector::zeros(n + 3);
+        z0.rows_mut(0, n).copy_from_slice(&xs);
+        z0[n] = start.period_s;
+        z0[n + 1] = g.param(params.0);
+        z0[n + 2] = g.param(params.1);
+        let mut scale = g.state_scale();
+        scale.push(start.period_s.max(1e-6));
+        let w1 = (range1.1 - range1.0).abs();
+        let w2 = (range2.1 - range2.0).abs();
+        scale.push(g.param_scale(params.0).max(0.1 * w1));
+        scale.push(g.param_scale(params.1).max(0.1 * w2));
+        let settings = ArclengthSettings {
+            h_start: 0.02,
+            h_min: 1e-5,
+            h_max: 0.15,
+            newton: NewtonSettings {
+                max_iterations: 7,
+                tol: 1e-7,
+                damped: false,
+            },
+            scale,
+            ..ArclengthSettings::default()
+        };
+        Ok(FoldTracer {
+            params,
+            range1,
+            range2,
+            max_points,
+            eq: eq.to_vec(),
+            start: start.clone(),
+            halves: Vec::new(),
+            current: None,
+            pending: vec![sys.clone(), sys],
+            z0,
+            settings,
+            bautin: Vec::new(),
+        })
+    }
+
+    /// One more point (or the start of the second half); `false` once both halves have ended.
+    pub fn step(&mut self) -> bool {
+        let n = self.eq.len();
+        if self.current.is_none() {
+            let Some(sys) = self.pending.pop() else {
+                return false;
+            };
+            let sense = if self.pending.is_empty() { -1.0 } else { 1.0 };
+            let mut dir = DVector::zeros(n + 3);
+            dir[n + 2] = sense;
+            dir[n + 1] = sense * 1e-3;
+            match Arclength::new(sys, self.z0.clone(), &dir, self.settings.clone()) {
+                Ok(st) => self.current = Some((st, Vec::new())),
+                Err(e) => self
+                    .halves
+                    .push((Vec::new(), format!("could not start: {e}"))),
+            }
+            return true;
+        }
+        let Some((st, pts)) = self.current.as_mut() else {
+            return false;
+        };
+        let end = if pts.len() >= self.max_points {
+            Some(format!("reached {} points", self.max_points))
+        } else if let Err(e) = st.step() {
+            Some(format!("{e}"))
+        } else {
+            let z = st.point();
+            let (a, b) = (z[n + 1], z[n + 2]);
+            let sc = st.curve().field().state_scale();
+            let size = (0..n).fold(0.0f64, |m, i| m.max(((z[i] - self.eq[i]) / sc[i]).abs()));
+            if a < self.range1.0 || a > self.range1.1 || b < self.range2.0 || b > self.range2.1 {
+                Some(format!("left the window at ({a:.5}, {b:.5})"))
+            } else if size < 0.02 {
+                let p = st.curve().point(&z);
+                self.bautin.push(p.clone());
+                pts.push(p);
+                Some(format!(
+                    "reached a generalized Hopf (Bautin) point near ({a:.5}, {b:.5}): the orbits shrink to the equilibrium"
+                ))
+            } else {
+                pts.push(st.curve().point(&z));
+                None
+            }
+        };
+        if let Some(end) = end {
+            if let Some((_, pts)) = self.current.take() {
+                self.halves.push((pts, end));
+            }
+        }
+        true
+    }
+
+    /// Points so far (both halves, in order, the start between them).
+    pub fn curve(&self) -> FoldCurve {
+        let mut halves = self.halves.clone();
+        if let Some((_, pts)) = &self.current {
+            halves.push((pts.clone(), "running".into()));
+        }
+        let fwd = halves.first().cloned().unwrap_or_default();
+        let back = halves.get(1).cloned().unwrap_or_default();
+        let mut points: Vec<FoldPoint> = back.0.into_iter().rev().collect();
+        points.push(self.start.clone());
+        points.extend(fwd.0);
+        FoldCurve {
+            points,
+            end: format!("one way: {}; the other: {}", fwd.1, back.1),
+            bautin: self.bautin.clone(),
+        }
+    }
+
+    /// The parameters it varies.
+    pub fn params(&self) -> (usize, usize) {
+        self.params
+    }
+}
+
+/// Continues a fold in the two parameters `(p1, p2)` within the windows, both ways from `start`,
+/// at most `max_points` points each way.
+#[allow(clippy::too_many_arguments)]
 pub fn fold_curve<F: Family>(
     f: &F,
     eq: &[f64],
@@ -234,66 +440,7 @@ pub fn fold_curve<F: Family>(
     max_points: usize,
     flow: FlowSettings,
 ) -> Result<FoldCurve, SolveError> {
-    let n = f.dim();
-    let mut g = f.clone();
-    for (i, v) in start.params.iter().enumerate() {
-        g.set_param(i, *v)?;
-    }
-    let (_, xs) = FoldSystem::new(g.clone(), vec![params.0, params.1], eq, &start.x0, start.period_s, flow)?;
-    let mut z0 = DVector::zeros(n + 3);
-    z0.rows_mut(0, n).copy_from_slice(&xs);
-    z0[n] = start.period_s;
-    z0[n + 1] = g.param(params.0);
-    z0[n + 2] = g.param(params.1);
-    let mut scale = g.state_scale();
-    scale.push(start.period_s.max(1e-6));
-    scale.push(g.param_scale(params.0));
-    scale.push(g.param_scale(params.1));
-    let settings = ArclengthSettings {
-        h_start: 0.02,
-        h_min: 1e-5,
-        h_max: 0.1,
-        newton: NewtonSettings { max_iterations: 7, tol: 1e-7, damped: false },
-        scale,
-        ..ArclengthSettings::default()
-    };
-    let mut halves: Vec<(Vec<FoldPoint>, String)> = Vec::new();
-    for sense in [1.0, -1.0] {
-        let (sys, _) = FoldSystem::new(g.clone(), vec![params.0, params.1], eq, &start.x0, start.period_s, flow)?;
-        let mut dir = DVector::zeros(n + 3);
-        dir[n + 2] = sense;
-        dir[n + 1] = sense * 1e-3;
-        let mut st = match Arclength::new(sys, z0.clone(), &dir, settings.clone()) {
-            Ok(s) => s,
-            Err(e) => {
-                halves.push((Vec::new(), format!("could not start: {e}")));
-                continue;
-            }
-        };
-        let mut pts = Vec::new();
-        let end = loop {
-            if pts.len() >= max_points {
-                break format!("reached {max_points} points");
-            }
-            if let Err(e) = st.step() {
-                break format!("{e}");
-            }
-            let z = st.point();
-            let (a, b) = (z[n + 1], z[n + 2]);
-            if a < range1.0 || a > range1.1 || b < range2.0 || b > range2.1 {
-                break format!("left the window at ({a:.5}, {b:.5})");
-            }
-            pts.push(st.curve().point(&z));
-        };
-        halves.push((pts, end));
-    }
-    let (back, end_b) = halves.pop().unwrap_or_default();
-    let (fwd, end_f) = halves.pop().unwrap_or_default();
-    let mut points: Vec<FoldPoint> = back.into_iter().rev().collect();
-    points.push(start.clone());
-    points.extend(fwd);
-    Ok(FoldCurve {
-        points,
-        end: format!("one way: {end_f}; the other: {end_b}"),
-    })
+    let mut t = FoldTracer::new(f, eq, start, params, range1, range2, max_points, flow)?;
+    while t.step() {}
+    Ok(t.curve())
 }

@@ -113,8 +113,16 @@ pub fn find_hopf_points<F: Family>(
         {
             let (mut a, mut fa, mut b, mut fb) = (pa, ra, p, re);
             for _ in 0..60 {
-                let m = if fb != fa { b - fb * (b - a) / (fb - fa) } else { 0.5 * (a + b) };
-                let m = if m > a.min(b) && m < a.max(b) { m } else { 0.5 * (a + b) };
+                let m = if fb != fa {
+                    b - fb * (b - a) / (fb - fa)
+                } else {
+                    0.5 * (a + b)
+                };
+                let m = if m > a.min(b) && m < a.max(b) {
+                    m
+                } else {
+                    0.5 * (a + b)
+                };
                 let Some((fm, _)) = re_at(m)? else { break };
                 if fm.signum() == fa.signum() {
                     a = m;
@@ -185,7 +193,10 @@ pub fn small_orbit<F: Family>(
             let gf = f.with_param(h.param, u[n + 1])?;
             let x0: Vec<f64> = u.rows(0, n).iter().copied().collect();
             let shot = shoot(&gf, &x0, u[n], true, &[h.param], &flow)?;
-            let m = shot.monodromy.as_ref().ok_or_else(|| EvalError("no monodromy".into()))?;
+            let m = shot
+                .monodromy
+                .as_ref()
+                .ok_or_else(|| EvalError("no monodromy".into()))?;
             let mut r = DVector::zeros(n + 2);
             let mut jm = DMatrix::zeros(n + 2, n + 2);
             for a in 0..n {
@@ -223,7 +234,10 @@ pub fn branch_from_hopf<F: Family>(
     settings: BranchSettings,
 ) -> Result<Branch<F>, SolveError> {
     let n = f.dim();
-    let mut u = [small_orbit(f, eq, h, eps, &settings)?, small_orbit(f, eq, h, 2.0 * eps, &settings)?];
+    let mut u = [
+        small_orbit(f, eq, h, eps, &settings)?,
+        small_orbit(f, eq, h, 2.0 * eps, &settings)?,
+    ];
     // both on the branch's section, so that their secant is a direction along the branch
     for ui in u.iter_mut() {
         let g = f.with_param(h.param, ui[n + 1])?;
@@ -245,22 +259,43 @@ mod debug {
         use crate::model::presets::Presets;
         use crate::orbit::rigid::{RigidFamily, param};
         let ps = Presets::get();
-        let t = TrolleyDimensional { speed_m_per_s: 3.0, caster_m: 0.1, lateral_damping_ns_per_m: 0.5, lateral_stiffness_n_per_m: 100.0, wheel_jy_kgm2: ps.trolley_jwy_chi_consistent_kgm2, ..ps.trolley };
+        let t = TrolleyDimensional {
+            speed_m_per_s: 3.0,
+            caster_m: 0.1,
+            lateral_damping_ns_per_m: 0.5,
+            lateral_stiffness_n_per_m: 100.0,
+            wheel_jy_kgm2: ps.trolley_jwy_chi_consistent_kgm2,
+            ..ps.trolley
+        };
         let f = RigidFamily::new(t).unwrap();
-        let hs = find_hopf_points(&f, &[0.0;3], param::L, (0.002, 0.3), 60).unwrap();
+        let hs = find_hopf_points(&f, &[0.0; 3], param::L, (0.002, 0.3), 60).unwrap();
         let h = &hs[0];
         let g = f.with_param(h.param, h.value).unwrap();
-        let j = jacobian_matrix(&g, &[0.0;3]).unwrap();
+        let j = jacobian_matrix(&g, &[0.0; 3]).unwrap();
         let (lam, v) = critical_pair(&j).unwrap();
         eprintln!("J = {j}\nlam {lam} v {v:?}");
         let x0: Vec<f64> = v.iter().map(|c| 0.001 * c.re).collect();
-        let s = shoot(&g, &x0, 2.0*std::f64::consts::PI/lam.im, true, &[1], &Default::default()).unwrap();
+        let s = shoot(
+            &g,
+            &x0,
+            2.0 * std::f64::consts::PI / lam.im,
+            true,
+            &[1],
+            &Default::default(),
+        )
+        .unwrap();
         eprintln!("x0 {x0:?} end {:?} steps {}", s.x_end, s.steps);
         eprintln!("M {}", s.monodromy.unwrap());
         let t0 = std::time::Instant::now();
-        let _ = find_hopf_points(&f, &[0.0;3], param::L, (0.002, 0.3), 60).unwrap();
+        let _ = find_hopf_points(&f, &[0.0; 3], param::L, (0.002, 0.3), 60).unwrap();
         eprintln!("find {:?}", t0.elapsed());
-        let r = small_orbit(&f, &[0.0;3], h, 0.01, &crate::orbit::BranchSettings::new(1, (0.001, 0.5)));
+        let r = small_orbit(
+            &f,
+            &[0.0; 3],
+            h,
+            0.01,
+            &crate::orbit::BranchSettings::new(1, (0.001, 0.5)),
+        );
         eprintln!("{r:?}");
     }
 }

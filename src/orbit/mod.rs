@@ -4,6 +4,7 @@
 //! rigid wheel (3.19) and the tyre's semi-discretised contact line use the same code; continued
 //! by the one pseudo-arclength routine of [`crate::continuation`].
 
+pub mod bistable;
 pub mod branch;
 pub mod census;
 pub mod dual;
@@ -13,6 +14,7 @@ pub mod fold;
 pub mod hopf;
 pub mod rigid;
 pub mod shooting;
+pub mod trolley;
 
 pub use branch::{Branch, BranchEnd, BranchEvent, BranchPoint, BranchSettings};
 pub use field::{Family, VectorField};

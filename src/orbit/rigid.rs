@@ -2,10 +2,10 @@
 //! parameters v [m/s], l [m], b_l [N s/m], k_l [N/m] over the trolley of Table 3.1 (with the
 //! inferred k_l = 100 N/m and the χ-consistent J_wy, NONLINEAR.md correction 2).
 
+use super::dual::Dual;
 use super::field::{Family, VectorField};
 use crate::continuation::EvalError;
 use crate::model::TrolleyDimensional;
-use super::dual::Dual;
 use crate::sim::rigid::{PSI_LIMIT, inertia, rhs, rhs_of};
 
 /// Parameter indices of [`RigidFamily`].

@@ -63,9 +63,7 @@ pub fn shoot<F: Family>(
     let end = integrate(f, x0, period_s, &tangents, &forced, s, |_, _| true)?;
     let mut f_end = vec![0.0; n];
     f.rhs(&end.x, &mut f_end)?;
-    let monodromy = monodromy.then(|| {
-        DMatrix::from_fn(n, n, |r, c| end.tangents[c][r])
-    });
+    let monodromy = monodromy.then(|| DMatrix::from_fn(n, n, |r, c| end.tangents[c][r]));
     Ok(Shot {
         x_end: end.x,
         f_end,
@@ -138,7 +136,11 @@ impl Orbit {
     }
 
     /// Builds the orbit from a converged shot's monodromy matrix.
-    pub fn from_monodromy(x0: Vec<f64>, period_s: f64, m: DMatrix<f64>) -> Result<Self, SolveError> {
+    pub fn from_monodromy(
+        x0: Vec<f64>,
+        period_s: f64,
+        m: DMatrix<f64>,
+    ) -> Result<Self, SolveError> {
         let multipliers = floquet_multipliers(&m).ok_or_else(|| {
             SolveError::Eval(EvalError(
                 "the Floquet multipliers could not be computed (Schur iteration bound)".into(),
@@ -176,7 +178,10 @@ pub fn shooting_system<F: Family>(
     let shot = shoot(&g, &x0, period, true, free, s)?;
     let mut r = DVector::zeros(n + 1);
     let mut j = DMatrix::zeros(n + 1, n + 1 + free.len());
-    let m = shot.monodromy.as_ref().ok_or_else(|| EvalError("no monodromy".into()))?;
+    let m = shot
+        .monodromy
+        .as_ref()
+        .ok_or_else(|| EvalError("no monodromy".into()))?;
     for a in 0..n {
         r[a] = shot.x_end[a] - x0[a];
         r[n] += f_ref[a] * (x0[a] - x_ref[a]);
@@ -260,8 +265,15 @@ pub fn align_to_section<F: Family>(
             amp[i] = amp[i].max(((x[i] - eq[i]) / sc[i]).abs());
         }
     }
-    let k = (0..n).max_by(|&a, &b| amp[a].total_cmp(&amp[b])).unwrap_or(0);
+    let k = (0..n)
+        .max_by(|&a, &b| amp[a].total_cmp(&amp[b]))
+        .unwrap_or(0);
     let sec = Section { k, value: eq[k] };
+    let mut fx = vec![0.0; n];
+    f.rhs(x0, &mut fx)?;
+    if (x0[k] - eq[k]).abs() <= 1e-9 * sc[k] && fx[k] > 0.0 {
+        return Ok((x0.to_vec(), sec)); // already there
+    }
     for w in samples.windows(2) {
         let (a, b) = (&w[0].1, &w[1].1);
         if a[k] < eq[k] && b[k] >= eq[k] {
