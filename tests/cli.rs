@@ -116,7 +116,10 @@ fn bad_input_gives_one_line_errors() {
     for (args, needle) in [
         ("roots --model string --V nan --L 1", "finite"),
         ("roots --model string --V -1 --L 1", "positive"),
-        ("roots --model wobbly --V 1 --L 1", "unknown --model"),
+        (
+            "roots --model wobbly --V 1 --L 1",
+            "possible values: rigid, brush, string, steer",
+        ),
         ("roots --model string --V 0.3", "missing --L"),
         ("roots --model string --V 0.3 --L 1 --Sigma 0", "Sigma"),
         (
@@ -128,8 +131,17 @@ fn bad_input_gives_one_line_errors() {
             "V-max",
         ),
         ("roots --model rigid --V 1 --L 0", "L = 0"),
-        ("frobnicate", "unknown command"),
-        ("roots --V", "needs a value"),
+        ("frobnicate", "unrecognized subcommand"),
+        ("roots --V", "a value is required for '--V"),
+        (
+            "roots --V 0.3 --L 5 --Zeta 0.5",
+            "similar argument exists: '--zeta'",
+        ),
+        (
+            "roots --V 0.3 --L 5 --V 0.4",
+            "cannot be used multiple times",
+        ),
+        ("simulate --preset A --t-end 1 --coupled", "--sliding"),
     ] {
         let e = run(args).expect_err(args);
         assert!(e.contains(needle) && !e.contains('\n'), "{args}: {e}");

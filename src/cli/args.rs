@@ -1,8 +1,9 @@
-//! `--flag value` parsing and the parameter point a command line describes.
+//! Typed flags shared by the commands (clap derive), their value parsers, and the parameter point
+//! a command line describes.
 
 use crate::model::presets::Presets;
 use crate::model::{ModelKind, ModelParams};
-use std::collections::BTreeMap;
+use clap::{Args, ValueEnum};
 use std::fmt;
 
 /// A user error: one line, printed to stderr with a non-zero exit.
@@ -23,111 +24,97 @@ impl From<crate::model::ParamError> for CliError {
     }
 }
 
-/// Flags that take no value.
-const SWITCHES: [&str; 8] = [
-    "json",
-    "boundaries",
-    "csv",
-    "quick",
-    "dimensional",
-    "sliding",
-    "coupled",
-    "cubic",
-];
-
-/// Parsed flags.
-#[derive(Clone, Debug, Default)]
-pub struct Args {
-    values: BTreeMap<String, String>,
-    switches: Vec<String>,
+/// Value parser: a finite number (`nan`, `inf` and non-numbers are rejected).
+pub fn finite(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(x) if x.is_finite() => Ok(x),
+        _ => Err("must be a finite number".into()),
+    }
 }
 
-impl Args {
-    /// Parses `--name value` pairs and the switches `--json`, `--csv`, `--quick`.
-    pub fn parse(argv: &[String]) -> Result<Args, CliError> {
-        let mut a = Args::default();
-        let mut it = argv.iter();
-        while let Some(tok) = it.next() {
-            let Some(name) = tok.strip_prefix("--") else {
-                return Err(CliError(format!(
-                    "unexpected argument `{tok}` (flags are --name value)"
-                )));
-            };
-            if SWITCHES.contains(&name) {
-                a.switches.push(name.to_string());
-                continue;
-            }
-            let Some(value) = it.next() else {
-                return Err(CliError(format!("flag --{name} needs a value")));
-            };
-            if a.values.insert(name.to_string(), value.clone()).is_some() {
-                return Err(CliError(format!("flag --{name} given twice")));
-            }
-        }
-        Ok(a)
-    }
+/// Value parser: a positive integer.
+pub fn positive(s: &str) -> Result<usize, String> {
+    s.trim()
+        .parse::<usize>()
+        .ok()
+        .filter(|&n| n > 0)
+        .ok_or_else(|| "must be a positive integer".into())
+}
 
-    /// A switch.
-    pub fn has(&self, name: &str) -> bool {
-        self.switches.iter().any(|s| s == name)
-    }
+/// `--model`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ModelArg {
+    /// Rigid wheel, single contact point (ch. 3).
+    Rigid,
+    /// Brush tyre (sec. 4.5).
+    Brush,
+    /// Stretched-string tyre (sec. 4.6).
+    String,
+    /// Stretched string with steering spring and shimmy damper (eqs 4.76–4.84).
+    Steer,
+}
 
-    /// A raw value.
-    pub fn get(&self, name: &str) -> Option<&str> {
-        self.values.get(name).map(String::as_str)
-    }
-
-    /// A number, if given.
-    pub fn num(&self, name: &str) -> Result<Option<f64>, CliError> {
-        match self.get(name) {
-            None => Ok(None),
-            Some(s) => match s.parse::<f64>() {
-                Ok(x) if x.is_finite() => Ok(Some(x)),
-                _ => Err(CliError(format!(
-                    "--{name} must be a finite number, got `{s}`"
-                ))),
-            },
+impl From<ModelArg> for ModelKind {
+    fn from(m: ModelArg) -> Self {
+        match m {
+            ModelArg::Rigid => ModelKind::Rigid,
+            ModelArg::Brush => ModelKind::Brush,
+            ModelArg::String => ModelKind::String,
+            ModelArg::Steer => ModelKind::Steer,
         }
     }
+}
 
-    /// A required number.
-    pub fn req(&self, name: &str) -> Result<f64, CliError> {
-        self.num(name)?
-            .ok_or_else(|| CliError(format!("missing --{name}")))
-    }
+/// The dimensionless parameter point: `--model`, `--preset`, then any of `--V --L --zeta --Sigma
+/// --K --B --kappa --chi` overriding the preset.
+#[derive(Args, Clone, Debug, Default)]
+pub struct Point {
+    /// Model (default string).
+    #[arg(long, value_enum)]
+    pub model: Option<ModelArg>,
+    /// A dimensional point of the seed: A..K (Table 4.2), M1..M4, S1..S4 (Table 5.5), Q (Fig 5.18).
+    #[arg(long)]
+    pub preset: Option<String>,
+    /// Towing speed V (3.20), (4.38).
+    #[arg(long = "V", value_parser = finite, allow_hyphen_values = true)]
+    pub v: Option<f64>,
+    /// Caster length L = l/l_c (rigid) or l/a (tyres); negative: pushed.
+    #[arg(long = "L", value_parser = finite, allow_hyphen_values = true)]
+    pub l: Option<f64>,
+    /// Damping ratio ζ (3.21), (4.37), (4.63), (4.77).
+    #[arg(long = "zeta", value_parser = finite, allow_hyphen_values = true)]
+    pub zeta: Option<f64>,
+    /// Relaxation length Σ = σ/a (string models).
+    #[arg(long = "Sigma", value_parser = finite, allow_hyphen_values = true)]
+    pub sigma: Option<f64>,
+    /// Steering spring K (4.78, steer model).
+    #[arg(long = "K", value_parser = finite, allow_hyphen_values = true)]
+    pub k: Option<f64>,
+    /// Shimmy damper B (4.78, steer model).
+    #[arg(long = "B", value_parser = finite, allow_hyphen_values = true)]
+    pub b: Option<f64>,
+    /// κ (3.22, rigid wheel).
+    #[arg(long = "kappa", value_parser = finite, allow_hyphen_values = true)]
+    pub kappa: Option<f64>,
+    /// χ (3.22, rigid wheel).
+    #[arg(long = "chi", value_parser = finite, allow_hyphen_values = true)]
+    pub chi: Option<f64>,
+}
 
-    /// A count (positive integer) with a default.
-    pub fn count(&self, name: &str, default: usize) -> Result<usize, CliError> {
-        match self.get(name) {
-            None => Ok(default),
-            Some(s) => {
-                s.parse::<usize>().ok().filter(|&n| n > 0).ok_or_else(|| {
-                    CliError(format!("--{name} must be a positive integer, got `{s}`"))
-                })
-            }
-        }
-    }
-
+impl Point {
     /// The model (`--model`, default `string`).
-    pub fn model(&self) -> Result<ModelKind, CliError> {
-        match self.get("model") {
-            None => Ok(ModelKind::String),
-            Some(s) => ModelKind::parse(s).ok_or_else(|| {
-                CliError(format!(
-                    "unknown --model `{s}` (rigid, brush, string, steer)"
-                ))
-            }),
-        }
+    pub fn kind(&self) -> ModelKind {
+        self.model.map_or(ModelKind::String, ModelKind::from)
     }
 
     /// The parameter point: the model's defaults, then `--preset` (a dimensional point of the seed),
     /// then any dimensionless flag. V and L are left at the defaults when `need_vl` is false.
     pub fn params(&self, need_vl: bool) -> Result<ModelParams, CliError> {
-        let kind = self.model()?;
+        let kind = self.kind();
         let mut p = ModelParams::new(kind);
-        if let Some(name) = self.get("preset") {
+        if let Some(name) = &self.preset {
             let preset = Presets::get().tyre(name).ok_or_else(|| {
-                CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4)"))
+                CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4, Q)"))
             })?;
             if kind == ModelKind::Rigid {
                 return Err(CliError(
@@ -136,33 +123,23 @@ impl Args {
             }
             p = preset.tyre.to_params(kind)?;
         }
-        for (flag, field) in [
-            ("V", 0),
-            ("L", 1),
-            ("zeta", 2),
-            ("Sigma", 3),
-            ("K", 4),
-            ("B", 5),
-            ("kappa", 6),
-            ("chi", 7),
+        for (given, slot) in [
+            (self.v, &mut p.v),
+            (self.l, &mut p.l),
+            (self.zeta, &mut p.zeta),
+            (self.sigma, &mut p.sigma),
+            (self.k, &mut p.k),
+            (self.b, &mut p.b),
+            (self.kappa, &mut p.kappa),
+            (self.chi, &mut p.chi),
         ] {
-            if let Some(x) = self.num(flag)? {
-                let slot = match field {
-                    0 => &mut p.v,
-                    1 => &mut p.l,
-                    2 => &mut p.zeta,
-                    3 => &mut p.sigma,
-                    4 => &mut p.k,
-                    5 => &mut p.b,
-                    6 => &mut p.kappa,
-                    _ => &mut p.chi,
-                };
+            if let Some(x) = given {
                 *slot = x;
             }
         }
-        if need_vl && self.get("preset").is_none() {
-            for flag in ["V", "L"] {
-                if self.get(flag).is_none() {
+        if need_vl && self.preset.is_none() {
+            for (flag, given) in [("V", self.v), ("L", self.l)] {
+                if given.is_none() {
                     return Err(CliError(format!("missing --{flag}")));
                 }
             }
@@ -174,5 +151,40 @@ impl Args {
         };
         check.validate()?;
         Ok(p)
+    }
+}
+
+/// A (V, L) window of the dimensionless plane.
+#[derive(Args, Clone, Debug, Default)]
+pub struct Window {
+    /// Smallest V of the window.
+    #[arg(long = "V-min", value_parser = finite, allow_hyphen_values = true)]
+    pub v_min: Option<f64>,
+    /// Largest V of the window.
+    #[arg(long = "V-max", value_parser = finite, allow_hyphen_values = true)]
+    pub v_max: Option<f64>,
+    /// Smallest L of the window.
+    #[arg(long = "L-min", value_parser = finite, allow_hyphen_values = true)]
+    pub l_min: Option<f64>,
+    /// Largest L of the window.
+    #[arg(long = "L-max", value_parser = finite, allow_hyphen_values = true)]
+    pub l_max: Option<f64>,
+}
+
+/// A required value, or "missing --name".
+pub fn req(x: Option<f64>, name: &str) -> Result<f64, CliError> {
+    x.ok_or_else(|| CliError(format!("missing --{name}")))
+}
+
+/// ((V-min, V-max), (L-min, L-max)).
+pub type Ranges = ((f64, f64), (f64, f64));
+
+impl Window {
+    /// ((V-min, V-max), (L-min, L-max)), all required.
+    pub fn get(&self) -> Result<Ranges, CliError> {
+        Ok((
+            (req(self.v_min, "V-min")?, req(self.v_max, "V-max")?),
+            (req(self.l_min, "L-min")?, req(self.l_max, "L-max")?),
+        ))
     }
 }

@@ -7,6 +7,14 @@ use crate::stability::chart::{ChartSpec, StabilityChart};
 use crate::stability::plane::DimensionalPlane;
 use crate::stability::{Region, spectrum};
 
+/// `shimmy bench`.
+#[derive(clap::Args, Debug)]
+pub struct BenchArgs {
+    /// One repetition per figure instead of the best of 3.
+    #[arg(long)]
+    pub quick: bool,
+}
+
 /// One measured figure.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Figure {

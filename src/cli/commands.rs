@@ -1,6 +1,6 @@
-//! The commands of the `shimmy` CLI.
+//! The commands of the `shimmy` CLI: each an `Args` struct (its flags) and a function.
 
-use super::args::{Args, CliError};
+use super::args::{CliError, Point, Window, finite, positive, req};
 use crate::model::presets::Presets;
 use crate::model::{ModelKind, stationary};
 use crate::stability::asymptote;
@@ -9,37 +9,125 @@ use crate::stability::chart::{ChartSpec, StabilityChart};
 use crate::stability::crossings::row_crossings;
 use crate::stability::plane::DimensionalPlane;
 use crate::stability::{Region, spectrum};
+use clap::Args;
 use serde_json::{Value, json};
 
-/// `shimmy help`.
-pub const HELP: &str = "shimmy — linear stability of towed wheels (Takács 2010)
+/// `shimmy roots`.
+#[derive(Args, Debug)]
+pub struct RootsArgs {
+    #[command(flatten)]
+    pub point: Point,
+    /// Left edge of the searched region Re λ > re-min.
+    #[arg(long = "re-min", value_parser = finite, allow_hyphen_values = true, default_value_t = -1.0)]
+    pub re_min: f64,
+    /// Height of the searched region |Im λ| < im-max.
+    #[arg(long = "im-max", value_parser = finite, allow_hyphen_values = true, default_value_t = 60.0)]
+    pub im_max: f64,
+}
 
-usage: shimmy <command> [--model rigid|brush|string|steer] [parameters] [--json|--csv]
+/// `shimmy crossings`.
+#[derive(Args, Debug)]
+pub struct CrossingsArgs {
+    #[command(flatten)]
+    pub point: Point,
+    /// Start of the row (0: start at V-max/1000).
+    #[arg(long = "V-min", value_parser = finite, allow_hyphen_values = true)]
+    pub v_min: Option<f64>,
+    /// End of the row.
+    #[arg(long = "V-max", value_parser = finite, allow_hyphen_values = true)]
+    pub v_max: Option<f64>,
+}
 
-parameters (dimensionless): --V --L --zeta --Sigma --K --B (tyres), --kappa --chi (rigid)
-  or --preset A..K | M1..M4 | S1..S4 (dimensional points of Tables 4.2, 5.5; then flags override)
+/// `shimmy chart`.
+#[derive(Args, Debug)]
+pub struct ChartArgs {
+    #[command(flatten)]
+    pub point: Point,
+    #[command(flatten)]
+    pub window: Window,
+    /// Grid cells along V (or v).
+    #[arg(long = "nV", value_parser = positive, default_value_t = 100)]
+    pub n_v: usize,
+    /// Grid cells along L (or l).
+    #[arg(long = "nL", value_parser = positive, default_value_t = 100)]
+    pub n_l: usize,
+    /// CSV (`V,L,unstable` per cell) instead of JSON.
+    #[arg(long)]
+    pub csv: bool,
+    /// A (v [m/s], l [m]) chart of --preset trolley | rig | A..K | M1..M4 | S1..S4 | Q.
+    #[arg(long)]
+    pub dimensional: bool,
+    /// Smallest speed v [m/s] (--dimensional).
+    #[arg(long = "v-min", value_parser = finite, allow_hyphen_values = true)]
+    pub v_min_m_per_s: Option<f64>,
+    /// Largest speed v [m/s] (--dimensional).
+    #[arg(long = "v-max", value_parser = finite, allow_hyphen_values = true)]
+    pub v_max_m_per_s: Option<f64>,
+    /// Smallest caster l [m] (--dimensional).
+    #[arg(long = "l-min", value_parser = finite, allow_hyphen_values = true)]
+    pub l_min_m: Option<f64>,
+    /// Largest caster l [m] (--dimensional).
+    #[arg(long = "l-max", value_parser = finite, allow_hyphen_values = true)]
+    pub l_max_m: Option<f64>,
+    /// Trolley's lateral damping b_l [N s/m] (--dimensional --preset trolley, Fig 3.4).
+    #[arg(long = "bl", value_parser = finite, allow_hyphen_values = true)]
+    pub bl: Option<f64>,
+    /// Trolley's lateral stiffness k_l [N/m] (--dimensional --preset trolley).
+    #[arg(long = "kl", value_parser = finite, allow_hyphen_values = true)]
+    pub kl: Option<f64>,
+    /// Rig's added inertia J_A+ [kg m²] of (5.1) (--dimensional, rig presets).
+    #[arg(long = "JA-plus", value_parser = finite, allow_hyphen_values = true)]
+    pub ja_plus: Option<f64>,
+    /// Also the exact crossings of rows (--dimensional).
+    #[arg(long)]
+    pub boundaries: bool,
+    /// Rows of crossings with --boundaries.
+    #[arg(long, value_parser = positive, default_value_t = 100)]
+    pub rows: usize,
+}
 
-commands:
-  roots       --V --L ...                       characteristic roots (Im ≥ 0), exact unstable count
-  crossings   --L ... --V-min a --V-max b       V where the unstable count changes along the row
-  chart       ... --V-min --V-max --nV --L-min --L-max --nL   unstable count per grid cell
-  chart --dimensional --preset trolley|rig|A..K|M1..S4 --v-min --v-max --l-min --l-max [--nV --nL]
-              (v [m/s], l [m]) chart; trolley: [--bl --kl] (Fig 3.4); rig: J_A(l) of (5.1) [--JA-plus]
-  boundary    ... --V-min --V-max --L-min --L-max [--omega-max 8π]   Hopf / saddle-node curves, double-Hopf points
-  locus       ... --vary V|L|zeta|Sigma|K|B --from a --to b [--n 50]   rightmost roots along a line
-  asymptote   --model brush|string --Sigma s [--zeta z]   large-L Hopf asymptote V_cr (Fig 4.9, eq 4.53)
-  stationary  --preset K                        non-trivial stationary caster angle ψs (4.88)-(4.89)
-  simulate    --model rigid [--preset B3.8] [--v --l --bl --kl] [--psi0 --psi-dot0 --q0] --t-end T [--sample-hz 200]
-              [--cubic]   nonlinear rigid-wheel motion (3.19), or its third-order truncation (3.23)
-  simulate    --model brush|string|steer [--preset A..K|M1..M4|S1..S4 (default A)] [--v --l --a --k --b --sigma
-              --JA --kt --bt (SI)] [--sliding [--coupled] --Fz --mu-s --mu-d] [--psi0 --psi-dot0] --t-end T
-              [--mesh 100] [--dt 0.001] [--tails edge|rim|local|straight] [--reversal inflow|rim]
-              [--sample-hz 200] [--csv]   caster with an elastic tyre (4.20), (4.5), sliding (4.90)-(4.95)
-  presets                                       the seed's parameter points with their dimensionless values
-  bench       [--quick]                         timings of charts, boundaries and roots
-";
+/// `shimmy boundary`.
+#[derive(Args, Debug)]
+pub struct BoundaryArgs {
+    #[command(flatten)]
+    pub point: Point,
+    #[command(flatten)]
+    pub window: Window,
+    /// Largest traced frequency ω (default 8π).
+    #[arg(long = "omega-max", value_parser = finite, allow_hyphen_values = true)]
+    pub omega_max: Option<f64>,
+}
 
-fn params_json(p: &crate::model::ModelParams) -> Value {
+/// `shimmy asymptote`.
+#[derive(Args, Debug)]
+pub struct AsymptoteArgs {
+    /// brush or string.
+    #[arg(long, value_enum)]
+    pub model: Option<super::args::ModelArg>,
+    /// Damping ratio ζ (default 0).
+    #[arg(long = "zeta", value_parser = finite, allow_hyphen_values = true)]
+    pub zeta: Option<f64>,
+    /// Relaxation length Σ (string).
+    #[arg(long = "Sigma", value_parser = finite, allow_hyphen_values = true)]
+    pub sigma: Option<f64>,
+    /// Index j of the brush's island V = 1/(2jπ) (4.53).
+    #[arg(long, value_parser = positive, default_value_t = 1)]
+    pub j: usize,
+}
+
+/// `shimmy stationary`.
+#[derive(Args, Debug)]
+pub struct StationaryArgs {
+    /// A tyre point, e.g. K.
+    #[arg(long)]
+    pub preset: Option<String>,
+}
+
+/// `shimmy presets`.
+#[derive(Args, Debug)]
+pub struct PresetsArgs {}
+
+pub(super) fn params_json(p: &crate::model::ModelParams) -> Value {
     let mut v = json!({"V": p.v, "L": p.l, "zeta": p.zeta});
     match p.kind {
         ModelKind::Rigid => {
@@ -62,11 +150,11 @@ pub(super) fn out(v: &Value) -> String {
 }
 
 /// `shimmy roots`.
-pub fn roots(a: &Args) -> Result<String, CliError> {
-    let p = a.params(true)?;
+pub fn roots(a: &RootsArgs) -> Result<String, CliError> {
+    let p = a.point.params(true)?;
     let region = Region {
-        re_min: a.num("re-min")?.unwrap_or(-1.0),
-        im_max: a.num("im-max")?.unwrap_or(60.0),
+        re_min: a.re_min,
+        im_max: a.im_max,
     };
     let s = spectrum(&p, region).map_err(|e| CliError(e.to_string()))?;
     if s.unstable != s.unstable_from_roots {
@@ -86,10 +174,10 @@ pub fn roots(a: &Args) -> Result<String, CliError> {
 }
 
 /// `shimmy crossings`.
-pub fn crossings(a: &Args) -> Result<String, CliError> {
-    let mut p = a.params(false)?;
-    p.l = a.req("L")?;
-    let (v0, v1) = (a.req("V-min")?, a.req("V-max")?);
+pub fn crossings(a: &CrossingsArgs) -> Result<String, CliError> {
+    let mut p = a.point.params(false)?;
+    p.l = req(a.point.l, "L")?;
+    let (v0, v1) = (req(a.v_min, "V-min")?, req(a.v_max, "V-max")?);
     if !(v1 > v0 && v0 >= 0.0) {
         return Err(CliError("need 0 ≤ --V-min < --V-max".into()));
     }
@@ -115,43 +203,32 @@ pub fn crossings(a: &Args) -> Result<String, CliError> {
     ))
 }
 
-/// A (V range, L range) window.
-type Window = ((f64, f64), (f64, f64));
-
-fn window(a: &Args) -> Result<Window, CliError> {
-    Ok((
-        (a.req("V-min")?, a.req("V-max")?),
-        (a.req("L-min")?, a.req("L-max")?),
-    ))
-}
-
 /// `shimmy chart --dimensional`: a (v, l) chart of a dimensional preset (Fig 3.4 for the trolley,
 /// the rig with J_A(l) of (5.1), or a Table 4.2 point with its J_A).
-fn dimensional_chart(a: &Args) -> Result<String, CliError> {
-    let name = a.get("preset").ok_or_else(|| {
+fn dimensional_chart(a: &ChartArgs) -> Result<String, CliError> {
+    let name = a.point.preset.as_deref().ok_or_else(|| {
         CliError("--dimensional needs --preset (trolley, rig, A–K, M1–M4, S1–S4)".into())
     })?;
     let (v, l) = (
-        (a.req("v-min")?, a.req("v-max")?),
-        (a.req("l-min")?, a.req("l-max")?),
+        (
+            req(a.v_min_m_per_s, "v-min")?,
+            req(a.v_max_m_per_s, "v-max")?,
+        ),
+        (req(a.l_min_m, "l-min")?, req(a.l_max_m, "l-max")?),
     );
-    let (nv, nl) = (a.count("nV", 100)?, a.count("nL", 100)?);
+    let (nv, nl) = (a.n_v, a.n_l);
     let ps = Presets::get();
     let plane = if name.eq_ignore_ascii_case("trolley") {
         let mut t = ps.trolley;
-        if let Some(bl) = a.num("bl")? {
+        if let Some(bl) = a.bl {
             t.lateral_damping_ns_per_m = bl;
         }
-        if let Some(kl) = a.num("kl")? {
+        if let Some(kl) = a.kl {
             t.lateral_stiffness_n_per_m = kl;
         }
         DimensionalPlane::Trolley(t)
     } else {
-        let kind = if a.get("model").is_some() {
-            a.model()?
-        } else {
-            ModelKind::Steer
-        };
+        let kind = a.point.model.map_or(ModelKind::Steer, ModelKind::from);
         if kind == ModelKind::Rigid {
             return Err(CliError("tyre presets need a tyre model".into()));
         }
@@ -162,7 +239,7 @@ fn dimensional_chart(a: &Args) -> Result<String, CliError> {
                 .iter()
                 .any(|p| p.name.eq_ignore_ascii_case(name));
         if is_rig {
-            let extra_inertia_kgm2 = match a.num("JA-plus")? {
+            let extra_inertia_kgm2 = match a.ja_plus {
                 Some(j) => j,
                 None => ps
                     .rig_points
@@ -184,11 +261,11 @@ fn dimensional_chart(a: &Args) -> Result<String, CliError> {
         }
     };
     let chart = StabilityChart::new_dimensional(plane, v, l, nv, nl)?.compute_all();
-    if a.has("csv") {
+    if a.csv {
         return Ok(chart.to_csv());
     }
-    if a.has("boundaries") {
-        let rows = a.count("rows", 100)?;
+    if a.boundaries {
+        let rows = a.rows;
         let crossings = plane.crossings(v, l, rows);
         return Ok(out(
             &json!({"preset": name, "v_m_per_s": chart.v_axis, "l_m": chart.l_axis, "unstable": chart.unstable, "crossings": crossings}),
@@ -200,21 +277,21 @@ fn dimensional_chart(a: &Args) -> Result<String, CliError> {
 }
 
 /// `shimmy chart`.
-pub fn chart(a: &Args) -> Result<String, CliError> {
-    if a.has("dimensional") {
+pub fn chart(a: &ChartArgs) -> Result<String, CliError> {
+    if a.dimensional {
         return dimensional_chart(a);
     }
-    let p = a.params(false)?;
-    let (v, l) = window(a)?;
+    let p = a.point.params(false)?;
+    let (v, l) = a.window.get()?;
     let spec = ChartSpec {
         base: p,
         v_range: v,
         l_range: l,
-        n_v: a.count("nV", 100)?,
-        n_l: a.count("nL", 100)?,
+        n_v: a.n_v,
+        n_l: a.n_l,
     };
     let c = StabilityChart::new(&spec)?.compute_all();
-    if a.has("csv") {
+    if a.csv {
         return Ok(c.to_csv());
     }
     Ok(out(
@@ -223,11 +300,11 @@ pub fn chart(a: &Args) -> Result<String, CliError> {
 }
 
 /// `shimmy boundary`.
-pub fn boundary(a: &Args) -> Result<String, CliError> {
-    let p = a.params(false)?;
-    let (v, l) = window(a)?;
+pub fn boundary(a: &BoundaryArgs) -> Result<String, CliError> {
+    let p = a.point.params(false)?;
+    let (v, l) = a.window.get()?;
     let mut spec = BoundarySpec::new(p, v, l);
-    if let Some(w) = a.num("omega-max")? {
+    if let Some(w) = a.omega_max {
         spec.omega_max = w;
     }
     let b = boundaries(&spec)?;
@@ -251,99 +328,13 @@ pub fn boundary(a: &Args) -> Result<String, CliError> {
     ))
 }
 
-/// `shimmy locus`.
-pub fn locus(a: &Args) -> Result<String, CliError> {
-    if a.get("rig").is_some() {
-        return rig_locus(a);
-    }
-    let p = a.params(false)?;
-    let vary = a
-        .get("vary")
-        .ok_or_else(|| CliError("missing --vary (V, L, zeta, Sigma, K, B)".into()))?;
-    let (from, to) = (a.req("from")?, a.req("to")?);
-    let n = a.count("n", 50)?.max(2);
-    let keep = a.count("roots", 6)?;
-    let mut rows = Vec::new();
-    for k in 0..n {
-        let x = from + (to - from) * k as f64 / (n - 1) as f64;
-        let mut q = p;
-        match vary {
-            "V" => q.v = x,
-            "L" => q.l = x,
-            "zeta" => q.zeta = x,
-            "Sigma" => q.sigma = x,
-            "K" => q.k = x,
-            "B" => q.b = x,
-            other => return Err(CliError(format!("cannot vary `{other}`"))),
-        }
-        let s = spectrum(&q, Region::default())
-            .map_err(|e| CliError(format!("at {vary} = {x}: {e}")))?;
-        let roots: Vec<Value> = s
-            .roots
-            .iter()
-            .take(keep)
-            .map(|r| json!({"re": r.re, "im": r.im}))
-            .collect();
-        rows.push(json!({vary: x, "unstable": s.unstable, "roots": roots}));
-    }
-    Ok(out(
-        &json!({"model": p.kind.name(), "params": params_json(&p), "vary": vary, "locus": rows}),
-    ))
-}
-
-/// `shimmy locus --rig J_A+ --l <m> --from <m/s> --to <m/s>`: the rightmost roots of the Table 5.4
-/// rig at a fixed caster length against the belt speed, as the modal tests of Figs 5.15–5.17 show
-/// them: each root's real part and its frequency f = Im λ · v/(4πa) [Hz] and f/f_n = Im λ · V.
-fn rig_locus(a: &Args) -> Result<String, CliError> {
-    let extra = a.req("rig")?;
-    if !(0.0..=100.0).contains(&extra) {
-        return Err(CliError(format!(
-            "--rig {extra}: J_A+ must be in 0..100 kg m²"
-        )));
-    }
-    let plane = DimensionalPlane::rig(extra);
-    let l = a.req("l")?;
-    let (from, to) = (a.req("from")?, a.req("to")?);
-    if !(from > 0.0 && to > from) {
-        return Err(CliError(
-            "need 0 < --from < --to (belt speeds in m/s)".into(),
-        ));
-    }
-    let n = a.count("n", 50)?.max(2);
-    let keep = a.count("roots", 6)?;
-    let omega_n = plane.omega_n_rad_per_s(l);
-    let mut rows = Vec::new();
-    for k in 0..n {
-        let v = from + (to - from) * k as f64 / (n - 1) as f64;
-        let p = plane.params_at(v, l)?;
-        let s = spectrum(&p, Region::default())
-            .map_err(|e| CliError(format!("at v = {v} m/s: {e}")))?;
-        let roots: Vec<Value> = s
-            .roots
-            .iter()
-            .filter(|r| r.im >= 0.0)
-            .take(keep)
-            .map(|r| {
-                json!({"re": r.re, "im": r.im, "f_hz": r.im * p.v * omega_n / (2.0 * std::f64::consts::PI),
-                       "f_over_fn": r.im * p.v})
-            })
-            .collect();
-        rows.push(json!({"v_m_per_s": v, "unstable": s.unstable, "roots": roots}));
-    }
-    Ok(out(&json!({
-        "rig_extra_inertia_kgm2": extra, "l_m": l, "omega_n_rad_per_s": omega_n,
-        "f_n_hz": omega_n / (2.0 * std::f64::consts::PI), "params": params_json(&plane.params_at(1.0, l)?),
-        "locus": rows
-    })))
-}
-
 /// `shimmy asymptote`.
-pub fn asymptote(a: &Args) -> Result<String, CliError> {
-    let kind = a.model()?;
-    let zeta = a.num("zeta")?.unwrap_or(0.0);
+pub fn asymptote(a: &AsymptoteArgs) -> Result<String, CliError> {
+    let kind = a.model.map_or(ModelKind::String, ModelKind::from);
+    let zeta = a.zeta.unwrap_or(0.0);
     let res = match kind {
         ModelKind::Brush => {
-            let j = a.count("j", 1)? as f64;
+            let j = a.j as f64;
             let t = 1.0 / (2.0 * j * std::f64::consts::PI);
             asymptote::v_cr(
                 kind,
@@ -353,7 +344,9 @@ pub fn asymptote(a: &Args) -> Result<String, CliError> {
                 (1.0, 2.0 * j * std::f64::consts::PI + 6.0),
             )
         }
-        ModelKind::String => asymptote::v_cr(kind, zeta, a.req("Sigma")?, (0.16, 0.4), (1.0, 8.0)),
+        ModelKind::String => {
+            asymptote::v_cr(kind, zeta, req(a.sigma, "Sigma")?, (0.16, 0.4), (1.0, 8.0))
+        }
         _ => {
             return Err(CliError(
                 "asymptote is defined for --model brush or string".into(),
@@ -367,9 +360,10 @@ pub fn asymptote(a: &Args) -> Result<String, CliError> {
 }
 
 /// `shimmy stationary`.
-pub fn stationary(a: &Args) -> Result<String, CliError> {
+pub fn stationary(a: &StationaryArgs) -> Result<String, CliError> {
     let name = a
-        .get("preset")
+        .preset
+        .as_deref()
         .ok_or_else(|| CliError("missing --preset (a tyre point, e.g. K)".into()))?;
     let t = Presets::get()
         .tyre(name)
@@ -382,7 +376,7 @@ pub fn stationary(a: &Args) -> Result<String, CliError> {
 }
 
 /// `shimmy presets`.
-pub fn presets(_a: &Args) -> Result<String, CliError> {
+pub fn presets(_a: &PresetsArgs) -> Result<String, CliError> {
     let ps = Presets::get();
     let mut list = Vec::new();
     for t in ps.table_4_2.iter().chain(ps.rig_points.iter()) {

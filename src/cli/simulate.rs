@@ -1,7 +1,7 @@
 //! `shimmy simulate`: the nonlinear engines from the command line — the rigid wheel (3.19) and the
 //! caster with an elastic tyre (4.20), pure rolling or partially sliding (sec. 4.9).
 
-use super::args::{Args, CliError};
+use super::args::{CliError, ModelArg, finite, positive};
 use super::commands::out;
 use crate::model::presets::Presets;
 use crate::model::{ModelKind, TyreDimensional};
@@ -10,11 +10,128 @@ use crate::sim::trace::record;
 use crate::sim::tyre::{
     ContactModel, Friction, Reversal, SlidingMethod, TailTransport, TyreSim, TyreSimConfig,
 };
+use clap::{Args, ValueEnum};
 use serde_json::{Value, json};
 
+/// `--tails`: how ẋ is read in the tail damping terms (see README, open choices of the seed).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum TailsArg {
+    /// ẋ of (4.4) at the edge (default).
+    #[default]
+    Edge,
+    /// The rim speed.
+    Rim,
+    /// (4.4) with the tail's own q.
+    Local,
+    /// −v.
+    Straight,
+}
+
+/// `--reversal`: where the no-kink condition goes when the transport speed changes sign.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum ReversalArg {
+    /// To whichever edge is inflow (default).
+    #[default]
+    Inflow,
+    /// Everything moves at the rim speed.
+    Rim,
+}
+
 /// `shimmy simulate`.
-pub fn simulate(a: &Args) -> Result<String, CliError> {
-    match a.model()? {
+#[derive(Args, Debug)]
+pub struct SimulateArgs {
+    /// rigid: (3.19); brush | string | steer: the elastic tyre (4.20) (default string).
+    #[arg(long, value_enum)]
+    pub model: Option<ModelArg>,
+    /// Tyres: A..K (Table 4.2), M1..M4, S1..S4 (Table 5.5), Q (Fig 5.18), default A; rigid: B3.8.
+    #[arg(long)]
+    pub preset: Option<String>,
+    /// Simulated time [s], in (0, 3600].
+    #[arg(long = "t-end", value_parser = finite, allow_hyphen_values = true)]
+    pub t_end: Option<f64>,
+    /// Samples per second in the output, in (0, 1e5].
+    #[arg(long = "sample-hz", value_parser = finite, allow_hyphen_values = true, default_value_t = 200.0)]
+    pub sample_hz: f64,
+    /// Towing speed v [m/s] (overrides the preset).
+    #[arg(long = "v", value_parser = finite, allow_hyphen_values = true)]
+    pub v: Option<f64>,
+    /// Caster length l [m].
+    #[arg(long = "l", value_parser = finite, allow_hyphen_values = true)]
+    pub l: Option<f64>,
+    /// Half contact length a [m] (tyres).
+    #[arg(long = "a", value_parser = finite, allow_hyphen_values = true)]
+    pub a: Option<f64>,
+    /// Tyre stiffness k [N/m²].
+    #[arg(long = "k", value_parser = finite, allow_hyphen_values = true)]
+    pub k: Option<f64>,
+    /// Tyre damping b [N s/m²].
+    #[arg(long = "b", value_parser = finite, allow_hyphen_values = true)]
+    pub b: Option<f64>,
+    /// Relaxation length σ [m].
+    #[arg(long = "sigma", value_parser = finite, allow_hyphen_values = true)]
+    pub sigma: Option<f64>,
+    /// Yaw inertia about the king pin J_A [kg m²].
+    #[arg(long = "JA", value_parser = finite, allow_hyphen_values = true)]
+    pub ja: Option<f64>,
+    /// Steering spring k_t [N m/rad].
+    #[arg(long = "kt", value_parser = finite, allow_hyphen_values = true)]
+    pub kt: Option<f64>,
+    /// Shimmy damper b_t [N m s/rad].
+    #[arg(long = "bt", value_parser = finite, allow_hyphen_values = true)]
+    pub bt: Option<f64>,
+    /// Rigid wheel: lateral damping b_l [N s/m].
+    #[arg(long = "bl", value_parser = finite, allow_hyphen_values = true)]
+    pub bl: Option<f64>,
+    /// Rigid wheel: lateral stiffness k_l [N/m].
+    #[arg(long = "kl", value_parser = finite, allow_hyphen_values = true)]
+    pub kl: Option<f64>,
+    /// Initial caster angle ψ(0) [rad].
+    #[arg(long = "psi0", value_parser = finite, allow_hyphen_values = true)]
+    pub psi0: Option<f64>,
+    /// Initial kick dψ/dt(0) [rad/s] (default −0.1 for rig presets, −2 otherwise).
+    #[arg(long = "psi-dot0", value_parser = finite, allow_hyphen_values = true)]
+    pub psi_dot0: Option<f64>,
+    /// Rigid wheel: initial lateral displacement q(0) [m].
+    #[arg(long = "q0", value_parser = finite, allow_hyphen_values = true)]
+    pub q0: Option<f64>,
+    /// Time step [s] (tyres: 1 ms macro steps by default; rigid: 1e-4).
+    #[arg(long = "dt", value_parser = finite, allow_hyphen_values = true)]
+    pub dt: Option<f64>,
+    /// Mesh intervals of the contact patch (tyres).
+    #[arg(long, value_parser = positive, default_value_t = 100)]
+    pub mesh: usize,
+    /// Tail transport reading (tyres).
+    #[arg(long, value_enum, default_value_t)]
+    pub tails: TailsArg,
+    /// Transport reversal reading (tyres).
+    #[arg(long, value_enum, default_value_t)]
+    pub reversal: ReversalArg,
+    /// Partial sliding (4.90)–(4.95).
+    #[arg(long)]
+    pub sliding: bool,
+    /// Sliding integrated implicitly (the reference) instead of the seed's split.
+    #[arg(long, requires = "sliding")]
+    pub coupled: bool,
+    /// Normal load F_z [N] (with --sliding).
+    #[arg(long = "Fz", value_parser = finite, allow_hyphen_values = true, requires = "sliding")]
+    pub fz: Option<f64>,
+    /// Static friction coefficient (with --sliding).
+    #[arg(long = "mu-s", value_parser = finite, allow_hyphen_values = true, requires = "sliding")]
+    pub mu_s: Option<f64>,
+    /// Dynamic friction coefficient (with --sliding).
+    #[arg(long = "mu-d", value_parser = finite, allow_hyphen_values = true, requires = "sliding")]
+    pub mu_d: Option<f64>,
+    /// Rigid wheel: the third-order truncation (3.23).
+    #[arg(long)]
+    pub cubic: bool,
+    /// CSV of the samples instead of JSON (tyres).
+    #[arg(long)]
+    pub csv: bool,
+}
+
+/// `shimmy simulate`.
+pub fn simulate(a: &SimulateArgs) -> Result<String, CliError> {
+    match a.model.map_or(ModelKind::String, ModelKind::from) {
         ModelKind::Rigid => simulate_rigid(a),
         kind => simulate_tyre(a, kind),
     }
@@ -28,12 +145,12 @@ fn status_json(status: &Status) -> (&'static str, Value) {
     }
 }
 
-fn t_end_and_rate(a: &Args) -> Result<(f64, f64), CliError> {
-    let t_end = a.req("t-end")?;
+fn t_end_and_rate(a: &SimulateArgs) -> Result<(f64, f64), CliError> {
+    let t_end = super::args::req(a.t_end, "t-end")?;
     if !(t_end > 0.0 && t_end <= 3600.0) {
         return Err(CliError("--t-end must be in (0, 3600] s".into()));
     }
-    let sample_hz = a.num("sample-hz")?.unwrap_or(200.0);
+    let sample_hz = a.sample_hz;
     if !(sample_hz > 0.0 && sample_hz <= 1e5) {
         return Err(CliError("--sample-hz must be in (0, 1e5]".into()));
     }
@@ -42,26 +159,26 @@ fn t_end_and_rate(a: &Args) -> Result<(f64, f64), CliError> {
 
 /// The tyre configuration a command line describes: `--preset` (Table 4.2 A–K, Table 5.5 M1–M4,
 /// S1–S4, Fig 5.18 Q; default A), then the dimensional flags, the options and the initial kick.
-pub fn tyre_config(a: &Args, kind: ModelKind) -> Result<TyreSimConfig, CliError> {
+pub fn tyre_config(a: &SimulateArgs, kind: ModelKind) -> Result<TyreSimConfig, CliError> {
     let ps = Presets::get();
-    let name = a.get("preset").unwrap_or("A");
+    let name = a.preset.as_deref().unwrap_or("A");
     let preset = ps
         .tyre(name)
         .ok_or_else(|| CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4, Q)")))?;
     let rig = preset.source != "Table 4.2";
     let mut t: TyreDimensional = preset.tyre;
-    for (flag, slot) in [
-        ("v", &mut t.speed_m_per_s as &mut f64),
-        ("l", &mut t.caster_m),
-        ("a", &mut t.half_contact_m),
-        ("k", &mut t.stiffness_n_per_m2),
-        ("b", &mut t.damping_ns_per_m2),
-        ("sigma", &mut t.relaxation_m),
-        ("JA", &mut t.inertia_kgm2),
-        ("kt", &mut t.torsional_stiffness_nm_per_rad),
-        ("bt", &mut t.torsional_damping_nms_per_rad),
+    for (given, slot) in [
+        (a.v, &mut t.speed_m_per_s as &mut f64),
+        (a.l, &mut t.caster_m),
+        (a.a, &mut t.half_contact_m),
+        (a.k, &mut t.stiffness_n_per_m2),
+        (a.b, &mut t.damping_ns_per_m2),
+        (a.sigma, &mut t.relaxation_m),
+        (a.ja, &mut t.inertia_kgm2),
+        (a.kt, &mut t.torsional_stiffness_nm_per_rad),
+        (a.bt, &mut t.torsional_damping_nms_per_rad),
     ] {
-        if let Some(x) = a.num(flag)? {
+        if let Some(x) = given {
             *slot = x;
         }
     }
@@ -72,37 +189,31 @@ pub fn tyre_config(a: &Args, kind: ModelKind) -> Result<TyreSimConfig, CliError>
         ContactModel::String
     };
     // Chapter 5's runs start with ψ̇(0) = −0.1 rad/s, chapter 4's with −2 rad/s.
-    cfg.psi_dot0_rad_per_s = a.num("psi-dot0")?.unwrap_or(if rig { -0.1 } else { -2.0 });
-    cfg.psi0_rad = a.num("psi0")?.unwrap_or(0.0);
-    cfg.mesh = a.count("mesh", 100)?;
-    cfg.dt_s = a.num("dt")?.unwrap_or(cfg.dt_s);
-    cfg.tails = match a.get("tails").unwrap_or("edge") {
-        "rim" => TailTransport::Rim,
-        "local" => TailTransport::TailLocal,
-        "edge" => TailTransport::Edge,
-        "straight" => TailTransport::Straight,
-        o => {
-            return Err(CliError(format!(
-                "unknown --tails `{o}` (rim, local, edge, straight)"
-            )));
-        }
+    cfg.psi_dot0_rad_per_s = a.psi_dot0.unwrap_or(if rig { -0.1 } else { -2.0 });
+    cfg.psi0_rad = a.psi0.unwrap_or(0.0);
+    cfg.mesh = a.mesh;
+    cfg.dt_s = a.dt.unwrap_or(cfg.dt_s);
+    cfg.tails = match a.tails {
+        TailsArg::Rim => TailTransport::Rim,
+        TailsArg::Local => TailTransport::TailLocal,
+        TailsArg::Edge => TailTransport::Edge,
+        TailsArg::Straight => TailTransport::Straight,
     };
-    cfg.reversal = match a.get("reversal").unwrap_or("inflow") {
-        "inflow" => Reversal::InflowEdge,
-        "rim" => Reversal::RimSpeed,
-        o => return Err(CliError(format!("unknown --reversal `{o}` (inflow, rim)"))),
+    cfg.reversal = match a.reversal {
+        ReversalArg::Inflow => Reversal::InflowEdge,
+        ReversalArg::Rim => Reversal::RimSpeed,
     };
-    if a.has("sliding") {
+    if a.sliding {
         let base = if rig {
             Friction::rig()
         } else {
             Friction::fig_4_17()
         };
         cfg.friction = Some(Friction {
-            normal_load_n: a.num("Fz")?.unwrap_or(base.normal_load_n),
-            mu_static: a.num("mu-s")?.unwrap_or(base.mu_static),
-            mu_dynamic: a.num("mu-d")?.unwrap_or(base.mu_dynamic),
-            method: if a.has("coupled") {
+            normal_load_n: a.fz.unwrap_or(base.normal_load_n),
+            mu_static: a.mu_s.unwrap_or(base.mu_static),
+            mu_dynamic: a.mu_d.unwrap_or(base.mu_dynamic),
+            method: if a.coupled {
                 SlidingMethod::Coupled
             } else {
                 SlidingMethod::Split
@@ -114,7 +225,7 @@ pub fn tyre_config(a: &Args, kind: ModelKind) -> Result<TyreSimConfig, CliError>
 }
 
 /// `shimmy simulate --model brush|string|steer`.
-fn simulate_tyre(a: &Args, kind: ModelKind) -> Result<String, CliError> {
+fn simulate_tyre(a: &SimulateArgs, kind: ModelKind) -> Result<String, CliError> {
     let cfg = tyre_config(a, kind)?;
     let (t_end, sample_hz) = t_end_and_rate(a)?;
     let mut sim = TyreSim::new(cfg).map_err(|e| CliError(e.to_string()))?;
@@ -122,7 +233,7 @@ fn simulate_tyre(a: &Args, kind: ModelKind) -> Result<String, CliError> {
     let (status, trace) = record(&mut sim, t_end, every);
     let (status_s, reason) = status_json(&status);
     let summary = trace.summary();
-    if a.has("csv") {
+    if a.csv {
         return Ok(trace.to_csv());
     }
     let line = sim.line();
@@ -155,7 +266,7 @@ fn simulate_tyre(a: &Args, kind: ModelKind) -> Result<String, CliError> {
 }
 
 /// `shimmy simulate --model rigid`: the rigid wheel (3.19).
-fn simulate_rigid(a: &Args) -> Result<String, CliError> {
+fn simulate_rigid(a: &SimulateArgs) -> Result<String, CliError> {
     use crate::sim::Status;
     use crate::sim::rigid::RigidSim;
     use crate::sim::signal::amplitude_and_frequency;
@@ -166,7 +277,7 @@ fn simulate_rigid(a: &Args) -> Result<String, CliError> {
         wheel_jy_kgm2: ps.trolley_jwy_chi_consistent_kgm2,
         ..ps.trolley
     };
-    match a.get("preset") {
+    match a.preset.as_deref() {
         None => {}
         Some(p) if p.eq_ignore_ascii_case("B3.8") => {
             t.speed_m_per_s = 3.0;
@@ -179,29 +290,27 @@ fn simulate_rigid(a: &Args) -> Result<String, CliError> {
             )));
         }
     }
-    if let Some(x) = a.num("v")? {
-        t.speed_m_per_s = x;
-    }
-    if let Some(x) = a.num("l")? {
-        t.caster_m = x;
-    }
-    if let Some(x) = a.num("bl")? {
-        t.lateral_damping_ns_per_m = x;
-    }
-    if let Some(x) = a.num("kl")? {
-        t.lateral_stiffness_n_per_m = x;
+    for (given, slot) in [
+        (a.v, &mut t.speed_m_per_s as &mut f64),
+        (a.l, &mut t.caster_m),
+        (a.bl, &mut t.lateral_damping_ns_per_m),
+        (a.kl, &mut t.lateral_stiffness_n_per_m),
+    ] {
+        if let Some(x) = given {
+            *slot = x;
+        }
     }
     let y0 = [
-        a.num("psi0")?.unwrap_or(0.0),
-        a.num("psi-dot0")?.unwrap_or(-2.0),
-        a.num("q0")?.unwrap_or(0.0),
+        a.psi0.unwrap_or(0.0),
+        a.psi_dot0.unwrap_or(-2.0),
+        a.q0.unwrap_or(0.0),
     ];
     let (t_end, sample_hz) = t_end_and_rate(a)?;
-    if a.has("cubic") {
+    if a.cubic {
         return simulate_rigid_cubic(&t, y0, t_end, sample_hz);
     }
     let mut sim =
-        RigidSim::new(t, y0, a.num("dt")?.unwrap_or(1e-4)).map_err(|e| CliError(e.to_string()))?;
+        RigidSim::new(t, y0, a.dt.unwrap_or(1e-4)).map_err(|e| CliError(e.to_string()))?;
     let (mut ts, mut psi, mut all_t, mut all_psi) =
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut next_sample = 0.0;

@@ -1,0 +1,158 @@
+//! `shimmy locus`: the rightmost roots along a line of one parameter, or the rig's roots against
+//! the belt speed (Figs 5.15–5.17).
+
+use super::args::{CliError, Point, finite, positive, req};
+use super::commands::{out, params_json};
+use crate::stability::plane::DimensionalPlane;
+use crate::stability::{Region, spectrum};
+use clap::{Args, ValueEnum};
+use serde_json::{Value, json};
+
+/// The parameter `--vary` runs over.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Vary {
+    /// Towing speed.
+    #[value(name = "V")]
+    V,
+    /// Caster length.
+    #[value(name = "L")]
+    L,
+    /// Damping ratio.
+    #[value(name = "zeta")]
+    Zeta,
+    /// Relaxation length.
+    #[value(name = "Sigma")]
+    Sigma,
+    /// Steering spring.
+    #[value(name = "K")]
+    K,
+    /// Shimmy damper.
+    #[value(name = "B")]
+    B,
+}
+
+impl Vary {
+    fn name(self) -> &'static str {
+        match self {
+            Vary::V => "V",
+            Vary::L => "L",
+            Vary::Zeta => "zeta",
+            Vary::Sigma => "Sigma",
+            Vary::K => "K",
+            Vary::B => "B",
+        }
+    }
+}
+
+/// `shimmy locus`.
+#[derive(Args, Debug)]
+pub struct LocusArgs {
+    #[command(flatten)]
+    pub point: Point,
+    /// The parameter that runs from --from to --to.
+    #[arg(long, value_enum)]
+    pub vary: Option<Vary>,
+    /// First value (with --rig: belt speed v [m/s]).
+    #[arg(long, value_parser = finite, allow_hyphen_values = true)]
+    pub from: Option<f64>,
+    /// Last value (with --rig: belt speed v [m/s]).
+    #[arg(long, value_parser = finite, allow_hyphen_values = true)]
+    pub to: Option<f64>,
+    /// Points along the line (at least 2).
+    #[arg(long, value_parser = positive, default_value_t = 50)]
+    pub n: usize,
+    /// Roots kept per point, rightmost first.
+    #[arg(long, value_parser = positive, default_value_t = 6)]
+    pub roots: usize,
+    /// The Table 5.4 rig with added inertia J_A+ [kg m²] (5.1): its roots against the belt speed.
+    #[arg(long, value_parser = finite, allow_hyphen_values = true)]
+    pub rig: Option<f64>,
+    /// The rig's caster length l [m] (with --rig).
+    #[arg(long = "l", value_parser = finite, allow_hyphen_values = true)]
+    pub l_m: Option<f64>,
+}
+
+/// `shimmy locus`.
+pub fn locus(a: &LocusArgs) -> Result<String, CliError> {
+    if let Some(extra) = a.rig {
+        return rig_locus(a, extra);
+    }
+    let p = a.point.params(false)?;
+    let vary = a
+        .vary
+        .ok_or_else(|| CliError("missing --vary (V, L, zeta, Sigma, K, B)".into()))?;
+    let (from, to) = (req(a.from, "from")?, req(a.to, "to")?);
+    let n = a.n.max(2);
+    let keep = a.roots;
+    let mut rows = Vec::new();
+    for k in 0..n {
+        let x = from + (to - from) * k as f64 / (n - 1) as f64;
+        let mut q = p;
+        match vary {
+            Vary::V => q.v = x,
+            Vary::L => q.l = x,
+            Vary::Zeta => q.zeta = x,
+            Vary::Sigma => q.sigma = x,
+            Vary::K => q.k = x,
+            Vary::B => q.b = x,
+        }
+        let vary = vary.name();
+        let s = spectrum(&q, Region::default())
+            .map_err(|e| CliError(format!("at {vary} = {x}: {e}")))?;
+        let roots: Vec<Value> = s
+            .roots
+            .iter()
+            .take(keep)
+            .map(|r| json!({"re": r.re, "im": r.im}))
+            .collect();
+        rows.push(json!({vary: x, "unstable": s.unstable, "roots": roots}));
+    }
+    Ok(out(
+        &json!({"model": p.kind.name(), "params": params_json(&p), "vary": vary.name(), "locus": rows}),
+    ))
+}
+
+/// `shimmy locus --rig J_A+ --l <m> --from <m/s> --to <m/s>`: the rightmost roots of the Table 5.4
+/// rig at a fixed caster length against the belt speed, as the modal tests of Figs 5.15–5.17 show
+/// them: each root's real part and its frequency f = Im λ · v/(4πa) [Hz] and f/f_n = Im λ · V.
+fn rig_locus(a: &LocusArgs, extra: f64) -> Result<String, CliError> {
+    if !(0.0..=100.0).contains(&extra) {
+        return Err(CliError(format!(
+            "--rig {extra}: J_A+ must be in 0..100 kg m²"
+        )));
+    }
+    let plane = DimensionalPlane::rig(extra);
+    let l = req(a.l_m, "l")?;
+    let (from, to) = (req(a.from, "from")?, req(a.to, "to")?);
+    if !(from > 0.0 && to > from) {
+        return Err(CliError(
+            "need 0 < --from < --to (belt speeds in m/s)".into(),
+        ));
+    }
+    let n = a.n.max(2);
+    let keep = a.roots;
+    let omega_n = plane.omega_n_rad_per_s(l);
+    let mut rows = Vec::new();
+    for k in 0..n {
+        let v = from + (to - from) * k as f64 / (n - 1) as f64;
+        let p = plane.params_at(v, l)?;
+        let s = spectrum(&p, Region::default())
+            .map_err(|e| CliError(format!("at v = {v} m/s: {e}")))?;
+        let roots: Vec<Value> = s
+            .roots
+            .iter()
+            .filter(|r| r.im >= 0.0)
+            .take(keep)
+            .map(|r| {
+                json!({"re": r.re, "im": r.im, "f_hz": r.im * p.v * omega_n / (2.0 * std::f64::consts::PI),
+                       "f_over_fn": r.im * p.v})
+            })
+            .collect();
+        rows.push(json!({"v_m_per_s": v, "unstable": s.unstable, "roots": roots}));
+    }
+    Ok(out(&json!({
+        "rig_extra_inertia_kgm2": extra, "l_m": l, "omega_n_rad_per_s": omega_n,
+        "f_n_hz": omega_n / (2.0 * std::f64::consts::PI), "params": params_json(&plane.params_at(1.0, l)?),
+        "locus": rows
+    })))
+}
