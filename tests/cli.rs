@@ -244,3 +244,47 @@ fn rig_locus_crosses_at_the_rig_charts_hopf_boundary() {
     assert!((top["f_hz"].as_f64().unwrap() - ratio * fn_hz).abs() < 1e-9);
     assert!(run("locus --rig -1 --l 0.1 --from 0.1 --to 1").is_err());
 }
+
+/// The hangs of issue 11 answer at once with the accepted range (they ran for minutes).
+#[test]
+fn out_of_range_points_are_refused_up_front_with_the_accepted_range() {
+    for (args, needle) in [
+        ("roots --model string --V 1e-200 --L 1", "V = 1e-200"),
+        ("roots --model brush --V 1e-170 --L 2", "[1e-4, 1e4]"),
+        (
+            "crossings --model steer --L 8.08 --zeta 0.2 --Sigma 1e-06 --K 0.1078 --B 1.378 --V-min 0 --V-max 1.57",
+            "Sigma = 1e-6",
+        ),
+        (
+            "crossings --model steer --L -1.7733 --zeta 0.05706 --Sigma 0.3533 --K 6.1846 --B 0.9216 --V-min 0 --V-max 1e-06",
+            "accepted range",
+        ),
+        (
+            "roots --model string --V 0.3 --L 1 --kappa 2",
+            "not a parameter of the string model",
+        ),
+        (
+            "crossings --model string --L 1 --V 0.3 --V-min 0 --V-max 1",
+            "--V is not read",
+        ),
+    ] {
+        let e = run(args).expect_err(args);
+        assert!(e.contains(needle) && !e.contains('\n'), "{args}: {e}");
+    }
+}
+
+/// A rig preset carries the rig's model: the string with the king pin's damper b_t (Table 5.4),
+/// so M1 is stable as sec. 5.3.2 says (the plain string model would drop b_t and find it unstable).
+#[test]
+fn a_rig_preset_carries_the_steer_model_and_a_conflicting_model_is_an_error() {
+    let v = run("roots --preset M1").unwrap();
+    assert_eq!(v["model"], "steer");
+    assert_eq!(v["unstable"], 0, "{v}");
+    let zeta = v["params"]["zeta"].as_f64().unwrap();
+    assert!(zeta > 0.07 && zeta < 0.075, "ζ = {zeta}");
+    let e = run("roots --model string --preset M1").unwrap_err();
+    assert!(e.contains("b_t") && e.contains("--model steer"), "{e}");
+    assert!(run("roots --model steer --preset S1").unwrap()["unstable"].as_u64() > Some(0));
+    let e = run("simulate --model brush --preset S2 --t-end 1").unwrap_err();
+    assert!(e.contains("rig"), "{e}");
+}

@@ -103,7 +103,7 @@ impl ExplorerApp {
         if *self.chart.key() != self.state.chart_key() {
             self.chart = ChartJob::new(self.state.chart_key());
         }
-        match self.state.params.validate() {
+        match self.state.params.check_ranges() {
             Err(e) => {
                 self.notice = Some(format!("Parameters rejected: {e}"));
                 self.point = PointAnalysis::default();

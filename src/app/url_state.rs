@@ -173,7 +173,7 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
         notices.push("the chart window in the link is not usable: kept the model's window".into());
         w = defaults.window;
     }
-    if let Err(e) = p.validate() {
+    if let Err(e) = p.check_ranges() {
         notices.push(format!(
             "parameters in the link rejected ({e}): kept the defaults"
         ));

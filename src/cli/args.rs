@@ -101,17 +101,91 @@ pub struct Point {
     pub chi: Option<f64>,
 }
 
+/// The model of a command line: `--model`, or the one `--preset` carries (a rig point's is the
+/// steer model, with the king pin's k_t, b_t); a `--model` that conflicts with the preset's is an
+/// error that says why. Without either: `default`.
+pub fn model_for(
+    model: Option<ModelArg>,
+    preset: Option<&str>,
+    default: ModelKind,
+) -> Result<ModelKind, CliError> {
+    let given = model.map(ModelKind::from);
+    let Some(p) = preset.and_then(|n| Presets::get().tyre(n)) else {
+        return Ok(given.unwrap_or(default));
+    };
+    match (given, p.model()) {
+        (Some(g), Some(carried)) if g != carried => Err(CliError(format!(
+            "--preset {} is a point of the rig ({}), whose king pin has its own stiffness k_t = {} N m/rad \
+             and damping b_t = {} N m s/rad: its model is `{}` (4.76)–(4.84), and --model {} would drop them; \
+             leave out --model or give --model {}",
+            p.name,
+            p.source,
+            p.tyre.torsional_stiffness_nm_per_rad,
+            p.tyre.torsional_damping_nms_per_rad,
+            carried.name(),
+            g.name(),
+            carried.name()
+        ))),
+        (Some(g), _) => Ok(g),
+        (None, Some(carried)) => Ok(carried),
+        (None, None) => Ok(default),
+    }
+}
+
 impl Point {
-    /// The model (`--model`, default `string`).
-    pub fn kind(&self) -> ModelKind {
-        self.model.map_or(ModelKind::String, ModelKind::from)
+    /// The model: `--model`, or the preset's, default `string` (see [`model_for`]).
+    pub fn kind(&self) -> Result<ModelKind, CliError> {
+        model_for(self.model, self.preset.as_deref(), ModelKind::String)
+    }
+
+    /// The flags given, by their names.
+    fn given(&self) -> [(&'static str, Option<f64>); 8] {
+        [
+            ("V", self.v),
+            ("L", self.l),
+            ("zeta", self.zeta),
+            ("Sigma", self.sigma),
+            ("K", self.k),
+            ("B", self.b),
+            ("kappa", self.kappa),
+            ("chi", self.chi),
+        ]
+    }
+
+    /// An error if any of `names` is given: the command does not read it (`why`).
+    pub fn refuse(&self, names: &[&str], why: &str) -> Result<(), CliError> {
+        match self
+            .given()
+            .iter()
+            .find(|(n, x)| x.is_some() && names.contains(n))
+        {
+            Some((n, _)) => Err(CliError(format!("--{n} is not read here: {why}"))),
+            None => Ok(()),
+        }
     }
 
     /// The parameter point: the model's defaults, then `--preset` (a dimensional point of the seed),
-    /// then any dimensionless flag. V and L are left at the defaults when `need_vl` is false.
+    /// then any dimensionless flag, checked against the accepted ranges
+    /// ([`ModelParams::check_ranges`]). V and L are left at the defaults when `need_vl` is false. A
+    /// flag the model does not read (`--kappa` for a tyre, `--K` for the plain string) is an error.
     pub fn params(&self, need_vl: bool) -> Result<ModelParams, CliError> {
-        let kind = self.kind();
+        let kind = self.kind()?;
         let mut p = ModelParams::new(kind);
+        let read: Vec<&str> = p.fields().iter().map(|f| f.0).collect();
+        if let Some((name, _)) = self
+            .given()
+            .iter()
+            .find(|(n, x)| x.is_some() && !read.contains(n))
+        {
+            return Err(CliError(format!(
+                "--{name} is not a parameter of the {} model (it reads {})",
+                kind.name(),
+                read.iter()
+                    .map(|r| format!("--{r}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
+        }
         if let Some(name) = &self.preset {
             let preset = Presets::get().tyre(name).ok_or_else(|| {
                 CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4, Q)"))
@@ -149,7 +223,7 @@ impl Point {
         } else {
             p.at(1.0, if kind == ModelKind::Rigid { 1.0 } else { p.l })
         };
-        check.validate()?;
+        check.check_ranges()?;
         Ok(p)
     }
 }

@@ -58,33 +58,36 @@ pub struct ChartArgs {
     #[arg(long)]
     pub dimensional: bool,
     /// Smallest speed v [m/s] (--dimensional).
-    #[arg(long = "v-min", value_parser = finite, allow_hyphen_values = true)]
+    #[arg(long = "v-min", value_parser = finite, allow_hyphen_values = true, requires = "dimensional")]
     pub v_min_m_per_s: Option<f64>,
     /// Largest speed v [m/s] (--dimensional).
-    #[arg(long = "v-max", value_parser = finite, allow_hyphen_values = true)]
+    #[arg(long = "v-max", value_parser = finite, allow_hyphen_values = true, requires = "dimensional")]
     pub v_max_m_per_s: Option<f64>,
     /// Smallest caster l [m] (--dimensional).
-    #[arg(long = "l-min", value_parser = finite, allow_hyphen_values = true)]
+    #[arg(long = "l-min", value_parser = finite, allow_hyphen_values = true, requires = "dimensional")]
     pub l_min_m: Option<f64>,
     /// Largest caster l [m] (--dimensional).
-    #[arg(long = "l-max", value_parser = finite, allow_hyphen_values = true)]
+    #[arg(long = "l-max", value_parser = finite, allow_hyphen_values = true, requires = "dimensional")]
     pub l_max_m: Option<f64>,
     /// Trolley's lateral damping b_l [N s/m] (--dimensional --preset trolley, Fig 3.4).
-    #[arg(long = "bl", value_parser = finite, allow_hyphen_values = true)]
+    #[arg(long = "bl", value_parser = finite, allow_hyphen_values = true, requires = "dimensional")]
     pub bl: Option<f64>,
     /// Trolley's lateral stiffness k_l [N/m] (--dimensional --preset trolley).
-    #[arg(long = "kl", value_parser = finite, allow_hyphen_values = true)]
+    #[arg(long = "kl", value_parser = finite, allow_hyphen_values = true, requires = "dimensional")]
     pub kl: Option<f64>,
     /// Rig's added inertia J_A+ [kg m²] of (5.1) (--dimensional, rig presets).
-    #[arg(long = "JA-plus", value_parser = finite, allow_hyphen_values = true)]
+    #[arg(long = "JA-plus", value_parser = finite, allow_hyphen_values = true, requires = "dimensional")]
     pub ja_plus: Option<f64>,
     /// Also the exact crossings of rows (--dimensional).
-    #[arg(long)]
+    #[arg(long, requires = "dimensional")]
     pub boundaries: bool,
     /// Rows of crossings with --boundaries.
-    #[arg(long, value_parser = positive, default_value_t = 100)]
+    #[arg(long, value_parser = positive, default_value_t = 100, requires = "boundaries")]
     pub rows: usize,
 }
+
+/// Work bound of `shimmy chart`: argument-principle steps of all cells (≈ 50 ns each natively).
+pub const MAX_CHART_STEPS: f64 = 1e9;
 
 /// `shimmy boundary`.
 #[derive(Args, Debug)]
@@ -175,15 +178,31 @@ pub fn roots(a: &RootsArgs) -> Result<String, CliError> {
 
 /// `shimmy crossings`.
 pub fn crossings(a: &CrossingsArgs) -> Result<String, CliError> {
+    a.point
+        .refuse(&["V"], "crossings scans V over (--V-min, --V-max]")?;
     let mut p = a.point.params(false)?;
     p.l = req(a.point.l, "L")?;
     let (v0, v1) = (req(a.v_min, "V-min")?, req(a.v_max, "V-max")?);
     if !(v1 > v0 && v0 >= 0.0) {
         return Err(CliError("need 0 ≤ --V-min < --V-max".into()));
     }
-    // With --V-min 0 the search starts at V-max/1000: the crossing frequencies grow like 1/V, and
-    // for ζ = 0 the Hopf curves accumulate at V → 0 (4.53), so (0, b] can hold infinitely many.
-    let start = if v0 > 0.0 { v0 } else { 1e-3 * v1 };
+    // With --V-min 0 the search starts at V-max/1000 (but not below the accepted V ≥ 1e-4): the
+    // crossing frequencies grow like 1/V, and for ζ = 0 the Hopf curves accumulate at V → 0
+    // (4.53), so (0, b] can hold infinitely many.
+    let v_floor = crate::model::params::range("V").map_or(0.0, |r| r.min);
+    let start = if v0 > 0.0 {
+        v0
+    } else {
+        (1e-3 * v1).max(v_floor)
+    };
+    for v in [start, v1] {
+        p.at(v, p.l).check_ranges()?;
+    }
+    if start >= v1 {
+        return Err(CliError(format!(
+            "--V-max {v1} leaves no row above the search start V = {start}"
+        )));
+    }
     let c = row_crossings(&p.at(start, p.l), start, v1)?;
     let n0 = crate::stability::chart::count_at(&p, start, p.l)
         .ok_or_else(|| CliError(format!("the start V = {start} lies on a boundary")))?;
@@ -209,6 +228,28 @@ fn dimensional_chart(a: &ChartArgs) -> Result<String, CliError> {
     let name = a.point.preset.as_deref().ok_or_else(|| {
         CliError("--dimensional needs --preset (trolley, rig, A–K, M1–M4, S1–S4)".into())
     })?;
+    a.point.refuse(
+        &["V", "L", "zeta", "Sigma", "K", "B", "kappa", "chi"],
+        "a --dimensional chart takes its parameters from --preset (and --v-min … --l-max)",
+    )?;
+    for (given, flag) in [
+        (a.window.v_min, "V-min"),
+        (a.window.v_max, "V-max"),
+        (a.window.l_min, "L-min"),
+        (a.window.l_max, "L-max"),
+    ] {
+        if given.is_some() {
+            return Err(CliError(format!(
+                "--{flag} is not read by --dimensional (its window is --v-min, --v-max [m/s], --l-min, --l-max [m])"
+            )));
+        }
+    }
+    let trolley = name.eq_ignore_ascii_case("trolley");
+    if !trolley && (a.bl.is_some() || a.kl.is_some()) {
+        return Err(CliError(
+            "--bl and --kl belong to the trolley (--preset trolley)".into(),
+        ));
+    }
     let (v, l) = (
         (
             req(a.v_min_m_per_s, "v-min")?,
@@ -218,7 +259,7 @@ fn dimensional_chart(a: &ChartArgs) -> Result<String, CliError> {
     );
     let (nv, nl) = (a.n_v, a.n_l);
     let ps = Presets::get();
-    let plane = if name.eq_ignore_ascii_case("trolley") {
+    let plane = if trolley {
         let mut t = ps.trolley;
         if let Some(bl) = a.bl {
             t.lateral_damping_ns_per_m = bl;
@@ -228,7 +269,11 @@ fn dimensional_chart(a: &ChartArgs) -> Result<String, CliError> {
         }
         DimensionalPlane::Trolley(t)
     } else {
-        let kind = a.point.model.map_or(ModelKind::Steer, ModelKind::from);
+        let kind = if name.eq_ignore_ascii_case("rig") {
+            super::args::model_for(a.point.model, Some("M1"), ModelKind::Steer)?
+        } else {
+            super::args::model_for(a.point.model, Some(name), ModelKind::Steer)?
+        };
         if kind == ModelKind::Rigid {
             return Err(CliError("tyre presets need a tyre model".into()));
         }
@@ -238,6 +283,11 @@ fn dimensional_chart(a: &ChartArgs) -> Result<String, CliError> {
                 .rig_points
                 .iter()
                 .any(|p| p.name.eq_ignore_ascii_case(name));
+        if !is_rig && a.ja_plus.is_some() {
+            return Err(CliError(
+                "--JA-plus belongs to the rig (--preset rig, M1–M4, S1–S4, Q)".into(),
+            ));
+        }
         if is_rig {
             let extra_inertia_kgm2 = match a.ja_plus {
                 Some(j) => j,
@@ -281,6 +331,10 @@ pub fn chart(a: &ChartArgs) -> Result<String, CliError> {
     if a.dimensional {
         return dimensional_chart(a);
     }
+    a.point.refuse(
+        &["V", "L"],
+        "the chart's window (--V-min … --L-max) sets them",
+    )?;
     let p = a.point.params(false)?;
     let (v, l) = a.window.get()?;
     let spec = ChartSpec {
@@ -290,6 +344,22 @@ pub fn chart(a: &ChartArgs) -> Result<String, CliError> {
         n_v: a.n_v,
         n_l: a.n_l,
     };
+    spec.validate()?;
+    let (va, la) = (spec.v_axis(), spec.l_axis());
+    for (cv, cl) in [(va[0], la[0]), (va[va.len() - 1], la[la.len() - 1])] {
+        p.at(cv, cl).check_ranges().map_err(|e| {
+            CliError(format!(
+                "the chart's cell at V = {cv:.4e}, L = {cl:.4e}: invalid parameter: {e}"
+            ))
+        })?;
+    }
+    let steps = spec.estimated_steps();
+    if steps > MAX_CHART_STEPS {
+        return Err(CliError(format!(
+            "the chart would take about {steps:.2e} argument-principle steps (limit {MAX_CHART_STEPS:.0e}): \
+             use fewer cells or a window away from small V and large |L|"
+        )));
+    }
     let c = StabilityChart::new(&spec)?.compute_all();
     if a.csv {
         return Ok(c.to_csv());
@@ -301,8 +371,25 @@ pub fn chart(a: &ChartArgs) -> Result<String, CliError> {
 
 /// `shimmy boundary`.
 pub fn boundary(a: &BoundaryArgs) -> Result<String, CliError> {
+    a.point
+        .refuse(&["V", "L"], "the window (--V-min … --L-max) sets them")?;
     let p = a.point.params(false)?;
     let (v, l) = a.window.get()?;
+    if !(v.0 >= 0.0 && v.1 > v.0 && l.1 > l.0) {
+        return Err(CliError(
+            "need 0 ≤ --V-min < --V-max and --L-min < --L-max".into(),
+        ));
+    }
+    for (cv, cl) in [(v.1, l.0), (v.1, l.1)] {
+        p.at(cv, cl).check_ranges()?;
+    }
+    if let Some(w) = a.omega_max
+        && !(w > 0.0 && w <= 1e3)
+    {
+        return Err(CliError(format!(
+            "--omega-max {w} is outside the accepted range (0, 1000]"
+        )));
+    }
     let mut spec = BoundarySpec::new(p, v, l);
     if let Some(w) = a.omega_max {
         spec.omega_max = w;

@@ -44,6 +44,9 @@ impl Vary {
     }
 }
 
+/// Most points along a locus (each a pseudospectral eigenvalue problem of ≈ 10 ms).
+pub const MAX_POINTS: usize = 10_000;
+
 /// `shimmy locus`.
 #[derive(Args, Debug)]
 pub struct LocusArgs {
@@ -77,12 +80,22 @@ pub fn locus(a: &LocusArgs) -> Result<String, CliError> {
     if let Some(extra) = a.rig {
         return rig_locus(a, extra);
     }
-    let p = a.point.params(false)?;
+    if a.l_m.is_some() {
+        return Err(CliError(
+            "--l (the rig's caster in m) needs --rig; the dimensionless caster is --L".into(),
+        ));
+    }
     let vary = a
         .vary
         .ok_or_else(|| CliError("missing --vary (V, L, zeta, Sigma, K, B)".into()))?;
+    a.point
+        .refuse(&[vary.name()], "--vary runs it from --from to --to")?;
+    let p = a.point.params(false)?;
     let (from, to) = (req(a.from, "from")?, req(a.to, "to")?);
     let n = a.n.max(2);
+    if n > MAX_POINTS {
+        return Err(CliError(format!("--n {n}: at most {MAX_POINTS} points")));
+    }
     let keep = a.roots;
     let mut rows = Vec::new();
     for k in 0..n {
@@ -97,6 +110,8 @@ pub fn locus(a: &LocusArgs) -> Result<String, CliError> {
             Vary::B => q.b = x,
         }
         let vary = vary.name();
+        q.check_ranges()
+            .map_err(|e| CliError(format!("at {vary} = {x}: invalid parameter: {e}")))?;
         let s = spectrum(&q, Region::default())
             .map_err(|e| CliError(format!("at {vary} = {x}: {e}")))?;
         let roots: Vec<Value> = s
@@ -116,6 +131,16 @@ pub fn locus(a: &LocusArgs) -> Result<String, CliError> {
 /// rig at a fixed caster length against the belt speed, as the modal tests of Figs 5.15–5.17 show
 /// them: each root's real part and its frequency f = Im λ · v/(4πa) [Hz] and f/f_n = Im λ · V.
 fn rig_locus(a: &LocusArgs, extra: f64) -> Result<String, CliError> {
+    a.point.refuse(
+        &["V", "L", "zeta", "Sigma", "K", "B", "kappa", "chi"],
+        "--rig takes the rig of Table 5.4 at --l [m] and belt speeds --from … --to [m/s]",
+    )?;
+    if a.point.model.is_some() || a.point.preset.is_some() || a.vary.is_some() {
+        return Err(CliError(
+            "--rig takes no --model, --preset or --vary (the rig's model is steer, varied in v)"
+                .into(),
+        ));
+    }
     if !(0.0..=100.0).contains(&extra) {
         return Err(CliError(format!(
             "--rig {extra}: J_A+ must be in 0..100 kg m²"
@@ -130,12 +155,17 @@ fn rig_locus(a: &LocusArgs, extra: f64) -> Result<String, CliError> {
         ));
     }
     let n = a.n.max(2);
+    if n > MAX_POINTS {
+        return Err(CliError(format!("--n {n}: at most {MAX_POINTS} points")));
+    }
     let keep = a.roots;
     let omega_n = plane.omega_n_rad_per_s(l);
     let mut rows = Vec::new();
     for k in 0..n {
         let v = from + (to - from) * k as f64 / (n - 1) as f64;
         let p = plane.params_at(v, l)?;
+        p.check_ranges()
+            .map_err(|e| CliError(format!("at v = {v} m/s: invalid parameter: {e}")))?;
         let s = spectrum(&p, Region::default())
             .map_err(|e| CliError(format!("at v = {v} m/s: {e}")))?;
         let roots: Vec<Value> = s

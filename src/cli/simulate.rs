@@ -131,10 +131,43 @@ pub struct SimulateArgs {
 
 /// `shimmy simulate`.
 pub fn simulate(a: &SimulateArgs) -> Result<String, CliError> {
-    match a.model.map_or(ModelKind::String, ModelKind::from) {
-        ModelKind::Rigid => simulate_rigid(a),
-        kind => simulate_tyre(a, kind),
+    if a.model == Some(ModelArg::Rigid) {
+        let tyre_only = [
+            ("a", a.a.is_some()),
+            ("k", a.k.is_some()),
+            ("b", a.b.is_some()),
+            ("sigma", a.sigma.is_some()),
+            ("JA", a.ja.is_some()),
+            ("kt", a.kt.is_some()),
+            ("bt", a.bt.is_some()),
+            ("mesh", a.mesh != 100),
+            ("tails", a.tails != TailsArg::Edge),
+            ("reversal", a.reversal != ReversalArg::Inflow),
+            ("sliding", a.sliding),
+            ("csv", a.csv),
+        ];
+        if let Some((flag, _)) = tyre_only.iter().find(|f| f.1) {
+            return Err(CliError(format!(
+                "--{flag} is a flag of the elastic tyre; --model rigid (3.19) reads --v --l --bl --kl \
+                 --psi0 --psi-dot0 --q0 --dt --cubic"
+            )));
+        }
+        return simulate_rigid(a);
     }
+    for (flag, given) in [
+        ("bl", a.bl.is_some()),
+        ("kl", a.kl.is_some()),
+        ("q0", a.q0.is_some()),
+        ("cubic", a.cubic),
+    ] {
+        if given {
+            return Err(CliError(format!(
+                "--{flag} is a flag of the rigid wheel (--model rigid)"
+            )));
+        }
+    }
+    let kind = super::args::model_for(a.model, a.preset.as_deref(), ModelKind::String)?;
+    simulate_tyre(a, kind)
 }
 
 /// (status, reason) as printed.

@@ -116,15 +116,127 @@ pub struct ParamError {
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} = {}: {}", self.name, self.value, self.reason)
+        write!(f, "{} = {}: {}", self.name, fmt_g(self.value), self.reason)
     }
 }
 
 impl std::error::Error for ParamError {}
 
 /// Largest magnitude accepted for any dimensionless parameter (beyond it the scales of the
-/// characteristic function over- or underflow).
+/// characteristic function over- or underflow). The per-parameter [`RANGES`] are narrower.
 pub const PARAM_LIMIT: f64 = 1e6;
+
+/// An accepted interval of one dimensionless parameter (both ends included), and why.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    /// Parameter name as the user sees it.
+    pub name: &'static str,
+    /// Smallest accepted value.
+    pub min: f64,
+    /// Largest accepted value.
+    pub max: f64,
+    /// What limits it.
+    pub why: &'static str,
+}
+
+/// The accepted ranges (README, "Accepted parameter ranges"). Outside them the characteristic
+/// function's coefficients span more than the argument-principle count and the pseudospectral
+/// eigenvalues can resolve in bounded work: the tyre DDEs (4.42), (4.66), (4.79) carry 1/V² and
+/// 2/Σ, their crossing frequencies grow like 1/V (4.53), and the count's Rouché radius with them.
+pub const RANGES: [Range; 8] = [
+    Range {
+        name: "V",
+        min: 1e-4,
+        max: 1e4,
+        why: "the roots' frequencies grow like 1/V; below 1e-4 the DDE matrices (1/V²) and the count's radius leave bounded work",
+    },
+    Range {
+        name: "L",
+        min: -1e3,
+        max: 1e3,
+        why: "caster length in contact half-lengths (tyres) or l_c (rigid)",
+    },
+    Range {
+        name: "zeta",
+        min: 0.0,
+        max: 1e3,
+        why: "damping ratio",
+    },
+    Range {
+        name: "Sigma",
+        min: 1e-3,
+        max: 1e5,
+        why: "relaxation length σ/a; the string's DDE (4.66) carries 2/Σ (Σ → 0 is the brush model)",
+    },
+    Range {
+        name: "K",
+        min: 0.0,
+        max: 1e4,
+        why: "steering spring (4.78)",
+    },
+    Range {
+        name: "B",
+        min: 0.0,
+        max: 1e4,
+        why: "shimmy damper (4.78)",
+    },
+    Range {
+        name: "kappa",
+        min: -100.0,
+        max: 100.0,
+        why: "κ = m_c l_c (l − l_c)/J_0 (3.22)",
+    },
+    Range {
+        name: "chi",
+        min: 0.0,
+        max: 1e4,
+        why: "χ (3.22) is a ratio of positive inertias",
+    },
+];
+
+/// Smallest |L| of the rigid wheel, whose equations (3.23) divide by L.
+pub const RIGID_L_MIN: f64 = 1e-3;
+
+/// The accepted range of a parameter, by name.
+pub fn range(name: &str) -> Option<&'static Range> {
+    RANGES.iter().find(|r| r.name == name)
+}
+
+impl Range {
+    /// Checks one value against the range; the error gives the accepted interval.
+    pub fn check(&self, value: f64) -> Result<(), ParamError> {
+        if value.is_finite() && value >= self.min && value <= self.max {
+            return Ok(());
+        }
+        Err(ParamError {
+            name: self.name,
+            value,
+            reason: if value.is_finite() {
+                format!(
+                    "is outside the accepted range [{}, {}] ({})",
+                    fmt_g(self.min),
+                    fmt_g(self.max),
+                    self.why
+                )
+            } else {
+                format!(
+                    "must be a finite number in [{}, {}]",
+                    fmt_g(self.min),
+                    fmt_g(self.max)
+                )
+            },
+        })
+    }
+}
+
+/// A number as a user typed it: 1e-4, 1e-200, 0.5, -1000 (exponent form below 1e-3 and from 1e4).
+fn fmt_g(x: f64) -> String {
+    if x.is_finite() && x != 0.0 && (x.abs() >= 1e4 || x.abs() < 1e-3) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
 
 impl ModelParams {
     /// Defaults of each model: the stretched string at Table 4.2's ζ = 0.01, Σ = 2 (Fig 4.10),
@@ -183,17 +295,7 @@ impl ModelParams {
                 reason: reason.to_string(),
             })
         };
-        let mut fields: Vec<(&'static str, f64)> =
-            vec![("V", self.v), ("L", self.l), ("zeta", self.zeta)];
-        match self.kind {
-            ModelKind::Rigid => fields.extend([("kappa", self.kappa), ("chi", self.chi)]),
-            ModelKind::Brush => {}
-            ModelKind::String => fields.push(("Sigma", self.sigma)),
-            ModelKind::Steer => {
-                fields.extend([("Sigma", self.sigma), ("K", self.k), ("B", self.b)])
-            }
-        }
-        for (name, value) in fields {
+        for (name, value) in self.fields() {
             if !value.is_finite() {
                 return err(name, value, "must be a finite number");
             }
@@ -208,19 +310,64 @@ impl ModelParams {
             return err("zeta", self.zeta, "damping ratio must be ≥ 0");
         }
         match self.kind {
-            ModelKind::Rigid if self.l == 0.0 => err(
-                "L",
-                self.l,
-                "the rigid-wheel equations (3.23) divide by L: L = 0 is singular",
-            ),
-            ModelKind::String | ModelKind::Steer if self.sigma <= 0.0 => err(
-                "Sigma",
-                self.sigma,
-                "relaxation length must be positive (Σ → 0 is the brush model)",
-            ),
-            ModelKind::Steer if self.k < 0.0 => err("K", self.k, "steering stiffness must be ≥ 0"),
-            ModelKind::Steer if self.b < 0.0 => err("B", self.b, "shimmy damper must be ≥ 0"),
-            _ => Ok(()),
+            ModelKind::Rigid if self.l == 0.0 => {
+                return err(
+                    "L",
+                    self.l,
+                    "the rigid-wheel equations (3.23) divide by L: L = 0 is singular",
+                );
+            }
+            ModelKind::String | ModelKind::Steer if self.sigma <= 0.0 => {
+                return err(
+                    "Sigma",
+                    self.sigma,
+                    "relaxation length must be positive (Σ → 0 is the brush model)",
+                );
+            }
+            ModelKind::Steer if self.k < 0.0 => {
+                return err("K", self.k, "steering stiffness must be ≥ 0");
+            }
+            ModelKind::Steer if self.b < 0.0 => {
+                return err("B", self.b, "shimmy damper must be ≥ 0");
+            }
+            _ => {}
         }
+        Ok(())
+    }
+
+    /// The parameters this model reads, by name.
+    pub fn fields(&self) -> Vec<(&'static str, f64)> {
+        let mut fields: Vec<(&'static str, f64)> =
+            vec![("V", self.v), ("L", self.l), ("zeta", self.zeta)];
+        match self.kind {
+            ModelKind::Rigid => fields.extend([("kappa", self.kappa), ("chi", self.chi)]),
+            ModelKind::Brush => {}
+            ModelKind::String => fields.push(("Sigma", self.sigma)),
+            ModelKind::Steer => {
+                fields.extend([("Sigma", self.sigma), ("K", self.k), ("B", self.b)])
+            }
+        }
+        fields
+    }
+
+    /// [`Self::validate`] and the accepted [`RANGES`]: the check of user input (CLI, links, the
+    /// panel) before any computation, so that a point the numerics cannot take in bounded work is
+    /// refused with the accepted interval rather than computed for minutes. Internal callers
+    /// (continuation of boundaries towards V → 0) use [`Self::validate`] alone.
+    pub fn check_ranges(&self) -> Result<(), ParamError> {
+        self.validate()?;
+        for (name, value) in self.fields() {
+            if let Some(r) = range(name) {
+                r.check(value)?;
+            }
+        }
+        if self.kind == ModelKind::Rigid && self.l.abs() < RIGID_L_MIN {
+            return Err(ParamError {
+                name: "L",
+                value: self.l,
+                reason: "the rigid-wheel equations (3.23) divide by L: |L| must be ≥ 0.001".into(),
+            });
+        }
+        Ok(())
     }
 }

@@ -1,6 +1,7 @@
 //! The seed's parameter sets, read from `assets/presets.json` (the one source of truth, compiled in).
 
 use super::dimensional::{TrolleyDimensional, TyreDimensional};
+use super::params::ModelKind;
 use serde::Deserialize;
 use std::sync::OnceLock;
 
@@ -15,6 +16,21 @@ pub struct TyrePreset {
     pub source: &'static str,
     /// Its dimensional parameters.
     pub tyre: TyreDimensional,
+}
+
+impl TyrePreset {
+    /// True for the rig's points (Table 5.5, Fig 5.18's Q): the Table 5.4 rig, whose king pin has
+    /// its own stiffness k_t and damping b_t.
+    pub fn is_rig(&self) -> bool {
+        self.source != "Table 4.2"
+    }
+
+    /// The model a preset carries: the rig's points need the string with steering spring and
+    /// damper (4.76)–(4.84), or the king pin's k_t, b_t would be dropped; Table 4.2's points are
+    /// read by any tyre model (None).
+    pub fn model(&self) -> Option<ModelKind> {
+        self.is_rig().then_some(ModelKind::Steer)
+    }
 }
 
 #[derive(Deserialize)]

@@ -71,6 +71,33 @@ impl ChartSpec {
         self.base.at(self.v_axis()[0], self.l_axis()[0]).validate()
     }
 
+    /// An estimate of the chart's work in argument-principle steps: the number of cells times the
+    /// most steps a count takes at the window's corners and centre (the step count grows with the
+    /// Rouché radius, largest at small V and large |L|). A corner whose count fails counts as
+    /// [`crate::stability::count::MAX_STEPS`].
+    pub fn estimated_steps(&self) -> f64 {
+        let (va, la) = (self.v_axis(), self.l_axis());
+        let (vn, ln) = (va.len() - 1, la.len() - 1);
+        let probes = [
+            (va[0], la[0]),
+            (va[0], la[ln]),
+            (va[vn], la[0]),
+            (va[vn], la[ln]),
+            (va[vn / 2], la[ln / 2]),
+        ];
+        let worst = probes
+            .iter()
+            .map(|&(v, l)| {
+                char_fn(&self.base.at(v, l))
+                    .ok()
+                    .and_then(|d| super::count::winding(&d).ok())
+                    .map_or(super::count::MAX_STEPS, |w| w.steps)
+            })
+            .max()
+            .unwrap_or(0);
+        worst as f64 * (self.n_v * self.n_l) as f64
+    }
+
     /// V of each column.
     pub fn v_axis(&self) -> Vec<f64> {
         axis(self.v_range, self.n_v)

@@ -51,7 +51,8 @@ impl fmt::Display for CountError {
 
 impl std::error::Error for CountError {}
 
-const MAX_STEPS: usize = 2_000_000;
+/// Work bound of one count: evaluations of D(iω) (≈ 50 ns each natively).
+pub const MAX_STEPS: usize = 2_000_000;
 
 /// Each step keeps |D(iω) − D(iω_k)| below this fraction of |D(iω_k)| (< 1: no zero inside, and a
 /// turn of less than π/2).

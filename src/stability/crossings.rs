@@ -29,6 +29,11 @@ pub struct Crossing {
 /// Frequency step of the resultant scan (the e^{−iω} terms have period 2π).
 const SCAN_STEP: f64 = 0.03;
 
+/// Work bound of one row: frequency steps of the scan summed over its V sub-intervals (about
+/// 0.1 µs each natively, so at most ≈ 0.5 s). A row that needs more, because its Rouché radius is
+/// huge (V → 0: the crossing frequencies grow like 1/V, (4.53)), is refused with the numbers.
+pub const MAX_SCAN_STEPS: usize = 4_000_000;
+
 /// Every crossing with V in (v_min, v_max] along the row through `p` (its V is ignored), ascending.
 pub fn row_crossings(p: &ModelParams, v_min: f64, v_max: f64) -> Result<Vec<Crossing>, ParamError> {
     row_crossings_below(p, v_min, v_max, f64::INFINITY)
@@ -63,6 +68,7 @@ pub fn row_crossings_below(
     // With a finite ω_max one scan of (0, ω_max] covers every V of the row.
     let shape = Shape::of(&cv);
     let mut lo = v_min.max(1e-12 * v_max.abs().max(1e-300));
+    let mut steps = 0usize;
     while lo < v_max {
         let hi = if omega_max.is_finite() || lo * 2.0 >= v_max || lo <= 0.0 {
             v_max
@@ -80,6 +86,19 @@ pub fn row_crossings_below(
                 });
             }
         };
+        let planned = radius / SCAN_STEP;
+        if !radius.is_finite() || steps as f64 + planned > MAX_SCAN_STEPS as f64 {
+            return Err(ParamError {
+                name: "V-min",
+                value: v_min,
+                reason: format!(
+                    "the row L = {} needs a frequency scan to ω = {radius:.3e} for V in [{lo:.3e}, {hi:.3e}] \
+                     (over {MAX_SCAN_STEPS} steps with those before): raise V-min or narrow the row",
+                    p.l
+                ),
+            });
+        }
+        steps += planned.ceil() as usize;
         let in_sub = |v: f64| v > lo.max(v_min) && v <= hi;
         let start = 1e-4 * radius.min(1.0);
         let mut w0 = start;

@@ -10,7 +10,7 @@ use super::count::{CountError, unstable_count};
 use super::dde::DdeSystem;
 use super::quasi::{C64, QuasiPoly};
 use crate::model::{ModelParams, ParamError};
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Schur};
 use serde::Serialize;
 use std::fmt;
 
@@ -74,6 +74,18 @@ pub enum SpectrumError {
     Params(ParamError),
     /// The count is not defined (a root on the axis).
     Count(CountError),
+    /// The DDE matrices have a non-finite entry (over- or underflow of 1/V², 2/Σ).
+    NotFinite {
+        /// Size of the generator matrix.
+        size: usize,
+    },
+    /// The Schur decomposition of the generator did not converge within its iteration limit.
+    NoConvergence {
+        /// Size of the generator matrix.
+        size: usize,
+        /// The limit of QR iterations.
+        max_iterations: usize,
+    },
 }
 
 impl fmt::Display for SpectrumError {
@@ -81,6 +93,17 @@ impl fmt::Display for SpectrumError {
         match self {
             SpectrumError::Params(e) => write!(f, "{e}"),
             SpectrumError::Count(e) => write!(f, "{e}"),
+            SpectrumError::NotFinite { size } => write!(
+                f,
+                "the {size}×{size} pseudospectral matrix has a non-finite entry (parameters beyond what double precision can take)"
+            ),
+            SpectrumError::NoConvergence {
+                size,
+                max_iterations,
+            } => write!(
+                f,
+                "the eigenvalues of the {size}×{size} pseudospectral matrix did not converge in {max_iterations} QR iterations"
+            ),
         }
     }
 }
@@ -139,8 +162,35 @@ fn chebyshev(n: usize) -> (Vec<f64>, DMatrix<f64>, Vec<f64>) {
     (x, d, w)
 }
 
+/// QR iterations allowed per row of the matrix (LAPACK's dhseqr allows 30 per eigenvalue).
+pub const QR_ITERATIONS_PER_ROW: usize = 30;
+
+/// Eigenvalues of a real matrix by nalgebra's Schur decomposition, bounded: entries are checked
+/// finite first (an overflowed matrix never converges) and the QR iterations are limited to
+/// [`QR_ITERATIONS_PER_ROW`] × size.
+pub fn bounded_eigenvalues(a: DMatrix<f64>) -> Result<Vec<C64>, SpectrumError> {
+    let size = a.nrows();
+    if a.iter().any(|x| !x.is_finite()) {
+        return Err(SpectrumError::NotFinite { size });
+    }
+    let max_iterations = QR_ITERATIONS_PER_ROW * size.max(1);
+    let schur =
+        Schur::try_new(a, f64::EPSILON, max_iterations).ok_or(SpectrumError::NoConvergence {
+            size,
+            max_iterations,
+        })?;
+    let ev: Vec<C64> = schur.complex_eigenvalues().iter().copied().collect();
+    if ev.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
+        return Err(SpectrumError::NotFinite { size });
+    }
+    Ok(ev)
+}
+
 /// Eigenvalues of the pseudospectral generator with `nodes` + 1 collocation points on [−1, 0].
-pub fn pseudospectral_eigenvalues(sys: &DdeSystem, nodes: usize) -> Vec<C64> {
+pub fn pseudospectral_eigenvalues(
+    sys: &DdeSystem,
+    nodes: usize,
+) -> Result<Vec<C64>, SpectrumError> {
     let n = sys.dim();
     let delayed = sys
         .aa
@@ -149,7 +199,7 @@ pub fn pseudospectral_eigenvalues(sys: &DdeSystem, nodes: usize) -> Vec<C64> {
         .chain(sys.a1.iter())
         .any(|&x| x != 0.0);
     if !delayed || nodes == 0 {
-        return sys.a0.complex_eigenvalues().iter().copied().collect();
+        return bounded_eigenvalues(sys.a0.clone());
     }
     let (x, dm, w) = chebyshev(nodes);
     let size = n * (nodes + 1);
@@ -176,7 +226,7 @@ pub fn pseudospectral_eigenvalues(sys: &DdeSystem, nodes: usize) -> Vec<C64> {
             }
         }
     }
-    a.complex_eigenvalues().iter().copied().collect()
+    bounded_eigenvalues(a)
 }
 
 /// Newton's method on D from `start`; `None` if it does not converge.
@@ -209,12 +259,12 @@ pub const MIN_ROOTS: usize = 6;
 
 /// All roots of D in the region (at least the [`MIN_ROOTS`] rightmost), refined, deduplicated,
 /// Im ≥ 0, rightmost first.
-pub fn roots_in_region(p: &ModelParams, region: Region) -> Result<Vec<Root>, ParamError> {
+pub fn roots_in_region(p: &ModelParams, region: Region) -> Result<Vec<Root>, SpectrumError> {
     let d = char_fn(p)?;
     let sys = DdeSystem::new(p)?;
     let scale = d.p.iter().fold(1.0f64, |s, c| s.max(c.abs()));
     let mut out: Vec<Root> = Vec::new();
-    for mu in pseudospectral_eigenvalues(&sys, nodes_for(&region)) {
+    for mu in pseudospectral_eigenvalues(&sys, nodes_for(&region))? {
         if mu.im < -1e-9 || mu.im.abs() > region.im_max + 2.0 {
             continue;
         }
