@@ -430,9 +430,24 @@ fn kick_restarts_a_settled_run() {
     let mut sim = TyreSim::new(config("J")).unwrap();
     let _ = record(&mut sim, 8.0, 50);
     let before = sim.psi_dot_rad_per_s();
-    sim.kick(-2.0);
+    sim.kick(-2.0).unwrap();
     assert!((sim.psi_dot_rad_per_s() - before + 2.0).abs() < 1e-12);
     assert_eq!(*sim.status(), Status::Running);
-    sim.kick(f64::NAN);
+    assert!(sim.kick(f64::NAN).unwrap_err().0.contains("finite"));
+    assert!(sim.kick(1e3).is_err());
     assert!(sim.psi_dot_rad_per_s().is_finite());
+}
+
+/// E leaves the model (near-vertical contact line, sec. 4.8): a kick must not set it running.
+#[test]
+fn a_kick_after_divergence_does_not_restart_the_run() {
+    let mut sim = TyreSim::new(config("E")).unwrap();
+    let (status, _) = record(&mut sim, 32.0, 50);
+    assert!(matches!(status, Status::Diverged { .. }), "{status:?}");
+    let (t, psi_dot) = (sim.t(), sim.psi_dot_rad_per_s());
+    let e = sim.kick(-2.0).unwrap_err();
+    assert!(e.0.contains("diverged") && e.0.contains("reset"), "{e}");
+    assert!(matches!(sim.status(), Status::Diverged { .. }));
+    assert!(matches!(sim.step(), Status::Diverged { .. }));
+    assert_eq!((sim.t(), sim.psi_dot_rad_per_s()), (t, psi_dot));
 }

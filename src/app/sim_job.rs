@@ -172,17 +172,19 @@ impl SimJob {
             .or_else(|| self.rigid.as_ref().map(|r| r.t_s()))
     }
 
-    /// Adds a ψ̇ impulse.
-    pub fn kick(&mut self, delta_rad_per_s: f64) {
+    /// Adds a ψ̇ impulse; a diverged run stays stopped (the error says why) until Reset.
+    pub fn kick(&mut self, delta_rad_per_s: f64) -> Result<(), String> {
         if let Some(sim) = self.sim.as_mut() {
-            sim.kick(delta_rad_per_s);
+            let r = sim.kick(delta_rad_per_s).map_err(|e| e.0);
             self.status = sim.status().clone();
+            r?;
         }
         if let Some(r) = self.rigid.as_mut()
             && !matches!(self.status, Status::Diverged { .. })
         {
             r.kick(delta_rad_per_s);
         }
+        Ok(())
     }
 
     /// Advances by `sim_s` simulated seconds, spending at most `budget` of wall time; returns the

@@ -46,12 +46,16 @@ pub fn sim_controls_ui(
         if ui.button("Reset").on_hover_text("q = 0, ψ = 0, dψ/dt = kick (sec. 4.8)").clicked() {
             act.reset = true;
         }
+        let diverged = matches!(job.status, crate::sim::Status::Diverged { .. });
         if ui
-            .button("Kick")
+            .add_enabled(!diverged, egui::Button::new("Kick"))
             .on_hover_text("Add the kick to dψ/dt (an impulse on the caster)")
+            .on_disabled_hover_text("The run diverged and stays stopped: Reset first")
             .clicked()
         {
-            job.kick(s.kick_rad_per_s);
+            // refused only for a diverged run (the button is disabled then) or a kick beyond
+            // ±100 rad/s (the field allows ±20): the status line shows the run's state
+            let _ = job.kick(s.kick_rad_per_s);
         }
         ui.add(
             egui::DragValue::new(&mut s.kick_rad_per_s)

@@ -302,7 +302,7 @@ fn simulate_tyre(a: &SimulateArgs, kind: ModelKind) -> Result<String, CliError> 
 fn simulate_rigid(a: &SimulateArgs) -> Result<String, CliError> {
     use crate::sim::Status;
     use crate::sim::rigid::RigidSim;
-    use crate::sim::signal::amplitude_and_frequency;
+    use crate::sim::signal::SettledMotion;
     let ps = Presets::get();
     // Table 3.1 with the inferred k_l = 100 N/m; `--preset B3.8` is point B of Fig 3.8
     // (v = 3 m/s, l = 0.1 m, b_l = 0.5 N s/m) with the χ-consistent J_wy.
@@ -344,19 +344,19 @@ fn simulate_rigid(a: &SimulateArgs) -> Result<String, CliError> {
     }
     let mut sim =
         RigidSim::new(t, y0, a.dt.unwrap_or(1e-4)).map_err(|e| CliError(e.to_string()))?;
-    let (mut ts, mut psi, mut all_t, mut all_psi) =
-        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    // streaming: memory is the samples --sample-hz asks for, not the integration steps
+    let (mut ts, mut psi) = (Vec::new(), Vec::new());
+    let mut motion = SettledMotion::new(0.7 * t_end);
     let mut next_sample = 0.0;
     let status = sim.run_until(t_end, |tt, y| {
-        all_t.push(tt);
-        all_psi.push(y[0]);
+        motion.push(tt, y[0]);
         if tt + 1e-12 >= next_sample {
             ts.push(tt);
             psi.push(y[0]);
             next_sample += 1.0 / sample_hz;
         }
     });
-    let settled = amplitude_and_frequency(&all_t, &all_psi, 0.7 * t_end);
+    let settled = motion.result();
     let (status_s, reason) = match &status {
         Status::Running | Status::Settled { .. } => ("ok", Value::Null),
         Status::Diverged { reason, t } => ("diverged", json!(format!("{reason} (t = {t:.4} s)"))),
@@ -377,7 +377,7 @@ fn simulate_rigid_cubic(
     sample_hz: f64,
 ) -> Result<String, CliError> {
     use crate::sim::rigid_cubic::CubicRigidSim;
-    use crate::sim::signal::amplitude_and_frequency;
+    use crate::sim::signal::SettledMotion;
     use crate::stability::rigid::Rigid;
     let p = t.to_params()?;
     let wn = t.omega_n_rad_per_s();
@@ -386,8 +386,8 @@ fn simulate_rigid_cubic(
     let dt_dimless = 1e-4 * wn;
     let mut sim = CubicRigidSim::new(rigid, p.l, [y0[0], y0[1] / wn, y0[2] / lc], dt_dimless)
         .map_err(|e| CliError(e.to_string()))?;
-    let (mut ts, mut psi, mut all_t, mut all_psi) =
-        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut ts, mut psi) = (Vec::new(), Vec::new());
+    let mut motion = SettledMotion::new(0.7 * t_end);
     let mut next_sample = 0.0;
     let mut status = Status::Running;
     while sim.t / wn + 0.5 * 1e-4 < t_end {
@@ -396,15 +396,14 @@ fn simulate_rigid_cubic(
             break;
         }
         let tt = sim.t / wn;
-        all_t.push(tt);
-        all_psi.push(sim.state[0]);
+        motion.push(tt, sim.state[0]);
         if tt + 1e-12 >= next_sample {
             ts.push(tt);
             psi.push(sim.state[0]);
             next_sample += 1.0 / sample_hz;
         }
     }
-    let settled = amplitude_and_frequency(&all_t, &all_psi, 0.7 * t_end);
+    let settled = motion.result();
     let (status_s, reason) = status_json(&status);
     Ok(out(
         &json!({"model": "rigid", "form": "cubic (3.23)", "status": status_s, "reason": reason,

@@ -190,15 +190,30 @@ impl TyreSim {
             - self.work_damper_j
     }
 
-    /// Adds an angular-speed impulse Δψ̇ ("kick") [rad/s].
-    pub fn kick(&mut self, delta_psi_dot_rad_per_s: f64) {
-        if delta_psi_dot_rad_per_s.is_finite() && self.status != Status::Running {
-            self.status = Status::Running;
+    /// Largest kick accepted [rad/s].
+    pub const MAX_KICK_RAD_PER_S: f64 = 100.0;
+
+    /// Adds an angular-speed impulse Δψ̇ ("kick") [rad/s]. A settled run starts running again; a
+    /// diverged run stays stopped until it is rebuilt (reset), and a non-finite or larger than
+    /// [`Self::MAX_KICK_RAD_PER_S`] kick is refused: both are errors, nothing is changed.
+    pub fn kick(&mut self, delta_psi_dot_rad_per_s: f64) -> Result<(), SimError> {
+        if let Status::Diverged { reason, t } = &self.status {
+            return Err(SimError(format!(
+                "the run diverged at t = {t:.4} s ({reason}): reset it before kicking"
+            )));
         }
-        if delta_psi_dot_rad_per_s.is_finite() && delta_psi_dot_rad_per_s.abs() <= 100.0 {
-            self.psi_dot += delta_psi_dot_rad_per_s;
-            self.refresh();
+        if !(delta_psi_dot_rad_per_s.is_finite()
+            && delta_psi_dot_rad_per_s.abs() <= Self::MAX_KICK_RAD_PER_S)
+        {
+            return Err(SimError(format!(
+                "kick Δψ̇ = {delta_psi_dot_rad_per_s} rad/s: must be finite with |Δψ̇| ≤ {} rad/s",
+                Self::MAX_KICK_RAD_PER_S
+            )));
         }
+        self.status = Status::Running;
+        self.psi_dot += delta_psi_dot_rad_per_s;
+        self.refresh();
+        Ok(())
     }
 
     /// One macro step of `config().dt_s`. Once diverged, does nothing and repeats the reason.
