@@ -1,8 +1,9 @@
-//! `--flag value` parsing and the parameter point a command line describes.
+//! Typed flags shared by the commands (clap derive), their value parsers, and the parameter point
+//! a command line describes.
 
 use crate::model::presets::Presets;
 use crate::model::{ModelKind, ModelParams};
-use std::collections::BTreeMap;
+use clap::{Args, ValueEnum};
 use std::fmt;
 
 /// A user error: one line, printed to stderr with a non-zero exit.
@@ -23,111 +24,171 @@ impl From<crate::model::ParamError> for CliError {
     }
 }
 
-/// Flags that take no value.
-const SWITCHES: [&str; 8] = [
-    "json",
-    "boundaries",
-    "csv",
-    "quick",
-    "dimensional",
-    "sliding",
-    "coupled",
-    "cubic",
-];
-
-/// Parsed flags.
-#[derive(Clone, Debug, Default)]
-pub struct Args {
-    values: BTreeMap<String, String>,
-    switches: Vec<String>,
+/// Value parser: a finite number (`nan`, `inf` and non-numbers are rejected).
+pub fn finite(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(x) if x.is_finite() => Ok(x),
+        _ => Err("must be a finite number".into()),
+    }
 }
 
-impl Args {
-    /// Parses `--name value` pairs and the switches `--json`, `--csv`, `--quick`.
-    pub fn parse(argv: &[String]) -> Result<Args, CliError> {
-        let mut a = Args::default();
-        let mut it = argv.iter();
-        while let Some(tok) = it.next() {
-            let Some(name) = tok.strip_prefix("--") else {
-                return Err(CliError(format!(
-                    "unexpected argument `{tok}` (flags are --name value)"
-                )));
-            };
-            if SWITCHES.contains(&name) {
-                a.switches.push(name.to_string());
-                continue;
-            }
-            let Some(value) = it.next() else {
-                return Err(CliError(format!("flag --{name} needs a value")));
-            };
-            if a.values.insert(name.to_string(), value.clone()).is_some() {
-                return Err(CliError(format!("flag --{name} given twice")));
-            }
-        }
-        Ok(a)
-    }
+/// Value parser: a positive integer.
+pub fn positive(s: &str) -> Result<usize, String> {
+    s.trim()
+        .parse::<usize>()
+        .ok()
+        .filter(|&n| n > 0)
+        .ok_or_else(|| "must be a positive integer".into())
+}
 
-    /// A switch.
-    pub fn has(&self, name: &str) -> bool {
-        self.switches.iter().any(|s| s == name)
-    }
+/// `--model`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ModelArg {
+    /// Rigid wheel, single contact point (ch. 3).
+    Rigid,
+    /// Brush tyre (sec. 4.5).
+    Brush,
+    /// Stretched-string tyre (sec. 4.6).
+    String,
+    /// Stretched string with steering spring and shimmy damper (eqs 4.76–4.84).
+    Steer,
+}
 
-    /// A raw value.
-    pub fn get(&self, name: &str) -> Option<&str> {
-        self.values.get(name).map(String::as_str)
-    }
-
-    /// A number, if given.
-    pub fn num(&self, name: &str) -> Result<Option<f64>, CliError> {
-        match self.get(name) {
-            None => Ok(None),
-            Some(s) => match s.parse::<f64>() {
-                Ok(x) if x.is_finite() => Ok(Some(x)),
-                _ => Err(CliError(format!(
-                    "--{name} must be a finite number, got `{s}`"
-                ))),
-            },
+impl From<ModelArg> for ModelKind {
+    fn from(m: ModelArg) -> Self {
+        match m {
+            ModelArg::Rigid => ModelKind::Rigid,
+            ModelArg::Brush => ModelKind::Brush,
+            ModelArg::String => ModelKind::String,
+            ModelArg::Steer => ModelKind::Steer,
         }
     }
+}
 
-    /// A required number.
-    pub fn req(&self, name: &str) -> Result<f64, CliError> {
-        self.num(name)?
-            .ok_or_else(|| CliError(format!("missing --{name}")))
+/// The dimensionless parameter point: `--model`, `--preset`, then any of `--V --L --zeta --Sigma
+/// --K --B --kappa --chi` overriding the preset.
+#[derive(Args, Clone, Debug, Default)]
+pub struct Point {
+    /// Model (default string).
+    #[arg(long, value_enum)]
+    pub model: Option<ModelArg>,
+    /// A dimensional point of the seed: A..K (Table 4.2), M1..M4, S1..S4 (Table 5.5), Q (Fig 5.18).
+    #[arg(long)]
+    pub preset: Option<String>,
+    /// Towing speed V (3.20), (4.38).
+    #[arg(long = "V", value_parser = finite, allow_hyphen_values = true)]
+    pub v: Option<f64>,
+    /// Caster length L = l/l_c (rigid) or l/a (tyres); negative: pushed.
+    #[arg(long = "L", value_parser = finite, allow_hyphen_values = true)]
+    pub l: Option<f64>,
+    /// Damping ratio ζ (3.21), (4.37), (4.63), (4.77).
+    #[arg(long = "zeta", value_parser = finite, allow_hyphen_values = true)]
+    pub zeta: Option<f64>,
+    /// Relaxation length Σ = σ/a (string models).
+    #[arg(long = "Sigma", value_parser = finite, allow_hyphen_values = true)]
+    pub sigma: Option<f64>,
+    /// Steering spring K (4.78, steer model).
+    #[arg(long = "K", value_parser = finite, allow_hyphen_values = true)]
+    pub k: Option<f64>,
+    /// Shimmy damper B (4.78, steer model).
+    #[arg(long = "B", value_parser = finite, allow_hyphen_values = true)]
+    pub b: Option<f64>,
+    /// κ (3.22, rigid wheel).
+    #[arg(long = "kappa", value_parser = finite, allow_hyphen_values = true)]
+    pub kappa: Option<f64>,
+    /// χ (3.22, rigid wheel).
+    #[arg(long = "chi", value_parser = finite, allow_hyphen_values = true)]
+    pub chi: Option<f64>,
+}
+
+/// The model of a command line: `--model`, or the one `--preset` carries (a rig point's is the
+/// steer model, with the king pin's k_t, b_t); a `--model` that conflicts with the preset's is an
+/// error that says why. Without either: `default`.
+pub fn model_for(
+    model: Option<ModelArg>,
+    preset: Option<&str>,
+    default: ModelKind,
+) -> Result<ModelKind, CliError> {
+    let given = model.map(ModelKind::from);
+    let Some(p) = preset.and_then(|n| Presets::get().tyre(n)) else {
+        return Ok(given.unwrap_or(default));
+    };
+    match (given, p.model()) {
+        (Some(g), Some(carried)) if g != carried => Err(CliError(format!(
+            "--preset {} is a point of the rig ({}), whose king pin has its own stiffness k_t = {} N m/rad \
+             and damping b_t = {} N m s/rad: its model is `{}` (4.76)–(4.84), and --model {} would drop them; \
+             leave out --model or give --model {}",
+            p.name,
+            p.source,
+            p.tyre.torsional_stiffness_nm_per_rad,
+            p.tyre.torsional_damping_nms_per_rad,
+            carried.name(),
+            g.name(),
+            carried.name()
+        ))),
+        (Some(g), _) => Ok(g),
+        (None, Some(carried)) => Ok(carried),
+        (None, None) => Ok(default),
+    }
+}
+
+impl Point {
+    /// The model: `--model`, or the preset's, default `string` (see [`model_for`]).
+    pub fn kind(&self) -> Result<ModelKind, CliError> {
+        model_for(self.model, self.preset.as_deref(), ModelKind::String)
     }
 
-    /// A count (positive integer) with a default.
-    pub fn count(&self, name: &str, default: usize) -> Result<usize, CliError> {
-        match self.get(name) {
-            None => Ok(default),
-            Some(s) => {
-                s.parse::<usize>().ok().filter(|&n| n > 0).ok_or_else(|| {
-                    CliError(format!("--{name} must be a positive integer, got `{s}`"))
-                })
-            }
-        }
+    /// The flags given, by their names.
+    fn given(&self) -> [(&'static str, Option<f64>); 8] {
+        [
+            ("V", self.v),
+            ("L", self.l),
+            ("zeta", self.zeta),
+            ("Sigma", self.sigma),
+            ("K", self.k),
+            ("B", self.b),
+            ("kappa", self.kappa),
+            ("chi", self.chi),
+        ]
     }
 
-    /// The model (`--model`, default `string`).
-    pub fn model(&self) -> Result<ModelKind, CliError> {
-        match self.get("model") {
-            None => Ok(ModelKind::String),
-            Some(s) => ModelKind::parse(s).ok_or_else(|| {
-                CliError(format!(
-                    "unknown --model `{s}` (rigid, brush, string, steer)"
-                ))
-            }),
+    /// An error if any of `names` is given: the command does not read it (`why`).
+    pub fn refuse(&self, names: &[&str], why: &str) -> Result<(), CliError> {
+        match self
+            .given()
+            .iter()
+            .find(|(n, x)| x.is_some() && names.contains(n))
+        {
+            Some((n, _)) => Err(CliError(format!("--{n} is not read here: {why}"))),
+            None => Ok(()),
         }
     }
 
     /// The parameter point: the model's defaults, then `--preset` (a dimensional point of the seed),
-    /// then any dimensionless flag. V and L are left at the defaults when `need_vl` is false.
+    /// then any dimensionless flag, checked against the accepted ranges
+    /// ([`ModelParams::check_ranges`]). V and L are left at the defaults when `need_vl` is false. A
+    /// flag the model does not read (`--kappa` for a tyre, `--K` for the plain string) is an error.
     pub fn params(&self, need_vl: bool) -> Result<ModelParams, CliError> {
-        let kind = self.model()?;
+        let kind = self.kind()?;
         let mut p = ModelParams::new(kind);
-        if let Some(name) = self.get("preset") {
+        let read: Vec<&str> = p.fields().iter().map(|f| f.0).collect();
+        if let Some((name, _)) = self
+            .given()
+            .iter()
+            .find(|(n, x)| x.is_some() && !read.contains(n))
+        {
+            return Err(CliError(format!(
+                "--{name} is not a parameter of the {} model (it reads {})",
+                kind.name(),
+                read.iter()
+                    .map(|r| format!("--{r}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
+        }
+        if let Some(name) = &self.preset {
             let preset = Presets::get().tyre(name).ok_or_else(|| {
-                CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4)"))
+                CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4, Q)"))
             })?;
             if kind == ModelKind::Rigid {
                 return Err(CliError(
@@ -136,33 +197,23 @@ impl Args {
             }
             p = preset.tyre.to_params(kind)?;
         }
-        for (flag, field) in [
-            ("V", 0),
-            ("L", 1),
-            ("zeta", 2),
-            ("Sigma", 3),
-            ("K", 4),
-            ("B", 5),
-            ("kappa", 6),
-            ("chi", 7),
+        for (given, slot) in [
+            (self.v, &mut p.v),
+            (self.l, &mut p.l),
+            (self.zeta, &mut p.zeta),
+            (self.sigma, &mut p.sigma),
+            (self.k, &mut p.k),
+            (self.b, &mut p.b),
+            (self.kappa, &mut p.kappa),
+            (self.chi, &mut p.chi),
         ] {
-            if let Some(x) = self.num(flag)? {
-                let slot = match field {
-                    0 => &mut p.v,
-                    1 => &mut p.l,
-                    2 => &mut p.zeta,
-                    3 => &mut p.sigma,
-                    4 => &mut p.k,
-                    5 => &mut p.b,
-                    6 => &mut p.kappa,
-                    _ => &mut p.chi,
-                };
+            if let Some(x) = given {
                 *slot = x;
             }
         }
-        if need_vl && self.get("preset").is_none() {
-            for flag in ["V", "L"] {
-                if self.get(flag).is_none() {
+        if need_vl && self.preset.is_none() {
+            for (flag, given) in [("V", self.v), ("L", self.l)] {
+                if given.is_none() {
                     return Err(CliError(format!("missing --{flag}")));
                 }
             }
@@ -172,7 +223,42 @@ impl Args {
         } else {
             p.at(1.0, if kind == ModelKind::Rigid { 1.0 } else { p.l })
         };
-        check.validate()?;
+        check.check_ranges()?;
         Ok(p)
+    }
+}
+
+/// A (V, L) window of the dimensionless plane.
+#[derive(Args, Clone, Debug, Default)]
+pub struct Window {
+    /// Smallest V of the window.
+    #[arg(long = "V-min", value_parser = finite, allow_hyphen_values = true)]
+    pub v_min: Option<f64>,
+    /// Largest V of the window.
+    #[arg(long = "V-max", value_parser = finite, allow_hyphen_values = true)]
+    pub v_max: Option<f64>,
+    /// Smallest L of the window.
+    #[arg(long = "L-min", value_parser = finite, allow_hyphen_values = true)]
+    pub l_min: Option<f64>,
+    /// Largest L of the window.
+    #[arg(long = "L-max", value_parser = finite, allow_hyphen_values = true)]
+    pub l_max: Option<f64>,
+}
+
+/// A required value, or "missing --name".
+pub fn req(x: Option<f64>, name: &str) -> Result<f64, CliError> {
+    x.ok_or_else(|| CliError(format!("missing --{name}")))
+}
+
+/// ((V-min, V-max), (L-min, L-max)).
+pub type Ranges = ((f64, f64), (f64, f64));
+
+impl Window {
+    /// ((V-min, V-max), (L-min, L-max)), all required.
+    pub fn get(&self) -> Result<Ranges, CliError> {
+        Ok((
+            (req(self.v_min, "V-min")?, req(self.v_max, "V-max")?),
+            (req(self.l_min, "L-min")?, req(self.l_max, "L-max")?),
+        ))
     }
 }
