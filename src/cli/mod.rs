@@ -9,6 +9,7 @@ pub mod args;
 pub mod bench;
 pub mod commands;
 pub mod locus;
+pub mod orbits;
 pub mod simulate;
 
 pub use args::CliError;
@@ -52,6 +53,12 @@ pub enum Command {
     Presets(commands::PresetsArgs),
     /// Nonlinear motion: the rigid wheel (3.19)/(3.23) or the caster with an elastic tyre (4.20).
     Simulate(simulate::SimulateArgs),
+    /// Periodic orbits of the rigid wheel at a point, or their branches with --continue (Figs 3.6–3.10).
+    Cycles(orbits::CyclesArgs),
+    /// Fold curves of cycles, the Hopf boundary's sense and the bistable region in (v, l) (Fig 3.8).
+    Folds(orbits::FoldsArgs),
+    /// The Hopf bifurcation's Δ, sense, ζ_cr and amplitude estimate (3.34)–(3.41).
+    Hopf(orbits::HopfArgs),
     /// Timings of charts, boundaries, roots and simulations.
     Bench(bench::BenchArgs),
 }
@@ -69,6 +76,9 @@ impl Command {
             Command::Stationary(a) => commands::stationary(a),
             Command::Presets(a) => commands::presets(a),
             Command::Simulate(a) => simulate::simulate(a),
+            Command::Cycles(a) => orbits::cycles(a),
+            Command::Folds(a) => orbits::folds(a),
+            Command::Hopf(a) => orbits::hopf(a),
             Command::Bench(a) => Ok(bench::format(&bench::run(now_ms, a.quick), "1 thread")),
         }
     }

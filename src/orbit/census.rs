@@ -58,7 +58,7 @@ pub struct CensusSettings {
 }
 
 /// Where the branch crosses parameter value `p`: Newton from the interpolated orbit.
-fn crossings<F: Family>(
+pub fn crossings<F: Family>(
     f: &F,
     pts: &[BranchPoint],
     param: usize,
@@ -160,6 +160,19 @@ pub fn crossing_guess<F: Family>(
         !decayed
     });
     if decayed { None } else { found }
+}
+
+/// A [`Cycle`] of an orbit found some way (its amplitudes measured).
+pub fn cycle_of<F: Family>(f: &F, o: Orbit) -> Result<Cycle, EvalError> {
+    let samples = orbit_samples(f, &o.x0, o.period_s, 4, &FlowSettings::default())?;
+    let n = o.x0.len();
+    let mut amp = vec![0.0f64; n];
+    for (_, x) in &samples {
+        for i in 0..n {
+            amp[i] = amp[i].max(x[i].abs());
+        }
+    }
+    Ok(Cycle { orbit: o, amplitude: amp, found: Found::HopfBranch })
 }
 
 /// The same orbit, whatever point on it x0 is: equal periods and amplitudes.

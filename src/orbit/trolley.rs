@@ -9,13 +9,13 @@ use super::bistable::{
     stack_columns,
 };
 use super::branch::{Branch, BranchSettings};
-use super::census::{CensusSettings, Cycle, cycles_at, settle};
+use super::census::{CensusSettings, Cycle, crossings, cycle_of, cycles_at, settle};
 use super::field::Family;
 use super::flow::FlowSettings;
 use super::fold::{FoldCurve, FoldPoint, FoldTracer, refine_fold};
 use super::hopf::{branch_from_hopf, find_hopf_points};
 use super::rigid::{RigidFamily, param};
-use super::shooting::solve_orbit;
+use super::shooting::{Orbit, solve_orbit};
 use crate::continuation::{EvalError, NewtonSettings};
 use crate::model::TrolleyDimensional;
 use crate::model::presets::Presets;
@@ -95,57 +95,16 @@ pub fn cycles(
     cycles_at(&f, &EQUILIBRIUM, &s)
 }
 
-/// Branches in parameter `p` (see [`param`]) over [from, to] through the point `t`: from each Hopf
-/// point of p in the window, and through each cycle a simulation at `t` settles on.
+/// Branches in parameter `p` (see [`param`]) over [from, to] through the point `t`, computed at
+/// once ([`BranchesJob`] run to the end), with the notes of what failed.
 pub fn branches(
     t: &TrolleyDimensional,
     p: usize,
     from: f64,
     to: f64,
     max_points: usize,
-) -> Result<Vec<Branch<RigidFamily>>, EvalError> {
-    let (lo, hi) = (from.min(to), from.max(to));
-    let f = RigidFamily::new(*t)?;
-    let mut bs = BranchSettings::new(p, (lo, hi));
-    bs.max_points = max_points;
-    let mut out = Vec::new();
-    for h in find_hopf_points(&f, &EQUILIBRIUM, p, (lo, hi), 60)? {
-        if let Ok(mut b) = branch_from_hopf(&f, &EQUILIBRIUM, &h, 0.01, bs.clone()) {
-            b.run();
-            out.push(b);
-        }
-    }
-    let here = f.param(p);
-    if here >= lo && here <= hi {
-        for x0 in simulation_starts() {
-            let Some((xc, per)) = settle(&f, &EQUILIBRIUM, &x0, 40.0, &bs.flow) else {
-                continue;
-            };
-            let Ok(o) = solve_orbit(&f, &xc, per, &bs.flow, &NewtonSettings::default()) else {
-                continue;
-            };
-            // skip an attractor that a branch found already (same period at this point)
-            let known = out.iter().any(|b: &Branch<RigidFamily>| {
-                b.points.windows(2).any(|w| {
-                    let (a, c) = (&w[0], &w[1]);
-                    (a.params[p] - here) * (c.params[p] - here) <= 0.0
-                        && (0.5 * (a.period_s + c.period_s) - o.period_s).abs() < 0.01 * o.period_s
-                })
-            });
-            if known {
-                continue;
-            }
-            for sense in [1.0, -1.0] {
-                if let Ok(mut b) =
-                    Branch::from_orbit(f, &o, EQUILIBRIUM.to_vec(), sense, bs.clone())
-                {
-                    b.run();
-                    out.push(b);
-                }
-            }
-        }
-    }
-    Ok(out)
+) -> Result<(Vec<Branch<RigidFamily>>, Vec<String>), EvalError> {
+    Ok(BranchesJob::new(*t, p, from, to, max_points)?.run())
 }
 
 /// The Hopf results of sec. 3.3 at a dimensionless point (ω_n = 1).
@@ -159,7 +118,7 @@ pub struct HopfReport {
     pub delta: Option<f64>,
     /// "subcritical" (Δ > 0: unstable cycles around the stable rolling) or "supercritical".
     pub sense: Option<&'static str>,
-    /// ζ where Δ changes sign at this V, κ, χ (Fig 3.5), searched on (0, 0.5).
+    /// ζ where Δ changes sign at this V, κ, χ (Fig 3.5), searched where the Hopf frequency exists.
     pub zeta_cr: Option<f64>,
     /// Its upper estimate (3.36).
     pub zeta_cr_est: f64,
@@ -187,7 +146,8 @@ pub fn hopf_report(v: f64, l: f64, zeta: f64, kappa: f64, chi: f64) -> HopfRepor
                 "supercritical"
             }
         }),
-        zeta_cr: zeta_cr(v, kappa, chi, 1e-6, 0.5),
+        // ζ up to where the Hopf frequency (3.29) exists: 4ζ² + 2κVζ < 1
+        zeta_cr: zeta_cr(v, kappa, chi, 1e-6, 0.999 * ((kappa * kappa * v * v + 4.0).sqrt() - kappa * v) / 4.0),
         zeta_cr_est: r.zeta_cr_est(),
         amplitude_psi_rad: r.hopf_amplitudes(l).map(|a| a.1),
     }
@@ -542,5 +502,154 @@ impl FoldChartJob {
             }
         }
         true
+    }
+}
+
+enum BranchTask {
+    Hopf,
+    Simulate(Vec<f64>),
+    Run(usize),
+}
+
+/// Branches through a point of the trolley in one parameter (the bifurcation diagram of the
+/// page and of `shimmy cycles --continue`), computed a slice at a time: from each Hopf point of
+/// the parameter in [from, to], and through each cycle a simulation at the point settles on.
+pub struct BranchesJob {
+    f: RigidFamily,
+    settings: BranchSettings,
+    tasks: VecDeque<BranchTask>,
+    branches: Vec<Branch<RigidFamily>>,
+    notes: Vec<String>,
+    done_units: usize,
+}
+
+impl BranchesJob {
+    /// Branches of `t` in parameter `p` ([`param`]) over [from, to], at most `max_points` each.
+    pub fn new(t: TrolleyDimensional, p: usize, from: f64, to: f64, max_points: usize) -> Result<Self, EvalError> {
+        let f = RigidFamily::new(t)?;
+        let (lo, hi) = (from.min(to), from.max(to));
+        if !(lo.is_finite() && hi.is_finite() && hi > lo) || p > param::KL {
+            return Err(EvalError(format!("cannot continue parameter {p} over [{from}, {to}]")));
+        }
+        f.with_param(p, lo)?;
+        f.with_param(p, hi)?;
+        let mut settings = BranchSettings::new(p, (lo, hi));
+        settings.max_points = max_points.clamp(2, 5000);
+        let mut tasks = VecDeque::from([BranchTask::Hopf]);
+        let here = f.param(p);
+        if here >= lo && here <= hi {
+            tasks.extend(simulation_starts().into_iter().map(BranchTask::Simulate));
+        }
+        Ok(BranchesJob {
+            f,
+            settings,
+            tasks,
+            branches: Vec::new(),
+            notes: Vec::new(),
+            done_units: 0,
+        })
+    }
+
+    /// The branches so far.
+    pub fn branches(&self) -> &[Branch<RigidFamily>] {
+        &self.branches
+    }
+
+    /// What failed on the way (the rest was kept).
+    pub fn notes(&self) -> &[String] {
+        &self.notes
+    }
+
+    /// Units done and left (a branch point, a simulation, the Hopf search).
+    pub fn progress(&self) -> (usize, usize) {
+        (self.done_units, self.tasks.len())
+    }
+
+    /// Whether all is computed.
+    pub fn done(&self) -> bool {
+        self.tasks.is_empty()
+    }
+
+    /// One slice of work; `false` when done.
+    pub fn step(&mut self) -> bool {
+        let Some(task) = self.tasks.pop_front() else {
+            return false;
+        };
+        self.done_units += 1;
+        let p = self.settings.param;
+        match task {
+            BranchTask::Hopf => match find_hopf_points(&self.f, &EQUILIBRIUM, p, self.settings.range, 60) {
+                Ok(hs) => {
+                    for h in hs {
+                        match branch_from_hopf(&self.f, &EQUILIBRIUM, &h, 0.01, self.settings.clone()) {
+                            Ok(b) => {
+                                self.branches.push(b);
+                                self.tasks.push_front(BranchTask::Run(self.branches.len() - 1));
+                            }
+                            Err(e) => self.notes.push(format!("branch from the Hopf point at {:.5}: {e}", h.value)),
+                        }
+                    }
+                }
+                Err(e) => self.notes.push(format!("Hopf points: {e}")),
+            },
+            BranchTask::Simulate(x0) => {
+                let here = self.f.param(p);
+                if let Some((xc, per)) = settle(&self.f, &EQUILIBRIUM, &x0, 40.0, &self.settings.flow)
+                    && let Ok(o) = solve_orbit(&self.f, &xc, per, &self.settings.flow, &NewtonSettings::default())
+                {
+                    let known = self.branches.iter().any(|b| {
+                        b.points.windows(2).any(|w| {
+                            let (a, c) = (&w[0], &w[1]);
+                            (a.params[p] - here) * (c.params[p] - here) <= 0.0
+                                && (0.5 * (a.period_s + c.period_s) - o.period_s).abs() < 0.01 * o.period_s
+                        })
+                    });
+                    if !known {
+                        for sense in [1.0, -1.0] {
+                            match Branch::from_orbit(self.f, &o, EQUILIBRIUM.to_vec(), sense, self.settings.clone()) {
+                                Ok(b) => {
+                                    self.branches.push(b);
+                                    self.tasks.push_front(BranchTask::Run(self.branches.len() - 1));
+                                }
+                                Err(e) => self.notes.push(format!("branch of the simulated cycle: {e}")),
+                            }
+                        }
+                    }
+                }
+            }
+            BranchTask::Run(i) => {
+                if let Some(b) = self.branches.get_mut(i)
+                    && b.step()
+                {
+                    self.tasks.push_front(BranchTask::Run(i));
+                }
+            }
+        }
+        true
+    }
+
+    /// Runs to the end.
+    pub fn run(mut self) -> (Vec<Branch<RigidFamily>>, Vec<String>) {
+        while self.step() {}
+        (self.branches, self.notes)
+    }
+
+    /// The orbits at the point's own parameter value: every crossing of a branch with it,
+    /// refined by Newton, each orbit once.
+    pub fn cycles_here(&self) -> Vec<(Orbit, CycleReport)> {
+        let p = self.settings.param;
+        let here = self.f.param(p);
+        let mut out: Vec<(Orbit, CycleReport)> = Vec::new();
+        for b in &self.branches {
+            for o in crossings(&self.f, &b.points, p, here, &self.settings.flow) {
+                let Ok(c) = cycle_of(&self.f, o) else { continue };
+                let r = CycleReport::of(&c);
+                if !out.iter().any(|(_, q)| (q.period_s - r.period_s).abs() < 1e-4 * r.period_s && (q.amplitude_psi_rad - r.amplitude_psi_rad).abs() < 1e-3 * r.amplitude_psi_rad) {
+                    out.push((c.orbit, r));
+                }
+            }
+        }
+        out.sort_by(|a, b| a.1.amplitude_psi_rad.total_cmp(&b.1.amplitude_psi_rad));
+        out
     }
 }
