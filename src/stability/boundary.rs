@@ -1,13 +1,15 @@
 //! D-subdivision boundaries in the (V, L) plane (seed eqs 4.50–4.51, Figs 4.4, 4.8, 4.10):
 //! curves where D(iω; V, L) = 0 for some ω > 0 (Hopf) or D(0; V, L) = 0 (saddle-node), traced by
-//! pseudo-arclength continuation from the row crossings of [`crate::stability::crossings`], and
+//! pseudo-arclength continuation (the one predictor–corrector of [`crate::continuation`], shared
+//! with the periodic orbits of `orbit`) from the row crossings of [`crate::stability::crossings`], and
 //! their double-Hopf intersections.
 
 use super::charfn::{CharFnInV, char_fn_unchecked};
 use super::crossings::row_crossings_below;
 use super::quasi::C64;
+use crate::continuation::{Arclength, ArclengthSettings, Curve, EvalError, NewtonSettings};
 use crate::model::{ModelParams, ParamError};
-use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
+use nalgebra::{DMatrix, DVector, Matrix3, Vector2, Vector3};
 use serde::Serialize;
 
 /// Kind of a boundary.
@@ -248,7 +250,80 @@ const H_MAX: f64 = 0.015;
 const H_MIN: f64 = 1e-6;
 const MAX_POINTS: usize = 6000;
 
-/// Pseudo-arclength continuation of D(iω; V, L) = 0 in scaled unknowns u = (V/ΔV, L/ΔL, ω/ω_max).
+/// D(iω; V, L) = 0 as a curve in u = (V, L, ω) for the shared pseudo-arclength stepper.
+struct HopfCurve<'a, 'b> {
+    pb: &'a Problem<'b>,
+}
+
+impl Curve for HopfCurve<'_, '_> {
+    fn eval(&mut self, u: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), EvalError> {
+        let (d, dv, dl, dw, s) = self.pb.d(u[0], u[1], u[2]);
+        if !(d.re.is_finite() && d.im.is_finite()) {
+            return Err(EvalError(format!(
+                "D(iω) is not finite at (V, L, ω) = ({}, {}, {})",
+                u[0], u[1], u[2]
+            )));
+        }
+        let f = DVector::from_vec(vec![d.re / s, d.im / s]);
+        let j = DMatrix::from_row_slice(
+            2,
+            3,
+            &[
+                dv.re / s,
+                dl.re / s,
+                dw.re / s,
+                dv.im / s,
+                dl.im / s,
+                dw.im / s,
+            ],
+        );
+        Ok((f, j))
+    }
+}
+
+/// D(0; V, L) = 0 as a curve in u = (V, L).
+struct SaddleNodeCurve<'a, 'b> {
+    pb: &'a Problem<'b>,
+}
+
+impl Curve for SaddleNodeCurve<'_, '_> {
+    fn eval(&mut self, u: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), EvalError> {
+        let (d, dv, dl, _, s) = self.pb.d(u[0], u[1], 0.0);
+        if !d.re.is_finite() {
+            return Err(EvalError(format!(
+                "D(0) is not finite at (V, L) = ({}, {})",
+                u[0], u[1]
+            )));
+        }
+        Ok((
+            DVector::from_vec(vec![d.re / s]),
+            DMatrix::from_row_slice(1, 2, &[dv.re / s, dl.re / s]),
+        ))
+    }
+}
+
+/// Step control of the boundary tracer: scaled steps 1e-6–0.015, growth ×1.4 after a corrector
+/// of at most 3 iterations (`fast`), Newton to 1e-11 (scaled).
+fn boundary_settings(scale: Vec<f64>, grow: f64, fast: usize, tol: f64) -> ArclengthSettings {
+    ArclengthSettings {
+        h_start: H_MAX * 0.5,
+        h_min: H_MIN,
+        h_max: H_MAX,
+        grow,
+        fast_iterations: fast,
+        newton: NewtonSettings {
+            max_iterations: 8,
+            tol,
+            damped: false,
+        },
+        scale,
+        max_correction: f64::INFINITY,
+        min_tangent_cos: -1.0,
+    }
+}
+
+/// Pseudo-arclength continuation of D(iω; V, L) = 0 (the shared stepper of
+/// [`crate::continuation`]) in unknowns scaled by (ΔV, ΔL, ω_max).
 fn trace_hopf(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
     let wm = pb.spec.omega_max;
     let scale = Vector3::new(pb.dv, pb.dl, wm);
@@ -271,78 +346,49 @@ fn trace_hopf(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
         );
         (f, j)
     };
-    let tangent = |j: &nalgebra::Matrix2x3<f64>| {
-        let r0 = Vector3::new(j[(0, 0)], j[(0, 1)], j[(0, 2)]);
-        let r1 = Vector3::new(j[(1, 0)], j[(1, 1)], j[(1, 2)]);
-        let t = r0.cross(&r1);
-        let n = t.norm();
-        (n > 0.0).then(|| t / n)
-    };
-    let u0 = Vector3::new(seed.v / scale[0], seed.l / scale[1], seed.omega / scale[2]);
+    let scaled = |u: &DVector<f64>| Vector3::new(u[0] / scale[0], u[1] / scale[1], u[2] / scale[2]);
+    let u0 = DVector::from_vec(vec![seed.v, seed.l, seed.omega]);
+    let z0 = scaled(&u0);
     let mut halves: Vec<Vec<BoundaryPoint>> = Vec::new();
     let mut closed = false;
     for dir in [1.0, -1.0] {
         if closed {
             break;
         }
-        let mut pts = Vec::new();
-        let mut u = u0;
-        let Some(mut t) = tangent(&jac(&u).1).map(|t| t * dir) else {
+        let settings = boundary_settings(vec![pb.dv, pb.dl, wm], 1.4, 3, 1e-11);
+        // the direction: ±(∇Re D × ∇Im D), the tangent's sense as the tracer always took it
+        let (_, j0) = jac(&z0);
+        let r0 = Vector3::new(j0[(0, 0)], j0[(0, 1)], j0[(0, 2)]);
+        let r1 = Vector3::new(j0[(1, 0)], j0[(1, 1)], j0[(1, 2)]);
+        let t0 = r0.cross(&r1) * dir;
+        let direction =
+            DVector::from_vec(vec![t0[0] * scale[0], t0[1] * scale[1], t0[2] * scale[2]]);
+        let Ok(mut st) = Arclength::new(HopfCurve { pb }, u0.clone(), &direction, settings) else {
             break;
         };
+        let mut pts = Vec::new();
+        let mut z = z0;
         let mut travelled = 0.0;
-        let mut h = H_MAX * 0.5;
         while pts.len() < MAX_POINTS {
-            let pred = u + t * h;
-            // Newton on [F(u); (u − pred)·t] = 0
-            let mut x = pred;
-            let mut ok = false;
-            for it in 0..8 {
-                let (f, j) = jac(&x);
-                let m = Matrix3::new(
-                    j[(0, 0)],
-                    j[(0, 1)],
-                    j[(0, 2)],
-                    j[(1, 0)],
-                    j[(1, 1)],
-                    j[(1, 2)],
-                    t[0],
-                    t[1],
-                    t[2],
-                );
-                let rhs = Vector3::new(f[0], f[1], (x - pred).dot(&t));
-                let Some(dx) = m.lu().solve(&rhs) else { break };
-                x -= dx;
-                if dx.norm() < 1e-11 {
-                    ok = true;
-                    if it <= 2 {
-                        h = (h * 1.4).min(H_MAX);
-                    }
-                    break;
-                }
+            if st.step().is_err() {
+                break;
             }
-            if !ok {
-                h *= 0.5;
-                if h < H_MIN {
-                    break;
-                }
-                continue;
-            }
+            let x = scaled(&st.point());
             let pt = to_pt(&x);
             if !pb.inside(pt.v, pt.l) || pt.omega <= 0.0 || pt.omega > wm {
                 // end the curve on the window's edge (a corrected point), or drop the step
-                if let Some(e) = edge_point(pb, &u, &x, &scale, |y: &Vector3<f64>| jac(y)) {
+                if let Some(e) = edge_point(pb, &z, &x, &scale, |y: &Vector3<f64>| jac(y)) {
                     pts.push(e);
                 }
                 break;
             }
-            let Some(tn) = tangent(&jac(&x).1) else { break };
-            t = if tn.dot(&t) < 0.0 { -tn } else { tn };
-            travelled += (x - u).norm();
-            u = x;
+            travelled += (x - z).norm();
+            z = x;
             pts.push(pt);
             // a closed curve (an unstable island): back at the seed after a real journey
-            if travelled > 10.0 * H_MAX && (u - u0).norm() < 1.5 * h.max(H_MAX * 0.25) {
+            if travelled > 10.0 * H_MAX
+                && (z - z0).norm() < 1.5 * st.step_length().max(H_MAX * 0.25)
+            {
                 pts.push(seed);
                 closed = true;
                 break;
@@ -353,7 +399,7 @@ fn trace_hopf(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
     join(seed, halves, BoundaryKind::Hopf)
 }
 
-/// Continuation of D(0; V, L) = 0 in scaled (V/ΔV, L/ΔL).
+/// Continuation of D(0; V, L) = 0 in (V, L) scaled by (ΔV, ΔL), with the same stepper.
 fn trace_sn(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
     let scale = Vector2::new(pb.dv, pb.dl);
     let g = |u: &Vector2<f64>| {
@@ -364,45 +410,28 @@ fn trace_sn(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
             Vector2::new(dv.re * scale[0] / s, dl.re * scale[1] / s),
         )
     };
-    let u0 = Vector2::new(seed.v / scale[0], seed.l / scale[1]);
+    let u0 = DVector::from_vec(vec![seed.v, seed.l]);
+    let grad = g(&Vector2::new(seed.v / scale[0], seed.l / scale[1])).1;
     let mut halves = Vec::new();
     for dir in [1.0, -1.0] {
         let mut pts = Vec::new();
-        let mut u = u0;
-        let grad = g(&u).1;
-        let mut t = Vector2::new(-grad[1], grad[0]).normalize() * dir;
-        let mut h = H_MAX * 0.5;
+        let t0 = Vector2::new(-grad[1], grad[0]) * dir;
+        let direction = DVector::from_vec(vec![t0[0] * scale[0], t0[1] * scale[1]]);
+        // grows ×1.3 after every accepted step, as the tracer always did
+        let settings = boundary_settings(vec![pb.dv, pb.dl], 1.3, usize::MAX, 1e-12);
+        let Ok(mut st) = Arclength::new(SaddleNodeCurve { pb }, u0.clone(), &direction, settings)
+        else {
+            halves.push(pts);
+            continue;
+        };
         while pts.len() < MAX_POINTS {
-            let pred = u + t * h;
-            let mut x = pred;
-            let mut ok = false;
-            for _ in 0..8 {
-                let (f, gr) = g(&x);
-                let m = Matrix2::new(gr[0], gr[1], t[0], t[1]);
-                let Some(dx) = m.lu().solve(&Vector2::new(f, (x - pred).dot(&t))) else {
-                    break;
-                };
-                x -= dx;
-                if dx.norm() < 1e-12 {
-                    ok = true;
-                    break;
-                }
+            if st.step().is_err() {
+                break;
             }
-            if !ok || !t[0].is_finite() {
-                h *= 0.5;
-                if h < H_MIN {
-                    break;
-                }
-                continue;
-            }
-            h = (h * 1.3).min(H_MAX);
-            let gr = g(&x).1;
-            let tn = Vector2::new(-gr[1], gr[0]).normalize();
-            t = if tn.dot(&t) < 0.0 { -tn } else { tn };
-            u = x;
+            let u = st.point();
             let pt = BoundaryPoint {
-                v: u[0] * scale[0],
-                l: u[1] * scale[1],
+                v: u[0],
+                l: u[1],
                 omega: 0.0,
             };
             if !pb.inside(pt.v, pt.l) {
