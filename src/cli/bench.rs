@@ -116,6 +116,65 @@ pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
         rate: Some((nroots as f64 / ms * 1e3, "roots/s")),
     });
     figs.extend(simulation_figures(now_ms, reps));
+    figs.extend(orbit_figures(now_ms, reps));
+    figs
+}
+
+/// The rigid wheel's periodic orbits (ch. 3): a 200-point branch from the Hopf point (v = 5 m/s,
+/// b_l = 0.2 N s/m, continued in l), all orbits at point B, and the whole Fig 3.8 chart.
+fn orbit_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
+    use crate::orbit::rigid::{RigidFamily, param};
+    use crate::orbit::trolley::{BranchesJob, EQUILIBRIUM, FoldChartJob, FoldChartSpec, trolley};
+    use crate::orbit::{BranchSettings, branch_from_hopf, find_hopf_points};
+    let mut figs = Vec::new();
+    let (ms, n) = best_of(reps, now_ms, || {
+        let Ok(f) = RigidFamily::new(trolley(5.0, 0.05, 0.2, 100.0)) else {
+            return 0;
+        };
+        let Ok(hs) = find_hopf_points(&f, &EQUILIBRIUM, param::L, (0.005, 3.0), 60) else {
+            return 0;
+        };
+        let mut s = BranchSettings::new(param::L, (0.005, 3.0));
+        s.max_points = 200;
+        match hs.first().map(|h| branch_from_hopf(&f, &EQUILIBRIUM, h, 0.01, s)) {
+            Some(Ok(mut b)) => {
+                b.run();
+                b.points.len()
+            }
+            _ => 0,
+        }
+    });
+    figs.push(Figure {
+        name: "rigid-wheel branch from the Hopf point, v = 5 m/s, b_l = 0.2, in l".into(),
+        ms,
+        rate: Some((n as f64, "points")),
+    });
+    let (ms, n) = best_of(reps, now_ms, || {
+        BranchesJob::new(trolley(3.0, 0.1, 0.5, 100.0), param::L, 0.001, 0.3, 600)
+            .map(|mut j| {
+                while j.step() {}
+                j.cycles_here().len()
+            })
+            .unwrap_or(0)
+    });
+    figs.push(Figure {
+        name: "all periodic orbits at point B (branches in l + simulations)".into(),
+        ms,
+        rate: Some((n as f64, "orbits")),
+    });
+    let (ms, n) = best_of(1, now_ms, || {
+        FoldChartJob::new(FoldChartSpec::fig_3_8(0.5))
+            .map(|j| {
+                let c = j.run();
+                c.folds.iter().map(|f| f.points.len()).sum()
+            })
+            .unwrap_or(0)
+    });
+    figs.push(Figure {
+        name: "Fig 3.8 chart (Hopf sense, fold curves, bistable region), b_l = 0.5".into(),
+        ms,
+        rate: Some((n as f64, "fold points")),
+    });
     figs
 }
 
