@@ -8,7 +8,7 @@ use super::bistable::{
     Polygon, column_crossings, column_intervals, equilibrium_stable, stable_cycle_found,
     stack_columns,
 };
-use super::branch::{Branch, BranchSettings};
+use super::branch::{Branch, BranchEnd, BranchSettings};
 use super::census::{CensusSettings, Cycle, crossings, cycle_of, cycles_at, settle};
 use super::field::Family;
 use super::flow::FlowSettings;
@@ -147,7 +147,13 @@ pub fn hopf_report(v: f64, l: f64, zeta: f64, kappa: f64, chi: f64) -> HopfRepor
             }
         }),
         // ζ up to where the Hopf frequency (3.29) exists: 4ζ² + 2κVζ < 1
-        zeta_cr: zeta_cr(v, kappa, chi, 1e-6, 0.999 * ((kappa * kappa * v * v + 4.0).sqrt() - kappa * v) / 4.0),
+        zeta_cr: zeta_cr(
+            v,
+            kappa,
+            chi,
+            1e-6,
+            0.999 * ((kappa * kappa * v * v + 4.0).sqrt() - kappa * v) / 4.0,
+        ),
         zeta_cr_est: r.zeta_cr_est(),
         amplitude_psi_rad: r.hopf_amplitudes(l).map(|a| a.1),
     }
@@ -238,7 +244,8 @@ enum Task {
     Hopf(usize),
     SeedHopf(f64),
     SeedSimulation(f64, Vec<f64>),
-    Run(Box<Branch<RigidFamily>>),
+    /// A branch, and the other direction from its start, run only if the first does not close.
+    Run(Box<Branch<RigidFamily>>, Option<Box<Branch<RigidFamily>>>),
     Refine(Box<Branch<RigidFamily>>, usize),
     Trace(Box<FoldTracer<RigidFamily>>),
     Column(usize),
@@ -392,7 +399,7 @@ impl FoldChartJob {
                     if let Ok(hs) = find_hopf_points(&f, &EQUILIBRIUM, param::L, bs.range, 40) {
                         for h in hs {
                             match branch_from_hopf(&f, &EQUILIBRIUM, &h, 0.01, bs.clone()) {
-                                Ok(b) => self.tasks.push_front(Task::Run(Box::new(b))),
+                                Ok(b) => self.tasks.push_front(Task::Run(Box::new(b), None)),
                                 Err(e) => self
                                     .chart
                                     .notes
@@ -409,19 +416,25 @@ impl FoldChartJob {
                     && let Some((xc, per)) = settle(&f, &EQUILIBRIUM, &x0, 40.0, &bs.flow)
                     && let Ok(o) = solve_orbit(&f, &xc, per, &bs.flow, &NewtonSettings::default())
                 {
-                    for sense in [1.0, -1.0] {
-                        if let Ok(b) =
-                            Branch::from_orbit(f, &o, EQUILIBRIUM.to_vec(), sense, bs.clone())
-                        {
-                            self.tasks.push_front(Task::Run(Box::new(b)));
-                        }
+                    let mk = |sense: f64| {
+                        Branch::from_orbit(f, &o, EQUILIBRIUM.to_vec(), sense, bs.clone())
+                            .ok()
+                            .map(Box::new)
+                    };
+                    if let Some(b) = mk(1.0) {
+                        self.tasks.push_front(Task::Run(b, mk(-1.0)));
                     }
                 }
             }
-            Task::Run(mut b) => {
+            Task::Run(mut b, other) => {
                 if b.step() {
-                    self.tasks.push_front(Task::Run(b));
+                    self.tasks.push_front(Task::Run(b, other));
                 } else {
+                    if b.end != Some(BranchEnd::Closed)
+                        && let Some(o) = other
+                    {
+                        self.tasks.push_front(Task::Run(o, None));
+                    }
                     self.tasks.push_front(Task::Refine(b, 0));
                 }
             }
@@ -508,7 +521,8 @@ impl FoldChartJob {
 enum BranchTask {
     Hopf,
     Simulate(Vec<f64>),
-    Run(usize),
+    /// Branch i, and the other direction from its start, run only if branch i does not close.
+    Run(usize, Option<Box<Branch<RigidFamily>>>),
 }
 
 /// Branches through a point of the trolley in one parameter (the bifurcation diagram of the
@@ -525,11 +539,19 @@ pub struct BranchesJob {
 
 impl BranchesJob {
     /// Branches of `t` in parameter `p` ([`param`]) over [from, to], at most `max_points` each.
-    pub fn new(t: TrolleyDimensional, p: usize, from: f64, to: f64, max_points: usize) -> Result<Self, EvalError> {
+    pub fn new(
+        t: TrolleyDimensional,
+        p: usize,
+        from: f64,
+        to: f64,
+        max_points: usize,
+    ) -> Result<Self, EvalError> {
         let f = RigidFamily::new(t)?;
         let (lo, hi) = (from.min(to), from.max(to));
         if !(lo.is_finite() && hi.is_finite() && hi > lo) || p > param::KL {
-            return Err(EvalError(format!("cannot continue parameter {p} over [{from}, {to}]")));
+            return Err(EvalError(format!(
+                "cannot continue parameter {p} over [{from}, {to}]"
+            )));
         }
         f.with_param(p, lo)?;
         f.with_param(p, hi)?;
@@ -578,50 +600,88 @@ impl BranchesJob {
         self.done_units += 1;
         let p = self.settings.param;
         match task {
-            BranchTask::Hopf => match find_hopf_points(&self.f, &EQUILIBRIUM, p, self.settings.range, 60) {
-                Ok(hs) => {
-                    for h in hs {
-                        match branch_from_hopf(&self.f, &EQUILIBRIUM, &h, 0.01, self.settings.clone()) {
-                            Ok(b) => {
-                                self.branches.push(b);
-                                self.tasks.push_front(BranchTask::Run(self.branches.len() - 1));
+            BranchTask::Hopf => {
+                match find_hopf_points(&self.f, &EQUILIBRIUM, p, self.settings.range, 60) {
+                    Ok(hs) => {
+                        for h in hs {
+                            match branch_from_hopf(
+                                &self.f,
+                                &EQUILIBRIUM,
+                                &h,
+                                0.01,
+                                self.settings.clone(),
+                            ) {
+                                Ok(b) => {
+                                    self.branches.push(b);
+                                    self.tasks
+                                        .push_front(BranchTask::Run(self.branches.len() - 1, None));
+                                }
+                                Err(e) => self.notes.push(format!(
+                                    "branch from the Hopf point at {:.5}: {e}",
+                                    h.value
+                                )),
                             }
-                            Err(e) => self.notes.push(format!("branch from the Hopf point at {:.5}: {e}", h.value)),
                         }
                     }
+                    Err(e) => self.notes.push(format!("Hopf points: {e}")),
                 }
-                Err(e) => self.notes.push(format!("Hopf points: {e}")),
-            },
+            }
             BranchTask::Simulate(x0) => {
                 let here = self.f.param(p);
-                if let Some((xc, per)) = settle(&self.f, &EQUILIBRIUM, &x0, 40.0, &self.settings.flow)
-                    && let Ok(o) = solve_orbit(&self.f, &xc, per, &self.settings.flow, &NewtonSettings::default())
+                if let Some((xc, per)) =
+                    settle(&self.f, &EQUILIBRIUM, &x0, 40.0, &self.settings.flow)
+                    && let Ok(o) = solve_orbit(
+                        &self.f,
+                        &xc,
+                        per,
+                        &self.settings.flow,
+                        &NewtonSettings::default(),
+                    )
                 {
                     let known = self.branches.iter().any(|b| {
                         b.points.windows(2).any(|w| {
                             let (a, c) = (&w[0], &w[1]);
                             (a.params[p] - here) * (c.params[p] - here) <= 0.0
-                                && (0.5 * (a.period_s + c.period_s) - o.period_s).abs() < 0.01 * o.period_s
+                                && (0.5 * (a.period_s + c.period_s) - o.period_s).abs()
+                                    < 0.01 * o.period_s
                         })
                     });
                     if !known {
-                        for sense in [1.0, -1.0] {
-                            match Branch::from_orbit(self.f, &o, EQUILIBRIUM.to_vec(), sense, self.settings.clone()) {
-                                Ok(b) => {
-                                    self.branches.push(b);
-                                    self.tasks.push_front(BranchTask::Run(self.branches.len() - 1));
-                                }
-                                Err(e) => self.notes.push(format!("branch of the simulated cycle: {e}")),
+                        let mk = |sense: f64| {
+                            Branch::from_orbit(
+                                self.f,
+                                &o,
+                                EQUILIBRIUM.to_vec(),
+                                sense,
+                                self.settings.clone(),
+                            )
+                        };
+                        match (mk(1.0), mk(-1.0)) {
+                            (Ok(b), other) => {
+                                self.branches.push(b);
+                                let i = self.branches.len() - 1;
+                                self.tasks
+                                    .push_front(BranchTask::Run(i, other.ok().map(Box::new)));
                             }
+                            (Err(e), _) => self
+                                .notes
+                                .push(format!("branch of the simulated cycle: {e}")),
                         }
                     }
                 }
             }
-            BranchTask::Run(i) => {
-                if let Some(b) = self.branches.get_mut(i)
-                    && b.step()
+            BranchTask::Run(i, other) => {
+                let Some(b) = self.branches.get_mut(i) else {
+                    return true;
+                };
+                if b.step() {
+                    self.tasks.push_front(BranchTask::Run(i, other));
+                } else if b.end != Some(BranchEnd::Closed)
+                    && let Some(o) = other
                 {
-                    self.tasks.push_front(BranchTask::Run(i));
+                    self.branches.push(*o);
+                    let j = self.branches.len() - 1;
+                    self.tasks.push_front(BranchTask::Run(j, None));
                 }
             }
         }
@@ -642,9 +702,15 @@ impl BranchesJob {
         let mut out: Vec<(Orbit, CycleReport)> = Vec::new();
         for b in &self.branches {
             for o in crossings(&self.f, &b.points, p, here, &self.settings.flow) {
-                let Ok(c) = cycle_of(&self.f, o) else { continue };
+                let Ok(c) = cycle_of(&self.f, o) else {
+                    continue;
+                };
                 let r = CycleReport::of(&c);
-                if !out.iter().any(|(_, q)| (q.period_s - r.period_s).abs() < 1e-4 * r.period_s && (q.amplitude_psi_rad - r.amplitude_psi_rad).abs() < 1e-3 * r.amplitude_psi_rad) {
+                if !out.iter().any(|(_, q)| {
+                    (q.period_s - r.period_s).abs() < 1e-4 * r.period_s
+                        && (q.amplitude_psi_rad - r.amplitude_psi_rad).abs()
+                            < 1e-3 * r.amplitude_psi_rad
+                }) {
                     out.push((c.orbit, r));
                 }
             }

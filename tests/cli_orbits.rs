@@ -1,0 +1,91 @@
+//! `shimmy cycles`, `folds` and `hopf` in-process: the JSON contracts, seed numbers where the
+//! command computes them, and bad input answered at once with one line.
+
+use serde_json::Value;
+
+fn run(args: &str) -> Result<Value, String> {
+    let argv: Vec<String> = args.split_whitespace().map(String::from).collect();
+    let clock = || 0.0;
+    shimmy::cli::run(&argv, &clock)
+        .map_err(|e| e.0)
+        .map(|s| serde_json::from_str(&s).unwrap_or(Value::String(s)))
+}
+
+#[test]
+fn cycles_at_point_b_list_the_stable_3_40_hz_orbit_and_the_unstable_one() {
+    let v = run("cycles --model rigid --preset B3.8 --json").unwrap();
+    let c = v["cycles"].as_array().unwrap();
+    assert_eq!(c.len(), 2, "{v}");
+    for key in [
+        "frequency_hz",
+        "period_s",
+        "amplitude_psi_rad",
+        "amplitude_q_m",
+        "stable",
+        "floquet_max_abs",
+    ] {
+        assert!(c[0].get(key).is_some(), "{key} missing");
+    }
+    let stable: Vec<&Value> = c.iter().filter(|x| x["stable"] == true).collect();
+    assert_eq!(stable.len(), 1);
+    let f = stable[0]["frequency_hz"].as_f64().unwrap();
+    assert!((f - 3.40).abs() < 0.01, "f = {f} (seed 3.40 Hz)");
+}
+
+#[test]
+fn continuation_in_l_reports_branches_and_the_hopf_branch_fold() {
+    let v = run("cycles --preset B3.8 --continue l --from 0.005 --to 0.3 --n 300").unwrap();
+    let b = v["branches"].as_array().unwrap();
+    assert!(!b.is_empty());
+    let p = &b[0]["points"][0];
+    for key in [
+        "v_m_per_s",
+        "l_m",
+        "bl_ns_per_m",
+        "frequency_hz",
+        "amplitude_psi_rad",
+        "stable",
+    ] {
+        assert!(p.get(key).is_some(), "{key} missing");
+    }
+    assert!(
+        v["folds"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|f| f["kind"] == "fold" && f["refined"].is_f64())
+    );
+}
+
+#[test]
+fn hopf_gives_delta_its_sense_and_the_critical_damping_of_fig_3_5() {
+    let v = run("hopf --V 8 --L 3 --zeta 0.05 --kappa 0.203 --chi 5.67").unwrap();
+    assert_eq!(v["sense"], "subcritical");
+    assert!((v["zeta_cr"].as_f64().unwrap() - 0.117).abs() < 5e-4);
+    assert!((v["zeta_cr_est"].as_f64().unwrap() - 0.132).abs() < 5e-4);
+    // (3.25) at the dimensionless point
+    let l_cr =
+        8.0 * (1.0 - 4.0 * 0.05f64.powi(2) - 2.0 * 0.05 * 0.203 * 8.0) / (2.0 * 0.05 + 0.203 * 8.0);
+    assert!((v["L_cr"].as_f64().unwrap() - l_cr).abs() < 1e-12);
+}
+
+#[test]
+fn bad_input_is_refused_with_one_line() {
+    for (args, needle) in [
+        ("cycles --v nan", "finite"),
+        ("cycles --l -0.1", "outside"),
+        ("cycles --Zeta 1", "unexpected argument"),
+        ("cycles --preset Q", "B3.8"),
+        ("cycles --model string", "rigid"),
+        ("cycles --continue v --from 1", "--from and --to"),
+        ("cycles --continue v --from 1 --to 1", "cannot continue"),
+        ("cycles --n 100000", "bound"),
+        ("folds --v-max 1e9", "v_max"),
+        ("folds --columns 100000", "columns"),
+        ("hopf --V 1 --L 1 --zeta 2", "ζ"),
+        ("hopf --V 1 --v 2 --L 1 --zeta 0.1", "not both"),
+    ] {
+        let e = run(args).expect_err(args);
+        assert!(e.contains(needle) && !e.contains('\n'), "{args}: {e}");
+    }
+}
