@@ -73,7 +73,8 @@ fn shooting_finds_the_circle_its_period_and_multipliers() {
         o.period_s
     );
     // radial multiplier exp(T · d(rg)/dr) with d(rg)/dr = g + r g' = 2 a r² − 4 r⁴ at g = 0
-    let exact = (2.0 * std::f64::consts::PI * (2.0 * -1.0 * r2 - 4.0 * r2 * r2)).exp();
+    let a = -1.0;
+    let exact = (2.0 * std::f64::consts::PI * (2.0 * a * r2 - 4.0 * r2 * r2)).exp();
     let mut m: Vec<f64> = o.nontrivial_multipliers().iter().map(|m| m.re).collect();
     m.sort_by(f64::total_cmp);
     let z = (-2.0 * std::f64::consts::PI).exp();
