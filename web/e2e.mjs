@@ -36,6 +36,8 @@ const browser = await chromium.launch({
     '--disable-background-networking', '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
 });
 const W = 1280, H = 800;
+// the nonlinear mode's b_l slider in the 1280×800 layout (a click there sets b_l ≈ 0.35 N s/m)
+const NL_BL_SLIDER = { x: 40, y: 84 };
 const console_ = [];
 async function openPage(hash = '') {
   const page = await browser.newPage({ viewport: { width: W, height: H } });
@@ -222,6 +224,37 @@ try {
     check('on a touch tablet a tap on the chart moves the operating point', after !== before, `${before} → ${after}`);
     await p7.screenshot({ path: path.join(shots, '09-tablet-tap.png') });
     await ctx.close();
+  }
+  // the rigid wheel's nonlinear mode from a link: the trolley's Fig 3.8 chart at b_l = 0.5 fills in
+  // slices (Hopf boundary, folds, bistable region), then moving the b_l slider restarts it
+  {
+    const p8 = await browser.newPage({ viewport: { width: W, height: H } });
+    p8.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
+    p8.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
+    const t0 = Date.now();
+    await p8.goto(base + '#model=rigid&mode=nonlinear&bl=0.5&nlv=3&nll=0.1&diagram=l&psi0=0.5');
+    await p8.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
+    const field = (d, k) => Number((new RegExp(`${k}=([-\\d.]+)`).exec(d.nonlinear || '') || [])[1]);
+    let ok = true;
+    await p8.waitForFunction(() => /foldDone=true/.test(document.body.dataset.nonlinear || ''), null, { timeout: 180000 }).catch(() => { ok = false; });
+    const d = await data(p8);
+    const foldMs = Date.now() - t0;
+    check('the nonlinear mode computes the fold chart of Fig 3.8 in slices', ok && field(d, 'hopf') > 10 && field(d, 'folds') >= 1 && field(d, 'bistable') >= 1,
+      `${d.nonlinear}; finished ${(foldMs / 1000).toFixed(1)} s after navigation (job ${field(d, 'foldS')} s), app CPU per frame ${d.frameMs} ms`);
+    await p8.waitForFunction(() => /diagramDone=true/.test(document.body.dataset.nonlinear || ''), null, { timeout: 120000 }).catch(() => {});
+    await p8.waitForTimeout(1500);
+    const dd = await data(p8);
+    check('the bifurcation diagram and the orbits at point B', field(dd, 'branches') >= 1 && field(dd, 'cycles') >= 2, dd.nonlinear);
+    const img8 = await shot(p8, '10-nonlinear.png');
+    check('the nonlinear view draws (chart, diagram, phase space)', regionStats(img8, 330, 60, 1270, 790).colors > 8);
+    // the b_l slider: the first slider under the mode's checkbox and heading
+    const before = dd.nonlinear;
+    await p8.mouse.click(NL_BL_SLIDER.x, NL_BL_SLIDER.y);
+    await p8.waitForTimeout(800);
+    const d2 = await data(p8);
+    check('moving the b_l slider restarts the fold chart', field(d2, 'restarts') > field(dd, 'restarts') && field(d2, 'bl') !== field(dd, 'bl'), `${before} → ${d2.nonlinear}`);
+    await shot(p8, '11-nonlinear-bl-moved.png');
+    await p8.close();
   }
 } catch (e) {
   check('browser session', false, String(e && e.stack || e));

@@ -2,6 +2,8 @@
 
 use super::chart_job::ChartJob;
 use super::chart_view::{ChartView, frequency_panel_ui};
+use super::nonlinear_mode::NonlinearMode;
+use super::nonlinear_view::nonlinear_controls_ui;
 use super::params_ui::params_ui;
 use super::platform;
 use super::point_view::{PointAnalysis, root_view_ui};
@@ -10,7 +12,7 @@ use super::sim_job::SimJob;
 use super::sim_view::simulation_panel_ui;
 use super::state::ExplorerState;
 use super::url_state::from_fragment;
-use crate::render::TyreRenderer;
+use crate::render::{PhaseRenderer, TyreRenderer};
 use web_time::Duration;
 
 const STATE_KEY: &str = "shimmy_explorer_state";
@@ -48,6 +50,8 @@ pub struct ExplorerApp {
     shot: super::png_export::PendingShot,
     waterfall: super::waterfall_view::WaterfallView,
     gpu: bool,
+    /// The rigid wheel's nonlinear mode's jobs, while it is on.
+    pub nonlinear: Option<NonlinearMode>,
 }
 
 impl ExplorerApp {
@@ -64,6 +68,7 @@ impl ExplorerApp {
         };
         let gpu = if let Some(rs) = cc.wgpu_render_state.as_ref() {
             TyreRenderer::install(rs);
+            PhaseRenderer::install(rs);
             true
         } else {
             false
@@ -93,9 +98,45 @@ impl ExplorerApp {
             shot: Default::default(),
             waterfall: Default::default(),
             gpu,
+            nonlinear: None,
         };
         app.on_params_changed();
+        app.on_nonlinear_changed();
         app
+    }
+
+    /// Starts, restarts or cancels the nonlinear mode's jobs after its settings changed.
+    pub fn on_nonlinear_changed(&mut self) {
+        if !self.state.nonlinear_mode {
+            self.nonlinear = None;
+            return;
+        }
+        let s = self.state.nonlinear;
+        match self.nonlinear.as_mut() {
+            Some(m) => m.sync(&s),
+            None => self.nonlinear = Some(NonlinearMode::new(&s)),
+        }
+    }
+
+    fn nonlinear_side_ui(&mut self, ui: &mut egui::Ui) {
+        if nonlinear_controls_ui(ui, &mut self.state.nonlinear) {
+            self.on_nonlinear_changed();
+        }
+        if let Err(e) = self.state.nonlinear.check() {
+            ui.colored_label(
+                egui::Color32::from_rgb(220, 60, 40),
+                format!("Settings rejected: {e}"),
+            );
+        }
+        if let Some(m) = &self.nonlinear {
+            for n in m.notices().iter().take(6) {
+                ui.colored_label(egui::Color32::from_rgb(220, 60, 40), n);
+            }
+        }
+        ui.label(
+            "Chart: Hopf boundary solid where supercritical, dashed where subcritical; green: folds \
+             of cycles; orange: bistable (stable rolling and a stable cycle). Click to move the point.",
+        );
     }
 
     /// Restarts the chart if its key changed and refreshes the operating-point summary.
@@ -138,6 +179,26 @@ impl ExplorerApp {
             .default_size(300.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
+                    if ui
+                        .checkbox(
+                            &mut self.state.nonlinear_mode,
+                            "Nonlinear picture (rigid wheel, ch. 3)",
+                        )
+                        .on_hover_text(
+                            "the trolley's (v, l) chart with folds and the bistable region (Fig 3.8), \
+                             bifurcation diagram, phase space",
+                        )
+                        .changed()
+                    {
+                        self.on_nonlinear_changed();
+                    }
+                    if self.state.nonlinear_mode {
+                        self.nonlinear_side_ui(ui);
+                        if let Some(n) = &self.link_notice {
+                            ui.colored_label(egui::Color32::from_rgb(200, 120, 20), n);
+                        }
+                        return;
+                    }
                     if params_ui(ui, &mut self.state) {
                         self.on_params_changed();
                     }
@@ -184,6 +245,20 @@ impl ExplorerApp {
                     );
                 }
             });
+    }
+
+    fn nonlinear_panel_ui(&mut self, ui: &mut egui::Ui) {
+        let gpu = self.gpu;
+        let mut moved = false;
+        if let Some(m) = self.nonlinear.as_mut() {
+            let s = &mut self.state.nonlinear;
+            egui::CentralPanel::default().show(ui, |ui| {
+                moved = m.panel_ui(ui, s, gpu);
+            });
+        }
+        if moved {
+            self.on_nonlinear_changed();
+        }
     }
 
     fn chart_panel_ui(&mut self, ui: &mut egui::Ui) {
@@ -256,18 +331,27 @@ impl eframe::App for ExplorerApp {
         if (ctx.zoom_factor() - zoom).abs() > 1e-3 {
             ctx.set_zoom_factor(zoom);
         }
-        if self.chart.advance(CHART_BUDGET) {
-            ui.ctx().request_repaint();
-        }
-        if ctx.input(|i| i.key_pressed(egui::Key::Space)) && ctx.memory(|m| m.focused().is_none()) {
-            self.sim.playing = !self.sim.playing;
-        }
         let wall_dt = f64::from(ctx.input(|i| i.stable_dt));
-        self.sim.frame(&self.state.sim, wall_dt, SIM_BUDGET);
-        if self.sim.playing {
-            ui.ctx().request_repaint();
+        if let Some(m) = self.nonlinear.as_mut() {
+            // the nonlinear mode takes the chart's budget; the linear chart and simulation wait
+            if m.frame(&self.state.nonlinear, CHART_BUDGET, wall_dt, SIM_BUDGET) {
+                ui.ctx().request_repaint();
+            }
+        } else {
+            if self.chart.advance(CHART_BUDGET) {
+                ui.ctx().request_repaint();
+            }
+            if ctx.input(|i| i.key_pressed(egui::Key::Space))
+                && ctx.memory(|m| m.focused().is_none())
+            {
+                self.sim.playing = !self.sim.playing;
+            }
+            self.sim.frame(&self.state.sim, wall_dt, SIM_BUDGET);
+            if self.sim.playing {
+                ui.ctx().request_repaint();
+            }
+            self.refresh_point(&ctx);
         }
-        self.refresh_point(&ctx);
         if let Some(image) = self.shot.take() {
             let name = format!("shimmy-{}.png", self.state.params.kind.name());
             self.export_notice = Some(
@@ -277,8 +361,12 @@ impl eframe::App for ExplorerApp {
             );
         }
         self.side_panel_ui(ui);
-        self.simulation_panel_ui(ui);
-        self.chart_panel_ui(ui);
+        if self.nonlinear.is_some() {
+            self.nonlinear_panel_ui(ui);
+        } else {
+            self.simulation_panel_ui(ui);
+            self.chart_panel_ui(ui);
+        }
         platform::publish(self);
     }
 

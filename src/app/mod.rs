@@ -5,8 +5,14 @@
 
 pub mod chart_job;
 pub mod chart_view;
+pub mod diagram_job;
 pub mod explorer;
+pub mod fold_job;
+pub mod nonlinear_mode;
+pub mod nonlinear_state;
+pub mod nonlinear_view;
 pub mod params_ui;
+pub mod phase_job;
 /// What the app tells its host: the page (`web_hooks.rs`: URL fragment, `data-*` attributes) or nothing.
 #[cfg(target_arch = "wasm32")]
 #[path = "web_hooks.rs"]

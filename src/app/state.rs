@@ -1,5 +1,6 @@
 //! The persisted state of the explorer.
 
+use super::nonlinear_state::NonlinearSettings;
 use crate::model::{ModelKind, ModelParams};
 use crate::stability::plane::DimensionalPlane;
 use serde::{Deserialize, Serialize};
@@ -110,6 +111,13 @@ pub struct ExplorerState {
     /// The rig's (v, l) chart in place of the (V, L) one (tyre models only).
     #[serde(default)]
     pub rig_chart: Option<RigChart>,
+    /// The rigid wheel's nonlinear mode (the trolley's Fig 3.8 chart, bifurcation diagram, phase
+    /// space) in place of the stability chart and the simulation panel.
+    #[serde(default)]
+    pub nonlinear_mode: bool,
+    /// The nonlinear mode's settings.
+    #[serde(default)]
+    pub nonlinear: NonlinearSettings,
 }
 
 /// Settings of the live simulation (persisted with the state).
@@ -202,6 +210,8 @@ impl ExplorerState {
             sim: SimSettings::default(),
             dimensional_axes: false,
             rig_chart: None,
+            nonlinear_mode: false,
+            nonlinear: NonlinearSettings::default(),
         }
     }
 
@@ -215,6 +225,8 @@ impl ExplorerState {
                 projector: self.projector,
                 sim: self.sim,
                 dimensional_axes: self.dimensional_axes,
+                nonlinear_mode: self.nonlinear_mode,
+                nonlinear: self.nonlinear,
                 ..ExplorerState::for_model(kind)
             };
             self.params.zeta = zeta;

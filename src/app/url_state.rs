@@ -2,10 +2,13 @@
 //! `#model=string&V=0.3&L=2&zeta=0.01&Sigma=2&K=0&B=0&kappa=0.203&chi=5.67&Vmin=0&Vmax=0.5&Lmin=0&Lmax=6`
 //! followed by the live simulation's settings (`speed`, `sliding`, `coupled`, `Fz`, `mus`, `mud`, `kick`,
 //! `wn`, `tilt`, `exag`, `waterfall`), `dim` (dimensional chart axes) and, for the rig's (v, l) chart,
-//! `rig` (its added inertia J_A+ in kg m²).
+//! `rig` (its added inertia J_A+ in kg m²), and the rigid wheel's nonlinear mode: `mode`
+//! (`linear` | `nonlinear`), `bl` [N s/m], `nlv` [m/s], `nll` [m] (its operating point), `diagram`
+//! (`v` | `l` | `bl`, the bifurcation diagram's parameter) and `psi0` [rad].
 //! Parsing never fails: unknown keys, unreadable numbers and parameters the model rejects are
 //! dropped (keeping the defaults) and reported in the returned notices.
 
+use super::nonlinear_state::DiagramParam;
 use super::state::{ChartWindow, ExplorerState, RigChart, SimSettings};
 use crate::model::{ModelKind, ModelParams};
 
@@ -21,7 +24,7 @@ pub fn to_fragment(s: &ExplorerState) -> String {
     format!(
         "model={}&V={}&L={}&zeta={}&Sigma={}&K={}&B={}&kappa={}&chi={}&Vmin={}&Vmax={}&Lmin={}&Lmax={}\
          &speed={}&sliding={}&coupled={}&Fz={}&mus={}&mud={}&kick={}&wn={}&a={}&ktyre={}&mesh={}\
-         &tilt={}&exag={}&waterfall={}&dim={}{}",
+         &tilt={}&exag={}&waterfall={}&dim={}{}&mode={}&bl={}&nlv={}&nll={}&diagram={}&psi0={}",
         p.kind.name(),
         p.v,
         p.l,
@@ -51,7 +54,17 @@ pub fn to_fragment(s: &ExplorerState) -> String {
         flag(m.waterfall),
         flag(s.dimensional_axes),
         s.rig_chart
-            .map_or(String::new(), |r| format!("&rig={}", r.extra_inertia_kgm2))
+            .map_or(String::new(), |r| format!("&rig={}", r.extra_inertia_kgm2)),
+        if s.nonlinear_mode {
+            "nonlinear"
+        } else {
+            "linear"
+        },
+        s.nonlinear.bl_ns_per_m,
+        s.nonlinear.v_m_per_s,
+        s.nonlinear.l_m,
+        s.nonlinear.diagram.name(),
+        s.nonlinear.psi0_rad,
     )
 }
 
@@ -116,9 +129,39 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
         flag(m.waterfall),
         flag(state.dimensional_axes),
     );
+    let mut nl = state.nonlinear;
+    let mut nonlinear_mode = state.nonlinear_mode;
     for (k, v) in pairs {
-        if k == "model" {
-            continue;
+        match k {
+            "model" => continue,
+            "mode" => {
+                match v {
+                    "nonlinear" => nonlinear_mode = true,
+                    "linear" => nonlinear_mode = false,
+                    _ => notices.push(format!(
+                        "mode = `{}` is neither `linear` nor `nonlinear`: kept {}",
+                        truncate(v),
+                        if nonlinear_mode {
+                            "nonlinear"
+                        } else {
+                            "linear"
+                        }
+                    )),
+                }
+                continue;
+            }
+            "diagram" => {
+                match DiagramParam::parse(v) {
+                    Some(d) => nl.diagram = d,
+                    None => notices.push(format!(
+                        "diagram = `{}` is not v, l or bl: kept {}",
+                        truncate(v),
+                        nl.diagram.name()
+                    )),
+                }
+                continue;
+            }
+            _ => {}
         }
         let slot: Option<&mut f64> = match k {
             "V" => Some(&mut p.v),
@@ -149,6 +192,10 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
             "waterfall" => Some(&mut waterfall),
             "dim" => Some(&mut dim),
             "rig" => Some(&mut rig),
+            "bl" => Some(&mut nl.bl_ns_per_m),
+            "nlv" => Some(&mut nl.v_m_per_s),
+            "nll" => Some(&mut nl.l_m),
+            "psi0" => Some(&mut nl.psi0_rad),
             _ => None,
         };
         match (slot, v.parse::<f64>()) {
@@ -191,6 +238,14 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
         notices.push(e);
         m = defaults.sim;
     }
+    if let Err(e) = nl.check() {
+        notices.push(format!(
+            "nonlinear settings in the link rejected ({e}): kept the defaults"
+        ));
+        nl = defaults.nonlinear;
+    }
+    state.nonlinear = nl;
+    state.nonlinear_mode = nonlinear_mode;
     state.params = p;
     state.window = w;
     state.sim = m;

@@ -113,7 +113,30 @@ pub fn publish(app: &ExplorerApp) {
         ),
         None => app.sim.error.clone().unwrap_or_default(),
     };
+    // The nonlinear mode: its b_l, restarts, what the chart holds, done flags, the orbits found,
+    // the trajectory's recent amplitude and the longest frame spent in its jobs.
+    let nonlinear = match &app.nonlinear {
+        Some(m) => format!(
+            "bl={}:restarts={}:hopf={}:folds={}:bistable={}:foldDone={}:branches={}:diagramDone={}:cycles={}:t={:.2}:psirecent={:.4}:maxJobMs={:.1}:foldS={:.2}:foldBusyS={:.2}",
+            m.fold.bl_ns_per_m(),
+            m.fold.restarts,
+            m.fold.chart.hopf.len(),
+            m.fold.chart.folds.len(),
+            m.fold.chart.bistable.len(),
+            !m.fold.pending() && m.fold.error.is_none(),
+            m.diagram.branches().len(),
+            !m.diagram.pending(),
+            m.phase.orbits.len(),
+            m.phase.t_s(),
+            m.phase.recent_amplitude_rad,
+            1e3 * m.max_frame_s,
+            m.fold.finished_after_s.unwrap_or(-1.0),
+            m.fold.busy_s,
+        ),
+        None => "off".to_string(),
+    };
     for (key, value) in [
+        ("nonlinear", nonlinear),
         ("params", params),
         ("chart", chart),
         ("chartDone", done),

@@ -1,7 +1,12 @@
-//! GPU drawing of the towed tyre (wgpu, through an `egui_wgpu` paint callback).
+//! GPU drawing of the towed tyre and of the rigid wheel's phase space (wgpu, through `egui_wgpu`
+//! paint callbacks).
 
+pub mod phase_scene;
+pub mod phase_view;
 pub mod scene;
 pub mod tyre_view;
 
+pub use phase_scene::{OrbitCamera, PhaseCurve};
+pub use phase_view::{PhaseRenderer, phase_view_ui};
 pub use scene::{TyreScene, Vertex};
 pub use tyre_view::{TyreRenderer, tyre_view_ui};
