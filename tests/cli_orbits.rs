@@ -3,13 +3,9 @@
 
 use serde_json::Value;
 
-fn run(args: &str) -> Result<Value, String> {
-    let argv: Vec<String> = args.split_whitespace().map(String::from).collect();
-    let clock = || 0.0;
-    shimmy::cli::run(&argv, &clock)
-        .map_err(|e| e.0)
-        .map(|s| serde_json::from_str(&s).unwrap_or(Value::String(s)))
-}
+#[path = "common/cli_run.rs"]
+mod cli_run;
+use cli_run::run;
 
 #[test]
 fn cycles_at_point_b_list_the_stable_3_40_hz_orbit_and_the_unstable_one() {

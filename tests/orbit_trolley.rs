@@ -3,7 +3,7 @@
 //! asserted is the seed's; the tolerances say how close this reading comes.
 
 use shimmy::orbit::bistable::equilibrium_stable;
-use shimmy::orbit::fold::{FoldTracer, refine_fold};
+use shimmy::orbit::fold::{FoldSpan, FoldTracer, refine_fold};
 use shimmy::orbit::rigid::{RigidFamily, param};
 use shimmy::orbit::trolley::{
     BranchesJob, EQUILIBRIUM, FoldChartJob, FoldChartSpec, hopf_report, trolley,
@@ -136,17 +136,14 @@ fn isola_is_born_near_b_l_0_269() {
         .find(|e| matches!(e, BranchEvent::Fold { .. }))
         .expect("b_l = 0.28: the Hopf branch folds");
     let fp = refine_fold(&b, e).unwrap();
-    let mut tr = FoldTracer::new(
-        b.field(),
-        &EQUILIBRIUM,
-        &fp,
-        (param::L, param::BL),
-        (0.001, 0.3),
-        (0.0, 1.0),
-        200,
-        FlowSettings::default(),
-    )
-    .unwrap();
+    let span = FoldSpan {
+        params: (param::L, param::BL),
+        range1: (0.001, 0.3),
+        range2: (0.0, 1.0),
+        max_points: 200,
+    };
+    let mut tr =
+        FoldTracer::new(b.field(), &EQUILIBRIUM, &fp, span, FlowSettings::default()).unwrap();
     while tr.step() {}
     let c = tr.curve();
     let b_min = c

@@ -285,19 +285,34 @@ pub struct FoldTracer<F: Family> {
     bautin: Vec<FoldPoint>,
 }
 
+/// Where a fold curve may go: its two parameters, their windows and a point bound per direction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FoldSpan {
+    /// The two parameters (p1, p2).
+    pub params: (usize, usize),
+    /// p1's window.
+    pub range1: (f64, f64),
+    /// p2's window.
+    pub range2: (f64, f64),
+    /// Points per direction.
+    pub max_points: usize,
+}
+
 impl<F: Family> FoldTracer<F> {
-    /// Prepares the continuation of the fold `start` of `f` in `(p1, p2)` within the windows.
-    #[allow(clippy::too_many_arguments)]
+    /// Prepares the continuation of the fold `start` of `f` within `span`.
     pub fn new(
         f: &F,
         eq: &[f64],
         start: &FoldPoint,
-        params: (usize, usize),
-        range1: (f64, f64),
-        range2: (f64, f64),
-        max_points: usize,
+        span: FoldSpan,
         flow: FlowSettings,
     ) -> Result<Self, SolveError> {
+        let FoldSpan {
+            params,
+            range1,
+            range2,
+            max_points,
+        } = span;
         let n = f.dim();
         let mut g = f.clone();
         for (i, v) in start.params.iter().enumerate() {
@@ -427,20 +442,15 @@ impl<F: Family> FoldTracer<F> {
     }
 }
 
-/// Continues a fold in the two parameters `(p1, p2)` within the windows, both ways from `start`,
-/// at most `max_points` points each way.
-#[allow(clippy::too_many_arguments)]
+/// Continues a fold within `span`, both ways from `start`.
 pub fn fold_curve<F: Family>(
     f: &F,
     eq: &[f64],
     start: &FoldPoint,
-    params: (usize, usize),
-    range1: (f64, f64),
-    range2: (f64, f64),
-    max_points: usize,
+    span: FoldSpan,
     flow: FlowSettings,
 ) -> Result<FoldCurve, SolveError> {
-    let mut t = FoldTracer::new(f, eq, start, params, range1, range2, max_points, flow)?;
+    let mut t = FoldTracer::new(f, eq, start, span, flow)?;
     while t.step() {}
     Ok(t.curve())
 }

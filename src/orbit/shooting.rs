@@ -198,7 +198,8 @@ pub fn shooting_system<F: Family>(
 }
 
 /// Newton on the shooting system at fixed parameters from a guess (x0, T); the phase condition's
-/// reference is the guess itself. Damped, bounded by `newton`'s settings.
+/// reference is the plane through the guess across the flow there. Damped, bounded by `newton`'s
+/// settings.
 pub fn solve_orbit<F: Family>(
     f: &F,
     x0: &[f64],
@@ -206,15 +207,27 @@ pub fn solve_orbit<F: Family>(
     flow: &FlowSettings,
     ns: &NewtonSettings,
 ) -> Result<Orbit, SolveError> {
+    let mut normal = vec![0.0; f.dim()];
+    f.rhs(x0, &mut normal)?;
+    solve_with_phase(f, x0, period_s, &normal, x0, flow, ns)
+}
+
+/// Newton on [Φ(T; x0) − x0; ⟨normal, x0 − point⟩] at fixed parameters.
+fn solve_with_phase<F: Family>(
+    f: &F,
+    x0: &[f64],
+    period_s: f64,
+    normal: &[f64],
+    point: &[f64],
+    flow: &FlowSettings,
+    ns: &NewtonSettings,
+) -> Result<Orbit, SolveError> {
     let n = f.dim();
-    let mut f_ref = vec![0.0; n];
-    f.rhs(x0, &mut f_ref)?;
-    let x_ref = x0.to_vec();
     let mut u = DVector::zeros(n + 1);
     u.rows_mut(0, n).copy_from_slice(x0);
     u[n] = period_s;
     let sol = newton(
-        |u| shooting_system(f, u, &[], &x_ref, &f_ref, flow).map(|(r, j, _, _)| (r, j)),
+        |u| shooting_system(f, u, &[], point, normal, flow).map(|(r, j, _, _)| (r, j)),
         u,
         ns,
     )?;
@@ -296,19 +309,8 @@ pub fn solve_orbit_on<F: Family>(
     flow: &FlowSettings,
     ns: &NewtonSettings,
 ) -> Result<Orbit, SolveError> {
-    let n = f.dim();
-    let (normal, point) = section.normal_and_point(n);
-    let mut u = DVector::zeros(n + 1);
-    u.rows_mut(0, n).copy_from_slice(x0);
-    u[n] = period_s;
-    let sol = newton(
-        |u| shooting_system(f, u, &[], &point, &normal, flow).map(|(r, j, _, _)| (r, j)),
-        u,
-        ns,
-    )?;
-    let x: Vec<f64> = sol.x.rows(0, n).iter().copied().collect();
-    let m = sol.jacobian.view((0, 0), (n, n)).into_owned() + DMatrix::identity(n, n);
-    Orbit::from_monodromy(x, sol.x[n], m)
+    let (normal, point) = section.normal_and_point(f.dim());
+    solve_with_phase(f, x0, period_s, &normal, &point, flow, ns)
 }
 
 /// Samples along an orbit for drawing and amplitudes: the integrator's steps, each subdivided

@@ -12,7 +12,7 @@ use super::branch::{Branch, BranchEnd, BranchSettings};
 use super::census::{CensusSettings, Cycle, crossings, cycle_of, cycles_at, settle};
 use super::field::Family;
 use super::flow::FlowSettings;
-use super::fold::{FoldCurve, FoldPoint, FoldTracer, refine_fold};
+use super::fold::{FoldCurve, FoldPoint, FoldSpan, FoldTracer, refine_fold};
 use super::hopf::{branch_from_hopf, find_hopf_points};
 use super::rigid::{RigidFamily, param};
 use super::shooting::{Orbit, solve_orbit};
@@ -448,10 +448,12 @@ impl FoldChartJob {
                             b.field(),
                             &EQUILIBRIUM,
                             &fp,
-                            (param::L, param::V),
-                            (l0.max(1e-3), l1),
-                            (v0, v1),
-                            300,
+                            FoldSpan {
+                                params: (param::L, param::V),
+                                range1: (l0.max(1e-3), l1),
+                                range2: (v0, v1),
+                                max_points: 300,
+                            },
                             FlowSettings::default(),
                         ) {
                             Ok(tr) => self.tasks.push_front(Task::Trace(Box::new(tr))),
