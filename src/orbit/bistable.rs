@@ -6,11 +6,11 @@
 //! states: attractors are found by simulation, the piece has one answer throughout), and the
 //! bistable pieces of neighbouring columns are stacked into polygons.
 
-use super::census::crossing_guess;
+use super::census::{crossing_guess, crossing_section};
 use super::field::Family;
 use super::flow::FlowSettings;
 use super::hopf::jacobian_matrix;
-use super::shooting::solve_orbit;
+use super::shooting::solve_orbit_on;
 use crate::continuation::EvalError;
 use crate::continuation::NewtonSettings;
 use serde::Serialize;
@@ -79,7 +79,7 @@ pub fn stable_cycle_found<F: Family>(
             tol: 1e-8,
             damped: true,
         };
-        match solve_orbit(f, &x, per, flow, &ns) {
+        match solve_orbit_on(f, &x, per, &crossing_section(eq), flow, &ns) {
             Ok(o) => {
                 let size =
                     o.x0.iter()

@@ -12,7 +12,7 @@ use super::branch::{Branch, BranchPoint, BranchSettings};
 use super::field::Family;
 use super::flow::{FlowSettings, integrate};
 use super::hopf::{branch_from_hopf, find_hopf_points};
-use super::shooting::{Orbit, orbit_samples, solve_orbit};
+use super::shooting::{Orbit, Section, orbit_samples, solve_orbit, solve_orbit_on};
 use crate::continuation::{EvalError, NewtonSettings};
 
 /// How an orbit was found.
@@ -94,6 +94,15 @@ pub fn crossings<F: Family>(
         }
     }
     out
+}
+
+/// The section the simulations' crossings lie on: component 0 through the equilibrium's value (a
+/// plane across the flow at the crossing would be near-tangent to a sharp orbit there).
+pub fn crossing_section(eq: &[f64]) -> Section {
+    Section {
+        k: 0,
+        value: eq.first().copied().unwrap_or(0.0),
+    }
 }
 
 /// The settled cycle of a simulation from `x0`: the state at an upward crossing of component 0
@@ -231,10 +240,11 @@ pub fn cycles_at<F: Family>(
         let Some((xc, per)) = settle(f, eq, x0, s.t_max_s, &s.flow) else {
             continue;
         };
-        let Ok(o) = solve_orbit(
+        let Ok(o) = solve_orbit_on(
             f,
             &xc,
             per,
+            &crossing_section(eq),
             &s.flow,
             &NewtonSettings {
                 max_iterations: 12,

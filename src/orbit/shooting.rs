@@ -9,6 +9,14 @@ use crate::continuation::{EvalError, NewtonSettings, SolveError, newton};
 use crate::stability::C64;
 use nalgebra::{DMatrix, DVector};
 
+/// Newton for a single orbit: damped, 15 iterations, corrections to 1e-8 (scaled by nothing: the
+/// integrator's rtol of 1e-7 puts a floor of that order under what a shot can resolve).
+pub const ORBIT_NEWTON: NewtonSettings = NewtonSettings {
+    max_iterations: 15,
+    tol: 1e-8,
+    damped: true,
+};
+
 /// One shot over a period candidate.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Shot {

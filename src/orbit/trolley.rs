@@ -9,14 +9,16 @@ use super::bistable::{
     stack_columns,
 };
 use super::branch::{Branch, BranchEnd, BranchSettings};
-use super::census::{CensusSettings, Cycle, crossings, cycle_of, cycles_at, settle};
+use super::census::{
+    CensusSettings, Cycle, crossing_section, crossings, cycle_of, cycles_at, settle,
+};
 use super::field::Family;
 use super::flow::FlowSettings;
 use super::fold::{FoldCurve, FoldPoint, FoldSpan, FoldTracer, refine_fold};
 use super::hopf::{branch_from_hopf, find_hopf_points};
 use super::rigid::{RigidFamily, param};
-use super::shooting::{Orbit, solve_orbit};
-use crate::continuation::{EvalError, NewtonSettings};
+use super::shooting::{ORBIT_NEWTON, Orbit, solve_orbit_on};
+use crate::continuation::EvalError;
 use crate::model::TrolleyDimensional;
 use crate::model::presets::Presets;
 use crate::stability::rigid::{Rigid, zeta_cr};
@@ -414,7 +416,14 @@ impl FoldChartJob {
                 let l = 0.5 * (bs.range.0 + bs.range.1);
                 if let Ok(f) = self.family(v, l)
                     && let Some((xc, per)) = settle(&f, &EQUILIBRIUM, &x0, 40.0, &bs.flow)
-                    && let Ok(o) = solve_orbit(&f, &xc, per, &bs.flow, &NewtonSettings::default())
+                    && let Ok(o) = solve_orbit_on(
+                        &f,
+                        &xc,
+                        per,
+                        &crossing_section(&EQUILIBRIUM),
+                        &bs.flow,
+                        &ORBIT_NEWTON,
+                    )
                 {
                     let mk = |sense: f64| {
                         Branch::from_orbit(f, &o, EQUILIBRIUM.to_vec(), sense, bs.clone())
@@ -632,12 +641,13 @@ impl BranchesJob {
                 let here = self.f.param(p);
                 if let Some((xc, per)) =
                     settle(&self.f, &EQUILIBRIUM, &x0, 40.0, &self.settings.flow)
-                    && let Ok(o) = solve_orbit(
+                    && let Ok(o) = solve_orbit_on(
                         &self.f,
                         &xc,
                         per,
+                        &crossing_section(&EQUILIBRIUM),
                         &self.settings.flow,
-                        &NewtonSettings::default(),
+                        &ORBIT_NEWTON,
                     )
                 {
                     let known = self.branches.iter().any(|b| {

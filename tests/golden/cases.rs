@@ -32,6 +32,32 @@ pub struct Golden {
     /// Bits of short nonlinear runs (ψ every 0.1 s, then the final ψ̇ and q on the nodes): native and
     /// wasm must agree exactly (sin/cos/exp from `libm`).
     pub sims: Vec<Vec<u64>>,
+    /// Bits of the stable periodic orbit at point B of Fig 3.8 (period, x0, |μ| of the Floquet
+    /// multipliers) by shooting from a fixed guess: the orbit layer gives the same bits in wasm.
+    #[serde(default)]
+    pub orbit_b: Vec<u64>,
+}
+
+/// The stable orbit at point B (v = 3 m/s, l = 0.1 m, b_l = 0.5 N s/m) from a fixed guess.
+fn orbit_b() -> Vec<u64> {
+    use shimmy::orbit::FlowSettings;
+    use shimmy::orbit::rigid::RigidFamily;
+    use shimmy::orbit::shooting::{Section, solve_orbit_on};
+    use shimmy::orbit::trolley::trolley;
+    let f = RigidFamily::new(trolley(3.0, 0.1, 0.5, 100.0)).expect("point B");
+    let o = solve_orbit_on(
+        &f,
+        &[0.0, 88.5, -0.34],
+        0.2946,
+        &Section { k: 0, value: 0.0 },
+        &FlowSettings::default(),
+        &shimmy::orbit::shooting::ORBIT_NEWTON,
+    )
+    .expect("the stable orbit");
+    let mut bits = vec![o.period_s.to_bits()];
+    bits.extend(o.x0.iter().map(|x| x.to_bits()));
+    bits.extend(o.multipliers.iter().map(|m| m.norm().to_bits()));
+    bits
 }
 
 fn chart(kind: ModelKind, v: (f64, f64), l: (f64, f64)) -> Vec<Vec<Option<u16>>> {
@@ -168,6 +194,7 @@ pub fn compute() -> Golden {
         zeta_cr,
         psi_s,
         sims: sims(),
+        orbit_b: orbit_b(),
     }
 }
 
@@ -202,6 +229,7 @@ pub fn assert_same(a: &Golden, b: &Golden) {
     for (k, (x, y)) in a.sims.iter().zip(&b.sims).enumerate() {
         assert_eq!(x, y, "simulation {k} differs in its bits");
     }
+    assert_eq!(a.orbit_b, b.orbit_b, "point B's orbit differs in its bits");
 }
 
 /// A few of the seed's statements (also run natively by tests/seed_linear.rs in more detail).
