@@ -155,6 +155,12 @@ pub(super) fn out(v: &Value) -> String {
 /// `shimmy roots`.
 pub fn roots(a: &RootsArgs) -> Result<String, CliError> {
     let p = a.point.params(true)?;
+    if !(a.im_max > 0.0 && a.re_min.abs() <= 1e6 && a.im_max <= 1e6) {
+        return Err(CliError(format!(
+            "need 0 < --im-max ≤ 1e6 and |--re-min| ≤ 1e6 (got {}, {})",
+            a.im_max, a.re_min
+        )));
+    }
     let region = Region {
         re_min: a.re_min,
         im_max: a.im_max,
@@ -162,8 +168,9 @@ pub fn roots(a: &RootsArgs) -> Result<String, CliError> {
     let s = spectrum(&p, region).map_err(|e| CliError(e.to_string()))?;
     if s.unstable != s.unstable_from_roots {
         return Err(CliError(format!(
-            "root search incomplete: argument principle counts {} unstable roots, the listed roots {}",
-            s.unstable, s.unstable_from_roots
+            "root search incomplete: the argument principle counts {} unstable roots, the roots found in \
+             Re λ > {}, |Im λ| < {} only {} (the others lie further out: raise --im-max)",
+            s.unstable, region.re_min, region.im_max, s.unstable_from_roots
         )));
     }
     let roots: Vec<Value> = s

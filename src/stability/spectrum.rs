@@ -251,7 +251,12 @@ pub fn newton(d: &QuasiPoly, start: C64) -> Option<C64> {
 
 /// Collocation nodes that resolve e^{λϑ} on [−1, 0] up to |Im λ| = im_max.
 fn nodes_for(region: &Region) -> usize {
-    ((0.75 * region.im_max).ceil() as usize + 16).clamp(16, 120)
+    // in floating point first: a huge (or NaN) im_max must not overflow the node count
+    let extra = (0.75 * region.im_max).ceil();
+    if extra.is_nan() {
+        return 16;
+    }
+    (extra.clamp(0.0, 104.0) as usize + 16).clamp(16, 120)
 }
 
 /// Fewest roots listed: when the region holds fewer, the rightmost ones outside it are added.
