@@ -25,8 +25,11 @@ fn seed_statements_hold_in_the_browser() {
 
 #[wasm_bindgen_test]
 fn wasm_bench_prints_figures() {
-    let perf = web_sys::window().and_then(|w| w.performance());
-    let Some(perf) = perf else { return };
+    // the test runs in a browser page (run_in_browser): no window.performance is a failure of
+    // the set-up, not a reason to pass without measuring
+    let perf = web_sys::window()
+        .and_then(|w| w.performance())
+        .expect("window.performance in the browser test page");
     let now = move || perf.now();
     let figs = shimmy::cli::bench::run(&now, false);
     let text = shimmy::cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread");

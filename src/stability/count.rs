@@ -8,7 +8,7 @@
 //! disc that excludes 0, so no root on or near the axis can be stepped over and each step's arg change
 //! is the principal value. The count is exact up to floating-point rounding of D itself.
 
-use super::quasi::{C64, QuasiPoly};
+use super::quasi::{C64, QuasiPoly, ROUCHE_MARGIN};
 use std::fmt;
 
 /// Why a count could not be given.
@@ -21,6 +21,11 @@ pub enum CountError {
     },
     /// The leading coefficient vanishes: not a retarded equation of full degree.
     NoDominance,
+    /// The winding number is not within rounding of a non-negative integer.
+    Inconsistent {
+        /// (nπ − 2Δ)/(2π), which should be an integer.
+        winding: f64,
+    },
     /// The stepping did not finish within the step limit.
     TooManySteps {
         /// Reached ω.
@@ -40,6 +45,10 @@ impl fmt::Display for CountError {
             CountError::NoDominance => write!(
                 f,
                 "the characteristic function has no dominant leading term"
+            ),
+            CountError::Inconsistent { winding } => write!(
+                f,
+                "the argument principle gives a winding of {winding:.3}, not an integer count"
             ),
             CountError::TooManySteps { omega, radius } => write!(
                 f,
@@ -149,10 +158,17 @@ pub fn winding(d: &QuasiPoly) -> Result<Winding, CountError> {
     let arg = quarter_turns as f64 * std::f64::consts::FRAC_PI_2
         + (offset_in_quadrant(val, q) - offset_in_quadrant(C64::new(d0, 0.0), start_quadrant));
     let x = (n as f64 * std::f64::consts::PI - 2.0 * arg) / (2.0 * std::f64::consts::PI);
+    // On the semicircle |D − p_nλ^n| < |p_nλ^n|/m (m = ROUCHE_MARGIN), so arg D differs from
+    // n·arg λ by less than asin(1/m) at both ends and x = N ± less than asin(1/m)/π ≈ 0.4955 for the
+    // true count N ≥ 0. A distance from the nearest integer beyond that band, or a negative or
+    // non-finite x, means the arg change was mis-accumulated: no count is given.
+    let band = (1.0 / ROUCHE_MARGIN).asin() / std::f64::consts::PI;
     let count = x.round();
-    debug_assert!((x - count).abs() < 0.5);
+    if !x.is_finite() || count < 0.0 || (x - count).abs() >= band {
+        return Err(CountError::Inconsistent { winding: x });
+    }
     Ok(Winding {
-        count: count.max(0.0) as usize,
+        count: count as usize,
         arg_change: arg,
         radius,
         steps,

@@ -29,6 +29,9 @@ pub struct QuasiPoly {
     pub r2: f64,
 }
 
+/// The dominance radius makes |p_n λ^n| exceed the rest of D by this factor (Rouché with margin).
+pub const ROUCHE_MARGIN: f64 = 1.0001;
+
 /// Below this modulus e1 and e2 are summed from their Taylor series (no cancellation).
 const SERIES_RADIUS: f64 = 0.5;
 
@@ -238,7 +241,7 @@ impl QuasiPoly {
         if n == 0 || lead == 0.0 || !lead.is_finite() {
             return None;
         }
-        let ok = |r: f64| lead * r.powi(n as i32) > 1.0001 * self.tail_bound(r);
+        let ok = |r: f64| lead * r.powi(n as i32) > ROUCHE_MARGIN * self.tail_bound(r);
         let mut hi = 1.0;
         let mut guard = 0;
         while !ok(hi) {

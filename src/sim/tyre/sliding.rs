@@ -95,6 +95,20 @@ impl SlipState {
 
     /// Updates stick/slip after a rolling sub-step of length h that left `q` (= q*).
     pub fn update(&mut self, line: &ContactLine, q: &mut [f64], psi: f64, psi_dot: f64, h: f64) {
+        self.update_with(line, q, psi, psi_dot, h, true);
+    }
+
+    /// [`Self::update`]; `one_sweep` false grows the split's edge zones by the pass loop alone (the
+    /// reference the one-sweep growth must reproduce, see the tests).
+    fn update_with(
+        &mut self,
+        line: &ContactLine,
+        q: &mut [f64],
+        psi: f64,
+        psi_dot: f64,
+        h: f64,
+        one_sweep: bool,
+    ) {
         let s = libm::sin(psi);
         let n = line.n;
         self.q_star.copy_from_slice(q);
@@ -104,7 +118,7 @@ impl SlipState {
         }
         // Onset: sticking nodes beyond the static limit.
         let onset = self.onset(line, q, s, psi_dot);
-        if !coupled && self.only_edge_zones(n) {
+        if one_sweep && !coupled && self.only_edge_zones(n) {
             // With no interior zone the passes below would grow the two edge zones independently,
             // a node per pass: grow each in one sweep instead (same zones, same values). With an
             // interior zone the order of growth matters, so the passes keep it.
@@ -359,5 +373,67 @@ impl SlipState {
                 q[start + r] = next;
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::presets::Presets;
+    use crate::sim::tyre::TyreSimConfig;
+
+    /// The claim of [`SlipState::grow_from_rear`]: growing the split's edge zones in one sweep
+    /// gives the zones and the values the pass loop (a node per tridiagonal solve) reaches.
+    #[test]
+    fn one_sweep_edge_zone_growth_equals_the_pass_loop() {
+        let Some(a) = Presets::get().tyre("A") else {
+            panic!("preset A")
+        };
+        let cfg = TyreSimConfig {
+            friction: Some(Friction::fig_4_17()),
+            ..TyreSimConfig::new(a.tyre)
+        };
+        let line = ContactLine::new(&cfg);
+        let n = line.n;
+        let mut grown_cases = 0;
+        for (psi, psi_dot, amp) in [
+            (0.0, 3.0, 0.0),
+            (0.05, -4.0, 0.002),
+            (-0.1, 6.0, -0.004),
+            (0.2, 1.5, 0.01),
+        ] {
+            // a smooth deformation, largest towards the rear edge
+            let q0: Vec<f64> = line
+                .x
+                .iter()
+                .map(|x| amp * (1.0 - x / line.a) * 0.5)
+                .collect();
+            let mut fresh = SlipState::new(&line, Friction::fig_4_17());
+            let onset = {
+                let mut probe = fresh.clone();
+                probe.onset(&line, &q0, libm::sin(psi), psi_dot);
+                (
+                    probe.dir.iter().filter(|d| **d != 0.0).count(),
+                    probe.only_edge_zones(n),
+                )
+            };
+            let (mut q1, mut q2) = (q0.clone(), q0.clone());
+            let mut passes = fresh.clone();
+            fresh.update_with(&line, &mut q1, psi, psi_dot, 1e-4, true);
+            passes.update_with(&line, &mut q2, psi, psi_dot, 1e-4, false);
+            assert_eq!(fresh.dir, passes.dir, "zones at ψ = {psi}, ψ̇ = {psi_dot}");
+            for (i, (x, y)) in q1.iter().zip(&q2).enumerate() {
+                assert!(
+                    (x - y).abs() <= 1e-12 * (1.0 + y.abs()) * 1e-3,
+                    "node {i}: sweep {x} vs passes {y}"
+                );
+            }
+            let slid = fresh.dir.iter().filter(|d| **d != 0.0).count();
+            if onset.1 && slid > onset.0 {
+                grown_cases += 1;
+            }
+        }
+        // the comparison covers zones that actually grew beyond their onset
+        assert!(grown_cases >= 2, "only {grown_cases} cases grew a zone");
     }
 }
