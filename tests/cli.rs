@@ -156,7 +156,8 @@ fn simulate_rigid_point_b_reports_the_stable_cycle() {
     .unwrap();
     assert_eq!(v["status"], "ok");
     let f = v["summary"]["frequency_hz"].as_f64().unwrap();
-    assert!((f - 3.40).abs() < 0.02, "{f}");
+    // the seed's 3.40 Hz (sec. 3.4, Fig 3.8 point B), to its printed digits
+    assert!((f - 3.40).abs() <= 0.005, "{f}");
     assert!((v["t"].as_array().unwrap().len() as i64 - 2000).abs() <= 2);
     let e = run("simulate --model rigid --preset A --t-end 1").unwrap_err();
     assert!(e.contains("B3.8"), "{e}");

@@ -1,5 +1,10 @@
 //! The golden values that the browser test (tests/wasm_core.rs) compares against must be what the
 //! native build computes. Regenerate with `SHIMMY_BLESS=1 cargo test --test golden`.
+//!
+//! `tests/golden/core.json` holds **regression pins**: values this program produced (counts, roots,
+//! crossings, simulation bits), which guard native = wasm and against unintended change but prove
+//! nothing about correctness. The seed's own statements are asserted apart, in
+//! [`cases::seed_statements`] (and tests/seed_linear.rs, charts.rs, boundaries.rs, sim_tyre.rs).
 
 #[path = "golden/cases.rs"]
 mod cases;

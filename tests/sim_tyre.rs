@@ -52,8 +52,10 @@ fn point_a_settles_on_a_periodic_motion_below_quarter_pi() {
         sum.max_deformation_m > 0.08 && sum.max_deformation_m < 0.25,
         "{sum:?}"
     );
+    // Regression pin: 2.040 Hz is this program's own figure (the seed prints no frequency for A).
+    // It guards against change and proves nothing about correctness.
     let f = sum.frequency_hz.unwrap();
-    assert!((f - 2.04).abs() < 0.05, "f = {f} Hz");
+    assert!((f - 2.040).abs() < 0.005, "f = {f} Hz");
 }
 
 #[test]

@@ -8,6 +8,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { decodePng, regionStats, diffFraction } from './png.mjs';
+import { randomLinks } from './links.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const dist = path.resolve(process.env.SHIMMY_DIST || path.join(here, '..', 'dist'));
@@ -56,7 +57,13 @@ const data = (page) => page.evaluate(() => ({ ...document.body.dataset }));
 
 try {
   const { page, readyMs, doneMs } = await openPage();
-  check('page loads and the app starts', true, `app ready ${readyMs} ms, chart refined ${doneMs} ms after navigation`);
+  {
+    // what "started" means: the canvas fills the window and the app published a parameter point
+    const d0 = await data(page);
+    const canvas = await page.evaluate(() => { const c = document.querySelector('canvas'); return c ? [c.clientWidth, c.clientHeight] : [0, 0]; });
+    check('page loads and the app starts', canvas[0] === W && canvas[1] === H && /^string:V=/.test(d0.params || '') && d0.chartDone === 'true',
+      `app ready ${readyMs} ms, chart refined ${doneMs} ms after navigation; canvas ${canvas.join('×')}, ${d0.params}`);
+  }
   const img1 = await shot(page, '01-loaded.png');
   const chartBox = [330, 40, 1260, 560];
   const stats = regionStats(img1, ...chartBox);
@@ -188,6 +195,36 @@ try {
     check('a link with garbage shows a notice and keeps working', /^rigid:/.test(d.params || '') && /not a number/.test(d.notice || '') && /foo/.test(d.notice || ''), `${d.params} | notice: ${d.notice}`);
     await shot(p3, '05-link-garbage.png');
     await p3.close();
+  }
+  // ≥ 100 random and extreme links typed into the address bar of one running page: each is applied
+  // (data-links counts them), shows a notice, and the page keeps drawing (a frame within 1 s)
+  {
+    const { page: pl } = await openPage();
+    const links = randomLinks(Number(process.env.SHIMMY_E2E_LINKS || 120));
+    const failures = [];
+    let worst = 0;
+    for (const h of links) {
+      const before = Number((await data(pl)).links || 0);
+      await pl.evaluate((x) => { location.hash = x; }, h);
+      try {
+        await pl.waitForFunction((b) => Number(document.body.dataset.links || 0) > b, before, { timeout: 5000 });
+      } catch (e) {
+        failures.push(`${h}: not applied in 5 s`);
+        continue;
+      }
+      const frameMs = await pl.evaluate(() => new Promise((r) => {
+        const t = performance.now();
+        requestAnimationFrame(() => r(performance.now() - t));
+        setTimeout(() => r(Infinity), 1000);
+      }));
+      worst = Math.max(worst, frameMs);
+      const d = await data(pl);
+      if (!(frameMs <= 1000)) failures.push(`${h}: no frame within 1 s`);
+      if (!d.notice) failures.push(`${h}: no notice (${d.params})`);
+    }
+    check(`${links.length} random and extreme links each show a notice and the page stays responsive`, failures.length === 0,
+      `worst wait for a frame ${worst.toFixed(0)} ms${failures.length ? '; ' + failures.length + ' failed: ' + failures.slice(0, 3).join(' | ') : ''}`);
+    await pl.close();
   }
   // the rig's (v, l) chart of Fig 5.10(b) from a link; a click on its upper island puts the point on
   // the rig there (L = l/a with a = 39.5 mm) without restarting the chart

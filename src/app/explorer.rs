@@ -33,6 +33,8 @@ pub struct ExplorerApp {
     pub notice: Option<String>,
     /// What was wrong with the link the page was opened with.
     pub link_notice: Option<String>,
+    /// Links applied while running (a fragment edited in the address bar; published for tests).
+    pub links_applied: u64,
     /// Result of the last export.
     export_notice: Option<String>,
     /// Unstable roots at the operating point (recomputed only when it changes).
@@ -69,6 +71,7 @@ impl ExplorerApp {
             false
         };
         let mut app = Self::with_state(state, gpu);
+        platform::watch_fragment(&cc.egui_ctx);
         if !link_notices.is_empty() {
             app.link_notice = Some(format!("Link: {}", link_notices.join("; ")));
         }
@@ -84,6 +87,7 @@ impl ExplorerApp {
             chart_view: ChartView::default(),
             notice: None,
             link_notice: None,
+            links_applied: 0,
             export_notice: None,
             point: PointAnalysis::default(),
             point_stale: false,
@@ -96,6 +100,16 @@ impl ExplorerApp {
         };
         app.on_params_changed();
         app
+    }
+
+    /// Applies a link edited while the page runs, as at start-up: what it gets wrong is listed in
+    /// the notice and not applied.
+    pub fn apply_link(&mut self, fragment: &str) {
+        let (state, notices) = from_fragment(fragment, &self.state);
+        self.state = state;
+        self.link_notice = (!notices.is_empty()).then(|| format!("Link: {}", notices.join("; ")));
+        self.links_applied += 1;
+        self.on_params_changed();
     }
 
     /// Restarts the chart if its key changed and refreshes the operating-point summary.
@@ -243,6 +257,9 @@ impl ExplorerApp {
 impl eframe::App for ExplorerApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         self.frame_cpu_s = frame.info().cpu_usage.unwrap_or(0.0);
+        if let Some(f) = platform::edited_fragment() {
+            self.apply_link(&f);
+        }
         let ctx = ui.ctx().clone();
         let want = if self.state.dark {
             egui::Theme::Dark

@@ -20,3 +20,11 @@ pub fn save_bytes(name: &str, _mime: &str, bytes: &[u8]) -> Result<String, Strin
 pub fn initial_fragment() -> Option<String> {
     None
 }
+
+/// No URL natively.
+pub fn edited_fragment() -> Option<String> {
+    None
+}
+
+/// No URL natively.
+pub fn watch_fragment(_ctx: &egui::Context) {}

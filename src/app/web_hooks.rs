@@ -35,6 +35,38 @@ pub fn save_bytes(name: &str, mime: &str, bytes: &[u8]) -> Result<String, String
     Ok(format!("downloaded {name}"))
 }
 
+thread_local! {
+    /// The fragment this page last wrote (empty before the first frame).
+    static PUBLISHED: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
+}
+
+/// Repaints when the user (or a test) edits the fragment, so that [`edited_fragment`] is read
+/// even while the app is idle.
+pub fn watch_fragment(ctx: &egui::Context) {
+    use wasm_bindgen::JsCast;
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let ctx = ctx.clone();
+    let cb = wasm_bindgen::closure::Closure::<dyn FnMut()>::new(move || ctx.request_repaint());
+    if window
+        .add_event_listener_with_callback("hashchange", cb.as_ref().unchecked_ref())
+        .is_ok()
+    {
+        cb.forget(); // lives as long as the page
+    }
+}
+
+/// The fragment, if it was edited since this page last wrote it (a pasted or typed link).
+pub fn edited_fragment() -> Option<String> {
+    let hash = web_sys::window()?.location().hash().ok()?;
+    let edited = PUBLISHED.with(|p| {
+        let p = p.borrow();
+        !p.is_empty() && *p != hash
+    });
+    (edited && hash.len() > 1).then_some(hash)
+}
+
 /// The URL fragment at start-up, if any.
 pub fn initial_fragment() -> Option<String> {
     let hash = web_sys::window()?.location().hash().ok()?;
@@ -52,6 +84,11 @@ pub fn publish(app: &ExplorerApp) {
     {
         let _ = history.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&fragment));
     }
+    PUBLISHED.with(|p| {
+        if *p.borrow() != fragment {
+            *p.borrow_mut() = fragment.clone();
+        }
+    });
     let Some(body) = window.document().and_then(|d| d.body()) else {
         return;
     };
@@ -120,6 +157,7 @@ pub fn publish(app: &ExplorerApp) {
         ("notice", notice),
         ("sim", sim),
         ("frameMs", format!("{:.2}", 1e3 * app.frame_cpu_s)),
+        ("links", app.links_applied.to_string()),
     ] {
         if ds.get(key).as_deref() != Some(value.as_str()) {
             let _ = ds.set(key, &value);
