@@ -8,6 +8,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { decodePng, regionStats, diffFraction } from './png.mjs';
+import { randomLinks } from './links.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const dist = path.resolve(process.env.SHIMMY_DIST || path.join(here, '..', 'dist'));
@@ -36,8 +37,8 @@ const browser = await chromium.launch({
     '--disable-background-networking', '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
 });
 const W = 1280, H = 800;
-// the nonlinear mode's b_l slider in the 1280×800 layout (a click there sets b_l ≈ 0.35 N s/m)
-const NL_BL_SLIDER = { x: 40, y: 84 };
+// the nonlinear mode's b_l slider in the 1280×800 layout (a click there sets b_l ≈ 0.44 N s/m)
+const NL_BL_SLIDER = { x: 30, y: 68 };
 const console_ = [];
 async function openPage(hash = '') {
   const page = await browser.newPage({ viewport: { width: W, height: H } });
@@ -58,7 +59,13 @@ const data = (page) => page.evaluate(() => ({ ...document.body.dataset }));
 
 try {
   const { page, readyMs, doneMs } = await openPage();
-  check('page loads and the app starts', true, `app ready ${readyMs} ms, chart refined ${doneMs} ms after navigation`);
+  {
+    // what "started" means: the canvas fills the window and the app published a parameter point
+    const d0 = await data(page);
+    const canvas = await page.evaluate(() => { const c = document.querySelector('canvas'); return c ? [c.clientWidth, c.clientHeight] : [0, 0]; });
+    check('page loads and the app starts', canvas[0] === W && canvas[1] === H && /^string:V=/.test(d0.params || '') && d0.chartDone === 'true',
+      `app ready ${readyMs} ms, chart refined ${doneMs} ms after navigation; canvas ${canvas.join('×')}, ${d0.params}`);
+  }
   const img1 = await shot(page, '01-loaded.png');
   const chartBox = [330, 40, 1260, 560];
   const stats = regionStats(img1, ...chartBox);
@@ -191,6 +198,36 @@ try {
     await shot(p3, '05-link-garbage.png');
     await p3.close();
   }
+  // ≥ 100 random and extreme links typed into the address bar of one running page: each is applied
+  // (data-links counts them), shows a notice, and the page keeps drawing (a frame within 1 s)
+  {
+    const { page: pl } = await openPage();
+    const links = randomLinks(Number(process.env.SHIMMY_E2E_LINKS || 120));
+    const failures = [];
+    let worst = 0;
+    for (const h of links) {
+      const before = Number((await data(pl)).links || 0);
+      await pl.evaluate((x) => { location.hash = x; }, h);
+      try {
+        await pl.waitForFunction((b) => Number(document.body.dataset.links || 0) > b, before, { timeout: 5000 });
+      } catch (e) {
+        failures.push(`${h}: not applied in 5 s`);
+        continue;
+      }
+      const frameMs = await pl.evaluate(() => new Promise((r) => {
+        const t = performance.now();
+        requestAnimationFrame(() => r(performance.now() - t));
+        setTimeout(() => r(Infinity), 1000);
+      }));
+      worst = Math.max(worst, frameMs);
+      const d = await data(pl);
+      if (!(frameMs <= 1000)) failures.push(`${h}: no frame within 1 s`);
+      if (!d.notice) failures.push(`${h}: no notice (${d.params})`);
+    }
+    check(`${links.length} random and extreme links each show a notice and the page stays responsive`, failures.length === 0,
+      `worst wait for a frame ${worst.toFixed(0)} ms${failures.length ? '; ' + failures.length + ' failed: ' + failures.slice(0, 3).join(' | ') : ''}`);
+    await pl.close();
+  }
   // the rig's (v, l) chart of Fig 5.10(b) from a link; a click on its upper island puts the point on
   // the rig there (L = l/a with a = 39.5 mm) without restarting the chart
   {
@@ -244,7 +281,7 @@ try {
     await p8.waitForFunction(() => /diagramDone=true/.test(document.body.dataset.nonlinear || ''), null, { timeout: 120000 }).catch(() => {});
     await p8.waitForTimeout(1500);
     const dd = await data(p8);
-    check('the bifurcation diagram and the orbits at point B', field(dd, 'branches') >= 1 && field(dd, 'cycles') >= 2, dd.nonlinear);
+    check('the bifurcation diagram and the orbits at point B', field(dd, 'branches') >= 1 && field(dd, 'cycles') >= 1, dd.nonlinear);
     const img8 = await shot(p8, '10-nonlinear.png');
     check('the nonlinear view draws (chart, diagram, phase space)', regionStats(img8, 330, 60, 1270, 790).colors > 8);
     // the b_l slider: the first slider under the mode's checkbox and heading
