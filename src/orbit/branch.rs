@@ -403,6 +403,11 @@ impl<F: Family> Branch<F> {
         let u = self.stepper.point();
         let p = u[n + 1];
         if p < self.s.range.0 || p > self.s.range.1 {
+            // keep the point just outside: a crossing of the window's edge stays on the branch
+            let m = self.stepper.curve_mut().accepted_monodromy.take();
+            if let Ok(pt) = self.point_here(&u, m) {
+                self.points.push(pt);
+            }
             self.end = Some(BranchEnd::Window { value: p });
             return false;
         }

@@ -534,6 +534,8 @@ enum BranchTask {
     Simulate(Vec<f64>),
     /// Branch i, and the other direction from its start, run only if branch i does not close.
     Run(usize, Option<Box<Branch<RigidFamily>>>),
+    /// Where branch i crosses the point's own parameter value between its points k and k + 1.
+    Crossing(usize, usize),
 }
 
 /// Branches through a point of the trolley in one parameter (the bifurcation diagram of the
@@ -546,6 +548,8 @@ pub struct BranchesJob {
     branches: Vec<Branch<RigidFamily>>,
     notes: Vec<String>,
     done_units: usize,
+    cycles: Vec<(Orbit, CycleReport)>,
+    crossings_queued: bool,
 }
 
 impl BranchesJob {
@@ -580,6 +584,8 @@ impl BranchesJob {
             branches: Vec::new(),
             notes: Vec::new(),
             done_units: 0,
+            cycles: Vec::new(),
+            crossings_queued: false,
         })
     }
 
@@ -598,18 +604,32 @@ impl BranchesJob {
         (self.done_units, self.tasks.len())
     }
 
-    /// Whether all is computed.
+    /// Whether all is computed (the branches and their crossings of the point).
     pub fn done(&self) -> bool {
-        self.tasks.is_empty()
+        self.tasks.is_empty() && self.crossings_queued
     }
 
-    /// One slice of work; `false` when done.
+    /// One slice of work; `false` when done. After the branches, each of their crossings of the
+    /// point's own parameter value is refined in a slice of its own ([`Self::cycles_here`]).
     pub fn step(&mut self) -> bool {
+        let p = self.settings.param;
         let Some(task) = self.tasks.pop_front() else {
-            return false;
+            if self.crossings_queued {
+                return false;
+            }
+            self.crossings_queued = true;
+            let here = self.f.param(p);
+            for (i, b) in self.branches.iter().enumerate() {
+                for (k, w) in b.points.windows(2).enumerate() {
+                    let (pa, pb) = (w[0].params[p], w[1].params[p]);
+                    if (pa - here) * (pb - here) <= 0.0 && pa != pb {
+                        self.tasks.push_back(BranchTask::Crossing(i, k));
+                    }
+                }
+            }
+            return true;
         };
         self.done_units += 1;
-        let p = self.settings.param;
         match task {
             BranchTask::Hopf => {
                 match find_hopf_points(&self.f, &EQUILIBRIUM, p, self.settings.range, 60) {
@@ -682,6 +702,30 @@ impl BranchesJob {
                     }
                 }
             }
+            BranchTask::Crossing(i, k) => {
+                let here = self.f.param(p);
+                if let Some(b) = self.branches.get(i)
+                    && let Some(seg) = b.points.get(k..k + 2)
+                {
+                    for o in crossings(&self.f, seg, p, here, &self.settings.flow) {
+                        let Ok(c) = cycle_of(&self.f, o) else {
+                            continue;
+                        };
+                        let r = CycleReport::of(&c);
+                        let dup = self.cycles.iter().any(|(_, q)| {
+                            (q.period_s - r.period_s).abs() < 1e-4 * r.period_s
+                                && (q.amplitude_psi_rad - r.amplitude_psi_rad).abs()
+                                    < 1e-3 * r.amplitude_psi_rad
+                        });
+                        if !dup {
+                            self.cycles.push((c.orbit, r));
+                            self.cycles.sort_by(|a, b| {
+                                a.1.amplitude_psi_rad.total_cmp(&b.1.amplitude_psi_rad)
+                            });
+                        }
+                    }
+                }
+            }
             BranchTask::Run(i, other) => {
                 let Some(b) = self.branches.get_mut(i) else {
                     return true;
@@ -706,28 +750,10 @@ impl BranchesJob {
         (self.branches, self.notes)
     }
 
-    /// The orbits at the point's own parameter value: every crossing of a branch with it,
-    /// refined by Newton, each orbit once.
+    /// The orbits at the point's own parameter value found so far (all of them once the job is
+    /// done): every crossing of a branch with it, refined by Newton, each orbit once, smallest
+    /// amplitude first.
     pub fn cycles_here(&self) -> Vec<(Orbit, CycleReport)> {
-        let p = self.settings.param;
-        let here = self.f.param(p);
-        let mut out: Vec<(Orbit, CycleReport)> = Vec::new();
-        for b in &self.branches {
-            for o in crossings(&self.f, &b.points, p, here, &self.settings.flow) {
-                let Ok(c) = cycle_of(&self.f, o) else {
-                    continue;
-                };
-                let r = CycleReport::of(&c);
-                if !out.iter().any(|(_, q)| {
-                    (q.period_s - r.period_s).abs() < 1e-4 * r.period_s
-                        && (q.amplitude_psi_rad - r.amplitude_psi_rad).abs()
-                            < 1e-3 * r.amplitude_psi_rad
-                }) {
-                    out.push((c.orbit, r));
-                }
-            }
-        }
-        out.sort_by(|a, b| a.1.amplitude_psi_rad.total_cmp(&b.1.amplitude_psi_rad));
-        out
+        self.cycles.clone()
     }
 }
