@@ -45,6 +45,14 @@ pub trait VectorField {
         Ok(false)
     }
 
+    /// The Jacobian J(x) in compressed sparse rows into `out`, where the field has a cheap exact
+    /// one with few entries per row (then `Ok(true)`). Preferred by the variational equations over
+    /// [`Self::jacobian`] and [`Self::jvp`]: k tangents cost k·nnz per stage instead of k·n² (the
+    /// semi-discretised contact line (4.5) is banded but for the caster's row (4.20)).
+    fn sparse_jacobian(&self, _x: &[f64], _out: &mut SparseJacobian) -> Result<bool, EvalError> {
+        Ok(false)
+    }
+
     /// Typical size of each state component, for scaling continuation steps (default 1).
     fn state_scale(&self) -> Vec<f64> {
         vec![1.0; self.dim()]
@@ -77,5 +85,55 @@ pub trait Family: VectorField + Clone {
         let mut f = self.clone();
         f.set_param(i, value)?;
         Ok(f)
+    }
+}
+
+/// A square matrix in compressed sparse rows: row r holds `val[row_start[r]..row_start[r + 1]]`
+/// at the columns `col[..]` of the same range.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SparseJacobian {
+    /// Row starts, n + 1 entries.
+    pub row_start: Vec<usize>,
+    /// Column of each entry.
+    pub col: Vec<usize>,
+    /// Value of each entry.
+    pub val: Vec<f64>,
+}
+
+impl SparseJacobian {
+    /// Empties it, keeping the allocations.
+    pub fn clear(&mut self) {
+        self.row_start.clear();
+        self.col.clear();
+        self.val.clear();
+        self.row_start.push(0);
+    }
+
+    /// Appends an entry to the current row.
+    pub fn push(&mut self, col: usize, val: f64) {
+        self.col.push(col);
+        self.val.push(val);
+    }
+
+    /// Ends the current row.
+    pub fn end_row(&mut self) {
+        self.row_start.push(self.col.len());
+    }
+
+    /// Rows completed.
+    pub fn rows(&self) -> usize {
+        self.row_start.len().saturating_sub(1)
+    }
+
+    /// out = J v (out has `rows()` entries; columns beyond v's length count as 0).
+    pub fn mul(&self, v: &[f64], out: &mut [f64]) {
+        for (r, o) in out.iter_mut().enumerate().take(self.rows()) {
+            let (a, b) = (self.row_start[r], self.row_start[r + 1]);
+            *o = self.col[a..b]
+                .iter()
+                .zip(&self.val[a..b])
+                .map(|(&c, w)| w * v.get(c).copied().unwrap_or(0.0))
+                .sum();
+        }
     }
 }

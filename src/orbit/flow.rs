@@ -3,7 +3,7 @@
 //! ∂Φ/∂x0, and parameter sensitivities ∂Φ/∂p) follow the same steps. Bounded in steps; a field
 //! that leaves its domain makes the step shrink, then stops the integration with the reason.
 
-use super::field::VectorField;
+use super::field::{SparseJacobian, VectorField};
 use crate::continuation::EvalError;
 
 /// Tolerances and bounds.
@@ -128,16 +128,23 @@ pub fn integrate<F: VectorField>(
     let mut ynew = vec![0.0; len];
     let mut tmp = vec![0.0; n];
     let mut tmp2 = vec![0.0; n];
-    let mut jac = vec![0.0; if k > 0 { n * n } else { 0 }];
+    let mut jac: Vec<f64> = Vec::new();
+    let mut sparse_jac = SparseJacobian::default();
     let mut eval = |yv: &[f64], out: &mut [f64], tmp: &mut [f64], tmp2: &mut [f64]| {
         let (x, vs) = yv.split_at(n);
         let (fx, fv) = out.split_at_mut(n);
         f.rhs(x, fx)?;
-        let dense = k > 0 && f.jacobian(x, &mut jac)?;
+        let sparse = k > 0 && f.sparse_jacobian(x, &mut sparse_jac)? && sparse_jac.rows() == n;
+        if k > 0 && !sparse && jac.len() != n * n {
+            jac = vec![0.0; n * n];
+        }
+        let dense = k > 0 && !sparse && f.jacobian(x, &mut jac)?;
         for i in 0..k {
             let v = &vs[n * i..n * (i + 1)];
             let o = &mut fv[n * i..n * (i + 1)];
-            if dense {
+            if sparse {
+                sparse_jac.mul(v, o);
+            } else if dense {
                 for (r, oo) in o.iter_mut().enumerate() {
                     let row = &jac[n * r..n * (r + 1)];
                     *oo = row.iter().zip(v).map(|(a, b)| a * b).sum();

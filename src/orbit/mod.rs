@@ -15,9 +15,10 @@ pub mod hopf;
 pub mod rigid;
 pub mod shooting;
 pub mod trolley;
+pub mod tyre;
 
 pub use branch::{Branch, BranchEnd, BranchEvent, BranchPoint, BranchSettings};
-pub use field::{Family, VectorField};
+pub use field::{Family, SparseJacobian, VectorField};
 pub use flow::{FlowSettings, integrate};
 pub use hopf::{HopfPoint, branch_from_hopf, find_hopf_points};
 pub use shooting::{Orbit, solve_orbit};
