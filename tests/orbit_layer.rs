@@ -5,7 +5,10 @@
 
 use shimmy::continuation::EvalError;
 use shimmy::orbit::fold::{fold_curve, refine_fold};
-use shimmy::orbit::{Branch, BranchEnd, BranchEvent, BranchSettings, Family, FlowSettings, VectorField, branch_from_hopf, find_hopf_points, solve_orbit};
+use shimmy::orbit::{
+    Branch, BranchEnd, BranchEvent, BranchSettings, Family, FlowSettings, VectorField,
+    branch_from_hopf, find_hopf_points, solve_orbit,
+};
 
 #[derive(Clone, Copy, Debug)]
 struct NormalForm {
@@ -35,7 +38,11 @@ impl Family for NormalForm {
         if i == 0 { self.mu } else { self.a }
     }
     fn set_param(&mut self, i: usize, v: f64) -> Result<(), EvalError> {
-        if i == 0 { self.mu = v } else { self.a = v }
+        if i == 0 {
+            self.mu = v
+        } else {
+            self.a = v
+        }
         Ok(())
     }
     fn param_scale(&self, _i: usize) -> f64 {
@@ -50,16 +57,30 @@ fn shooting_finds_the_circle_its_period_and_multipliers() {
     // supercritical (a = −1): r² = (−1 + √(1 + 4μ))/2
     let f = NormalForm { mu: 0.2, a: -1.0 };
     let r2 = (-1.0 + (1.0f64 + 0.8).sqrt()) / 2.0;
-    let o = solve_orbit(&f, &[r2.sqrt() * 1.1, 0.05, 0.1], 6.0, &FlowSettings::default(), &Default::default()).unwrap();
+    let o = solve_orbit(
+        &f,
+        &[r2.sqrt() * 1.1, 0.05, 0.1],
+        6.0,
+        &FlowSettings::default(),
+        &Default::default(),
+    )
+    .unwrap();
     let r = (o.x0[0].powi(2) + o.x0[1].powi(2)).sqrt();
     assert!((r - r2.sqrt()).abs() < 1e-6, "r = {r}, exact {}", r2.sqrt());
-    assert!((o.period_s - 2.0 * std::f64::consts::PI).abs() < 1e-6, "T = {}", o.period_s);
+    assert!(
+        (o.period_s - 2.0 * std::f64::consts::PI).abs() < 1e-6,
+        "T = {}",
+        o.period_s
+    );
     // radial multiplier exp(T · d(rg)/dr) with d(rg)/dr = g + r g' = 2 a r² − 4 r⁴ at g = 0
     let exact = (2.0 * std::f64::consts::PI * (2.0 * -1.0 * r2 - 4.0 * r2 * r2)).exp();
     let mut m: Vec<f64> = o.nontrivial_multipliers().iter().map(|m| m.re).collect();
     m.sort_by(f64::total_cmp);
     let z = (-2.0 * std::f64::consts::PI).exp();
-    assert!((m[0] - z.min(exact)).abs() < 1e-5 && (m[1] - z.max(exact)).abs() < 1e-5, "{m:?} vs {exact}, {z}");
+    assert!(
+        (m[0] - z.min(exact)).abs() < 1e-5 && (m[1] - z.max(exact)).abs() < 1e-5,
+        "{m:?} vs {exact}, {z}"
+    );
     assert!(o.stable());
 }
 
@@ -70,13 +91,22 @@ fn branch_from_the_hopf_point_follows_the_square_root_law() {
     assert_eq!(hs.len(), 1);
     assert!(hs[0].value.abs() < 1e-9, "Hopf at μ = {}", hs[0].value);
     assert!((hs[0].omega_rad_per_s - 1.0).abs() < 1e-9);
-    let mut b = branch_from_hopf(&f, &EQ, &hs[0], 0.01, BranchSettings::new(0, (-0.1, 0.3))).unwrap();
+    let mut b =
+        branch_from_hopf(&f, &EQ, &hs[0], 0.01, BranchSettings::new(0, (-0.1, 0.3))).unwrap();
     b.run();
-    assert!(matches!(b.end, Some(BranchEnd::Window { .. })), "{:?}", b.end);
+    assert!(
+        matches!(b.end, Some(BranchEnd::Window { .. })),
+        "{:?}",
+        b.end
+    );
     for p in &b.points[1..] {
         let mu = p.params[0];
         let exact = ((-1.0 + (1.0 + 4.0 * mu).sqrt()) / 2.0).sqrt();
-        assert!((p.amplitude[0] - exact).abs() < 2e-4 * (1.0 + exact), "μ = {mu}: {} vs {exact}", p.amplitude[0]);
+        assert!(
+            (p.amplitude[0] - exact).abs() < 2e-4 * (1.0 + exact),
+            "μ = {mu}: {} vs {exact}",
+            p.amplitude[0]
+        );
         assert!(p.stable, "supercritical cycles are stable (μ = {mu})");
     }
     assert!(b.events.is_empty(), "{:?}", b.events);
@@ -87,18 +117,32 @@ fn subcritical_branch_folds_at_minus_a_squared_over_four() {
     // a = 1: unstable cycles from μ = 0 towards μ < 0, fold at μ = −1/4, stable beyond
     let f = NormalForm { mu: 0.1, a: 1.0 };
     let hs = find_hopf_points(&f, &EQ, 0, (-0.5, 0.3), 40).unwrap();
-    let mut b: Branch<NormalForm> = branch_from_hopf(&f, &EQ, &hs[0], 0.01, BranchSettings::new(0, (-0.5, 0.5))).unwrap();
+    let mut b: Branch<NormalForm> =
+        branch_from_hopf(&f, &EQ, &hs[0], 0.01, BranchSettings::new(0, (-0.5, 0.5))).unwrap();
     b.run();
-    let folds: Vec<&BranchEvent> = b.events.iter().filter(|e| matches!(e, BranchEvent::Fold { .. })).collect();
+    let folds: Vec<&BranchEvent> = b
+        .events
+        .iter()
+        .filter(|e| matches!(e, BranchEvent::Fold { .. }))
+        .collect();
     assert_eq!(folds.len(), 1, "{:?}", b.events);
-    let BranchEvent::Fold { value, .. } = *folds[0] else { unreachable!() };
+    let BranchEvent::Fold { value, .. } = *folds[0] else {
+        unreachable!()
+    };
     assert!((value + 0.25).abs() < 2e-3, "estimate {value}");
     let fp = refine_fold(&b, folds[0]).unwrap();
-    assert!((fp.params[0] + 0.25).abs() < 1e-6, "refined {}", fp.params[0]);
+    assert!(
+        (fp.params[0] + 0.25).abs() < 1e-6,
+        "refined {}",
+        fp.params[0]
+    );
     let r2 = fp.x0[0].powi(2) + fp.x0[1].powi(2);
     assert!((r2 - 0.5).abs() < 1e-5, "r² at the fold {r2}");
     // unstable before the fold, stable after
-    let after = match folds[0] { BranchEvent::Fold { after, .. } => *after, _ => 0 };
+    let after = match folds[0] {
+        BranchEvent::Fold { after, .. } => *after,
+        _ => 0,
+    };
     assert!(!b.points[1].stable && b.points[after + 2].stable);
 }
 
@@ -106,15 +150,30 @@ fn subcritical_branch_folds_at_minus_a_squared_over_four() {
 fn the_fold_curve_is_mu_equal_minus_a_squared_over_four_and_ends_at_the_bautin_point() {
     let f = NormalForm { mu: 0.1, a: 1.0 };
     let hs = find_hopf_points(&f, &EQ, 0, (-0.5, 0.3), 40).unwrap();
-    let mut b = branch_from_hopf(&f, &EQ, &hs[0], 0.01, BranchSettings::new(0, (-0.5, 0.5))).unwrap();
+    let mut b =
+        branch_from_hopf(&f, &EQ, &hs[0], 0.01, BranchSettings::new(0, (-0.5, 0.5))).unwrap();
     b.run();
     let fp = refine_fold(&b, &b.events[0]).unwrap();
-    let c = fold_curve(&f, &EQ, &fp, (0, 1), (-2.0, 0.5), (-0.5, 2.0), 200, FlowSettings::default()).unwrap();
+    let c = fold_curve(
+        &f,
+        &EQ,
+        &fp,
+        (0, 1),
+        (-2.0, 0.5),
+        (-0.5, 2.0),
+        200,
+        FlowSettings::default(),
+    )
+    .unwrap();
     assert!(c.points.len() > 10);
     for p in &c.points {
         let (mu, a) = (p.params[0], p.params[1]);
         assert!((mu + a * a / 4.0).abs() < 1e-5, "(μ, a) = ({mu}, {a})");
     }
     assert_eq!(c.bautin.len(), 1, "{}", c.end);
-    assert!(c.bautin[0].params[1].abs() < 0.05, "Bautin point near a = 0: {:?}", c.bautin[0].params);
+    assert!(
+        c.bautin[0].params[1].abs() < 0.05,
+        "Bautin point near a = 0: {:?}",
+        c.bautin[0].params
+    );
 }

@@ -5,8 +5,13 @@
 use shimmy::orbit::bistable::equilibrium_stable;
 use shimmy::orbit::fold::{FoldTracer, refine_fold};
 use shimmy::orbit::rigid::{RigidFamily, param};
-use shimmy::orbit::trolley::{BranchesJob, EQUILIBRIUM, FoldChartJob, FoldChartSpec, hopf_report, trolley};
-use shimmy::orbit::{BranchEnd, BranchEvent, BranchSettings, Family, FlowSettings, branch_from_hopf, find_hopf_points};
+use shimmy::orbit::trolley::{
+    BranchesJob, EQUILIBRIUM, FoldChartJob, FoldChartSpec, hopf_report, trolley,
+};
+use shimmy::orbit::{
+    BranchEnd, BranchEvent, BranchSettings, Family, FlowSettings, branch_from_hopf,
+    find_hopf_points,
+};
 use shimmy::sim::Status;
 use shimmy::sim::rigid::RigidSim;
 use shimmy::stability::rigid::Rigid;
@@ -20,11 +25,20 @@ fn point_b_has_the_stable_3_40_hz_orbit_and_an_unstable_one_inside() {
     let mut job = BranchesJob::new(t, param::L, 0.001, 0.3, 600).unwrap();
     while job.step() {}
     let cycles = job.cycles_here();
-    assert_eq!(cycles.len(), 2, "{:?}", cycles.iter().map(|c| c.1).collect::<Vec<_>>());
+    assert_eq!(
+        cycles.len(),
+        2,
+        "{:?}",
+        cycles.iter().map(|c| c.1).collect::<Vec<_>>()
+    );
     let (uo, u) = &cycles[0];
     let (_, s) = &cycles[1];
     assert!(s.stable && !u.stable);
-    assert!((s.frequency_hz - 3.40).abs() < 0.01, "stable f = {} Hz (seed 3.40)", s.frequency_hz);
+    assert!(
+        (s.frequency_hz - 3.40).abs() < 0.01,
+        "stable f = {} Hz (seed 3.40)",
+        s.frequency_hz
+    );
     assert!(u.amplitude_psi_rad < s.amplitude_psi_rad && u.amplitude_q_m < s.amplitude_q_m);
     assert!(s.floquet_max_abs < 1.0 && u.floquet_max_abs > 1.0);
     // starts on the unstable orbit's point, scaled towards / away from the equilibrium
@@ -43,7 +57,11 @@ fn point_b_has_the_stable_3_40_hz_orbit_and_an_unstable_one_inside() {
     let inside = run(0.97);
     let outside = run(1.03);
     assert!(inside < 1e-3, "just inside: |ψ| late {inside}");
-    assert!((outside - s.amplitude_psi_rad).abs() < 0.01, "just outside: {outside} vs the stable orbit's {}", s.amplitude_psi_rad);
+    assert!(
+        (outside - s.amplitude_psi_rad).abs() < 0.01,
+        "just outside: {outside} vs the stable orbit's {}",
+        s.amplitude_psi_rad
+    );
 }
 
 /// Fig 3.6 (b_l = 0, Table 3.1; the seed does not give its speed, v = 5 m/s here as in Fig 3.7a):
@@ -54,23 +72,47 @@ fn undamped_branch_follows_the_hopf_estimate_and_stays_below_0_22_rad() {
     let f = RigidFamily::new(trolley(5.0, 0.05, 0.0, 100.0)).unwrap();
     let hs = find_hopf_points(&f, &EQUILIBRIUM, param::L, (0.005, 0.3), 60).unwrap();
     assert_eq!(hs.len(), 1);
-    let mut b = branch_from_hopf(&f, &EQUILIBRIUM, &hs[0], 0.01, BranchSettings::new(param::L, (0.005, 0.3))).unwrap();
+    let mut b = branch_from_hopf(
+        &f,
+        &EQUILIBRIUM,
+        &hs[0],
+        0.01,
+        BranchSettings::new(param::L, (0.005, 0.3)),
+    )
+    .unwrap();
     b.run();
-    assert!(matches!(b.end, Some(BranchEnd::Window { .. })), "{:?}", b.end);
+    assert!(
+        matches!(b.end, Some(BranchEnd::Window { .. })),
+        "{:?}",
+        b.end
+    );
     let mut max_amp = 0.0f64;
     let mut compared = 0;
     for p in &b.points[1..] {
-        assert!(!p.stable, "b_l = 0: every cycle is unstable (subcritical, (3.42))");
+        assert!(
+            !p.stable,
+            "b_l = 0: every cycle is unstable (subcritical, (3.42))"
+        );
         max_amp = max_amp.max(p.amplitude[0]);
         if p.amplitude[0] <= 0.15 {
-            let d = trolley(5.0, p.params[param::L], 0.0, 100.0).to_params().unwrap();
+            let d = trolley(5.0, p.params[param::L], 0.0, 100.0)
+                .to_params()
+                .unwrap();
             let th = Rigid::of(&d).hopf_amplitudes(d.l).map(|a| a.1).unwrap();
-            assert!((p.amplitude[0] - th).abs() < 0.03 * th + 1e-4, "l = {}: {} vs Hopf {th}", p.params[param::L], p.amplitude[0]);
+            assert!(
+                (p.amplitude[0] - th).abs() < 0.03 * th + 1e-4,
+                "l = {}: {} vs Hopf {th}",
+                p.params[param::L],
+                p.amplitude[0]
+            );
             compared += 1;
         }
     }
     assert!(compared > 5);
-    assert!(max_amp < 0.22 && max_amp > 0.2, "largest A_ψ = {max_amp} (seed: does not grow above 0.22)");
+    assert!(
+        max_amp < 0.22 && max_amp > 0.2,
+        "largest A_ψ = {max_amp} (seed: does not grow above 0.22)"
+    );
 }
 
 /// Fig 3.7a (v = 5 m/s): the isola is born at b_l ≈ 0.269 N s/m: the fold curve of cycles in
@@ -79,15 +121,43 @@ fn undamped_branch_follows_the_hopf_estimate_and_stays_below_0_22_rad() {
 fn isola_is_born_near_b_l_0_269() {
     let f = RigidFamily::new(trolley(5.0, 0.05, 0.28, 100.0)).unwrap();
     let hs = find_hopf_points(&f, &EQUILIBRIUM, param::L, (0.005, 0.3), 60).unwrap();
-    let mut b = branch_from_hopf(&f, &EQUILIBRIUM, &hs[0], 0.01, BranchSettings::new(param::L, (0.001, 0.3))).unwrap();
+    let mut b = branch_from_hopf(
+        &f,
+        &EQUILIBRIUM,
+        &hs[0],
+        0.01,
+        BranchSettings::new(param::L, (0.001, 0.3)),
+    )
+    .unwrap();
     b.run();
-    let e = b.events.iter().find(|e| matches!(e, BranchEvent::Fold { .. })).expect("b_l = 0.28: the Hopf branch folds");
+    let e = b
+        .events
+        .iter()
+        .find(|e| matches!(e, BranchEvent::Fold { .. }))
+        .expect("b_l = 0.28: the Hopf branch folds");
     let fp = refine_fold(&b, e).unwrap();
-    let mut tr = FoldTracer::new(b.field(), &EQUILIBRIUM, &fp, (param::L, param::BL), (0.001, 0.3), (0.0, 1.0), 200, FlowSettings::default()).unwrap();
+    let mut tr = FoldTracer::new(
+        b.field(),
+        &EQUILIBRIUM,
+        &fp,
+        (param::L, param::BL),
+        (0.001, 0.3),
+        (0.0, 1.0),
+        200,
+        FlowSettings::default(),
+    )
+    .unwrap();
     while tr.step() {}
     let c = tr.curve();
-    let b_min = c.points.iter().map(|p| p.params[param::BL]).fold(f64::INFINITY, f64::min);
-    assert!((b_min - 0.269).abs() < 0.005, "isola birth at b_l = {b_min} (seed 0.269)");
+    let b_min = c
+        .points
+        .iter()
+        .map(|p| p.params[param::BL])
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        (b_min - 0.269).abs() < 0.005,
+        "isola birth at b_l = {b_min} (seed 0.269)"
+    );
 }
 
 /// Fig 3.7a: at b_l = 0.35 the isola lies over the linearly stable range (v = 5 m/s).
@@ -105,8 +175,15 @@ fn isola_at_b_l_0_35_lies_over_the_linearly_stable_range() {
         .find(|b| b.end == Some(BranchEnd::Closed))
         .expect("a closed branch of cycles through l = 0.12 m");
     assert_eq!(isola.events.len(), 2, "two folds: {:?}", isola.events);
-    let l_min = isola.points.iter().map(|p| p.params[param::L]).fold(f64::INFINITY, f64::min);
-    assert!(l_min > l_hopf, "isola from l = {l_min} m; Hopf at {l_hopf} m");
+    let l_min = isola
+        .points
+        .iter()
+        .map(|p| p.params[param::L])
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        l_min > l_hopf,
+        "isola from l = {l_min} m; Hopf at {l_hopf} m"
+    );
     assert!(equilibrium_stable(&f.with_param(param::L, l_min).unwrap(), &EQUILIBRIUM).unwrap());
 }
 
@@ -117,7 +194,10 @@ fn critical_damping_of_fig_3_5() {
     assert!((r.zeta_cr.unwrap() - 0.117).abs() < 5e-4, "{:?}", r.zeta_cr);
     assert!((r.zeta_cr_est - 0.132).abs() < 5e-4);
     assert_eq!(r.sense, Some("subcritical"));
-    assert_eq!(hopf_report(8.0, 3.0, 0.125, 0.203, 5.67).sense, Some("supercritical"));
+    assert_eq!(
+        hopf_report(8.0, 3.0, 0.125, 0.203, 5.67).sense,
+        Some("supercritical")
+    );
 }
 
 /// Fig 3.8 (b_l = 0.5): the bistable region is bordered by the fold curves and the Hopf boundary
@@ -132,12 +212,18 @@ fn fig_3_8_bistable_region_holds_point_b_and_the_fold_ends_at_the_degenerate_hop
     };
     let chart = FoldChartJob::new(spec).unwrap().run();
     assert!(chart.notes.is_empty(), "{:?}", chart.notes);
-    assert!(chart.bistable.iter().any(|p| p.contains(3.0, 0.1)), "point B is bistable");
+    assert!(
+        chart.bistable.iter().any(|p| p.contains(3.0, 0.1)),
+        "point B is bistable"
+    );
     // Δ's sign change along the Hopf boundary, from the closed form
     let sub = |v: f64| {
         let f = RigidFamily::new(trolley(v, 0.05, 0.5, 100.0)).unwrap();
         let l = find_hopf_points(&f, &EQUILIBRIUM, param::L, (0.005, 0.1), 40).unwrap()[0].value;
-        Rigid::of(&trolley(v, l, 0.5, 100.0).to_params().unwrap()).delta().unwrap() > 0.0
+        Rigid::of(&trolley(v, l, 0.5, 100.0).to_params().unwrap())
+            .delta()
+            .unwrap()
+            > 0.0
     };
     let (mut a, mut c) = (2.0, 6.0);
     assert!(sub(a) && !sub(c));
@@ -145,9 +231,16 @@ fn fig_3_8_bistable_region_holds_point_b_and_the_fold_ends_at_the_degenerate_hop
         let m = 0.5 * (a + c);
         if sub(m) { a = m } else { c = m }
     }
-    let bautin: Vec<f64> = chart.folds.iter().flat_map(|f| f.bautin.iter().map(|p| p.params[param::V])).collect();
+    let bautin: Vec<f64> = chart
+        .folds
+        .iter()
+        .flat_map(|f| f.bautin.iter().map(|p| p.params[param::V]))
+        .collect();
     assert!(!bautin.is_empty(), "a fold curve ends on the Hopf boundary");
-    assert!(bautin.iter().any(|v| (v - a).abs() < 0.02 * a), "fold curve ends at v = {bautin:?}; Δ = 0 at v = {a}");
+    assert!(
+        bautin.iter().any(|v| (v - a).abs() < 0.02 * a),
+        "fold curve ends at v = {bautin:?}; Δ = 0 at v = {a}"
+    );
 }
 
 /// Fig 3.8's section at l = 0.06 m: the stationary rolling is stable at every speed, yet an isola
@@ -156,10 +249,18 @@ fn fig_3_8_bistable_region_holds_point_b_and_the_fold_ends_at_the_degenerate_hop
 fn section_l_0_06_is_linearly_stable_with_an_isola_in_v() {
     let t = trolley(1.5, 0.06, 0.5, 100.0);
     let f = RigidFamily::new(t).unwrap();
-    assert!(find_hopf_points(&f, &EQUILIBRIUM, param::V, (0.05, 8.0), 80).unwrap().is_empty());
+    assert!(
+        find_hopf_points(&f, &EQUILIBRIUM, param::V, (0.05, 8.0), 80)
+            .unwrap()
+            .is_empty()
+    );
     let mut job = BranchesJob::new(t, param::V, 0.05, 8.0, 800).unwrap();
     while job.step() {}
-    let isola = job.branches().iter().find(|b| b.end == Some(BranchEnd::Closed)).expect("a closed branch in v");
+    let isola = job
+        .branches()
+        .iter()
+        .find(|b| b.end == Some(BranchEnd::Closed))
+        .expect("a closed branch in v");
     assert_eq!(isola.events.len(), 2, "{:?}", isola.events);
     assert!(isola.points.iter().any(|p| p.stable) && isola.points.iter().any(|p| !p.stable));
 }

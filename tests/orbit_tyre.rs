@@ -7,13 +7,17 @@
 use shimmy::continuation::NewtonSettings;
 use shimmy::model::ModelKind;
 use shimmy::model::presets::Presets;
+use shimmy::orbit::criticality::{criticality, sense_of};
 use shimmy::orbit::field::{SparseJacobian, VectorField};
+use shimmy::orbit::find_hopf_points;
+use shimmy::orbit::hopf::small_orbit;
 use shimmy::orbit::shooting::orbit_samples;
-use shimmy::orbit::tyre::TyreFamily;
+use shimmy::orbit::tyre::{TyreFamily, branch_settings, equilibrium, param};
 use shimmy::orbit::{FlowSettings, solve_orbit};
 use shimmy::sim::Status;
 use shimmy::sim::trace::record;
 use shimmy::sim::tyre::{TyreSim, TyreSimConfig};
+use shimmy::stability::{Region, spectrum};
 
 fn config(name: &str) -> TyreSimConfig {
     TyreSimConfig::new(Presets::get().tyre(name).expect("preset").tyre)
@@ -103,9 +107,110 @@ fn point_a_orbit_is_the_simulations_settled_cycle() {
     let samples = orbit_samples(&f, &o.x0, o.period_s, 8, &FlowSettings::default()).unwrap();
     let a_orb = samples.iter().fold(0.0f64, |m, (_, x)| m.max(x[0].abs()));
     let f_orb = 1.0 / o.period_s;
-    eprintln!("A_psi {a_orb} vs {a_sim}, f {f_orb} vs {f_sim}, |mu| {}", o.floquet_max_abs());
+    eprintln!(
+        "A_psi {a_orb} vs {a_sim}, f {f_orb} vs {f_sim}, |mu| {}",
+        o.floquet_max_abs()
+    );
     assert!(o.stable(), "{:?}", o.nontrivial_multipliers());
-    assert!((a_orb - a_sim).abs() < 0.005 * a_sim, "A_ψ {a_orb} vs {a_sim}");
-    assert!((f_orb - f_sim).abs() < 0.005 * f_sim, "f {f_orb} vs {f_sim}");
-    let _ = ModelKind::String;
+    assert!(
+        (a_orb - a_sim).abs() < 0.005 * a_sim,
+        "A_ψ {a_orb} vs {a_sim}"
+    );
+    assert!(
+        (f_orb - f_sim).abs() < 0.005 * f_sim,
+        "f {f_orb} vs {f_sim}"
+    );
+}
+
+/// The rightmost root's real part of the linear theory (the DDE's characteristic function, sec.
+/// 4.5) at point A with caster l.
+fn linear_rate(l: f64) -> f64 {
+    let mut t = Presets::get().tyre("A").unwrap().tyre;
+    t.caster_m = l;
+    let p = t.to_params(ModelKind::String).unwrap();
+    match spectrum(&p, Region::default()) {
+        Ok(s) => s
+            .roots
+            .iter()
+            .map(|r| r.re)
+            .fold(f64::NEG_INFINITY, f64::max),
+        Err(_) => 0.0, // a root on the imaginary axis: exactly on the boundary
+    }
+}
+
+/// The Hopf points in l at point A's v, found from the linearisation of the semi-discretised field
+/// (mesh 100), lie on the linear theory's boundary: bisection of the characteristic roots' sign
+/// change near each gives the same l within the mesh error (0.5 %), and the same frequency.
+#[test]
+fn hopf_points_lie_on_the_linear_boundary() {
+    let cfg = config("A");
+    let f = TyreFamily::new(&cfg).unwrap();
+    let hs = find_hopf_points(&f, &equilibrium(100), param::L, (0.01, 0.4), 40).unwrap();
+    assert!(!hs.is_empty());
+    let t = Presets::get().tyre("A").unwrap().tyre;
+    let scale = t.speed_m_per_s / (2.0 * t.half_contact_m);
+    for h in &hs {
+        let (mut a, mut b) = (0.97 * h.value, 1.03 * h.value);
+        let (ra, rb) = (linear_rate(a), linear_rate(b));
+        assert!(ra * rb < 0.0, "no linear crossing near l = {}", h.value);
+        for _ in 0..40 {
+            let m = 0.5 * (a + b);
+            if linear_rate(m) * ra > 0.0 {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        let l_lin = 0.5 * (a + b);
+        let mut tl = t;
+        tl.caster_m = a;
+        let p = tl.to_params(ModelKind::String).unwrap();
+        let roots = spectrum(&p, Region::default()).unwrap().roots;
+        let top = roots.iter().max_by(|x, y| x.re.total_cmp(&y.re)).unwrap();
+        let w_lin = top.im.abs() * scale;
+        eprintln!(
+            "Hopf l = {} (field) vs {l_lin} (linear), ω {} vs {w_lin}",
+            h.value, h.omega_rad_per_s
+        );
+        assert!(
+            (h.value - l_lin).abs() < 0.005 * l_lin,
+            "l {} vs {l_lin}",
+            h.value
+        );
+        assert!(
+            (h.omega_rad_per_s - w_lin).abs() < 0.005 * w_lin,
+            "ω {} vs {w_lin}",
+            h.omega_rad_per_s
+        );
+    }
+}
+
+/// Near the first Hopf point in l at point A's v the branch follows the square-root law: the
+/// orbits of scaled amplitude ε and 2ε sit at parameter offsets in the ratio 4 (±10 %), on the side
+/// that `criticality` reports (cycles on the unstable side = supercritical).
+#[test]
+fn hopf_branch_follows_the_square_root_law_with_its_sense() {
+    let cfg = config("A");
+    let f = TyreFamily::new(&cfg).unwrap();
+    let eq = equilibrium(100);
+    let hs = find_hopf_points(&f, &eq, param::L, (0.01, 0.4), 40).unwrap();
+    let h = &hs[0];
+    let bs = branch_settings(param::L, (0.01, 0.4));
+    let n = f.dim();
+    let eps = 0.02;
+    let u1 = small_orbit(&f, &eq, h, eps, &bs).unwrap();
+    let u2 = small_orbit(&f, &eq, h, 2.0 * eps, &bs).unwrap();
+    let (d1, d2) = (u1[n + 1] - h.value, u2[n + 1] - h.value);
+    eprintln!(
+        "Hopf {h:?}: Δl(ε) = {d1:.3e}, Δl(2ε) = {d2:.3e}, ratio {}",
+        d2 / d1
+    );
+    assert!(d1 * d2 > 0.0 && (d2 / d1 - 4.0).abs() < 0.4, "{d1} {d2}");
+    let c = criticality(&f, &eq, h, eps, bs).unwrap();
+    assert_eq!(c.sense, sense_of(d1, h.re_dlambda_dp));
+    eprintln!(
+        "sense {:?}, first point A_ψ = {} at l = {}",
+        c.sense, c.first.amplitude[0], c.first.params[1]
+    );
+    assert!(c.first.amplitude[0] > 0.0 && c.first.amplitude[0] < 0.05);
 }

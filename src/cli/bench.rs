@@ -136,7 +136,10 @@ fn orbit_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
         };
         let mut s = BranchSettings::new(param::L, (0.005, 3.0));
         s.max_points = 200;
-        match hs.first().map(|h| branch_from_hopf(&f, &EQUILIBRIUM, h, 0.01, s)) {
+        match hs
+            .first()
+            .map(|h| branch_from_hopf(&f, &EQUILIBRIUM, h, 0.01, s))
+        {
             Some(Ok(mut b)) => {
                 b.run();
                 b.points.len()

@@ -68,7 +68,11 @@ pub fn rigid_point(
             t.lateral_damping_ns_per_m = base.lateral_damping_ns_per_m;
         }
         Some(p) if p.eq_ignore_ascii_case("B3.8") => {}
-        Some(p) => return Err(CliError(format!("unknown rigid-wheel --preset `{p}` (B3.8)"))),
+        Some(p) => {
+            return Err(CliError(format!(
+                "unknown rigid-wheel --preset `{p}` (B3.8)"
+            )));
+        }
     }
     for (given, slot) in [
         (v, &mut t.speed_m_per_s as &mut f64),
@@ -136,11 +140,16 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
         if a.from.is_some() || a.to.is_some() {
             return Err(CliError("--from/--to need --continue v|l|bl".into()));
         }
-        let job = trolley::BranchesJob::new(t, param::L, 0.001, (3.0 * t.caster_m).clamp(0.3, 2.0), a.n)
-            .map_err(|e| CliError(e.0))?;
+        let job =
+            trolley::BranchesJob::new(t, param::L, 0.001, (3.0 * t.caster_m).clamp(0.3, 2.0), a.n)
+                .map_err(|e| CliError(e.0))?;
         let mut job = job;
         while job.step() {}
-        let cycles: Vec<Value> = job.cycles_here().iter().map(|(_, r)| report_json(r)).collect();
+        let cycles: Vec<Value> = job
+            .cycles_here()
+            .iter()
+            .map(|(_, r)| report_json(r))
+            .collect();
         return Ok(out(&json!({
             "point": point_json(&t),
             "cycles": cycles,
@@ -168,7 +177,9 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
                     BranchEvent::Torus { value, .. } => ("torus", value),
                 };
                 let refined = match e {
-                    BranchEvent::Fold { .. } => crate::orbit::fold::refine_fold(b, e).ok().map(|f| f.params[p]),
+                    BranchEvent::Fold { .. } => crate::orbit::fold::refine_fold(b, e)
+                        .ok()
+                        .map(|f| f.params[p]),
                     _ => None,
                 };
                 folds.push(json!({"kind": kind, "estimate": value, "refined": refined}));
@@ -190,7 +201,9 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
             json!({"points": pts, "end": b.end.as_ref().map(|e| e.to_string())})
         })
         .collect();
-    Ok(out(&json!({"point": point_json(&t), "branches": branches, "folds": folds, "notes": notes})))
+    Ok(out(
+        &json!({"point": point_json(&t), "branches": branches, "folds": folds, "notes": notes}),
+    ))
 }
 
 fn point_json(t: &TrolleyDimensional) -> Value {
@@ -235,7 +248,9 @@ pub struct FoldsArgs {
 /// region (Fig 3.8) in (v, l).
 pub fn folds(a: &FoldsArgs) -> Result<String, CliError> {
     if a.model != ModelArg::Rigid {
-        return Err(CliError("fold curves are computed for --model rigid only so far".into()));
+        return Err(CliError(
+            "fold curves are computed for --model rigid only so far".into(),
+        ));
     }
     let spec = FoldChartSpec {
         bl_ns_per_m: a.bl,
@@ -293,13 +308,19 @@ pub struct HopfArgs {
 pub fn hopf(a: &HopfArgs) -> Result<String, CliError> {
     let dimless = [a.v_dimless, a.l_dimless, a.zeta, a.kappa, a.chi];
     let (v, l, zeta, kappa, chi) = if dimless.iter().any(Option::is_some) {
-        if a.point.v.is_some() || a.point.l.is_some() || a.point.bl.is_some() || a.point.preset.is_some() {
+        if a.point.v.is_some()
+            || a.point.l.is_some()
+            || a.point.bl.is_some()
+            || a.point.preset.is_some()
+        {
             return Err(CliError("give either --V --L --zeta --kappa --chi or the SI flags --v --l --bl --kl / --preset, not both".into()));
         }
         let t = crate::model::presets::Presets::get().trolley_kappa_chi;
         (
-            a.v_dimless.ok_or_else(|| CliError("--V is needed".into()))?,
-            a.l_dimless.ok_or_else(|| CliError("--L is needed".into()))?,
+            a.v_dimless
+                .ok_or_else(|| CliError("--V is needed".into()))?,
+            a.l_dimless
+                .ok_or_else(|| CliError("--L is needed".into()))?,
             a.zeta.ok_or_else(|| CliError("--zeta is needed".into()))?,
             a.kappa.unwrap_or(t.0),
             a.chi.unwrap_or(t.1),

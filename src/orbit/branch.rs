@@ -122,6 +122,10 @@ pub struct BranchSettings {
     pub flow: FlowSettings,
     /// Step control (the scale is set from the field if left empty).
     pub arclength: ArclengthSettings,
+    /// Newton's tolerance on the start orbits (the small orbits at a Hopf point use it, the
+    /// branch's first point the larger of it and 1e-9). Default 1e-10; a large field whose shots
+    /// carry more integration noise (the tyre's contact line) needs a looser one.
+    pub start_tol: f64,
 }
 
 impl BranchSettings {
@@ -144,6 +148,7 @@ impl BranchSettings {
                 },
                 ..ArclengthSettings::default()
             },
+            start_tol: 1e-10,
         }
     }
 }
@@ -298,7 +303,7 @@ impl<F: Family> Branch<F> {
             &s.flow,
             &NewtonSettings {
                 max_iterations: 10,
-                tol: 1e-9,
+                tol: s.start_tol.max(1e-9),
                 damped: true,
             },
         )?;

@@ -172,7 +172,11 @@ pub fn cycle_of<F: Family>(f: &F, o: Orbit) -> Result<Cycle, EvalError> {
             amp[i] = amp[i].max(x[i].abs());
         }
     }
-    Ok(Cycle { orbit: o, amplitude: amp, found: Found::HopfBranch })
+    Ok(Cycle {
+        orbit: o,
+        amplitude: amp,
+        found: Found::HopfBranch,
+    })
 }
 
 /// The same orbit, whatever point on it x0 is: equal periods and amplitudes.

@@ -41,6 +41,17 @@ pub fn jacobian_matrix<F: Family>(f: &F, x: &[f64]) -> Result<DMatrix<f64>, Eval
     Ok(j)
 }
 
+/// The rightmost complex eigenvalue (Im > 0) of J (without its eigenvector: the samples of
+/// [`find_hopf_points`] need only this).
+pub fn critical_eigenvalue(j: &DMatrix<f64>) -> Option<C64> {
+    let schur = nalgebra::Schur::try_new(j.clone(), 1e-14, 20_000)?;
+    let ev = schur.complex_eigenvalues();
+    ev.iter()
+        .filter(|c| c.im > 1e-9 * (1.0 + c.norm()))
+        .max_by(|a, b| a.re.total_cmp(&b.re))
+        .map(|l| C64::new(l.re, l.im))
+}
+
 /// The rightmost complex eigenvalue (Im > 0) of J and its eigenvector.
 pub fn critical_pair(j: &DMatrix<f64>) -> Option<(C64, Vec<C64>)> {
     let n = j.nrows();
@@ -91,7 +102,7 @@ pub fn find_hopf_points<F: Family>(
     let re_at = |p: f64| -> Result<Option<(f64, f64)>, EvalError> {
         let g = f.with_param(param, p)?;
         let j = jacobian_matrix(&g, eq)?;
-        Ok(critical_pair(&j).map(|(l, _)| (l.re, l.im)))
+        Ok(critical_eigenvalue(&j).map(|l| (l.re, l.im)))
     };
     let samples = samples.clamp(2, 10_000);
     let mut out = Vec::new();
@@ -217,7 +228,7 @@ pub fn small_orbit<F: Family>(
         u,
         &NewtonSettings {
             max_iterations: 20,
-            tol: 1e-10,
+            tol: settings.start_tol,
             damped: true,
         },
     )?;

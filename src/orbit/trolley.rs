@@ -147,7 +147,13 @@ pub fn hopf_report(v: f64, l: f64, zeta: f64, kappa: f64, chi: f64) -> HopfRepor
             }
         }),
         // ζ up to where the Hopf frequency (3.29) exists: 4ζ² + 2κVζ < 1
-        zeta_cr: zeta_cr(v, kappa, chi, 1e-6, 0.999 * ((kappa * kappa * v * v + 4.0).sqrt() - kappa * v) / 4.0),
+        zeta_cr: zeta_cr(
+            v,
+            kappa,
+            chi,
+            1e-6,
+            0.999 * ((kappa * kappa * v * v + 4.0).sqrt() - kappa * v) / 4.0,
+        ),
         zeta_cr_est: r.zeta_cr_est(),
         amplitude_psi_rad: r.hopf_amplitudes(l).map(|a| a.1),
     }
@@ -525,11 +531,19 @@ pub struct BranchesJob {
 
 impl BranchesJob {
     /// Branches of `t` in parameter `p` ([`param`]) over [from, to], at most `max_points` each.
-    pub fn new(t: TrolleyDimensional, p: usize, from: f64, to: f64, max_points: usize) -> Result<Self, EvalError> {
+    pub fn new(
+        t: TrolleyDimensional,
+        p: usize,
+        from: f64,
+        to: f64,
+        max_points: usize,
+    ) -> Result<Self, EvalError> {
         let f = RigidFamily::new(t)?;
         let (lo, hi) = (from.min(to), from.max(to));
         if !(lo.is_finite() && hi.is_finite() && hi > lo) || p > param::KL {
-            return Err(EvalError(format!("cannot continue parameter {p} over [{from}, {to}]")));
+            return Err(EvalError(format!(
+                "cannot continue parameter {p} over [{from}, {to}]"
+            )));
         }
         f.with_param(p, lo)?;
         f.with_param(p, hi)?;
@@ -578,40 +592,69 @@ impl BranchesJob {
         self.done_units += 1;
         let p = self.settings.param;
         match task {
-            BranchTask::Hopf => match find_hopf_points(&self.f, &EQUILIBRIUM, p, self.settings.range, 60) {
-                Ok(hs) => {
-                    for h in hs {
-                        match branch_from_hopf(&self.f, &EQUILIBRIUM, &h, 0.01, self.settings.clone()) {
-                            Ok(b) => {
-                                self.branches.push(b);
-                                self.tasks.push_front(BranchTask::Run(self.branches.len() - 1));
+            BranchTask::Hopf => {
+                match find_hopf_points(&self.f, &EQUILIBRIUM, p, self.settings.range, 60) {
+                    Ok(hs) => {
+                        for h in hs {
+                            match branch_from_hopf(
+                                &self.f,
+                                &EQUILIBRIUM,
+                                &h,
+                                0.01,
+                                self.settings.clone(),
+                            ) {
+                                Ok(b) => {
+                                    self.branches.push(b);
+                                    self.tasks
+                                        .push_front(BranchTask::Run(self.branches.len() - 1));
+                                }
+                                Err(e) => self.notes.push(format!(
+                                    "branch from the Hopf point at {:.5}: {e}",
+                                    h.value
+                                )),
                             }
-                            Err(e) => self.notes.push(format!("branch from the Hopf point at {:.5}: {e}", h.value)),
                         }
                     }
+                    Err(e) => self.notes.push(format!("Hopf points: {e}")),
                 }
-                Err(e) => self.notes.push(format!("Hopf points: {e}")),
-            },
+            }
             BranchTask::Simulate(x0) => {
                 let here = self.f.param(p);
-                if let Some((xc, per)) = settle(&self.f, &EQUILIBRIUM, &x0, 40.0, &self.settings.flow)
-                    && let Ok(o) = solve_orbit(&self.f, &xc, per, &self.settings.flow, &NewtonSettings::default())
+                if let Some((xc, per)) =
+                    settle(&self.f, &EQUILIBRIUM, &x0, 40.0, &self.settings.flow)
+                    && let Ok(o) = solve_orbit(
+                        &self.f,
+                        &xc,
+                        per,
+                        &self.settings.flow,
+                        &NewtonSettings::default(),
+                    )
                 {
                     let known = self.branches.iter().any(|b| {
                         b.points.windows(2).any(|w| {
                             let (a, c) = (&w[0], &w[1]);
                             (a.params[p] - here) * (c.params[p] - here) <= 0.0
-                                && (0.5 * (a.period_s + c.period_s) - o.period_s).abs() < 0.01 * o.period_s
+                                && (0.5 * (a.period_s + c.period_s) - o.period_s).abs()
+                                    < 0.01 * o.period_s
                         })
                     });
                     if !known {
                         for sense in [1.0, -1.0] {
-                            match Branch::from_orbit(self.f, &o, EQUILIBRIUM.to_vec(), sense, self.settings.clone()) {
+                            match Branch::from_orbit(
+                                self.f,
+                                &o,
+                                EQUILIBRIUM.to_vec(),
+                                sense,
+                                self.settings.clone(),
+                            ) {
                                 Ok(b) => {
                                     self.branches.push(b);
-                                    self.tasks.push_front(BranchTask::Run(self.branches.len() - 1));
+                                    self.tasks
+                                        .push_front(BranchTask::Run(self.branches.len() - 1));
                                 }
-                                Err(e) => self.notes.push(format!("branch of the simulated cycle: {e}")),
+                                Err(e) => self
+                                    .notes
+                                    .push(format!("branch of the simulated cycle: {e}")),
                             }
                         }
                     }
@@ -642,9 +685,15 @@ impl BranchesJob {
         let mut out: Vec<(Orbit, CycleReport)> = Vec::new();
         for b in &self.branches {
             for o in crossings(&self.f, &b.points, p, here, &self.settings.flow) {
-                let Ok(c) = cycle_of(&self.f, o) else { continue };
+                let Ok(c) = cycle_of(&self.f, o) else {
+                    continue;
+                };
                 let r = CycleReport::of(&c);
-                if !out.iter().any(|(_, q)| (q.period_s - r.period_s).abs() < 1e-4 * r.period_s && (q.amplitude_psi_rad - r.amplitude_psi_rad).abs() < 1e-3 * r.amplitude_psi_rad) {
+                if !out.iter().any(|(_, q)| {
+                    (q.period_s - r.period_s).abs() < 1e-4 * r.period_s
+                        && (q.amplitude_psi_rad - r.amplitude_psi_rad).abs()
+                            < 1e-3 * r.amplitude_psi_rad
+                }) {
                     out.push((c.orbit, r));
                 }
             }

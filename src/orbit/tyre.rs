@@ -12,9 +12,9 @@
 
 use super::field::{Family, SparseJacobian, VectorField};
 use crate::continuation::EvalError;
-use crate::sim::tyre::sim::SLOPE_LIMIT;
 use crate::sim::tyre::TyreSimConfig;
 use crate::sim::tyre::contact::ContactLine;
+use crate::sim::tyre::sim::SLOPE_LIMIT;
 
 /// Parameter indices of [`TyreFamily`].
 pub mod param {
@@ -163,8 +163,10 @@ impl VectorField for TyreFamily {
                 continue;
             }
             // C = v cos ψ − q ψ̇ (or v cos ψ): its partials by a difference (exact: it is linear)
-            let ds_dpsid = (ln.transport(c, q[i], pd + h) - ln.transport(c, q[i], pd - h)) / (2.0 * h);
-            let ds_dqi = (ln.transport(c, q[i] + h, pd) - ln.transport(c, q[i] - h, pd)) / (2.0 * h);
+            let ds_dpsid =
+                (ln.transport(c, q[i], pd + h) - ln.transport(c, q[i], pd - h)) / (2.0 * h);
+            let ds_dqi =
+                (ln.transport(c, q[i] + h, pd) - ln.transport(c, q[i] - h, pd)) / (2.0 * h);
             let ds_dpsi = -ln.v * s;
             let slope = ln.slope(q, i, speed);
             let mut cols: Vec<(usize, f64)> = Vec::with_capacity(8);
@@ -318,4 +320,19 @@ impl Family for TyreFamily {
             _ => self.param(i).abs().max(1e-3),
         }
     }
+}
+
+/// Branch settings for the tyre in parameter `param` over `range`: a tighter integrator (shots of
+/// n ≈ 100 components carry more integration noise than the rigid wheel's three) and start
+/// tolerances above that noise.
+pub fn branch_settings(param: usize, range: (f64, f64)) -> super::BranchSettings {
+    let mut s = super::BranchSettings::new(param, range);
+    s.flow = super::FlowSettings {
+        rtol: 1e-9,
+        atol: 1e-12,
+        max_steps: 200_000,
+    };
+    s.start_tol = 1e-5;
+    s.max_points = 100;
+    s
 }
