@@ -214,3 +214,45 @@ fn hopf_branch_follows_the_square_root_law_with_its_sense() {
     );
     assert!(c.first.amplitude[0] > 0.0 && c.first.amplitude[0] < 0.05);
 }
+
+fn cli(args: &str) -> Result<serde_json::Value, String> {
+    let argv: Vec<String> = args.split_whitespace().map(String::from).collect();
+    let clock = || 0.0;
+    shimmy::cli::run(&argv, &clock)
+        .map_err(|e| e.0)
+        .and_then(|s| serde_json::from_str(&s).map_err(|e| format!("{e}: {s}")))
+}
+
+/// `shimmy cycles --model string --preset A`: one stable cycle, point A's (A_ψ ≈ 0.698 rad and
+/// f ≈ 2.04 Hz: a regression pin of the test above, to 0.5 %); bad input is refused with a reason.
+#[test]
+fn cli_cycles_and_criticality_for_the_string_tyre() {
+    let v = cli("cycles --model string --preset A --json").unwrap();
+    let c = &v["cycles"].as_array().unwrap()[0];
+    assert_eq!(c["stable"], true);
+    let (a, f) = (
+        c["amplitude_psi_rad"].as_f64().unwrap(),
+        c["frequency_hz"].as_f64().unwrap(),
+    );
+    assert!(
+        (a - 0.698).abs() < 0.0035 && (f - 2.040).abs() < 0.01,
+        "{c}"
+    );
+    // the first Hopf point in l of point A (l ≈ 0.1068 m: a regression pin of the Hopf test above)
+    let v = cli(
+        "criticality --model string --preset A --vary l --from 0.09 --to 0.12 --samples 6 --json",
+    )
+    .unwrap();
+    let h = &v["hopf"].as_array().unwrap()[0];
+    assert!((h["value"].as_f64().unwrap() - 0.1068).abs() < 1e-3, "{h}");
+    // the branch start may stall at the integration noise (then the point carries the reason
+    // instead of a sense: a known limit, see the README); where it starts, it is supercritical
+    if h["sense"].is_null() {
+        assert!(h["error"].as_str().is_some_and(|e| !e.is_empty()), "{h}");
+    } else {
+        assert_eq!(h["sense"], "supercritical");
+    }
+    assert!(cli("cycles --model brush --preset A --json").is_err());
+    assert!(cli("cycles --model string --preset A --mesh 7 --json").is_err());
+    assert!(cli("cycles --model string --preset A --continue bl --from 0 --to 1 --json").is_err());
+}

@@ -178,7 +178,54 @@ fn orbit_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
         ms,
         rate: Some((n as f64, "fold points")),
     });
+    figs.push(tyre_orbit_figure(now_ms, reps));
     figs
+}
+
+/// One tyre orbit at mesh 100 (issue 10): shooting with Newton (monodromy by the variational
+/// equations on the sparse Jacobian) at Table 4.2 point A from the simulation's state after 24 s
+/// (the simulation is not timed); the rate is the Newton iterations' shots.
+fn tyre_orbit_figure(now_ms: &dyn Fn() -> f64, reps: usize) -> Figure {
+    use crate::continuation::NewtonSettings;
+    use crate::orbit::tyre::TyreFamily;
+    use crate::orbit::tyre_cycles::simulated_start;
+    use crate::orbit::{FlowSettings, solve_orbit};
+    let name =
+        "one tyre orbit at mesh 100 (point A, shooting from the simulated state)".to_string();
+    let cfg = crate::model::presets::Presets::get()
+        .tyre("A")
+        .map(|p| crate::sim::tyre::TyreSimConfig::new(p.tyre));
+    let start = cfg
+        .as_ref()
+        .and_then(|c| Some((TyreFamily::new(c).ok()?, simulated_start(c, 24.0).ok()??)));
+    let Some((f, (x0, period))) = start else {
+        return Figure {
+            name,
+            ms: f64::NAN,
+            rate: None,
+        };
+    };
+    let (ms, ok) = best_of(reps, now_ms, || {
+        usize::from(
+            solve_orbit(
+                &f,
+                &x0,
+                period,
+                &FlowSettings::default(),
+                &NewtonSettings {
+                    max_iterations: 10,
+                    tol: 1e-5,
+                    damped: true,
+                },
+            )
+            .is_ok(),
+        )
+    });
+    Figure {
+        name,
+        ms,
+        rate: Some((ok as f64, "orbits")),
+    }
 }
 
 /// Simulated seconds per wall second of the string model at Table 4.2 point A from the seed's kick

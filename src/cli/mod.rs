@@ -11,6 +11,7 @@ pub mod commands;
 pub mod locus;
 pub mod orbits;
 pub mod simulate;
+pub mod tyre_orbits;
 
 pub use args::CliError;
 use clap::{Parser, Subcommand};
@@ -59,6 +60,8 @@ pub enum Command {
     Folds(orbits::FoldsArgs),
     /// The Hopf bifurcation's Δ, sense, ζ_cr and amplitude estimate (3.34)–(3.41).
     Hopf(orbits::HopfArgs),
+    /// Hopf points of the tyre (string|steer) along v or l with their sense, decided by the computed branch.
+    Criticality(tyre_orbits::CriticalityArgs),
     /// Timings of charts, boundaries, roots and simulations.
     Bench(bench::BenchArgs),
 }
@@ -79,6 +82,7 @@ impl Command {
             Command::Cycles(a) => orbits::cycles(a),
             Command::Folds(a) => orbits::folds(a),
             Command::Hopf(a) => orbits::hopf(a),
+            Command::Criticality(a) => tyre_orbits::criticality(a),
             Command::Bench(a) => Ok(bench::format(&bench::run(now_ms, a.quick), "1 thread")),
         }
     }

@@ -116,6 +116,9 @@ pub struct CyclesArgs {
     /// Point bound per branch (≤ 5000).
     #[arg(long, value_parser = positive, default_value_t = 400)]
     pub n: usize,
+    /// The tyre's flags (with --model string|steer).
+    #[command(flatten)]
+    pub tyre: super::tyre_orbits::TyreFlags,
 }
 
 fn report_json(r: &CycleReport) -> Value {
@@ -132,6 +135,9 @@ fn report_json(r: &CycleReport) -> Value {
 /// `shimmy cycles`: every periodic orbit at the point (branches in l through it, from the Hopf
 /// point and from simulated cycles), or `--continue` branches with their folds.
 pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
+    if matches!(a.point.model, ModelArg::String | ModelArg::Steer) {
+        return super::tyre_orbits::cycles(a);
+    }
     let t = a.point.trolley()?;
     if a.n > 5000 {
         return Err(CliError(format!("--n {} is above the bound 5000", a.n)));

@@ -17,6 +17,7 @@ pub mod rigid;
 pub mod shooting;
 pub mod trolley;
 pub mod tyre;
+pub mod tyre_cycles;
 
 pub use branch::{Branch, BranchEnd, BranchEvent, BranchPoint, BranchSettings};
 pub use field::{Family, SparseJacobian, VectorField};

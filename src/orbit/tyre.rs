@@ -41,6 +41,9 @@ pub fn equilibrium(mesh: usize) -> Vec<f64> {
     vec![0.0; mesh + 3]
 }
 
+/// One q row of the Jacobian: ∂/∂ψ, ∂/∂ψ̇ and the (node, ∂/∂q_node) entries.
+type Row = (f64, f64, Vec<(usize, f64)>);
+
 /// The tyre's pure-rolling field at one parameter point.
 #[derive(Clone, Debug)]
 pub struct TyreFamily {
@@ -154,7 +157,7 @@ impl VectorField for TyreFamily {
         ln.rhs(psi, pd, q, &mut qd, 0.0);
         // the q rows: (∂/∂ψ, ∂/∂ψ̇, [(j, ∂/∂q_j)])
         let mut unit = vec![0.0; n + 1];
-        let mut rows: Vec<(f64, f64, Vec<(usize, f64)>)> = Vec::with_capacity(n + 1);
+        let mut rows: Vec<Row> = Vec::with_capacity(n + 1);
         let h = 1e-7;
         for i in 0..=n {
             let speed = ln.transport(c, q[i], pd);
@@ -228,9 +231,7 @@ impl VectorField for TyreFamily {
         let mut g = vec![0.0; n + 3];
         g[0] = dm_dpsi;
         g[1] = dm_dpd;
-        for j in 1..n {
-            g[2 + j] = self.stiff[j];
-        }
+        g[3..n + 2].copy_from_slice(&self.stiff[1..n]);
         g[2] += edge[0];
         g[2 + n] += edge[1];
         for (k, r) in [0, n].into_iter().enumerate() {

@@ -1,0 +1,263 @@
+//! The tyre's nonlinear commands (issue 10, pure rolling): `shimmy cycles --model string|steer`
+//! (the stable cycle the simulation settles on, refined by shooting; or with `--continue v|l
+//! --from --to` the branches born at the Hopf points of the semi-discretised field) and
+//! `shimmy criticality` (the Hopf points in v or l with their sense and first branch point).
+
+use super::args::{CliError, ModelArg, finite, positive};
+use super::commands::out;
+use super::orbits::{ContinueArg, CyclesArgs};
+use super::simulate::TailsArg;
+use crate::model::TyreDimensional;
+use crate::model::presets::Presets;
+use crate::orbit::BranchEvent;
+use crate::orbit::tyre::param;
+use crate::orbit::tyre_cycles::{branches, criticalities, settled_cycle};
+use crate::sim::tyre::{ContactModel, TailTransport, TyreSimConfig};
+use clap::{Args, ValueEnum};
+use serde_json::{Value, json};
+
+/// The tyre's flags besides --model --preset --v --l (SI; override the preset).
+#[derive(Args, Debug, Clone, Default)]
+pub struct TyreFlags {
+    /// Tyres: half contact length a [m].
+    #[arg(long = "a", value_parser = finite, allow_hyphen_values = true)]
+    pub a: Option<f64>,
+    /// Tyres: stiffness k [N/m²].
+    #[arg(long = "k", value_parser = finite, allow_hyphen_values = true)]
+    pub k: Option<f64>,
+    /// Tyres: damping b [N s/m²].
+    #[arg(long = "b", value_parser = finite, allow_hyphen_values = true)]
+    pub b: Option<f64>,
+    /// Tyres: relaxation length σ [m].
+    #[arg(long = "sigma", value_parser = finite, allow_hyphen_values = true)]
+    pub sigma: Option<f64>,
+    /// Tyres: J_A [kg m²].
+    #[arg(long = "JA", value_parser = finite, allow_hyphen_values = true)]
+    pub ja: Option<f64>,
+    /// Tyres: steering spring k_t [N m/rad].
+    #[arg(long = "kt", value_parser = finite, allow_hyphen_values = true)]
+    pub kt: Option<f64>,
+    /// Tyres: shimmy damper b_t [N m s/rad].
+    #[arg(long = "bt", value_parser = finite, allow_hyphen_values = true)]
+    pub bt: Option<f64>,
+    /// Tyres: mesh intervals of the patch (even, 4..4000; the simulation's default 100).
+    #[arg(long)]
+    pub mesh: Option<usize>,
+    /// Tyres: tail transport reading (default edge).
+    #[arg(long, value_enum)]
+    pub tails: Option<TailsArg>,
+}
+
+/// The pure-rolling configuration: `preset` (Table 4.2 A–K, Table 5.5, Q; default A), then the
+/// flags; the string model (steer: the string with k_t, b_t).
+pub fn tyre_point(
+    model: ModelArg,
+    preset: Option<&str>,
+    v: Option<f64>,
+    l: Option<f64>,
+    fl: &TyreFlags,
+) -> Result<TyreSimConfig, CliError> {
+    if !matches!(model, ModelArg::String | ModelArg::Steer) {
+        return Err(CliError(format!(
+            "the tyre's periodic orbits are computed for --model string|steer (not {model:?})"
+        )));
+    }
+    let name = preset.unwrap_or("A");
+    let p = Presets::get()
+        .tyre(name)
+        .ok_or_else(|| CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4, Q)")))?;
+    let mut t: TyreDimensional = p.tyre;
+    for (given, slot) in [
+        (v, &mut t.speed_m_per_s as &mut f64),
+        (l, &mut t.caster_m),
+        (fl.a, &mut t.half_contact_m),
+        (fl.k, &mut t.stiffness_n_per_m2),
+        (fl.b, &mut t.damping_ns_per_m2),
+        (fl.sigma, &mut t.relaxation_m),
+        (fl.ja, &mut t.inertia_kgm2),
+        (fl.kt, &mut t.torsional_stiffness_nm_per_rad),
+        (fl.bt, &mut t.torsional_damping_nms_per_rad),
+    ] {
+        if let Some(x) = given {
+            *slot = x;
+        }
+    }
+    let mut cfg = TyreSimConfig::new(t);
+    cfg.contact = ContactModel::String;
+    if let Some(m) = fl.mesh {
+        cfg.mesh = m;
+    }
+    if let Some(tl) = fl.tails {
+        cfg.tails = match tl {
+            TailsArg::Rim => TailTransport::Rim,
+            TailsArg::Local => TailTransport::TailLocal,
+            TailsArg::Edge => TailTransport::Edge,
+            TailsArg::Straight => TailTransport::Straight,
+        };
+    }
+    cfg.validate().map_err(|e| CliError(e.0))?;
+    Ok(cfg)
+}
+
+fn point_json(c: &TyreSimConfig) -> Value {
+    let t = &c.tyre;
+    json!({"v_m_per_s": t.speed_m_per_s, "l_m": t.caster_m, "mesh": c.mesh, "tails": format!("{:?}", c.tails)})
+}
+
+/// `shimmy cycles --model string|steer`.
+pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
+    let p = &a.point;
+    let cfg = tyre_point(p.model, p.preset.as_deref(), p.v, p.l, &a.tyre)?;
+    if a.n > 5000 {
+        return Err(CliError(format!("--n {} is above the bound 5000", a.n)));
+    }
+    let Some(which) = a.continue_in else {
+        if a.from.is_some() || a.to.is_some() {
+            return Err(CliError("--from/--to need --continue v|l".into()));
+        }
+        let c = settled_cycle(&cfg, 24.0).map_err(|e| CliError(e.0))?;
+        let cycles: Vec<Value> = c
+            .iter()
+            .map(|c| {
+                json!({
+                    "frequency_hz": 1.0 / c.orbit.period_s,
+                    "period_s": c.orbit.period_s,
+                    "amplitude_psi_rad": c.amplitude_psi_rad,
+                    "stable": c.orbit.stable(),
+                    "floquet_max_abs": c.orbit.floquet_max_abs(),
+                })
+            })
+            .collect();
+        return Ok(out(&json!({
+            "point": point_json(&cfg),
+            "cycles": cycles,
+            "found_by": "the cycle a 24 s simulation (psi_dot0 = -2 rad/s) settles on, refined by shooting; unstable cycles come with --continue v|l",
+        })));
+    };
+    let pi = match which {
+        ContinueArg::V => param::V,
+        ContinueArg::L => param::L,
+        ContinueArg::Bl => {
+            return Err(CliError(
+                "--continue bl is the rigid wheel's; the tyre continues in v or l".into(),
+            ));
+        }
+    };
+    let (Some(from), Some(to)) = (a.from, a.to) else {
+        return Err(CliError("--continue needs --from and --to".into()));
+    };
+    let (bs, notes) = branches(&cfg, pi, (from, to), a.n).map_err(|e| CliError(e.0))?;
+    let mut folds = Vec::new();
+    let out_b: Vec<Value> = bs
+        .iter()
+        .map(|b| {
+            for e in &b.events {
+                let (kind, value) = match e {
+                    BranchEvent::Fold { value, .. } => ("fold", value),
+                    BranchEvent::PeriodDoubling { value, .. } => ("period_doubling", value),
+                    BranchEvent::Torus { value, .. } => ("torus", value),
+                };
+                folds.push(json!({"kind": kind, "estimate": value}));
+            }
+            let pts: Vec<Value> = b
+                .points
+                .iter()
+                .map(|q| {
+                    json!({
+                        "v_m_per_s": q.params[param::V],
+                        "l_m": q.params[param::L],
+                        "frequency_hz": 1.0 / q.period_s,
+                        "amplitude_psi_rad": q.amplitude[0],
+                        "stable": q.stable,
+                        "floquet_max_abs": q.floquet_max_abs,
+                    })
+                })
+                .collect();
+            json!({"points": pts, "end": b.end.as_ref().map(|e| e.to_string())})
+        })
+        .collect();
+    Ok(out(
+        &json!({"point": point_json(&cfg), "branches": out_b, "folds": folds, "notes": notes}),
+    ))
+}
+
+/// The parameter of `shimmy criticality --vary`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum VaryArg {
+    /// Towing speed v [m/s].
+    V,
+    /// Caster length l [m].
+    L,
+}
+
+/// `shimmy criticality`.
+#[derive(Args, Debug)]
+pub struct CriticalityArgs {
+    /// string | steer.
+    #[arg(long, value_enum, default_value = "string")]
+    pub model: ModelArg,
+    /// A..K (Table 4.2), M1..M4, S1..S4, Q; default A.
+    #[arg(long)]
+    pub preset: Option<String>,
+    /// Towing speed v [m/s].
+    #[arg(long, value_parser = finite, allow_hyphen_values = true)]
+    pub v: Option<f64>,
+    /// Caster length l [m].
+    #[arg(long, value_parser = finite, allow_hyphen_values = true)]
+    pub l: Option<f64>,
+    #[command(flatten)]
+    pub tyre: TyreFlags,
+    /// The parameter along which the Hopf points are searched.
+    #[arg(long, value_enum, default_value = "l")]
+    pub vary: VaryArg,
+    /// Window start.
+    #[arg(long, value_parser = finite, allow_hyphen_values = true)]
+    pub from: f64,
+    /// Window end.
+    #[arg(long, value_parser = finite, allow_hyphen_values = true)]
+    pub to: f64,
+    /// Samples of the window (≤ 400).
+    #[arg(long, value_parser = positive, default_value_t = 40)]
+    pub samples: usize,
+}
+
+/// `shimmy criticality`: the Hopf points along v or l with their sense and first branch point.
+pub fn criticality(a: &CriticalityArgs) -> Result<String, CliError> {
+    let cfg = tyre_point(a.model, a.preset.as_deref(), a.v, a.l, &a.tyre)?;
+    if a.samples > 400 || a.from >= a.to || a.from.is_nan() || a.to.is_nan() {
+        return Err(CliError(format!(
+            "need --from < --to and --samples ≤ 400 (got {} .. {}, {})",
+            a.from, a.to, a.samples
+        )));
+    }
+    let pi = match a.vary {
+        VaryArg::V => param::V,
+        VaryArg::L => param::L,
+    };
+    let cs = criticalities(&cfg, pi, (a.from, a.to), a.samples).map_err(|e| CliError(e.0))?;
+    let pts: Vec<Value> = cs
+        .iter()
+        .map(|(h, c)| match c {
+            Ok(c) => json!({
+                "value": h.value,
+                "frequency_hz": h.omega_rad_per_s / (2.0 * std::f64::consts::PI),
+                "re_dlambda_dp": h.re_dlambda_dp,
+                "sense": c.sense.name(),
+                "first_point": {"value": c.first.params[pi], "amplitude_psi_rad": c.first.amplitude[0], "stable": c.first.stable},
+            }),
+            Err(e) => json!({
+                "value": h.value,
+                "frequency_hz": h.omega_rad_per_s / (2.0 * std::f64::consts::PI),
+                "re_dlambda_dp": h.re_dlambda_dp,
+                "sense": null,
+                "error": e,
+            }),
+        })
+        .collect();
+    Ok(out(&json!({
+        "point": point_json(&cfg),
+        "vary": if pi == param::V { "v" } else { "l" },
+        "hopf": pts,
+        "sense_rule": "supercritical: the branch leaves towards the linearly unstable side; subcritical: towards the stable side",
+    })))
+}

@@ -1,0 +1,168 @@
+//! The tyre's periodic orbits at a point and along Hopf points (issue 10, pure rolling): the
+//! stable cycle a simulation settles on, refined by shooting; the Hopf points of the
+//! semi-discretised field (4.5), (4.20) in v or l with their sense ([`super::criticality`]); the
+//! branches born there.
+
+use super::branch::Branch;
+use super::criticality::{Criticality, criticality};
+use super::flow::FlowSettings;
+use super::hopf::{HopfPoint, find_hopf_points};
+use super::shooting::{Orbit, orbit_samples, solve_orbit};
+use super::tyre::{TyreFamily, branch_settings, equilibrium};
+use crate::continuation::{EvalError, NewtonSettings};
+use crate::sim::Status;
+use crate::sim::tyre::{TyreSim, TyreSimConfig};
+
+/// A shooting-refined cycle with its ψ amplitude.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TyreCycle {
+    /// The orbit.
+    pub orbit: Orbit,
+    /// max |ψ| over it [rad].
+    pub amplitude_psi_rad: f64,
+}
+
+/// A start for shooting from the simulation: its state at an upward zero crossing of ψ after
+/// `t_settle_s` and the time since the previous one; `Ok(None)` when it decays or stops.
+pub fn simulated_start(
+    cfg: &TyreSimConfig,
+    t_settle_s: f64,
+) -> Result<Option<(Vec<f64>, f64)>, EvalError> {
+    let mut sim = TyreSim::new(TyreSimConfig {
+        friction: None,
+        ..*cfg
+    })
+    .map_err(|e| EvalError(e.0))?;
+    let st = sim.advance(t_settle_s, || true);
+    if !matches!(st, Status::Running) {
+        return Ok(None);
+    }
+    // two upward crossings: the start on the orbit and the period
+    let mut prev = sim.psi_rad();
+    let mut crossings: Vec<(f64, Vec<f64>)> = Vec::new();
+    let max_steps = (20.0 / cfg.dt_s) as usize;
+    for _ in 0..max_steps {
+        if !matches!(sim.step(), Status::Running) {
+            return Ok(None);
+        }
+        let p = sim.psi_rad();
+        if prev < 0.0 && p >= 0.0 {
+            let mut x = vec![p, sim.psi_dot_rad_per_s()];
+            x.extend_from_slice(sim.deformation_m());
+            crossings.push((sim.t(), x));
+            if crossings.len() == 2 {
+                break;
+            }
+        }
+        prev = p;
+    }
+    if crossings.len() < 2 {
+        return Ok(None); // no oscillation within 20 s
+    }
+    let period = crossings[1].0 - crossings[0].0;
+    let x0 = crossings.swap_remove(1).1;
+    if x0[1].abs() < 1e-6 {
+        return Ok(None); // decayed
+    }
+    Ok(Some((x0, period)))
+}
+
+/// The simulation's settled cycle from the configuration's start (sec. 4.8: ψ̇(0) = −2 rad/s),
+/// run for `t_settle_s`, then refined by shooting from its next upward zero crossing of ψ.
+/// `Ok(None)` when the run decays to the straight rolling or stops (domain, divergence).
+pub fn settled_cycle(cfg: &TyreSimConfig, t_settle_s: f64) -> Result<Option<TyreCycle>, EvalError> {
+    let f = TyreFamily::new(cfg)?;
+    let Some((x0, period)) = simulated_start(cfg, t_settle_s)? else {
+        return Ok(None);
+    };
+    let o = solve_orbit(
+        &f,
+        &x0,
+        period,
+        &FlowSettings::default(),
+        &NewtonSettings {
+            max_iterations: 10,
+            tol: 1e-5,
+            damped: true,
+        },
+    )
+    .map_err(|e| EvalError(format!("shooting from the simulated cycle failed: {e}")))?;
+    let a = psi_amplitude(&f, &o)?;
+    Ok(Some(TyreCycle {
+        orbit: o,
+        amplitude_psi_rad: a,
+    }))
+}
+
+/// max |ψ| over an orbit.
+pub fn psi_amplitude(f: &TyreFamily, o: &Orbit) -> Result<f64, EvalError> {
+    let s = orbit_samples(f, &o.x0, o.period_s, 8, &FlowSettings::default())?;
+    Ok(s.iter().fold(0.0f64, |m, (_, x)| m.max(x[0].abs())))
+}
+
+/// The Hopf points in parameter `param` over `range` (`samples` values) at the configuration.
+pub fn hopf_points(
+    cfg: &TyreSimConfig,
+    param: usize,
+    range: (f64, f64),
+    samples: usize,
+) -> Result<Vec<HopfPoint>, EvalError> {
+    let f = TyreFamily::new(cfg)?;
+    find_hopf_points(&f, &equilibrium(f.mesh()), param, range, samples)
+}
+
+/// A Hopf point with its sense, or why its branch could not be started.
+pub type HopfSense = (HopfPoint, Result<Criticality, String>);
+
+/// Every Hopf point in `param` over `range` with its sense, or why its branch could not be
+/// started (the others are kept).
+pub fn criticalities(
+    cfg: &TyreSimConfig,
+    param: usize,
+    range: (f64, f64),
+    samples: usize,
+) -> Result<Vec<HopfSense>, EvalError> {
+    let f = TyreFamily::new(cfg)?;
+    let eq = equilibrium(f.mesh());
+    let hs = find_hopf_points(&f, &eq, param, range, samples)?;
+    Ok(hs
+        .into_iter()
+        .map(|h| {
+            let c = criticality(&f, &eq, &h, 0.02, branch_settings(param, range))
+                .map_err(|e| e.to_string());
+            (h, c)
+        })
+        .collect())
+}
+
+/// The branches born at the Hopf points in `param` over `range`, each run to `max_points`; the
+/// notes say which could not be started and why.
+pub fn branches(
+    cfg: &TyreSimConfig,
+    param: usize,
+    range: (f64, f64),
+    max_points: usize,
+) -> Result<(Vec<Branch<TyreFamily>>, Vec<String>), EvalError> {
+    let f = TyreFamily::new(cfg)?;
+    let eq = equilibrium(f.mesh());
+    let mut out = Vec::new();
+    let mut notes = Vec::new();
+    for h in find_hopf_points(&f, &eq, param, range, 40)? {
+        let mut bs = branch_settings(param, range);
+        bs.max_points = max_points.clamp(1, 5000);
+        match super::hopf::branch_from_hopf(&f, &eq, &h, 0.02, bs) {
+            Ok(mut b) => {
+                b.run();
+                out.push(b);
+            }
+            Err(e) => notes.push(format!(
+                "the branch at the Hopf point {} = {:.6} could not be started: {e}",
+                f.param_names().get(param).copied().unwrap_or("?"),
+                h.value
+            )),
+        }
+    }
+    Ok((out, notes))
+}
+
+use super::field::Family;
