@@ -132,6 +132,9 @@ pub fn column_intervals(
     out
 }
 
+/// An open chain of the stacked polygons: its lower and upper edge.
+type Chain = (Vec<[f64; 2]>, Vec<[f64; 2]>);
+
 /// Stacks the intervals of consecutive columns `xs` into polygons. An interval continues the
 /// chain of the one interval of the previous column it overlaps when that overlap is one-to-one;
 /// where the region forks or merges, each overlapping pair is joined by a quadrilateral of its
@@ -145,9 +148,9 @@ pub fn stack_columns(xs: &[f64], cols: &[Vec<(f64, f64)>]) -> Vec<Polygon> {
     };
     let mut out: Vec<Polygon> = Vec::new();
     // open chains: (lower edge, upper edge), one per interval of the previous column
-    let mut open: Vec<(Vec<[f64; 2]>, Vec<[f64; 2]>)> = Vec::new();
+    let mut open: Vec<Chain> = Vec::new();
     for (j, ivs) in cols.iter().enumerate() {
-        let mut next: Vec<(Vec<[f64; 2]>, Vec<[f64; 2]>)> = ivs
+        let mut next: Vec<Chain> = ivs
             .iter()
             .map(|iv| (vec![[xs[j], iv.0]], vec![[xs[j], iv.1]]))
             .collect();

@@ -395,10 +395,10 @@ impl<F: Family> FoldTracer<F> {
                 None
             }
         };
-        if let Some(end) = end {
-            if let Some((_, pts)) = self.current.take() {
-                self.halves.push((pts, end));
-            }
+        if let Some(end) = end
+            && let Some((_, pts)) = self.current.take()
+        {
+            self.halves.push((pts, end));
         }
         true
     }

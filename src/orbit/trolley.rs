@@ -394,16 +394,16 @@ impl FoldChartJob {
             }
             Task::SeedHopf(v) => {
                 let bs = self.branch_settings();
-                if let Ok(f) = self.family(v, l1) {
-                    if let Ok(hs) = find_hopf_points(&f, &EQUILIBRIUM, param::L, bs.range, 40) {
-                        for h in hs {
-                            match branch_from_hopf(&f, &EQUILIBRIUM, &h, 0.01, bs.clone()) {
-                                Ok(b) => self.tasks.push_front(Task::Run(Box::new(b))),
-                                Err(e) => self
-                                    .chart
-                                    .notes
-                                    .push(format!("Hopf branch at v = {v:.3}: {e}")),
-                            }
+                if let Ok(f) = self.family(v, l1)
+                    && let Ok(hs) = find_hopf_points(&f, &EQUILIBRIUM, param::L, bs.range, 40)
+                {
+                    for h in hs {
+                        match branch_from_hopf(&f, &EQUILIBRIUM, &h, 0.01, bs.clone()) {
+                            Ok(b) => self.tasks.push_front(Task::Run(Box::new(b))),
+                            Err(e) => self
+                                .chart
+                                .notes
+                                .push(format!("Hopf branch at v = {v:.3}: {e}")),
                         }
                     }
                 }
