@@ -72,7 +72,6 @@ fn bad_input_is_refused_with_one_line() {
         ("cycles --l -0.1", "outside"),
         ("cycles --Zeta 1", "unexpected argument"),
         ("cycles --preset Q", "B3.8"),
-        ("cycles --model string", "rigid"),
         ("cycles --continue v --from 1", "--from and --to"),
         ("cycles --continue v --from 1 --to 1", "cannot continue"),
         ("cycles --n 100000", "bound"),

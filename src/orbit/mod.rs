@@ -7,6 +7,7 @@
 pub mod bistable;
 pub mod branch;
 pub mod census;
+pub mod criticality;
 pub mod dual;
 pub mod field;
 pub mod flow;
@@ -15,9 +16,11 @@ pub mod hopf;
 pub mod rigid;
 pub mod shooting;
 pub mod trolley;
+pub mod tyre;
+pub mod tyre_cycles;
 
 pub use branch::{Branch, BranchEnd, BranchEvent, BranchPoint, BranchSettings};
-pub use field::{Family, VectorField};
+pub use field::{Family, SparseJacobian, VectorField};
 pub use flow::{FlowSettings, integrate};
 pub use hopf::{HopfPoint, branch_from_hopf, find_hopf_points};
 pub use shooting::{Orbit, solve_orbit};
