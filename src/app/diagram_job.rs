@@ -12,6 +12,7 @@ use web_time::{Duration, Instant};
 pub const MAX_POINTS: usize = 300;
 
 /// Progressive computation of the diagram for one key.
+#[derive(Default)]
 pub struct DiagramJob {
     key: Option<NonlinearSettings>,
     job: Option<BranchesJob>,
@@ -27,19 +28,6 @@ pub struct DiagramJob {
     pub cycles_generation: u64,
 }
 
-impl Default for DiagramJob {
-    fn default() -> Self {
-        DiagramJob {
-            key: None,
-            job: None,
-            cycles: Vec::new(),
-            cycles_ready: false,
-            error: None,
-            restarts: 0,
-            cycles_generation: 0,
-        }
-    }
-}
 
 /// What the diagram depends on (ψ0 does not restart it).
 fn key_of(s: &NonlinearSettings) -> NonlinearSettings {
