@@ -31,9 +31,28 @@ fn wasm_bench_prints_figures() {
         .and_then(|w| w.performance())
         .expect("window.performance in the browser test page");
     let now = move || perf.now();
-    let figs = shimmy::cli::bench::run(&now, false);
+    let figs = shimmy::cli::bench::run_linear(&now, false);
     let text = shimmy::cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread");
     web_sys::console::log_1(&text.clone().into());
     wasm_bindgen_test::console_log!("{}", text);
     assert_eq!(figs.len(), 12);
+}
+
+/// The periodic orbits' figures, once each (a test that blocks the page for 20 s times the
+/// runner out, so they are a test of their own).
+#[wasm_bindgen_test]
+fn wasm_orbit_bench_prints_figures() {
+    let perf = web_sys::window()
+        .and_then(|w| w.performance())
+        .expect("window.performance in the browser test page");
+    let now = move || perf.now();
+    let figs = shimmy::cli::bench::orbit_figures(&now, 1);
+    let text = shimmy::cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread, orbits");
+    web_sys::console::log_1(&text.clone().into());
+    wasm_bindgen_test::console_log!("{}", text);
+    assert!(
+        figs.iter()
+            .all(|f| f.ms.is_finite() && f.rate.is_some_and(|r| r.0 > 0.0)),
+        "{text}"
+    );
 }

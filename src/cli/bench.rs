@@ -46,8 +46,8 @@ fn best_of(reps: usize, now_ms: &dyn Fn() -> f64, mut f: impl FnMut() -> usize) 
     (best, units)
 }
 
-/// Runs the benchmark; `quick` uses fewer repetitions.
-pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
+/// The linear theory's and the simulations' figures; `quick` uses fewer repetitions.
+pub fn run_linear(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
     let base = bench_params();
     let reps = if quick { 1 } else { 3 };
     let mut figs = Vec::new();
@@ -116,13 +116,19 @@ pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
         rate: Some((nroots as f64 / ms * 1e3, "roots/s")),
     });
     figs.extend(simulation_figures(now_ms, reps));
-    figs.extend(orbit_figures(now_ms, reps));
+    figs
+}
+
+/// Everything: [`run_linear`] and the periodic orbits' figures.
+pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
+    let mut figs = run_linear(now_ms, quick);
+    figs.extend(orbit_figures(now_ms, if quick { 1 } else { 3 }));
     figs
 }
 
 /// The rigid wheel's periodic orbits (ch. 3): a 200-point branch from the Hopf point (v = 5 m/s,
 /// b_l = 0.2 N s/m, continued in l), all orbits at point B, and the whole Fig 3.8 chart.
-fn orbit_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
+pub fn orbit_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
     use crate::orbit::rigid::{RigidFamily, param};
     use crate::orbit::trolley::{BranchesJob, EQUILIBRIUM, FoldChartJob, FoldChartSpec, trolley};
     use crate::orbit::{BranchSettings, branch_from_hopf, find_hopf_points};
