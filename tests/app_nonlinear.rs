@@ -11,8 +11,10 @@ use web_time::{Duration, Instant};
 
 #[test]
 fn the_nonlinear_keys_survive_the_round_trip() {
-    let mut s = ExplorerState::default();
-    s.nonlinear_mode = true;
+    let mut s = ExplorerState {
+        nonlinear_mode: true,
+        ..ExplorerState::default()
+    };
     s.nonlinear = NonlinearSettings {
         v_m_per_s: 2.52,
         l_m: 0.06,
@@ -78,8 +80,10 @@ fn the_fold_chart_advances_under_the_budget_and_restarts_when_bl_changes() {
 
 #[test]
 fn one_frame_of_the_mode_stays_near_its_budget() {
-    let mut s = ExplorerState::default();
-    s.nonlinear_mode = true;
+    let s = ExplorerState {
+        nonlinear_mode: true,
+        ..ExplorerState::default()
+    };
     let mut app = ExplorerApp::with_state(s, false);
     let budget = Duration::from_millis(6);
     let settings = app.state.nonlinear;
@@ -114,8 +118,10 @@ fn one_frame_of_the_mode_stays_near_its_budget() {
 
 #[test]
 fn point_b_diagram_finds_the_stable_orbit() {
-    let mut s = ExplorerState::default();
-    s.nonlinear_mode = true;
+    let s = ExplorerState {
+        nonlinear_mode: true,
+        ..ExplorerState::default()
+    };
     let mut app = ExplorerApp::with_state(s, false);
     let settings = app.state.nonlinear;
     let m = app.nonlinear.as_mut().expect("jobs");
