@@ -28,7 +28,6 @@ pub struct DiagramJob {
     pub cycles_generation: u64,
 }
 
-
 /// What the diagram depends on (ψ0 does not restart it).
 fn key_of(s: &NonlinearSettings) -> NonlinearSettings {
     NonlinearSettings {
