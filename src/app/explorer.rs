@@ -193,20 +193,8 @@ impl ExplorerApp {
             .default_size(300.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
-                    if ui
-                        .checkbox(
-                            &mut self.state.nonlinear_mode,
-                            "Nonlinear picture (rigid wheel, ch. 3)",
-                        )
-                        .on_hover_text(
-                            "the trolley's (v, l) chart with folds and the bistable region (Fig 3.8), \
-                             bifurcation diagram, phase space",
-                        )
-                        .changed()
-                    {
-                        self.on_nonlinear_changed();
-                    }
                     if self.state.nonlinear_mode {
+                        self.nonlinear_toggle_ui(ui);
                         self.nonlinear_side_ui(ui);
                         if let Some(n) = &self.link_notice {
                             ui.colored_label(egui::Color32::from_rgb(200, 120, 20), n);
@@ -230,8 +218,28 @@ impl ExplorerApp {
                     if let Some(n) = &self.notice {
                         ui.colored_label(egui::Color32::from_rgb(220, 60, 40), n);
                     }
+                    // below the linear controls, so their places on screen stay where they were
+                    ui.separator();
+                    self.nonlinear_toggle_ui(ui);
                 });
             });
+    }
+
+    /// The switch between the linear explorer and the nonlinear picture.
+    fn nonlinear_toggle_ui(&mut self, ui: &mut egui::Ui) {
+        if ui
+            .checkbox(
+                &mut self.state.nonlinear_mode,
+                "Nonlinear picture (rigid wheel, ch. 3)",
+            )
+            .on_hover_text(
+                "the trolley's (v, l) chart with folds and the bistable region (Fig 3.8), \
+                 bifurcation diagram, phase space",
+            )
+            .changed()
+        {
+            self.on_nonlinear_changed();
+        }
     }
 
     fn simulation_panel_ui(&mut self, ui: &mut egui::Ui) {
