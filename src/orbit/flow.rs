@@ -229,7 +229,7 @@ pub fn integrate<F: VectorField>(
             let fac = if err == 0.0 {
                 5.0
             } else {
-                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+                (0.9 * libm::pow(err, -0.2)).clamp(0.2, 5.0)
             };
             h = hs * fac;
             if !on_step(t, &y[..n]) {
@@ -237,7 +237,7 @@ pub fn integrate<F: VectorField>(
             }
         } else {
             let fac = if err.is_finite() {
-                (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
+                (0.9 * libm::pow(err, -0.2)).clamp(0.1, 0.9)
             } else {
                 0.25
             };

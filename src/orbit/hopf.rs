@@ -111,7 +111,7 @@ pub fn find_hopf_points<F: Family>(
         let frac = k as f64 / samples as f64;
         // geometric spacing over windows spanning decades (caster lengths, speeds from near 0)
         let p = if range.0 > 0.0 && range.1 > 10.0 * range.0 {
-            range.0 * (range.1 / range.0).powf(frac)
+            range.0 * libm::pow(range.1 / range.0, frac)
         } else {
             range.0 + (range.1 - range.0) * frac
         };

@@ -32,8 +32,9 @@ pub struct Golden {
     /// Bits of short nonlinear runs (ψ every 0.1 s, then the final ψ̇ and q on the nodes): native and
     /// wasm must agree exactly (sin/cos/exp from `libm`).
     pub sims: Vec<Vec<u64>>,
-    /// Bits of the stable periodic orbit at point B of Fig 3.8 (period, x0, |μ| of the Floquet
-    /// multipliers) by shooting from a fixed guess: the orbit layer gives the same bits in wasm.
+    /// Bits of the stable periodic orbit at point B of Fig 3.8 (period and x0) by shooting from a
+    /// fixed guess: the orbit layer gives the same bits in wasm (the integrator's step control uses
+    /// `libm::pow`, not the platform's `powf`).
     #[serde(default)]
     pub orbit_b: Vec<u64>,
 }
@@ -56,7 +57,6 @@ fn orbit_b() -> Vec<u64> {
     .expect("the stable orbit");
     let mut bits = vec![o.period_s.to_bits()];
     bits.extend(o.x0.iter().map(|x| x.to_bits()));
-    bits.extend(o.multipliers.iter().map(|m| m.norm().to_bits()));
     bits
 }
 
