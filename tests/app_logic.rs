@@ -233,3 +233,60 @@ fn the_rig_chart_image_draws_its_boundaries_into_the_texture() {
     .compute_all();
     assert!(!chart_image(&plain).pixels.contains(&hopf));
 }
+
+/// Every non-ASCII character in a string literal of the crate (labels, hover texts, notices and the
+/// core's error messages, which the page shows; the CLI's `src/cli` aside) is in egui's built-in fonts. A missing one is drawn
+/// by eframe's browser fallback (a Canvas 2D readback per glyph, which Chromium warns about on the
+/// console), natively as a replacement box. Comment lines are skipped.
+#[test]
+fn every_character_in_the_crates_strings_is_in_eguis_fonts() {
+    fn rust_files(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
+        for entry in std::fs::read_dir(dir).expect("src/ is readable").flatten() {
+            let path = entry.path();
+            if path.is_dir() && !path.ends_with("cli") {
+                rust_files(&path, out);
+            } else if path.extension().is_some_and(|e| e == "rs") {
+                out.push(path);
+            }
+        }
+    }
+    let mut files = Vec::new();
+    rust_files(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src"),
+        &mut files,
+    );
+    let ctx = eframe::egui::Context::default();
+    let mut output = ctx.run_ui(Default::default(), |_| {});
+    output.textures_delta.clear();
+    let font = eframe::egui::FontId::proportional(14.0);
+    let mut missing = Vec::new();
+    for file in &files {
+        let text = std::fs::read_to_string(file).expect("a source file is readable");
+        for (n, line) in text.lines().enumerate() {
+            let code = line.trim_start();
+            if code.starts_with("//") || code.starts_with("assert") {
+                continue;
+            }
+            // the characters between double quotes
+            for (k, part) in line.split('"').enumerate() {
+                if k % 2 == 0 {
+                    continue;
+                }
+                for c in part.chars().filter(|c| !c.is_ascii()) {
+                    if !ctx.fonts_mut(|f| f.has_glyph(&font, c)) {
+                        missing.push(format!(
+                            "{}:{}: {c:?} (U+{:04X})",
+                            file.display(),
+                            n + 1,
+                            c as u32
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "characters egui cannot draw: {missing:#?}"
+    );
+}

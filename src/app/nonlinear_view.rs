@@ -38,7 +38,7 @@ pub fn nonlinear_controls_ui(ui: &mut egui::Ui, s: &mut NonlinearSettings) -> bo
     );
     let m = NonlinearSettings::PSI0_MAX_RAD;
     ui.add(egui::Slider::new(&mut s.psi0_rad, -m..=m).text("ψ0 [rad]"))
-        .on_hover_text("initial caster angle of the live trajectory (ψ̇0 = q0 = 0)");
+        .on_hover_text("initial caster angle of the live trajectory (dψ/dt(0) = q(0) = 0)");
     ui.horizontal(|ui| {
         ui.label("Diagram in");
         for p in DiagramParam::ALL {
@@ -272,7 +272,7 @@ pub fn phase_ui(
         dashed: false,
     });
     phase_view_ui(ui, &curves, cam, gpu, height)
-        .on_hover_text("(ψ, ψ̇, q) at the operating point: drag to turn");
+        .on_hover_text("(ψ, dψ/dt, q) at the operating point: drag to turn");
     let orbits = if diagram.cycles_ready {
         if job.orbits.is_empty() {
             "no periodic orbit here".to_string()

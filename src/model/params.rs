@@ -166,7 +166,7 @@ pub const RANGES: [Range; 8] = [
         name: "Sigma",
         min: 1e-3,
         max: 1e5,
-        why: "relaxation length σ/a; the string's DDE (4.66) carries 2/Σ (Σ → 0 is the brush model)",
+        why: "relaxation length σ/a; the string's DDE (4.66) carries 2/Σ (the brush model is its limit Σ = 0)",
     },
     Range {
         name: "K",
@@ -321,7 +321,7 @@ impl ModelParams {
                 return err(
                     "Sigma",
                     self.sigma,
-                    "relaxation length must be positive (Σ → 0 is the brush model)",
+                    "relaxation length must be positive (the brush model is its limit Σ = 0)",
                 );
             }
             ModelKind::Steer if self.k < 0.0 => {

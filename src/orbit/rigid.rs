@@ -48,7 +48,7 @@ impl RigidFamily {
 
     fn outside(&self, psi: f64) -> EvalError {
         EvalError(format!(
-            "the orbit left the model's domain at ψ = {psi:.4} rad (|ψ| → π/2, where (3.19) is singular)"
+            "the orbit left the model's domain at ψ = {psi:.4} rad (|ψ| near π/2, where (3.19) is singular)"
         ))
     }
 

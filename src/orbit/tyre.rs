@@ -95,14 +95,14 @@ impl TyreFamily {
         }
         if x[0].abs() >= PSI_LIMIT {
             return Err(EvalError(format!(
-                "the orbit left the model's domain at ψ = {:.4} rad (|ψ| → π/2, sec. 4.8)",
+                "the orbit left the model's domain at ψ = {:.4} rad (|ψ| near π/2, sec. 4.8)",
                 x[0]
             )));
         }
         let (slope, at) = self.line.steepest(&x[2..]);
         if slope > SLOPE_LIMIT {
             return Err(EvalError(format!(
-                "the contact line became near-vertical: |q′| = {slope:.1} at x = {:.1} mm \
+                "the contact line became near-vertical: |dq/dx| = {slope:.1} at x = {:.1} mm \
                  (outside the model's domain, Fig 4.15 case E)",
                 at * 1e3
             )));
@@ -137,7 +137,7 @@ impl VectorField for TyreFamily {
         self.line.n + 3
     }
 
-    /// (ψ̇, ψ̈ of (4.20), q̇ of (4.5)); an error outside the domain (|ψ| → π/2, |q′| > 20).
+    /// (ψ̇, ψ̈ of (4.20), q̇ of (4.5)); an error outside the domain (|ψ| → π/2, |dq/dx| > 20).
     fn rhs(&self, x: &[f64], out: &mut [f64]) -> Result<(), EvalError> {
         self.domain(x)?;
         let m = self.line.rhs(x[0], x[1], &x[2..], &mut out[2..], 0.0);

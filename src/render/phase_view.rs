@@ -115,7 +115,7 @@ pub fn phase_view_ui(
         }
     }
     let labels = axis_label_positions(curves, cam, aspect);
-    for (p, name) in labels.iter().zip(["ψ", "ψ̇", "q"]) {
+    for (p, name) in labels.iter().zip(["ψ", "dψ/dt", "q"]) {
         let at = rect.min + egui::vec2(p[0] * rect.width(), p[1] * rect.height());
         ui.painter().text(
             at,

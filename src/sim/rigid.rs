@@ -105,7 +105,7 @@ impl RigidSim {
         if next[0].abs() >= PSI_LIMIT {
             return Status::Diverged {
                 reason: format!(
-                    "the caster angle reached ψ = {:.4} rad, where (3.19) is singular (|ψ| → π/2)",
+                    "the caster angle reached ψ = {:.4} rad, where (3.19) is singular (|ψ| = π/2)",
                     next[0]
                 ),
                 t: self.t + h,

@@ -147,7 +147,7 @@ impl TyreSimConfig {
             ("k_t", t.torsional_stiffness_nm_per_rad),
             ("b_t", t.torsional_damping_nms_per_rad),
             ("ψ(0)", self.psi0_rad),
-            ("ψ̇(0)", self.psi_dot0_rad_per_s),
+            ("dψ/dt(0)", self.psi_dot0_rad_per_s),
             ("dt", self.dt_s),
         ];
         if let Some((n, v)) = finite.iter().find(|(_, v)| !v.is_finite()) {
@@ -223,7 +223,7 @@ impl TyreSimConfig {
         )?;
         need(
             self.psi0_rad.abs() < 1.5 && self.psi_dot0_rad_per_s.abs() <= 100.0,
-            "need |ψ(0)| < 1.5 rad and |ψ̇(0)| ≤ 100 rad/s",
+            "need |ψ(0)| < 1.5 rad and |dψ/dt(0)| ≤ 100 rad/s",
         )?;
         if let Some(f) = &self.friction {
             let ok = [f.normal_load_n, f.mu_static, f.mu_dynamic]

@@ -11,7 +11,7 @@ use crate::sim::{SimError, Status};
 const COURANT: f64 = 0.8;
 /// Most sub-steps in one macro step before the run is stopped.
 const MAX_SUBSTEPS: usize = 20_000;
-/// |q′| beyond which the contact line counts as near-vertical (the seed's solver stops there, case E).
+/// |dq/dx| beyond which the contact line counts as near-vertical (the seed's solver stops there, case E).
 pub const SLOPE_LIMIT: f64 = 20.0;
 /// Thresholds of a settled (stationary) state: |ψ̇| [rad/s], |ψ̈| [rad/s²], max |q̇| [m/s].
 const SETTLED: (f64, f64, f64) = (1e-7, 1e-6, 1e-8);
@@ -206,7 +206,7 @@ impl TyreSim {
             && delta_psi_dot_rad_per_s.abs() <= Self::MAX_KICK_RAD_PER_S)
         {
             return Err(SimError(format!(
-                "kick Δψ̇ = {delta_psi_dot_rad_per_s} rad/s: must be finite with |Δψ̇| ≤ {} rad/s",
+                "kick Δ(dψ/dt) = {delta_psi_dot_rad_per_s} rad/s: must be finite with |Δ(dψ/dt)| ≤ {} rad/s",
                 Self::MAX_KICK_RAD_PER_S
             )));
         }
@@ -292,7 +292,7 @@ impl TyreSim {
         let (slope, at) = self.line.steepest(&self.q);
         if slope > SLOPE_LIMIT {
             return self.diverge(format!(
-                "the contact line became near-vertical: |q′| = {slope:.1} at x = {:.1} mm \
+                "the contact line became near-vertical: |dq/dx| = {slope:.1} at x = {:.1} mm \
                  (the seed's solver stops here too, Fig 4.15 case E)",
                 at * 1e3
             ));
