@@ -290,3 +290,15 @@ fn every_character_in_the_crates_strings_is_in_eguis_fonts() {
         "characters egui cannot draw: {missing:#?}"
     );
 }
+
+/// The chart's share of a frame: the 6 ms floor at 60 frames/s, a quarter of a slow frame, at
+/// most 30 ms; a frame time that is not a number gives the floor.
+#[test]
+fn chart_refinement_gets_a_quarter_of_a_slow_frame() {
+    use shimmy::app::explorer::{CHART_BUDGET, CHART_BUDGET_MAX, chart_budget};
+    assert_eq!(chart_budget(1.0 / 60.0), CHART_BUDGET);
+    assert_eq!(chart_budget(0.08), Duration::from_millis(20));
+    assert_eq!(chart_budget(0.22), CHART_BUDGET_MAX);
+    assert_eq!(chart_budget(f64::NAN), CHART_BUDGET);
+    assert_eq!(chart_budget(-1.0), CHART_BUDGET);
+}

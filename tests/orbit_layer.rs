@@ -5,6 +5,7 @@
 
 use shimmy::continuation::EvalError;
 use shimmy::orbit::fold::{FoldSpan, fold_curve, refine_fold};
+use shimmy::orbit::shooting::Closure;
 use shimmy::orbit::{
     Branch, BranchEnd, BranchEvent, BranchSettings, Family, FlowSettings, VectorField,
     branch_from_hopf, find_hopf_points, solve_orbit,
@@ -14,6 +15,8 @@ use shimmy::orbit::{
 struct NormalForm {
     mu: f64,
     a: f64,
+    /// Declare the field's oddness (f(−x) = −f(x)), so that the layer shoots over half periods.
+    symmetric: bool,
 }
 
 impl VectorField for NormalForm {
@@ -27,6 +30,18 @@ impl VectorField for NormalForm {
         out[1] = x[0] + g * x[1];
         out[2] = -x[2];
         Ok(())
+    }
+    fn symmetry(&self) -> Option<Vec<f64>> {
+        self.symmetric.then(|| vec![-1.0; 3])
+    }
+}
+
+/// The closure the layer should pick for the normal form's (symmetric) cycles.
+fn expected_closure(symmetric: bool) -> Closure {
+    if symmetric {
+        Closure::Half(vec![-1.0; 3])
+    } else {
+        Closure::Full
     }
 }
 
@@ -54,8 +69,18 @@ const EQ: [f64; 3] = [0.0; 3];
 
 #[test]
 fn shooting_finds_the_circle_its_period_and_multipliers() {
+    shooting_finds_the_circle_its_period_and_multipliers_with(false);
+    shooting_finds_the_circle_its_period_and_multipliers_with(true);
+}
+
+/// One run: the whole period shot, or (`symmetric`) half of it.
+fn shooting_finds_the_circle_its_period_and_multipliers_with(symmetric: bool) {
     // supercritical (a = −1): r² = (−1 + √(1 + 4μ))/2
-    let f = NormalForm { mu: 0.2, a: -1.0 };
+    let f = NormalForm {
+        mu: 0.2,
+        a: -1.0,
+        symmetric,
+    };
     let r2 = (-1.0 + (1.0f64 + 0.8).sqrt()) / 2.0;
     let o = solve_orbit(
         &f,
@@ -65,6 +90,7 @@ fn shooting_finds_the_circle_its_period_and_multipliers() {
         &Default::default(),
     )
     .unwrap();
+    assert_eq!(o.closure, expected_closure(symmetric));
     let r = (o.x0[0].powi(2) + o.x0[1].powi(2)).sqrt();
     assert!((r - r2.sqrt()).abs() < 1e-6, "r = {r}, exact {}", r2.sqrt());
     assert!(
@@ -87,13 +113,24 @@ fn shooting_finds_the_circle_its_period_and_multipliers() {
 
 #[test]
 fn branch_from_the_hopf_point_follows_the_square_root_law() {
-    let f = NormalForm { mu: -0.1, a: -1.0 };
+    branch_from_the_hopf_point_follows_the_square_root_law_with(false);
+    branch_from_the_hopf_point_follows_the_square_root_law_with(true);
+}
+
+/// One run: the whole period shot, or (`symmetric`) half of it.
+fn branch_from_the_hopf_point_follows_the_square_root_law_with(symmetric: bool) {
+    let f = NormalForm {
+        mu: -0.1,
+        a: -1.0,
+        symmetric,
+    };
     let hs = find_hopf_points(&f, &EQ, 0, (-0.1, 0.3), 40).unwrap();
     assert_eq!(hs.len(), 1);
     assert!(hs[0].value.abs() < 1e-9, "Hopf at μ = {}", hs[0].value);
     assert!((hs[0].omega_rad_per_s - 1.0).abs() < 1e-9);
     let mut b =
         branch_from_hopf(&f, &EQ, &hs[0], 0.01, BranchSettings::new(0, (-0.1, 0.3))).unwrap();
+    assert_eq!(*b.curve().closure(), expected_closure(symmetric));
     b.run();
     assert!(
         matches!(b.end, Some(BranchEnd::Window { .. })),
@@ -115,8 +152,18 @@ fn branch_from_the_hopf_point_follows_the_square_root_law() {
 
 #[test]
 fn subcritical_branch_folds_at_minus_a_squared_over_four() {
+    subcritical_branch_folds_at_minus_a_squared_over_four_with(false);
+    subcritical_branch_folds_at_minus_a_squared_over_four_with(true);
+}
+
+/// One run: the whole period shot, or (`symmetric`) half of it.
+fn subcritical_branch_folds_at_minus_a_squared_over_four_with(symmetric: bool) {
     // a = 1: unstable cycles from μ = 0 towards μ < 0, fold at μ = −1/4, stable beyond
-    let f = NormalForm { mu: 0.1, a: 1.0 };
+    let f = NormalForm {
+        mu: 0.1,
+        a: 1.0,
+        symmetric,
+    };
     let hs = find_hopf_points(&f, &EQ, 0, (-0.5, 0.3), 40).unwrap();
     let mut b: Branch<NormalForm> =
         branch_from_hopf(&f, &EQ, &hs[0], 0.01, BranchSettings::new(0, (-0.5, 0.5))).unwrap();
@@ -149,7 +196,19 @@ fn subcritical_branch_folds_at_minus_a_squared_over_four() {
 
 #[test]
 fn the_fold_curve_is_mu_equal_minus_a_squared_over_four_and_ends_at_the_bautin_point() {
-    let f = NormalForm { mu: 0.1, a: 1.0 };
+    the_fold_curve_is_mu_equal_minus_a_squared_over_four_and_ends_at_the_bautin_point_with(false);
+    the_fold_curve_is_mu_equal_minus_a_squared_over_four_and_ends_at_the_bautin_point_with(true);
+}
+
+/// One run: the whole period shot, or (`symmetric`) half of it.
+fn the_fold_curve_is_mu_equal_minus_a_squared_over_four_and_ends_at_the_bautin_point_with(
+    symmetric: bool,
+) {
+    let f = NormalForm {
+        mu: 0.1,
+        a: 1.0,
+        symmetric,
+    };
     let hs = find_hopf_points(&f, &EQ, 0, (-0.5, 0.3), 40).unwrap();
     let mut b =
         branch_from_hopf(&f, &EQ, &hs[0], 0.01, BranchSettings::new(0, (-0.5, 0.5))).unwrap();

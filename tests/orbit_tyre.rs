@@ -256,3 +256,44 @@ fn cli_cycles_and_criticality_for_the_string_tyre() {
     assert!(cli("cycles --model string --preset A --mesh 7 --json").is_err());
     assert!(cli("cycles --model string --preset A --continue bl --from 0 --to 1 --json").is_err());
 }
+
+/// The symmetry the half-period shooting relies on: the pure-rolling field is odd, f(−x) = −f(x),
+/// at a state on point A's cycle (the contact line bent, ψ̇ ≠ 0) and at an arbitrary one.
+#[test]
+fn the_tyre_field_is_odd_as_its_symmetry_says() {
+    let cfg = TyreSimConfig {
+        mesh: 40,
+        ..config("A")
+    };
+    let mut sim = TyreSim::new(cfg).unwrap();
+    let _ = record(&mut sim, 3.0, 50);
+    let mut on_cycle = vec![sim.psi_rad(), sim.psi_dot_rad_per_s()];
+    on_cycle.extend_from_slice(sim.deformation_m());
+    let f = TyreFamily::new(&cfg).unwrap();
+    let n = f.dim();
+    let a = cfg.tyre.half_contact_m;
+    let arbitrary: Vec<f64> = (0..n)
+        .map(|i| match i {
+            0 => 0.21,
+            1 => -1.3,
+            _ => 0.1 * a * ((i as f64) * 0.7).sin(),
+        })
+        .collect();
+    assert_eq!(f.symmetry(), Some(vec![-1.0; n]));
+    for x in [on_cycle, arbitrary] {
+        let minus: Vec<f64> = x.iter().map(|v| -v).collect();
+        let (mut fp, mut fm) = (vec![0.0; n], vec![0.0; n]);
+        f.rhs(&x, &mut fp).unwrap();
+        f.rhs(&minus, &mut fm).unwrap();
+        let top = fp.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(top > 0.0);
+        for i in 0..n {
+            assert!(
+                (fp[i] + fm[i]).abs() <= 1e-12 * top,
+                "component {i}: f(x) = {}, f(−x) = {}",
+                fp[i],
+                fm[i]
+            );
+        }
+    }
+}

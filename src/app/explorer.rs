@@ -17,8 +17,24 @@ use web_time::Duration;
 
 const STATE_KEY: &str = "shimmy_explorer_state";
 
-/// Main-thread time given to chart refinement per frame.
+/// Main-thread time given to chart refinement per frame (at least; see [`chart_budget`]).
 pub const CHART_BUDGET: Duration = Duration::from_millis(6);
+/// The most a slow frame gives to chart refinement.
+pub const CHART_BUDGET_MAX: Duration = Duration::from_millis(30);
+
+/// The chart refinement's share of a frame that took `frame_s` (egui's stable frame time): a
+/// quarter of it, between [`CHART_BUDGET`] and [`CHART_BUDGET_MAX`]. At 60 frames/s that is the
+/// 6 ms floor; where drawing is slow (software GL, an old laptop) the work gets a fixed share of
+/// the time instead of a fixed slice per frame, so a chart does not take 5× longer than drawing
+/// it would allow, while the frame grows by at most a quarter.
+pub fn chart_budget(frame_s: f64) -> Duration {
+    let quarter = if frame_s.is_finite() && frame_s > 0.0 {
+        Duration::from_secs_f64((0.25 * frame_s).min(1.0))
+    } else {
+        CHART_BUDGET
+    };
+    quarter.clamp(CHART_BUDGET, CHART_BUDGET_MAX)
+}
 /// Shortest time between two root computations of a moving operating point.
 pub const POINT_INTERVAL: Duration = Duration::from_millis(150);
 /// Main-thread time given to the live simulation per frame.
@@ -357,13 +373,14 @@ impl eframe::App for ExplorerApp {
             ctx.set_zoom_factor(zoom);
         }
         let wall_dt = f64::from(ctx.input(|i| i.stable_dt));
+        let budget = chart_budget(wall_dt);
         if let Some(m) = self.nonlinear.as_mut() {
             // the nonlinear mode takes the chart's budget; the linear chart and simulation wait
-            if m.frame(&self.state.nonlinear, CHART_BUDGET, wall_dt, SIM_BUDGET) {
+            if m.frame(&self.state.nonlinear, budget, wall_dt, SIM_BUDGET) {
                 ui.ctx().request_repaint();
             }
         } else {
-            if self.chart.advance(CHART_BUDGET) {
+            if self.chart.advance(budget) {
                 ui.ctx().request_repaint();
             }
             if ctx.input(|i| i.key_pressed(egui::Key::Space))

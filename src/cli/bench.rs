@@ -13,6 +13,9 @@ pub struct BenchArgs {
     /// One repetition per figure instead of the best of 3.
     #[arg(long)]
     pub quick: bool,
+    /// Only the periodic orbits' figures (chapter 3 and the tyre's orbit).
+    #[arg(long)]
+    pub orbits: bool,
 }
 
 /// One measured figure.
@@ -171,18 +174,29 @@ pub fn orbit_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
         ms,
         rate: Some((n as f64, "orbits")),
     });
-    let (ms, n) = best_of(1, now_ms, || {
-        FoldChartJob::new(FoldChartSpec::fig_3_8(0.5))
-            .map(|j| {
-                let c = j.run();
-                c.folds.iter().map(|f| f.points.len()).sum()
-            })
-            .unwrap_or(0)
+    // the fold curves (Hopf boundary, seed branches, refined folds, traced curves), then the
+    // whole chart (with the bistable region's columns, classified by simulation)
+    let mut folds_ms = f64::INFINITY;
+    let (ms, n) = best_of(reps, now_ms, || {
+        let t0 = now_ms();
+        let Ok(mut j) = FoldChartJob::new(FoldChartSpec::fig_3_8(0.5)) else {
+            return 0;
+        };
+        while !j.folds_done() && j.step() {}
+        folds_ms = folds_ms.min(now_ms() - t0);
+        let n = j.chart().folds.iter().map(|f| f.points.len()).sum();
+        while j.step() {}
+        n
     });
     figs.push(Figure {
-        name: "Fig 3.8 chart (Hopf sense, fold curves, bistable region), b_l = 0.5".into(),
-        ms,
+        name: "Fig 3.8 fold curves (Hopf boundary, seed branches, folds traced), b_l = 0.5".into(),
+        ms: folds_ms,
         rate: Some((n as f64, "fold points")),
+    });
+    figs.push(Figure {
+        name: "Fig 3.8 whole chart (the above and the bistable region), b_l = 0.5".into(),
+        ms,
+        rate: None,
     });
     figs.push(tyre_orbit_figure(now_ms, reps));
     figs

@@ -83,7 +83,14 @@ impl Command {
             Command::Folds(a) => orbits::folds(a),
             Command::Hopf(a) => orbits::hopf(a),
             Command::Criticality(a) => tyre_orbits::criticality(a),
-            Command::Bench(a) => Ok(bench::format(&bench::run(now_ms, a.quick), "1 thread")),
+            Command::Bench(a) => {
+                let figs = if a.orbits {
+                    bench::orbit_figures(now_ms, if a.quick { 1 } else { 3 })
+                } else {
+                    bench::run(now_ms, a.quick)
+                };
+                Ok(bench::format(&figs, "1 thread"))
+            }
         }
     }
 }

@@ -7,7 +7,7 @@
 use super::field::Family;
 use super::flow::FlowSettings;
 use super::shooting::{
-    Orbit, Shot, align_to_section, orbit_samples, shooting_system, solve_orbit_on,
+    Closure, Orbit, Shot, align_to_section, orbit_samples, shooting_system, solve_orbit_on,
 };
 use crate::continuation::{
     Arclength, ArclengthSettings, Curve, EvalError, NewtonSettings, SolveError,
@@ -162,9 +162,10 @@ pub struct OrbitCurve<F: Family> {
     free: usize,
     x_ref: Vec<f64>,
     f_ref: Vec<f64>,
+    closure: Closure,
     flow: FlowSettings,
     last: Option<(DVector<f64>, Shot)>,
-    accepted_monodromy: Option<DMatrix<f64>>,
+    accepted_map_jacobian: Option<DMatrix<f64>>,
     /// Shots integrated so far (work counter for benchmarks).
     pub shots: usize,
     /// Integrator steps taken so far.
@@ -180,9 +181,10 @@ impl<F: Family> OrbitCurve<F> {
             free,
             x_ref: vec![0.0; n],
             f_ref: vec![0.0; n],
+            closure: Closure::Full,
             flow,
             last: None,
-            accepted_monodromy: None,
+            accepted_map_jacobian: None,
             shots: 0,
             flow_steps: 0,
         }
@@ -191,6 +193,11 @@ impl<F: Family> OrbitCurve<F> {
     /// The field (at the parameters of the last accepted point).
     pub fn field(&self) -> &F {
         &self.f
+    }
+
+    /// How the shots close the orbits (half the period for symmetric ones).
+    pub fn closure(&self) -> &Closure {
+        &self.closure
     }
 }
 
@@ -202,6 +209,7 @@ impl<F: Family> Curve for OrbitCurve<F> {
             &[self.free],
             &self.x_ref,
             &self.f_ref,
+            &self.closure,
             &self.flow,
         )?;
         self.shots += 1;
@@ -215,11 +223,42 @@ impl<F: Family> Curve for OrbitCurve<F> {
         if self.f.set_param(self.free, u[n + 1]).is_err() {
             return;
         }
-        self.accepted_monodromy = match &self.last {
-            Some((lu, shot)) if lu == u => shot.monodromy.clone(),
+        self.accepted_map_jacobian = match &self.last {
+            Some((lu, shot)) if lu == u => shot.map_jacobian.clone(),
             _ => None,
         };
     }
+}
+
+/// Whether a branch's points pass through the orbit of period `period_s` and amplitudes
+/// `amplitude` at `value` of parameter `param`: two consecutive points on either side of it whose
+/// interpolated period is within 1 % and amplitudes within 3 % (of the largest) of the orbit's,
+/// so that a simulated cycle on a branch already computed is not continued twice, while one on an
+/// isola of the same period is.
+pub fn passes_through(
+    points: &[BranchPoint],
+    param: usize,
+    value: f64,
+    period_s: f64,
+    amplitude: &[f64],
+) -> bool {
+    let top = amplitude.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+    points.windows(2).any(|w| {
+        let (a, c) = (&w[0], &w[1]);
+        let (pa, pc) = (a.params[param], c.params[param]);
+        if (pa - value) * (pc - value) > 0.0 || pa == pc {
+            return false;
+        }
+        let t = (value - pa) / (pc - pa);
+        let per = a.period_s + t * (c.period_s - a.period_s);
+        let amp_ok = a
+            .amplitude
+            .iter()
+            .zip(&c.amplitude)
+            .zip(amplitude)
+            .all(|((x, y), z)| (x + t * (y - x) - z).abs() <= 0.03 * top);
+        (per - period_s).abs() < 0.01 * period_s && amp_ok
+    })
 }
 
 /// A branch being computed.
@@ -310,6 +349,7 @@ impl<F: Family> Branch<F> {
         let (normal, point) = sec.normal_and_point(n);
         curve.x_ref = point;
         curve.f_ref = normal;
+        curve.closure = orbit.closure.clone();
         let mut u = u;
         u.rows_mut(0, n).copy_from_slice(&orbit.x0);
         u[n] = orbit.period_s;
@@ -363,10 +403,20 @@ impl<F: Family> Branch<F> {
             }
         };
         let x0: Vec<f64> = u.rows(0, n).iter().copied().collect();
-        let orbit = Orbit::from_monodromy(x0.clone(), u[n], m)?;
+        let closure = self.stepper.curve().closure().clone();
+        // a symmetric orbit about an equilibrium the symmetry fixes reaches its extremes in
+        // either half
+        let mut mirrored_eq = self.equilibrium.clone();
+        closure.mirror(&mut mirrored_eq);
+        let span = if mirrored_eq == self.equilibrium {
+            closure.shot_time(u[n])
+        } else {
+            u[n]
+        };
+        let orbit = Orbit::from_map_jacobian(x0.clone(), u[n], &m, closure)?;
         let mut g = self.field().clone();
         g.set_param(self.s.param, u[n + 1])?;
-        let samples = orbit_samples(&g, &x0, u[n], 4, &self.s.flow)?;
+        let samples = orbit_samples(&g, &x0, span, 4, &self.s.flow)?;
         let mut amp = vec![0.0f64; n];
         for (_, x) in &samples {
             for i in 0..n {
@@ -409,7 +459,7 @@ impl<F: Family> Branch<F> {
         let p = u[n + 1];
         if p < self.s.range.0 || p > self.s.range.1 {
             // keep the point just outside: a crossing of the window's edge stays on the branch
-            let m = self.stepper.curve_mut().accepted_monodromy.take();
+            let m = self.stepper.curve_mut().accepted_map_jacobian.take();
             if let Ok(pt) = self.point_here(&u, m) {
                 self.points.push(pt);
             }
@@ -420,7 +470,7 @@ impl<F: Family> Branch<F> {
             self.end = Some(BranchEnd::PeriodBound { period_s: u[n] });
             return false;
         }
-        let m = self.stepper.curve_mut().accepted_monodromy.take();
+        let m = self.stepper.curve_mut().accepted_map_jacobian.take();
         let pt = match self.point_here(&u, m) {
             Ok(pt) => pt,
             Err(e) => {
@@ -489,6 +539,13 @@ impl<F: Family> Branch<F> {
             return false;
         }
         if collapsed {
+            // the parameter turns at the Hopf point itself, where the orbits shrink to the
+            // equilibrium: that is not a fold of cycles
+            if let Some(BranchEvent::Fold { after: a, .. }) = self.events.last()
+                && *a + 2 >= self.points.len()
+            {
+                self.events.pop();
+            }
             self.end = Some(BranchEnd::Equilibrium { value: p });
             return false;
         }

@@ -45,6 +45,30 @@ pub trait VectorField {
         Ok(false)
     }
 
+    /// f(x) into `out_f` and the dense Jacobian J(x) into `out_j` in one evaluation, where the
+    /// field has a cheap exact Jacobian (then `Ok(true)`, as [`Self::jacobian`]; `out_f` is
+    /// filled either way). The default
+    /// calls [`Self::rhs`] and [`Self::jacobian`]; a field whose Jacobian comes from dual numbers
+    /// gets f(x) from their real parts for free.
+    fn rhs_and_jacobian(
+        &self,
+        x: &[f64],
+        out_f: &mut [f64],
+        out_j: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        self.rhs(x, out_f)?;
+        self.jacobian(x, out_j)
+    }
+
+    /// A symmetry of the field: the diagonal involution S = diag(s), every sᵢ = ±1, with
+    /// f(S x) = S f(x). Then an orbit may be symmetric, x(t + T/2) = S x(t), and the shooting
+    /// closes it after half the period ([`super::shooting::Closure`]). The rigid wheel (3.19)
+    /// and the tyre's contact line (4.5), (4.20) are odd: S = −I (a shimmy to the left mirrors
+    /// one to the right half a period later). Default: none.
+    fn symmetry(&self) -> Option<Vec<f64>> {
+        None
+    }
+
     /// The Jacobian J(x) in compressed sparse rows into `out`, where the field has a cheap exact
     /// one with few entries per row (then `Ok(true)`). Preferred by the variational equations over
     /// [`Self::jacobian`] and [`Self::jvp`]: k tangents cost k·nnz per stage instead of k·n² (the

@@ -27,15 +27,14 @@ impl Default for FlowSettings {
     }
 }
 
-/// A forced tangent w' = J w + g(x), g(x) = (f₊(x) − f₋(x))/`two_h`: the sensitivity ∂Φ/∂p when
-/// f₊, f₋ are the field at p ± h.
+/// A forced tangent w' = J w + g(x), g(x) = (f₊(x) − f(x))/`h`: the sensitivity ∂Φ/∂p when f₊
+/// is the field at p + h (a forward difference: f(x) is at hand, so it costs one evaluation of
+/// the field per stage; relative error ≈ 1e-7, ample for Newton's Jacobian columns).
 pub struct Forcing<'a, F: VectorField> {
     /// The field at p + h.
     pub plus: &'a F,
-    /// The field at p − h.
-    pub minus: &'a F,
-    /// 2h.
-    pub two_h: f64,
+    /// h.
+    pub h: f64,
 }
 
 /// The end of an integration.
@@ -125,20 +124,25 @@ pub fn integrate<F: VectorField>(
     }
     let mut ks: Vec<Vec<f64>> = vec![vec![0.0; len]; 7];
     let mut stage = vec![0.0; len];
+    let mut acc = vec![0.0; len];
     let mut ynew = vec![0.0; len];
     let mut tmp = vec![0.0; n];
-    let mut tmp2 = vec![0.0; n];
     let mut jac: Vec<f64> = Vec::new();
     let mut sparse_jac = SparseJacobian::default();
-    let mut eval = |yv: &[f64], out: &mut [f64], tmp: &mut [f64], tmp2: &mut [f64]| {
+    let mut eval = |yv: &[f64], out: &mut [f64], tmp: &mut [f64]| {
         let (x, vs) = yv.split_at(n);
         let (fx, fv) = out.split_at_mut(n);
-        f.rhs(x, fx)?;
         let sparse = k > 0 && f.sparse_jacobian(x, &mut sparse_jac)? && sparse_jac.rows() == n;
         if k > 0 && !sparse && jac.len() != n * n {
             jac = vec![0.0; n * n];
         }
-        let dense = k > 0 && !sparse && f.jacobian(x, &mut jac)?;
+        // f and a dense Jacobian in one evaluation where the field has one (dual numbers)
+        let dense = if k > 0 && !sparse {
+            f.rhs_and_jacobian(x, fx, &mut jac)?
+        } else {
+            f.rhs(x, fx)?;
+            false
+        };
         for i in 0..k {
             let v = &vs[n * i..n * (i + 1)];
             let o = &mut fv[n * i..n * (i + 1)];
@@ -155,15 +159,14 @@ pub fn integrate<F: VectorField>(
             if i >= kf {
                 let g = &forced[i - kf];
                 g.plus.rhs(x, tmp)?;
-                g.minus.rhs(x, tmp2)?;
                 for j in 0..n {
-                    o[j] += (tmp[j] - tmp2[j]) / g.two_h;
+                    o[j] += (tmp[j] - fx[j]) / g.h;
                 }
             }
         }
         Ok::<(), EvalError>(())
     };
-    eval(&y, &mut ks[0], &mut tmp, &mut tmp2)?;
+    eval(&y, &mut ks[0], &mut tmp)?;
     if !on_step(0.0, &y[..n]) {
         return Ok(end(&y, n, k, 0));
     }
@@ -190,14 +193,18 @@ pub fn integrate<F: VectorField>(
         let hs = if last { t_end - t } else { h };
         let mut ok = true;
         for st in 1..7 {
-            for j in 0..len {
-                let mut acc = 0.0;
-                for (m, a) in A[st].iter().enumerate().take(st) {
-                    acc += a * ks[m][j];
+            // stage = y + hs Σ_m a_m k_m, summed in the same order per component as a scalar loop
+            // (so the bits do not depend on the loop's shape), over whole slices
+            acc.iter_mut().for_each(|v| *v = 0.0);
+            for (m, a) in A[st].iter().enumerate().take(st) {
+                for (v, k) in acc.iter_mut().zip(&ks[m]) {
+                    *v += a * k;
                 }
-                stage[j] = y[j] + hs * acc;
             }
-            if let Err(e) = eval(&stage, &mut ks[st], &mut tmp, &mut tmp2) {
+            for ((s, yj), v) in stage.iter_mut().zip(&y).zip(&acc) {
+                *s = yj + hs * v;
+            }
+            if let Err(e) = eval(&stage, &mut ks[st], &mut tmp) {
                 last_err = Some(e);
                 ok = false;
                 break;

@@ -9,7 +9,7 @@
 use super::branch::{Branch, BranchEvent};
 use super::field::Family;
 use super::flow::{FlowSettings, integrate};
-use super::shooting::{align_to_section, shooting_system};
+use super::shooting::{Closure, align_to_section, shooting_system};
 use crate::continuation::{
     Arclength, ArclengthSettings, Curve, EvalError, NewtonSettings, SolveError, newton,
 };
@@ -36,6 +36,7 @@ pub struct FoldSystem<F: Family> {
     f_ref: Vec<f64>,
     b: DVector<f64>,
     c: DVector<f64>,
+    closure: Closure,
     flow: FlowSettings,
     last: Option<(DVector<f64>, DVector<f64>, DVector<f64>)>,
 }
@@ -66,7 +67,8 @@ impl<F: Family> FoldSystem<F> {
         let mut u = DVector::zeros(n + 1);
         u.rows_mut(0, n).copy_from_slice(&xs);
         u[n] = period_s;
-        let (_, j, _, _) = shooting_system(&f, &u, &[], &xr, &fr, &flow)?;
+        let closure = Closure::for_guess(&f, &xs, period_s, &flow)?;
+        let (_, j, _, _) = shooting_system(&f, &u, &[], &xr, &fr, &closure, &flow)?;
         let svd = nalgebra::linalg::SVD::try_new(j, true, true, 1e-15, 10_000)
             .ok_or(SolveError::Singular)?;
         let k = (0..svd.singular_values.len())
@@ -85,6 +87,7 @@ impl<F: Family> FoldSystem<F> {
                 f_ref: fr,
                 b,
                 c,
+                closure,
                 flow,
                 last: None,
             },
@@ -100,8 +103,15 @@ impl<F: Family> FoldSystem<F> {
     fn eval_z(&mut self, z: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), EvalError> {
         let n = self.f.dim();
         let nf = self.free.len();
-        let (r, j, shot, g) =
-            shooting_system(&self.f, z, &self.free, &self.x_ref, &self.f_ref, &self.flow)?;
+        let (r, j, shot, g) = shooting_system(
+            &self.f,
+            z,
+            &self.free,
+            &self.x_ref,
+            &self.f_ref,
+            &self.closure,
+            &self.flow,
+        )?;
         let a = j.view((0, 0), (n + 1, n + 1)).into_owned();
         let k = bordered(&a, &self.b, &self.c);
         let mut e = DVector::zeros(n + 2);
@@ -119,12 +129,12 @@ impl<F: Family> FoldSystem<F> {
         let gval = vg[n + 1];
         let v = vg.rows(0, n + 1).into_owned();
         let w = wg.rows(0, n + 1).into_owned();
-        // (∂A/∂z_j) v by forward differences of M v_x + f(Φ) v_T
+        // (∂A/∂z_j) v by forward differences of (∂G/∂x0) v_x + (∂G/∂T) v_T
         let vx: Vec<f64> = v.rows(0, n).iter().copied().collect();
         let m = shot
-            .monodromy
+            .map_jacobian
             .as_ref()
-            .ok_or_else(|| EvalError("no monodromy".into()))?;
+            .ok_or_else(|| EvalError("no return-map Jacobian".into()))?;
         let base: Vec<f64> = (0..n)
             .map(|i| (0..n).map(|c| m[(i, c)] * vx[c]).sum::<f64>() + shot.f_end[i] * v[n])
             .collect();
@@ -145,10 +155,10 @@ impl<F: Family> FoldSystem<F> {
                 gp.set_param(self.free[jz - n - 1], zp[jz])?;
             }
             let x0p: Vec<f64> = zp.rows(0, n).iter().copied().collect();
-            let end = integrate(
+            let mut end = integrate(
                 &gp,
                 &x0p,
-                zp[n],
+                self.closure.shot_time(zp[n]),
                 std::slice::from_ref(&vx),
                 &[],
                 &self.flow,
@@ -156,9 +166,12 @@ impl<F: Family> FoldSystem<F> {
             )?;
             let mut fe = vec![0.0; n];
             gp.rhs(&end.x, &mut fe)?;
+            self.closure.mirror(&mut fe);
+            self.closure.mirror(&mut end.tangents[0]);
+            let tf = self.closure.time_factor();
             let mut d = 0.0;
             for i in 0..n {
-                let now = end.tangents[0][i] + fe[i] * v[n];
+                let now = end.tangents[0][i] + tf * fe[i] * v[n];
                 d += w[i] * (now - base[i]) / h;
             }
             dg[jz] = -d;
@@ -254,6 +267,22 @@ pub fn refine_fold<F: Family>(
             damped: true,
         },
     )?;
+    // Newton may fall onto another solution of the fold system (a short-period orbit near the
+    // equilibrium): a fold must be the orbit the branch turned on
+    let sc = sys.field().state_scale();
+    let eq = branch.equilibrium();
+    let (mut moved, mut size) = (0.0f64, 0.0f64);
+    for i in 0..n {
+        moved = moved.max((sol.x[i] - xs[i]).abs() / sc[i]);
+        size = size.max((xs[i] - eq[i]).abs() / sc[i]);
+    }
+    if (sol.x[n] - period).abs() > 0.25 * period || moved > 0.5 * size {
+        return Err(SolveError::Eval(EvalError(format!(
+            "the fold near {value:.6} refined to another orbit (period {:.4} s for {period:.4} s, \
+             moved {moved:.3} for a size of {size:.3} in scaled state)",
+            sol.x[n]
+        ))));
+    }
     Ok(sys.point(&sol.x))
 }
 

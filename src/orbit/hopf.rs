@@ -6,7 +6,7 @@
 
 use super::branch::{Branch, BranchSettings};
 use super::field::Family;
-use super::shooting::{align_to_section, shoot};
+use super::shooting::{Closure, align_to_section, shoot};
 use crate::continuation::{EvalError, NewtonSettings, SolveError, newton};
 use crate::stability::C64;
 use nalgebra::{DMatrix, DVector};
@@ -161,8 +161,24 @@ pub fn find_hopf_points<F: Family>(
     Ok(out)
 }
 
+/// The closure of the orbits born at a Hopf point of equilibrium `eq`: over half the period where
+/// the field has a symmetry that fixes `eq` (the small orbits are then symmetric: to first order
+/// they are ε Re(s1 e^{iωt}), which S = −I maps to itself half a period later), else the whole.
+fn hopf_closure<F: Family>(f: &F, eq: &[f64]) -> Closure {
+    match f.symmetry() {
+        Some(signs)
+            if signs.len() == eq.len()
+                && signs.iter().all(|s| *s == -1.0)
+                && eq.iter().all(|x| *x == 0.0) =>
+        {
+            Closure::Half(signs)
+        }
+        _ => Closure::Full,
+    }
+}
+
 /// The orbit of amplitude ε (in the field's scaled state) near Hopf point `h`: Newton on
-/// [Φ(T; x0) − x0; ⟨Im s1, x0 − x_eq⟩; ⟨Re s1, x0 − x_eq⟩ − ε|Re s1|²] in (x0, T, p).
+/// [G(x0; T) − x0 (the return map of the field's closure, [`Closure`]); ⟨Im s1, x0 − x_eq⟩; ⟨Re s1, x0 − x_eq⟩ − ε|Re s1|²] in (x0, T, p).
 pub fn small_orbit<F: Family>(
     f: &F,
     eq: &[f64],
@@ -199,15 +215,16 @@ pub fn small_orbit<F: Family>(
     u[n] = 2.0 * std::f64::consts::PI / lam.im;
     u[n + 1] = h.value;
     let flow = settings.flow;
+    let closure = hopf_closure(f, eq);
     let sol = newton(
         |u: &DVector<f64>| {
             let gf = f.with_param(h.param, u[n + 1])?;
             let x0: Vec<f64> = u.rows(0, n).iter().copied().collect();
-            let shot = shoot(&gf, &x0, u[n], true, &[h.param], &flow)?;
+            let shot = shoot(&gf, &x0, u[n], &closure, true, &[h.param], &flow)?;
             let m = shot
-                .monodromy
+                .map_jacobian
                 .as_ref()
-                .ok_or_else(|| EvalError("no monodromy".into()))?;
+                .ok_or_else(|| EvalError("no return-map Jacobian".into()))?;
             let mut r = DVector::zeros(n + 2);
             let mut jm = DMatrix::zeros(n + 2, n + 2);
             for a in 0..n {

@@ -86,6 +86,18 @@ impl VectorField for RigidFamily {
     }
 
     fn jacobian(&self, x: &[f64], out: &mut [f64]) -> Result<bool, EvalError> {
+        let mut f = [0.0; 3];
+        self.rhs_and_jacobian(x, &mut f, out)
+    }
+
+    /// One dual-number evaluation of (3.19): the values are the real parts (the same operations
+    /// as [`Self::rhs`], so the same bits), the Jacobian the infinitesimal ones.
+    fn rhs_and_jacobian(
+        &self,
+        x: &[f64],
+        out_f: &mut [f64],
+        out_j: &mut [f64],
+    ) -> Result<bool, EvalError> {
         if x[0].abs() >= PSI_LIMIT || !x.iter().all(|v| v.is_finite()) {
             return Err(self.outside(x[0]));
         }
@@ -96,9 +108,15 @@ impl VectorField for RigidFamily {
         };
         let y = rhs_of(&self.p, [d(0), d(1), d(2)]);
         for (r, yr) in y.iter().enumerate() {
-            out[3 * r..3 * r + 3].copy_from_slice(&yr.eps);
+            out_f[r] = yr.re;
+            out_j[3 * r..3 * r + 3].copy_from_slice(&yr.eps);
         }
         Ok(true)
+    }
+
+    /// (3.19) is odd in (ψ, ψ̇, q): the wheel's shimmy is symmetric.
+    fn symmetry(&self) -> Option<Vec<f64>> {
+        Some(vec![-1.0; 3])
     }
 
     fn state_scale(&self) -> Vec<f64> {

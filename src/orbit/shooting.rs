@@ -1,7 +1,10 @@
-//! Single shooting for periodic orbits: x0 on the orbit and the period T solve
-//! Φ(T; x0) − x0 = 0 with a phase condition ⟨f(x_ref), x0 − x_ref⟩ = 0. The Jacobian comes from
-//! the variational equations: M = ∂Φ/∂x0 (the monodromy matrix at a solution), ∂Φ/∂T = f(Φ), and
-//! ∂Φ/∂p by a forced tangent. Floquet multipliers are M's eigenvalues.
+//! Single shooting for periodic orbits: x0 on the orbit and the period T solve G(x0; T) − x0 = 0
+//! with a phase condition ⟨f(x_ref), x0 − x_ref⟩ = 0, where the return map G is the flow over the
+//! period, G = Φ(T; ·), or for an orbit symmetric under the field's involution S (x(t + T/2) =
+//! S x(t)) the mirrored flow over half of it, G = S Φ(T/2; ·), which halves the work
+//! ([`Closure`]). The Jacobian comes from the variational equations: ∂G/∂x0 (at a solution the
+//! monodromy matrix M, or for the half map its square root, M = (∂G/∂x0)²), ∂G/∂T from f at the
+//! end, and ∂G/∂p by a forced tangent. Floquet multipliers are M's eigenvalues.
 
 use super::field::Family;
 use super::flow::{FlowSettings, Forcing, integrate};
@@ -17,33 +20,123 @@ pub const ORBIT_NEWTON: NewtonSettings = NewtonSettings {
     damped: true,
 };
 
-/// One shot over a period candidate.
+/// How a shot closes an orbit: after the whole period, x(T) = x0, or, for an orbit symmetric
+/// under the field's involution S ([`super::field::VectorField::symmetry`]), after half of it,
+/// x(T/2) = S x0. The half shot integrates half as far for the same orbit.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Closure {
+    /// G = Φ(T; ·).
+    Full,
+    /// G = S Φ(T/2; ·) with S = diag(the signs).
+    Half(Vec<f64>),
+}
+
+impl Closure {
+    /// The time a shot of period `period_s` integrates over.
+    pub fn shot_time(&self, period_s: f64) -> f64 {
+        match self {
+            Closure::Full => period_s,
+            Closure::Half(_) => 0.5 * period_s,
+        }
+    }
+
+    /// ∂(shot time)/∂T.
+    pub fn time_factor(&self) -> f64 {
+        match self {
+            Closure::Full => 1.0,
+            Closure::Half(_) => 0.5,
+        }
+    }
+
+    /// x ↦ S x (the identity for [`Closure::Full`]).
+    pub fn mirror(&self, x: &mut [f64]) {
+        if let Closure::Half(signs) = self {
+            x.iter_mut().zip(signs).for_each(|(v, s)| *v *= s);
+        }
+    }
+
+    /// The closure for an orbit guess (x0, T) of `f`: [`Closure::Half`] if the field has a
+    /// symmetry and the guess is nearly symmetric (S Φ(T/2; x0) within a fifth of the half
+    /// orbit's extent from x0, in the field's state scale), else [`Closure::Full`].
+    pub fn for_guess<F: Family>(
+        f: &F,
+        x0: &[f64],
+        period_s: f64,
+        s: &FlowSettings,
+    ) -> Result<Self, EvalError> {
+        let Some(signs) = f.symmetry() else {
+            return Ok(Closure::Full);
+        };
+        if signs.len() != f.dim() || signs.iter().any(|v| v.abs() != 1.0) {
+            return Ok(Closure::Full);
+        }
+        let half = Closure::Half(signs);
+        let end = integrate(f, x0, 0.5 * period_s, &[], &[], s, |_, _| true)?;
+        let sc = f.state_scale();
+        let mut mirrored = end.x.clone();
+        half.mirror(&mut mirrored);
+        let (mut off, mut extent) = (0.0f64, 0.0f64);
+        for i in 0..x0.len() {
+            off = off.max((mirrored[i] - x0[i]).abs() / sc[i]);
+            extent = extent.max((end.x[i] - x0[i]).abs() / sc[i]);
+        }
+        Ok(if off <= 0.2 * extent {
+            half
+        } else {
+            Closure::Full
+        })
+    }
+
+    /// The monodromy matrix over the whole period from the return map's Jacobian ∂G/∂x0 at a
+    /// solution: itself, or its square for the half map (M = S M_h S M_h = (S M_h)², as
+    /// DΦ(S x) = S DΦ(x) S).
+    pub fn monodromy(&self, map_jacobian: &DMatrix<f64>) -> DMatrix<f64> {
+        match self {
+            Closure::Full => map_jacobian.clone(),
+            Closure::Half(_) => map_jacobian * map_jacobian,
+        }
+    }
+
+    /// The Floquet multipliers from ∂G/∂x0: its eigenvalues, squared for the half map (more
+    /// accurate than the eigenvalues of the squared matrix when some are tiny).
+    pub fn multipliers(&self, map_jacobian: &DMatrix<f64>) -> Option<Vec<C64>> {
+        let nu = floquet_multipliers(map_jacobian)?;
+        Some(match self {
+            Closure::Full => nu,
+            Closure::Half(_) => nu.iter().map(|v| v * v).collect(),
+        })
+    }
+}
+
+/// One shot over a period candidate: the return map G of the [`Closure`] and its derivatives.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Shot {
-    /// Φ(T; x0).
+    /// G(x0; T): Φ(T; x0), or S Φ(T/2; x0).
     pub x_end: Vec<f64>,
-    /// f(Φ(T; x0)) = ∂Φ/∂T.
+    /// ∂G/∂T: f(Φ(T; x0)), or ½ S f(Φ(T/2; x0)).
     pub f_end: Vec<f64>,
-    /// ∂Φ/∂x0 (n × n), if asked for.
-    pub monodromy: Option<DMatrix<f64>>,
-    /// ∂Φ/∂p_i for each parameter asked for.
+    /// ∂G/∂x0 (n × n), if asked for: the monodromy matrix, or S M_h for the half map.
+    pub map_jacobian: Option<DMatrix<f64>>,
+    /// ∂G/∂p_i for each parameter asked for.
     pub sensitivities: Vec<Vec<f64>>,
     /// Integrator steps.
     pub steps: usize,
 }
 
-/// Integrates one shot from `x0` over `period_s`, with the monodromy matrix if `monodromy` and the
-/// sensitivities to the parameters `params` (forward differences of the field at p ± 1e-6·scale).
+/// Integrates one shot of the return map `closure` from `x0` for the period `period_s`, with
+/// ∂G/∂x0 if `jacobian` and the sensitivities to the parameters `params` (forward differences
+/// of the field at p + 1e-7·scale, [`Forcing`]).
 pub fn shoot<F: Family>(
     f: &F,
     x0: &[f64],
     period_s: f64,
-    monodromy: bool,
+    closure: &Closure,
+    jacobian: bool,
     params: &[usize],
     s: &FlowSettings,
 ) -> Result<Shot, EvalError> {
     let n = f.dim();
-    let tangents: Vec<Vec<f64>> = if monodromy {
+    let tangents: Vec<Vec<f64>> = if jacobian {
         (0..n)
             .map(|i| {
                 let mut e = vec![0.0; n];
@@ -56,26 +149,32 @@ pub fn shoot<F: Family>(
     };
     let mut pm = Vec::with_capacity(params.len());
     for &i in params {
-        let h = 1e-6 * f.param_scale(i);
-        let p = f.param(i);
-        pm.push((f.with_param(i, p + h)?, f.with_param(i, p - h)?, 2.0 * h));
+        let h = 1e-7 * f.param_scale(i);
+        pm.push((f.with_param(i, f.param(i) + h)?, h));
     }
-    let forced: Vec<Forcing<'_, F>> = pm
-        .iter()
-        .map(|(a, b, h)| Forcing {
-            plus: a,
-            minus: b,
-            two_h: *h,
-        })
-        .collect();
-    let end = integrate(f, x0, period_s, &tangents, &forced, s, |_, _| true)?;
+    let forced: Vec<Forcing<'_, F>> = pm.iter().map(|(plus, h)| Forcing { plus, h: *h }).collect();
+    let mut end = integrate(
+        f,
+        x0,
+        closure.shot_time(period_s),
+        &tangents,
+        &forced,
+        s,
+        |_, _| true,
+    )?;
     let mut f_end = vec![0.0; n];
     f.rhs(&end.x, &mut f_end)?;
-    let monodromy = monodromy.then(|| DMatrix::from_fn(n, n, |r, c| end.tangents[c][r]));
+    closure.mirror(&mut end.x);
+    closure.mirror(&mut f_end);
+    f_end.iter_mut().for_each(|v| *v *= closure.time_factor());
+    for t in end.tangents.iter_mut() {
+        closure.mirror(t);
+    }
+    let map_jacobian = jacobian.then(|| DMatrix::from_fn(n, n, |r, c| end.tangents[c][r]));
     Ok(Shot {
         x_end: end.x,
         f_end,
-        monodromy,
+        map_jacobian,
         sensitivities: end.tangents[if tangents.is_empty() { 0 } else { n }..].to_vec(),
         steps: end.steps,
     })
@@ -88,10 +187,12 @@ pub struct Orbit {
     pub x0: Vec<f64>,
     /// Its period [s].
     pub period_s: f64,
-    /// The monodromy matrix at x0.
+    /// The monodromy matrix at x0 (over the whole period).
     pub monodromy: DMatrix<f64>,
     /// All n Floquet multipliers, the trivial one (= 1) included.
     pub multipliers: Vec<C64>,
+    /// How the shots closed it (a symmetric orbit: over half the period).
+    pub closure: Closure,
 }
 
 /// Floquet multipliers of a monodromy matrix (bounded Schur iteration); `None` if it fails.
@@ -143,13 +244,14 @@ impl Orbit {
         self.unstable_multipliers() == 0
     }
 
-    /// Builds the orbit from a converged shot's monodromy matrix.
-    pub fn from_monodromy(
+    /// Builds the orbit from a converged shot's return-map Jacobian ∂G/∂x0.
+    pub fn from_map_jacobian(
         x0: Vec<f64>,
         period_s: f64,
-        m: DMatrix<f64>,
+        map_jacobian: &DMatrix<f64>,
+        closure: Closure,
     ) -> Result<Self, SolveError> {
-        let multipliers = floquet_multipliers(&m).ok_or_else(|| {
+        let multipliers = closure.multipliers(map_jacobian).ok_or_else(|| {
             SolveError::Eval(EvalError(
                 "the Floquet multipliers could not be computed (Schur iteration bound)".into(),
             ))
@@ -157,20 +259,23 @@ impl Orbit {
         Ok(Orbit {
             x0,
             period_s,
-            monodromy: m,
+            monodromy: closure.monodromy(map_jacobian),
             multipliers,
+            closure,
         })
     }
 }
 
 /// Residual and Jacobian of the shooting system in unknowns u = (x0, T, p_free...), equations
-/// [Φ(T; x0) − x0; ⟨f_ref, x0 − x_ref⟩]. Returns the shot as well.
+/// [G(x0; T) − x0; ⟨f_ref, x0 − x_ref⟩] with the return map of `closure`. Returns the shot as
+/// well.
 pub fn shooting_system<F: Family>(
     f: &F,
     u: &DVector<f64>,
     free: &[usize],
     x_ref: &[f64],
     f_ref: &[f64],
+    closure: &Closure,
     s: &FlowSettings,
 ) -> Result<(DVector<f64>, DMatrix<f64>, Shot, F), EvalError> {
     let n = f.dim();
@@ -183,13 +288,13 @@ pub fn shooting_system<F: Family>(
     if !(period.is_finite() && period > 0.0) {
         return Err(EvalError(format!("period {period} s is not positive")));
     }
-    let shot = shoot(&g, &x0, period, true, free, s)?;
+    let shot = shoot(&g, &x0, period, closure, true, free, s)?;
     let mut r = DVector::zeros(n + 1);
     let mut j = DMatrix::zeros(n + 1, n + 1 + free.len());
     let m = shot
-        .monodromy
+        .map_jacobian
         .as_ref()
-        .ok_or_else(|| EvalError("no monodromy".into()))?;
+        .ok_or_else(|| EvalError("no return-map Jacobian".into()))?;
     for a in 0..n {
         r[a] = shot.x_end[a] - x0[a];
         r[n] += f_ref[a] * (x0[a] - x_ref[a]);
@@ -206,8 +311,8 @@ pub fn shooting_system<F: Family>(
 }
 
 /// Newton on the shooting system at fixed parameters from a guess (x0, T); the phase condition's
-/// reference is the plane through the guess across the flow there. Damped, bounded by `newton`'s
-/// settings.
+/// reference is the plane through the guess across the flow there, the closure the guess's
+/// ([`Closure::for_guess`]). Damped, bounded by `newton`'s settings.
 pub fn solve_orbit<F: Family>(
     f: &F,
     x0: &[f64],
@@ -220,7 +325,7 @@ pub fn solve_orbit<F: Family>(
     solve_with_phase(f, x0, period_s, &normal, x0, flow, ns)
 }
 
-/// Newton on [Φ(T; x0) − x0; ⟨normal, x0 − point⟩] at fixed parameters.
+/// Newton on [G(x0; T) − x0; ⟨normal, x0 − point⟩] at fixed parameters.
 fn solve_with_phase<F: Family>(
     f: &F,
     x0: &[f64],
@@ -231,17 +336,18 @@ fn solve_with_phase<F: Family>(
     ns: &NewtonSettings,
 ) -> Result<Orbit, SolveError> {
     let n = f.dim();
+    let closure = Closure::for_guess(f, x0, period_s, flow)?;
     let mut u = DVector::zeros(n + 1);
     u.rows_mut(0, n).copy_from_slice(x0);
     u[n] = period_s;
     let sol = newton(
-        |u| shooting_system(f, u, &[], point, normal, flow).map(|(r, j, _, _)| (r, j)),
+        |u| shooting_system(f, u, &[], point, normal, &closure, flow).map(|(r, j, _, _)| (r, j)),
         u,
         ns,
     )?;
     let x: Vec<f64> = sol.x.rows(0, n).iter().copied().collect();
-    let m = sol.jacobian.view((0, 0), (n, n)).into_owned() + DMatrix::identity(n, n);
-    Orbit::from_monodromy(x, sol.x[n], m)
+    let g = sol.jacobian.view((0, 0), (n, n)).into_owned() + DMatrix::identity(n, n);
+    Orbit::from_map_jacobian(x, sol.x[n], &g, closure)
 }
 
 /// A Poincaré section x_k = value, the phase condition of branches: through the equilibrium,

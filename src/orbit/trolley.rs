@@ -8,7 +8,7 @@ use super::bistable::{
     Polygon, column_crossings, column_intervals, equilibrium_stable, stable_cycle_found,
     stack_columns,
 };
-use super::branch::{Branch, BranchEnd, BranchSettings};
+use super::branch::{Branch, BranchEnd, BranchPoint, BranchSettings, passes_through};
 use super::census::{
     CensusSettings, Cycle, crossing_section, crossings, cycle_of, cycles_at, settle,
 };
@@ -260,6 +260,8 @@ pub struct FoldChartJob {
     chart: FoldChart,
     columns: Vec<Vec<(f64, f64)>>,
     hopf_by_column: Vec<Vec<f64>>,
+    /// The points of the seed branches run so far (a simulated cycle on one is not run again).
+    seen: Vec<Vec<BranchPoint>>,
     done_units: usize,
     columns_queued: bool,
 }
@@ -286,6 +288,7 @@ impl FoldChartJob {
             chart: FoldChart::default(),
             columns: vec![Vec::new(); spec.columns],
             hopf_by_column: vec![Vec::new(); spec.columns],
+            seen: Vec::new(),
             done_units: 0,
             columns_queued: false,
         })
@@ -303,6 +306,12 @@ impl FoldChartJob {
     /// Whether everything is computed.
     pub fn done(&self) -> bool {
         self.tasks.is_empty()
+    }
+
+    /// Whether the Hopf boundary and the fold curves are complete (only the bistable region's
+    /// columns may be left).
+    pub fn folds_done(&self) -> bool {
+        self.columns_queued
     }
 
     /// Work units done so far and a rough count of those left (for a progress bar).
@@ -354,6 +363,8 @@ impl FoldChartJob {
     fn branch_settings(&self) -> BranchSettings {
         let mut bs = BranchSettings::new(param::L, (self.spec.l_m.0.max(0.001), self.spec.l_m.1));
         bs.max_points = 400;
+        // the seeds only have to pass the folds, which are refined from their events: long steps
+        bs.arclength.h_max = 0.25;
         bs
     }
 
@@ -424,6 +435,11 @@ impl FoldChartJob {
                         &bs.flow,
                         &ORBIT_NEWTON,
                     )
+                    && let Ok(c) = cycle_of(&f, o.clone())
+                    && !self.seen.iter().any(|pts| {
+                        pts.first().is_some_and(|p| p.params[param::V] == v)
+                            && passes_through(pts, param::L, l, o.period_s, &c.amplitude)
+                    })
                 {
                     let mk = |sense: f64| {
                         Branch::from_orbit(f, &o, EQUILIBRIUM.to_vec(), sense, bs.clone())
@@ -439,6 +455,7 @@ impl FoldChartJob {
                 if b.step() {
                     self.tasks.push_front(Task::Run(b, other));
                 } else {
+                    self.seen.push(b.points.clone());
                     if b.end != Some(BranchEnd::Closed)
                         && let Some(o) = other
                     {
@@ -670,14 +687,13 @@ impl BranchesJob {
                         &ORBIT_NEWTON,
                     )
                 {
-                    let known = self.branches.iter().any(|b| {
-                        b.points.windows(2).any(|w| {
-                            let (a, c) = (&w[0], &w[1]);
-                            (a.params[p] - here) * (c.params[p] - here) <= 0.0
-                                && (0.5 * (a.period_s + c.period_s) - o.period_s).abs()
-                                    < 0.01 * o.period_s
-                        })
-                    });
+                    let amp = cycle_of(&self.f, o.clone())
+                        .map(|c| c.amplitude)
+                        .unwrap_or_default();
+                    let known = self
+                        .branches
+                        .iter()
+                        .any(|b| passes_through(&b.points, p, here, o.period_s, &amp));
                     if !known {
                         let mk = |sense: f64| {
                             Branch::from_orbit(

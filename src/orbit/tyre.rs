@@ -271,6 +271,12 @@ impl VectorField for TyreFamily {
         Ok(())
     }
 
+    /// Pure rolling is odd in the whole state: the transport speed C = v cos ψ − q ψ̇ of (4.5)
+    /// and the inflow condition are even, the slopes, q̇ and the moment (4.57) odd; so S = −I.
+    fn symmetry(&self) -> Option<Vec<f64>> {
+        Some(vec![-1.0; self.dim()])
+    }
+
     /// ψ ~ 0.1 rad, ψ̇ ~ 2π·2 Hz·0.1 rad, q ~ a/2 (the cycles of Fig 4.15).
     fn state_scale(&self) -> Vec<f64> {
         let a = self.cfg.tyre.half_contact_m;

@@ -136,7 +136,11 @@ pub fn inertia(p: &TrolleyDimensional, psi: f64) -> f64 {
 
 /// D(ψ) of (3.18) over any [`Real`] (f64 or a dual number), in the same operation order.
 fn inertia_of<T: Real>(p: &TrolleyDimensional, psi: T) -> T {
-    let (s, c) = (psi.sin(), psi.cos());
+    inertia_sc(p, psi.sin(), psi.cos())
+}
+
+/// D(ψ) of (3.18) from s = sin ψ and c = cos ψ (the right-hand side has them already).
+fn inertia_sc<T: Real>(p: &TrolleyDimensional, s: T, c: T) -> T {
     let (l, lc) = (p.caster_m, p.caster_cg_m);
     let r2 = p.wheel_radius_m * p.wheel_radius_m;
     let e0 = p.wheel_jz_kgm2 + p.caster_jz_kgm2 + p.caster_mass_kg * lc * (lc - 2.0 * l)
@@ -170,5 +174,5 @@ pub fn rhs_of<T: Real>(p: &TrolleyDimensional, y: [T; 3]) -> [T; 3] {
         + k((mw + mc) * l * l + p.wheel_jy_kgm2 * l * l / r2) * (s / (c * c)) * beta * beta
         + k(kl * l) * q
         + k(bl * l * v) * tan;
-    [beta, -n / inertia_of(p, psi), k(v) * tan + k(l) * beta / c]
+    [beta, -n / inertia_sc(p, s, c), k(v) * tan + k(l) * beta / c]
 }
