@@ -2,7 +2,8 @@
 # One command: every test of Shimmy Explorer. Installs what is missing first (web/setup.sh).
 #   web/test.sh            everything
 #   SHIMMY_SKIP_BROWSER=1  skip the wasm-in-browser and end-to-end suites
-# Ends with one line "N passed, N failed" summing all suites; exits non-zero on any failure.
+# Each section heading shows the seconds since the start; ends with "total N s" and then one line
+# "N passed, N failed" summing all suites; exits non-zero on any failure.
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -11,7 +12,9 @@ mkdir -p "$logs"
 passed=0
 failed=0
 status=0
-step() { printf '\n=== %s\n' "$*"; }
+t_start=$(date +%s)
+# A section's heading, with the seconds since the start (so a CI log shows where the time goes).
+step() { printf '\n=== [%d s] %s\n' "$(( $(date +%s) - t_start ))" "$*"; }
 
 # Adds the "test result:" counts of a cargo/wasm-bindgen log to the totals.
 count_cargo() {
@@ -83,5 +86,6 @@ fi
 
 [ "$failed" = 0 ] || status=1
 echo
+echo "total $(( $(date +%s) - t_start )) s"
 echo "$passed passed, $failed failed"
 exit $status
