@@ -1,6 +1,8 @@
 // End-to-end test of the built page, as a person would use it: serve dist/ on 127.0.0.1, open it
 // in headless Chromium (Debian's, driven by playwright-core), wait for the app, check the console,
 // the canvas and that moving the ζ slider changes the chart. Screenshots go to web/screenshots/.
+// Widgets are found by the names the app publishes with their places (`data-widgets`,
+// src/app/handles.rs), not by pixel positions, so that a layout change does not break the test.
 // Prints "N passed, N failed" and exits non-zero on any failure.
 import http from 'node:http';
 import fs from 'node:fs';
@@ -37,8 +39,40 @@ const browser = await chromium.launch({
     '--disable-background-networking', '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
 });
 const W = 1280, H = 800;
-// the nonlinear mode's b_l slider in the 1280×800 layout (a click there sets b_l ≈ 0.44 N s/m)
-const NL_BL_SLIDER = { x: 30, y: 68 };
+
+// A widget by its name in `data-widgets` (waits until the app has drawn it): its rectangle in the
+// page's CSS pixels, its centre, `at(fx, fy)` a point at fractions of its width and height, and
+// `box` the integer [x0, y0, x1, y1] for the screenshot statistics.
+async function widget(page, name, timeout = 15000) {
+  const read = (n) => {
+    const c = document.querySelector('canvas');
+    const o = c ? c.getBoundingClientRect() : { left: 0, top: 0 };
+    let all = {};
+    try { all = JSON.parse(document.body.dataset.widgets || '{}'); } catch (e) { all = {}; }
+    const r = all[n];
+    return r ? { r, left: o.left, top: o.top } : { names: Object.keys(all) };
+  };
+  const drawn = (n) => { try { return Boolean(JSON.parse(document.body.dataset.widgets || '{}')[n]); } catch (e) { return false; } };
+  await page.waitForFunction(drawn, name, { timeout }).catch(() => {});
+  const got = await page.evaluate(read, name);
+  if (!got.r) throw new Error(`no widget "${name}" on the page (published: ${got.names.join(', ')})`);
+  const [x, y, w, h] = got.r;
+  const r = { x: x + got.left, y: y + got.top, w, h };
+  r.cx = r.x + w / 2;
+  r.cy = r.y + h / 2;
+  r.at = (fx, fy = 0.5) => ({ x: r.x + fx * w, y: r.y + fy * h });
+  r.box = [Math.ceil(r.x), Math.ceil(r.y), Math.floor(r.x + w), Math.floor(r.y + h)];
+  return r;
+}
+const clickWidget = async (page, name) => { const r = await widget(page, name); await page.mouse.click(r.cx, r.cy); return r; };
+// The page point of the plot coordinates (px, py) in the plot `name`: its frame is `name`, its data
+// window `name.data` ([x_min, y_min, x_span, y_span] in plot coordinates, y upwards).
+async function plotPoint(page, name, px, py) {
+  const f = await widget(page, name);
+  const d = await page.evaluate((n) => JSON.parse(document.body.dataset.widgets || '{}')[n] || null, `${name}.data`);
+  if (!d) throw new Error(`no data window "${name}.data" on the page`);
+  return { x: f.x + (px - d[0]) / d[2] * f.w, y: f.y + f.h - (py - d[1]) / d[3] * f.h };
+}
 const console_ = [];
 async function openPage(hash = '') {
   const page = await browser.newPage({ viewport: { width: W, height: H } });
@@ -67,17 +101,29 @@ try {
       `app ready ${readyMs} ms, chart refined ${doneMs} ms after navigation; canvas ${canvas.join('×')}, ${d0.params}`);
   }
   const img1 = await shot(page, '01-loaded.png');
-  const chartBox = [330, 40, 1260, 560];
+  const chartBox = (await widget(page, 'chart')).box;
   const stats = regionStats(img1, ...chartBox);
   check('the canvas is not blank (chart area has many colours)', stats.colors > 8, `${stats.colors} colours`);
-  const tyre = regionStats(img1, 310, 620, 1270, 790);
+  const tyre = regionStats(img1, ...(await widget(page, 'view.tyre')).box);
   check('the wgpu tyre view draws', tyre.colors > 3, `${tyre.colors} colours`);
   const d1 = await data(page);
   check('the app publishes its state', /^string:/.test(d1.params || '') && /sum=/.test(d1.chart || ''), `${d1.params} | ${d1.chart}`);
+  {
+    // the handles this test clicks by: present, inside the window, the chart's data window finite
+    const all = JSON.parse(d1.widgets || '{}');
+    const need = ['combo.model', 'slider.V', 'slider.L', 'slider.zeta', 'slider.Sigma', 'button.csv', 'button.png', 'chart', 'chart.data', 'view.tyre', 'button.play', 'panel.central'];
+    const bad = need.filter((n) => {
+      const r = all[n];
+      if (!Array.isArray(r) || r.length !== 4 || !r.every(Number.isFinite) || !(r[2] > 0 && r[3] > 0)) return true;
+      return !n.endsWith('.data') && (r[0] < 0 || r[1] < 0 || r[0] + r[2] > W + 0.5 || r[1] + r[3] > H + 0.5);
+    });
+    check('the app publishes the places of its widgets by name (data-widgets)', bad.length === 0,
+      `${Object.keys(all).length} widgets${bad.length ? '; missing or outside: ' + bad.join(', ') : ''}`);
+  }
 
   // the chart's CSV export downloads one line per cell
   try {
-    const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 10000 }), page.mouse.click(675, 19)]);
+    const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 10000 }), clickWidget(page, 'button.csv')]);
     const text = fs.readFileSync(await dl.path(), 'utf8').trim().split('\n');
     const sumCsv = text.slice(1).reduce((s, line) => s + (Number(line.split(',')[2]) || 0), 0);
     const sumApp = Number((/sum=(\d+)/.exec(d1.chart) || [])[1]);
@@ -94,7 +140,7 @@ try {
     let tries = 0;
     while (!dl && tries < 2) {
       tries += 1;
-      [dl] = await Promise.all([page.waitForEvent('download', { timeout: 15000 }).catch(() => null), page.mouse.click(780, 19)]);
+      [dl] = await Promise.all([page.waitForEvent('download', { timeout: 15000 }).catch(() => null), clickWidget(page, 'button.png')]);
     }
     if (!dl) throw new Error('no download after two clicks on Export PNG');
     const buf = fs.readFileSync(await dl.path());
@@ -104,10 +150,11 @@ try {
     check('the view exports as PNG', false, String(e));
   }
 
-  // drag the ζ slider (third slider of the parameter panel) to the right
-  await page.mouse.move(20, 138);
+  // drag the ζ slider (its rail spans ζ = 0…0.3) from 12 % to 52 % of its width
+  const zetaRail = await widget(page, 'slider.zeta');
+  await page.mouse.move(zetaRail.at(0.12).x, zetaRail.cy);
   await page.mouse.down();
-  await page.mouse.move(60, 138, { steps: 8 });
+  await page.mouse.move(zetaRail.at(0.52).x, zetaRail.cy, { steps: 8 });
   await page.mouse.up();
   await page.waitForFunction((old) => document.body.dataset.params !== old, d1.params, { timeout: 10000 }).catch(() => {});
   await page.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 120000 });
@@ -121,7 +168,8 @@ try {
   check('the chart looks different after the drag', frac > 0.01, `${(100 * frac).toFixed(1)} % of chart pixels changed`);
 
   // click on the chart: the operating point moves there
-  await page.mouse.click(500, 330);
+  const onChart = (await widget(page, 'chart')).at(0.2, 0.55);
+  await page.mouse.click(onChart.x, onChart.y);
   await page.waitForTimeout(500);
   const d3 = await data(page);
   check('clicking the chart moves the operating point', d3.params !== d2.params, `${d2.params} → ${d3.params}`);
@@ -135,9 +183,11 @@ try {
     p4.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
     await p4.goto(base + '#model=string&zeta=0.012');
     await p4.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
-    await p4.mouse.click(83, 577); // Table 4.2 preset "A" in the left panel (ζ = 0.01: a new chart refines)
+    await clickWidget(p4, 'preset.A'); // Table 4.2 preset "A" in the left panel (ζ = 0.01: a new chart refines)
     await p4.waitForTimeout(200);
-    await p4.mouse.click(200, 556); // empty panel area (right of "Presets"): nothing keeps the keyboard focus
+    // the empty panel area right of the "Presets" heading: nothing keeps the keyboard focus
+    const heading = await widget(p4, 'heading.presets');
+    await p4.mouse.click(heading.x + heading.w + 40, heading.cy);
     await p4.keyboard.press('Space');
     const sim = async () => {
       const d = await data(p4);
@@ -236,8 +286,9 @@ try {
     const crossings = Number((/crossings=(\d+)/.exec(d.chart || '') || [])[1]);
     check('a link opens the rig chart of Fig 5.10(b) with its boundary crossings', /:rig=3\.17:/.test(d.chart || '') && crossings > 100, d.chart);
     await shot(p6, '07-rig-chart.png');
-    // v = 0.5 m/s, l = 0.27 m in the 1280×800 layout (v: 394 + 209 px per m/s, l: 520 − 1163 px per m)
-    await p6.mouse.click(394 + 209 * 0.5, 520 - 1163 * 0.27);
+    // v = 0.5 m/s, l = 0.27 m, placed by the chart's published frame and data window
+    const at = await plotPoint(p6, 'chart', 0.5, 0.27);
+    await p6.mouse.click(at.x, at.y);
     await p6.waitForTimeout(500);
     const e = await data(p6);
     const L = Number((/L=([-\d.]+)/.exec(e.params || '') || [])[1]);
@@ -255,7 +306,8 @@ try {
     await p7.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
     await p7.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 120000 });
     const before = (await data(p7)).params;
-    await p7.touchscreen.tap(560, 300);
+    const tap = (await widget(p7, 'chart')).at(0.35, 0.45);
+    await p7.touchscreen.tap(tap.x, tap.y);
     await p7.waitForTimeout(800);
     const after = (await data(p7)).params;
     check('on a touch tablet a tap on the chart moves the operating point', after !== before, `${before} → ${after}`);
@@ -283,10 +335,11 @@ try {
     const dd = await data(p8);
     check('the bifurcation diagram and the orbits at point B', field(dd, 'branches') >= 1 && field(dd, 'cycles') >= 1, dd.nonlinear);
     const img8 = await shot(p8, '10-nonlinear.png');
-    check('the nonlinear view draws (chart, diagram, phase space)', regionStats(img8, 330, 60, 1270, 790).colors > 8);
-    // the b_l slider: the first slider under the mode's checkbox and heading
+    check('the nonlinear view draws (chart, diagram, phase space)', regionStats(img8, ...(await widget(p8, 'panel.central')).box).colors > 8);
+    // the b_l slider (0…2 N s/m): a click at 22 % of its rail sets b_l ≈ 0.44 N s/m
     const before = dd.nonlinear;
-    await p8.mouse.click(NL_BL_SLIDER.x, NL_BL_SLIDER.y);
+    const bl = (await widget(p8, 'slider.bl')).at(0.22);
+    await p8.mouse.click(bl.x, bl.y);
     await p8.waitForTimeout(800);
     const d2 = await data(p8);
     check('moving the b_l slider restarts the fold chart', field(d2, 'restarts') > field(dd, 'restarts') && field(d2, 'bl') !== field(dd, 'bl'), `${before} → ${d2.nonlinear}`);

@@ -184,7 +184,7 @@ impl ChartView {
                     moved_to = plot.pointer_coordinate();
                 }
             });
-        let _ = response;
+        super::handles::mark_plot(ui, "chart", &response.transform);
         if let Some(pt) = moved_to {
             let v = pt.x.clamp(w.v.0.max(1e-6), w.v.1);
             let l = pt.y.clamp(w.l.0, w.l.1);

@@ -275,6 +275,7 @@ impl ExplorerApp {
         if let Some(m) = self.nonlinear.as_mut() {
             let s = &mut self.state.nonlinear;
             egui::CentralPanel::default().show(ui, |ui| {
+                super::handles::mark(ui, "panel.central", ui.max_rect());
                 moved = m.panel_ui(ui, s, gpu);
             });
         }
@@ -285,6 +286,7 @@ impl ExplorerApp {
 
     fn chart_panel_ui(&mut self, ui: &mut egui::Ui) {
         egui::CentralPanel::default().show(ui, |ui| {
+            super::handles::mark(ui, "panel.central", ui.max_rect());
             ui.horizontal(|ui| {
                 ui.heading(match self.state.rig_chart() {
                     Some(r) => format!(
@@ -293,11 +295,15 @@ impl ExplorerApp {
                     ),
                     None => format!("Stability chart — {}", self.state.params.kind.label()),
                 });
-                if let Some(chart) = &self.chart.shown
-                    && ui
-                        .button("Export chart CSV")
+                let csv = self.chart.shown.as_ref().map(|_| {
+                    ui.button("Export chart CSV")
                         .on_hover_text("V, L (or v, l) and the unstable-root count of every cell")
-                        .clicked()
+                });
+                if let Some(b) = &csv {
+                    super::handles::mark(ui, "button.csv", b.rect);
+                }
+                if let Some(chart) = &self.chart.shown
+                    && csv.is_some_and(|b| b.clicked())
                 {
                     let name = if chart.is_dimensional() {
                         "shimmy-chart-rig.csv".to_string()
@@ -307,11 +313,11 @@ impl ExplorerApp {
                     self.export_notice =
                         Some(platform::save_text(&name, &chart.to_csv()).unwrap_or_else(|e| e));
                 }
-                if ui
+                let png = ui
                     .button("Export PNG")
-                    .on_hover_text("The whole view as an image")
-                    .clicked()
-                {
+                    .on_hover_text("The whole view as an image");
+                super::handles::mark(ui, "button.png", png.rect);
+                if png.clicked() {
                     self.shot.request(ui.ctx());
                 }
                 if let Some(n) = &self.export_notice {
@@ -392,7 +398,8 @@ impl eframe::App for ExplorerApp {
             self.simulation_panel_ui(ui);
             self.chart_panel_ui(ui);
         }
-        platform::publish(self);
+        let handles = super::handles::take(&ctx);
+        platform::publish(self, &ctx, &handles);
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

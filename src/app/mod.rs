@@ -8,6 +8,7 @@ pub mod chart_view;
 pub mod diagram_job;
 pub mod explorer;
 pub mod fold_job;
+pub mod handles;
 pub mod nonlinear_mode;
 pub mod nonlinear_state;
 pub mod nonlinear_view;

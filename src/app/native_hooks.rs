@@ -1,9 +1,10 @@
 //! Native counterpart of `web_hooks.rs`: no page to talk to.
 
 use super::explorer::ExplorerApp;
+use super::handles::Handles;
 
 /// Nothing to publish natively.
-pub fn publish(_app: &ExplorerApp) {}
+pub fn publish(_app: &ExplorerApp, _ctx: &egui::Context, _handles: &Handles) {}
 
 /// Writes `text` to `name` in the working directory; returns where it went.
 pub fn save_text(name: &str, text: &str) -> Result<String, String> {

@@ -25,17 +25,21 @@ pub fn nonlinear_controls_ui(ui: &mut egui::Ui, s: &mut NonlinearSettings) -> bo
     ui.label(egui::RichText::new("Nonlinear picture (trolley, Table 3.1, k_l = 100 N/m)").strong());
     let (v0, v1) = NonlinearSettings::V_RANGE_M_PER_S;
     let (l0, l1) = NonlinearSettings::L_RANGE_M;
-    ui.add(
-        egui::Slider::new(&mut s.bl_ns_per_m, 0.0..=NonlinearSettings::BL_MAX_NS_PER_M)
-            .text("b_l [N s/m]"),
-    )
-    .on_hover_text("lateral damping of the king pin (Fig 3.8: 0.5; Fig 3.9: 0, 0.269, 0.5)");
-    ui.add(egui::Slider::new(&mut s.v_m_per_s, v0..=v1).text("v [m/s]"));
-    ui.add(
+    let bl = ui
+        .add(
+            egui::Slider::new(&mut s.bl_ns_per_m, 0.0..=NonlinearSettings::BL_MAX_NS_PER_M)
+                .text("b_l [N s/m]"),
+        )
+        .on_hover_text("lateral damping of the king pin (Fig 3.8: 0.5; Fig 3.9: 0, 0.269, 0.5)");
+    super::handles::mark_slider(ui, "slider.bl", &bl);
+    let v = ui.add(egui::Slider::new(&mut s.v_m_per_s, v0..=v1).text("v [m/s]"));
+    super::handles::mark_slider(ui, "slider.nl_v", &v);
+    let l = ui.add(
         egui::Slider::new(&mut s.l_m, l0..=l1)
             .text("l [m]")
             .max_decimals(4),
     );
+    super::handles::mark_slider(ui, "slider.nl_l", &l);
     let m = NonlinearSettings::PSI0_MAX_RAD;
     ui.add(egui::Slider::new(&mut s.psi0_rad, -m..=m).text("ψ0 [rad]"))
         .on_hover_text("initial caster angle of the live trajectory (dψ/dt(0) = q(0) = 0)");
@@ -86,7 +90,7 @@ pub fn fold_chart_ui(
     let mut moved = None;
     let point = [s.v_m_per_s, s.l_m];
     let diagram = s.diagram;
-    Plot::new("fold_chart")
+    let response = Plot::new("fold_chart")
         .width(size.x)
         .height(size.y)
         .x_axis_label("v [m/s]")
@@ -169,6 +173,7 @@ pub fn fold_chart_ui(
                 moved = plot.pointer_coordinate();
             }
         });
+    super::handles::mark_plot(ui, "chart.fold", &response.transform);
     if let Some(p) = moved {
         s.v_m_per_s = p.x.clamp(v0, v1);
         s.l_m = p.y.clamp(l0, l1);

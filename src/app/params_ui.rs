@@ -3,9 +3,11 @@
 use super::state::{ExplorerState, RigChart};
 use crate::model::ModelKind;
 
-/// One slider row; returns true when the value changed.
+/// One slider row, marked `slider.<handle>` for the tests (`handles.rs`); returns true when the
+/// value changed.
 fn param_slider(
     ui: &mut egui::Ui,
+    handle: &str,
     value: &mut f64,
     range: std::ops::RangeInclusive<f64>,
     label: &str,
@@ -20,6 +22,7 @@ fn param_slider(
                 .clamping(egui::SliderClamping::Never),
         )
         .on_hover_text(tip);
+    super::handles::mark_slider(ui, &format!("slider.{handle}"), &r);
     r.changed()
 }
 
@@ -28,7 +31,7 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
     let mut changed = false;
     ui.heading("Model");
     let mut kind = state.params.kind;
-    egui::ComboBox::from_id_salt("model")
+    let combo = egui::ComboBox::from_id_salt("model")
         .selected_text(kind.label())
         .width(ui.available_width() - 8.0)
         .show_ui(ui, |ui| {
@@ -36,6 +39,7 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
                 ui.selectable_value(&mut kind, k, k.label());
             }
         });
+    super::handles::mark(ui, "combo.model", combo.response.rect);
     if kind != state.params.kind {
         state.set_model(kind);
         changed = true;
@@ -56,12 +60,21 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
             "Damping ratio ζ (4.37), (4.63), (4.77)",
         ),
     };
-    changed |= param_slider(ui, &mut p.v, w.v.0.max(1e-4)..=w.v.1, "V", v_tip, false);
-    changed |= param_slider(ui, &mut p.l, w.l.0..=w.l.1, "L", l_tip, false);
-    changed |= param_slider(ui, &mut p.zeta, 0.0..=0.3, "ζ", z_tip, false);
+    changed |= param_slider(
+        ui,
+        "V",
+        &mut p.v,
+        w.v.0.max(1e-4)..=w.v.1,
+        "V",
+        v_tip,
+        false,
+    );
+    changed |= param_slider(ui, "L", &mut p.l, w.l.0..=w.l.1, "L", l_tip, false);
+    changed |= param_slider(ui, "zeta", &mut p.zeta, 0.0..=0.3, "ζ", z_tip, false);
     if matches!(p.kind, ModelKind::String | ModelKind::Steer) {
         changed |= param_slider(
             ui,
+            "Sigma",
             &mut p.sigma,
             0.05..=20.0,
             "Σ",
@@ -73,6 +86,7 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
         ModelKind::Rigid => {
             changed |= param_slider(
                 ui,
+                "kappa",
                 &mut p.kappa,
                 -0.5..=1.0,
                 "κ",
@@ -81,6 +95,7 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
             );
             changed |= param_slider(
                 ui,
+                "chi",
                 &mut p.chi,
                 0.0..=20.0,
                 "χ",
@@ -92,6 +107,7 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
         ModelKind::Steer => {
             changed |= param_slider(
                 ui,
+                "K",
                 &mut p.k,
                 0.0..=100.0,
                 "K",
@@ -100,6 +116,7 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
             );
             changed |= param_slider(
                 ui,
+                "B",
                 &mut p.b,
                 0.0..=1000.0,
                 "B",
@@ -235,8 +252,9 @@ fn rig_chart_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
             )
             .text("J_A+ [kg m²]"),
         )
-        .on_hover_text("Added yaw inertia on the caster (5.1); Fig 5.10: 0 and 3.17")
-        .changed();
+        .on_hover_text("Added yaw inertia on the caster (5.1); Fig 5.10: 0 and 3.17");
+    super::handles::mark_slider(ui, "slider.JA_plus", &moved);
+    let moved = moved.changed();
     if toggled || moved {
         let (v, l) = state.point_m();
         let (v, l) = (

@@ -7,21 +7,21 @@ use crate::model::{ModelKind, ModelParams};
 /// Preset buttons; returns true when one was applied.
 pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
     let mut changed = false;
-    ui.label(egui::RichText::new("Presets").strong());
+    let heading = ui.label(egui::RichText::new("Presets").strong());
+    super::handles::mark(ui, "heading.presets", heading.rect);
     ui.horizontal_wrapped(|ui| {
         ui.label("Table 4.2:");
         for t in &Presets::get().table_4_2 {
-            if ui
-                .button(&t.name)
-                .on_hover_text(format!(
-                    "v = {} m/s, l = {} m, b = {} N s/m², J_A = {} kg m², σ = {} m",
-                    t.tyre.speed_m_per_s,
-                    t.tyre.caster_m,
-                    t.tyre.damping_ns_per_m2,
-                    t.tyre.inertia_kgm2,
-                    t.tyre.relaxation_m
-                ))
-                .clicked()
+            let button = ui.button(&t.name).on_hover_text(format!(
+                "v = {} m/s, l = {} m, b = {} N s/m², J_A = {} kg m², σ = {} m",
+                t.tyre.speed_m_per_s,
+                t.tyre.caster_m,
+                t.tyre.damping_ns_per_m2,
+                t.tyre.inertia_kgm2,
+                t.tyre.relaxation_m
+            ));
+            super::handles::mark(ui, &format!("preset.{}", t.name), button.rect);
+            if button.clicked()
                 && let Ok(p) = t.tyre.to_params(ModelKind::String)
             {
                 apply(
@@ -93,13 +93,11 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
             ("3", 3.0),
             ("3.17", 3.17),
         ] {
-            if ui
-                .button(text)
-                .on_hover_text(
-                    "Fig 5.9 (0, 0.25, 1, 3) and Fig 5.10 (0, 3.17): the rig of Table 5.4",
-                )
-                .clicked()
-            {
+            let button = ui.button(text).on_hover_text(
+                "Fig 5.9 (0, 0.25, 1, 3) and Fig 5.10 (0, 3.17): the rig of Table 5.4",
+            );
+            super::handles::mark(ui, &format!("preset.rig{text}"), button.rect);
+            if button.clicked() {
                 let (v, l) = state.point_m();
                 changed |= state.show_rig_chart(
                     RigChart::fig_5_10(extra),
@@ -128,7 +126,9 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
                 "v = {} m/s, l = {} m, J_A+ = {extra:.2} kg m², J_A = {:.4} kg m² (5.1); {what}",
                 t.tyre.speed_m_per_s, t.tyre.caster_m, t.tyre.inertia_kgm2,
             );
-            if ui.button(&t.name).on_hover_text(hover).clicked()
+            let button = ui.button(&t.name).on_hover_text(hover);
+            super::handles::mark(ui, &format!("preset.{}", t.name), button.rect);
+            if button.clicked()
                 && state.show_rig_chart(
                     RigChart::fig_5_10(extra),
                     t.tyre.speed_m_per_s,

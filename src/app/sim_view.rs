@@ -33,11 +33,11 @@ pub fn sim_controls_ui(
     let s = &mut state.sim;
     ui.horizontal_wrapped(|ui| {
         let label = if job.playing { "Pause" } else { "Play" };
-        if ui
+        let play = ui
             .button(label)
-            .on_hover_text("Run the simulation of (4.20) with the contact line (4.5) (space bar)")
-            .clicked()
-        {
+            .on_hover_text("Run the simulation of (4.20) with the contact line (4.5) (space bar)");
+        super::handles::mark(ui, "button.play", play.rect);
+        if play.clicked() {
             job.playing = !job.playing;
         }
         if ui.button("Step").on_hover_text("Advance 10 ms of simulated time").clicked() {
@@ -374,7 +374,8 @@ pub fn simulation_panel_ui(
         let view_w = (ui.available_width() * 0.28).max(160.0);
         ui.allocate_ui(egui::vec2(view_w, h), |ui| {
             if gpu {
-                tyre_view_ui(ui, &tyre_scene(job, state), h);
+                let view = tyre_view_ui(ui, &tyre_scene(job, state), h);
+                super::handles::mark(ui, "view.tyre", view.rect);
             } else {
                 ui.label("The tyre view needs the wgpu renderer.");
             }

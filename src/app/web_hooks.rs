@@ -1,7 +1,10 @@
 //! The page side of the app (wasm only): the state in the URL fragment (a link reproduces the view),
-//! and a few `data-*` attributes on `<body>` that the end-to-end tests (and curious users) read.
+//! and a few `data-*` attributes on `<body>` that the end-to-end tests (and curious users) read:
+//! among them `widgets`, the places of the widgets the tests click by name (`handles.rs`), and
+//! `wasmBytes`, the size of the wasm linear memory (the memory soak, `web/soak.mjs`, samples it).
 
 use super::explorer::ExplorerApp;
+use super::handles::Handles;
 use super::state::ChartKey;
 use super::url_state::to_fragment;
 
@@ -38,6 +41,49 @@ pub fn save_bytes(name: &str, mime: &str, bytes: &[u8]) -> Result<String, String
 thread_local! {
     /// The fragment this page last wrote (empty before the first frame).
     static PUBLISHED: std::cell::RefCell<String> = const { std::cell::RefCell::new(String::new()) };
+    /// The widget places last written to `data-widgets`, and the zoom they were written at.
+    static WIDGETS: std::cell::RefCell<(Handles, f32)> = std::cell::RefCell::new((Handles::default(), 0.0));
+    /// Frames since the wasm memory's size was last read.
+    static MEMORY_FRAMES: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
+}
+
+/// Frames between two readings of the wasm memory's size (it only grows, and rarely).
+const MEMORY_EVERY: u32 = 30;
+
+/// Writes `data-widgets` when the frame's widget places (or the zoom) differ from the last
+/// written ones: a comparison of a few dozen rectangles per frame, a DOM write only on change.
+fn publish_widgets(ds: &web_sys::DomStringMap, ctx: &egui::Context, handles: &Handles) {
+    let zoom = ctx.zoom_factor();
+    let changed = WIDGETS.with(|w| {
+        let w = w.borrow();
+        w.0 != *handles || w.1 != zoom
+    });
+    if changed && ds.set("widgets", &handles.to_json(zoom)).is_ok() {
+        WIDGETS.with(|w| *w.borrow_mut() = (handles.clone(), zoom));
+    }
+}
+
+/// Writes `data-wasm-bytes`, the byte length of the wasm memory, every [`MEMORY_EVERY`] frames.
+fn publish_memory(ds: &web_sys::DomStringMap) {
+    use wasm_bindgen::JsCast as _;
+    let n = MEMORY_FRAMES.with(|c| {
+        let n = c.get();
+        c.set(if n == 0 { MEMORY_EVERY } else { n - 1 });
+        n
+    });
+    if n != 0 {
+        return;
+    }
+    let Ok(memory) = wasm_bindgen::memory().dyn_into::<js_sys::WebAssembly::Memory>() else {
+        return;
+    };
+    let Ok(buffer) = memory.buffer().dyn_into::<js_sys::ArrayBuffer>() else {
+        return;
+    };
+    let bytes = buffer.byte_length().to_string();
+    if ds.get("wasmBytes").as_deref() != Some(bytes.as_str()) {
+        let _ = ds.set("wasmBytes", &bytes);
+    }
 }
 
 /// Repaints when the user (or a test) edits the fragment, so that [`edited_fragment`] is read
@@ -73,8 +119,9 @@ pub fn initial_fragment() -> Option<String> {
     (hash.len() > 1).then_some(hash)
 }
 
-/// Writes the fragment and the attributes (only when they change).
-pub fn publish(app: &ExplorerApp) {
+/// Writes the fragment and the attributes (only when they change); `handles` are the places of
+/// this frame's marked widgets.
+pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
     let Some(window) = web_sys::window() else {
         return;
     };
@@ -93,6 +140,8 @@ pub fn publish(app: &ExplorerApp) {
         return;
     };
     let ds = body.dataset();
+    publish_widgets(&ds, ctx, handles);
+    publish_memory(&ds);
     let p = &app.state.params;
     let params = format!(
         "{}:V={:.6}:L={:.6}:zeta={:.6}:Sigma={:.6}",
