@@ -247,3 +247,115 @@ proptest! {
         check_output(&r)?;
     }
 }
+
+/// Wall-clock bound of one orbit command in the test profile: generous against a loaded 2-core
+/// machine (a typical call takes well under a second), far below "never returns".
+const ORBIT_CALL_BOUND: std::time::Duration = std::time::Duration::from_secs(60);
+
+/// Runs an orbit command: answered (JSON or one line) within [`ORBIT_CALL_BOUND`].
+fn run_bounded(argv: Vec<String>) -> Result<(), TestCaseError> {
+    let t = std::time::Instant::now();
+    let r = run(argv.clone());
+    let took = t.elapsed();
+    prop_assert!(took < ORBIT_CALL_BOUND, "{argv:?} took {took:?}");
+    check_output(&r)
+}
+
+/// An orbit command's value: mostly inside `lo..hi` (log-uniform; most of the space [`token`]
+/// covers is refused at once, and the orbit solvers would then never run), else any token.
+fn near(lo: f64, hi: f64) -> impl Strategy<Value = String> {
+    prop_oneof![
+        4 => (lo.log10()..hi.log10()).prop_map(|e| format!("{}", 10f64.powf(e))),
+        1 => token(),
+    ]
+}
+
+/// The ends of a window in increasing order when both are numbers and `keep` is not 0 (reversed
+/// ends are refused at once); as given otherwise.
+fn ordered(a: String, b: String, keep: u8) -> (String, String) {
+    match (a.parse::<f64>(), b.parse::<f64>()) {
+        (Ok(x), Ok(y)) if keep > 0 && x > y => (b, a),
+        _ => (a, b),
+    }
+}
+
+/// `--name value` pairs of the flags that are `Some`.
+fn flags(pairs: &[(&str, &Option<String>)]) -> Vec<String> {
+    pairs
+        .iter()
+        .filter_map(|(k, v)| v.as_ref().map(|v| [format!("--{k}"), v.clone()]))
+        .flatten()
+        .collect()
+}
+
+proptest! {
+    // orbit commands integrate and shoot: few cases (each call ≈ 0.01–1 s)
+    #![proptest_config(config(24))]
+
+    /// The rigid wheel's `cycles`, `hopf` and a coarse `folds` at any point and window.
+    #[test]
+    fn rigid_orbit_commands_answer_any_point(
+        v in prop::option::of(near(0.05, 20.0)), l in prop::option::of(near(1e-3, 1.0)),
+        bl in prop::option::of(near(1e-3, 2.0)), kl in prop::option::of(near(10.0, 1e3)),
+        preset in any::<bool>(),
+        dimless in (near(0.1, 50.0), near(0.1, 10.0), near(1e-3, 0.5)),
+        window in (near(0.05, 8.0), near(0.05, 8.0), near(1e-3, 0.3), near(1e-3, 0.3), 0..4u8),
+        columns in prop::sample::select(vec![1usize, 2, 2, 3, 3, 4]),
+    ) {
+        let point = flags(&[("v", &v), ("l", &l), ("bl", &bl), ("kl", &kl)]);
+        let mut argv = vec!["cycles".to_string(), "--model".into(), "rigid".into()];
+        if preset {
+            argv.extend(["--preset".to_string(), "B3.8".into()]);
+        }
+        argv.extend(point.iter().cloned());
+        run_bounded(argv)?;
+        let mut argv = vec!["hopf".to_string()];
+        argv.extend(point);
+        run_bounded(argv)?;
+        let (vv, ll, z) = dimless;
+        run_bounded(vec![
+            "hopf".into(), "--V".into(), vv, "--L".into(), ll, "--zeta".into(), z,
+        ])?;
+        let (v0, v1, l0, l1, keep) = window;
+        let ((v0, v1), (l0, l1)) = (ordered(v0, v1, keep), ordered(l0, l1, keep));
+        let mut argv = vec![
+            "folds".to_string(), "--v-min".into(), v0, "--v-max".into(), v1,
+            "--l-min".into(), l0, "--l-max".into(), l1, "--columns".into(), columns.to_string(),
+        ];
+        argv.extend(flags(&[("bl", &bl), ("kl", &kl)]));
+        run_bounded(argv)?;
+    }
+}
+
+proptest! {
+    // a tyre orbit simulates 24 s and shoots: fewest cases, a coarse mesh
+    #![proptest_config(config(16))]
+
+    /// The tyre's `cycles` and `criticality` (string, steer) at any point, window and mesh.
+    #[test]
+    fn tyre_orbit_commands_answer_any_point(
+        model in prop::sample::select(vec!["string", "steer"]),
+        v in prop::option::of(near(0.05, 5.0)), l in prop::option::of(near(0.01, 0.5)),
+        b in prop::option::of(near(1.0, 1e3)), kt in prop::option::of(near(0.1, 100.0)),
+        mesh in prop::sample::select(vec!["8", "8", "12", "12", "3", "0", "100000", "x"]),
+        preset in prop::option::of(prop::sample::select(vec!["A", "K", "M1", "Q", "Z"])),
+        ends in (near(0.01, 0.4), near(0.01, 0.4), 0..4u8),
+        samples in 1..4usize,
+    ) {
+        let mut point = flags(&[("v", &v), ("l", &l), ("b", &b), ("kt", &kt)]);
+        point.extend(["--mesh".to_string(), mesh.to_string()]);
+        if let Some(p) = preset {
+            point.extend(["--preset".to_string(), p.to_string()]);
+        }
+        let mut argv = vec!["cycles".to_string(), "--model".into(), model.into()];
+        argv.extend(point.iter().cloned());
+        run_bounded(argv)?;
+        let (from, to) = ordered(ends.0, ends.1, ends.2);
+        let mut argv = vec![
+            "criticality".to_string(), "--model".into(), model.into(), "--vary".into(), "l".into(),
+            "--from".into(), from, "--to".into(), to, "--samples".into(), samples.to_string(),
+        ];
+        argv.extend(point);
+        run_bounded(argv)?;
+    }
+}
