@@ -15,7 +15,17 @@ use shimmy::stability::count::winding;
 use shimmy::stability::{Region, char_fn, spectrum};
 
 fn config(default_cases: u32) -> Config {
-    let cases = std::env::var("PROPTEST_CASES")
+    config_from("PROPTEST_CASES", default_cases)
+}
+
+/// The orbit properties' cases: `PROPTEST_ORBIT_CASES` (not `PROPTEST_CASES`: the long run's
+/// 20 000 cases of an orbit command would take hours).
+fn orbit_config(default_cases: u32) -> Config {
+    config_from("PROPTEST_ORBIT_CASES", default_cases)
+}
+
+fn config_from(var: &str, default_cases: u32) -> Config {
+    let cases = std::env::var(var)
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(default_cases);
@@ -290,7 +300,7 @@ fn flags(pairs: &[(&str, &Option<String>)]) -> Vec<String> {
 
 proptest! {
     // orbit commands integrate and shoot: few cases (each call ≈ 0.01–1 s)
-    #![proptest_config(config(24))]
+    #![proptest_config(orbit_config(24))]
 
     /// The rigid wheel's `cycles`, `hopf` and a coarse `folds` at any point and window.
     #[test]
@@ -329,7 +339,7 @@ proptest! {
 
 proptest! {
     // a tyre orbit simulates 24 s and shoots: fewest cases, a coarse mesh
-    #![proptest_config(config(16))]
+    #![proptest_config(orbit_config(16))]
 
     /// The tyre's `cycles` and `criticality` (string, steer) at any point, window and mesh.
     #[test]
