@@ -62,6 +62,9 @@ suite app-tests cargo test --lib --bins --tests --locked
 
 if [ "$need_browser" = 1 ]; then
   step "the core in headless Chromium (wasm-bindgen-test)"
+  # the runner's limit covers the whole suite (its default, 20 s, is shorter than the benchmarks
+  # take on a loaded 2-core machine) and every single wait on the blocked page
+  export WASM_BINDGEN_TEST_TIMEOUT="${WASM_BINDGEN_TEST_TIMEOUT:-600}"
   suite wasm-tests wasm-pack test --release --headless --chrome --no-default-features --locked --test wasm_core -- --nocapture
   grep -A8 'shimmy bench (wasm32' "$logs/wasm-tests.log" || true
 

@@ -196,7 +196,7 @@ pub fn orbit_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
     figs.push(Figure {
         name: "Fig 3.8 whole chart (the above and the bistable region), b_l = 0.5".into(),
         ms,
-        rate: None,
+        rate: Some((FoldChartSpec::fig_3_8(0.5).columns as f64, "region columns")),
     });
     figs.push(tyre_orbit_figure(now_ms, reps));
     figs

@@ -261,6 +261,15 @@ pub fn passes_through(
     })
 }
 
+/// A phase condition ⟨normal, x0 − point⟩ = 0: a hyperplane the orbits cross.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PhasePlane {
+    /// Its normal.
+    pub normal: Vec<f64>,
+    /// A point on it.
+    pub point: Vec<f64>,
+}
+
 /// A branch being computed.
 #[derive(Debug)]
 pub struct Branch<F: Family> {
@@ -316,7 +325,7 @@ impl<F: Family> Branch<F> {
         u: DVector<f64>,
         direction: DVector<f64>,
         equilibrium: Vec<f64>,
-        mut s: BranchSettings,
+        s: BranchSettings,
     ) -> Result<Self, SolveError> {
         let n = f.dim();
         if u.len() != n + 2 || equilibrium.len() != n {
@@ -325,12 +334,8 @@ impl<F: Family> Branch<F> {
                 u.len()
             )));
         }
-        if s.arclength.scale.is_empty() {
-            s.arclength.scale = unknown_scale(&f, u[n], s.param, s.range);
-        }
         let mut f0 = f.clone();
         f0.set_param(s.param, u[n + 1])?;
-        let mut curve = OrbitCurve::new(f0.clone(), s.param, s.flow);
         let x0: Vec<f64> = u.rows(0, n).iter().copied().collect();
         // the phase condition: the section through the equilibrium, and the start moved onto it
         let (xs, sec) = align_to_section(&f0, &equilibrium, &x0, u[n], &s.flow)?;
@@ -347,12 +352,53 @@ impl<F: Family> Branch<F> {
             },
         )?;
         let (normal, point) = sec.normal_and_point(n);
-        curve.x_ref = point;
-        curve.f_ref = normal;
-        curve.closure = orbit.closure.clone();
         let mut u = u;
         u.rows_mut(0, n).copy_from_slice(&orbit.x0);
         u[n] = orbit.period_s;
+        Self::from_solution(
+            f0,
+            u,
+            direction,
+            equilibrium,
+            s,
+            PhasePlane { normal, point },
+            orbit.closure,
+        )
+    }
+
+    /// Starts at u = (x0, T, p) that already solves the shooting system of `closure` with the
+    /// phase condition `phase` (e.g. the small orbits at a Hopf point, [`super::hopf`]), heading
+    /// along `direction`. The phase plane stays fixed along the branch.
+    pub fn from_solution(
+        f: F,
+        u: DVector<f64>,
+        direction: DVector<f64>,
+        equilibrium: Vec<f64>,
+        mut s: BranchSettings,
+        phase: PhasePlane,
+        closure: Closure,
+    ) -> Result<Self, SolveError> {
+        let n = f.dim();
+        if u.len() != n + 2
+            || equilibrium.len() != n
+            || phase.normal.len() != n
+            || phase.point.len() != n
+        {
+            return Err(SolveError::BadStart(format!(
+                "{} unknowns, a phase plane in {} dimensions for a field of dimension {n}",
+                u.len(),
+                phase.normal.len()
+            )));
+        }
+        if s.arclength.scale.is_empty() {
+            s.arclength.scale = unknown_scale(&f, u[n], s.param, s.range);
+        }
+        let mut f0 = f;
+        f0.set_param(s.param, u[n + 1])?;
+        let mut curve = OrbitCurve::new(f0, s.param, s.flow);
+        curve.x_ref = phase.point;
+        curve.f_ref = phase.normal;
+        curve.closure = closure;
         let stepper = Arclength::new(curve, u.clone(), &direction, s.arclength.clone())?;
         let mut b = Branch {
             last_tangent_p: stepper.tangent_scaled()[n + 1],

@@ -4,9 +4,9 @@
 //! part of (3.40)), corrected by Newton with the amplitude fixed and the parameter free, so that
 //! the branch leaves on whichever side the cycles exist (sub- or supercritical).
 
-use super::branch::{Branch, BranchSettings};
+use super::branch::{Branch, BranchSettings, PhasePlane};
 use super::field::Family;
-use super::shooting::{Closure, align_to_section, shoot};
+use super::shooting::{Closure, shoot};
 use crate::continuation::{EvalError, NewtonSettings, SolveError, newton};
 use crate::stability::C64;
 use nalgebra::{DMatrix, DVector};
@@ -177,8 +177,8 @@ fn hopf_closure<F: Family>(f: &F, eq: &[f64]) -> Closure {
     }
 }
 
-/// The orbit of amplitude ε (in the field's scaled state) near Hopf point `h`: Newton on
-/// [G(x0; T) − x0 (the return map of the field's closure, [`Closure`]); ⟨Im s1, x0 − x_eq⟩; ⟨Re s1, x0 − x_eq⟩ − ε|Re s1|²] in (x0, T, p).
+/// The orbit of amplitude ε near Hopf point `h`, as u = (x0, T, p) ([`small_orbit_on`] without
+/// its phase plane).
 pub fn small_orbit<F: Family>(
     f: &F,
     eq: &[f64],
@@ -186,6 +186,20 @@ pub fn small_orbit<F: Family>(
     eps: f64,
     settings: &BranchSettings,
 ) -> Result<DVector<f64>, SolveError> {
+    small_orbit_on(f, eq, h, eps, settings).map(|(u, _)| u)
+}
+
+/// The orbit of amplitude ε (in the field's scaled state) near Hopf point `h`: Newton on
+/// [G(x0; T) − x0 (the return map of the field's closure, [`Closure`]); ⟨Im s1, x0 − x_eq⟩; ⟨Re s1, x0 − x_eq⟩ − ε|Re s1|²] in (x0, T, p).
+/// Returns u = (x0, T, p) and the phase plane's normal (through `eq`): the same for every ε at
+/// one Hopf point, so a branch can go on with it.
+pub fn small_orbit_on<F: Family>(
+    f: &F,
+    eq: &[f64],
+    h: &HopfPoint,
+    eps: f64,
+    settings: &BranchSettings,
+) -> Result<(DVector<f64>, Vec<f64>), SolveError> {
     let n = f.dim();
     let g = f.with_param(h.param, h.value)?;
     let j = jacobian_matrix(&g, eq)?;
@@ -216,41 +230,64 @@ pub fn small_orbit<F: Family>(
     u[n + 1] = h.value;
     let flow = settings.flow;
     let closure = hopf_closure(f, eq);
+    // a chord method: the Jacobian (a shot with all n tangents) is refreshed every few
+    // iterations only; the shots between integrate the state alone, which for the tyre's
+    // contact line (n ≈ 100) is about n times cheaper
+    let mut chord: Option<(DMatrix<f64>, usize)> = None;
     let sol = newton(
         |u: &DVector<f64>| {
             let gf = f.with_param(h.param, u[n + 1])?;
             let x0: Vec<f64> = u.rows(0, n).iter().copied().collect();
-            let shot = shoot(&gf, &x0, u[n], &closure, true, &[h.param], &flow)?;
-            let m = shot
-                .map_jacobian
-                .as_ref()
-                .ok_or_else(|| EvalError("no return-map Jacobian".into()))?;
+            let refresh = chord.as_ref().is_none_or(|(_, age)| *age >= CHORD_REFRESH);
+            let shot = if refresh {
+                shoot(&gf, &x0, u[n], &closure, true, &[h.param], &flow)?
+            } else {
+                shoot(&gf, &x0, u[n], &closure, false, &[], &flow)?
+            };
             let mut r = DVector::zeros(n + 2);
-            let mut jm = DMatrix::zeros(n + 2, n + 2);
             for a in 0..n {
                 r[a] = shot.x_end[a] - x0[a];
                 r[n] += im_w[a] * (x0[a] - eq[a]);
                 r[n + 1] += re_w[a] * (x0[a] - eq[a]);
-                for b in 0..n {
-                    jm[(a, b)] = m[(a, b)] - if a == b { 1.0 } else { 0.0 };
-                }
-                jm[(a, n)] = shot.f_end[a];
-                jm[(a, n + 1)] = shot.sensitivities[0][a];
-                jm[(n, a)] = im_w[a];
-                jm[(n + 1, a)] = re_w[a];
             }
             r[n + 1] -= eps;
-            Ok((r, jm))
+            if refresh {
+                let m = shot
+                    .map_jacobian
+                    .as_ref()
+                    .ok_or_else(|| EvalError("no return-map Jacobian".into()))?;
+                let mut jm = DMatrix::zeros(n + 2, n + 2);
+                for a in 0..n {
+                    for b in 0..n {
+                        jm[(a, b)] = m[(a, b)] - if a == b { 1.0 } else { 0.0 };
+                    }
+                    jm[(a, n)] = shot.f_end[a];
+                    jm[(a, n + 1)] = shot.sensitivities[0][a];
+                    jm[(n, a)] = im_w[a];
+                    jm[(n + 1, a)] = re_w[a];
+                }
+                chord = Some((jm, 0));
+            }
+            let (jm, age) = chord
+                .as_mut()
+                .ok_or_else(|| EvalError("no Jacobian".into()))?;
+            *age += 1;
+            Ok((r, jm.clone()))
         },
         u,
         &NewtonSettings {
-            max_iterations: 20,
-            tol: settings.start_tol,
+            max_iterations: 40,
+            // the chord converges linearly: stop well below the start tolerance, so the orbit
+            // is as accurate as Newton's quadratic last step made it
+            tol: 0.01 * settings.start_tol,
             damped: true,
         },
     )?;
-    Ok(sol.x)
+    Ok((sol.x, im_w))
 }
+
+/// Shots between two Jacobian refreshes of [`small_orbit`]'s chord method.
+const CHORD_REFRESH: usize = 4;
 
 /// The branch of periodic orbits born at Hopf point `h`, started from the orbits of amplitude ε
 /// and 2ε (their secant gives the first direction).
@@ -262,18 +299,23 @@ pub fn branch_from_hopf<F: Family>(
     settings: BranchSettings,
 ) -> Result<Branch<F>, SolveError> {
     let n = f.dim();
-    let mut u = [
-        small_orbit(f, eq, h, eps, &settings)?,
-        small_orbit(f, eq, h, 2.0 * eps, &settings)?,
-    ];
-    // both on the branch's section, so that their secant is a direction along the branch
-    for ui in u.iter_mut() {
-        let g = f.with_param(h.param, ui[n + 1])?;
-        let x0: Vec<f64> = ui.rows(0, n).iter().copied().collect();
-        let (xs, _) = align_to_section(&g, eq, &x0, ui[n], &settings.flow)?;
-        ui.rows_mut(0, n).copy_from_slice(&xs);
-    }
-    let [u1, u2] = u;
+    let (u1, normal) = small_orbit_on(f, eq, h, eps, &settings)?;
+    let (u2, _) = small_orbit_on(f, eq, h, 2.0 * eps, &settings)?;
+    // both on the same phase plane (through eq, across the critical eigenvector's imaginary
+    // part): they solve the branch's own shooting system, so their secant is a direction along
+    // the branch and no start needs solving again (a solve at fixed parameter is near-singular
+    // here, where the orbits' radial multiplier tends to 1)
     let g = f.with_param(h.param, u1[n + 1])?;
-    Branch::from_point(g, u1.clone(), &u2 - &u1, eq.to_vec(), settings)
+    Branch::from_solution(
+        g,
+        u1.clone(),
+        &u2 - &u1,
+        eq.to_vec(),
+        settings,
+        PhasePlane {
+            normal,
+            point: eq.to_vec(),
+        },
+        hopf_closure(f, eq),
+    )
 }
