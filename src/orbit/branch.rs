@@ -85,6 +85,11 @@ pub enum BranchEnd {
         /// The period [s].
         period_s: f64,
     },
+    /// The amplitude of the bounded component grew beyond [`BranchSettings::amplitude_max`].
+    AmplitudeBound {
+        /// The amplitude there.
+        amplitude: f64,
+    },
     /// The branch closed on itself (an isola, or a loop through two Hopf points' branches).
     Closed,
     /// The corrector failed even with the smallest step (the reason carries the numbers), e.g.
@@ -102,6 +107,9 @@ impl std::fmt::Display for BranchEnd {
                 write!(f, "shrank to the equilibrium (a Hopf point) at {value:.6}")
             }
             BranchEnd::PeriodBound { period_s } => write!(f, "period grew to {period_s:.3} s"),
+            BranchEnd::AmplitudeBound { amplitude } => {
+                write!(f, "amplitude grew to {amplitude:.4}")
+            }
             BranchEnd::Failed(e) => write!(f, "continuation failed: {e}"),
         }
     }
@@ -118,6 +126,10 @@ pub struct BranchSettings {
     pub max_points: usize,
     /// Period bound [s].
     pub period_max_s: f64,
+    /// An amplitude bound (state component, largest amplitude) beyond which the branch ends, or
+    /// none: e.g. the Fig 3.8 chart's seed branches stop at A_ψ = 1.35 rad, where the orbits near
+    /// |ψ| = π/2 cost the integrator ten times the steps and hold no fold of the chart.
+    pub amplitude_max: Option<(usize, f64)>,
     /// The integrator.
     pub flow: FlowSettings,
     /// Step control (the scale is set from the field if left empty).
@@ -136,6 +148,7 @@ impl BranchSettings {
             range,
             max_points: 400,
             period_max_s: 60.0,
+            amplitude_max: None,
             flow: FlowSettings::default(),
             arclength: ArclengthSettings {
                 h_start: 0.01,
@@ -514,6 +527,14 @@ impl<F: Family> Branch<F> {
         }
         if u[n] > self.s.period_max_s {
             self.end = Some(BranchEnd::PeriodBound { period_s: u[n] });
+            return false;
+        }
+        let too_large = self.s.amplitude_max.and_then(|(k, max)| {
+            let a = self.points.last()?.amplitude.get(k).copied()?;
+            (a > max).then_some(a)
+        });
+        if let Some(amplitude) = too_large {
+            self.end = Some(BranchEnd::AmplitudeBound { amplitude });
             return false;
         }
         let m = self.stepper.curve_mut().accepted_map_jacobian.take();

@@ -242,6 +242,10 @@ impl FoldChartSpec {
     }
 }
 
+/// A_ψ [rad] at which the fold chart's seed branches stop (75°: the folds of Figs 3.7–3.10 lie
+/// below 1.3 rad; beyond, each shot costs up to ten times the integrator steps).
+pub const SEED_AMPLITUDE_MAX_RAD: f64 = 1.35;
+
 enum Task {
     Hopf(usize),
     SeedHopf(f64),
@@ -363,8 +367,10 @@ impl FoldChartJob {
     fn branch_settings(&self) -> BranchSettings {
         let mut bs = BranchSettings::new(param::L, (self.spec.l_m.0.max(0.001), self.spec.l_m.1));
         bs.max_points = 400;
-        // the seeds only have to pass the folds, which are refined from their events: long steps
+        // the seeds only have to pass the folds, which are refined from their events: long steps,
+        // and no orbits swinging nearly to |ψ| = π/2
         bs.arclength.h_max = 0.25;
+        bs.amplitude_max = Some((0, SEED_AMPLITUDE_MAX_RAD));
         bs
     }
 
