@@ -289,3 +289,68 @@ fn a_rig_preset_carries_the_steer_model_and_a_conflicting_model_is_an_error() {
     let e = run("simulate --model brush --preset S2 --t-end 1").unwrap_err();
     assert!(e.contains("rig"), "{e}");
 }
+
+#[test]
+fn sweep_reports_both_directions_with_the_issues_fields() {
+    let v = run(
+        "sweep --preset rig --JA-plus 3.17 --l 0.3 --vary v --from 0.5 --to 0.6 --n 2 --sliding \
+         --mesh 20 --max-time 4 --no-unstable --json",
+    )
+    .unwrap();
+    let pts = v["points"].as_array().unwrap();
+    let dirs: Vec<&str> = pts.iter().map(|p| p["sweep"].as_str().unwrap()).collect();
+    assert_eq!(dirs, ["up", "up", "down", "down"]);
+    let speeds: Vec<f64> = pts
+        .iter()
+        .map(|p| p["v_m_per_s"].as_f64().unwrap())
+        .collect();
+    assert_eq!(speeds, [0.5, 0.6, 0.6, 0.5]);
+    for p in pts {
+        for k in [
+            "amplitude_psi_rad",
+            "frequency_hz",
+            "mean_sliding_power_w",
+            "settled",
+        ] {
+            assert!(p.get(k).is_some(), "{k} missing in {p}");
+        }
+    }
+    assert!(v["unstable"].as_array().unwrap().is_empty());
+    assert_eq!(v["linear"].as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn sweep_rejects_bad_input_in_one_line() {
+    for (args, needle) in [
+        ("sweep --preset rig --from 0.2 --to 0.9", "--l"),
+        (
+            "sweep --preset rig --l 0.3 --from 0.9 --to 0.2",
+            "speed range",
+        ),
+        (
+            "sweep --preset rig --l 0.3 --from 0.2 --to 0.9 --n 1",
+            "speeds",
+        ),
+        ("sweep --preset A --JA-plus 3 --from 0.2 --to 0.9", "rig"),
+        (
+            "sweep --preset rig --l 0.3 --from 0.2 --to 0.9 --vary l",
+            "--vary",
+        ),
+        (
+            "sweep --preset rig --l 0.3 --from 0.2 --to 0.9 --Fz 100",
+            "--sliding",
+        ),
+        (
+            "sweep --preset rig --l 0.3 --from 0.2 --to 0.9 --max-time -1",
+            "settings",
+        ),
+        (
+            "sweep --preset rig --l 0.3 --from 0.2 --to 0.9 --mesh 7",
+            "mesh",
+        ),
+        ("sweep --preset Z --from 0.2 --to 0.9", "preset"),
+    ] {
+        let e = run(args).unwrap_err();
+        assert!(e.contains(needle) && !e.contains('\n'), "{args}: {e}");
+    }
+}

@@ -119,7 +119,43 @@ pub fn run_linear(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
         rate: Some((nroots as f64 / ms * 1e3, "roots/s")),
     });
     figs.extend(simulation_figures(now_ms, reps));
+    figs.push(sweep_figure(now_ms));
     figs
+}
+
+/// The 15-speed sweep of Fig 5.23c's setting with sliding (rig, l = 0.3 m, J_A+ = 3.17 kg m²,
+/// v = 0.2–0.9 m/s, up and down, mesh 100, no bisection), stepped on one thread as the page
+/// does; once (it takes seconds). The rate is the simulated seconds.
+fn sweep_figure(now_ms: &dyn Fn() -> f64) -> Figure {
+    use crate::model::ModelKind;
+    use crate::sim::sweep::{SweepJob, SweepSpec};
+    use crate::sim::tyre::{Friction, TyreSimConfig};
+    let t = crate::model::presets::Presets::get()
+        .rig
+        .tyre(0.2, 0.3, 3.17);
+    let base = TyreSimConfig {
+        friction: Some(Friction::rig()),
+        psi_dot0_rad_per_s: -0.1,
+        ..TyreSimConfig::new(t)
+    };
+    let mut spec = SweepSpec::new(base, ModelKind::Steer, (0.2, 0.9), 15);
+    spec.bisect = false;
+    let (ms, simulated) = best_of(1, now_ms, || match SweepJob::new(&spec) {
+        Ok(mut job) => {
+            while job.step() {}
+            job.result()
+                .points
+                .iter()
+                .map(|p| p.simulated_s)
+                .sum::<f64>() as usize
+        }
+        Err(_) => 0,
+    });
+    Figure {
+        name: "sweep 15 speeds up + down with sliding, Fig 5.23c setting, one thread".into(),
+        ms,
+        rate: Some((simulated as f64, "s simulated")),
+    }
 }
 
 /// Everything: [`run_linear`] and the periodic orbits' figures.

@@ -11,6 +11,7 @@ pub mod commands;
 pub mod locus;
 pub mod orbits;
 pub mod simulate;
+pub mod sweep;
 pub mod tyre_orbits;
 
 pub use args::CliError;
@@ -62,6 +63,8 @@ pub enum Command {
     Hopf(orbits::HopfArgs),
     /// Hopf points of the tyre (string|steer) along v or l with their sense, decided by the computed branch.
     Criticality(tyre_orbits::CriticalityArgs),
+    /// Speed sweeps of the tyre simulation up and down, with the basin edge (Fig 5.23c).
+    Sweep(sweep::SweepArgs),
     /// Timings of charts, boundaries, roots and simulations.
     Bench(bench::BenchArgs),
 }
@@ -83,6 +86,7 @@ impl Command {
             Command::Folds(a) => orbits::folds(a),
             Command::Hopf(a) => orbits::hopf(a),
             Command::Criticality(a) => tyre_orbits::criticality(a),
+            Command::Sweep(a) => sweep::sweep(a),
             Command::Bench(a) => {
                 let figs = if a.orbits {
                     bench::orbit_figures(now_ms, if a.quick { 1 } else { 3 })

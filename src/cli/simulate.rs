@@ -37,6 +37,42 @@ pub enum ReversalArg {
     Rim,
 }
 
+/// The sliding flags of the elastic tyre (sec. 4.9), shared by `simulate` and `sweep`.
+#[derive(Args, Debug, Clone, Default)]
+pub struct FrictionFlags {
+    /// Partial sliding (4.90)–(4.95).
+    #[arg(long)]
+    pub sliding: bool,
+    /// Sliding integrated implicitly (the reference) instead of the seed's split.
+    #[arg(long, requires = "sliding")]
+    pub coupled: bool,
+    /// Normal load F_z [N] (with --sliding).
+    #[arg(long = "Fz", value_parser = finite, allow_hyphen_values = true, requires = "sliding")]
+    pub fz: Option<f64>,
+    /// Static friction coefficient (with --sliding).
+    #[arg(long = "mu-s", value_parser = finite, allow_hyphen_values = true, requires = "sliding")]
+    pub mu_s: Option<f64>,
+    /// Dynamic friction coefficient (with --sliding).
+    #[arg(long = "mu-d", value_parser = finite, allow_hyphen_values = true, requires = "sliding")]
+    pub mu_d: Option<f64>,
+}
+
+impl FrictionFlags {
+    /// The friction these flags ask for (`None` without --sliding): `base`'s values overridden.
+    pub fn friction(&self, base: Friction) -> Option<Friction> {
+        self.sliding.then(|| Friction {
+            normal_load_n: self.fz.unwrap_or(base.normal_load_n),
+            mu_static: self.mu_s.unwrap_or(base.mu_static),
+            mu_dynamic: self.mu_d.unwrap_or(base.mu_dynamic),
+            method: if self.coupled {
+                SlidingMethod::Coupled
+            } else {
+                SlidingMethod::Split
+            },
+        })
+    }
+}
+
 /// `shimmy simulate`.
 #[derive(Args, Debug)]
 pub struct SimulateArgs {
@@ -106,21 +142,8 @@ pub struct SimulateArgs {
     /// Transport reversal reading (tyres).
     #[arg(long, value_enum, default_value_t)]
     pub reversal: ReversalArg,
-    /// Partial sliding (4.90)–(4.95).
-    #[arg(long)]
-    pub sliding: bool,
-    /// Sliding integrated implicitly (the reference) instead of the seed's split.
-    #[arg(long, requires = "sliding")]
-    pub coupled: bool,
-    /// Normal load F_z [N] (with --sliding).
-    #[arg(long = "Fz", value_parser = finite, allow_hyphen_values = true, requires = "sliding")]
-    pub fz: Option<f64>,
-    /// Static friction coefficient (with --sliding).
-    #[arg(long = "mu-s", value_parser = finite, allow_hyphen_values = true, requires = "sliding")]
-    pub mu_s: Option<f64>,
-    /// Dynamic friction coefficient (with --sliding).
-    #[arg(long = "mu-d", value_parser = finite, allow_hyphen_values = true, requires = "sliding")]
-    pub mu_d: Option<f64>,
+    #[command(flatten)]
+    pub friction: FrictionFlags,
     /// Rigid wheel: the third-order truncation (3.23).
     #[arg(long)]
     pub cubic: bool,
@@ -143,7 +166,7 @@ pub fn simulate(a: &SimulateArgs) -> Result<String, CliError> {
             ("mesh", a.mesh != 100),
             ("tails", a.tails != TailsArg::Edge),
             ("reversal", a.reversal != ReversalArg::Inflow),
-            ("sliding", a.sliding),
+            ("sliding", a.friction.sliding),
             ("csv", a.csv),
         ];
         if let Some((flag, _)) = tyre_only.iter().find(|f| f.1) {
@@ -236,23 +259,11 @@ pub fn tyre_config(a: &SimulateArgs, kind: ModelKind) -> Result<TyreSimConfig, C
         ReversalArg::Inflow => Reversal::InflowEdge,
         ReversalArg::Rim => Reversal::RimSpeed,
     };
-    if a.sliding {
-        let base = if rig {
-            Friction::rig()
-        } else {
-            Friction::fig_4_17()
-        };
-        cfg.friction = Some(Friction {
-            normal_load_n: a.fz.unwrap_or(base.normal_load_n),
-            mu_static: a.mu_s.unwrap_or(base.mu_static),
-            mu_dynamic: a.mu_d.unwrap_or(base.mu_dynamic),
-            method: if a.coupled {
-                SlidingMethod::Coupled
-            } else {
-                SlidingMethod::Split
-            },
-        });
-    }
+    cfg.friction = a.friction.friction(if rig {
+        Friction::rig()
+    } else {
+        Friction::fig_4_17()
+    });
     cfg.validate().map_err(|e| CliError(e.to_string()))?;
     Ok(cfg)
 }

@@ -5,6 +5,7 @@ pub mod rigid;
 pub mod rigid_cubic;
 pub mod signal;
 pub mod spectrum;
+pub mod sweep;
 pub mod trace;
 pub mod tyre;
 

@@ -79,6 +79,28 @@ impl TyreSim {
         Ok(sim)
     }
 
+    /// A new run at other parameters (e.g. the next speed of a sweep) that starts from this run's
+    /// end state: ψ, ψ̇ and the contact line q carried over, the stick/slip state fresh (all
+    /// sticking), time, step counts and the work and heat accounts from zero. The mesh (`mesh`, a)
+    /// must be the same; `tyre` and the friction are validated as by [`Self::new`].
+    pub fn restart_at(&self, cfg: TyreSimConfig) -> Result<Self, SimError> {
+        if cfg.mesh != self.cfg.mesh || cfg.tyre.half_contact_m != self.cfg.tyre.half_contact_m {
+            return Err(SimError(format!(
+                "a restart keeps the mesh: {} intervals on a = {} m, not {} on {} m",
+                self.cfg.mesh, self.cfg.tyre.half_contact_m, cfg.mesh, cfg.tyre.half_contact_m
+            )));
+        }
+        let mut sim = TyreSim::new(TyreSimConfig {
+            psi0_rad: self.psi,
+            psi_dot0_rad_per_s: self.psi_dot,
+            ..cfg
+        })?;
+        sim.q.copy_from_slice(&self.q);
+        sim.refresh();
+        sim.energy0_j = sim.mechanical_energy_j();
+        Ok(sim)
+    }
+
     /// Recomputes q̇, ψ̈ and the moment at the current state.
     fn refresh(&mut self) {
         let slip_m = self

@@ -1,0 +1,247 @@
+//! Brute-force speed sweeps of the tyre simulation with partial sliding (issue 10; the seed's
+//! Fig 5.23c, sec. 5.3.5): at each speed the simulation runs until its motion settles, up the
+//! speed range and back down, each speed starting from the previous speed's end state so that
+//! hysteresis shows; and the unstable branch that the seed draws as "hypothetic" (dashed) is
+//! computed as the edge of the basin of straight rolling, by bisection on the size of the
+//! initial perturbation.
+//!
+//! - [`settle::SpeedRun`]: one speed until settled (cycle, decayed, unsettled, diverged).
+//! - [`branch::SweepBranch`]: one direction of the sweep.
+//! - [`edge::BasinEdge`]: the bisection at one speed.
+//! - [`job::SweepJob`]: all of them, a slice per `step()` (the page), or on threads natively.
+
+pub mod branch;
+pub mod edge;
+pub mod job;
+pub mod settle;
+
+pub use branch::SweepBranch;
+pub use edge::BasinEdge;
+pub use job::SweepJob;
+pub use settle::{Outcome, SettleSettings, SpeedRun};
+
+use crate::model::ModelKind;
+use crate::sim::tyre::TyreSimConfig;
+use std::fmt;
+
+/// Most speeds of a sweep.
+pub const MAX_SPEEDS: usize = 400;
+
+/// What a sweep is asked to do.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepSpec {
+    /// The simulation at the first speed (its ψ(0), ψ̇(0) are the sweeps' first start and the
+    /// bisection's direction of perturbation; its friction decides sliding or pure rolling).
+    pub base: TyreSimConfig,
+    /// The linear model used to tell where straight rolling is linearly stable (the rig: steer).
+    pub linear_kind: ModelKind,
+    /// Lowest speed [m/s].
+    pub from_m_per_s: f64,
+    /// Highest speed [m/s].
+    pub to_m_per_s: f64,
+    /// Speeds, equally spaced including both ends.
+    pub n: usize,
+    /// Settling tests and the time bound of every run.
+    pub settle: SettleSettings,
+    /// The kick Δψ̇ [rad/s] added when the previous speed decayed to straight rolling, so that a
+    /// linearly unstable straight rolling shows (the belt's noise, in the experiment).
+    pub small_kick_rad_per_s: f64,
+    /// Relative width (hi/lo − 1) at which the bisection on the kick stops.
+    pub bisect_rel_tol: f64,
+    /// Whether to bisect for the unstable branch at all.
+    pub bisect: bool,
+}
+
+impl SweepSpec {
+    /// The defaults: settling as [`SettleSettings::default`], small kick 1e-3 rad/s, bisection to 1 %.
+    pub fn new(base: TyreSimConfig, linear_kind: ModelKind, range: (f64, f64), n: usize) -> Self {
+        SweepSpec {
+            base,
+            linear_kind,
+            from_m_per_s: range.0,
+            to_m_per_s: range.1,
+            n,
+            settle: SettleSettings::default(),
+            small_kick_rad_per_s: 1e-3,
+            bisect_rel_tol: 0.01,
+            bisect: true,
+        }
+    }
+
+    /// The speeds, ascending.
+    pub fn speeds(&self) -> Vec<f64> {
+        if self.n == 1 {
+            return vec![self.from_m_per_s];
+        }
+        let h = (self.to_m_per_s - self.from_m_per_s) / (self.n - 1) as f64;
+        (0..self.n)
+            .map(|k| self.from_m_per_s + k as f64 * h)
+            .collect()
+    }
+
+    /// The configuration at speed v.
+    pub fn at(&self, v: f64) -> TyreSimConfig {
+        let mut c = self.base;
+        c.tyre.speed_m_per_s = v;
+        c
+    }
+
+    /// Rejects a range, count or setting the sweep cannot run, naming the values.
+    pub fn validate(&self) -> Result<(), SweepError> {
+        let (a, b) = (self.from_m_per_s, self.to_m_per_s);
+        if !(a.is_finite() && b.is_finite() && a > 0.0 && a <= b && b <= 100.0) {
+            return Err(SweepError::Range { from: a, to: b });
+        }
+        if self.n == 0 || self.n > MAX_SPEEDS || (self.n == 1 && a != b) || (self.n > 1 && a == b) {
+            return Err(SweepError::Count { n: self.n });
+        }
+        let s = &self.settle;
+        let ok = s.window_cycles >= 2
+            && s.window_cycles <= 100
+            && s.rel_tol > 0.0
+            && s.rel_tol < 1.0
+            && s.rest_amplitude_rad > 0.0
+            && s.min_time_s >= 0.0
+            && s.max_time_s > s.min_time_s
+            && s.max_time_s <= 3600.0
+            && self.small_kick_rad_per_s > 0.0
+            && self.small_kick_rad_per_s <= 1.0
+            && self.bisect_rel_tol > 0.0
+            && self.bisect_rel_tol < 1.0;
+        if !ok {
+            return Err(SweepError::Settings(format!(
+                "window {} cycles (2..100), tolerance {} (0..1), rest {} rad (> 0), time {}..{} s (≤ 3600), \
+                 small kick {} rad/s (0..1], bisection tolerance {} (0..1)",
+                s.window_cycles,
+                s.rel_tol,
+                s.rest_amplitude_rad,
+                s.min_time_s,
+                s.max_time_s,
+                self.small_kick_rad_per_s,
+                self.bisect_rel_tol
+            )));
+        }
+        for v in [a, b] {
+            self.at(v)
+                .validate()
+                .map_err(|e| SweepError::Config { v, reason: e.0 })?;
+        }
+        Ok(())
+    }
+}
+
+/// A sweep that cannot start.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SweepError {
+    /// The speed range.
+    Range {
+        /// Lowest speed [m/s].
+        from: f64,
+        /// Highest speed [m/s].
+        to: f64,
+    },
+    /// The number of speeds.
+    Count {
+        /// Speeds asked for.
+        n: usize,
+    },
+    /// Settling or bisection settings.
+    Settings(String),
+    /// The simulation's parameters at a speed.
+    Config {
+        /// The speed [m/s].
+        v: f64,
+        /// The simulation's reason.
+        reason: String,
+    },
+}
+
+impl fmt::Display for SweepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SweepError::Range { from, to } => write!(
+                f,
+                "speed range {from} .. {to} m/s: need 0 < from ≤ to ≤ 100 m/s"
+            ),
+            SweepError::Count { n } => write!(
+                f,
+                "{n} speeds: need 1..{MAX_SPEEDS}, and 1 exactly when from = to"
+            ),
+            SweepError::Settings(s) => write!(f, "sweep settings out of range: {s}"),
+            SweepError::Config { v, reason } => write!(f, "at v = {v} m/s: {reason}"),
+        }
+    }
+}
+
+impl std::error::Error for SweepError {}
+
+/// Which way a sweep went.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Direction {
+    /// Increasing speed.
+    Up,
+    /// Decreasing speed.
+    Down,
+}
+
+impl Direction {
+    /// "up" | "down".
+    pub fn name(self) -> &'static str {
+        match self {
+            Direction::Up => "up",
+            Direction::Down => "down",
+        }
+    }
+}
+
+/// One speed of a sweep.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepPoint {
+    /// Towing speed [m/s].
+    pub v_m_per_s: f64,
+    /// Which sweep.
+    pub direction: Direction,
+    /// Largest |ψ| over the settled window (the last window when not settled; the last cycle's
+    /// when decayed) [rad].
+    pub amplitude_psi_rad: f64,
+    /// From the mean period between ψ's upward zero crossings over the window [Hz].
+    pub frequency_hz: Option<f64>,
+    /// Sliding heat ∫∫ p_d |v_Py| dx dt over the window / its duration [W].
+    pub mean_sliding_power_w: f64,
+    /// True when the window repeated (or the motion decayed) within the time bound.
+    pub settled: bool,
+    /// "cycle" | "decayed" | "unsettled" | "diverged".
+    pub outcome: &'static str,
+    /// Why a diverged speed stopped, or why a start was fresh.
+    pub note: Option<String>,
+    /// Simulated time spent at this speed [s].
+    pub simulated_s: f64,
+}
+
+/// One point of the unstable branch: the edge of straight rolling's basin at one speed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EdgePoint {
+    /// Towing speed [m/s].
+    pub v_m_per_s: f64,
+    /// The edge motion's amplitude (see [`edge::BasinEdge`]) [rad].
+    pub amplitude_psi_rad: f64,
+    /// Largest kick found to decay [rad/s].
+    pub kick_decays_rad_per_s: f64,
+    /// Smallest kick found to grow to the cycle [rad/s].
+    pub kick_grows_rad_per_s: f64,
+    /// The stable cycle the large start reached [rad].
+    pub cycle_amplitude_psi_rad: f64,
+}
+
+/// Everything a sweep found.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SweepResult {
+    /// The up sweep's points (ascending v), then the down sweep's (descending v).
+    pub points: Vec<SweepPoint>,
+    /// The unstable branch, ascending v.
+    pub unstable: Vec<EdgePoint>,
+    /// Linear stability of straight rolling per speed (ascending): `Some(true)` stable.
+    pub linear: Vec<(f64, Option<bool>)>,
+    /// Speeds where the bisection could not run or failed, and why.
+    pub notes: Vec<String>,
+}
