@@ -56,3 +56,24 @@ fn wasm_orbit_bench_prints_figures() {
         "{text}"
     );
 }
+
+/// The 15-speed sweep with sliding of Fig 5.23c's setting (issue 10's target: < 30 s in wasm), a
+/// test of its own (it blocks the page for seconds).
+#[wasm_bindgen_test]
+fn wasm_sweep_bench_prints_its_figure() {
+    let perf = web_sys::window()
+        .and_then(|w| w.performance())
+        .expect("window.performance in the browser test page");
+    let now = move || perf.now();
+    let fig = shimmy::cli::bench::sweep_figure(&now);
+    let text = shimmy::cli::bench::format(
+        std::slice::from_ref(&fig),
+        "wasm32 in headless Chromium, 1 thread, sweep",
+    );
+    web_sys::console::log_1(&text.clone().into());
+    wasm_bindgen_test::console_log!("{}", text);
+    assert!(
+        fig.ms.is_finite() && fig.rate.is_some_and(|r| r.0 > 0.0),
+        "{text}"
+    );
+}

@@ -119,14 +119,13 @@ pub fn run_linear(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
         rate: Some((nroots as f64 / ms * 1e3, "roots/s")),
     });
     figs.extend(simulation_figures(now_ms, reps));
-    figs.push(sweep_figure(now_ms));
     figs
 }
 
 /// The 15-speed sweep of Fig 5.23c's setting with sliding (rig, l = 0.3 m, J_A+ = 3.17 kg m²,
 /// v = 0.2–0.9 m/s, up and down, mesh 100, no bisection), stepped on one thread as the page
 /// does; once (it takes seconds). The rate is the simulated seconds.
-fn sweep_figure(now_ms: &dyn Fn() -> f64) -> Figure {
+pub fn sweep_figure(now_ms: &dyn Fn() -> f64) -> Figure {
     use crate::model::ModelKind;
     use crate::sim::sweep::{SweepJob, SweepSpec};
     use crate::sim::tyre::{Friction, TyreSimConfig};
@@ -158,10 +157,11 @@ fn sweep_figure(now_ms: &dyn Fn() -> f64) -> Figure {
     }
 }
 
-/// Everything: [`run_linear`] and the periodic orbits' figures.
+/// Everything: [`run_linear`], the periodic orbits' figures and the sweep with sliding.
 pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
     let mut figs = run_linear(now_ms, quick);
     figs.extend(orbit_figures(now_ms, if quick { 1 } else { 3 }));
+    figs.push(sweep_figure(now_ms));
     figs
 }
 
