@@ -8,6 +8,7 @@ pub mod cli;
 pub mod continuation;
 pub mod model;
 pub mod orbit;
+pub mod parallel;
 pub mod sim;
 pub mod stability;
 

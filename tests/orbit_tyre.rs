@@ -297,3 +297,39 @@ fn the_tyre_field_is_odd_as_its_symmetry_says() {
         }
     }
 }
+
+/// The senses along a whole chart's Hopf boundaries (string, ζ = 0.01, Σ = 2, V ≤ 0.5, L ≤ 6, a
+/// coarse mesh): each point's Hopf point of the semi-discretised field lies next to the linear
+/// theory's boundary point (an independent computation: D(iω) = 0 of (4.50)–(4.51) against the
+/// eigenvalues of the meshed field), and most points get a sense.
+#[test]
+fn chart_senses_follow_the_linear_boundaries_and_classify_them() {
+    use shimmy::model::ModelParams;
+    use shimmy::orbit::chart_sense::{ChartSenseSpec, chart_senses};
+    let base = ModelParams {
+        zeta: 0.01,
+        sigma: 2.0,
+        ..ModelParams::new(ModelKind::String)
+    };
+    let spec = ChartSenseSpec {
+        mesh: 40,
+        ..ChartSenseSpec::new(base, (0.01, 0.5), (0.0, 6.0), 8)
+    };
+    let pts = chart_senses(&spec).unwrap();
+    assert_eq!(pts.len(), 8);
+    let mut sensed = 0;
+    for p in &pts {
+        if let Some(h) = p.hopf_value {
+            let linear = if p.scanned == "V" { p.v } else { p.l };
+            assert!(
+                (h - linear).abs() < 0.02 * linear.abs().max(0.05),
+                "{} = {h} of the mesh-40 field against {linear} of (4.50)",
+                p.scanned
+            );
+        }
+        if p.sense.is_some() {
+            sensed += 1;
+        }
+    }
+    assert!(sensed >= 6, "{pts:#?}");
+}

@@ -1,15 +1,18 @@
 //! The tyre's nonlinear commands (issue 10, pure rolling): `shimmy cycles --model string|steer`
 //! (the stable cycle the simulation settles on, refined by shooting; or with `--continue v|l
 //! --from --to` the branches born at the Hopf points of the semi-discretised field) and
-//! `shimmy criticality` (the Hopf points in v or l with their sense and first branch point).
+//! `shimmy criticality` (the Hopf points in v or l with their sense and first branch point, or
+//! with `--zeta --Sigma --V-min …` the senses along a whole dimensionless chart's Hopf boundaries).
 
-use super::args::{CliError, ModelArg, finite, positive};
+use super::args::{CliError, ModelArg, Point, Window, finite, positive, req};
 use super::commands::out;
 use super::orbits::{ContinueArg, CyclesArgs};
 use super::simulate::TailsArg;
 use crate::model::TyreDimensional;
 use crate::model::presets::Presets;
 use crate::orbit::BranchEvent;
+use crate::orbit::chart_sense::{ChartSenseSpec, chart_senses};
+use crate::orbit::criticality::Sense;
 use crate::orbit::tyre::param;
 use crate::orbit::tyre_cycles::{branches, criticalities, settled_cycle};
 use crate::sim::tyre::{ContactModel, TailTransport, TyreSimConfig};
@@ -210,31 +213,71 @@ pub struct CriticalityArgs {
     /// The parameter along which the Hopf points are searched.
     #[arg(long, value_enum, default_value = "l")]
     pub vary: VaryArg,
-    /// Window start.
+    /// Window start (along --vary).
     #[arg(long, value_parser = finite, allow_hyphen_values = true)]
-    pub from: f64,
-    /// Window end.
+    pub from: Option<f64>,
+    /// Window end (along --vary).
     #[arg(long, value_parser = finite, allow_hyphen_values = true)]
-    pub to: f64,
+    pub to: Option<f64>,
     /// Samples of the window (≤ 400).
     #[arg(long, value_parser = positive, default_value_t = 40)]
     pub samples: usize,
+    /// Chart mode: damping ratio ζ of the dimensionless chart (4.37)–(4.78).
+    #[arg(long = "zeta", value_parser = finite, allow_hyphen_values = true)]
+    pub zeta: Option<f64>,
+    /// Chart mode: relaxation length Σ = σ/a.
+    #[arg(long = "Sigma", value_parser = finite, allow_hyphen_values = true)]
+    pub sigma_dimless: Option<f64>,
+    /// Chart mode (steer): steering spring K = k_t/(2a³k).
+    #[arg(long = "K", value_parser = finite, allow_hyphen_values = true)]
+    pub k_dimless: Option<f64>,
+    /// Chart mode (steer): shimmy damper B = b_t/(2a³b).
+    #[arg(long = "B", value_parser = finite, allow_hyphen_values = true)]
+    pub b_dimless: Option<f64>,
+    /// Chart mode: the (V, L) window whose Hopf boundaries are classified.
+    #[command(flatten)]
+    pub window: Window,
+    /// Chart mode: points spread along the Hopf curves (≤ 400).
+    #[arg(long, value_parser = positive, default_value_t = 50)]
+    pub points: usize,
+}
+
+impl CriticalityArgs {
+    /// Whether the command asks for a whole chart's boundaries (any dimensionless flag).
+    fn chart_mode(&self) -> bool {
+        [
+            self.zeta,
+            self.sigma_dimless,
+            self.k_dimless,
+            self.b_dimless,
+            self.window.v_min,
+            self.window.v_max,
+            self.window.l_min,
+            self.window.l_max,
+        ]
+        .iter()
+        .any(Option::is_some)
+    }
 }
 
 /// `shimmy criticality`: the Hopf points along v or l with their sense and first branch point.
 pub fn criticality(a: &CriticalityArgs) -> Result<String, CliError> {
+    if a.chart_mode() {
+        return chart_criticality(a);
+    }
     let cfg = tyre_point(a.model, a.preset.as_deref(), a.v, a.l, &a.tyre)?;
-    if a.samples > 400 || a.from >= a.to || a.from.is_nan() || a.to.is_nan() {
+    let (from, to) = (req(a.from, "from")?, req(a.to, "to")?);
+    if a.samples > 400 || from >= to {
         return Err(CliError(format!(
-            "need --from < --to and --samples ≤ 400 (got {} .. {}, {})",
-            a.from, a.to, a.samples
+            "need --from < --to and --samples ≤ 400 (got {from} .. {to}, {})",
+            a.samples
         )));
     }
     let pi = match a.vary {
         VaryArg::V => param::V,
         VaryArg::L => param::L,
     };
-    let cs = criticalities(&cfg, pi, (a.from, a.to), a.samples).map_err(|e| CliError(e.0))?;
+    let cs = criticalities(&cfg, pi, (from, to), a.samples).map_err(|e| CliError(e.0))?;
     let pts: Vec<Value> = cs
         .iter()
         .map(|(h, c)| match c {
@@ -258,6 +301,54 @@ pub fn criticality(a: &CriticalityArgs) -> Result<String, CliError> {
         "point": point_json(&cfg),
         "vary": if pi == param::V { "v" } else { "l" },
         "hopf": pts,
+        "sense_rule": "supercritical: the branch leaves towards the linearly unstable side; subcritical: towards the stable side",
+    })))
+}
+
+/// `shimmy criticality --zeta … --Sigma … --V-min … --V-max … --L-min … --L-max …`: the sense of
+/// `--points` points along the Hopf boundaries of the dimensionless (V, L) chart, each on a
+/// dimensional tyre of Table 4.1 (a = 0.0395 m, k = 62600 N/m², ω_n = 4π rad/s; `--a`, `--k`
+/// override a and k) at `--mesh` intervals ([`crate::orbit::chart_sense`]).
+fn chart_criticality(a: &CriticalityArgs) -> Result<String, CliError> {
+    if a.preset.is_some() || a.v.is_some() || a.l.is_some() || a.from.is_some() || a.to.is_some() {
+        return Err(CliError(
+            "chart mode (--zeta/--Sigma/--K/--B/--V-min…) reads a dimensionless point and window; \
+             leave out --preset, --v, --l, --from and --to"
+                .into(),
+        ));
+    }
+    let point = Point {
+        model: Some(a.model),
+        zeta: a.zeta,
+        sigma: a.sigma_dimless,
+        k: a.k_dimless,
+        b: a.b_dimless,
+        ..Point::default()
+    };
+    let base = point.params(false)?;
+    let (v_range, l_range) = a.window.get()?;
+    let mut spec = ChartSenseSpec::new(base, v_range, l_range, a.points);
+    if let Some(m) = a.tyre.mesh {
+        spec.mesh = m;
+    }
+    if let Some(x) = a.tyre.a {
+        spec.half_contact_m = x;
+    }
+    if let Some(x) = a.tyre.k {
+        spec.stiffness_n_per_m2 = x;
+    }
+    let pts = chart_senses(&spec).map_err(CliError)?;
+    let count = |s: Sense| pts.iter().filter(|p| p.sense == Some(s)).count();
+    Ok(out(&json!({
+        "model": base.kind.name(),
+        "params": base,
+        "window": {"V": [v_range.0, v_range.1], "L": [l_range.0, l_range.1]},
+        "tyre": {"a_m": spec.half_contact_m, "k_n_per_m2": spec.stiffness_n_per_m2,
+                 "omega_n_rad_per_s": spec.omega_n_rad_per_s, "mesh": spec.mesh},
+        "points": pts,
+        "supercritical": count(Sense::Supercritical),
+        "subcritical": count(Sense::Subcritical),
+        "failed": pts.iter().filter(|p| p.sense.is_none()).count(),
         "sense_rule": "supercritical: the branch leaves towards the linearly unstable side; subcritical: towards the stable side",
     })))
 }

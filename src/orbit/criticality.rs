@@ -8,8 +8,9 @@
 
 use super::branch::{BranchPoint, BranchSettings};
 use super::field::Family;
-use super::hopf::{HopfPoint, branch_from_hopf};
-use crate::continuation::SolveError;
+use super::hopf::{HopfPoint, hopf_closure, small_orbit_on};
+use super::shooting::{Orbit, orbit_samples, shoot};
+use crate::continuation::{EvalError, SolveError};
 use serde::Serialize;
 
 /// The direction in which a Hopf branch leaves.
@@ -39,13 +40,15 @@ pub struct Criticality {
     pub hopf: HopfPoint,
     /// Its sense.
     pub sense: Sense,
-    /// The branch's first point (the orbit of scaled amplitude ε).
+    /// The branch's first point (the orbit of scaled amplitude ε), with its multipliers.
     pub first: BranchPoint,
 }
 
-/// Starts the branch at `h` (orbits of scaled amplitude `eps` and 2`eps`) and reads its sense
-/// from the first point's parameter offset p₁ − p_H against d(Re λ)/dp: the equilibrium is
-/// unstable on the side sign(p − p_H) = sign(d Re λ/dp).
+/// Computes the orbit of scaled amplitude `eps` born at `h` (the branch's first point,
+/// [`small_orbit_on`]) and reads the sense from its parameter offset p₁ − p_H against
+/// d(Re λ)/dp: the equilibrium is unstable on the side sign(p − p_H) = sign(d Re λ/dp). One more
+/// shot with the monodromy matrix gives the orbit's multipliers. (The whole branch is not
+/// needed: its first point decides.)
 pub fn criticality<F: Family>(
     f: &F,
     eq: &[f64],
@@ -53,13 +56,36 @@ pub fn criticality<F: Family>(
     eps: f64,
     settings: BranchSettings,
 ) -> Result<Criticality, SolveError> {
-    let b = branch_from_hopf(f, eq, h, eps, settings)?;
-    let first = b.points.first().cloned().ok_or(SolveError::Singular)?;
+    let n = f.dim();
+    let (u, _) = small_orbit_on(f, eq, h, eps, &settings)?;
+    let g = f.with_param(h.param, u[n + 1])?;
+    let x0: Vec<f64> = u.rows(0, n).iter().copied().collect();
+    let closure = hopf_closure(f, eq);
+    let shot = shoot(&g, &x0, u[n], &closure, true, &[], &settings.flow)?;
+    let m = shot
+        .map_jacobian
+        .ok_or_else(|| EvalError("no return-map Jacobian".into()))?;
+    let orbit = Orbit::from_map_jacobian(x0.clone(), u[n], &m, closure)?;
+    let mut amplitude = vec![0.0f64; n];
+    for (_, x) in orbit_samples(&g, &x0, u[n], 4, &settings.flow)? {
+        for i in 0..n {
+            amplitude[i] = amplitude[i].max((x[i] - eq[i]).abs());
+        }
+    }
+    let first = BranchPoint {
+        params: (0..g.param_names().len()).map(|i| g.param(i)).collect(),
+        period_s: u[n],
+        x0,
+        amplitude,
+        floquet_max_abs: orbit.floquet_max_abs(),
+        unstable_multipliers: orbit.unstable_multipliers(),
+        stable: orbit.stable(),
+        multipliers: orbit.nontrivial_multipliers(),
+    };
     let dp = first.params[h.param] - h.value;
-    let sense = sense_of(dp, h.re_dlambda_dp);
     Ok(Criticality {
         hopf: h.clone(),
-        sense,
+        sense: sense_of(dp, h.re_dlambda_dp),
         first,
     })
 }

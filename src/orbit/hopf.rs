@@ -164,7 +164,7 @@ pub fn find_hopf_points<F: Family>(
 /// The closure of the orbits born at a Hopf point of equilibrium `eq`: over half the period where
 /// the field has a symmetry that fixes `eq` (the small orbits are then symmetric: to first order
 /// they are ε Re(s1 e^{iωt}), which S = −I maps to itself half a period later), else the whole.
-fn hopf_closure<F: Family>(f: &F, eq: &[f64]) -> Closure {
+pub(crate) fn hopf_closure<F: Family>(f: &F, eq: &[f64]) -> Closure {
     match f.symmetry() {
         Some(signs)
             if signs.len() == eq.len()

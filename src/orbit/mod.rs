@@ -7,6 +7,7 @@
 pub mod bistable;
 pub mod branch;
 pub mod census;
+pub mod chart_sense;
 pub mod criticality;
 pub mod dual;
 pub mod field;

@@ -123,34 +123,8 @@ impl SweepJob {
     }
 }
 
-#[cfg(not(target_arch = "wasm32"))]
+/// The tasks on all cores natively, in order in wasm ([`crate::parallel`]); the longest (the two
+/// sweeps) are first in the queue.
 fn run_tasks(tasks: &mut [Task]) {
-    use std::sync::Mutex;
-    let workers = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .min(tasks.len())
-        .max(1);
-    let queue = Mutex::new(tasks.iter_mut().collect::<Vec<_>>());
-    std::thread::scope(|s| {
-        for _ in 0..workers {
-            s.spawn(|| {
-                loop {
-                    // the longest tasks (the two sweeps) are first in the queue: take from the front
-                    let next = match queue.lock() {
-                        Ok(mut q) if !q.is_empty() => Some(q.remove(0)),
-                        _ => None,
-                    };
-                    let Some(t) = next else { break };
-                    while t.step() {}
-                }
-            });
-        }
-    });
-}
-
-#[cfg(target_arch = "wasm32")]
-fn run_tasks(tasks: &mut [Task]) {
-    for t in tasks {
-        while t.step() {}
-    }
+    crate::parallel::for_each_mut(tasks, |t| while t.step() {});
 }
