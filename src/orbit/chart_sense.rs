@@ -84,13 +84,13 @@ pub struct SensePoint {
 /// parameters or the spec are out of range.
 pub fn chart_senses(spec: &ChartSenseSpec) -> Result<Vec<SensePoint>, String> {
     let ok = |x: f64, hi: f64| x.is_finite() && x > 0.0 && x <= hi;
-    if !spec.base.kind.is_tyre()
-        || !(1..=400).contains(&spec.points)
-        || !(20..=400).contains(&spec.mesh)
-        || !(ok(spec.half_contact_m, 1.0)
-            && ok(spec.stiffness_n_per_m2, 1e9)
-            && ok(spec.omega_n_rad_per_s, 1e4))
-    {
+    let valid = spec.base.kind.is_tyre()
+        && (1..=400).contains(&spec.points)
+        && (20..=400).contains(&spec.mesh)
+        && ok(spec.half_contact_m, 1.0)
+        && ok(spec.stiffness_n_per_m2, 1e9)
+        && ok(spec.omega_n_rad_per_s, 1e4);
+    if !valid {
         return Err(format!(
             "chart senses: need a tyre model, 1–400 points, mesh 20–400, 0 < a ≤ 1 m, 0 < k ≤ 1e9 N/m², 0 < ω_n ≤ 1e4 rad/s (got {:?}, {} points, mesh {}, a {}, k {}, ω_n {})",
             spec.base.kind,
