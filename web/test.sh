@@ -76,6 +76,18 @@ if [ "$need_browser" = 1 ]; then
   [ "$e2e_rc" = 0 ] || status=1
   echo "screenshots: web/screenshots/"
 
+  step "the page on a throttled 10 Mbit/s connection (time to the first chart)"
+  node web/throttle.mjs 2>&1 | tee "$logs/throttle.log"
+  th_rc=${PIPESTATUS[0]}
+  line=$(grep -E '^throttle: [0-9]+ passed, [0-9]+ failed' "$logs/throttle.log" | tail -1)
+  if [ -n "$line" ]; then
+    passed=$((passed + $(echo "$line" | sed -E 's/throttle: ([0-9]+) passed.*/\1/')))
+    failed=$((failed + $(echo "$line" | sed -E 's/.* ([0-9]+) failed/\1/')))
+  else
+    failed=$((failed + 1))
+  fi
+  [ "$th_rc" = 0 ] || status=1
+
   step "the native app in a window (Xvfb)"
   one native-window bash web/native_smoke.sh "$root/target/debug/shimmy-explorer" 40
   grep -h '^native window' "$logs/native-window.log" || true
