@@ -5,7 +5,6 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 WASM_BINDGEN_VERSION=0.2.130   # must equal Cargo.lock's wasm-bindgen
-WASM_PACK_VERSION=0.15.1
 need_browser="${SHIMMY_NEED_BROWSER:-1}"
 
 log() { printf '[setup] %s\n' "$*" >&2; }
@@ -19,11 +18,6 @@ if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$WASM_BINDGE
   log "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (about 2 min)"
   # --locked fails for this version on this index (webpki-roots 1.0.11 missing): see WEB-TOOLCHAIN.md.
   cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION"
-fi
-
-if [ "$(wasm-pack --version 2>/dev/null | awk '{print $2}')" != "$WASM_PACK_VERSION" ]; then
-  log "installing wasm-pack $WASM_PACK_VERSION (about 2 min)"
-  cargo install wasm-pack --version "$WASM_PACK_VERSION" --locked
 fi
 
 if [ "$need_browser" = 1 ] && { ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; }; then

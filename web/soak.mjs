@@ -10,11 +10,10 @@
 //
 // Flat: after a one-minute warm-up, the largest value of the last third of the samples is at most
 // max(10 %, 2 MiB) above the largest of the first third, for both the JS heap and the wasm memory.
-import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { dist, serveDist } from './static_server.mjs';
 
 const arg = (name, dflt) => {
   const i = process.argv.indexOf(`--${name}`);
@@ -27,21 +26,8 @@ const every = arg('every', 10);
 const WARM_UP_S = Math.min(60, minutes * 60 / 4);
 const MIB = 1024 * 1024;
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const dist = path.resolve(process.env.SHIMMY_DIST || path.join(here, '..', 'dist'));
 if (!fs.existsSync(path.join(dist, 'index.html'))) { console.error(`no ${dist}/index.html: run web/build.sh first`); process.exit(2); }
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.svg': 'image/svg+xml', '.json': 'application/json' };
-const server = http.createServer((req, res) => {
-  const url = new URL(req.url, 'http://x');
-  let file = path.join(dist, decodeURIComponent(url.pathname));
-  if (!file.startsWith(dist)) { res.writeHead(403).end(); return; }
-  if (fs.existsSync(file) && fs.statSync(file).isDirectory()) file = path.join(file, 'index.html');
-  if (!fs.existsSync(file)) { res.writeHead(404).end(); return; }
-  res.writeHead(200, { 'content-type': types[path.extname(file)] || 'application/octet-stream' });
-  fs.createReadStream(file).pipe(res);
-});
-await new Promise((r) => server.listen(0, '127.0.0.1', r));
-const base = `http://127.0.0.1:${server.address().port}/`;
+const { server, base } = await serveDist();
 
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM || '/usr/bin/chromium',

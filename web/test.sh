@@ -65,7 +65,11 @@ if [ "$need_browser" = 1 ]; then
   # the runner's limit covers the whole suite (its default, 20 s, is shorter than the benchmarks
   # take on a loaded 2-core machine) and every single wait on the blocked page
   export WASM_BINDGEN_TEST_TIMEOUT="${WASM_BINDGEN_TEST_TIMEOUT:-600}"
-  suite wasm-tests wasm-pack test --release --headless --chrome --no-default-features --locked --test wasm_core -- --nocapture
+  # wasm-bindgen-cli's own test runner drives Debian's chromedriver (what `wasm-pack test --headless
+  # --chrome` does, without installing wasm-pack)
+  suite wasm-tests env CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+    CHROMEDRIVER="$(command -v chromedriver)" WASM_BINDGEN_TEST_ONLY_WEB=1 \
+    cargo test --release --target wasm32-unknown-unknown --no-default-features --locked --test wasm_core -- --nocapture
   grep -A8 'shimmy bench (wasm32' "$logs/wasm-tests.log" || true
 
   step "the page in headless Chromium (end to end)"

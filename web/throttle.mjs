@@ -8,44 +8,15 @@
 // that the loading indicator showed the download's progress ("N of M MB", more than one value).
 // Prints "throttle: N passed, N failed" and exits non-zero on any failure.
 //   SHIMMY_THROTTLE_MODES=plain,gzip (default both)   SHIMMY_THROTTLE_BPS=1250000   SHIMMY_THROTTLE_LATENCY=40
-import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
-import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { dist, serveDist, warmGzip } from './static_server.mjs';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const dist = path.resolve(process.env.SHIMMY_DIST || path.join(here, '..', 'dist'));
 const bps = Number(process.env.SHIMMY_THROTTLE_BPS || 1.25e6);
 const latency = Number(process.env.SHIMMY_THROTTLE_LATENCY || 40);
 const modes = (process.env.SHIMMY_THROTTLE_MODES || 'plain,gzip').split(',').filter(Boolean);
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.svg': 'image/svg+xml', '.json': 'application/json' };
-const compressible = new Set(['.html', '.js', '.wasm', '.svg', '.json']);
-const gzCache = new Map();
-
-// a plain static file server; with `gzip` it compresses (once, level 9) what a browser accepts gzipped
-function serve(gzip) {
-  const server = http.createServer((req, res) => {
-    const url = new URL(req.url, 'http://x');
-    let file = path.join(dist, decodeURIComponent(url.pathname));
-    if (!file.startsWith(dist)) { res.writeHead(403).end(); return; }
-    if (fs.existsSync(file) && fs.statSync(file).isDirectory()) file = path.join(file, 'index.html');
-    if (!fs.existsSync(file)) { res.writeHead(404).end(); return; }
-    const ext = path.extname(file);
-    const headers = { 'content-type': types[ext] || 'application/octet-stream', 'cache-control': 'no-store' };
-    if (gzip && compressible.has(ext) && /\bgzip\b/.test(req.headers['accept-encoding'] || '')) {
-      if (!gzCache.has(file)) gzCache.set(file, zlib.gzipSync(fs.readFileSync(file), { level: 9 }));
-      const body = gzCache.get(file);
-      res.writeHead(200, { ...headers, 'content-encoding': 'gzip', 'content-length': body.length, vary: 'Accept-Encoding' });
-      res.end(body);
-      return;
-    }
-    res.writeHead(200, { ...headers, 'content-length': fs.statSync(file).size });
-    fs.createReadStream(file).pipe(res);
-  });
-  return new Promise((r) => server.listen(0, '127.0.0.1', () => r(server)));
-}
 
 const results = [];
 const check = (name, ok, detail = '') => { results.push({ name, ok }); console.log(`${ok ? 'ok  ' : 'FAIL'} ${name}${detail ? ' — ' + detail : ''}`); };
@@ -84,9 +55,8 @@ const consoleBad = [];
 const summary = [];
 try {
   for (const mode of modes) {
-    const server = await serve(mode === 'gzip');
-    if (mode === 'gzip') for (const f of fs.readdirSync(dist)) if (compressible.has(path.extname(f))) gzCache.set(path.join(dist, f), zlib.gzipSync(fs.readFileSync(path.join(dist, f)), { level: 9 }));
-    const base = `http://127.0.0.1:${server.address().port}/`;
+    const { server, base } = await serveDist({ gzip: mode === 'gzip' });
+    if (mode === 'gzip') warmGzip();
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') consoleBad.push(`${mode}: ${m.type()}: ${m.text()}`); });
     page.on('pageerror', (e) => consoleBad.push(`${mode}: pageerror: ${e}`));
