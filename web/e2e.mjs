@@ -346,6 +346,41 @@ try {
     await shot(p8, '11-nonlinear-bl-moved.png');
     await p8.close();
   }
+  // a lesson from a link (#lesson=1&step=1, 1-based): the panel shows the step, the task (lower L
+  // below L_cr ≈ 3.15 at V = 4) done through the L slider flips data-lesson to done=true, Next
+  // advances to step 2 and sets its state; a bad lesson number gives a notice and the page goes on
+  {
+    const { page: p9 } = await openPage('#lesson=1&step=1');
+    const lesson = async () => (await data(p9)).lesson || '';
+    const d0 = await data(p9);
+    const hash0 = await p9.evaluate(() => location.hash);
+    let shown = true;
+    await widget(p9, 'lessons.next').catch(() => { shown = false; });
+    check('a lesson link opens the lessons panel at its step', shown && d0.lesson === '1/1:done=false' && /^rigid:V=4\.000000:L=4\.000000:zeta=0\.100000/.test(d0.params || '') && /&lesson=1&step=1$/.test(hash0) && !d0.notice,
+      `data-lesson ${d0.lesson}, ${d0.params}, fragment ends ${hash0.slice(-20)}, notice: ${d0.notice || 'none'}`);
+    // the L slider's rail spans L = 0…5: a click at 30 % sets L ≈ 1.5, below L_cr(4)
+    const rail = (await widget(p9, 'slider.L')).at(0.3);
+    await p9.mouse.click(rail.x, rail.y);
+    let flipped = true;
+    await p9.waitForFunction(() => document.body.dataset.lesson === '1/1:done=true', null, { timeout: 15000 }).catch(() => { flipped = false; });
+    const d1 = await data(p9);
+    check('doing the task (L below L_cr through the slider) marks the step done', flipped, `${d0.lesson} → ${d1.lesson}; ${d1.params}`);
+    await shot(p9, '12-lesson.png');
+    await clickWidget(p9, 'lessons.next');
+    let advanced = true;
+    await p9.waitForFunction(() => document.body.dataset.lesson === '1/2:done=false', null, { timeout: 10000 }).catch(() => { advanced = false; });
+    const d2 = await data(p9);
+    const hash2 = await p9.evaluate(() => location.hash);
+    check('Next advances to step 2 and sets its state', advanced && /^rigid:V=8\.000000:L=1\.500000:zeta=0\.050000/.test(d2.params || '') && /&lesson=1&step=2$/.test(hash2),
+      `${d1.lesson} → ${d2.lesson}; ${d2.params}; fragment ends ${hash2.slice(-20)}`);
+    await shot(p9, '13-lesson-next.png');
+    const before = Number(d2.links || 0);
+    await p9.evaluate(() => { location.hash = '#lesson=99&step=1'; });
+    await p9.waitForFunction((b) => Number(document.body.dataset.links || 0) > b, before, { timeout: 5000 }).catch(() => {});
+    const d3 = await data(p9);
+    check('a bad lesson number in a link gives a notice and the page keeps working', /lesson = `99`/.test(d3.notice || '') && /^rigid:/.test(d3.params || ''), `notice: ${d3.notice}; lesson ${d3.lesson}`);
+    await p9.close();
+  }
 } catch (e) {
   check('browser session', false, String(e && e.stack || e));
 }

@@ -2,6 +2,9 @@
 
 use super::chart_job::ChartJob;
 use super::chart_view::{ChartView, frequency_panel_ui};
+use super::lesson_progress::{LessonKeys, LessonProgress};
+use super::lessons::{Condition, Observation};
+use super::lessons_view::{LessonAction, lessons_bar_ui, lessons_panel_ui};
 use super::nonlinear_mode::NonlinearMode;
 use super::nonlinear_view::nonlinear_controls_ui;
 use super::params_ui::params_ui;
@@ -70,6 +73,8 @@ pub struct ExplorerApp {
     gpu: bool,
     /// The rigid wheel's nonlinear mode's jobs, while it is on.
     pub nonlinear: Option<NonlinearMode>,
+    /// The guided lessons and the learner's place in them.
+    pub lessons: LessonProgress,
 }
 
 impl ExplorerApp {
@@ -79,11 +84,6 @@ impl ExplorerApp {
             .storage
             .and_then(|s| eframe::get_value(s, STATE_KEY))
             .unwrap_or_default();
-        // a link's fragment wins over the stored state; what it gets wrong is shown, not applied
-        let (state, link_notices) = match platform::initial_fragment() {
-            Some(f) => from_fragment(&f, &stored),
-            None => (stored, Vec::new()),
-        };
         let gpu = if let Some(rs) = cc.wgpu_render_state.as_ref() {
             TyreRenderer::install(rs);
             PhaseRenderer::install(rs);
@@ -91,10 +91,12 @@ impl ExplorerApp {
         } else {
             false
         };
-        let mut app = Self::with_state(state, gpu);
+        let mut app = Self::with_state(stored, gpu);
         platform::watch_fragment(&cc.egui_ctx);
-        if !link_notices.is_empty() {
-            app.link_notice = Some(format!("Link: {}", link_notices.join("; ")));
+        // a link's fragment wins over the stored state; what it gets wrong is shown, not applied
+        if let Some(f) = platform::initial_fragment() {
+            let notices = app.take_link(&f);
+            app.set_link_notice(&notices);
         }
         app
     }
@@ -119,6 +121,7 @@ impl ExplorerApp {
             waterfall: Default::default(),
             gpu,
             nonlinear: None,
+            lessons: LessonProgress::builtin(),
         };
         app.on_params_changed();
         app.on_nonlinear_changed();
@@ -162,11 +165,181 @@ impl ExplorerApp {
     /// Applies a link edited while the page runs, as at start-up: what it gets wrong is listed in
     /// the notice and not applied.
     pub fn apply_link(&mut self, fragment: &str) {
-        let (state, notices) = from_fragment(fragment, &self.state);
-        self.state = state;
-        self.link_notice = (!notices.is_empty()).then(|| format!("Link: {}", notices.join("; ")));
+        let notices = self.take_link(fragment);
+        self.set_link_notice(&notices);
         self.links_applied += 1;
+    }
+
+    fn set_link_notice(&mut self, notices: &[String]) {
+        self.link_notice = (!notices.is_empty()).then(|| format!("Link: {}", notices.join("; ")));
+    }
+
+    /// Applies a link: its lesson keys open that lesson's step (its state), then the rest of the
+    /// link's keys are applied on top (so a link the page wrote during a lesson reproduces both).
+    /// Returns what was wrong with it.
+    fn take_link(&mut self, fragment: &str) -> Vec<String> {
+        let (keys, rest) = LessonKeys::split(fragment);
+        let mut notices = Vec::new();
+        if keys.any() {
+            let (at, n) = self.lessons.resolve(&keys);
+            notices.extend(n);
+            if let Some((l, s)) = at {
+                notices.extend(self.open_lesson_step(l, s));
+            }
+        }
+        if !keys.any() || !rest.is_empty() {
+            let (state, n) = from_fragment(&rest, &self.state);
+            notices.extend(n);
+            self.state = state;
+            self.on_params_changed();
+            self.on_nonlinear_changed();
+        }
+        notices
+    }
+
+    /// Opens a lesson's step (0-based): the state of its link (keeping the theme, projector mode
+    /// and count labels), the simulation restarted and playing or paused as the step says. Returns
+    /// what the step's link got wrong (the lessons' test asks for nothing).
+    pub fn open_lesson_step(&mut self, lesson: usize, step: usize) -> Vec<String> {
+        let Some(s) = self.lessons.step(lesson, step).cloned() else {
+            return vec![format!(
+                "there is no step {} of lesson {}",
+                step + 1,
+                lesson + 1
+            )];
+        };
+        let (dark, projector, counts) = (
+            self.state.dark,
+            self.state.projector,
+            self.state.show_counts,
+        );
+        let (state, notices) = from_fragment(&s.link, &self.state);
+        self.state = ExplorerState {
+            dark,
+            projector,
+            show_counts: counts,
+            ..state
+        };
+        self.lessons.set(lesson, step);
         self.on_params_changed();
+        self.on_nonlinear_changed();
+        self.sim.reset(&self.state);
+        self.sim.playing = s.play;
+        notices
+    }
+
+    /// Does the open step's task for the learner ("Show me"): its `example` fragment, or the
+    /// condition's own change (a parameter just past its threshold, the mode, model, sliding, play).
+    pub fn show_lesson_example(&mut self) -> Vec<String> {
+        let Some((_, step)) = self.lessons.current() else {
+            return Vec::new();
+        };
+        let (example, done) = (step.example.clone(), step.done);
+        let fragment = match (example, done) {
+            (Some(e), _) => e,
+            (None, Condition::Above(p, x)) => {
+                format!("{}={}", p.name(), x + 0.02 * x.abs().max(0.5))
+            }
+            (None, Condition::Below(p, x)) => {
+                format!("{}={}", p.name(), x - 0.02 * x.abs().max(0.5))
+            }
+            (None, Condition::Nonlinear(b)) => {
+                format!("mode={}", if b { "nonlinear" } else { "linear" })
+            }
+            (None, Condition::Model(k)) => format!("model={}", k.name()),
+            (None, Condition::Sliding(b)) => format!("sliding={}", u8::from(b)),
+            (None, Condition::Playing(b)) => {
+                self.sim.playing = b;
+                return Vec::new();
+            }
+            (None, Condition::CountAtPoint(_)) => return Vec::new(),
+        };
+        let (state, notices) = from_fragment(&fragment, &self.state);
+        self.state = state;
+        self.on_params_changed();
+        self.on_nonlinear_changed();
+        notices
+    }
+
+    /// The unstable-root count at the operating point, when it is known for the current state.
+    pub fn unstable_at_point(&self) -> Option<usize> {
+        if self.point_stale {
+            None
+        } else {
+            self.point.unstable
+        }
+    }
+
+    /// Computes the operating point's roots now (the app does it at most every
+    /// [`POINT_INTERVAL`]; tests without a window call this).
+    pub fn analyse_point_now(&mut self) {
+        self.point = PointAnalysis::of(&self.state.params);
+        self.point_stale = false;
+        self.point_at = Some(web_time::Instant::now());
+    }
+
+    /// What the lessons' conditions are judged on.
+    pub fn lesson_observation(&self) -> Observation<'_> {
+        Observation {
+            state: &self.state,
+            unstable: self.unstable_at_point(),
+            playing: self.sim.playing,
+        }
+    }
+
+    /// Judges the open step's task against the app as it is now.
+    pub fn observe_lesson(&mut self) {
+        let o = Observation {
+            state: &self.state,
+            unstable: self.unstable_at_point(),
+            playing: self.sim.playing,
+        };
+        self.lessons.observe(&o);
+    }
+
+    fn lesson_action(&mut self, action: LessonAction) {
+        let notices = match action {
+            LessonAction::TogglePanel => {
+                self.lessons.panel_open = !self.lessons.panel_open;
+                Vec::new()
+            }
+            LessonAction::Open(l, s) => self.open_lesson_step(l, s),
+            LessonAction::Close => {
+                self.lessons.close();
+                Vec::new()
+            }
+            LessonAction::Example => self.show_lesson_example(),
+        };
+        if !notices.is_empty() {
+            self.set_link_notice(&notices);
+        }
+    }
+
+    fn lessons_bar_ui(&mut self, ui: &mut egui::Ui) {
+        let mut action = None;
+        egui::Panel::top("lessons_bar").show(ui, |ui| {
+            action = lessons_bar_ui(ui, &self.lessons);
+        });
+        if let Some(a) = action {
+            self.lesson_action(a);
+        }
+    }
+
+    fn lessons_panel_ui(&mut self, ui: &mut egui::Ui) {
+        if !self.lessons.panel_open {
+            return;
+        }
+        let mut action = None;
+        egui::Panel::right("lessons")
+            .resizable(true)
+            .default_size(310.0)
+            .min_size(220.0)
+            .show(ui, |ui| {
+                action = lessons_panel_ui(ui, &self.lessons);
+            });
+        if let Some(a) = action {
+            self.lesson_action(a);
+        }
     }
 
     /// Restarts the chart if its key changed and refreshes the operating-point summary.
@@ -409,12 +582,16 @@ impl eframe::App for ExplorerApp {
             );
         }
         self.side_panel_ui(ui);
+        self.lessons_bar_ui(ui);
         if self.nonlinear.is_some() {
+            self.lessons_panel_ui(ui);
             self.nonlinear_panel_ui(ui);
         } else {
             self.simulation_panel_ui(ui);
+            self.lessons_panel_ui(ui);
             self.chart_panel_ui(ui);
         }
+        self.observe_lesson();
         let handles = super::handles::take(&ctx);
         platform::publish(self, &ctx, &handles);
     }

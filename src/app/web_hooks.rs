@@ -125,7 +125,11 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
     let Some(window) = web_sys::window() else {
         return;
     };
-    let fragment = format!("#{}", to_fragment(&app.state));
+    let fragment = format!(
+        "#{}{}",
+        to_fragment(&app.state),
+        app.lessons.fragment_suffix()
+    );
     if window.location().hash().ok().as_deref() != Some(fragment.as_str())
         && let Ok(history) = window.history()
     {
@@ -230,6 +234,7 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
         ("sim", sim),
         ("frameMs", format!("{:.2}", 1e3 * app.frame_cpu_s)),
         ("links", app.links_applied.to_string()),
+        ("lesson", app.lessons.status()),
     ] {
         if ds.get(key).as_deref() != Some(value.as_str()) {
             let _ = ds.set(key, &value);
