@@ -43,6 +43,22 @@ suite() {
   fi
 }
 
+# Runs a node script that ends with a line "NAME: N passed, N failed" and adds its counts (a script
+# that dies before that line counts as one failure).
+node_suite() {
+  local name="$1" script="$2" line rc
+  node "$script" 2>&1 | tee "$logs/$name.log"
+  rc=${PIPESTATUS[0]}
+  line=$(grep -E "^$name: [0-9]+ passed, [0-9]+ failed" "$logs/$name.log" | tail -1)
+  if [ -n "$line" ]; then
+    passed=$((passed + $(echo "$line" | sed -E 's/.*: ([0-9]+) passed.*/\1/')))
+    failed=$((failed + $(echo "$line" | sed -E 's/.* ([0-9]+) failed/\1/')))
+  else
+    failed=$((failed + 1))
+  fi
+  [ "$rc" = 0 ] || status=1
+}
+
 step "tools"
 need_browser=1; [ "${SHIMMY_SKIP_BROWSER:-0}" = 1 ] && need_browser=0
 SHIMMY_NEED_BROWSER=$need_browser bash web/setup.sh || { echo "setup failed"; echo "0 passed, 1 failed"; exit 1; }
@@ -74,29 +90,11 @@ if [ "$need_browser" = 1 ]; then
 
   step "the page in headless Chromium (end to end)"
   one build-dist bash web/build.sh
-  node web/e2e.mjs 2>&1 | tee "$logs/e2e.log"
-  e2e_rc=${PIPESTATUS[0]}
-  line=$(grep -E '^e2e: [0-9]+ passed, [0-9]+ failed' "$logs/e2e.log" | tail -1)
-  if [ -n "$line" ]; then
-    passed=$((passed + $(echo "$line" | sed -E 's/e2e: ([0-9]+) passed.*/\1/')))
-    failed=$((failed + $(echo "$line" | sed -E 's/.* ([0-9]+) failed/\1/')))
-  else
-    failed=$((failed + 1))
-  fi
-  [ "$e2e_rc" = 0 ] || status=1
+  node_suite e2e web/e2e.mjs
   echo "screenshots: web/screenshots/"
 
   step "the page on a throttled 10 Mbit/s connection (time to the first chart)"
-  node web/throttle.mjs 2>&1 | tee "$logs/throttle.log"
-  th_rc=${PIPESTATUS[0]}
-  line=$(grep -E '^throttle: [0-9]+ passed, [0-9]+ failed' "$logs/throttle.log" | tail -1)
-  if [ -n "$line" ]; then
-    passed=$((passed + $(echo "$line" | sed -E 's/throttle: ([0-9]+) passed.*/\1/')))
-    failed=$((failed + $(echo "$line" | sed -E 's/.* ([0-9]+) failed/\1/')))
-  else
-    failed=$((failed + 1))
-  fi
-  [ "$th_rc" = 0 ] || status=1
+  node_suite throttle web/throttle.mjs
 
   step "the native app in a window (Xvfb)"
   one native-window bash web/native_smoke.sh "$root/target/debug/shimmy-explorer" 40
