@@ -238,3 +238,35 @@ fn csv_export_has_one_line_per_cell_with_the_counts() {
     assert_eq!((v, l), (chart.v_axis[2], chart.l_axis[1]));
     assert_eq!(Some(n), count_at(&s.base, v, l));
 }
+
+/// Sec. 4.6.3 and Fig 4.13 (Σ = 2, ζ = 0.08, the figure's window V ≤ 5, |L| ≤ 5): "large stable
+/// parameter regions are lost if most of the damping is concentrated in the shimmy damper and not
+/// in the tyre" — at fixed ζ, raising B (4.78) moves the damping from the tyre into the damper. The
+/// seed shows it in pictures only; asserted here as its direction: the stable share of the chart
+/// falls from B = 0 to B = 20 (by more than 5 %, relatively) and from B = 10 to B = 20.
+#[test]
+fn shimmy_damper_at_fixed_damping_ratio_loses_stable_area() {
+    let stable_share = |b: f64| {
+        let base = ModelParams {
+            zeta: 0.08,
+            sigma: 2.0,
+            k: 1.0,
+            b,
+            ..ModelParams::new(ModelKind::Steer)
+        };
+        let c = StabilityChart::new(&ChartSpec {
+            base,
+            v_range: (0.01, 5.0),
+            l_range: (-5.0, 5.0),
+            n_v: 40,
+            n_l: 40,
+        })
+        .unwrap()
+        .compute_all();
+        let cells: Vec<Option<u16>> = c.unstable.iter().flatten().copied().collect();
+        cells.iter().filter(|n| **n == Some(0)).count() as f64 / cells.len() as f64
+    };
+    let (s0, s10, s20) = (stable_share(0.0), stable_share(10.0), stable_share(20.0));
+    assert!(s20 < 0.95 * s0, "B = 0: {s0:.3}, B = 20: {s20:.3}");
+    assert!(s20 < s10, "B = 10: {s10:.3}, B = 20: {s20:.3}");
+}

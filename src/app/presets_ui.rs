@@ -4,6 +4,14 @@ use super::state::{ChartWindow, ExplorerState, RigChart};
 use crate::model::presets::Presets;
 use crate::model::{ModelKind, ModelParams};
 
+/// A row of figure presets: its label, four (button text, parameters), and the chart window (the
+/// model's default if none).
+type Series = (
+    &'static str,
+    [(String, ModelParams); 4],
+    Option<ChartWindow>,
+);
+
 /// Preset buttons; returns true when one was applied.
 pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
     let mut changed = false;
@@ -53,30 +61,41 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
         b,
         ..ModelParams::new(ModelKind::Steer)
     };
-    let series: [(&str, [(String, ModelParams); 4]); 4] = [
+    // Fig 4.13 at a fixed damping ratio: B moves the damping from the tyre into the shimmy damper
+    // (4.78); its charts span V ≤ 5, |L| ≤ 5, where the loss of stable area shows from B ≈ 10 on
+    // (in this window 41 % stable at B = 0, 40 % at 10, 37 % at 20: tests/charts.rs)
+    let fig_4_13 = ChartWindow {
+        v: (0.0, 5.0),
+        l: (-5.0, 5.0),
+    };
+    let series: [Series; 4] = [
         (
             "Fig 4.10 (Σ = 2):",
             [0.01, 0.02, 0.03, 0.04].map(|z| (format!("ζ = {z}"), string(z, 2.0))),
+            None,
         ),
         (
             "Fig 4.8 (ζ = 0):",
             [1.0, 2.0, 3.0, 4.0].map(|s| (format!("Σ = {s}"), string(0.0, s))),
+            None,
         ),
         (
             "Fig 4.12 (ζ = 0, Σ = 2):",
             [1.0, 2.0, 4.0, 8.0].map(|k| (format!("K = {k}"), steer(0.0, k, 0.0))),
+            None,
         ),
         (
             "Fig 4.13 set (ζ = 0.08, Σ = 2, K = 1):",
-            [0.0, 0.5, 1.0, 2.0].map(|b| (format!("B = {b}"), steer(0.08, 1.0, b))),
+            [0.0, 5.0, 10.0, 20.0].map(|b| (format!("B = {b}"), steer(0.08, 1.0, b))),
+            Some(fig_4_13),
         ),
     ];
-    for (label, buttons) in series {
+    for (label, buttons, window) in series {
         ui.horizontal_wrapped(|ui| {
             ui.label(label);
             for (text, p) in buttons {
                 if ui.button(text).clicked() {
-                    apply(state, p, ChartWindow::default_for(p.kind));
+                    apply(state, p, window.unwrap_or(ChartWindow::default_for(p.kind)));
                     changed = true;
                 }
             }
