@@ -3,6 +3,7 @@
 
 use super::args::{CliError, ModelArg, finite, positive};
 use super::commands::out;
+use super::tyre_orbits::TyreOverrides;
 use crate::model::presets::Presets;
 use crate::model::{ModelKind, TyreDimensional};
 use crate::sim::Status;
@@ -94,27 +95,8 @@ pub struct SimulateArgs {
     /// Caster length l [m].
     #[arg(long = "l", value_parser = finite, allow_hyphen_values = true)]
     pub l: Option<f64>,
-    /// Half contact length a [m] (tyres).
-    #[arg(long = "a", value_parser = finite, allow_hyphen_values = true)]
-    pub a: Option<f64>,
-    /// Tyre stiffness k [N/m²].
-    #[arg(long = "k", value_parser = finite, allow_hyphen_values = true)]
-    pub k: Option<f64>,
-    /// Tyre damping b [N s/m²].
-    #[arg(long = "b", value_parser = finite, allow_hyphen_values = true)]
-    pub b: Option<f64>,
-    /// Relaxation length σ [m].
-    #[arg(long = "sigma", value_parser = finite, allow_hyphen_values = true)]
-    pub sigma: Option<f64>,
-    /// Yaw inertia about the king pin J_A [kg m²].
-    #[arg(long = "JA", value_parser = finite, allow_hyphen_values = true)]
-    pub ja: Option<f64>,
-    /// Steering spring k_t [N m/rad].
-    #[arg(long = "kt", value_parser = finite, allow_hyphen_values = true)]
-    pub kt: Option<f64>,
-    /// Shimmy damper b_t [N m s/rad].
-    #[arg(long = "bt", value_parser = finite, allow_hyphen_values = true)]
-    pub bt: Option<f64>,
+    #[command(flatten)]
+    pub tyre: TyreOverrides,
     /// Rigid wheel: lateral damping b_l [N s/m].
     #[arg(long = "bl", value_parser = finite, allow_hyphen_values = true)]
     pub bl: Option<f64>,
@@ -156,20 +138,17 @@ pub struct SimulateArgs {
 pub fn simulate(a: &SimulateArgs) -> Result<String, CliError> {
     if a.model == Some(ModelArg::Rigid) {
         let tyre_only = [
-            ("a", a.a.is_some()),
-            ("k", a.k.is_some()),
-            ("b", a.b.is_some()),
-            ("sigma", a.sigma.is_some()),
-            ("JA", a.ja.is_some()),
-            ("kt", a.kt.is_some()),
-            ("bt", a.bt.is_some()),
             ("mesh", a.mesh != 100),
             ("tails", a.tails != TailsArg::Edge),
             ("reversal", a.reversal != ReversalArg::Inflow),
             ("sliding", a.friction.sliding),
             ("csv", a.csv),
         ];
-        if let Some((flag, _)) = tyre_only.iter().find(|f| f.1) {
+        let set = a.tyre.given().into_iter().find(|(_, x)| x.is_some());
+        let flag = set
+            .map(|(n, _)| n)
+            .or_else(|| tyre_only.iter().find(|f| f.1).map(|f| f.0));
+        if let Some(flag) = flag {
             return Err(CliError(format!(
                 "--{flag} is a flag of the elastic tyre; --model rigid (3.19) reads --v --l --bl --kl \
                  --psi0 --psi-dot0 --q0 --dt --cubic"
@@ -223,21 +202,9 @@ pub fn tyre_config(a: &SimulateArgs, kind: ModelKind) -> Result<TyreSimConfig, C
         .ok_or_else(|| CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4, Q)")))?;
     let rig = preset.source != "Table 4.2";
     let mut t: TyreDimensional = preset.tyre;
-    for (given, slot) in [
-        (a.v, &mut t.speed_m_per_s as &mut f64),
-        (a.l, &mut t.caster_m),
-        (a.a, &mut t.half_contact_m),
-        (a.k, &mut t.stiffness_n_per_m2),
-        (a.b, &mut t.damping_ns_per_m2),
-        (a.sigma, &mut t.relaxation_m),
-        (a.ja, &mut t.inertia_kgm2),
-        (a.kt, &mut t.torsional_stiffness_nm_per_rad),
-        (a.bt, &mut t.torsional_damping_nms_per_rad),
-    ] {
-        if let Some(x) = given {
-            *slot = x;
-        }
-    }
+    t.speed_m_per_s = a.v.unwrap_or(t.speed_m_per_s);
+    t.caster_m = a.l.unwrap_or(t.caster_m);
+    a.tyre.apply(&mut t);
     let mut cfg = TyreSimConfig::new(t);
     cfg.contact = if kind == ModelKind::Brush {
         ContactModel::Brush

@@ -65,7 +65,7 @@ fn sweep_config(a: &SweepArgs) -> Result<(TyreSimConfig, ModelKind), CliError> {
             "--JA-plus belongs to the rig (--preset rig, M1–M4, S1–S4, Q)".into(),
         ));
     }
-    if a.ja_plus.is_some() && a.tyre.ja.is_some() {
+    if a.ja_plus.is_some() && a.tyre.set.ja.is_some() {
         return Err(CliError(
             "give either --JA-plus (the rig's added inertia, J_A from (5.1)) or --JA, not both"
                 .into(),
@@ -86,19 +86,7 @@ fn sweep_config(a: &SweepArgs) -> Result<(TyreSimConfig, ModelKind), CliError> {
             .or_else(|| rig_point.map(|p| ps.rig.extra_inertia_kgm2(&p.tyre)))
             .unwrap_or(0.0);
         let mut t = ps.rig.tyre(a.from, l, extra);
-        for (given, slot) in [
-            (a.tyre.a, &mut t.half_contact_m as &mut f64),
-            (a.tyre.k, &mut t.stiffness_n_per_m2),
-            (a.tyre.b, &mut t.damping_ns_per_m2),
-            (a.tyre.sigma, &mut t.relaxation_m),
-            (a.tyre.ja, &mut t.inertia_kgm2),
-            (a.tyre.kt, &mut t.torsional_stiffness_nm_per_rad),
-            (a.tyre.bt, &mut t.torsional_damping_nms_per_rad),
-        ] {
-            if let Some(x) = given {
-                *slot = x;
-            }
-        }
+        a.tyre.set.apply(&mut t);
         let mut cfg = tyre_point(
             super::args::ModelArg::Steer,
             Some("M1"),

@@ -19,9 +19,10 @@ use crate::sim::tyre::{ContactModel, TailTransport, TyreSimConfig};
 use clap::{Args, ValueEnum};
 use serde_json::{Value, json};
 
-/// The tyre's flags besides --model --preset --v --l (SI; override the preset).
-#[derive(Args, Debug, Clone, Default)]
-pub struct TyreFlags {
+/// The dimensional tyre's parameters a command line may set over a preset (SI): `--a --k --b
+/// --sigma --JA --kt --bt`, shared by `simulate`, `cycles`, `criticality` and `sweep`.
+#[derive(Args, Debug, Clone, Copy, Default)]
+pub struct TyreOverrides {
     /// Tyres: half contact length a [m].
     #[arg(long = "a", value_parser = finite, allow_hyphen_values = true)]
     pub a: Option<f64>,
@@ -43,6 +44,45 @@ pub struct TyreFlags {
     /// Tyres: shimmy damper b_t [N m s/rad].
     #[arg(long = "bt", value_parser = finite, allow_hyphen_values = true)]
     pub bt: Option<f64>,
+}
+
+impl TyreOverrides {
+    /// The flags given, by name.
+    pub fn given(&self) -> [(&'static str, Option<f64>); 7] {
+        [
+            ("a", self.a),
+            ("k", self.k),
+            ("b", self.b),
+            ("sigma", self.sigma),
+            ("JA", self.ja),
+            ("kt", self.kt),
+            ("bt", self.bt),
+        ]
+    }
+
+    /// `t` with the given values set.
+    pub fn apply(&self, t: &mut TyreDimensional) {
+        for (given, slot) in [
+            (self.a, &mut t.half_contact_m as &mut f64),
+            (self.k, &mut t.stiffness_n_per_m2),
+            (self.b, &mut t.damping_ns_per_m2),
+            (self.sigma, &mut t.relaxation_m),
+            (self.ja, &mut t.inertia_kgm2),
+            (self.kt, &mut t.torsional_stiffness_nm_per_rad),
+            (self.bt, &mut t.torsional_damping_nms_per_rad),
+        ] {
+            if let Some(x) = given {
+                *slot = x;
+            }
+        }
+    }
+}
+
+/// The tyre's flags besides --model --preset --v --l (SI; override the preset).
+#[derive(Args, Debug, Clone, Default)]
+pub struct TyreFlags {
+    #[command(flatten)]
+    pub set: TyreOverrides,
     /// Tyres: mesh intervals of the patch (even, 4..4000; the simulation's default 100).
     #[arg(long)]
     pub mesh: Option<usize>,
@@ -70,21 +110,9 @@ pub fn tyre_point(
         .tyre(name)
         .ok_or_else(|| CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4, Q)")))?;
     let mut t: TyreDimensional = p.tyre;
-    for (given, slot) in [
-        (v, &mut t.speed_m_per_s as &mut f64),
-        (l, &mut t.caster_m),
-        (fl.a, &mut t.half_contact_m),
-        (fl.k, &mut t.stiffness_n_per_m2),
-        (fl.b, &mut t.damping_ns_per_m2),
-        (fl.sigma, &mut t.relaxation_m),
-        (fl.ja, &mut t.inertia_kgm2),
-        (fl.kt, &mut t.torsional_stiffness_nm_per_rad),
-        (fl.bt, &mut t.torsional_damping_nms_per_rad),
-    ] {
-        if let Some(x) = given {
-            *slot = x;
-        }
-    }
+    t.speed_m_per_s = v.unwrap_or(t.speed_m_per_s);
+    t.caster_m = l.unwrap_or(t.caster_m);
+    fl.set.apply(&mut t);
     let mut cfg = TyreSimConfig::new(t);
     cfg.contact = ContactModel::String;
     if let Some(m) = fl.mesh {
@@ -331,10 +359,10 @@ fn chart_criticality(a: &CriticalityArgs) -> Result<String, CliError> {
     if let Some(m) = a.tyre.mesh {
         spec.mesh = m;
     }
-    if let Some(x) = a.tyre.a {
+    if let Some(x) = a.tyre.set.a {
         spec.half_contact_m = x;
     }
-    if let Some(x) = a.tyre.k {
+    if let Some(x) = a.tyre.set.k {
         spec.stiffness_n_per_m2 = x;
     }
     let pts = chart_senses(&spec).map_err(CliError)?;
