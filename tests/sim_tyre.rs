@@ -453,3 +453,44 @@ fn a_kick_after_divergence_does_not_restart_the_run() {
     assert!(matches!(sim.step(), Status::Diverged { .. }));
     assert_eq!((sim.t(), sim.psi_dot_rad_per_s()), (t, psi_dot));
 }
+
+/// The seed's simulated quasi-periodic point (sec. 5.3.4, Figs 5.19–5.21: the rig at l = 0.010 m,
+/// v = 0.43 m/s, J_A+ = 0, sliding, ψ̇(0) = −0.1 rad/s). The seed finds in the spectrum of a_t
+/// f1 ≈ 0.23 f_n with its well isolated third harmonic f1,3, and f2 ≈ f_n. Here (f_n = 4.22 Hz
+/// by (4.76)) the linear theory has one unstable pair, at ωV = 0.232 (f1), and the f2 mode damped
+/// (Re λ = −0.37). The simulation's a_t spectrum over 10–50 s: f1 within 15 % of 0.23 f_n (the
+/// developed vibration's is higher than the linear one) and a peak at 3 f1 (f1,3). Not asserted,
+/// because it does not hold: no peak near f_n (the motion settles on a periodic cycle with odd
+/// harmonics, README).
+#[test]
+fn quasi_periodic_point_q21_shows_f1_and_its_third_harmonic() {
+    let preset = Presets::get().tyre("Q21").unwrap();
+    assert_eq!(preset.source, "Figs 5.19-5.21");
+    let t = preset.tyre;
+    assert_eq!((t.speed_m_per_s, t.caster_m), (0.43, 0.01));
+    let f_n = t.omega_n_rad_per_s(ModelKind::Steer) / (2.0 * std::f64::consts::PI);
+    assert!((f_n - 4.22).abs() < 0.01, "f_n = {f_n}");
+    let cfg = TyreSimConfig {
+        friction: Some(Friction::rig()),
+        psi_dot0_rad_per_s: -0.1,
+        ..TyreSimConfig::new(t)
+    };
+    let (s, tr) = run(cfg, 50.0);
+    assert_running(&s);
+    let dt = tr.t_s[1] - tr.t_s[0];
+    let from = tr.t_s.iter().position(|&x| x >= 10.0).unwrap();
+    let at = tr.tangential_acceleration_m_per_s2();
+    let sp = Spectrum::of(&at[from..], dt);
+    let f1 = sp.dominant_hz().unwrap();
+    assert!(
+        (f1 / f_n - 0.23).abs() < 0.15 * 0.23,
+        "f1 = {f1} Hz = {} f_n",
+        f1 / f_n
+    );
+    let peaks = sp.peaks_hz(0.05);
+    assert!(
+        peaks.iter().any(|&f| (f / (3.0 * f1) - 1.0).abs() < 0.03),
+        "no f1,3 near {} Hz: {peaks:?}",
+        3.0 * f1
+    );
+}

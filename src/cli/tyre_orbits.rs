@@ -11,11 +11,13 @@ use super::simulate::TailsArg;
 use crate::model::TyreDimensional;
 use crate::model::presets::Presets;
 use crate::orbit::BranchEvent;
-use crate::orbit::chart_sense::{ChartSenseSpec, chart_senses};
+use crate::orbit::chart_sense::{ChartSenseSpec, SensePoint, bistable_zones, chart_senses};
 use crate::orbit::criticality::Sense;
+use crate::orbit::plane_sense::{PlaneSenseSpec, plane_senses};
 use crate::orbit::tyre::param;
 use crate::orbit::tyre_cycles::{branches, criticalities, settled_cycle};
 use crate::sim::tyre::{ContactModel, TailTransport, TyreSimConfig};
+use crate::stability::plane::DimensionalPlane;
 use clap::{Args, ValueEnum};
 use serde_json::{Value, json};
 
@@ -268,6 +270,14 @@ pub struct CriticalityArgs {
     /// Chart mode: points spread along the Hopf curves (≤ 400).
     #[arg(long, value_parser = positive, default_value_t = 50)]
     pub points: usize,
+    /// Chart mode: also follow each subcritical point's branch to its fold, and report the
+    /// bistable zones (linearly stable, with a stable cycle) between the Hopf curve and the folds.
+    #[arg(long)]
+    pub folds: bool,
+    /// Chart mode on the rig's (v, l) plane (Table 5.4, J_A(l) of (5.1), string with steering) with
+    /// this added inertia J_A+ [kg m²]; --V-min/--V-max are then v [m/s], --L-min/--L-max l [m].
+    #[arg(long = "rig", value_parser = finite, allow_hyphen_values = true)]
+    pub rig_ja_plus: Option<f64>,
 }
 
 impl CriticalityArgs {
@@ -282,6 +292,7 @@ impl CriticalityArgs {
             self.window.v_max,
             self.window.l_min,
             self.window.l_max,
+            self.rig_ja_plus,
         ]
         .iter()
         .any(Option::is_some)
@@ -345,6 +356,9 @@ fn chart_criticality(a: &CriticalityArgs) -> Result<String, CliError> {
                 .into(),
         ));
     }
+    if let Some(extra) = a.rig_ja_plus {
+        return rig_chart_criticality(a, extra);
+    }
     let point = Point {
         model: Some(a.model),
         zeta: a.zeta,
@@ -365,18 +379,73 @@ fn chart_criticality(a: &CriticalityArgs) -> Result<String, CliError> {
     if let Some(x) = a.tyre.set.k {
         spec.stiffness_n_per_m2 = x;
     }
+    spec.folds = a.folds;
     let pts = chart_senses(&spec).map_err(CliError)?;
+    Ok(out(&senses_json(
+        &pts,
+        json!({
+            "model": base.kind.name(),
+            "params": base,
+            "window": {"V": [v_range.0, v_range.1], "L": [l_range.0, l_range.1]},
+            "tyre": {"a_m": spec.half_contact_m, "k_n_per_m2": spec.stiffness_n_per_m2,
+                     "omega_n_rad_per_s": spec.omega_n_rad_per_s, "mesh": spec.mesh},
+        }),
+    )))
+}
+
+/// `shimmy criticality --rig J_A+ --V-min … --V-max … --L-min … --L-max …`: the sense of
+/// `--points` points of the rig's (v, l) chart's Hopf boundaries ([`crate::orbit::plane_sense`]).
+fn rig_chart_criticality(a: &CriticalityArgs, extra: f64) -> Result<String, CliError> {
+    if !(0.0..=100.0).contains(&extra) {
+        return Err(CliError(format!(
+            "--rig {extra}: J_A+ must be in 0..100 kg m²"
+        )));
+    }
+    if [a.zeta, a.sigma_dimless, a.k_dimless, a.b_dimless]
+        .iter()
+        .any(Option::is_some)
+        || a.tyre.set.a.is_some()
+        || a.tyre.set.k.is_some()
+    {
+        return Err(CliError(
+            "--rig charts the Table 5.4 rig: leave out --zeta, --Sigma, --K, --B, --a and --k"
+                .into(),
+        ));
+    }
+    let (v_range, l_range) = a.window.get()?;
+    let mut spec = PlaneSenseSpec::new(DimensionalPlane::rig(extra), v_range, l_range, a.points);
+    if let Some(m) = a.tyre.mesh {
+        spec.mesh = m;
+    }
+    spec.folds = a.folds;
+    let pts = plane_senses(&spec).map_err(CliError)?;
+    Ok(out(&senses_json(
+        &pts,
+        json!({
+            "model": "steer",
+            "rig": {"extra_inertia_kgm2": extra, "mesh": spec.mesh, "rows": spec.rows},
+            "window": {"v_m_per_s": [v_range.0, v_range.1], "l_m": [l_range.0, l_range.1]},
+            "units": "points' V is v [m/s], L is l [m]; hopf_value and fold values are v [m/s]",
+        }),
+    )))
+}
+
+/// The senses' JSON: `head`'s fields, the points, the counts, the bistable zones and a note when
+/// the window holds no Hopf boundary.
+fn senses_json(pts: &[SensePoint], head: Value) -> Value {
     let count = |s: Sense| pts.iter().filter(|p| p.sense == Some(s)).count();
-    Ok(out(&json!({
-        "model": base.kind.name(),
-        "params": base,
-        "window": {"V": [v_range.0, v_range.1], "L": [l_range.0, l_range.1]},
-        "tyre": {"a_m": spec.half_contact_m, "k_n_per_m2": spec.stiffness_n_per_m2,
-                 "omega_n_rad_per_s": spec.omega_n_rad_per_s, "mesh": spec.mesh},
-        "points": pts,
-        "supercritical": count(Sense::Supercritical),
-        "subcritical": count(Sense::Subcritical),
-        "failed": pts.iter().filter(|p| p.sense.is_none()).count(),
-        "sense_rule": "supercritical: the branch leaves towards the linearly unstable side; subcritical: towards the stable side",
-    })))
+    let zones: Vec<Vec<[f64; 2]>> = bistable_zones(pts).into_iter().map(|p| p.0).collect();
+    let mut v = head;
+    v["points"] = json!(pts);
+    v["supercritical"] = json!(count(Sense::Supercritical));
+    v["subcritical"] = json!(count(Sense::Subcritical));
+    v["failed"] = json!(pts.iter().filter(|p| p.sense.is_none()).count());
+    v["bistable_zones"] = json!(zones);
+    v["sense_rule"] = json!(
+        "supercritical: the branch leaves towards the linearly unstable side; subcritical: towards the stable side"
+    );
+    if pts.is_empty() {
+        v["note"] = json!("the window holds no Hopf boundary of the linear theory");
+    }
+    v
 }

@@ -165,10 +165,10 @@ impl Presets {
             .points
             .into_iter()
             .map(|p| TyrePreset {
-                source: if p.name == "Q" {
-                    "Fig 5.18"
-                } else {
-                    "Table 5.5"
+                source: match p.name.as_str() {
+                    "Q" => "Fig 5.18",
+                    "Q21" => "Figs 5.19-5.21",
+                    _ => "Table 5.5",
                 },
                 name: p.name,
                 tyre: rig.tyre(p.speed_m_per_s, p.caster_m, p.extra_inertia_kgm2),
