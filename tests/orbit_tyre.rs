@@ -7,6 +7,7 @@
 use shimmy::continuation::NewtonSettings;
 use shimmy::model::ModelKind;
 use shimmy::model::presets::Presets;
+use shimmy::orbit::chart_sense::BranchOrbit;
 use shimmy::orbit::criticality::{criticality, sense_of};
 use shimmy::orbit::field::{SparseJacobian, VectorField};
 use shimmy::orbit::find_hopf_points;
@@ -332,4 +333,162 @@ fn chart_senses_follow_the_linear_boundaries_and_classify_them() {
         }
     }
     assert!(sensed >= 6, "{pts:#?}");
+}
+
+/// A_ψ of a branch's orbits at `x` of the scanned coordinate, interpolated between the first two
+/// orbits that bracket it (the branch's first crossing of x).
+fn branch_amplitude_at(orbits: &[BranchOrbit], x: f64) -> Option<(f64, bool)> {
+    orbits.windows(2).find_map(|w| {
+        let (x0, a0, s0) = (w[0].value, w[0].amplitude_psi_rad, w[0].stable);
+        let (x1, a1) = (w[1].value, w[1].amplitude_psi_rad);
+        ((x0 - x) * (x1 - x) <= 0.0 && x0 != x1)
+            .then(|| (a0 + (a1 - a0) * (x - x0) / (x1 - x0), s0))
+    })
+}
+
+/// Largest |ψ| of a pure-rolling simulation over the last `tail_s` of `t_end_s`, and its status.
+fn simulated_tail(cfg: TyreSimConfig, t_end_s: f64, tail_s: f64) -> (Status, f64) {
+    let mut sim = TyreSim::new(TyreSimConfig {
+        friction: None,
+        ..cfg
+    })
+    .unwrap();
+    let (st, tr) = record(&mut sim, t_end_s, 5);
+    let from = tr
+        .t_s
+        .iter()
+        .position(|&t| t >= t_end_s - tail_s)
+        .unwrap_or(0);
+    let tail = tr.psi_rad[from..]
+        .iter()
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    (st, tail)
+}
+
+/// The sense of the rig's lower Hopf point at l = 0.3 m, J_A+ = 3.17 kg m² (Fig 5.23's setting, pure
+/// rolling, mesh 40), checked by simulation on both sides: the branch says supercritical (small
+/// stable cycles where the straight rolling is unstable); a simulation 1 % above the Hopf speed
+/// settles (slowly: the kick's ψ doubles every ≈ 50 s) on a cycle of the branch's A_ψ there
+/// (±5 %; measured 0.152 against 0.155 rad), 1 % below it decays.
+#[test]
+fn rig_lower_hopf_point_is_supercritical_and_the_simulation_agrees() {
+    use shimmy::orbit::criticality::Sense;
+    use shimmy::orbit::plane_sense::{PlaneSenseSpec, plane_sense_at, plane_sense_marks};
+    use shimmy::stability::plane::DimensionalPlane;
+    let plane = DimensionalPlane::rig(3.17);
+    let spec = PlaneSenseSpec {
+        mesh: 40,
+        folds: true,
+        ..PlaneSenseSpec::new(plane, (0.2, 0.9), (0.2999, 0.3001), 2)
+    };
+    let mut pts = plane_sense_marks(&spec).unwrap();
+    assert_eq!(pts.len(), 2, "{pts:?}");
+    // the seed: linearly unstable for about 0.44-0.75 m/s
+    assert!(
+        (pts[0].v - 0.44).abs() < 0.01 && (pts[1].v - 0.75).abs() < 0.015,
+        "{pts:?}"
+    );
+    let p = &mut pts[0];
+    plane_sense_at(&spec, p).unwrap();
+    assert_eq!(p.sense, Some(Sense::Supercritical), "{p:?}");
+    let v_h = p.hopf_value.unwrap();
+    let b = p.branch.as_ref().unwrap();
+    let (a_branch, stable) =
+        branch_amplitude_at(&b.orbits, 1.01 * v_h).expect("the branch reaches 1.01 v_H");
+    assert!(stable, "{b:?}");
+    let cfg = |v: f64| TyreSimConfig {
+        mesh: 40,
+        psi_dot0_rad_per_s: -0.1,
+        ..TyreSimConfig::new(plane.tyre_at(v, p.l).unwrap())
+    };
+    let (st, above) = simulated_tail(cfg(1.01 * v_h), 500.0, 10.0);
+    eprintln!("v_H = {v_h}: branch A_psi {a_branch} at 1.01 v_H, simulation {above} ({st:?})");
+    assert!(
+        (above - a_branch).abs() < 0.05 * a_branch,
+        "{above} vs {a_branch}"
+    );
+    let (_, start) = simulated_tail(cfg(0.99 * v_h), 5.0, 5.0);
+    let (_, below) = simulated_tail(cfg(0.99 * v_h), 300.0, 5.0);
+    eprintln!("1 % below: |psi| {start} in the first 2 s, {below} at the end");
+    assert!(below < 0.2 * start, "{below} vs {start}");
+}
+
+/// A subcritical point of the string chart (ζ = 0.01, Σ = 2, Table 4.1's tyre, mesh 40; the
+/// boundary point at L = 0.914, V ≈ 0.184 of (4.50)): on the linearly stable side (the exact
+/// count of (4.50) is 0 there), between the
+/// Hopf point and the branch's end, the branch's cycles are unstable, and a simulation started from
+/// a point of one scaled by 0.9 shrinks towards the straight rolling while one scaled by 1.1 grows
+/// (or leaves the domain) over 40 s:
+/// the unstable cycle separates the two, as a subcritical Hopf bifurcation has it.
+#[test]
+fn string_subcritical_point_separates_decay_from_growth_in_simulation() {
+    use shimmy::model::{ModelParams, TyreDimensional};
+    use shimmy::orbit::chart_sense::{ChartSenseSpec, sense_at, sense_marks};
+    use shimmy::orbit::criticality::Sense;
+    let base = ModelParams {
+        zeta: 0.01,
+        sigma: 2.0,
+        ..ModelParams::new(ModelKind::String)
+    };
+    let spec = ChartSenseSpec {
+        mesh: 40,
+        folds: true,
+        ..ChartSenseSpec::new(base, (0.0, 10.0), (-3.0, 3.0), 16)
+    };
+    let mut pts = sense_marks(&spec).unwrap();
+    let p = pts
+        .iter_mut()
+        .find(|p| p.scanned == "V" && (p.l - 0.914).abs() < 0.01)
+        .expect("the boundary point near L = 0.914");
+    sense_at(&spec, p).unwrap();
+    assert_eq!(p.sense, Some(Sense::Subcritical), "{p:?}");
+    let v_h = p.hopf_value.unwrap();
+    let b = p.branch.as_ref().unwrap();
+    // the first orbit of the branch 0.5 % past both the meshed field's and (4.50)'s boundary
+    // (they differ by 0.2 % at mesh 40): where, and how large
+    let past = 1.005 * v_h.max(p.v);
+    let o = b
+        .orbits
+        .iter()
+        .find(|o| o.value > past)
+        .expect("orbits past the boundary");
+    let (v, a_u, stable) = (o.value, o.amplitude_psi_rad, o.stable);
+    assert!(!stable && v > v_h, "{b:?}");
+    let point = base.at(v, p.l);
+    let t =
+        TyreDimensional::from_params(&point, 0.0395, 62600.0, 4.0 * std::f64::consts::PI).unwrap();
+    assert_eq!(
+        t.to_params(ModelKind::String)
+            .map(|q| shimmy::stability::chart::count_at(&q, q.v, q.l))
+            .unwrap(),
+        Some(0)
+    );
+    let cfg = TyreSimConfig {
+        mesh: 40,
+        ..TyreSimConfig::new(t)
+    };
+    // from the orbit's own state scaled by `k` (a point just inside or outside the cycle)
+    let run = |k: f64| {
+        let x: Vec<f64> = o.x0.iter().map(|x| k * x).collect();
+        let mut sim = TyreSim::from_state(cfg, x[0], x[1], &x[2..]).unwrap();
+        let (st, tr) = record(&mut sim, 40.0, 5);
+        let from = tr.t_s.iter().position(|&t| t >= 37.0).unwrap_or(0);
+        (
+            st,
+            tr.psi_rad[from..]
+                .iter()
+                .fold(0.0f64, |m, x| m.max(x.abs())),
+        )
+    };
+    let (_, inside) = run(0.9);
+    let (st, outside) = run(1.1);
+    eprintln!(
+        "V = {v}: unstable cycle A_psi {a_u}; from 0.9x: {inside}; from 1.1x: {outside} ({st:?})"
+    );
+    // both move away from the cycle (slowly: its multiplier is near 1; measured 0.77 and 1.45 a_u)
+    assert!(inside < 0.85 * a_u, "inside: {inside} vs {a_u}");
+    assert!(
+        outside > 1.2 * a_u || !matches!(st, Status::Running | Status::Settled { .. }),
+        "outside: {outside} vs {a_u} ({st:?})"
+    );
 }

@@ -132,6 +132,10 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
         for t in &ps.rig_points {
             let extra = ps.rig.extra_inertia_kgm2(&t.tyre);
             let what = match t.name.chars().next() {
+                Some('Q') if t.name == "Q21" => {
+                    "the seed's simulated quasi-periodic point (Figs 5.19-5.21): sliding on, kick -0.1 rad/s; \
+                     look at the a_t spectrum for f1 = 0.23 f_n and its third harmonic"
+                }
                 Some('S') => {
                     "simulated with sliding (Table 5.5): F_z = 180 N, µs = 1.5, µd = 1.0, kick −0.1 rad/s"
                 }

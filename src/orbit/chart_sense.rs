@@ -89,6 +89,20 @@ pub struct SensePoint {
     pub error: Option<String>,
 }
 
+/// One orbit of a [`BranchMark`].
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct BranchOrbit {
+    /// The scanned coordinate (chart units).
+    pub value: f64,
+    /// A_ψ [rad].
+    pub amplitude_psi_rad: f64,
+    /// Orbitally stable.
+    pub stable: bool,
+    /// A point on it (the field's state [ψ, ψ̇, q…], SI), e.g. to start a simulation there.
+    #[serde(skip)]
+    pub x0: Vec<f64>,
+}
+
 /// The branch born at a boundary point, followed along the scanned coordinate (chart units).
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct BranchMark {
@@ -99,8 +113,8 @@ pub struct BranchMark {
     /// Where, within those, the equilibrium is linearly stable too: the bistable intervals
     /// (straight rolling and a stable shimmy cycle both attract).
     pub bistable: Vec<(f64, f64)>,
-    /// The branch's orbits in order: (scanned coordinate, A_ψ [rad], stable).
-    pub orbits: Vec<(f64, f64, bool)>,
+    /// The branch's orbits in order.
+    pub orbits: Vec<BranchOrbit>,
     /// A_ψ of the branch's last orbit [rad].
     pub last_amplitude_psi_rad: f64,
     /// How the branch ended (or that the point bound was reached).
@@ -342,9 +356,11 @@ fn branch_of(f: &TyreFamily, eq: &[f64], h: &HopfPoint, scan: &Scan) -> BranchMa
     mark.orbits = b
         .points
         .iter()
-        .map(|p| {
-            let a = p.amplitude.first().copied().unwrap_or(0.0);
-            (p.params[scan.param] / k, a, p.stable)
+        .map(|p| BranchOrbit {
+            value: p.params[scan.param] / k,
+            amplitude_psi_rad: p.amplitude.first().copied().unwrap_or(0.0),
+            stable: p.stable,
+            x0: p.x0.clone(),
         })
         .collect();
     let mut cycles: Vec<(f64, f64)> = Vec::new();

@@ -90,12 +90,31 @@ impl TyreSim {
                 self.cfg.mesh, self.cfg.tyre.half_contact_m, cfg.mesh, cfg.tyre.half_contact_m
             )));
         }
+        TyreSim::from_state(cfg, self.psi, self.psi_dot, &self.q)
+    }
+
+    /// Starts from the state (ψ, ψ̇, the contact line's nodes q), e.g. a point of a periodic orbit
+    /// (the orbit layer's state [ψ, ψ̇, q…], [`crate::orbit::tyre`]) scaled a little, so that a run
+    /// starts just inside or just outside an unstable cycle. The stick/slip state starts fresh.
+    pub fn from_state(
+        cfg: TyreSimConfig,
+        psi_rad: f64,
+        psi_dot_rad_per_s: f64,
+        q_m: &[f64],
+    ) -> Result<Self, SimError> {
         let mut sim = TyreSim::new(TyreSimConfig {
-            psi0_rad: self.psi,
-            psi_dot0_rad_per_s: self.psi_dot,
+            psi0_rad: psi_rad,
+            psi_dot0_rad_per_s: psi_dot_rad_per_s,
             ..cfg
         })?;
-        sim.q.copy_from_slice(&self.q);
+        if q_m.len() != sim.q.len() || !q_m.iter().all(|x| x.is_finite()) {
+            return Err(SimError(format!(
+                "a start state needs {} finite node values of q, got {}",
+                sim.q.len(),
+                q_m.len()
+            )));
+        }
+        sim.q.copy_from_slice(q_m);
         sim.refresh();
         sim.energy0_j = sim.mechanical_energy_j();
         Ok(sim)
