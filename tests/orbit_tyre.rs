@@ -492,3 +492,46 @@ fn string_subcritical_point_separates_decay_from_growth_in_simulation() {
         "outside: {outside} vs {a_u} ({st:?})"
     );
 }
+
+/// Mesh convergence at point A (issue 10: branch points converged at 100/200/400 intervals): the
+/// first Hopf point in l moves less from 200 to 400 intervals than from 100 to 200, and by less
+/// than 0.1 %; the stable orbit's A_ψ and frequency agree at 100 and 200 intervals to 1e-4
+/// (measured: 2.04034/2.04035 Hz, 0.69798/0.69800 rad; at 400 intervals, by `shimmy cycles
+/// --mesh 400` in 114 s, 2.04035 Hz and 0.69803 rad: README).
+#[test]
+fn point_a_hopf_point_and_orbit_are_mesh_converged() {
+    use shimmy::orbit::tyre_cycles::settled_cycle;
+    let hopf = |mesh: usize| {
+        let cfg = TyreSimConfig {
+            mesh,
+            ..config("A")
+        };
+        let f = TyreFamily::new(&cfg).unwrap();
+        let hs = find_hopf_points(&f, &equilibrium(mesh), param::L, (0.01, 0.4), 40).unwrap();
+        hs[0].value
+    };
+    let (h1, h2, h4) = (hopf(100), hopf(200), hopf(400));
+    eprintln!("first Hopf l at mesh 100/200/400: {h1} {h2} {h4}");
+    assert!((h4 - h2).abs() < (h2 - h1).abs(), "{h1} {h2} {h4}");
+    assert!((h4 - h2).abs() < 1e-3 * h4, "{h2} {h4}");
+    let orbit = |mesh: usize| {
+        let cfg = TyreSimConfig {
+            mesh,
+            ..config("A")
+        };
+        settled_cycle(&cfg, 24.0)
+            .unwrap()
+            .expect("point A settles on a cycle")
+    };
+    let (o1, o2) = (orbit(100), orbit(200));
+    let (f1, f2) = (1.0 / o1.orbit.period_s, 1.0 / o2.orbit.period_s);
+    eprintln!(
+        "orbit at mesh 100/200: {f1}/{f2} Hz, A_psi {}/{}",
+        o1.amplitude_psi_rad, o2.amplitude_psi_rad
+    );
+    assert!((f1 - f2).abs() < 1e-4 * f2, "{f1} {f2}");
+    assert!(
+        (o1.amplitude_psi_rad - o2.amplitude_psi_rad).abs() < 1e-4 * o2.amplitude_psi_rad,
+        "{o1:?} {o2:?}"
+    );
+}
