@@ -235,7 +235,9 @@ fn the_rig_chart_image_draws_its_boundaries_into_the_texture() {
 }
 
 /// Every non-ASCII character in a string literal of the crate (labels, hover texts, notices and the
-/// core's error messages, which the page shows; the CLI's `src/cli` aside) is in egui's built-in fonts. A missing one is drawn
+/// core's error messages, which the page shows; the CLI's `src/cli` aside) and in the lessons
+/// (assets/lessons.json) is in the app's fonts (src/app/fonts.rs: egui's fonts cut to the scripts
+/// the explorer shows by web/subset_fonts.sh). A missing one is drawn
 /// by eframe's browser fallback (a Canvas 2D readback per glyph, which Chromium warns about on the
 /// console), natively as a replacement box. Comment lines are skipped.
 #[test]
@@ -256,6 +258,7 @@ fn every_character_in_the_crates_strings_is_in_eguis_fonts() {
         &mut files,
     );
     let ctx = eframe::egui::Context::default();
+    ctx.set_fonts(shimmy::app::fonts::definitions());
     let mut output = ctx.run_ui(Default::default(), |_| {});
     output.textures_delta.clear();
     let font = eframe::egui::FontId::proportional(14.0);
@@ -285,9 +288,20 @@ fn every_character_in_the_crates_strings_is_in_eguis_fonts() {
             }
         }
     }
+    let lessons = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/lessons.json"),
+    )
+    .expect("assets/lessons.json is readable");
+    for c in lessons.chars().filter(|c| !c.is_ascii()) {
+        if !ctx.fonts_mut(|f| f.has_glyph(&font, c)) {
+            missing.push(format!("assets/lessons.json: {c:?} (U+{:04X})", c as u32));
+        }
+    }
+    // the subset really is one: Ubuntu-Light's Cyrillic (outside the kept scripts) is gone
+    assert!(!ctx.fonts_mut(|f| f.has_glyph(&font, '\u{0416}')));
     assert!(
         missing.is_empty(),
-        "characters egui cannot draw: {missing:#?}"
+        "characters the app's fonts cannot draw: {missing:#?}"
     );
 }
 

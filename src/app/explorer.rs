@@ -80,6 +80,7 @@ pub struct ExplorerApp {
 impl ExplorerApp {
     /// Restores the state from storage (or defaults) and installs the GPU resources.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        cc.egui_ctx.set_fonts(super::fonts::definitions());
         let stored: ExplorerState = cc
             .storage
             .and_then(|s| eframe::get_value(s, STATE_KEY))

@@ -8,6 +8,7 @@ pub mod chart_view;
 pub mod diagram_job;
 pub mod explorer;
 pub mod fold_job;
+pub mod fonts;
 pub mod handles;
 pub mod lesson_progress;
 pub mod lessons;
