@@ -316,3 +316,17 @@ fn chart_refinement_gets_a_quarter_of_a_slow_frame() {
     assert_eq!(chart_budget(f64::NAN), CHART_BUDGET);
     assert_eq!(chart_budget(-1.0), CHART_BUDGET);
 }
+
+/// The persisted state (stored as JSON in localStorage or eframe's file, src/app/explorer.rs) comes
+/// back equal from a non-default state with the nonlinear mode, a rig chart and a lesson open.
+#[test]
+fn persisted_state_round_trips_through_json() {
+    let mut app = ExplorerApp::with_state(ExplorerState::default(), false);
+    app.apply_link("lesson=2&step=2");
+    let mut s = app.state.clone();
+    s.params.zeta = 0.037;
+    s.sim.sliding = true;
+    let json = serde_json::to_string(&s).expect("the state serialises to JSON");
+    let back: ExplorerState = serde_json::from_str(&json).expect("and back");
+    assert_eq!(back, s);
+}

@@ -18,7 +18,9 @@ use super::url_state::from_fragment;
 use crate::render::{PhaseRenderer, TyreRenderer};
 use web_time::Duration;
 
-const STATE_KEY: &str = "shimmy_explorer_state";
+/// Storage key of the persisted state, as JSON (eframe's `get_value` would need RON, and with it
+/// the `ron` crate in the page: 0.26 MB of code; the browser's storage is localStorage).
+const STATE_KEY: &str = "shimmy_explorer_state_json";
 
 /// Main-thread time given to chart refinement per frame (at least; see [`chart_budget`]).
 pub const CHART_BUDGET: Duration = Duration::from_millis(6);
@@ -83,7 +85,8 @@ impl ExplorerApp {
         cc.egui_ctx.set_fonts(super::fonts::definitions());
         let stored: ExplorerState = cc
             .storage
-            .and_then(|s| eframe::get_value(s, STATE_KEY))
+            .and_then(|s| s.get_string(STATE_KEY))
+            .and_then(|json| serde_json::from_str(&json).ok())
             .unwrap_or_default();
         let gpu = if let Some(rs) = cc.wgpu_render_state.as_ref() {
             TyreRenderer::install(rs);
@@ -598,6 +601,8 @@ impl eframe::App for ExplorerApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        eframe::set_value(storage, STATE_KEY, &self.state);
+        if let Ok(json) = serde_json::to_string(&self.state) {
+            storage.set_string(STATE_KEY, json);
+        }
     }
 }
