@@ -11,7 +11,8 @@
 #           text-shaping and serialisation crates (wgpu*, naga, harfrust, skrifa, epaint, eframe,
 #           egui_plot, ron, ...), 3 for shimmy, the numeric crates (nalgebra, simba, rustfft, libm,
 #           num-*, ...) and egui/vello_cpu/fearless_simd (they grow at "z"); wgpu's WebGL2 backend
-#           only (the page asks for GL unless `?webgpu`); -O2: 6.92 MB (2.65 MB gz)
+#           only (the page asks for GL unless `?webgpu`); -O2: 6.92 MB (2.65 MB gz); then the app's
+#           own subset fonts (src/app/fonts.rs) and no eframe persistence (ron): 5.99 MB (2.26 MB gz)
 # index.html gets the .wasm's size (meta shimmy-wasm-bytes): its loading indicator's total when a
 # server sends the .wasm gzip-encoded.
 set -euo pipefail
