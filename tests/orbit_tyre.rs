@@ -299,19 +299,23 @@ fn the_tyre_field_is_odd_as_its_symmetry_says() {
     }
 }
 
+/// The string chart of the sense tests: ζ = 0.01, Σ = 2.
+fn string_chart_base() -> shimmy::model::ModelParams {
+    shimmy::model::ModelParams {
+        zeta: 0.01,
+        sigma: 2.0,
+        ..shimmy::model::ModelParams::new(ModelKind::String)
+    }
+}
+
 /// The senses along a whole chart's Hopf boundaries (string, ζ = 0.01, Σ = 2, V ≤ 0.5, L ≤ 6, a
 /// coarse mesh): each point's Hopf point of the semi-discretised field lies next to the linear
 /// theory's boundary point (an independent computation: D(iω) = 0 of (4.50)–(4.51) against the
 /// eigenvalues of the meshed field), and most points get a sense.
 #[test]
 fn chart_senses_follow_the_linear_boundaries_and_classify_them() {
-    use shimmy::model::ModelParams;
     use shimmy::orbit::chart_sense::{ChartSenseSpec, chart_senses};
-    let base = ModelParams {
-        zeta: 0.01,
-        sigma: 2.0,
-        ..ModelParams::new(ModelKind::String)
-    };
+    let base = string_chart_base();
     let spec = ChartSenseSpec {
         mesh: 40,
         ..ChartSenseSpec::new(base, (0.01, 0.5), (0.0, 6.0), 8)
@@ -415,21 +419,16 @@ fn rig_lower_hopf_point_is_supercritical_and_the_simulation_agrees() {
 
 /// A subcritical point of the string chart (ζ = 0.01, Σ = 2, Table 4.1's tyre, mesh 40; the
 /// boundary point at L = 0.914, V ≈ 0.184 of (4.50)): on the linearly stable side (the exact
-/// count of (4.50) is 0 there), between the
-/// Hopf point and the branch's end, the branch's cycles are unstable, and a simulation started from
-/// a point of one scaled by 0.9 shrinks towards the straight rolling while one scaled by 1.1 grows
-/// (or leaves the domain) over 40 s:
-/// the unstable cycle separates the two, as a subcritical Hopf bifurcation has it.
+/// count of (4.50) is 0 there), between the Hopf point and the branch's end, the branch's cycles
+/// are unstable, and a simulation started from a point of one scaled by 0.9 shrinks towards the
+/// straight rolling while one scaled by 1.1 grows (or leaves the domain) over 40 s: the unstable
+/// cycle separates the two, as a subcritical Hopf bifurcation has it.
 #[test]
 fn string_subcritical_point_separates_decay_from_growth_in_simulation() {
-    use shimmy::model::{ModelParams, TyreDimensional};
+    use shimmy::model::TyreDimensional;
     use shimmy::orbit::chart_sense::{ChartSenseSpec, sense_at, sense_marks};
     use shimmy::orbit::criticality::Sense;
-    let base = ModelParams {
-        zeta: 0.01,
-        sigma: 2.0,
-        ..ModelParams::new(ModelKind::String)
-    };
+    let base = string_chart_base();
     let spec = ChartSenseSpec {
         mesh: 40,
         folds: true,
