@@ -334,6 +334,44 @@ try {
     await shot(p8, '11-nonlinear-bl-moved.png');
     await p8.close();
   }
+  // the tyre's micro-shimmy set (Fig 5.23) from its preset button: the rig chart at J_A+ = 3.17 with
+  // the point at l = 0.3 m, the speed sweep with sliding advancing in slices (progress, Cancel), the
+  // senses of the rig chart's Hopf boundaries; a click on the diagram puts the point there and plays
+  {
+    const { page: pa } = await openPage();
+    const tfield = (d, k) => Number((new RegExp(`(?:^|:)${k}=([-\\d.]+)`).exec(d.tyre || '') || [])[1]);
+    const t0 = Date.now();
+    await clickWidget(pa, 'preset.fig523');
+    await pa.waitForFunction(() => /sweep=/.test(document.body.dataset.tyre || ''), null, { timeout: 10000 }).catch(() => {});
+    const d0 = await data(pa);
+    const hash = await pa.evaluate(() => location.hash);
+    check('the Fig 5.23 preset opens the rig chart at J_A+ = 3.17, the sweep and the senses', /^steer:/.test(d0.params || '') && /rig=3\.17/.test(hash) && /sweep=1/.test(hash) && /senses=1/.test(hash) && /pending=true/.test(d0.tyre || ''),
+      `${d0.params} | ${d0.tyre}`);
+    let progressed = true;
+    await pa.waitForFunction(() => /:points=([3-9]|\d\d)/.test(document.body.dataset.tyre || ''), null, { timeout: 240000 }).catch(() => { progressed = false; });
+    const d1 = await data(pa);
+    check('the sweep progresses in slices with a progress bar', progressed && tfield(d1, 'points') >= 3,
+      `${d1.tyre}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the click; app CPU per frame ${d1.frameMs} ms`);
+    const img = await shot(pa, '14-fig-5-23.png');
+    check('the sweep panel draws', regionStats(img, ...(await widget(pa, 'panel.sweep')).box).colors > 8);
+    await clickWidget(pa, 'sweep.cancel');
+    await pa.waitForTimeout(1500);
+    const d2 = await data(pa);
+    await pa.waitForTimeout(3000);
+    const d3 = await data(pa);
+    check('Cancel stops the sweep', /cancelled=true/.test(d2.tyre || '') && tfield(d3, 'points') === tfield(d2, 'points') && tfield(d3, 'sweepBusyS') === tfield(d2, 'sweepBusyS'),
+      `${d2.tyre} → ${d3.tyre}`);
+    // the first up-sweep point (v = 0.2 m/s, decayed: A ≈ 0)
+    const before = d3.params;
+    const at = await plotPoint(pa, 'sweep.diagram', 0.2, 0.0);
+    await pa.mouse.click(at.x, at.y);
+    await pa.waitForTimeout(1500);
+    const d4 = await data(pa);
+    check('a click on the diagram puts the point on the rig there and plays the simulation', d4.params !== before && /playing=true/.test(d4.sim || ''),
+      `${before} → ${d4.params}; ${d4.sim}`);
+    await shot(pa, '15-fig-5-23-picked.png');
+    await pa.close();
+  }
   // a lesson from a link (#lesson=1&step=1, 1-based): the panel shows the step, the task (lower L
   // below L_cr ≈ 3.15 at V = 4) done through the L slider flips data-lesson to done=true, Next
   // advances to step 2 and sets its state; a bad lesson number gives a notice and the page goes on

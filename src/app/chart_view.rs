@@ -73,13 +73,15 @@ pub struct ChartView {
 }
 
 impl ChartView {
-    /// Draws the chart; a click or drag on it moves the operating point ((V, L), or (v, l) on the
-    /// rig chart). Returns true then.
+    /// Draws the chart (with the Hopf boundaries' senses and the bistable zones of `senses`, if
+    /// given); a click or drag on it moves the operating point ((V, L), or (v, l) on the rig
+    /// chart). Returns true then.
     pub fn chart_ui(
         &mut self,
         ui: &mut egui::Ui,
         job: &ChartJob,
         state: &mut ExplorerState,
+        senses: Option<&super::sense_job::SenseJob>,
     ) -> bool {
         let stamp = (*job.key(), job.generation);
         if let Some(chart) = &job.shown
@@ -157,6 +159,9 @@ impl ChartView {
                 }
                 if let Some(r) = rig {
                     rig_overlay(plot, job, &r);
+                }
+                if let Some(s) = senses {
+                    super::sense_view::senses_overlay(plot, s);
                 }
                 if state.show_counts {
                     for r in &self.regions {

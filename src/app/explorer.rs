@@ -14,6 +14,8 @@ use super::presets_ui::presets_ui;
 use super::sim_job::SimJob;
 use super::sim_view::simulation_panel_ui;
 use super::state::ExplorerState;
+use super::tyre_nonlinear_mode::TyreNonlinearMode;
+use super::tyre_sweep_view::tyre_sweep_controls_ui;
 use super::url_state::from_fragment;
 use crate::render::{PhaseRenderer, TyreRenderer};
 use web_time::Duration;
@@ -75,6 +77,8 @@ pub struct ExplorerApp {
     pub nonlinear: Option<NonlinearMode>,
     /// The guided lessons and the learner's place in them.
     pub lessons: LessonProgress,
+    /// The tyre's nonlinear picture (speed sweep, senses), while it is on.
+    pub tyre_nl: Option<TyreNonlinearMode>,
 }
 
 impl ExplorerApp {
@@ -122,6 +126,7 @@ impl ExplorerApp {
             gpu,
             nonlinear: None,
             lessons: LessonProgress::builtin(),
+            tyre_nl: None,
         };
         app.on_params_changed();
         app.on_nonlinear_changed();
@@ -138,6 +143,86 @@ impl ExplorerApp {
         match self.nonlinear.as_mut() {
             Some(m) => m.sync(&s),
             None => self.nonlinear = Some(NonlinearMode::new(&s)),
+        }
+    }
+
+    /// Starts, restarts or ends the tyre's nonlinear picture after its settings or the model
+    /// changed.
+    pub fn on_tyre_nonlinear_changed(&mut self) {
+        if !self.state.tyre_nonlinear() {
+            self.tyre_nl = None;
+            return;
+        }
+        match self.tyre_nl.as_mut() {
+            Some(m) => m.sync(&self.state),
+            None => self.tyre_nl = Some(TyreNonlinearMode::new(&self.state)),
+        }
+    }
+
+    /// Does what the sweep panel asked; a pick puts the operating point there and plays the
+    /// simulation from the chosen start.
+    pub fn sweep_action(&mut self, action: super::tyre_sweep_view::SweepAction) {
+        let Some(m) = self.tyre_nl.as_mut() else {
+            return;
+        };
+        if m.act(&mut self.state, action) {
+            self.on_params_changed();
+            self.sim.reset(&self.state);
+            self.sim.playing = true;
+        }
+    }
+
+    /// The tyre's nonlinear switches and the sweep's settings (tyre models, linear explorer).
+    fn tyre_nonlinear_side_ui(&mut self, ui: &mut egui::Ui) {
+        if !self.state.params.kind.is_tyre() {
+            return;
+        }
+        let mut changed = false;
+        let sweep = ui
+            .checkbox(
+                &mut self.state.tyre_sweep_on,
+                "Speed sweep with sliding (Fig 5.23c-d)",
+            )
+            .on_hover_text(
+                "brute-force sweeps up and down in v on the rig, and the unstable branch by \
+                 bisection: A_ψ and the mean sliding power against v",
+            );
+        super::handles::mark(ui, "toggle.sweep", sweep.rect);
+        changed |= sweep.changed();
+        if self.state.tyre_sweep_on {
+            changed |= tyre_sweep_controls_ui(ui, &mut self.state.tyre_sweep);
+            if let Err(e) = self.state.tyre_sweep.check() {
+                ui.colored_label(
+                    egui::Color32::from_rgb(220, 60, 40),
+                    format!("Sweep settings rejected: {e}"),
+                );
+            }
+        }
+        let senses = ui
+            .checkbox(&mut self.state.senses_on, "Senses of the Hopf boundaries")
+            .on_hover_text(
+                "solid where supercritical, dashed where subcritical (from the first orbit of the \
+                 contact line's branch at each point), bistable zones shaded",
+            );
+        super::handles::mark(ui, "toggle.senses", senses.rect);
+        changed |= senses.changed();
+        if self.state.senses_on {
+            changed |= ui
+                .checkbox(&mut self.state.zones_on, "and bistable zones (slow)")
+                .on_hover_text(
+                    "after the senses, each subcritical point's branch is followed to its folds \
+                     (1-18 s per point at mesh 40, the page waits meanwhile); the zones where \
+                     straight rolling is stable and a stable cycle exists are shaded",
+                )
+                .changed();
+        }
+        if changed {
+            self.on_tyre_nonlinear_changed();
+        }
+        if let Some(m) = &self.tyre_nl {
+            for n in m.notices().iter().take(6) {
+                ui.colored_label(egui::Color32::from_rgb(220, 60, 40), n);
+            }
         }
     }
 
@@ -358,6 +443,7 @@ impl ExplorerApp {
             }
         }
         self.sim.sync(&self.state);
+        self.on_tyre_nonlinear_changed();
     }
 
     /// Recomputes the operating point's roots if it changed, at most every [`POINT_INTERVAL`] while
@@ -410,6 +496,7 @@ impl ExplorerApp {
                     // below the linear controls, so their places on screen stay where they were
                     ui.separator();
                     self.nonlinear_toggle_ui(ui);
+                    self.tyre_nonlinear_side_ui(ui);
                 });
             });
     }
@@ -428,6 +515,7 @@ impl ExplorerApp {
             .changed()
         {
             self.on_nonlinear_changed();
+            self.on_tyre_nonlinear_changed();
         }
     }
 
@@ -470,6 +558,25 @@ impl ExplorerApp {
         }
         if moved {
             self.on_nonlinear_changed();
+        }
+    }
+
+    /// The sweep panel right of the chart, while the sweep is on.
+    fn tyre_sweep_panel_ui(&mut self, ui: &mut egui::Ui) {
+        let Some(m) = self.tyre_nl.as_ref().filter(|_| self.state.tyre_sweep_on) else {
+            return;
+        };
+        let mut action = None;
+        let w = ui.available_width();
+        egui::Panel::right("tyre_sweep")
+            .resizable(true)
+            .default_size((0.45 * w).max(300.0))
+            .min_size(260.0)
+            .show(ui, |ui| {
+                action = m.panel_ui(ui);
+            });
+        if let Some(a) = action {
+            self.sweep_action(a);
         }
     }
 
@@ -525,7 +632,18 @@ impl ExplorerApp {
             }
             let h = (ui.available_height() * 0.22).clamp(60.0, 160.0);
             frequency_panel_ui(ui, &self.chart, &self.state, h);
-            if self.chart_view.chart_ui(ui, &self.chart, &mut self.state) {
+            let senses = self
+                .tyre_nl
+                .as_ref()
+                .map(|m| &m.senses)
+                .filter(|s| s.target().is_some());
+            if let Some(s) = senses {
+                ui.horizontal_wrapped(|ui| super::sense_view::senses_status_ui(ui, s));
+            }
+            if self
+                .chart_view
+                .chart_ui(ui, &self.chart, &mut self.state, senses)
+            {
                 self.on_params_changed();
             }
         });
@@ -559,7 +677,14 @@ impl eframe::App for ExplorerApp {
                 ui.ctx().request_repaint();
             }
         } else {
+            let start = web_time::Instant::now();
             if self.chart.advance(budget) {
+                ui.ctx().request_repaint();
+            }
+            // the tyre's sweep and senses take what the chart left of the budget
+            if let Some(m) = self.tyre_nl.as_mut()
+                && m.frame(&self.state, budget.saturating_sub(start.elapsed()))
+            {
                 ui.ctx().request_repaint();
             }
             if ctx.input(|i| i.key_pressed(egui::Key::Space))
@@ -589,6 +714,7 @@ impl eframe::App for ExplorerApp {
         } else {
             self.simulation_panel_ui(ui);
             self.lessons_panel_ui(ui);
+            self.tyre_sweep_panel_ui(ui);
             self.chart_panel_ui(ui);
         }
         self.observe_lesson();

@@ -29,9 +29,16 @@ pub mod png_export;
 pub mod point_view;
 pub mod presets_ui;
 pub mod rigid_live;
+pub mod sense_job;
+pub mod sense_view;
 pub mod sim_job;
 pub mod sim_view;
 pub mod state;
+pub mod sweep_pick;
+pub mod tyre_nonlinear_mode;
+pub mod tyre_sweep_job;
+pub mod tyre_sweep_state;
+pub mod tyre_sweep_view;
 pub mod url_state;
 pub mod waterfall_view;
 

@@ -18,6 +18,18 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
     let heading = ui.label(egui::RichText::new("Presets").strong());
     super::handles::mark(ui, "heading.presets", heading.rect);
     ui.horizontal_wrapped(|ui| {
+        ui.label("Micro-shimmy:");
+        let button = ui.button("Fig 5.23").on_hover_text(
+            "sec. 5.3.5: the rig chart at J_A+ = 3.17 kg m², the point l = 0.3 m, v = 0.5 m/s in the \
+             upper island, sliding (F_z = 180 N, µs = 1.5, µd = 1.0), the speed sweep 0.2-0.9 m/s \
+             with the unstable branch, and the Hopf boundaries' senses",
+        );
+        super::handles::mark(ui, "preset.fig523", button.rect);
+        if button.clicked() {
+            changed |= apply_fig_5_23(state);
+        }
+    });
+    ui.horizontal_wrapped(|ui| {
         ui.label("Table 4.2:");
         for t in &Presets::get().table_4_2 {
             let button = ui.button(&t.name).on_hover_text(format!(
@@ -191,6 +203,36 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
         }
     });
     changed
+}
+
+/// Fig 5.23's whole set (sec. 5.3.5): the rig chart at J_A+ = 3.17 kg m² with the operating point
+/// at l = 0.300 m, v = 0.5 m/s (inside the upper island, where straight rolling is linearly
+/// unstable), the live simulation with the rig's friction and the seed's kick −0.1 rad/s at mesh
+/// 100, the speed sweep of panels (c)–(d) with its unstable branch, and the senses. False where
+/// the rig rejects the point (it does not).
+pub fn apply_fig_5_23(state: &mut ExplorerState) -> bool {
+    let sweep = super::tyre_sweep_state::TyreSweepSettings::default();
+    if !state.show_rig_chart(
+        RigChart::fig_5_10(sweep.extra_inertia_kgm2),
+        0.5,
+        sweep.caster_m,
+    ) {
+        return false;
+    }
+    let f = crate::sim::tyre::Friction::rig();
+    let m = &mut state.sim;
+    m.sliding = true;
+    m.coupled = false;
+    m.normal_load_n = f.normal_load_n;
+    m.mu_static = f.mu_static;
+    m.mu_dynamic = f.mu_dynamic;
+    m.kick_rad_per_s = -0.1;
+    m.mesh = super::tyre_sweep_state::TyreSweepSettings::MESH;
+    state.nonlinear_mode = false;
+    state.tyre_sweep = sweep;
+    state.tyre_sweep_on = true;
+    state.senses_on = true;
+    true
 }
 
 /// Sets the point and the (V, L) window (leaving the rig chart); the simulated tyre goes back to

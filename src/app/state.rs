@@ -1,6 +1,7 @@
 //! The persisted state of the explorer.
 
 use super::nonlinear_state::NonlinearSettings;
+use super::tyre_sweep_state::TyreSweepSettings;
 use crate::model::{ModelKind, ModelParams};
 use crate::stability::plane::DimensionalPlane;
 use serde::{Deserialize, Serialize};
@@ -118,6 +119,20 @@ pub struct ExplorerState {
     /// The nonlinear mode's settings.
     #[serde(default)]
     pub nonlinear: NonlinearSettings,
+    /// The tyre's speed-sweep panel (Fig 5.23c–d) beside the chart (tyre models only).
+    #[serde(default)]
+    pub tyre_sweep_on: bool,
+    /// The speed sweep's settings.
+    #[serde(default)]
+    pub tyre_sweep: TyreSweepSettings,
+    /// The senses of the Hopf boundaries (solid supercritical, dashed subcritical) and the
+    /// bistable zones on the chart of a tyre model.
+    #[serde(default)]
+    pub senses_on: bool,
+    /// With the senses, the bistable zones too (each subcritical point's branch followed to its
+    /// folds: slow, 1–18 s per point).
+    #[serde(default)]
+    pub zones_on: bool,
 }
 
 /// Settings of the live simulation (persisted with the state).
@@ -212,6 +227,10 @@ impl ExplorerState {
             rig_chart: None,
             nonlinear_mode: false,
             nonlinear: NonlinearSettings::default(),
+            tyre_sweep_on: false,
+            tyre_sweep: TyreSweepSettings::default(),
+            senses_on: false,
+            zones_on: false,
         }
     }
 
@@ -227,6 +246,10 @@ impl ExplorerState {
                 dimensional_axes: self.dimensional_axes,
                 nonlinear_mode: self.nonlinear_mode,
                 nonlinear: self.nonlinear,
+                tyre_sweep_on: self.tyre_sweep_on,
+                tyre_sweep: self.tyre_sweep,
+                senses_on: self.senses_on,
+                zones_on: self.zones_on,
                 ..ExplorerState::for_model(kind)
             };
             self.params.zeta = zeta;
@@ -243,6 +266,12 @@ impl ExplorerState {
             let t = crate::model::presets::Presets::get().trolley;
             (t.omega_n_rad_per_s() * t.caster_cg_m, t.caster_cg_m)
         }
+    }
+
+    /// Whether the tyre's nonlinear picture (sweep panel or senses) is asked for and applies (a
+    /// tyre model in the linear explorer).
+    pub fn tyre_nonlinear(&self) -> bool {
+        (self.tyre_sweep_on || self.senses_on) && self.params.kind.is_tyre() && !self.nonlinear_mode
     }
 
     /// The rig chart shown, if any (it needs a tyre model).

@@ -4,7 +4,10 @@
 //! `wn`, `tilt`, `exag`, `waterfall`), `dim` (dimensional chart axes) and, for the rig's (v, l) chart,
 //! `rig` (its added inertia J_A+ in kg m²), and the rigid wheel's nonlinear mode: `mode`
 //! (`linear` | `nonlinear`), `bl` [N s/m], `nlv` [m/s], `nll` [m] (its operating point), `diagram`
-//! (`v` | `l` | `bl`, the bifurcation diagram's parameter) and `psi0` [rad].
+//! (`v` | `l` | `bl`, the bifurcation diagram's parameter) and `psi0` [rad]; the tyre's speed sweep
+//! of Fig 5.23: `sweep` (0 | 1, the panel), `swl` [m], `swja` (J_A+ [kg m²]), `swfrom`, `swto`
+//! [m/s], `swn` (speeds), `swslide` (0 | 1), `swedge` (0 | 1: the unstable branch), and `senses`
+//! (0 | 1: the Hopf boundaries' senses on the chart), `zones` (0 | 1: and the bistable zones).
 //! Parsing never fails: unknown keys, unreadable numbers and parameters the model rejects are
 //! dropped (keeping the defaults) and reported in the returned notices.
 
@@ -24,7 +27,8 @@ pub fn to_fragment(s: &ExplorerState) -> String {
     format!(
         "model={}&V={}&L={}&zeta={}&Sigma={}&K={}&B={}&kappa={}&chi={}&Vmin={}&Vmax={}&Lmin={}&Lmax={}\
          &speed={}&sliding={}&coupled={}&Fz={}&mus={}&mud={}&kick={}&wn={}&a={}&ktyre={}&mesh={}\
-         &tilt={}&exag={}&waterfall={}&dim={}{}&mode={}&bl={}&nlv={}&nll={}&diagram={}&psi0={}",
+         &tilt={}&exag={}&waterfall={}&dim={}{}&mode={}&bl={}&nlv={}&nll={}&diagram={}&psi0={}\
+         &sweep={}&swl={}&swja={}&swfrom={}&swto={}&swn={}&swslide={}&swedge={}&senses={}&zones={}",
         p.kind.name(),
         p.v,
         p.l,
@@ -65,6 +69,16 @@ pub fn to_fragment(s: &ExplorerState) -> String {
         s.nonlinear.l_m,
         s.nonlinear.diagram.name(),
         s.nonlinear.psi0_rad,
+        flag(s.tyre_sweep_on),
+        s.tyre_sweep.caster_m,
+        s.tyre_sweep.extra_inertia_kgm2,
+        s.tyre_sweep.from_m_per_s,
+        s.tyre_sweep.to_m_per_s,
+        s.tyre_sweep.speeds,
+        flag(s.tyre_sweep.sliding),
+        flag(s.tyre_sweep.unstable_branch),
+        flag(s.senses_on),
+        flag(s.zones_on),
     )
 }
 
@@ -131,6 +145,15 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
     );
     let mut nl = state.nonlinear;
     let mut nonlinear_mode = state.nonlinear_mode;
+    let mut sw = state.tyre_sweep;
+    let (mut sweep_on, mut senses_on, mut zones_on, mut sw_n, mut sw_slide, mut sw_edge) = (
+        flag(state.tyre_sweep_on),
+        flag(state.senses_on),
+        flag(state.zones_on),
+        sw.speeds as f64,
+        flag(sw.sliding),
+        flag(sw.unstable_branch),
+    );
     for (k, v) in pairs {
         match k {
             "model" => continue,
@@ -196,6 +219,16 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
             "nlv" => Some(&mut nl.v_m_per_s),
             "nll" => Some(&mut nl.l_m),
             "psi0" => Some(&mut nl.psi0_rad),
+            "sweep" => Some(&mut sweep_on),
+            "swl" => Some(&mut sw.caster_m),
+            "swja" => Some(&mut sw.extra_inertia_kgm2),
+            "swfrom" => Some(&mut sw.from_m_per_s),
+            "swto" => Some(&mut sw.to_m_per_s),
+            "swn" => Some(&mut sw_n),
+            "swslide" => Some(&mut sw_slide),
+            "swedge" => Some(&mut sw_edge),
+            "senses" => Some(&mut senses_on),
+            "zones" => Some(&mut zones_on),
             _ => None,
         };
         match (slot, v.parse::<f64>()) {
@@ -244,6 +277,23 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
         ));
         nl = defaults.nonlinear;
     }
+    sw.speeds = if sw_n.fract() == 0.0 && (0.0..=1e6).contains(&sw_n) {
+        sw_n as usize
+    } else {
+        0 // rejected by check below
+    };
+    sw.sliding = sw_slide != 0.0;
+    sw.unstable_branch = sw_edge != 0.0;
+    if let Err(e) = sw.check() {
+        notices.push(format!(
+            "sweep settings in the link rejected ({e}): kept the defaults"
+        ));
+        sw = defaults.tyre_sweep;
+    }
+    state.tyre_sweep = sw;
+    state.tyre_sweep_on = sweep_on != 0.0;
+    state.senses_on = senses_on != 0.0;
+    state.zones_on = zones_on != 0.0;
     state.nonlinear = nl;
     state.nonlinear_mode = nonlinear_mode;
     state.params = p;

@@ -225,7 +225,38 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
         ),
         None => "off".to_string(),
     };
+    // The tyre's nonlinear picture: the sweep's progress and findings, the senses' progress.
+    let tyre = match &app.tyre_nl {
+        Some(m) => {
+            let (done, all) = m.sweep.progress();
+            let (sup, sub, none) = m.senses.counts();
+            format!(
+                "sweep={}/{}:pending={}:cancelled={}:points={}:unstable={}:sweepS={:.2}:sweepBusyS={:.2}:maxStepMs={:.1}:restarts={}:senses={}/{}:super={}:sub={}:none={}:zones={}:senseMaxS={:.2}:sensesS={:.2}:maxJobMs={:.1}",
+                done,
+                all,
+                m.sweep.pending(),
+                m.sweep.cancelled,
+                m.sweep.result.points.len(),
+                m.sweep.result.unstable.len(),
+                m.sweep.finished_after_s.unwrap_or(-1.0),
+                m.sweep.busy_s,
+                1e3 * m.sweep.max_step_s,
+                m.sweep.restarts,
+                m.senses.done,
+                m.senses.points.len(),
+                sup,
+                sub,
+                none,
+                m.senses.zones.len(),
+                m.senses.max_step_s,
+                m.senses.finished_after_s.unwrap_or(-1.0),
+                1e3 * m.max_frame_s,
+            )
+        }
+        None => "off".to_string(),
+    };
     for (key, value) in [
+        ("tyre", tyre),
         ("nonlinear", nonlinear),
         ("params", params),
         ("chart", chart),

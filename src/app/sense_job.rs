@@ -1,0 +1,222 @@
+//! The senses of a tyre chart's Hopf boundaries for the page (issue 10): the points along the
+//! linear boundaries ([`sense_marks`] for a (V, L) chart, [`plane_sense_marks`] for the rig's
+//! (v, l) chart), then one point per step ([`sense_at`], [`plane_sense_at`]: the meshed contact
+//! line's Hopf point next to the linear one and the sense of its first orbit), under the frame
+//! budget. The page uses a coarse mesh ([`PAGE_MESH`]) so that one step stays short (0.04 s
+//! natively, measured on the string's and the rig's charts); restarted when the chart changes.
+//!
+//! The bistable zones need each point's branch followed to its folds ([`ChartSenseSpec::folds`]),
+//! which takes 1–18 s per point at mesh 40 natively (measured on the string's and the rig's
+//! charts) in one uninterruptible step: the page does it only when asked ("bistable zones"), and
+//! then only for the subcritical points, after every sense is known. A bistable zone that lies
+//! beyond a fold of a supercritical branch is therefore not shaded.
+
+use super::state::{ChartKey, ExplorerState};
+use crate::orbit::bistable::Polygon;
+use crate::orbit::chart_sense::{
+    ChartSenseSpec, SensePoint, bistable_zones, sense_at, sense_marks,
+};
+use crate::orbit::criticality::Sense;
+use crate::orbit::plane_sense::{PlaneSenseSpec, plane_sense_at, plane_sense_marks};
+use web_time::{Duration, Instant};
+
+/// Mesh intervals of the contact line in the page's senses (the CLI's default is 100).
+pub const PAGE_MESH: usize = 40;
+/// Points along the Hopf boundaries.
+pub const PAGE_POINTS: usize = 30;
+/// Rows of the rig chart whose crossings give the boundary points.
+pub const PAGE_ROWS: usize = 40;
+
+/// What the senses are computed for.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SenseTarget {
+    /// A dimensionless (V, L) chart with Table 4.1's (or the simulated tyre's) a, k, ω_n.
+    Chart(ChartSenseSpec),
+    /// The rig's (v, l) chart.
+    Plane(PlaneSenseSpec),
+}
+
+impl SenseTarget {
+    /// The target of the state's chart (a tyre model's), at [`PAGE_MESH`], without folds.
+    pub fn of(state: &ExplorerState) -> Option<Self> {
+        if !state.params.kind.is_tyre() {
+            return None;
+        }
+        Some(match state.chart_key() {
+            ChartKey::Rig(r) => SenseTarget::Plane(PlaneSenseSpec {
+                rows: PAGE_ROWS,
+                mesh: PAGE_MESH,
+                folds: false,
+                ..PlaneSenseSpec::new(r.plane(), r.v_m_per_s, r.l_m, PAGE_POINTS)
+            }),
+            ChartKey::Dimensionless(base, w) => SenseTarget::Chart(ChartSenseSpec {
+                mesh: PAGE_MESH,
+                folds: false,
+                half_contact_m: state.sim.half_contact_m,
+                stiffness_n_per_m2: state.sim.stiffness_n_per_m2,
+                omega_n_rad_per_s: state.sim.omega_n_rad_per_s,
+                // the boundaries start at V > 0
+                ..ChartSenseSpec::new(base, (w.v.0.max(0.01 * w.v.1), w.v.1), w.l, PAGE_POINTS)
+            }),
+        })
+    }
+
+    /// The same target with the branches followed to their folds.
+    fn with_folds(self) -> Self {
+        match self {
+            SenseTarget::Chart(s) => SenseTarget::Chart(ChartSenseSpec { folds: true, ..s }),
+            SenseTarget::Plane(s) => SenseTarget::Plane(PlaneSenseSpec { folds: true, ..s }),
+        }
+    }
+
+    fn marks(&self) -> Result<Vec<SensePoint>, String> {
+        match self {
+            SenseTarget::Chart(s) => sense_marks(s),
+            SenseTarget::Plane(s) => plane_sense_marks(s),
+        }
+    }
+
+    fn sense(&self, pt: &mut SensePoint) -> Result<(), String> {
+        match self {
+            SenseTarget::Chart(s) => sense_at(s, pt),
+            SenseTarget::Plane(s) => plane_sense_at(s, pt),
+        }
+    }
+}
+
+/// Progressive senses of one chart.
+#[derive(Default)]
+pub struct SenseJob {
+    target: Option<SenseTarget>,
+    /// The boundary points, those before [`Self::done`] with their sense (or error).
+    pub points: Vec<SensePoint>,
+    /// Points computed.
+    pub done: usize,
+    /// Whether the bistable zones are wanted (the subcritical points' branches followed).
+    pub zones_wanted: bool,
+    /// The subcritical points whose branches are followed (indices into `points`).
+    pub zone_queue: Vec<usize>,
+    /// Branches followed so far.
+    pub zone_done: usize,
+    /// The bistable zones of the points computed, in chart coordinates.
+    pub zones: Vec<Polygon>,
+    /// Why there are no senses, for a notice.
+    pub error: Option<String>,
+    /// Bumped on every restart.
+    pub restarts: u64,
+    /// Time spent in the steps [s].
+    pub busy_s: f64,
+    /// Longest step (one point) [s].
+    pub max_step_s: f64,
+    started: Option<Instant>,
+    /// Wall time from the restart to the last point [s].
+    pub finished_after_s: Option<f64>,
+}
+
+impl SenseJob {
+    /// Restarts for the state's chart unless it already computes it; takes the state's wish for
+    /// the bistable zones.
+    pub fn sync(&mut self, state: &ExplorerState) {
+        let t = SenseTarget::of(state);
+        if t != self.target {
+            self.restart(t);
+        }
+        self.zones_wanted = state.zones_on;
+    }
+
+    fn restart(&mut self, target: Option<SenseTarget>) {
+        self.target = target;
+        self.points.clear();
+        self.zones.clear();
+        self.done = 0;
+        self.zone_queue.clear();
+        self.zone_done = 0;
+        self.busy_s = 0.0;
+        self.max_step_s = 0.0;
+        self.started = Some(Instant::now());
+        self.finished_after_s = None;
+        self.restarts += 1;
+        self.error = None;
+        if let Some(t) = &self.target {
+            match t.marks() {
+                Ok(p) => self.points = p,
+                Err(e) => self.error = Some(format!("Senses: {e}")),
+            }
+        }
+    }
+
+    /// The target computed.
+    pub fn target(&self) -> Option<&SenseTarget> {
+        self.target.as_ref()
+    }
+
+    /// Whether the chart is the rig's (v, l) one.
+    pub fn is_plane(&self) -> bool {
+        matches!(self.target, Some(SenseTarget::Plane(_)))
+    }
+
+    /// Whether points are left (senses, or branches of wanted zones).
+    pub fn pending(&self) -> bool {
+        self.target.is_some()
+            && (self.done < self.points.len()
+                || (self.zones_wanted && self.zone_done < self.zone_queue.len()))
+    }
+
+    /// (branches followed, branches in all) of the bistable zones; `None` before every sense is
+    /// known or when the zones are not wanted.
+    pub fn zone_progress(&self) -> Option<(usize, usize)> {
+        (self.zones_wanted && self.done == self.points.len() && self.target.is_some())
+            .then_some((self.zone_done, self.zone_queue.len()))
+    }
+
+    /// Computes points while `budget` is not spent (a point, once begun, runs to its end); true
+    /// while points are left.
+    pub fn advance(&mut self, budget: Duration) -> bool {
+        let Some(t) = self.target else {
+            return false;
+        };
+        let start = Instant::now();
+        let mut stepped = false;
+        while self.pending() && start.elapsed() < budget {
+            let s = Instant::now();
+            if self.done < self.points.len() {
+                let pt = &mut self.points[self.done];
+                if let Err(e) = t.sense(pt) {
+                    pt.error = Some(e);
+                }
+                self.done += 1;
+                if self.done == self.points.len() {
+                    self.zone_queue = (0..self.points.len())
+                        .filter(|&i| self.points[i].sense == Some(Sense::Subcritical))
+                        .collect();
+                }
+            } else {
+                let i = self.zone_queue[self.zone_done];
+                let mut pt = self.points[i].clone();
+                match t.with_folds().sense(&mut pt) {
+                    Ok(()) => self.points[i] = pt,
+                    Err(e) => self.points[i].error = Some(format!("its branch: {e}")),
+                }
+                self.zone_done += 1;
+            }
+            self.max_step_s = self.max_step_s.max(s.elapsed().as_secs_f64());
+            stepped = true;
+        }
+        if stepped {
+            self.busy_s += start.elapsed().as_secs_f64();
+            self.zones = bistable_zones(&self.points[..self.done]);
+            if !self.pending() {
+                self.finished_after_s = self.started.map(|s| s.elapsed().as_secs_f64());
+            }
+        }
+        self.pending()
+    }
+
+    /// (supercritical, subcritical, without a sense) among the points computed.
+    pub fn counts(&self) -> (usize, usize, usize) {
+        let pts = &self.points[..self.done];
+        let n = |s: Sense| pts.iter().filter(|p| p.sense == Some(s)).count();
+        let (sup, sub) = (n(Sense::Supercritical), n(Sense::Subcritical));
+        (sup, sub, pts.len() - sup - sub)
+    }
+}

@@ -1,0 +1,115 @@
+//! The senses on a tyre chart: each Hopf boundary drawn through its computed points, solid where
+//! the bifurcation is supercritical and dashed where it is subcritical (a stretch between points
+//! of different senses split at its middle), points without a sense as grey crosses, and the
+//! bistable zones (linearly stable, with a stable cycle) shaded. Drawing only.
+
+use super::sense_job::SenseJob;
+use crate::orbit::chart_sense::SensePoint;
+use crate::orbit::criticality::Sense;
+use egui::Color32;
+use egui_plot::{Line, LineStyle, MarkerShape, PlotUi, Points, Polygon};
+
+const SUPER: Color32 = Color32::from_rgb(110, 0, 20);
+const SUB: Color32 = Color32::from_rgb(230, 90, 0);
+const BISTABLE: Color32 = Color32::from_rgba_premultiplied(120, 70, 0, 90);
+
+/// Runs of one sense along each curve: (sense, points), neighbouring runs sharing the midpoint
+/// of the stretch where the sense changes. Points without a sense end a run.
+pub fn sense_runs(points: &[SensePoint]) -> Vec<(Sense, Vec<[f64; 2]>)> {
+    let mut out: Vec<(Sense, Vec<[f64; 2]>)> = Vec::new();
+    let mut prev: Option<&SensePoint> = None;
+    for p in points {
+        let same_curve = prev.is_some_and(|q| q.curve == p.curve);
+        match (p.sense, prev.and_then(|q| q.sense).filter(|_| same_curve)) {
+            (Some(s), Some(t)) if s == t => {
+                if let Some(run) = out.last_mut() {
+                    run.1.push([p.v, p.l]);
+                }
+            }
+            (Some(s), Some(_)) => {
+                let q = prev.map_or([p.v, p.l], |q| [q.v, q.l]);
+                let mid = [0.5 * (q[0] + p.v), 0.5 * (q[1] + p.l)];
+                if let Some(run) = out.last_mut() {
+                    run.1.push(mid);
+                }
+                out.push((s, vec![mid, [p.v, p.l]]));
+            }
+            (Some(s), None) => out.push((s, vec![[p.v, p.l]])),
+            (None, _) => {}
+        }
+        prev = Some(p);
+    }
+    out
+}
+
+/// The senses and the bistable zones over a chart in its own coordinates.
+pub fn senses_overlay(plot: &mut PlotUi<'_>, job: &SenseJob) {
+    for z in &job.zones {
+        plot.polygon(
+            Polygon::new("bistable (stable rolling and a stable cycle)", z.0.clone())
+                .fill_color(BISTABLE)
+                .stroke(egui::Stroke::new(1.0, Color32::from_rgb(200, 120, 0))),
+        );
+    }
+    let pts = &job.points[..job.done];
+    for (sense, run) in sense_runs(pts) {
+        let (name, colour, style) = match sense {
+            Sense::Supercritical => ("Hopf, supercritical", SUPER, LineStyle::Solid),
+            Sense::Subcritical => ("Hopf, subcritical", SUB, LineStyle::dashed_dense()),
+        };
+        if run.len() >= 2 {
+            plot.line(
+                Line::new(name, run.clone())
+                    .color(colour)
+                    .width(3.0)
+                    .style(style),
+            );
+        }
+        plot.points(Points::new(name, run).radius(2.5).color(colour));
+    }
+    let failed: Vec<[f64; 2]> = pts
+        .iter()
+        .filter(|p| p.sense.is_none())
+        .map(|p| [p.v, p.l])
+        .collect();
+    if !failed.is_empty() {
+        plot.points(
+            Points::new("no sense found", failed)
+                .shape(MarkerShape::Cross)
+                .radius(4.0)
+                .color(Color32::from_rgb(110, 110, 110)),
+        );
+    }
+}
+
+/// The senses' status line: progress, mesh, counts.
+pub fn senses_status_ui(ui: &mut egui::Ui, job: &SenseJob) {
+    let (sup, sub, none) = job.counts();
+    let all = job.points.len();
+    let f = job.done as f32 / all.max(1) as f32;
+    let bar = ui.add(
+        egui::ProgressBar::new(f)
+            .desired_width(120.0)
+            .text(format!("senses {}/{all}", job.done)),
+    );
+    super::handles::mark(ui, "senses.progress", bar.rect);
+    if let Some((d, n)) = job.zone_progress() {
+        ui.add(
+            egui::ProgressBar::new(d as f32 / n.max(1) as f32)
+                .desired_width(120.0)
+                .text(format!("zones {d}/{n}")),
+        );
+    }
+    ui.label(format!(
+        "mesh {} (coarse, for speed): {sup} supercritical, {sub} subcritical{}, {} bistable zone(s); \
+         longest point {:.2} s",
+        super::sense_job::PAGE_MESH,
+        if none > 0 {
+            format!(", {none} without a sense")
+        } else {
+            String::new()
+        },
+        job.zones.len(),
+        job.max_step_s
+    ));
+}

@@ -1,0 +1,305 @@
+//! The tyre's speed-sweep panel (seed sec. 5.3.5, Fig 5.23): (c) the amplitude A_ψ against the belt
+//! speed v — the up sweep's and the down sweep's settled points, the unstable branch from the
+//! basin-edge bisection dashed, the linearly unstable interval shaded — and (d) the mean sliding
+//! power against v; progress, Cancel and Restart; a click on a point of (c) picks it, and the two
+//! start buttons run the live simulation there from just inside or just outside the unstable
+//! cycle. Drawing only: the job advances in the update step.
+
+use super::sweep_pick::{SweepPick, pick_at};
+use super::tyre_sweep_job::TyreSweepJob;
+use super::tyre_sweep_state::TyreSweepSettings;
+use crate::sim::sweep::{Direction, SweepPoint};
+use egui::Color32;
+use egui_plot::{Legend, Line, LineStyle, MarkerShape, Plot, Points, Span};
+
+const UP: Color32 = Color32::from_rgb(20, 90, 200);
+const DOWN: Color32 = Color32::from_rgb(20, 140, 60);
+const UNSTABLE: Color32 = Color32::from_rgb(200, 40, 40);
+const LINEAR: Color32 = Color32::from_rgba_premultiplied(120, 30, 30, 40);
+
+/// What the user asked of the panel.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SweepAction {
+    /// Stop the sweep where it is.
+    Cancel,
+    /// Start the sweep again.
+    Restart,
+    /// A point of the diagram was clicked.
+    Picked(SweepPick),
+    /// Run the live simulation from the picked point's start 0 (inside) or 1 (outside).
+    Start(usize),
+}
+
+/// The sweep's settings in the side panel; true when one changed.
+pub fn tyre_sweep_controls_ui(ui: &mut egui::Ui, s: &mut TyreSweepSettings) -> bool {
+    let before = *s;
+    ui.label(egui::RichText::new("Speed sweep (Fig 5.23, the rig of Table 5.4)").strong());
+    let (l0, l1) = TyreSweepSettings::L_RANGE_M;
+    let l = ui.add(
+        egui::Slider::new(&mut s.caster_m, l0..=l1)
+            .text("l [m]")
+            .max_decimals(3),
+    );
+    super::handles::mark_slider(ui, "slider.sweep_l", &l);
+    ui.add(
+        egui::Slider::new(
+            &mut s.extra_inertia_kgm2,
+            0.0..=super::state::RigChart::MAX_EXTRA_INERTIA_KGM2,
+        )
+        .text("J_A+ [kg m²]"),
+    )
+    .on_hover_text("the rig's added yaw inertia of (5.1) (Fig 5.23: 3.17 kg m²)");
+    let (v0, v1) = TyreSweepSettings::V_RANGE_M_PER_S;
+    ui.horizontal(|ui| {
+        ui.label("v from");
+        ui.add(
+            egui::DragValue::new(&mut s.from_m_per_s)
+                .range(v0..=v1)
+                .speed(0.01)
+                .suffix(" m/s"),
+        );
+        ui.label("to");
+        ui.add(
+            egui::DragValue::new(&mut s.to_m_per_s)
+                .range(v0..=v1)
+                .speed(0.01)
+                .suffix(" m/s"),
+        );
+    });
+    ui.add(egui::Slider::new(&mut s.speeds, 2..=TyreSweepSettings::MAX_SPEEDS).text("speeds n"));
+    ui.checkbox(&mut s.sliding, "sliding (F_z = 180 N, µs = 1.5, µd = 1.0)")
+        .on_hover_text("partial sliding with the rig's friction (sec. 5.3.2), split integration");
+    ui.checkbox(&mut s.unstable_branch, "unstable branch (bisection)")
+        .on_hover_text(
+            "at each linearly stable speed, bisect the kick between a start that decays and one \
+             that reaches the stable cycle: the edge of straight rolling's basin",
+        );
+    *s != before
+}
+
+/// The sweep panel: heading, progress, the two diagrams and the pick; the user's action, if any.
+pub fn tyre_sweep_panel_ui(
+    ui: &mut egui::Ui,
+    job: &TyreSweepJob,
+    pick: Option<&SweepPick>,
+) -> Option<SweepAction> {
+    let mut action = None;
+    let s = job.settings().copied().unwrap_or_default();
+    ui.heading(format!(
+        "Speed sweep — l = {:.3} m, J_A+ = {:.2} kg m², {}",
+        s.caster_m,
+        s.extra_inertia_kgm2,
+        if s.sliding { "sliding" } else { "pure rolling" }
+    ));
+    ui.horizontal_wrapped(|ui| {
+        let (done, all) = job.progress();
+        let f = done as f32 / all.max(1) as f32;
+        let text = if job.cancelled {
+            format!("cancelled at {done}/{all}")
+        } else if job.pending() {
+            format!("sweep {done}/{all}")
+        } else {
+            format!("done {done}/{all}")
+        };
+        let bar = ui.add(egui::ProgressBar::new(f).desired_width(160.0).text(text));
+        super::handles::mark(ui, "sweep.progress", bar.rect);
+        if job.pending() {
+            let b = ui
+                .button("Cancel")
+                .on_hover_text("stop the sweep; what it found stays");
+            super::handles::mark(ui, "sweep.cancel", b.rect);
+            if b.clicked() {
+                action = Some(SweepAction::Cancel);
+            }
+        } else {
+            let b = ui.button("Restart").on_hover_text("run the sweep again");
+            super::handles::mark(ui, "sweep.restart", b.rect);
+            if b.clicked() {
+                action = Some(SweepAction::Restart);
+            }
+        }
+        ui.label(format!(
+            "{:.1} s of work{}",
+            job.busy_s,
+            job.finished_after_s
+                .map_or(String::new(), |t| format!(", finished after {t:.0} s"))
+        ));
+    });
+    if let Some(e) = &job.error {
+        ui.colored_label(Color32::from_rgb(220, 60, 40), e);
+    }
+    let w = ui.available_width();
+    let h_all = ui.available_height() - 70.0;
+    let h = (h_all * 0.58).max(120.0);
+    let range = (s.from_m_per_s, s.to_m_per_s);
+    if let Some(p) = amplitude_plot_ui(ui, job, pick, range, egui::vec2(w, h)) {
+        action = Some(SweepAction::Picked(p));
+    }
+    power_plot_ui(ui, job, range, egui::vec2(w, (h_all - h).max(80.0)));
+    match pick {
+        Some(p) => {
+            ui.label(format!(
+                "Picked: v = {:.3} m/s, A_ψ = {:.4} rad ({}). Run the simulation from",
+                p.v_m_per_s,
+                p.amplitude_psi_rad,
+                p.branch.label()
+            ));
+            ui.horizontal_wrapped(|ui| {
+                for (k, (label, _)) in p.starts.iter().enumerate() {
+                    let b = ui.button(label);
+                    super::handles::mark(ui, &format!("sweep.start{k}"), b.rect);
+                    if b.clicked() {
+                        action = Some(SweepAction::Start(k));
+                    }
+                }
+            });
+        }
+        None => {
+            ui.label(
+                "Click a point of the diagram to run the simulation there, from just inside or \
+                 just outside the unstable cycle.",
+            );
+        }
+    }
+    action
+}
+
+/// Points of one sweep direction as (v, y).
+fn series(points: &[SweepPoint], d: Direction, y: impl Fn(&SweepPoint) -> f64) -> Vec<[f64; 2]> {
+    points
+        .iter()
+        .filter(|p| p.direction == d && y(p).is_finite())
+        .map(|p| [p.v_m_per_s, y(p)])
+        .collect()
+}
+
+/// The linearly unstable interval(s), shaded across the plot.
+fn linear_spans(plot: &mut egui_plot::PlotUi<'_>, job: &TyreSweepJob) {
+    for &(a, b) in &job.unstable_intervals {
+        plot.span(
+            Span::new("linearly unstable", a..=b)
+                .fill(LINEAR)
+                .border_color(Color32::from_rgb(150, 20, 30))
+                .border_style(LineStyle::dashed_loose()),
+        );
+    }
+}
+
+/// Fig 5.23c: A_ψ against v; a click picks the nearest point.
+fn amplitude_plot_ui(
+    ui: &mut egui::Ui,
+    job: &TyreSweepJob,
+    pick: Option<&SweepPick>,
+    range: (f64, f64),
+    size: egui::Vec2,
+) -> Option<SweepPick> {
+    let r = &job.result;
+    let mut clicked = None;
+    let mut span = (range.1 - range.0, 0.02);
+    let response = Plot::new("sweep_amplitude")
+        .width(size.x)
+        .height(size.y)
+        .x_axis_label("v [m/s]")
+        .y_axis_label("A_ψ [rad]")
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .allow_double_click_reset(false)
+        .include_x(range.0)
+        .include_x(range.1)
+        .include_y(0.0)
+        .include_y(0.005)
+        .legend(Legend::default())
+        .show(ui, |plot| {
+            linear_spans(plot, job);
+            let amp = |p: &SweepPoint| p.amplitude_psi_rad;
+            for (d, name, colour, shape) in [
+                (Direction::Up, "up sweep", UP, MarkerShape::Up),
+                (Direction::Down, "down sweep", DOWN, MarkerShape::Down),
+            ] {
+                plot.points(
+                    Points::new(name, series(&r.points, d, amp))
+                        .shape(shape)
+                        .filled(true)
+                        .radius(4.5)
+                        .color(colour),
+                );
+            }
+            let unstable: Vec<[f64; 2]> = r
+                .unstable
+                .iter()
+                .filter(|e| e.amplitude_psi_rad.is_finite())
+                .map(|e| [e.v_m_per_s, e.amplitude_psi_rad])
+                .collect();
+            plot.line(
+                Line::new("unstable branch (basin edge)", unstable.clone())
+                    .color(UNSTABLE)
+                    .width(2.0)
+                    .style(LineStyle::dashed_dense()),
+            );
+            plot.points(
+                Points::new("unstable branch (basin edge)", unstable)
+                    .shape(MarkerShape::Circle)
+                    .radius(3.0)
+                    .color(UNSTABLE),
+            );
+            if let Some(p) = pick {
+                plot.points(
+                    Points::new("picked", vec![[p.v_m_per_s, p.amplitude_psi_rad]])
+                        .shape(MarkerShape::Circle)
+                        .filled(false)
+                        .radius(8.0)
+                        .color(Color32::from_rgb(20, 20, 20)),
+                );
+            }
+            let b = plot.plot_bounds();
+            span = (b.width(), b.height());
+            let resp = plot.response();
+            if resp.clicked() {
+                clicked = plot.pointer_coordinate();
+            }
+        });
+    super::handles::mark_plot(ui, "sweep.diagram", &response.transform);
+    let c = clicked?;
+    pick_at(r, c.x, c.y, span)
+}
+
+/// Fig 5.23d: the mean sliding power against v.
+fn power_plot_ui(ui: &mut egui::Ui, job: &TyreSweepJob, range: (f64, f64), size: egui::Vec2) {
+    let r = &job.result;
+    let response = Plot::new("sweep_power")
+        .width(size.x)
+        .height(size.y)
+        .x_axis_label("v [m/s]")
+        .y_axis_label("mean sliding power [W]")
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .allow_double_click_reset(false)
+        .include_x(range.0)
+        .include_x(range.1)
+        .include_y(0.0)
+        .legend(Legend::default())
+        .show(ui, |plot| {
+            linear_spans(plot, job);
+            let power = |p: &SweepPoint| p.mean_sliding_power_w;
+            for (d, name, colour, shape) in [
+                (Direction::Up, "up sweep", UP, MarkerShape::Up),
+                (Direction::Down, "down sweep", DOWN, MarkerShape::Down),
+            ] {
+                let mut pts = series(&r.points, d, power);
+                pts.sort_by(|a, b| a[0].total_cmp(&b[0]));
+                plot.line(Line::new(name, pts.clone()).color(colour).width(1.0));
+                plot.points(
+                    Points::new(name, pts)
+                        .shape(shape)
+                        .filled(true)
+                        .radius(4.0)
+                        .color(colour),
+                );
+            }
+        });
+    super::handles::mark_plot(ui, "sweep.power", &response.transform);
+}
