@@ -185,6 +185,7 @@ impl ChartView {
                 }
             });
         super::handles::mark_plot(ui, "chart", &response.transform);
+        super::handles::mark_view(ui, "view.chart", response.response.rect);
         if let Some(pt) = moved_to {
             let v = pt.x.clamp(w.v.0.max(1e-6), w.v.1);
             let l = pt.y.clamp(w.l.0, w.l.1);

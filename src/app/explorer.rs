@@ -2,9 +2,12 @@
 
 use super::chart_job::ChartJob;
 use super::chart_view::{ChartView, frequency_panel_ui};
+use super::layout::{Hero, LayoutKind, Tab, touch_style_ui};
 use super::lesson_progress::{LessonKeys, LessonProgress};
 use super::lessons::{Condition, Observation};
 use super::lessons_view::{LessonAction, lessons_bar_ui, lessons_panel_ui};
+use super::locus_job::{LocusJob, LocusKey};
+use super::locus_view::locus_view_ui;
 use super::nonlinear_mode::NonlinearMode;
 use super::nonlinear_view::nonlinear_controls_ui;
 use super::params_ui::params_ui;
@@ -12,7 +15,9 @@ use super::platform;
 use super::point_view::{PointAnalysis, root_view_ui};
 use super::presets_ui::presets_ui;
 use super::sim_job::SimJob;
-use super::sim_view::simulation_panel_ui;
+use super::sim_view::{
+    SimActions, sim_controls_ui, sim_plots_ui, sim_status_ui, simulation_panel_ui, tyre_hero_ui,
+};
 use super::state::ExplorerState;
 use super::url_state::from_fragment;
 use crate::render::{PhaseRenderer, TyreRenderer};
@@ -75,6 +80,14 @@ pub struct ExplorerApp {
     pub nonlinear: Option<NonlinearMode>,
     /// The guided lessons and the learner's place in them.
     pub lessons: LessonProgress,
+    /// The root locus at the operating point's caster length (Figs 5.15–5.17).
+    pub locus: LocusJob,
+    /// The arrangement of the last frame (chosen by the window's size).
+    pub layout: LayoutKind,
+    /// The tab shown in the tab layout.
+    pub tab: Tab,
+    /// Where the tyre view is.
+    pub hero: Hero,
 }
 
 impl ExplorerApp {
@@ -104,6 +117,7 @@ impl ExplorerApp {
     /// An app over a given state (also used by tests without a window).
     pub fn with_state(state: ExplorerState, gpu: bool) -> Self {
         let chart = ChartJob::new(state.chart_key());
+        let state_for_locus = state.clone();
         let mut app = ExplorerApp {
             state,
             chart,
@@ -122,6 +136,10 @@ impl ExplorerApp {
             gpu,
             nonlinear: None,
             lessons: LessonProgress::builtin(),
+            locus: LocusJob::new(LocusKey::of(&state_for_locus)),
+            layout: LayoutKind::Wide,
+            tab: Tab::default(),
+            hero: Hero::Off,
         };
         app.on_params_changed();
         app.on_nonlinear_changed();
@@ -358,6 +376,15 @@ impl ExplorerApp {
             }
         }
         self.sim.sync(&self.state);
+        self.locus.sync(&self.state);
+    }
+
+    /// Moves the tyre view (the hero buttons): the browser's full screen follows [`Hero::Full`].
+    pub fn set_hero(&mut self, ctx: &egui::Context, hero: Hero) {
+        if (hero == Hero::Full) != (self.hero == Hero::Full) {
+            platform::set_fullscreen(ctx, hero == Hero::Full);
+        }
+        self.hero = hero;
     }
 
     /// Recomputes the operating point's roots if it changed, at most every [`POINT_INTERVAL`] while
@@ -376,42 +403,45 @@ impl ExplorerApp {
         }
     }
 
-    fn side_panel_ui(&mut self, ui: &mut egui::Ui) {
+    /// The parameters, the operating point, presets and notices (the left panel, or a tab).
+    fn parameters_ui(&mut self, ui: &mut egui::Ui) {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            if self.state.nonlinear_mode {
+                self.nonlinear_toggle_ui(ui);
+                self.nonlinear_side_ui(ui);
+                if let Some(n) = &self.link_notice {
+                    ui.colored_label(egui::Color32::from_rgb(200, 120, 20), n);
+                }
+                return;
+            }
+            if params_ui(ui, &mut self.state) {
+                self.on_params_changed();
+            }
+            ui.separator();
+            ui.label(egui::RichText::new("Operating point").strong());
+            ui.label(self.point.summary());
+            root_view_ui(ui, &self.point, 170.0);
+            ui.separator();
+            if presets_ui(ui, &mut self.state) {
+                self.on_params_changed();
+            }
+            if let Some(n) = &self.link_notice {
+                ui.colored_label(egui::Color32::from_rgb(200, 120, 20), n);
+            }
+            if let Some(n) = &self.notice {
+                ui.colored_label(egui::Color32::from_rgb(220, 60, 40), n);
+            }
+            // below the linear controls, so their places on screen stay where they were
+            ui.separator();
+            self.nonlinear_toggle_ui(ui);
+        });
+    }
+
+    fn side_panel_ui(&mut self, ui: &mut egui::Ui, width: f32) {
         egui::Panel::left("parameters")
             .resizable(true)
-            .default_size(300.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    if self.state.nonlinear_mode {
-                        self.nonlinear_toggle_ui(ui);
-                        self.nonlinear_side_ui(ui);
-                        if let Some(n) = &self.link_notice {
-                            ui.colored_label(egui::Color32::from_rgb(200, 120, 20), n);
-                        }
-                        return;
-                    }
-                    if params_ui(ui, &mut self.state) {
-                        self.on_params_changed();
-                    }
-                    ui.separator();
-                    ui.label(egui::RichText::new("Operating point").strong());
-                    ui.label(self.point.summary());
-                    root_view_ui(ui, &self.point, 170.0);
-                    ui.separator();
-                    if presets_ui(ui, &mut self.state) {
-                        self.on_params_changed();
-                    }
-                    if let Some(n) = &self.link_notice {
-                        ui.colored_label(egui::Color32::from_rgb(200, 120, 20), n);
-                    }
-                    if let Some(n) = &self.notice {
-                        ui.colored_label(egui::Color32::from_rgb(220, 60, 40), n);
-                    }
-                    // below the linear controls, so their places on screen stay where they were
-                    ui.separator();
-                    self.nonlinear_toggle_ui(ui);
-                });
-            });
+            .default_size(width)
+            .show(ui, |ui| self.parameters_ui(ui));
     }
 
     /// The switch between the linear explorer and the nonlinear picture.
@@ -431,31 +461,56 @@ impl ExplorerApp {
         }
     }
 
-    fn simulation_panel_ui(&mut self, ui: &mut egui::Ui) {
+    fn simulation_panel_ui(&mut self, ui: &mut egui::Ui, height: f32) {
+        let mut act = SimActions::default();
         egui::Panel::bottom("simulation")
             .resizable(true)
-            .default_size(330.0)
-            .min_size(220.0)
+            .default_size(height)
+            .min_size(200.0)
             .show(ui, |ui| {
-                let act = simulation_panel_ui(
+                act = simulation_panel_ui(
                     ui,
                     &mut self.sim,
                     &mut self.state,
                     &mut self.waterfall,
                     self.gpu,
+                    self.hero,
                 );
-                if act.reset {
-                    self.sim.reset(&self.state);
-                } else if act.restart {
-                    self.sim.sync(&self.state);
-                }
-                if act.export_csv {
-                    let name = format!("shimmy-simulation-{}.csv", self.state.params.kind.name());
-                    self.export_notice = Some(
-                        platform::save_text(&name, &self.sim.trace.to_csv()).unwrap_or_else(|e| e),
-                    );
-                }
             });
+        self.sim_actions(ui.ctx(), act);
+    }
+
+    /// Applies what the simulation's controls asked for.
+    fn sim_actions(&mut self, ctx: &egui::Context, act: SimActions) {
+        if act.reset {
+            self.sim.reset(&self.state);
+        } else if act.restart {
+            self.sim.sync(&self.state);
+        }
+        if act.export_csv {
+            let name = format!("shimmy-simulation-{}.csv", self.state.params.kind.name());
+            self.export_notice =
+                Some(platform::save_text(&name, &self.sim.trace.to_csv()).unwrap_or_else(|e| e));
+        }
+        if let Some(h) = act.hero {
+            self.set_hero(ctx, h);
+        }
+    }
+
+    /// The tyre view filling `ui` (the central area, the whole window or the Tyre tab), with the
+    /// simulation's controls above it when `controls`.
+    fn tyre_area_ui(&mut self, ui: &mut egui::Ui, controls: bool) {
+        let mut act = SimActions::default();
+        let full_w = ui.available_width();
+        if controls {
+            act = sim_controls_ui(ui, &mut self.sim, &mut self.state);
+            sim_status_ui(ui, &self.sim);
+        }
+        // the panel's own width: a wide control row must not widen the view beyond the window
+        let size = egui::vec2(full_w, ui.available_height());
+        act.hero =
+            tyre_hero_ui(ui, &self.sim, &mut self.state, self.gpu, self.hero, size).or(act.hero);
+        self.sim_actions(ui.ctx(), act);
     }
 
     fn nonlinear_panel_ui(&mut self, ui: &mut egui::Ui) {
@@ -473,60 +528,238 @@ impl ExplorerApp {
         }
     }
 
+    /// The chart's heading row: title, exports, the refinement's progress.
+    fn chart_header_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.heading(match self.state.rig_chart() {
+                Some(r) => format!(
+                    "Stability chart — the rig of Table 5.4 in (v, l), J_A+ = {:.2} kg m²",
+                    r.extra_inertia_kgm2
+                ),
+                None => format!("Stability chart — {}", self.state.params.kind.label()),
+            });
+            let csv = self.chart.shown.as_ref().map(|_| {
+                ui.button("Export chart CSV")
+                    .on_hover_text("V, L (or v, l) and the unstable-root count of every cell")
+            });
+            if let Some(b) = &csv {
+                super::handles::mark(ui, "button.csv", b.rect);
+            }
+            if let Some(chart) = &self.chart.shown
+                && csv.is_some_and(|b| b.clicked())
+            {
+                let name = if chart.is_dimensional() {
+                    "shimmy-chart-rig.csv".to_string()
+                } else {
+                    format!("shimmy-chart-{}.csv", self.state.params.kind.name())
+                };
+                self.export_notice =
+                    Some(platform::save_text(&name, &chart.to_csv()).unwrap_or_else(|e| e));
+            }
+            let png = ui
+                .button("Export PNG")
+                .on_hover_text("The whole view as an image");
+            super::handles::mark(ui, "button.png", png.rect);
+            if png.clicked() {
+                self.shot.request(ui.ctx());
+            }
+            if let Some(n) = &self.export_notice {
+                ui.label(n);
+            }
+            if let Some((n, f)) = self.chart.progress() {
+                ui.add(
+                    egui::ProgressBar::new(f)
+                        .desired_width(120.0)
+                        .text(format!("{n}×{n}")),
+                );
+            }
+        });
+        if let Some(e) = &self.chart.error {
+            ui.colored_label(egui::Color32::from_rgb(220, 60, 40), e);
+        }
+    }
+
+    /// The chart with its frequency panel above, and the root locus beside it (a wide area) or
+    /// below it (a tall one).
+    fn chart_area_ui(&mut self, ui: &mut egui::Ui) {
+        self.chart_header_ui(ui);
+        let avail = ui.available_size();
+        let beside = avail.x >= 1.25 * avail.y && avail.x >= 640.0;
+        let gap = ui.spacing().item_spacing;
+        let (chart_size, locus_size) = if beside {
+            let lw = (avail.x * 0.36).clamp(240.0, 520.0);
+            (
+                egui::vec2(avail.x - lw - gap.x, avail.y),
+                egui::vec2(lw, avail.y),
+            )
+        } else {
+            let lh = (avail.y * 0.34).clamp(150.0, 420.0);
+            (
+                egui::vec2(avail.x, avail.y - lh - gap.y),
+                egui::vec2(avail.x, lh),
+            )
+        };
+        let mut moved = false;
+        let mut locus_v = None;
+        let layout = if beside {
+            egui::Layout::left_to_right(egui::Align::Min)
+        } else {
+            egui::Layout::top_down(egui::Align::Min)
+        };
+        ui.with_layout(layout, |ui| {
+            ui.allocate_ui_with_layout(
+                chart_size,
+                egui::Layout::top_down(egui::Align::Min),
+                |ui| {
+                    ui.set_min_size(chart_size);
+                    let h = (chart_size.y * 0.2).clamp(60.0, 160.0);
+                    frequency_panel_ui(ui, &self.chart, &self.state, h);
+                    moved = self.chart_view.chart_ui(ui, &self.chart, &mut self.state);
+                },
+            );
+            if !self.state.nonlinear_mode {
+                locus_v = locus_view_ui(ui, &self.locus, &self.state, locus_size);
+            }
+        });
+        if let Some(v) = locus_v {
+            moved |= match self.state.rig_chart() {
+                Some(r) => {
+                    let l = self.state.point_m().1;
+                    self.state.set_rig_point(&r, v.max(1e-6), l)
+                }
+                None => {
+                    self.state.params.v = v.max(1e-6);
+                    true
+                }
+            };
+        }
+        if moved {
+            self.on_params_changed();
+        }
+    }
+
     fn chart_panel_ui(&mut self, ui: &mut egui::Ui) {
         egui::CentralPanel::default().show(ui, |ui| {
             super::handles::mark(ui, "panel.central", ui.max_rect());
-            ui.horizontal(|ui| {
-                ui.heading(match self.state.rig_chart() {
-                    Some(r) => format!(
-                        "Stability chart — the rig of Table 5.4 in (v, l), J_A+ = {:.2} kg m²",
-                        r.extra_inertia_kgm2
-                    ),
-                    None => format!("Stability chart — {}", self.state.params.kind.label()),
-                });
-                let csv = self.chart.shown.as_ref().map(|_| {
-                    ui.button("Export chart CSV")
-                        .on_hover_text("V, L (or v, l) and the unstable-root count of every cell")
-                });
-                if let Some(b) = &csv {
-                    super::handles::mark(ui, "button.csv", b.rect);
-                }
-                if let Some(chart) = &self.chart.shown
-                    && csv.is_some_and(|b| b.clicked())
-                {
-                    let name = if chart.is_dimensional() {
-                        "shimmy-chart-rig.csv".to_string()
-                    } else {
-                        format!("shimmy-chart-{}.csv", self.state.params.kind.name())
-                    };
-                    self.export_notice =
-                        Some(platform::save_text(&name, &chart.to_csv()).unwrap_or_else(|e| e));
-                }
-                let png = ui
-                    .button("Export PNG")
-                    .on_hover_text("The whole view as an image");
-                super::handles::mark(ui, "button.png", png.rect);
-                if png.clicked() {
-                    self.shot.request(ui.ctx());
-                }
-                if let Some(n) = &self.export_notice {
-                    ui.label(n);
-                }
-                if let Some((n, f)) = self.chart.progress() {
-                    ui.add(
-                        egui::ProgressBar::new(f)
-                            .desired_width(120.0)
-                            .text(format!("{n}×{n}")),
-                    );
+            self.chart_area_ui(ui);
+        });
+    }
+
+    /// The tyre in the central area (the hero), the chart's place.
+    fn tyre_central_ui(&mut self, ui: &mut egui::Ui) {
+        egui::CentralPanel::default().show(ui, |ui| {
+            super::handles::mark(ui, "panel.central", ui.max_rect());
+            self.tyre_area_ui(ui, false);
+        });
+    }
+
+    /// Every panel of a frame, in the layout the window's size calls for ([`LayoutKind`]), then
+    /// the lesson's judgement of the state (the app's frame without its jobs; tests call it on a
+    /// headless context).
+    pub fn panels_ui(&mut self, ui: &mut egui::Ui) {
+        let ctx = ui.ctx().clone();
+        super::layout::set_projector(&ctx, self.state.projector);
+        if self.hero != Hero::Off && ctx.input(|i| i.key_pressed(egui::Key::Escape)) {
+            self.set_hero(&ctx, Hero::Off);
+        }
+        let screen = ui.max_rect();
+        self.layout = LayoutKind::for_screen(screen.width(), screen.height());
+        match self.layout {
+            LayoutKind::Wide => self.wide_ui(ui, screen),
+            LayoutKind::Tabs => self.tabs_ui(ui),
+        }
+        self.observe_lesson();
+    }
+
+    /// The side-panel layout (laptop, projector, landscape tablet).
+    fn wide_ui(&mut self, ui: &mut egui::Ui, screen: egui::Rect) {
+        if self.hero == Hero::Full && self.nonlinear.is_none() {
+            egui::CentralPanel::default().show(ui, |ui| self.tyre_area_ui(ui, false));
+            return;
+        }
+        let side = (screen.width() * 0.22).clamp(240.0, 320.0);
+        self.side_panel_ui(ui, side);
+        self.lessons_bar_ui(ui);
+        if self.nonlinear.is_some() {
+            self.lessons_panel_ui(ui);
+            self.nonlinear_panel_ui(ui);
+            return;
+        }
+        let sim_h = (screen.height() * 0.36).clamp(220.0, 440.0);
+        self.simulation_panel_ui(ui, sim_h);
+        self.lessons_panel_ui(ui);
+        if self.hero == Hero::Central {
+            self.tyre_central_ui(ui);
+        } else {
+            self.chart_panel_ui(ui);
+        }
+    }
+
+    /// The tab layout (phone, portrait tablet): a bar of tabs, one view under it.
+    fn tabs_ui(&mut self, ui: &mut egui::Ui) {
+        touch_style_ui(ui);
+        if self.hero == Hero::Full && self.nonlinear.is_none() {
+            egui::CentralPanel::default().show(ui, |ui| self.tyre_area_ui(ui, false));
+            return;
+        }
+        let mut action = None;
+        egui::Panel::top("tabs").show(ui, |ui| {
+            ui.horizontal_wrapped(|ui| {
+                for t in Tab::ALL {
+                    let r =
+                        ui.selectable_label(self.tab == t, egui::RichText::new(t.label()).strong());
+                    super::handles::mark(ui, t.handle(), r.rect);
+                    if r.clicked() {
+                        self.tab = t;
+                    }
                 }
             });
-            if let Some(e) = &self.chart.error {
-                ui.colored_label(egui::Color32::from_rgb(220, 60, 40), e);
+            if self.lessons.at.is_some() && self.tab != Tab::Lessons {
+                action = lessons_bar_ui(ui, &self.lessons);
             }
-            let h = (ui.available_height() * 0.22).clamp(60.0, 160.0);
-            frequency_panel_ui(ui, &self.chart, &self.state, h);
-            if self.chart_view.chart_ui(ui, &self.chart, &mut self.state) {
-                self.on_params_changed();
+        });
+        if let Some(a) = action {
+            self.lesson_action(a);
+        }
+        egui::CentralPanel::default().show(ui, |ui| {
+            super::handles::mark(ui, "panel.central", ui.max_rect());
+            match self.tab {
+                Tab::Chart => match self.nonlinear.as_mut() {
+                    Some(m) => {
+                        if m.panel_ui(ui, &mut self.state.nonlinear, self.gpu) {
+                            self.on_nonlinear_changed();
+                        }
+                    }
+                    None => self.chart_area_ui(ui),
+                },
+                Tab::Tyre => self.tyre_area_ui(ui, true),
+                Tab::Simulation => {
+                    let act = sim_controls_ui(ui, &mut self.sim, &mut self.state);
+                    sim_status_ui(ui, &self.sim);
+                    self.sim_actions(ui.ctx(), act);
+                    let size = ui.available_size();
+                    let columns = if size.x >= 1.2 * size.y { 4 } else { 2 };
+                    let size = if columns == 2 && size.x < 500.0 {
+                        // one column of four on a phone held upright
+                        egui::vec2(size.x, size.y.max(4.0 * 180.0))
+                    } else {
+                        size
+                    };
+                    let columns = if size.x < 500.0 { 1 } else { columns };
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        let wf = self.state.sim.waterfall.then_some(&mut self.waterfall);
+                        sim_plots_ui(ui, &self.sim, wf, self.state.sim.force_plot, size, columns);
+                    });
+                }
+                Tab::Parameters => self.parameters_ui(ui),
+                Tab::Lessons => {
+                    let mut action = lessons_bar_ui(ui, &self.lessons);
+                    self.lessons.panel_open = true;
+                    action = lessons_panel_ui(ui, &self.lessons).or(action);
+                    if let Some(a) = action {
+                        self.lesson_action(a);
+                    }
+                }
             }
         });
     }
@@ -547,7 +780,7 @@ impl eframe::App for ExplorerApp {
         if ctx.theme() != want {
             ctx.set_theme(want);
         }
-        let zoom = if self.state.projector { 1.6 } else { 1.0 };
+        let zoom = super::layout::zoom_for(self.state.projector);
         if (ctx.zoom_factor() - zoom).abs() > 1e-3 {
             ctx.set_zoom_factor(zoom);
         }
@@ -559,7 +792,9 @@ impl eframe::App for ExplorerApp {
                 ui.ctx().request_repaint();
             }
         } else {
-            if self.chart.advance(budget) {
+            // the chart first; the root locus in the frames the chart leaves free
+            let chart_busy = self.chart.advance(budget);
+            if chart_busy || self.locus.advance(budget) {
                 ui.ctx().request_repaint();
             }
             if ctx.input(|i| i.key_pressed(egui::Key::Space))
@@ -581,17 +816,7 @@ impl eframe::App for ExplorerApp {
                     .unwrap_or_else(|e| e),
             );
         }
-        self.side_panel_ui(ui);
-        self.lessons_bar_ui(ui);
-        if self.nonlinear.is_some() {
-            self.lessons_panel_ui(ui);
-            self.nonlinear_panel_ui(ui);
-        } else {
-            self.simulation_panel_ui(ui);
-            self.lessons_panel_ui(ui);
-            self.chart_panel_ui(ui);
-        }
-        self.observe_lesson();
+        self.panels_ui(ui);
         let handles = super::handles::take(&ctx);
         platform::publish(self, &ctx, &handles);
     }

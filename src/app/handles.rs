@@ -88,6 +88,19 @@ pub fn mark(ui: &egui::Ui, name: &str, rect: egui::Rect) {
         .data_mut(|d| d.get_temp_mut_or_default::<Handles>(id()).put(name, value));
 }
 
+/// Marks a main view (the chart, the tyre, the locus, a plot) by its whole rect, not clipped: the
+/// end-to-end tests check that it lies inside the window with a useful size, so a view cut off
+/// at the window's edge shows as one reaching beyond it. Nothing is marked for a view that is
+/// wholly outside what `ui` shows.
+pub fn mark_view(ui: &egui::Ui, name: &str, rect: egui::Rect) {
+    if !rect.intersect(ui.clip_rect()).is_positive() {
+        return;
+    }
+    let value = [rect.min.x, rect.min.y, rect.width(), rect.height()];
+    ui.ctx()
+        .data_mut(|d| d.get_temp_mut_or_default::<Handles>(id()).put(name, value));
+}
+
 /// Marks a slider's rail: the slider is the first part of `response` (egui lays out the rail,
 /// then the value and the label, vertically centred in one row), `ui.spacing().slider_width` wide.
 pub fn mark_slider(ui: &egui::Ui, name: &str, response: &egui::Response) {

@@ -22,6 +22,49 @@ pub enum LessonAction {
 
 const DONE_GREEN: egui::Color32 = egui::Color32::from_rgb(30, 150, 60);
 
+/// A filled green badge with a white tick and `text` (drawn: egui's fonts have no tick glyph),
+/// so that "done" reads at a glance, also on a projector; a grey outlined box while not done.
+pub fn done_badge_ui(ui: &mut egui::Ui, done: bool, text: &str) -> egui::Response {
+    let font = egui::TextStyle::Button.resolve(ui.style());
+    let colour = if done {
+        egui::Color32::WHITE
+    } else {
+        ui.visuals().text_color()
+    };
+    let galley = ui
+        .painter()
+        .layout_no_wrap(text.to_string(), font.clone(), colour);
+    let h = (font.size * 1.6).max(ui.spacing().interact_size.y);
+    let size = egui::vec2(h + galley.size().x + 10.0, h);
+    let (rect, response) = ui.allocate_exact_size(size, egui::Sense::hover());
+    let p = ui.painter();
+    let tick_box = egui::Rect::from_min_size(rect.min, egui::vec2(h, h)).shrink(3.0);
+    if done {
+        p.rect_filled(rect, 5.0, DONE_GREEN);
+        let (a, b, c) = (
+            tick_box.lerp_inside(egui::vec2(0.18, 0.52)),
+            tick_box.lerp_inside(egui::vec2(0.42, 0.78)),
+            tick_box.lerp_inside(egui::vec2(0.84, 0.22)),
+        );
+        let stroke = egui::Stroke::new((h * 0.14).max(2.5), egui::Color32::WHITE);
+        p.line_segment([a, b], stroke);
+        p.line_segment([b, c], stroke);
+    } else {
+        p.rect_stroke(
+            tick_box,
+            3.0,
+            egui::Stroke::new(2.0, egui::Color32::GRAY),
+            egui::StrokeKind::Inside,
+        );
+    }
+    let text_pos = egui::pos2(
+        rect.min.x + h + 2.0,
+        rect.center().y - 0.5 * galley.size().y,
+    );
+    p.galley(text_pos, galley, colour);
+    response
+}
+
 /// The bar above the chart: the Lessons button and, while a lesson is open, where the learner is.
 pub fn lessons_bar_ui(ui: &mut egui::Ui, p: &LessonProgress) -> Option<LessonAction> {
     let mut action = None;
@@ -43,10 +86,7 @@ pub fn lessons_bar_ui(ui: &mut egui::Ui, p: &LessonProgress) -> Option<LessonAct
                 step.title
             ));
             if p.done {
-                // a disabled checkbox draws the tick (no tick glyph in egui's default fonts)
-                let mut ticked = true;
-                ui.add_enabled(false, egui::Checkbox::new(&mut ticked, ""));
-                ui.colored_label(DONE_GREEN, "done");
+                done_badge_ui(ui, true, "Done");
             }
         }
     });
@@ -99,12 +139,11 @@ pub fn lessons_panel_ui(ui: &mut egui::Ui, p: &LessonProgress) -> Option<LessonA
                 ui.label(egui::RichText::new("Your turn").strong());
                 ui.label(&step.task);
                 let done = ui
-                    .horizontal(|ui| {
-                        let mut ticked = p.done;
-                        ui.add_enabled(false, egui::Checkbox::new(&mut ticked, ""));
+                    .horizontal_wrapped(|ui| {
                         if p.done {
-                            ui.colored_label(DONE_GREEN, "Done. Next when you are ready.");
+                            done_badge_ui(ui, true, "Done. Next when you are ready.");
                         } else {
+                            done_badge_ui(ui, false, "");
                             ui.label(format!("Waiting for: {}", step.done.describe()));
                         }
                     })

@@ -29,3 +29,8 @@ pub fn edited_fragment() -> Option<String> {
 
 /// No URL natively.
 pub fn watch_fragment(_ctx: &egui::Context) {}
+
+/// Full screen: natively the window's own (a viewport command).
+pub fn set_fullscreen(ctx: &egui::Context, on: bool) {
+    ctx.send_viewport_cmd(egui::ViewportCommand::Fullscreen(on));
+}

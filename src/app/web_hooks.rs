@@ -241,3 +241,18 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
         }
     }
 }
+
+/// The browser's full screen for the page (asked in the frame after the click, within the
+/// click's transient activation); a refusal is ignored: the view still fills the window.
+pub fn set_fullscreen(_ctx: &egui::Context, on: bool) {
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    if on {
+        if let Some(el) = document.document_element() {
+            let _ = el.request_fullscreen();
+        }
+    } else if document.fullscreen_element().is_some() {
+        document.exit_fullscreen();
+    }
+}

@@ -3,8 +3,9 @@
 
 use super::args::{CliError, Point, finite, positive, req};
 use super::commands::{out, params_json};
+use crate::stability::Region;
+use crate::stability::locus::{LocusLine, RootLocus, locus_point};
 use crate::stability::plane::DimensionalPlane;
-use crate::stability::{Region, spectrum};
 use clap::{Args, ValueEnum};
 use serde_json::{Value, json};
 
@@ -110,17 +111,14 @@ pub fn locus(a: &LocusArgs) -> Result<String, CliError> {
             Vary::B => q.b = x,
         }
         let vary = vary.name();
-        q.check_ranges()
-            .map_err(|e| CliError(format!("at {vary} = {x}: invalid parameter: {e}")))?;
-        let s = spectrum(&q, Region::default())
+        let pt = locus_point(x, &q, keep, Region::default())
             .map_err(|e| CliError(format!("at {vary} = {x}: {e}")))?;
-        let roots: Vec<Value> = s
+        let roots: Vec<Value> = pt
             .roots
             .iter()
-            .take(keep)
             .map(|r| json!({"re": r.re, "im": r.im}))
             .collect();
-        rows.push(json!({vary: x, "unstable": s.unstable, "roots": roots}));
+        rows.push(json!({vary: x, "unstable": pt.unstable, "roots": roots}));
     }
     Ok(out(
         &json!({"model": p.kind.name(), "params": params_json(&p), "vary": vary.name(), "locus": rows}),
@@ -158,27 +156,27 @@ fn rig_locus(a: &LocusArgs, extra: f64) -> Result<String, CliError> {
     if n > MAX_POINTS {
         return Err(CliError(format!("--n {n}: at most {MAX_POINTS} points")));
     }
-    let keep = a.roots;
     let omega_n = plane.omega_n_rad_per_s(l);
+    let mut job = RootLocus::new(
+        LocusLine::PlaneSpeed { plane, caster_m: l },
+        from,
+        to,
+        n,
+        a.roots,
+        Region::default(),
+    );
     let mut rows = Vec::new();
-    for k in 0..n {
-        let v = from + (to - from) * k as f64 / (n - 1) as f64;
-        let p = plane.params_at(v, l)?;
-        p.check_ranges()
-            .map_err(|e| CliError(format!("at v = {v} m/s: invalid parameter: {e}")))?;
-        let s = spectrum(&p, Region::default())
-            .map_err(|e| CliError(format!("at v = {v} m/s: {e}")))?;
-        let roots: Vec<Value> = s
+    while let Some(r) = job.step() {
+        let pt = r.map_err(|(v, e)| CliError(format!("at v = {v} m/s: {e}")))?;
+        let roots: Vec<Value> = pt
             .roots
             .iter()
-            .filter(|r| r.im >= 0.0)
-            .take(keep)
             .map(|r| {
-                json!({"re": r.re, "im": r.im, "f_hz": r.im * p.v * omega_n / (2.0 * std::f64::consts::PI),
-                       "f_over_fn": r.im * p.v})
+                json!({"re": r.re, "im": r.im, "f_hz": r.f_over_fn * omega_n / (2.0 * std::f64::consts::PI),
+                       "f_over_fn": r.f_over_fn})
             })
             .collect();
-        rows.push(json!({"v_m_per_s": v, "unstable": s.unstable, "roots": roots}));
+        rows.push(json!({"v_m_per_s": pt.x, "unstable": pt.unstable, "roots": roots}));
     }
     Ok(out(&json!({
         "rig_extra_inertia_kgm2": extra, "l_m": l, "omega_n_rad_per_s": omega_n,

@@ -40,6 +40,11 @@ pub struct TyreScene {
     /// Tilt of the camera from straight above [rad]: 0 is the top view; above 0 the wheel shows as
     /// a vertical disc (an oblique 3-D view: screen y = Y cos tilt + Z sin tilt).
     pub tilt_rad: f64,
+    /// The largest |ψ| the camera keeps in view [rad] (the motion's recent amplitude): the view
+    /// is fitted to what is drawn at ψ = ±this and at ψ, so it stays still while the wheel swings.
+    pub psi_span_rad: f64,
+    /// Widths of the contact line, its tails and the track relative to the default (projector: 1.6).
+    pub line_scale: f64,
 }
 
 impl Default for TyreScene {
@@ -57,6 +62,8 @@ impl Default for TyreScene {
             track_m: Vec::new(),
             tilt_rad: 0.0,
             pin_offset_m: 0.0,
+            psi_span_rad: 0.0,
+            line_scale: 1.0,
         }
     }
 }
@@ -92,13 +99,12 @@ impl SceneBuilder {
         self.ndc_flat([p[0], p[1] * self.tilt.0])
     }
 
+    /// NDC of a point of the camera's plane (x along the towing line, y up the screen): one
+    /// metre is `scale` NDC units vertically and `scale / aspect` horizontally (square pixels).
     fn ndc_flat(&self, p: [f64; 2]) -> [f32; 2] {
-        let x = (p[0] - self.centre[0]) * self.scale;
+        let x = (p[0] - self.centre[0]) * self.scale / self.aspect.max(1e-3);
         let y = (p[1] - self.centre[1]) * self.scale;
-        [
-            (x / self.aspect.max(1.0)) as f32,
-            (y * (self.aspect.min(1.0))) as f32,
-        ]
+        [x as f32, y as f32]
     }
 
     fn tri(&mut self, a: [f64; 2], b: [f64; 2], c: [f64; 2], color: [f32; 4]) {
@@ -154,34 +160,133 @@ impl TyreScene {
         [along * c - q * s, along * s + q * c + self.pin_offset_m]
     }
 
-    /// Triangles for a rect of the given aspect ratio (width / height).
+    /// The points of the camera's plane (x, Y cos tilt + Z sin tilt) that bound what is drawn at
+    /// caster angle `psi`: the king pin, the wheel (its footprint, or the standing disc), the
+    /// contact line with its exaggerated deformation and its tails.
+    fn outline_at(&self, psi: f64) -> Vec<[f64; 2]> {
+        let s = TyreScene {
+            psi_rad: psi,
+            ..self.clone_geometry()
+        };
+        let (c, sn) = (self.tilt_rad.cos(), self.tilt_rad.sin());
+        let flat = |p: [f64; 2], z: f64| [p[0], p[1] * c + z * sn];
+        let r = self.drawn_radius_m();
+        let w = r * 0.35;
+        let mut out = vec![flat([0.0, self.pin_offset_m], 0.0)];
+        for (x, q) in [(-r, -w), (r, -w), (r, w), (-r, w)] {
+            out.push(flat(s.world_from_caster(x, q), 0.0));
+        }
+        if self.tilt_rad > 1e-3 {
+            for k in 0..16 {
+                let phi = std::f64::consts::TAU * k as f64 / 16.0;
+                out.push(flat(
+                    s.world_from_caster(r * phi.cos(), 0.0),
+                    r + r * phi.sin(),
+                ));
+            }
+        }
+        let ex = self.exaggeration;
+        let a = self.half_contact_m;
+        let (q_rear, q_front) = match (self.contact_line_m.first(), self.contact_line_m.last()) {
+            (Some(f), Some(l)) => (f[1], l[1]),
+            _ => (0.0, 0.0),
+        };
+        let reach = a + 2.0 * self.relaxation_m;
+        out.push(flat(
+            s.world_from_caster(reach, ex * q_front * (-2.0f64).exp()),
+            0.0,
+        ));
+        out.push(flat(
+            s.world_from_caster(-reach, ex * q_rear * (-2.0f64).exp()),
+            0.0,
+        ));
+        for p in &self.contact_line_m {
+            out.push(flat(s.world_from_caster(p[0], ex * p[1]), 0.0));
+        }
+        out
+    }
+
+    /// The scene without its per-frame samples (for [`Self::outline_at`] at another ψ).
+    fn clone_geometry(&self) -> TyreScene {
+        TyreScene {
+            contact_line_m: Vec::new(),
+            sliding: Vec::new(),
+            track_m: Vec::new(),
+            ..self.clone()
+        }
+    }
+
+    fn drawn_radius_m(&self) -> f64 {
+        self.wheel_radius_m.max(self.half_contact_m * 1.5)
+    }
+
+    /// The camera's window: the bounds (x_min, y_min, x_max, y_max) of what is drawn at ψ, at
+    /// ±[`Self::psi_span_rad`] and at 0, in the camera's plane.
+    pub fn view_bounds(&self) -> [f64; 4] {
+        let span = self.psi_span_rad.abs().min(std::f64::consts::FRAC_PI_2);
+        let mut b = [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        for psi in [self.psi_rad, span, -span, 0.0] {
+            for p in self.outline_at(psi) {
+                if p[0].is_finite() && p[1].is_finite() {
+                    b = [
+                        b[0].min(p[0]),
+                        b[1].min(p[1]),
+                        b[2].max(p[0]),
+                        b[3].max(p[1]),
+                    ];
+                }
+            }
+        }
+        if !(b[2] > b[0] && b[3] > b[1]) {
+            return [-0.3, -0.1, 0.05, 0.1];
+        }
+        b
+    }
+
+    /// Triangles for a rect of the given aspect ratio (width / height); the camera fits
+    /// [`Self::view_bounds`] with a margin.
     pub fn triangles(&self, aspect: f64) -> Vec<Vertex> {
-        let r = self.wheel_radius_m.max(self.half_contact_m * 1.5);
-        let l = self.caster_m;
-        // half-size of what must fit: king pin to the far end of the wheel and its tails
-        let extent = (0.5 * (l.abs() + r + self.relaxation_m) + 0.05 * r).max(0.05);
+        let r = self.drawn_radius_m();
+        let aspect = if aspect.is_finite() && aspect > 1e-3 {
+            aspect
+        } else {
+            1.0
+        };
+        let bounds = self.view_bounds();
+        let (bw, bh) = (bounds[2] - bounds[0], bounds[3] - bounds[1]);
+        // 1.84 of the 2 NDC units across: a margin of 4 % on each side
+        let scale = (1.84 * aspect / bw).min(1.84 / bh);
+        // widths in metres of the camera's plane: a fixed share of the view's height
+        let extent = 0.92 / scale;
         let mut b = SceneBuilder {
             vertices: Vec::with_capacity(2048),
-            scale: 0.92 / extent,
+            scale,
             aspect,
-            centre: [
-                -0.5 * (l + r.copysign(l) * 0.6),
-                // the view follows the king pin sideways
-                0.5 * r * self.tilt_rad.sin() + self.pin_offset_m * self.tilt_rad.cos(),
-            ],
+            centre: [0.5 * (bounds[0] + bounds[2]), 0.5 * (bounds[1] + bounds[3])],
             tilt: (self.tilt_rad.cos(), self.tilt_rad.sin()),
         };
+        let bold = self.line_scale.clamp(0.5, 4.0);
         let tilted = self.tilt_rad > 1e-3;
         // ground track line along the towing direction through the king pin
         b.segment(
-            [-3.0 * extent, -0.0],
-            [3.0 * extent, 0.0],
-            extent * 0.004,
+            [bounds[0] - 3.0 * extent, 0.0],
+            [bounds[2] + 3.0 * extent, 0.0],
+            extent * 0.004 * bold,
             GROUND,
         );
         // the track left on the ground
         for k in 1..self.track_m.len() {
-            b.segment(self.track_m[k - 1], self.track_m[k], extent * 0.006, TRACK);
+            b.segment(
+                self.track_m[k - 1],
+                self.track_m[k],
+                extent * 0.008 * bold,
+                TRACK,
+            );
         }
         if tilted {
             // the wheel as a vertical disc in its plane, axle at height r
@@ -234,7 +339,7 @@ impl TyreScene {
         } else {
             self.contact_line_m.clone()
         };
-        let lw = extent * 0.025;
+        let lw = extent * 0.025 * bold;
         if self.relaxation_m > 0.0 {
             let (q_rear, q_front) = (line[0][1], line[line.len() - 1][1]);
             let n = 24;
@@ -296,15 +401,52 @@ mod tests {
             tilt_rad: 0.8,
             ..TyreScene::default()
         };
-        let (vf, vt) = (flat.triangles(1.6), tilted.triangles(1.6));
-        let top = |v: &[Vertex]| v.iter().map(|x| x.pos[1]).fold(f32::MIN, f32::max);
-        // the disc of radius r rises above the flat view's half-width footprint
-        assert!(top(&vt) > top(&vf) + 0.1, "{} vs {}", top(&vt), top(&vf));
+        // the standing disc rises above the footprint: the camera's window grows upwards
+        let (bf, bt) = (flat.view_bounds(), tilted.view_bounds());
+        assert!(bt[3] > bf[3] + 0.05, "{bt:?} vs {bf:?}");
+        let vt = tilted.triangles(1.6);
         let disc = &vt[6..6 + 240];
         assert!(
             disc.iter()
                 .all(|x| x.pos[0].abs() <= 1.0 && x.pos[1].abs() <= 1.0)
         );
+    }
+
+    /// Preset A's motion (ψ up to ≈ 0.7 rad, Fig 4.15) at every tilt, exaggerated 5×, in wide and
+    /// tall views: the wheel, the contact line, its tails and the king pin stay in the view, and
+    /// the camera stays still while ψ swings within the span.
+    #[test]
+    fn the_camera_keeps_the_wheel_in_view_at_any_tilt_and_amplitude() {
+        let line: Vec<[f64; 2]> = (0..=20)
+            .map(|i| {
+                let x = -0.0395 + 0.079 * i as f64 / 20.0;
+                [x, 0.004 * (1.0 + x / 0.0395)]
+            })
+            .collect();
+        let inside = |x: &Vertex| x.pos[0].abs() <= 1.0 + 1e-5 && x.pos[1].abs() <= 1.0 + 1e-5;
+        for tilt_deg in [0.0f64, 20.0, 45.0, 70.0] {
+            for aspect in [0.6, 1.0, 2.5] {
+                let mut first = None;
+                for psi in [-0.7, -0.3, 0.0, 0.4, 0.7] {
+                    let s = TyreScene {
+                        psi_rad: psi,
+                        psi_span_rad: 0.7,
+                        tilt_rad: tilt_deg.to_radians(),
+                        exaggeration: 5.0,
+                        contact_line_m: line.clone(),
+                        sliding: vec![false; line.len()],
+                        ..TyreScene::default()
+                    };
+                    let b = s.view_bounds();
+                    let f = *first.get_or_insert(b);
+                    assert_eq!(f, b, "the camera moved at ψ = {psi}");
+                    let v = s.triangles(aspect);
+                    // all but the ground line (the first 6 vertices), which runs off on purpose
+                    let out = v[6..].iter().filter(|x| !inside(x)).count();
+                    assert_eq!(out, 0, "tilt {tilt_deg}°, aspect {aspect}, ψ = {psi}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -140,9 +140,8 @@ impl CallbackTrait for TyreCallback {
     }
 }
 
-/// Draws the scene into the available space of `ui` (a dark panel behind it).
-pub fn tyre_view_ui(ui: &mut egui::Ui, scene: &TyreScene, height: f32) -> egui::Response {
-    let size = egui::vec2(ui.available_width(), height);
+/// Draws the scene into a `size` rect at `ui`'s cursor (a dark panel behind it).
+pub fn tyre_view_ui(ui: &mut egui::Ui, scene: &TyreScene, size: egui::Vec2) -> egui::Response {
     let (rect, response) = ui.allocate_exact_size(size, egui::Sense::hover());
     ui.painter()
         .rect_filled(rect, 4.0, egui::Color32::from_rgb(24, 28, 34));

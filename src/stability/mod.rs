@@ -8,6 +8,7 @@ pub mod chart;
 pub mod count;
 pub mod crossings;
 pub mod dde;
+pub mod locus;
 pub mod plane;
 pub mod quasi;
 pub mod rigid;
