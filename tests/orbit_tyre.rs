@@ -64,15 +64,32 @@ fn sparse_jacobian_is_the_fields_derivative() {
     }
 }
 
-/// Point A of Table 4.2 (string, the simulation's defaults: mesh 100, tails (c), ψ̇(0) = −2 rad/s):
-/// the simulation settles on a cycle (Fig 4.15 case A); shooting from one of its states finds a
-/// stable orbit with the same A_ψ and frequency to 0.5 %.
+/// Point A of Table 4.2 (string, the simulation's defaults: mesh 100, ψ̇(0) = −2 rad/s) under each
+/// of the four readings of the tails' transport speed ((a) rim, (b) the tail's own q, (c) the edge
+/// value, the default, (d) straight; `TailTransport`): the simulation settles on a cycle (Fig 4.15
+/// case A); shooting from one of its states finds a stable orbit with the same A_ψ and frequency to
+/// 0.5 %.
 #[test]
 fn point_a_orbit_is_the_simulations_settled_cycle() {
-    let cfg = config("A");
+    use shimmy::sim::tyre::TailTransport;
+    for tails in [
+        TailTransport::Rim,
+        TailTransport::TailLocal,
+        TailTransport::Edge,
+        TailTransport::Straight,
+    ] {
+        point_a_orbit_matches_simulation(TyreSimConfig {
+            tails,
+            ..config("A")
+        });
+    }
+}
+
+fn point_a_orbit_matches_simulation(cfg: TyreSimConfig) {
+    let tails = cfg.tails;
     let mut sim = TyreSim::new(cfg).unwrap();
     let (st, tr) = record(&mut sim, 24.0, 1);
-    assert!(matches!(st, Status::Running), "{st:?}");
+    assert!(matches!(st, Status::Running), "{tails:?}: {st:?}");
     let sum = tr.summary().unwrap();
     let (a_sim, f_sim) = (sum.amplitude_rad, sum.frequency_hz.unwrap());
     // the next upward zero crossing of ψ
@@ -104,22 +121,22 @@ fn point_a_orbit_is_the_simulations_settled_cycle() {
         },
     )
     .unwrap();
-    eprintln!("point A orbit: {:?}", t0.elapsed());
+    eprintln!("point A orbit ({tails:?}): {:?}", t0.elapsed());
     let samples = orbit_samples(&f, &o.x0, o.period_s, 8, &FlowSettings::default()).unwrap();
     let a_orb = samples.iter().fold(0.0f64, |m, (_, x)| m.max(x[0].abs()));
     let f_orb = 1.0 / o.period_s;
     eprintln!(
-        "A_psi {a_orb} vs {a_sim}, f {f_orb} vs {f_sim}, |mu| {}",
+        "{tails:?}: A_psi {a_orb} vs {a_sim}, f {f_orb} vs {f_sim}, |mu| {}",
         o.floquet_max_abs()
     );
-    assert!(o.stable(), "{:?}", o.nontrivial_multipliers());
+    assert!(o.stable(), "{tails:?}: {:?}", o.nontrivial_multipliers());
     assert!(
         (a_orb - a_sim).abs() < 0.005 * a_sim,
-        "A_ψ {a_orb} vs {a_sim}"
+        "{tails:?}: A_ψ {a_orb} vs {a_sim}"
     );
     assert!(
         (f_orb - f_sim).abs() < 0.005 * f_sim,
-        "f {f_orb} vs {f_sim}"
+        "{tails:?}: f {f_orb} vs {f_sim}"
     );
 }
 
