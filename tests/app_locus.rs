@@ -6,7 +6,7 @@
 
 use serde_json::Value;
 use shimmy::app::ExplorerState;
-use shimmy::app::locus_job::{LOCUS_F_OVER_FN_MAX, LOCUS_POINTS, LocusJob, LocusKey};
+use shimmy::app::locus_job::{LOCUS_F_OVER_FN_MAX, LOCUS_IM_MAX, LOCUS_POINTS, LocusJob, LocusKey};
 use shimmy::app::state::RigChart;
 use std::time::{Duration, Instant};
 
@@ -54,7 +54,8 @@ fn the_pages_rig_locus_is_the_clis() {
     );
     let (from, to) = (locus.value_at(0), locus.value_at(LOCUS_POINTS - 1));
     // the CLI's full region (|Im λ| < 60) and many roots: the page searches only up to
-    // f/f_n = LOCUS_F_OVER_FN_MAX, so its roots are the CLI's roots in that band
+    // f/f_n = LOCUS_F_OVER_FN_MAX and |Im λ| = LOCUS_IM_MAX, so its roots are the CLI's roots in
+    // that band
     let d = cli(&format!(
         "locus --rig 3.17 --l 0.14 --from {from} --to {to} --n {LOCUS_POINTS} --roots 60"
     ));
@@ -89,7 +90,7 @@ fn the_pages_rig_locus_is_the_clis() {
         // the rightmost root of the band is the same
         let top = cli_roots
             .iter()
-            .find(|c| c.2 < 0.99 * LOCUS_F_OVER_FN_MAX)
+            .find(|c| c.2 < 0.99 * LOCUS_F_OVER_FN_MAX && c.1 < 0.99 * LOCUS_IM_MAX)
             .expect("a root in the band");
         assert!(
             close(top.0, p.roots[0].re) && close(top.1, p.roots[0].im),

@@ -369,6 +369,106 @@ try {
     check('a bad lesson number in a link gives a notice and the page keeps working', /lesson = `99`/.test(d3.notice || '') && /^rigid:/.test(d3.params || ''), `notice: ${d3.notice}; lesson ${d3.lesson}`);
     await p9.close();
   }
+  // the classroom's screens (issue 12): a phone upright and landscape, a touch-only tablet, a
+  // laptop and a 1080p projector in projector mode. The app publishes the whole rects of its main
+  // views (`view.*`, `plot.*`, not clipped): each must lie inside the window with a useful size,
+  // the chart and the tyre the largest. The root locus job's time is read from data-locus.
+  {
+    const screens = [
+      { name: 'phone', width: 390, height: 844, touch: true, layout: 'tabs' },
+      { name: 'phone-landscape', width: 844, height: 390, touch: true, layout: 'tabs' },
+      { name: 'tablet', width: 820, height: 1180, touch: true, layout: 'tabs' },
+      { name: 'laptop', width: 1400, height: 900, touch: false, layout: 'wide' },
+      { name: 'projector', width: 1920, height: 1080, touch: false, layout: 'wide', projector: true },
+    ];
+    const sizes = [];
+    for (const sc of screens) {
+      const ctx = await browser.newContext({ viewport: { width: sc.width, height: sc.height }, hasTouch: sc.touch });
+      const pg = await ctx.newPage();
+      pg.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
+      pg.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
+      await pg.goto(base + '#model=string&V=0.3&L=5&zeta=0.01&Sigma=2');
+      await pg.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
+      const press = async (r) => { if (sc.touch) await pg.touchscreen.tap(r.cx, r.cy); else await pg.mouse.click(r.cx, r.cy); };
+      if (sc.projector) {
+        await press(await widget(pg, 'check.projector'));
+        await pg.waitForTimeout(800);
+      }
+      await pg.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 120000 });
+      let locusOk = true;
+      await pg.waitForFunction(() => /done=true/.test(document.body.dataset.locus || ''), null, { timeout: 120000 }).catch(() => { locusOk = false; });
+      await pg.waitForTimeout(500);
+      const d = await data(pg);
+      const views = sc.layout === 'wide'
+        ? [['view.chart', 300, 200], ['view.tyre', 200, 120], ['view.locus', 200, 150], ['plot.psi', 80, 50], ['plot.contact', 80, 50], ['plot.phase', 80, 50], ['plot.spectrum', 80, 50]]
+        : [['view.chart', 0.8 * Math.min(sc.width, 1.4 * sc.height), 150], ['view.locus', 200, 100]];
+      const measure = async (list) => {
+        const all = JSON.parse((await data(pg)).widgets || '{}');
+        const out = {};
+        const bad = [];
+        for (const [n, mw, mh] of list) {
+          const r = all[n];
+          if (!Array.isArray(r)) { bad.push(`${n} missing`); continue; }
+          const [x, y, w, h] = r;
+          out[n] = `${Math.round(w)}x${Math.round(h)}`;
+          if (x < -0.5 || y < -0.5 || x + w > sc.width + 0.5 || y + h > sc.height + 0.5) bad.push(`${n} [${r.join(',')}] cut off`);
+          if (w < mw || h < mh) bad.push(`${n} ${Math.round(w)}x${Math.round(h)} < ${Math.round(mw)}x${mh}`);
+        }
+        return { out, bad, all };
+      };
+      const m1 = await measure(views);
+      await pg.screenshot({ path: path.join(shots, `20-${sc.name}.png`) });
+      let bad = m1.bad;
+      let found = { ...m1.out };
+      if (sc.layout === 'wide') {
+        const area = (n) => { const r = m1.all[n]; return r ? r[2] * r[3] : 0; };
+        const small = ['plot.psi', 'plot.contact', 'plot.phase', 'plot.spectrum'].filter((n) => area(n) > Math.min(area('view.chart'), area('view.tyre')));
+        if (small.length) bad = bad.concat(small.map((n) => `${n} larger than the chart or the tyre`));
+      } else {
+        // the Tyre tab: the tyre view across the screen
+        await press(await widget(pg, 'tab.tyre'));
+        await pg.waitForTimeout(800);
+        const m2 = await measure([['view.tyre', 0.9 * sc.width, 0.3 * sc.height]]);
+        bad = bad.concat(m2.bad);
+        found = { ...found, ...m2.out };
+        await pg.screenshot({ path: path.join(shots, `21-${sc.name}-tyre.png`) });
+      }
+      const layoutOk = (d.layout || '').startsWith(sc.layout);
+      sizes.push(`${sc.name} ${sc.width}x${sc.height}: ${Object.entries(found).map(([k, v]) => `${k} ${v}`).join(', ')}`);
+      console.log(`measure: ${sc.name}: root locus ${d.locus}`);
+      check(`at ${sc.name} size (${sc.width}x${sc.height}) the ${sc.layout} layout shows every main view inside the window`, layoutOk && locusOk && bad.length === 0,
+        `layout ${d.layout}; ${Object.entries(found).map(([k, v]) => `${k} ${v}`).join(', ')}${bad.length ? '; ' + bad.join('; ') : ''}${locusOk ? '' : '; the root locus did not finish'}`);
+      await ctx.close();
+    }
+    fs.writeFileSync(path.join(shots, 'view-sizes.txt'), sizes.join('\n') + '\n');
+  }
+  // the tyre view as the hero: Enlarge puts it in the central area, Full screen over the whole
+  // window, Back returns it beside the plots
+  {
+    const ph = await browser.newPage({ viewport: { width: W, height: H } });
+    ph.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
+    ph.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
+    await ph.goto(base + '#model=string&V=0.3&L=5&zeta=0.01&Sigma=2');
+    await ph.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
+    const small = await widget(ph, 'view.tyre');
+    await clickWidget(ph, 'button.hero');
+    await ph.waitForFunction(() => /hero=Central/.test(document.body.dataset.layout || ''), null, { timeout: 10000 }).catch(() => {});
+    await ph.waitForTimeout(500);
+    const big = await widget(ph, 'view.tyre');
+    await shot(ph, '22-tyre-hero.png');
+    await clickWidget(ph, 'button.fullscreen');
+    await ph.waitForFunction(() => /hero=Full/.test(document.body.dataset.layout || ''), null, { timeout: 10000 }).catch(() => {});
+    await ph.waitForTimeout(800);
+    const full = await widget(ph, 'view.tyre');
+    const imgFull = await shot(ph, '23-tyre-full.png');
+    const drawn = regionStats(imgFull, ...full.box);
+    await clickWidget(ph, 'button.hero');
+    await ph.waitForFunction(() => /hero=Off/.test(document.body.dataset.layout || ''), null, { timeout: 10000 }).catch(() => {});
+    const back = (await data(ph)).layout;
+    check('the tyre view enlarges to the central area, then to the whole window, and goes back', big.w * big.h > 2.5 * small.w * small.h && full.w > 0.95 * W && full.h > 0.85 * H && drawn.colors > 3 && /hero=Off/.test(back || ''),
+      `${Math.round(small.w)}x${Math.round(small.h)} -> ${Math.round(big.w)}x${Math.round(big.h)} -> ${Math.round(full.w)}x${Math.round(full.h)} (${drawn.colors} colours) -> ${back}`);
+    await ph.close();
+  }
 } catch (e) {
   check('browser session', false, String(e && e.stack || e));
 }

@@ -463,10 +463,11 @@ impl ExplorerApp {
 
     fn simulation_panel_ui(&mut self, ui: &mut egui::Ui, height: f32) {
         let mut act = SimActions::default();
+        // sized from the window every frame (a remembered size would keep the first frame's,
+        // taken while the page's canvas was still its default 300 x 150)
         egui::Panel::bottom("simulation")
-            .resizable(true)
-            .default_size(height)
-            .min_size(200.0)
+            .resizable(false)
+            .exact_size(height)
             .show(ui, |ui| {
                 act = simulation_panel_ui(
                     ui,
@@ -685,7 +686,7 @@ impl ExplorerApp {
             self.nonlinear_panel_ui(ui);
             return;
         }
-        let sim_h = (screen.height() * 0.36).clamp(220.0, 440.0);
+        let sim_h = (screen.height() * 0.4).clamp(240.0, 480.0);
         self.simulation_panel_ui(ui, sim_h);
         self.lessons_panel_ui(ui);
         if self.hero == Hero::Central {

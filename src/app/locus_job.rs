@@ -16,6 +16,11 @@ pub const LOCUS_ROOTS: usize = 4;
 /// Highest ω/ω_n searched (the seed's modal figures show f/f_n ≤ 1).
 pub const LOCUS_F_OVER_FN_MAX: f64 = 2.0;
 
+/// Largest |Im λ| searched: the CLI's 60 costs one point ≈ 20–100 ms in the page at the smallest
+/// speeds (a 300-row generator); 20 keeps a point to a few ms and still holds f/f_n < 2 for
+/// V > 0.1 (f/f_n = V Im λ), f/f_n < 1 for V > 0.05.
+pub const LOCUS_IM_MAX: f64 = 20.0;
+
 /// What a locus depends on: its line and its speed range.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LocusKey {
@@ -62,6 +67,8 @@ pub struct LocusJob {
     pub generation: u64,
     /// Main-thread time spent on it so far [s].
     pub busy_s: f64,
+    /// The longest single call of [`LocusJob::advance`] [s] (the budget plus at most one point).
+    pub longest_slice_s: f64,
 }
 
 impl LocusJob {
@@ -73,7 +80,10 @@ impl LocusJob {
             key.range.1,
             LOCUS_POINTS,
             LOCUS_ROOTS,
-            Region::default(),
+            Region {
+                im_max: LOCUS_IM_MAX,
+                ..Region::default()
+            },
         )
         .up_to_frequency_ratio(LOCUS_F_OVER_FN_MAX);
         LocusJob {
@@ -81,6 +91,7 @@ impl LocusJob {
             locus,
             generation: 0,
             busy_s: 0.0,
+            longest_slice_s: 0.0,
         }
     }
 
@@ -108,7 +119,9 @@ impl LocusJob {
             let _ = self.locus.step();
             self.generation += 1;
         }
-        self.busy_s += start.elapsed().as_secs_f64();
+        let spent = start.elapsed().as_secs_f64();
+        self.busy_s += spent;
+        self.longest_slice_s = self.longest_slice_s.max(spent);
         !self.locus.is_complete()
     }
 }

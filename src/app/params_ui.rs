@@ -142,7 +142,10 @@ pub fn params_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
     }
     ui.horizontal(|ui| {
         ui.checkbox(&mut state.dark, "Dark theme");
-        ui.checkbox(&mut state.projector, "Projector (large text)");
+        let p = ui
+            .checkbox(&mut state.projector, "Projector (large text)")
+            .on_hover_text("Zoom 1.6 and thicker plot lines, for a classroom projector");
+        super::handles::mark(ui, "check.projector", p.rect);
     });
     changed
 }

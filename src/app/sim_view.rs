@@ -434,7 +434,7 @@ pub fn tyre_hero_ui(
     let mut asked = None;
     ui.allocate_ui_with_layout(size, egui::Layout::top_down(egui::Align::Min), |ui| {
         ui.set_max_width(size.x);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let (label, to, tip) = match hero {
                 Hero::Off => (
                     "Enlarge",
@@ -457,8 +457,8 @@ pub fn tyre_hero_ui(
                     asked = Some(Hero::Full);
                 }
             }
+            view_controls_ui(ui, &mut state.sim);
         });
-        ui.horizontal_wrapped(|ui| view_controls_ui(ui, &mut state.sim));
         let h = ui.available_height().max(40.0);
         let view_size = egui::vec2(size.x, h);
         if gpu {
@@ -522,13 +522,13 @@ fn exaggeration_label_ui(ui: &egui::Ui, rect: egui::Rect, scene: &TyreScene, pro
     let size = if projector { 15.0 } else { 12.0 };
     let text = if scene.exaggeration > 1.0 + 1e-6 {
         format!(
-            "deformation q x{:.1}   tails: sigma = {:.0} mm   orange: sliding",
+            "deformation q x{:.1}   tails: sigma = {:.0} mm   red-orange: sliding",
             scene.exaggeration,
             1e3 * scene.relaxation_m
         )
     } else {
         format!(
-            "deformation q true size   tails: sigma = {:.0} mm   orange: sliding",
+            "deformation q true size   tails: sigma = {:.0} mm   red-orange: sliding",
             1e3 * scene.relaxation_m
         )
     };
@@ -561,7 +561,7 @@ pub fn simulation_panel_ui(
     let area = egui::Rect::from_min_size(ui.cursor().min, egui::vec2(full_w, h));
     let gap = ui.spacing().item_spacing.x;
     let view_w = if hero == Hero::Off {
-        (full_w * 0.32).max(160.0)
+        (full_w * 0.34).max(160.0)
     } else {
         0.0
     };

@@ -225,7 +225,27 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
         ),
         None => "off".to_string(),
     };
+    let locus = &app.locus;
+    let locus = format!(
+        "points={}/{}:done={}:busyMs={:.1}:longestSliceMs={:.1}",
+        locus.locus.points.len(),
+        locus.locus.n,
+        locus.locus.is_complete(),
+        1e3 * locus.busy_s,
+        1e3 * locus.longest_slice_s
+    );
+    let layout = format!(
+        "{}:tab={}:hero={:?}",
+        match app.layout {
+            super::layout::LayoutKind::Wide => "wide",
+            super::layout::LayoutKind::Tabs => "tabs",
+        },
+        app.tab.label(),
+        app.hero
+    );
     for (key, value) in [
+        ("locus", locus),
+        ("layout", layout),
         ("nonlinear", nonlinear),
         ("params", params),
         ("chart", chart),
