@@ -71,6 +71,7 @@ fn the_panels_widgets_are_marked_inside_the_screen_without_overlap() {
         "preset.K",
         "preset.M1",
         "preset.rig3.17",
+        "preset.fig523",
     ];
     let rects: Vec<_> = names.iter().map(|n| (n, rect(&h, n))).collect();
     for (n, r) in &rects {

@@ -465,3 +465,52 @@ fn a_click_on_the_drawn_diagram_picks_the_nearest_point() {
         other => panic!("{other:?}"),
     }
 }
+
+/// The boundary is drawn as runs of one sense: a change of sense splits a stretch at its middle,
+/// a jump (the rig's "k-th crossing of a row" moving to another boundary) or a point without a
+/// sense ends a run.
+#[test]
+fn sense_runs_split_at_sense_changes_and_jumps() {
+    use shimmy::app::sense_view::sense_runs;
+    use shimmy::orbit::chart_sense::SensePoint;
+    use shimmy::orbit::criticality::Sense;
+    let pt = |v: f64, l: f64, sense: Option<Sense>| SensePoint {
+        v,
+        l,
+        omega: 1.0,
+        curve: 0,
+        hopf_value: None,
+        scanned: "V",
+        sense,
+        amplitude_psi_rad: None,
+        stable: None,
+        branch: None,
+        error: None,
+    };
+    let (sup, sub) = (Some(Sense::Supercritical), Some(Sense::Subcritical));
+    let pts = vec![
+        pt(0.10, 0.00, sup),
+        pt(0.10, 0.01, sup),
+        pt(0.10, 0.02, sub),
+        pt(0.10, 0.03, sub),
+        pt(0.90, 0.04, sub), // a jump across the window
+        pt(0.90, 0.05, sub),
+        pt(0.90, 0.06, None),
+        pt(0.90, 0.07, sup),
+    ];
+    let runs = sense_runs(&pts);
+    let shape: Vec<(Sense, usize)> = runs.iter().map(|(s, r)| (*s, r.len())).collect();
+    assert_eq!(
+        shape,
+        [
+            (Sense::Supercritical, 3),
+            (Sense::Subcritical, 3),
+            (Sense::Subcritical, 2),
+            (Sense::Supercritical, 1)
+        ],
+        "{runs:?}"
+    );
+    // the super and sub runs meet at the middle of their stretch
+    assert_eq!(runs[0].1[2], runs[1].1[0]);
+    assert!((runs[0].1[2][1] - 0.015).abs() < 1e-12);
+}

@@ -13,13 +13,39 @@ const SUPER: Color32 = Color32::from_rgb(110, 0, 20);
 const SUB: Color32 = Color32::from_rgb(230, 90, 0);
 const BISTABLE: Color32 = Color32::from_rgba_premultiplied(120, 70, 0, 90);
 
+/// Neighbours farther apart than this many times the median spacing of neighbours (in the
+/// window's scale) are not joined: on the rig's chart "curve k" is the k-th crossing of each
+/// row, which jumps between boundaries where a row's number of crossings changes.
+const JUMP: f64 = 3.0;
+
 /// Runs of one sense along each curve: (sense, points), neighbouring runs sharing the midpoint
-/// of the stretch where the sense changes. Points without a sense end a run.
+/// of the stretch where the sense changes. Points without a sense, a change of curve and a jump
+/// (see [`JUMP`]) end a run.
 pub fn sense_runs(points: &[SensePoint]) -> Vec<(Sense, Vec<[f64; 2]>)> {
+    let span = |f: fn(&SensePoint) -> f64| {
+        let (lo, hi) = points
+            .iter()
+            .map(f)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+                (a.min(x), b.max(x))
+            });
+        (hi - lo).max(1e-12)
+    };
+    let (sv, sl) = (span(|p| p.v), span(|p| p.l));
+    let gap = |a: &SensePoint, b: &SensePoint| {
+        (((a.v - b.v) / sv).powi(2) + ((a.l - b.l) / sl).powi(2)).sqrt()
+    };
+    let mut gaps: Vec<f64> = points
+        .windows(2)
+        .filter(|w| w[0].curve == w[1].curve)
+        .map(|w| gap(&w[0], &w[1]))
+        .collect();
+    gaps.sort_by(f64::total_cmp);
+    let limit = JUMP * gaps.get(gaps.len() / 2).copied().unwrap_or(f64::INFINITY);
     let mut out: Vec<(Sense, Vec<[f64; 2]>)> = Vec::new();
     let mut prev: Option<&SensePoint> = None;
     for p in points {
-        let same_curve = prev.is_some_and(|q| q.curve == p.curve);
+        let same_curve = prev.is_some_and(|q| q.curve == p.curve && gap(q, p) <= limit);
         match (p.sense, prev.and_then(|q| q.sense).filter(|_| same_curve)) {
             (Some(s), Some(t)) if s == t => {
                 if let Some(run) = out.last_mut() {
@@ -82,7 +108,7 @@ pub fn senses_overlay(plot: &mut PlotUi<'_>, job: &SenseJob) {
     }
 }
 
-/// The senses' status line: progress, mesh, counts.
+/// The senses' status line: progress, mesh, counts, and the legend of the lines.
 pub fn senses_status_ui(ui: &mut egui::Ui, job: &SenseJob) {
     let (sup, sub, none) = job.counts();
     let all = job.points.len();
@@ -101,15 +127,19 @@ pub fn senses_status_ui(ui: &mut egui::Ui, job: &SenseJob) {
         );
     }
     ui.label(format!(
-        "mesh {} (coarse, for speed): {sup} supercritical, {sub} subcritical{}, {} bistable zone(s); \
-         longest point {:.2} s",
+        "mesh {} (coarse, for speed), longest point {:.2} s:",
         super::sense_job::PAGE_MESH,
-        if none > 0 {
-            format!(", {none} without a sense")
-        } else {
-            String::new()
-        },
-        job.zones.len(),
         job.max_step_s
     ));
+    ui.label(egui::RichText::new(format!("solid: {sup} supercritical")).color(SUPER));
+    ui.label(egui::RichText::new(format!("dashed: {sub} subcritical")).color(SUB));
+    if none > 0 {
+        ui.label(format!("crosses: {none} without a sense"));
+    }
+    if job.zones_wanted {
+        ui.label(
+            egui::RichText::new(format!("shaded: {} bistable zone(s)", job.zones.len()))
+                .color(Color32::from_rgb(200, 120, 0)),
+        );
+    }
 }

@@ -58,9 +58,9 @@ pub struct SweepPick {
 }
 
 /// The point of `r` nearest to (v, A_ψ) in the plot's scale (`span` = the plot's (v, A) extent),
-/// with its starts: at a speed with a basin edge, 0.9 κ_decays and 1.1 κ_grows; elsewhere
-/// (straight rolling linearly unstable, no edge) a tiny kick of 1e-3 rad/s and the seed's 0.1 rad/s,
-/// which both grow to the cycle.
+/// with its starts: at a speed with a basin edge, 0.9 κ_decays and 1.1 κ_grows; elsewhere (no
+/// edge: straight rolling linearly unstable, where both grow to the cycle, or a bisection not
+/// run, cancelled or without a cycle) a tiny kick of 1e-3 rad/s and the seed's 0.1 rad/s.
 pub fn pick_at(r: &SweepResult, v: f64, a: f64, span: (f64, f64)) -> Option<SweepPick> {
     let (sv, sa) = (span.0.abs().max(1e-9), span.1.abs().max(1e-12));
     let dist = |pv: f64, pa: f64| ((pv - v) / sv).powi(2) + ((pa - a) / sa).powi(2);

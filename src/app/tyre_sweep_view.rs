@@ -210,7 +210,7 @@ fn amplitude_plot_ui(
         .include_x(range.1)
         .include_y(0.0)
         .include_y(0.005)
-        .legend(Legend::default())
+        .legend(Legend::default().position(egui_plot::Corner::LeftTop))
         .show(ui, |plot| {
             linear_spans(plot, job);
             let amp = |p: &SweepPoint| p.amplitude_psi_rad;
@@ -281,7 +281,7 @@ fn power_plot_ui(ui: &mut egui::Ui, job: &TyreSweepJob, range: (f64, f64), size:
         .include_x(range.0)
         .include_x(range.1)
         .include_y(0.0)
-        .legend(Legend::default())
+        .legend(Legend::default().position(egui_plot::Corner::LeftTop))
         .show(ui, |plot| {
             linear_spans(plot, job);
             let power = |p: &SweepPoint| p.mean_sliding_power_w;
