@@ -638,7 +638,7 @@ impl ExplorerApp {
                 .map(|m| &m.senses)
                 .filter(|s| s.target().is_some());
             if let Some(s) = senses {
-                ui.horizontal_wrapped(|ui| super::sense_view::senses_status_ui(ui, s));
+                super::sense_view::senses_status_ui(ui, s);
             }
             if self
                 .chart_view

@@ -108,38 +108,44 @@ pub fn senses_overlay(plot: &mut PlotUi<'_>, job: &SenseJob) {
     }
 }
 
-/// The senses' status line: progress, mesh, counts, and the legend of the lines.
+/// The senses' status: progress and mesh on one row, the legend of the lines (coloured, with
+/// the counts) on the next.
 pub fn senses_status_ui(ui: &mut egui::Ui, job: &SenseJob) {
     let (sup, sub, none) = job.counts();
     let all = job.points.len();
-    let f = job.done as f32 / all.max(1) as f32;
-    let bar = ui.add(
-        egui::ProgressBar::new(f)
-            .desired_width(120.0)
-            .text(format!("senses {}/{all}", job.done)),
-    );
-    super::handles::mark(ui, "senses.progress", bar.rect);
-    if let Some((d, n)) = job.zone_progress() {
-        ui.add(
-            egui::ProgressBar::new(d as f32 / n.max(1) as f32)
+    ui.horizontal(|ui| {
+        let f = job.done as f32 / all.max(1) as f32;
+        let bar = ui.add(
+            egui::ProgressBar::new(f)
                 .desired_width(120.0)
-                .text(format!("zones {d}/{n}")),
+                .text(format!("senses {}/{all}", job.done)),
         );
-    }
-    ui.label(format!(
-        "mesh {} (coarse, for speed), longest point {:.2} s:",
-        super::sense_job::PAGE_MESH,
-        job.max_step_s
-    ));
-    ui.label(egui::RichText::new(format!("solid: {sup} supercritical")).color(SUPER));
-    ui.label(egui::RichText::new(format!("dashed: {sub} subcritical")).color(SUB));
-    if none > 0 {
-        ui.label(format!("crosses: {none} without a sense"));
-    }
-    if job.zones_wanted {
-        ui.label(
-            egui::RichText::new(format!("shaded: {} bistable zone(s)", job.zones.len()))
-                .color(Color32::from_rgb(200, 120, 0)),
-        );
-    }
+        super::handles::mark(ui, "senses.progress", bar.rect);
+        if let Some((d, n)) = job.zone_progress() {
+            ui.add(
+                egui::ProgressBar::new(d as f32 / n.max(1) as f32)
+                    .desired_width(120.0)
+                    .text(format!("zones {d}/{n}")),
+            );
+        }
+        ui.label(format!(
+            "mesh {} (coarse, for speed), longest point {:.2} s",
+            super::sense_job::PAGE_MESH,
+            job.max_step_s
+        ));
+    });
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Hopf boundary:");
+        ui.label(egui::RichText::new(format!("solid: {sup} supercritical")).color(SUPER));
+        ui.label(egui::RichText::new(format!("dashed: {sub} subcritical")).color(SUB));
+        if none > 0 {
+            ui.label(format!("crosses: {none} without a sense"));
+        }
+        if job.zones_wanted {
+            ui.label(
+                egui::RichText::new(format!("shaded: {} bistable zone(s)", job.zones.len()))
+                    .color(Color32::from_rgb(200, 120, 0)),
+            );
+        }
+    });
 }
