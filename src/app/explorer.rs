@@ -678,8 +678,13 @@ impl ExplorerApp {
         self.chart_header_ui(ui);
         let avail = ui.available_size();
         let beside = avail.x >= 1.25 * avail.y && avail.x >= 640.0;
+        // below the chart only where the chart keeps most of a tall area (the sweep panel or a
+        // short window would leave the chart a strip: then the locus waits for more room)
+        let below = !beside && avail.y >= 560.0;
         let gap = ui.spacing().item_spacing;
-        let (chart_size, locus_size) = if beside {
+        let (chart_size, locus_size) = if !beside && !below {
+            (avail, egui::Vec2::ZERO)
+        } else if beside {
             let lw = (avail.x * 0.36).clamp(240.0, 520.0);
             (
                 egui::vec2(avail.x - lw - gap.x, avail.y),
@@ -720,7 +725,7 @@ impl ExplorerApp {
                         .chart_ui(ui, &self.chart, &mut self.state, senses);
                 },
             );
-            if !self.state.nonlinear_mode {
+            if !self.state.nonlinear_mode && (beside || below) {
                 locus_v = locus_view_ui(ui, &self.locus, &self.state, locus_size);
             }
         });

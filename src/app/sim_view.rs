@@ -517,18 +517,19 @@ pub fn view_controls_ui(ui: &mut egui::Ui, s: &mut super::state::SimSettings) {
     .on_hover_text("0°: from above; tilted: the wheel stands up as a disc");
 }
 
-/// Writes the exaggeration factor and the colours' meaning in the view's top-left corner.
+/// Writes the exaggeration factor and the colours' meaning in the view's top-left corner, one per
+/// line (so that the projector's larger text stays inside a narrow view).
 fn exaggeration_label_ui(ui: &egui::Ui, rect: egui::Rect, scene: &TyreScene, projector: bool) {
     let size = if projector { 15.0 } else { 12.0 };
     let text = if scene.exaggeration > 1.0 + 1e-6 {
         format!(
-            "deformation q x{:.1}   tails: sigma = {:.0} mm   red-orange: sliding",
+            "deformation q x{:.1}\ntails: sigma = {:.0} mm\nred-orange: sliding",
             scene.exaggeration,
             1e3 * scene.relaxation_m
         )
     } else {
         format!(
-            "deformation q true size   tails: sigma = {:.0} mm   red-orange: sliding",
+            "deformation q true size\ntails: sigma = {:.0} mm\nred-orange: sliding",
             1e3 * scene.relaxation_m
         )
     };
