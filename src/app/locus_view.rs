@@ -7,7 +7,7 @@ use super::handles::{mark_plot, mark_view};
 use super::locus_job::LocusJob;
 use super::state::{ChartKey, ExplorerState};
 use egui::Color32;
-use egui_plot::{HLine, MarkerShape, Plot, Points, VLine};
+use egui_plot::{HLine, MarkerShape, Points, VLine};
 
 /// Colours of the roots by rank at each speed (rightmost first), as the seed's blue, green, red.
 const RANKS: [Color32; 4] = [
@@ -64,53 +64,45 @@ pub fn locus_view_ui(
                 ("locus.freq", "f/f_n", 0usize),
                 ("locus.re", "Re λ", 1usize),
             ] {
-                let resp = Plot::new(name)
-                    .width(size.x)
-                    .height(h)
-                    .x_axis_label(x_label)
-                    .y_axis_label(y_label)
-                    .allow_drag(false)
-                    .allow_zoom(false)
-                    .allow_scroll(false)
-                    .allow_boxed_zoom(false)
-                    .allow_double_click_reset(false)
-                    .include_x(range.0)
-                    .include_x(range.1)
-                    .include_y(0.0)
-                    .show(ui, |plot| {
-                        for (rank, colour) in RANKS.iter().enumerate() {
-                            let pts: Vec<[f64; 2]> = locus
-                                .points
-                                .iter()
-                                .filter_map(|p| p.roots.get(rank).map(|r| (p.x, r)))
-                                .filter(|(_, r)| value == 0 || r.re > -3.0)
-                                .map(|(x, r)| [x, if value == 0 { r.f_over_fn } else { r.re }])
-                                .collect();
-                            plot.points(
-                                Points::new(format!("root {}", rank + 1), pts)
-                                    .shape(MarkerShape::Circle)
-                                    .filled(true)
-                                    .radius(radius)
-                                    .color(*colour),
-                            );
-                        }
-                        if value == 1 {
-                            plot.hline(
-                                HLine::new("Re λ = 0", 0.0)
-                                    .color(Color32::GRAY)
+                let resp =
+                    super::fixed_plot::fixed_plot(name, egui::vec2(size.x, h), x_label, y_label)
+                        .include_x(range.0)
+                        .include_x(range.1)
+                        .include_y(0.0)
+                        .show(ui, |plot| {
+                            for (rank, colour) in RANKS.iter().enumerate() {
+                                let pts: Vec<[f64; 2]> = locus
+                                    .points
+                                    .iter()
+                                    .filter_map(|p| p.roots.get(rank).map(|r| (p.x, r)))
+                                    .filter(|(_, r)| value == 0 || r.re > -3.0)
+                                    .map(|(x, r)| [x, if value == 0 { r.f_over_fn } else { r.re }])
+                                    .collect();
+                                plot.points(
+                                    Points::new(format!("root {}", rank + 1), pts)
+                                        .shape(MarkerShape::Circle)
+                                        .filled(true)
+                                        .radius(radius)
+                                        .color(*colour),
+                                );
+                            }
+                            if value == 1 {
+                                plot.hline(
+                                    HLine::new("Re λ = 0", 0.0)
+                                        .color(Color32::GRAY)
+                                        .width(width),
+                                );
+                            }
+                            plot.vline(
+                                VLine::new("operating point", here)
+                                    .color(Color32::from_rgb(20, 20, 20))
                                     .width(width),
                             );
-                        }
-                        plot.vline(
-                            VLine::new("operating point", here)
-                                .color(Color32::from_rgb(20, 20, 20))
-                                .width(width),
-                        );
-                        let r = plot.response();
-                        if r.clicked() {
-                            clicked = plot.pointer_coordinate().map(|p| p.x);
-                        }
-                    });
+                            let r = plot.response();
+                            if r.clicked() {
+                                clicked = plot.pointer_coordinate().map(|p| p.x);
+                            }
+                        });
                 mark_plot(ui, name, &resp.transform);
             }
         })

@@ -7,6 +7,7 @@ pub mod chart_job;
 pub mod chart_view;
 pub mod diagram_job;
 pub mod explorer;
+pub mod fixed_plot;
 pub mod fold_job;
 pub mod fonts;
 pub mod handles;

@@ -90,16 +90,7 @@ pub fn fold_chart_ui(
     let mut moved = None;
     let point = [s.v_m_per_s, s.l_m];
     let diagram = s.diagram;
-    let response = Plot::new("fold_chart")
-        .width(size.x)
-        .height(size.y)
-        .x_axis_label("v [m/s]")
-        .y_axis_label("l [m]")
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .allow_boxed_zoom(false)
-        .allow_double_click_reset(false)
+    let response = super::fixed_plot::fixed_plot("fold_chart", size, "v [m/s]", "l [m]")
         .include_x(0.0)
         .include_x(v1)
         .include_y(0.0)

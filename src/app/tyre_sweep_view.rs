@@ -10,7 +10,7 @@ use super::tyre_sweep_job::TyreSweepJob;
 use super::tyre_sweep_state::TyreSweepSettings;
 use crate::sim::sweep::{Direction, SweepPoint};
 use egui::Color32;
-use egui_plot::{Legend, Line, LineStyle, MarkerShape, Plot, Points, Span};
+use egui_plot::{Legend, Line, LineStyle, MarkerShape, Points, Span};
 
 const UP: Color32 = Color32::from_rgb(20, 90, 200);
 const DOWN: Color32 = Color32::from_rgb(20, 140, 60);
@@ -196,16 +196,7 @@ fn amplitude_plot_ui(
     let r = &job.result;
     let mut clicked = None;
     let mut span = (range.1 - range.0, 0.02);
-    let response = Plot::new("sweep_amplitude")
-        .width(size.x)
-        .height(size.y)
-        .x_axis_label("v [m/s]")
-        .y_axis_label("A_ψ [rad]")
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .allow_boxed_zoom(false)
-        .allow_double_click_reset(false)
+    let response = super::fixed_plot::fixed_plot("sweep_amplitude", size, "v [m/s]", "A_ψ [rad]")
         .include_x(range.0)
         .include_x(range.1)
         .include_y(0.0)
@@ -268,38 +259,30 @@ fn amplitude_plot_ui(
 /// Fig 5.23d: the mean sliding power against v.
 fn power_plot_ui(ui: &mut egui::Ui, job: &TyreSweepJob, range: (f64, f64), size: egui::Vec2) {
     let r = &job.result;
-    let response = Plot::new("sweep_power")
-        .width(size.x)
-        .height(size.y)
-        .x_axis_label("v [m/s]")
-        .y_axis_label("mean sliding power [W]")
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .allow_boxed_zoom(false)
-        .allow_double_click_reset(false)
-        .include_x(range.0)
-        .include_x(range.1)
-        .include_y(0.0)
-        .legend(Legend::default().position(egui_plot::Corner::LeftTop))
-        .show(ui, |plot| {
-            linear_spans(plot, job);
-            let power = |p: &SweepPoint| p.mean_sliding_power_w;
-            for (d, name, colour, shape) in [
-                (Direction::Up, "up sweep", UP, MarkerShape::Up),
-                (Direction::Down, "down sweep", DOWN, MarkerShape::Down),
-            ] {
-                let mut pts = series(&r.points, d, power);
-                pts.sort_by(|a, b| a[0].total_cmp(&b[0]));
-                plot.line(Line::new(name, pts.clone()).color(colour).width(1.0));
-                plot.points(
-                    Points::new(name, pts)
-                        .shape(shape)
-                        .filled(true)
-                        .radius(4.0)
-                        .color(colour),
-                );
-            }
-        });
+    let response =
+        super::fixed_plot::fixed_plot("sweep_power", size, "v [m/s]", "mean sliding power [W]")
+            .include_x(range.0)
+            .include_x(range.1)
+            .include_y(0.0)
+            .legend(Legend::default().position(egui_plot::Corner::LeftTop))
+            .show(ui, |plot| {
+                linear_spans(plot, job);
+                let power = |p: &SweepPoint| p.mean_sliding_power_w;
+                for (d, name, colour, shape) in [
+                    (Direction::Up, "up sweep", UP, MarkerShape::Up),
+                    (Direction::Down, "down sweep", DOWN, MarkerShape::Down),
+                ] {
+                    let mut pts = series(&r.points, d, power);
+                    pts.sort_by(|a, b| a[0].total_cmp(&b[0]));
+                    plot.line(Line::new(name, pts.clone()).color(colour).width(1.0));
+                    plot.points(
+                        Points::new(name, pts)
+                            .shape(shape)
+                            .filled(true)
+                            .radius(4.0)
+                            .color(colour),
+                    );
+                }
+            });
     super::handles::mark_plot(ui, "sweep.power", &response.transform);
 }
