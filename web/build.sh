@@ -12,7 +12,8 @@
 #           egui_plot, ron, ...), 3 for shimmy, the numeric crates (nalgebra, simba, rustfft, libm,
 #           num-*, ...) and egui/vello_cpu/fearless_simd (they grow at "z"); wgpu's WebGL2 backend
 #           only (the page asks for GL unless `?webgpu`); -O2: 6.92 MB (2.65 MB gz); then the app's
-#           own subset fonts (src/app/fonts.rs) and no eframe persistence (ron): 5.99 MB (2.26 MB gz)
+#           own subset fonts (src/app/fonts.rs) and no eframe persistence (ron): 5.99 MB (2.26 MB gz);
+#           with the tyre page and classroom panels: 6.31 MB (2.38 MB gz)
 # index.html gets the .wasm's size (meta shimmy-wasm-bytes): its loading indicator's total when a
 # server sends the .wasm gzip-encoded.
 set -euo pipefail
