@@ -309,7 +309,7 @@ fn bad_sweep_settings_give_a_message_not_a_panic() {
 /// both senses, and on the Fig 5.23 state (the rig's chart at J_A+ = 3.17): the points along the
 /// linear Hopf boundaries, one per step at the page's coarse mesh, each with a sense or a reason,
 /// drawn as runs of one sense; on the rig also the bistable zones from the subcritical points'
-/// branches.
+/// branches, stepped one continuation point at a time.
 #[test]
 fn the_senses_job_steps_point_by_point_and_gives_both_senses() {
     use shimmy::app::sense_job::{PAGE_MESH, SenseJob};
@@ -338,7 +338,13 @@ fn the_senses_job_steps_point_by_point_and_gives_both_senses() {
         let (sup, sub, none) = job.counts();
         let per_point = job.busy_s / n as f64;
         let longest = job.max_step_s;
-        while job.advance(Duration::from_millis(6)) {}
+        // the zones: the subcritical points' branches come first, one continuation point per
+        // step (the supercritical ones follow; not waited for here)
+        let mut steps = 0;
+        while job.zone_done < sub && job.advance(Duration::from_millis(6)) {
+            steps += 1;
+            assert!(steps < 20_000, "{name}: the branches end");
+        }
         eprintln!(
             "{name}: {n} points at mesh {PAGE_MESH} in {senses_s:.1} s ({per_point:.3} s per point, longest {longest:.2} s): \
              {sup} super, {sub} sub, {none} without; zones: {:?} branches in {:.1} s (longest {:.1} s), {} zones",
@@ -350,8 +356,12 @@ fn the_senses_job_steps_point_by_point_and_gives_both_senses() {
         for p in job.points.iter().filter(|p| p.error.is_some()).take(3) {
             eprintln!("  ({:.3}, {:.3}): {:?}", p.v, p.l, p.error);
         }
-        assert!(!job.pending());
         assert!(sup + sub >= n / 2, "{name}: most points get a sense");
+        assert!(
+            job.max_step_s < 2.0,
+            "{name}: a branch step stays short too: {} s",
+            job.max_step_s
+        );
         assert!(
             longest < 2.0,
             "{name}: a sense step stays short: {longest} s"
@@ -363,8 +373,13 @@ fn the_senses_job_steps_point_by_point_and_gives_both_senses() {
                 "{name}: both senses along the islands' boundaries"
             );
             assert!(job.zone_progress().is_none() && job.zones.is_empty());
+            assert!(!job.pending());
         } else {
-            assert_eq!(job.zone_progress(), Some((sub, sub)));
+            assert_eq!(job.zone_progress(), Some((sub, sub + sup)));
+            assert!(
+                !job.zones.is_empty(),
+                "{name}: the subcritical points' zones"
+            );
         }
     }
 }

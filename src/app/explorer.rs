@@ -230,11 +230,12 @@ impl ExplorerApp {
         changed |= senses.changed();
         if self.state.senses_on {
             changed |= ui
-                .checkbox(&mut self.state.zones_on, "and bistable zones (slow)")
+                .checkbox(&mut self.state.zones_on, "and bistable zones (takes a while)")
                 .on_hover_text(
-                    "after the senses, each subcritical point's branch is followed to its folds \
-                     (1-18 s per point at mesh 40, the page waits meanwhile); the zones where \
-                     straight rolling is stable and a stable cycle exists are shaded",
+                    "after the senses, each point's branch is followed (the subcritical ones first), \
+                     one orbit per frame (1-18 s per branch natively at mesh 40, several times that \
+                     in the browser); the zones where straight rolling is stable and a stable cycle \
+                     exists are shaded",
                 )
                 .changed();
         }

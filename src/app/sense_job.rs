@@ -5,16 +5,16 @@
 //! budget. The page uses a coarse mesh ([`PAGE_MESH`]) so that one step stays short (0.04 s
 //! natively, measured on the string's and the rig's charts); restarted when the chart changes.
 //!
-//! The bistable zones need each point's branch followed to its folds ([`ChartSenseSpec::folds`]),
-//! which takes 1–18 s per point at mesh 40 natively (measured on the string's and the rig's
-//! charts) in one uninterruptible step: the page does it only when asked ("bistable zones"), and
-//! then only for the subcritical points, after every sense is known. A bistable zone that lies
-//! beyond a fold of a supercritical branch is therefore not shaded.
+//! The bistable zones need each point's branch followed to its folds: 1–18 s per point at mesh 40
+//! natively (measured on the string's and the rig's charts), so the page does it only when asked
+//! ("bistable zones"), after every sense is known, for every point with a sense (a zone can lie
+//! beyond the fold of a supercritical branch too, as at the rig's l = 0.3 m), one continuation
+//! point per step ([`BranchScan`]: its start costs about a sense point, each point ≈ 0.1 s natively).
 
 use super::state::{ChartKey, ExplorerState};
 use crate::orbit::bistable::Polygon;
 use crate::orbit::chart_sense::{
-    ChartSenseSpec, SensePoint, bistable_zones, sense_at, sense_marks,
+    BranchScan, ChartSenseSpec, SensePoint, bistable_zones, sense_at, sense_marks,
 };
 use crate::orbit::criticality::Sense;
 use crate::orbit::plane_sense::{PlaneSenseSpec, plane_sense_at, plane_sense_marks};
@@ -61,18 +61,18 @@ impl SenseTarget {
         })
     }
 
-    /// The same target with the branches followed to their folds.
-    fn with_folds(self) -> Self {
-        match self {
-            SenseTarget::Chart(s) => SenseTarget::Chart(ChartSenseSpec { folds: true, ..s }),
-            SenseTarget::Plane(s) => SenseTarget::Plane(PlaneSenseSpec { folds: true, ..s }),
-        }
-    }
-
     fn marks(&self) -> Result<Vec<SensePoint>, String> {
         match self {
             SenseTarget::Chart(s) => sense_marks(s),
             SenseTarget::Plane(s) => plane_sense_marks(s),
+        }
+    }
+
+    /// The branch of a computed point, to be stepped.
+    fn branch_at(&self, pt: &SensePoint) -> Result<BranchScan, String> {
+        match self {
+            SenseTarget::Chart(s) => BranchScan::at_chart_point(s, pt),
+            SenseTarget::Plane(s) => BranchScan::at_plane_point(s, pt),
         }
     }
 
@@ -92,12 +92,14 @@ pub struct SenseJob {
     pub points: Vec<SensePoint>,
     /// Points computed.
     pub done: usize,
-    /// Whether the bistable zones are wanted (the subcritical points' branches followed).
+    /// Whether the bistable zones are wanted (every sensed point's branch followed).
     pub zones_wanted: bool,
-    /// The subcritical points whose branches are followed (indices into `points`).
+    /// The points whose branches are followed (indices into `points`).
     pub zone_queue: Vec<usize>,
     /// Branches followed so far.
     pub zone_done: usize,
+    /// The branch being followed, one continuation point per step.
+    branch: Option<BranchScan>,
     /// The bistable zones of the points computed, in chart coordinates.
     pub zones: Vec<Polygon>,
     /// Why there are no senses, for a notice.
@@ -131,6 +133,7 @@ impl SenseJob {
         self.done = 0;
         self.zone_queue.clear();
         self.zone_done = 0;
+        self.branch = None;
         self.busy_s = 0.0;
         self.max_step_s = 0.0;
         self.started = Some(Instant::now());
@@ -186,18 +189,37 @@ impl SenseJob {
                 }
                 self.done += 1;
                 if self.done == self.points.len() {
-                    self.zone_queue = (0..self.points.len())
-                        .filter(|&i| self.points[i].sense == Some(Sense::Subcritical))
-                        .collect();
+                    // the subcritical points first (their zones lie next to the boundary)
+                    let pts = &self.points;
+                    let of = |want: Sense| -> Vec<usize> {
+                        (0..pts.len())
+                            .filter(|&i| pts[i].sense == Some(want))
+                            .collect()
+                    };
+                    let mut q = of(Sense::Subcritical);
+                    q.extend(of(Sense::Supercritical));
+                    self.zone_queue = q;
                 }
             } else {
+                // one step of the current branch: its start, a continuation point, or its end
                 let i = self.zone_queue[self.zone_done];
-                let mut pt = self.points[i].clone();
-                match t.with_folds().sense(&mut pt) {
-                    Ok(()) => self.points[i] = pt,
-                    Err(e) => self.points[i].error = Some(format!("its branch: {e}")),
+                match self.branch.as_mut() {
+                    None => match t.branch_at(&self.points[i]) {
+                        Ok(b) => self.branch = Some(b),
+                        Err(e) => {
+                            self.points[i].error = Some(format!("its branch: {e}"));
+                            self.zone_done += 1;
+                        }
+                    },
+                    Some(b) => {
+                        if !b.step()
+                            && let Some(b) = self.branch.take()
+                        {
+                            self.points[i].branch = Some(b.finish());
+                            self.zone_done += 1;
+                        }
+                    }
                 }
-                self.zone_done += 1;
             }
             self.max_step_s = self.max_step_s.max(s.elapsed().as_secs_f64());
             stepped = true;

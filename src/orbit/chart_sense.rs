@@ -225,6 +225,15 @@ pub fn sense_marks(spec: &ChartSenseSpec) -> Result<Vec<SensePoint>, String> {
 /// the meshed contact line's Hopf point within ±3 % across the curve, the sense from its first
 /// orbit. About 0.2 s at mesh 40 and 0.15–0.3 s at mesh 100 natively; a fold costs a branch.
 pub fn sense_at(spec: &ChartSenseSpec, pt: &mut SensePoint) -> Result<(), String> {
+    let (cfg, scan) = chart_scan(spec, pt)?;
+    sense_of(&cfg, &scan, pt)
+}
+
+/// The dimensional tyre at a point of [`sense_marks`] and how to scan across its curve.
+pub(crate) fn chart_scan(
+    spec: &ChartSenseSpec,
+    pt: &SensePoint,
+) -> Result<(TyreSimConfig, Scan), String> {
     let (a, wn) = (spec.half_contact_m, spec.omega_n_rad_per_s);
     let p = spec.base.at(pt.v, pt.l);
     let t = TyreDimensional::from_params(&p, a, spec.stiffness_n_per_m2, wn)
@@ -249,11 +258,12 @@ pub fn sense_at(spec: &ChartSenseSpec, pt: &mut SensePoint) -> Result<(), String
         ),
         folds: spec.folds,
     };
-    sense_of(&cfg, &scan, pt)
+    Ok((cfg, scan))
 }
 
 /// Where and how [`sense_of`] looks for a Hopf point: the dimensional parameter `param` of
 /// [`TyreFamily`] around `here`, `scale` per chart unit, the chart's `window` (dimensional).
+#[derive(Clone, Debug)]
 pub(crate) struct Scan {
     pub param: usize,
     pub here: f64,
@@ -269,25 +279,14 @@ pub(crate) fn sense_of(
     scan: &Scan,
     pt: &mut SensePoint,
 ) -> Result<(), String> {
-    let f = TyreFamily::new(cfg).map_err(|e| e.0)?;
-    let eq = equilibrium(f.mesh());
+    let (f, eq, h) = hopf_near(cfg, scan)?;
     let (pi, here, scale) = (scan.param, scan.here, scan.scale);
     let half = 0.03 * here.abs().max(0.05 * scale);
-    let hs = find_hopf_points(&f, &eq, pi, (here - half, here + half), 6).map_err(|e| e.0)?;
-    let h = hs
-        .iter()
-        .min_by(|x, y| (x.value - here).abs().total_cmp(&(y.value - here).abs()))
-        .ok_or_else(|| {
-            format!(
-                "no Hopf point of the mesh-{} contact line within ±3 % of the linear boundary",
-                cfg.mesh
-            )
-        })?;
     pt.hopf_value = Some(h.value / scale);
     let c = criticality(
         &f,
         &eq,
-        h,
+        &h,
         0.02,
         branch_settings(pi, (here - half, here + half)),
     )
@@ -296,9 +295,34 @@ pub(crate) fn sense_of(
     pt.amplitude_psi_rad = c.first.amplitude.first().copied();
     pt.stable = Some(c.first.stable);
     if scan.folds {
-        pt.branch = Some(branch_of(&f, &eq, h, scan));
+        let mut b = BranchScan::start(f, eq, &h, scan.clone());
+        while b.step() {}
+        pt.branch = Some(b.finish());
     }
     Ok(())
+}
+
+/// The meshed field at `cfg`, its straight rolling, and its Hopf point nearest `scan.here`
+/// within ±3 % (six samples of the scanned parameter).
+pub(crate) fn hopf_near(
+    cfg: &TyreSimConfig,
+    scan: &Scan,
+) -> Result<(TyreFamily, Vec<f64>, HopfPoint), String> {
+    let f = TyreFamily::new(cfg).map_err(|e| e.0)?;
+    let eq = equilibrium(f.mesh());
+    let (pi, here, scale) = (scan.param, scan.here, scan.scale);
+    let half = 0.03 * here.abs().max(0.05 * scale);
+    let hs = find_hopf_points(&f, &eq, pi, (here - half, here + half), 6).map_err(|e| e.0)?;
+    let h = hs
+        .into_iter()
+        .min_by(|x, y| (x.value - here).abs().total_cmp(&(y.value - here).abs()))
+        .ok_or_else(|| {
+            format!(
+                "no Hopf point of the mesh-{} contact line within ±3 % of the linear boundary",
+                cfg.mesh
+            )
+        })?;
+    Ok((f, eq, h))
 }
 
 /// Points of the branch followed from each boundary point.
@@ -313,78 +337,137 @@ const BRANCH_AMPLITUDE_MAX_RAD: f64 = 1.0;
 /// Samples of the equilibrium's stability across each stable-cycle interval (then bisected).
 const EQUILIBRIUM_SAMPLES: usize = 48;
 
-/// Follows the branch born at `h` ([`BRANCH_MAX_POINTS`] points at most, A_ψ ≤
-/// [`BRANCH_AMPLITUDE_MAX_RAD`], the chart's window widened by half its width) and reads off its
-/// folds, where its orbits are stable, and where the meshed field's equilibrium is stable as well
-/// (sampled, and each change of stability bisected to 1e-6 of the interval).
-fn branch_of(f: &TyreFamily, eq: &[f64], h: &HopfPoint, scan: &Scan) -> BranchMark {
-    let w = scan.window.1 - scan.window.0;
-    let mut bs = branch_settings(
-        scan.param,
-        (scan.window.0 - 0.5 * w, scan.window.1 + 0.5 * w),
-    );
-    bs.max_points = BRANCH_MAX_POINTS;
-    bs.arclength.h_max = BRANCH_H_MAX;
-    bs.amplitude_max = Some((0, BRANCH_AMPLITUDE_MAX_RAD));
-    let mut mark = BranchMark::default();
-    let mut b = match branch_from_hopf(f, eq, h, 0.02, bs) {
-        Ok(b) => b,
-        Err(e) => {
-            mark.end = format!("the branch could not be started: {e}");
-            return mark;
-        }
-    };
-    b.run();
-    let k = scan.scale;
-    mark.end = b
-        .end
-        .as_ref()
-        .map_or_else(|| "running".into(), |e| e.to_string());
-    mark.folds = b
-        .events
-        .iter()
-        .filter_map(|e| match *e {
-            BranchEvent::Fold { value, .. } => Some(value / k),
-            _ => None,
-        })
-        .collect();
-    mark.last_amplitude_psi_rad = b
-        .points
-        .last()
-        .and_then(|p| p.amplitude.first().copied())
-        .unwrap_or(0.0);
-    mark.orbits = b
-        .points
-        .iter()
-        .map(|p| BranchOrbit {
-            value: p.params[scan.param] / k,
-            amplitude_psi_rad: p.amplitude.first().copied().unwrap_or(0.0),
-            stable: p.stable,
-            x0: p.x0.clone(),
-        })
-        .collect();
-    let mut cycles: Vec<(f64, f64)> = Vec::new();
-    for w in b.points.windows(2) {
-        if w[0].stable && w[1].stable {
-            let (x, y) = (w[0].params[scan.param], w[1].params[scan.param]);
-            cycles.push((x.min(y), x.max(y)));
-        }
-    }
-    let cycles = merge_intervals(cycles);
-    let stable_eq = |x: f64| {
-        f.with_param(scan.param, x)
-            .and_then(|g| equilibrium_stable(&g, eq))
-            .unwrap_or(false)
-    };
-    for &(lo, hi) in &cycles {
-        mark.bistable.extend(
-            stable_runs(lo, hi, &stable_eq)
-                .into_iter()
-                .map(|(a, b)| (a / k, b / k)),
+/// The branch born at a Hopf point followed one continuation point per [`Self::step`]
+/// ([`BRANCH_MAX_POINTS`] points at most, A_ψ ≤ [`BRANCH_AMPLITUDE_MAX_RAD`], the chart's window
+/// widened by half its width), so that a page can spread it over frames; [`Self::finish`] reads
+/// off its folds, where its orbits are stable, and where the meshed field's equilibrium is stable
+/// as well (sampled, and each change of stability bisected to 1e-6 of the interval).
+pub struct BranchScan {
+    f: TyreFamily,
+    eq: Vec<f64>,
+    scan: Scan,
+    branch: Option<super::Branch<TyreFamily>>,
+    mark: BranchMark,
+}
+
+impl BranchScan {
+    /// Starts the branch at `h` (its two small orbits: about one sense point's work).
+    pub(crate) fn start(f: TyreFamily, eq: Vec<f64>, h: &HopfPoint, scan: Scan) -> Self {
+        let w = scan.window.1 - scan.window.0;
+        let mut bs = branch_settings(
+            scan.param,
+            (scan.window.0 - 0.5 * w, scan.window.1 + 0.5 * w),
         );
+        bs.max_points = BRANCH_MAX_POINTS;
+        bs.arclength.h_max = BRANCH_H_MAX;
+        bs.amplitude_max = Some((0, BRANCH_AMPLITUDE_MAX_RAD));
+        let mut mark = BranchMark::default();
+        let branch = match branch_from_hopf(&f, &eq, h, 0.02, bs) {
+            Ok(b) => Some(b),
+            Err(e) => {
+                mark.end = format!("the branch could not be started: {e}");
+                None
+            }
+        };
+        BranchScan {
+            f,
+            eq,
+            scan,
+            branch,
+            mark,
+        }
     }
-    mark.stable_cycles = cycles.into_iter().map(|(a, b)| (a / k, b / k)).collect();
-    mark
+
+    /// The branch of a point of [`sense_marks`] (its Hopf point found again, the branch started).
+    pub fn at_chart_point(spec: &ChartSenseSpec, pt: &SensePoint) -> Result<Self, String> {
+        let (cfg, scan) = chart_scan(spec, pt)?;
+        let (f, eq, h) = hopf_near(&cfg, &scan)?;
+        Ok(Self::start(f, eq, &h, scan))
+    }
+
+    /// The branch of a point of a dimensional plane's marks ([`super::plane_sense`]).
+    pub fn at_plane_point(
+        spec: &super::plane_sense::PlaneSenseSpec,
+        pt: &SensePoint,
+    ) -> Result<Self, String> {
+        let (cfg, scan) = super::plane_sense::plane_scan(spec, pt)?;
+        let (f, eq, h) = hopf_near(&cfg, &scan)?;
+        Ok(Self::start(f, eq, &h, scan))
+    }
+
+    /// One more point of the branch; false once it has ended (or could not start).
+    pub fn step(&mut self) -> bool {
+        self.branch.as_mut().is_some_and(|b| b.step())
+    }
+
+    /// Points computed so far.
+    pub fn points(&self) -> usize {
+        self.branch.as_ref().map_or(0, |b| b.points.len())
+    }
+
+    /// What the branch shows (call once it has ended, or to stop it where it is).
+    pub fn finish(self) -> BranchMark {
+        let BranchScan {
+            f,
+            eq,
+            scan,
+            branch,
+            mut mark,
+        } = self;
+        let Some(b) = branch else {
+            return mark;
+        };
+        let k = scan.scale;
+        mark.end = b
+            .end
+            .as_ref()
+            .map_or_else(|| "stopped".into(), |e| e.to_string());
+        mark.folds = b
+            .events
+            .iter()
+            .filter_map(|e| match *e {
+                BranchEvent::Fold { value, .. } => Some(value / k),
+                _ => None,
+            })
+            .collect();
+        mark.last_amplitude_psi_rad = b
+            .points
+            .last()
+            .and_then(|p| p.amplitude.first().copied())
+            .unwrap_or(0.0);
+        mark.orbits = b
+            .points
+            .iter()
+            .map(|p| BranchOrbit {
+                value: p.params[scan.param] / k,
+                amplitude_psi_rad: p.amplitude.first().copied().unwrap_or(0.0),
+                stable: p.stable,
+                x0: p.x0.clone(),
+            })
+            .collect();
+        let mut cycles: Vec<(f64, f64)> = Vec::new();
+        for w in b.points.windows(2) {
+            if w[0].stable && w[1].stable {
+                let (x, y) = (w[0].params[scan.param], w[1].params[scan.param]);
+                cycles.push((x.min(y), x.max(y)));
+            }
+        }
+        let cycles = merge_intervals(cycles);
+        let stable_eq = |x: f64| {
+            f.with_param(scan.param, x)
+                .and_then(|g| equilibrium_stable(&g, &eq))
+                .unwrap_or(false)
+        };
+        for &(lo, hi) in &cycles {
+            mark.bistable.extend(
+                stable_runs(lo, hi, &stable_eq)
+                    .into_iter()
+                    .map(|(a, b)| (a / k, b / k)),
+            );
+        }
+        mark.stable_cycles = cycles.into_iter().map(|(a, b)| (a / k, b / k)).collect();
+        mark
+    }
 }
 
 /// Sorted, overlapping intervals joined.

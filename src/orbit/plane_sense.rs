@@ -123,6 +123,15 @@ pub fn plane_sense_marks(spec: &PlaneSenseSpec) -> Result<Vec<SensePoint>, Strin
 /// [`PlaneSenseSpec::folds`]): the plane's tyre at (v, l), the meshed contact line's Hopf point
 /// in v within ±3 %, the sense from its first orbit.
 pub fn plane_sense_at(spec: &PlaneSenseSpec, pt: &mut SensePoint) -> Result<(), String> {
+    let (cfg, scan) = plane_scan(spec, pt)?;
+    sense_of(&cfg, &scan, pt)
+}
+
+/// The plane's tyre at a point of [`plane_sense_marks`] and the scan along v.
+pub(crate) fn plane_scan(
+    spec: &PlaneSenseSpec,
+    pt: &SensePoint,
+) -> Result<(TyreSimConfig, Scan), String> {
     let tyre = spec
         .plane
         .tyre_at(pt.v, pt.l)
@@ -138,7 +147,7 @@ pub fn plane_sense_at(spec: &PlaneSenseSpec, pt: &mut SensePoint) -> Result<(), 
         window: spec.v_range_m_per_s,
         folds: spec.folds,
     };
-    sense_of(&cfg, &scan, pt)
+    Ok((cfg, scan))
 }
 
 /// [`plane_sense_marks`], then [`plane_sense_at`] for each (natively on all cores); a point's
