@@ -259,11 +259,7 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
         ));
         p = defaults.params;
     }
-    m.mesh = if mesh.fract() == 0.0 && (0.0..=1e6).contains(&mesh) {
-        mesh as usize
-    } else {
-        0 // rejected by check_sim below
-    };
+    m.mesh = whole_count(mesh); // 0 is rejected by check_sim below
     m.sliding = sliding != 0.0;
     m.coupled = coupled != 0.0;
     m.waterfall = waterfall != 0.0;
@@ -277,11 +273,7 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
         ));
         nl = defaults.nonlinear;
     }
-    sw.speeds = if sw_n.fract() == 0.0 && (0.0..=1e6).contains(&sw_n) {
-        sw_n as usize
-    } else {
-        0 // rejected by check below
-    };
+    sw.speeds = whole_count(sw_n); // 0 is rejected by check below
     sw.sliding = sw_slide != 0.0;
     sw.unstable_branch = sw_edge != 0.0;
     if let Err(e) = sw.check() {
@@ -319,6 +311,15 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
 
 fn truncate(s: &str) -> String {
     s.chars().take(24).collect()
+}
+
+/// A link's count: a whole number in 0..=1e6, else 0 (which the settings' checks reject).
+fn whole_count(x: f64) -> usize {
+    if x.fract() == 0.0 && (0.0..=1e6).contains(&x) {
+        x as usize
+    } else {
+        0
+    }
 }
 
 #[cfg(test)]

@@ -445,7 +445,10 @@ fn senses_json(pts: &[SensePoint], head: Value) -> Value {
         "supercritical: the branch leaves towards the linearly unstable side; subcritical: towards the stable side"
     );
     if pts.is_empty() {
-        v["note"] = json!("the window holds no Hopf boundary of the linear theory");
+        v["note"] = json!(
+            "no Hopf boundary of the linear theory was traced in this window (it holds none, or it \
+             is so wide that the tracer's grid misses the islands: narrow it)"
+        );
     }
     v
 }
