@@ -370,6 +370,21 @@ try {
     check('a click on the diagram puts the point on the rig there and plays the simulation', d4.params !== before && /playing=true/.test(d4.sim || ''),
       `${before} → ${d4.params}; ${d4.sim}`);
     await shot(pa, '15-fig-5-23-picked.png');
+    // the pure-rolling orbit branches of the row (mesh 20): one branch joining the two Hopf
+    // speeds; a click on its large stable orbit (v = 0.5 m/s, A_ψ ≈ 0.6 rad) starts the simulation
+    // on that orbit in pure rolling
+    let branched = true;
+    await pa.waitForFunction(() => /branchesPending=false/.test(document.body.dataset.tyre || ''), null, { timeout: 300000 }).catch(() => { branched = false; });
+    const d5 = await data(pa);
+    check('the orbit branches of the row are computed in slices (one branch, over 100 points)', branched && tfield(d5, 'branches') === 1 && tfield(d5, 'branchPoints') > 100,
+      `${d5.tyre}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the preset`);
+    const orbitAt = await plotPoint(pa, 'sweep.branches', 0.5, 0.597);
+    await pa.mouse.click(orbitAt.x, orbitAt.y);
+    await pa.waitForTimeout(1500);
+    const d6 = await data(pa);
+    check('a click on the branch picks the stable orbit and plays the simulation from it', /pick=stable-pure-rolling-orbit/.test(d6.tyre || '') && /playing=true/.test(d6.sim || '') && Number((/psimax=([\d.]+)/.exec(d6.sim || '') || [])[1]) > 0.3,
+      `${d6.tyre}; ${d6.sim}`);
+    await shot(pa, '16-fig-5-23-branches.png');
     await pa.close();
   }
   // a lesson from a link (#lesson=1&step=1, 1-based): the panel shows the step, the task (lower L

@@ -94,6 +94,9 @@ pub struct ExplorerApp {
     pub hero: Hero,
     /// The tyre's nonlinear picture (speed sweep, senses), while it is on.
     pub tyre_nl: Option<TyreNonlinearMode>,
+    /// The simulation panel's height as a share of the window, once the user has dragged its
+    /// top edge.
+    pub sim_panel_frac: Option<f32>,
 }
 
 impl ExplorerApp {
@@ -144,6 +147,7 @@ impl ExplorerApp {
             gpu,
             nonlinear: None,
             tyre_nl: None,
+            sim_panel_frac: None,
             lessons: LessonProgress::builtin(),
             locus: LocusJob::new(LocusKey::of(&state_for_locus)),
             layout: LayoutKind::Wide,
@@ -187,11 +191,15 @@ impl ExplorerApp {
         let Some(m) = self.tyre_nl.as_mut() else {
             return;
         };
-        if m.act(&mut self.state, action) {
-            self.on_params_changed();
-            self.sim.reset(&self.state);
-            self.sim.playing = true;
+        let Some(played) = m.act(&mut self.state, action) else {
+            return;
+        };
+        self.on_params_changed();
+        match played {
+            super::sweep_pick::Played::Kick => self.sim.reset(&self.state),
+            super::sweep_pick::Played::FromState(x) => self.sim.reset_from_state(&self.state, &x),
         }
+        self.sim.playing = true;
     }
 
     /// The tyre's nonlinear switches and the sweep's settings (tyre models, linear explorer).
@@ -212,7 +220,11 @@ impl ExplorerApp {
         super::handles::mark(ui, "toggle.sweep", sweep.rect);
         changed |= sweep.changed();
         if self.state.tyre_sweep_on {
-            changed |= tyre_sweep_controls_ui(ui, &mut self.state.tyre_sweep);
+            changed |= tyre_sweep_controls_ui(
+                ui,
+                &mut self.state.tyre_sweep,
+                &mut self.state.tyre_branches,
+            );
             if let Err(e) = self.state.tyre_sweep.check() {
                 ui.colored_label(
                     egui::Color32::from_rgb(220, 60, 40),
@@ -554,14 +566,17 @@ impl ExplorerApp {
         }
     }
 
-    fn simulation_panel_ui(&mut self, ui: &mut egui::Ui, height: f32) {
+    fn simulation_panel_ui(&mut self, ui: &mut egui::Ui, height: f32, window_h: f32) {
         let mut act = SimActions::default();
-        // sized from the window every frame (a remembered size would keep the first frame's,
-        // taken while the page's canvas was still its default 300 x 150)
+        // sized from the window every frame (egui's remembered size would keep the first frame's,
+        // taken while the page's canvas was still its default 300 x 150); the strip along its top
+        // edge resizes it, kept as a share of the window's height
+        let mut dragged = 0.0;
         egui::Panel::bottom("simulation")
             .resizable(false)
             .exact_size(height)
             .show(ui, |ui| {
+                dragged = resize_strip_ui(ui);
                 act = simulation_panel_ui(
                     ui,
                     &mut self.sim,
@@ -571,6 +586,9 @@ impl ExplorerApp {
                     self.hero,
                 );
             });
+        if dragged != 0.0 && window_h > 0.0 {
+            self.sim_panel_frac = Some(((height - dragged) / window_h).clamp(0.15, 0.75));
+        }
         self.sim_actions(ui.ctx(), act);
     }
 
@@ -596,6 +614,31 @@ impl ExplorerApp {
     fn tyre_area_ui(&mut self, ui: &mut egui::Ui, controls: bool) {
         let mut act = SimActions::default();
         let full_w = ui.available_width();
+        let full_h = ui.available_height();
+        if controls && full_w >= 1.6 * full_h && full_w >= 600.0 {
+            // a landscape phone: the controls in a column on the left, the view the full height
+            let column_w = (0.3 * full_w).clamp(220.0, 300.0);
+            ui.horizontal_top(|ui| {
+                ui.allocate_ui_with_layout(
+                    egui::vec2(column_w, full_h),
+                    egui::Layout::top_down(egui::Align::Min),
+                    |ui| {
+                        ui.set_width(column_w);
+                        egui::ScrollArea::vertical()
+                            .id_salt("tyre_controls")
+                            .show(ui, |ui| {
+                                act = sim_controls_ui(ui, &mut self.sim, &mut self.state);
+                                sim_status_ui(ui, &self.sim);
+                            });
+                    },
+                );
+                let size = egui::vec2(ui.available_width(), full_h);
+                act.hero = tyre_hero_ui(ui, &self.sim, &mut self.state, self.gpu, self.hero, size)
+                    .or(act.hero);
+            });
+            self.sim_actions(ui.ctx(), act);
+            return;
+        }
         if controls {
             act = sim_controls_ui(ui, &mut self.sim, &mut self.state);
             sim_status_ui(ui, &self.sim);
@@ -813,8 +856,12 @@ impl ExplorerApp {
             self.nonlinear_panel_ui(ui);
             return;
         }
-        let sim_h = (screen.height() * 0.4).clamp(240.0, 480.0);
-        self.simulation_panel_ui(ui, sim_h);
+        let sim_h = match self.sim_panel_frac {
+            // the user's drag, as a share of the window (it follows the window's size)
+            Some(f) => (screen.height() * f).clamp(160.0, screen.height() * 0.75),
+            None => (screen.height() * 0.4).clamp(240.0, 480.0),
+        };
+        self.simulation_panel_ui(ui, sim_h, screen.height());
         self.lessons_panel_ui(ui);
         self.tyre_sweep_panel_ui(ui);
         if self.hero == Hero::Central {
@@ -962,4 +1009,24 @@ impl eframe::App for ExplorerApp {
             storage.set_string(STATE_KEY, json);
         }
     }
+}
+
+/// A thin strip across the top of a bottom panel that resizes it: the vertical drag this frame
+/// [points] (down is positive).
+fn resize_strip_ui(ui: &mut egui::Ui) -> f32 {
+    let (rect, r) =
+        ui.allocate_exact_size(egui::vec2(ui.available_width(), 6.0), egui::Sense::drag());
+    super::handles::mark(ui, "sim.resize", rect);
+    let r = r.on_hover_cursor(egui::CursorIcon::ResizeVertical);
+    let c = if r.hovered() || r.dragged() {
+        ui.visuals().widgets.hovered.bg_stroke.color
+    } else {
+        ui.visuals().widgets.noninteractive.bg_stroke.color
+    };
+    ui.painter().hline(
+        rect.x_range().shrink(0.4 * rect.width()),
+        rect.center().y,
+        egui::Stroke::new(2.0, c),
+    );
+    if r.dragged() { r.drag_delta().y } else { 0.0 }
 }

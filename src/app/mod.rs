@@ -40,6 +40,7 @@ pub mod sim_job;
 pub mod sim_view;
 pub mod state;
 pub mod sweep_pick;
+pub mod tyre_branch_job;
 pub mod tyre_nonlinear_mode;
 pub mod tyre_sweep_job;
 pub mod tyre_sweep_state;

@@ -154,6 +154,33 @@ impl SimJob {
         }
     }
 
+    /// Starts again from the state x = [ψ, dψ/dt, q…] (a picked orbit's, at the settings' mesh;
+    /// [`TyreSim::from_state`]); a state that does not fit the mesh leaves the error shown.
+    pub fn reset_from_state(&mut self, state: &ExplorerState, x: &[f64]) {
+        self.reset(state);
+        if self.sim.is_none() {
+            return;
+        }
+        let made = config_for(state).and_then(|c| match x {
+            [psi, psi_dot, q @ ..] => TyreSim::from_state(c, *psi, *psi_dot, q)
+                .map_err(|e| format!("Simulation from the orbit: {e}")),
+            _ => Err("Simulation from the orbit: an empty state".to_string()),
+        });
+        self.trace = Trace::default();
+        self.track.clear();
+        match made {
+            Ok(sim) => {
+                self.trace.push(&sim);
+                self.sim = Some(sim);
+                self.error = None;
+            }
+            Err(e) => {
+                self.sim = None;
+                self.error = Some(e);
+            }
+        }
+    }
+
     /// The tyre simulation, if one runs.
     pub fn sim(&self) -> Option<&TyreSim> {
         self.sim.as_ref()

@@ -133,6 +133,9 @@ pub struct ExplorerState {
     /// folds: slow, 1–18 s per point).
     #[serde(default)]
     pub zones_on: bool,
+    /// The pure-rolling orbit branches drawn in the sweep's amplitude diagram.
+    #[serde(default)]
+    pub tyre_branches: super::tyre_branch_job::TyreBranchSettings,
 }
 
 /// Settings of the live simulation (persisted with the state).
@@ -231,6 +234,7 @@ impl ExplorerState {
             tyre_sweep: TyreSweepSettings::default(),
             senses_on: false,
             zones_on: false,
+            tyre_branches: Default::default(),
         }
     }
 
@@ -250,6 +254,7 @@ impl ExplorerState {
                 tyre_sweep: self.tyre_sweep,
                 senses_on: self.senses_on,
                 zones_on: self.zones_on,
+                tyre_branches: self.tyre_branches,
                 ..ExplorerState::for_model(kind)
             };
             self.params.zeta = zeta;

@@ -9,9 +9,16 @@
 //! 20–40× smaller than ψ(0)), so the page scales the bisection's bracketing kicks instead:
 //! "inside" is 0.9 κ_decays (it decays to straight rolling), "outside" 1.1 κ_grows (it grows to
 //! the stable cycle).
+//!
+//! A point of a pure-rolling orbit branch ([`super::tyre_branch_job`]) offers the orbit's own state
+//! scaled by [`ORBIT_INSIDE`] and [`ORBIT_OUTSIDE`] (ψ, dψ/dt and every node of the contact line),
+//! in pure rolling at the branch's mesh: on an unstable orbit the two runs part (one decays, one
+//! grows), on a stable one both come back to it.
 
 use super::state::{ExplorerState, RigChart};
 use super::tyre_sweep_state::TyreSweepSettings;
+use crate::orbit::Branch;
+use crate::orbit::tyre::{TyreFamily, param};
 use crate::sim::sweep::{Direction, SweepResult};
 
 /// Factor on the largest kick that decayed: the start just inside the unstable cycle.
@@ -21,6 +28,10 @@ pub const OUTSIDE: f64 = 1.1;
 /// Speed of the live simulation after a pick (× real time): the edge's motions take tens of
 /// seconds to part.
 pub const PICK_SPEED: f64 = 5.0;
+/// Factor on a picked orbit's state: the start just inside it.
+pub const ORBIT_INSIDE: f64 = 0.95;
+/// Factor on a picked orbit's state: the start just outside it.
+pub const ORBIT_OUTSIDE: f64 = 1.05;
 
 /// Which branch a picked point is on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -31,6 +42,11 @@ pub enum PickBranch {
     Down,
     /// The unstable branch (the basin edge).
     Unstable,
+    /// A pure-rolling orbit of the continuation, stable or not.
+    Orbit {
+        /// Orbitally stable.
+        stable: bool,
+    },
 }
 
 impl PickBranch {
@@ -40,6 +56,8 @@ impl PickBranch {
             PickBranch::Up => "up sweep",
             PickBranch::Down => "down sweep",
             PickBranch::Unstable => "unstable branch",
+            PickBranch::Orbit { stable: true } => "stable pure-rolling orbit",
+            PickBranch::Orbit { stable: false } => "unstable pure-rolling orbit",
         }
     }
 }
@@ -53,22 +71,59 @@ pub struct SweepPick {
     pub amplitude_psi_rad: f64,
     /// The branch.
     pub branch: PickBranch,
-    /// (what it is, dψ/dt(0) [rad/s]) of the two starts offered: inside, outside.
-    pub starts: [(String, f64); 2],
+    /// (what it is, how it starts) of the two starts offered: inside, outside.
+    pub starts: [(String, SimStart); 2],
+}
+
+/// How the live simulation starts after a pick.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SimStart {
+    /// From rest with dψ/dt(0) [rad/s], the sweep's friction and mesh.
+    Kick(f64),
+    /// From a pure-rolling orbit's state [ψ, dψ/dt, q…] times a factor, at `mesh`.
+    Orbit {
+        /// The state on the orbit (the orbit layer's [ψ, dψ/dt, q_0 … q_mesh]).
+        state: Vec<f64>,
+        /// The factor on it.
+        scale: f64,
+        /// Mesh intervals of the orbit's contact line.
+        mesh: usize,
+    },
+}
+
+/// What a pick asks the simulation to do once the operating point is set.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Played {
+    /// Restart from the kick now in the state's settings.
+    Kick,
+    /// Restart from this state [ψ, dψ/dt, q…].
+    FromState(Vec<f64>),
 }
 
 /// The point of `r` nearest to (v, A_ψ) in the plot's scale (`span` = the plot's (v, A) extent),
 /// with its starts: at a speed with a basin edge, 0.9 κ_decays and 1.1 κ_grows; elsewhere (no
 /// edge: straight rolling linearly unstable, where both grow to the cycle, or a bisection not
 /// run, cancelled or without a cycle) a tiny kick of 1e-3 rad/s and the seed's 0.1 rad/s.
-pub fn pick_at(r: &SweepResult, v: f64, a: f64, span: (f64, f64)) -> Option<SweepPick> {
+///
+/// The points of `branches` (the pure-rolling orbits, at `mesh`) are candidates too.
+pub fn pick_at(
+    r: &SweepResult,
+    branches: &[Branch<TyreFamily>],
+    mesh: usize,
+    v: f64,
+    a: f64,
+    span: (f64, f64),
+) -> Option<SweepPick> {
     let (sv, sa) = (span.0.abs().max(1e-9), span.1.abs().max(1e-12));
     let dist = |pv: f64, pa: f64| ((pv - v) / sv).powi(2) + ((pa - a) / sa).powi(2);
     let mut best: Option<(f64, f64, f64, PickBranch)> = None;
+    let mut orbit: Option<&[f64]> = None;
     let mut consider = |pv: f64, pa: f64, b: PickBranch| {
-        if pa.is_finite() && best.is_none_or(|x| dist(pv, pa) < x.0) {
+        let better = pa.is_finite() && best.is_none_or(|x| dist(pv, pa) < x.0);
+        if better {
             best = Some((dist(pv, pa), pv, pa, b));
         }
+        better
     };
     for p in &r.points {
         let b = match p.direction {
@@ -80,7 +135,40 @@ pub fn pick_at(r: &SweepResult, v: f64, a: f64, span: (f64, f64)) -> Option<Swee
     for e in &r.unstable {
         consider(e.v_m_per_s, e.amplitude_psi_rad, PickBranch::Unstable);
     }
+    for p in branches.iter().flat_map(|b| &b.points) {
+        let (pv, pa) = (p.params[param::V], p.amplitude[0]);
+        if consider(pv, pa, PickBranch::Orbit { stable: p.stable }) {
+            orbit = Some(&p.x0);
+        }
+    }
     let (_, pv, pa, branch) = best?;
+    if let (PickBranch::Orbit { stable }, Some(x0)) = (branch, orbit) {
+        let what = if stable { "stable" } else { "unstable" };
+        let start = |scale: f64| SimStart::Orbit {
+            state: x0.to_vec(),
+            scale,
+            mesh,
+        };
+        return Some(SweepPick {
+            v_m_per_s: pv,
+            amplitude_psi_rad: pa,
+            branch,
+            starts: [
+                (
+                    format!(
+                        "inside: {ORBIT_INSIDE} × the {what} orbit's state (pure rolling, mesh {mesh})"
+                    ),
+                    start(ORBIT_INSIDE),
+                ),
+                (
+                    format!(
+                        "outside: {ORBIT_OUTSIDE} × the {what} orbit's state (pure rolling, mesh {mesh})"
+                    ),
+                    start(ORBIT_OUTSIDE),
+                ),
+            ],
+        });
+    }
     let edge = r.unstable.iter().find(|e| (e.v_m_per_s - pv).abs() < 1e-9);
     let starts = match edge {
         Some(e) => [
@@ -89,19 +177,25 @@ pub fn pick_at(r: &SweepResult, v: f64, a: f64, span: (f64, f64)) -> Option<Swee
                     "inside: dψ/dt(0) = −{:.4} rad/s (0.9 × the largest kick that decayed)",
                     INSIDE * e.kick_decays_rad_per_s
                 ),
-                -INSIDE * e.kick_decays_rad_per_s,
+                SimStart::Kick(-INSIDE * e.kick_decays_rad_per_s),
             ),
             (
                 format!(
                     "outside: dψ/dt(0) = −{:.4} rad/s (1.1 × the smallest kick that grew)",
                     OUTSIDE * e.kick_grows_rad_per_s
                 ),
-                -OUTSIDE * e.kick_grows_rad_per_s,
+                SimStart::Kick(-OUTSIDE * e.kick_grows_rad_per_s),
             ),
         ],
         None => [
-            ("small: dψ/dt(0) = −0.001 rad/s".to_string(), -1e-3),
-            ("the seed's: dψ/dt(0) = −0.1 rad/s".to_string(), -0.1),
+            (
+                "small: dψ/dt(0) = −0.001 rad/s".to_string(),
+                SimStart::Kick(-1e-3),
+            ),
+            (
+                "the seed's: dψ/dt(0) = −0.1 rad/s".to_string(),
+                SimStart::Kick(-0.1),
+            ),
         ],
     };
     Some(SweepPick {
@@ -113,34 +207,47 @@ pub fn pick_at(r: &SweepResult, v: f64, a: f64, span: (f64, f64)) -> Option<Swee
 }
 
 /// Puts the operating point on the rig at the pick's v and the sweep's l, J_A+ (the rig chart
-/// shown), the simulation's friction, mesh and start as the sweep's, and the start `which`
-/// (0 inside, 1 outside); the caller resets and plays the simulation. False (nothing changed)
-/// where the rig rejects the point.
+/// shown) and the simulation's settings for the start `which` (0 inside, 1 outside): a kick with
+/// the sweep's friction and mesh, or an orbit's state in pure rolling at its mesh. What the
+/// caller then restarts the simulation from; `None` (nothing changed) where the rig rejects the
+/// point.
 pub fn apply_pick(
     state: &mut ExplorerState,
     s: &TyreSweepSettings,
     pick: &SweepPick,
     which: usize,
-) -> bool {
-    let Some((_, kick)) = pick.starts.get(which) else {
-        return false;
-    };
+) -> Option<Played> {
+    let (_, start) = pick.starts.get(which)?;
     if !state.show_rig_chart(
         RigChart::fig_5_10(s.extra_inertia_kgm2),
         pick.v_m_per_s,
         s.caster_m,
     ) {
-        return false;
+        return None;
     }
     let f = crate::sim::tyre::Friction::rig();
     let m = &mut state.sim;
-    m.sliding = s.sliding;
     m.coupled = false;
     m.normal_load_n = f.normal_load_n;
     m.mu_static = f.mu_static;
     m.mu_dynamic = f.mu_dynamic;
-    m.mesh = TyreSweepSettings::MESH;
-    m.kick_rad_per_s = *kick;
     m.speed = PICK_SPEED;
-    true
+    Some(match start {
+        SimStart::Kick(kick) => {
+            m.sliding = s.sliding;
+            m.mesh = TyreSweepSettings::MESH;
+            m.kick_rad_per_s = *kick;
+            Played::Kick
+        }
+        SimStart::Orbit {
+            state: x,
+            scale,
+            mesh,
+        } => {
+            m.sliding = false;
+            m.mesh = *mesh;
+            m.kick_rad_per_s = 0.0;
+            Played::FromState(x.iter().map(|c| c * scale).collect())
+        }
+    })
 }

@@ -4,7 +4,8 @@
 
 use super::sense_job::SenseJob;
 use super::state::ExplorerState;
-use super::sweep_pick::{SweepPick, apply_pick};
+use super::sweep_pick::{Played, SweepPick, apply_pick};
+use super::tyre_branch_job::TyreBranchJob;
 use super::tyre_sweep_job::TyreSweepJob;
 use super::tyre_sweep_view::{SweepAction, tyre_sweep_panel_ui};
 use web_time::{Duration, Instant};
@@ -16,6 +17,8 @@ pub struct TyreNonlinearMode {
     pub sweep: TyreSweepJob,
     /// The senses of the chart's Hopf boundaries and its bistable zones.
     pub senses: SenseJob,
+    /// The pure-rolling orbit branches of the sweep's row.
+    pub branches: TyreBranchJob,
     /// The point picked on the diagram.
     pub pick: Option<SweepPick>,
     frames: u64,
@@ -44,27 +47,29 @@ impl TyreNonlinearMode {
         if state.tyre_sweep_on {
             let before = self.sweep.restarts;
             self.sweep.sync(&state.tyre_sweep);
-            if self.sweep.restarts != before {
+            let before_branches = self.branches.restarts;
+            self.branches.sync(&state.tyre_sweep, &state.tyre_branches);
+            if self.sweep.restarts != before || self.branches.restarts != before_branches {
                 self.pick = None;
             }
         }
     }
 
-    /// One frame of work: the sweep and the senses share `budget`, taking turns to go first; true
-    /// while anything is left to do.
+    /// One frame of work: the sweep, the orbit branches and the senses share `budget`, taking
+    /// turns to go first; true while anything is left to do.
     pub fn frame(&mut self, state: &ExplorerState, budget: Duration) -> bool {
         let start = Instant::now();
         self.frames += 1;
-        let left = |start: Instant| budget.saturating_sub(start.elapsed());
         let sweep_on = state.tyre_sweep_on;
-        let (sweep, senses) = if self.frames.is_multiple_of(2) {
-            let s = sweep_on && self.sweep.advance(left(start));
-            (s, self.senses.advance(left(start)))
-        } else {
-            let n = self.senses.advance(left(start));
-            (sweep_on && self.sweep.advance(left(start)), n)
-        };
-        let going = sweep || senses;
+        let mut going = false;
+        for k in 0..3 {
+            let left = budget.saturating_sub(start.elapsed());
+            going |= match (self.frames + k) % 3 {
+                0 => sweep_on && self.sweep.advance(left),
+                1 => sweep_on && self.branches.advance(left),
+                _ => self.senses.advance(left),
+            };
+        }
         self.last_frame_s = start.elapsed().as_secs_f64();
         self.max_frame_s = self.max_frame_s.max(self.last_frame_s);
         going
@@ -72,7 +77,7 @@ impl TyreNonlinearMode {
 
     /// Every error of the jobs, for notices.
     pub fn notices(&self) -> Vec<String> {
-        let mut out: Vec<String> = [&self.sweep.error, &self.senses.error]
+        let mut out: Vec<String> = [&self.sweep.error, &self.senses.error, &self.branches.error]
             .into_iter()
             .flatten()
             .cloned()
@@ -85,33 +90,38 @@ impl TyreNonlinearMode {
                 .take(4)
                 .map(|n| format!("Sweep: {n}")),
         );
+        out.extend(
+            self.branches
+                .notes()
+                .iter()
+                .take(2)
+                .map(|n| format!("Orbit branches: {n}")),
+        );
         out
     }
 
-    /// Does what the panel asked; true when the operating point and the simulation's start were
-    /// set (the caller restarts and plays the simulation).
-    pub fn act(&mut self, state: &mut ExplorerState, action: SweepAction) -> bool {
+    /// Does what the panel asked; what to restart and play the simulation from when the
+    /// operating point and the simulation's start were set.
+    pub fn act(&mut self, state: &mut ExplorerState, action: SweepAction) -> Option<Played> {
         match action {
             SweepAction::Cancel => {
                 self.sweep.cancel();
-                false
+                None
             }
             SweepAction::Restart => {
                 self.sweep.restart(&state.tyre_sweep);
                 self.pick = None;
-                false
+                None
             }
             SweepAction::Picked(p) => {
                 let s = self.sweep.settings().copied().unwrap_or(state.tyre_sweep);
-                let ok = apply_pick(state, &s, &p, 0);
+                let played = apply_pick(state, &s, &p, 0);
                 self.pick = Some(p);
-                ok
+                played
             }
             SweepAction::Start(k) => {
                 let s = self.sweep.settings().copied().unwrap_or(state.tyre_sweep);
-                self.pick
-                    .as_ref()
-                    .is_some_and(|p| apply_pick(state, &s, p, k))
+                self.pick.as_ref().and_then(|p| apply_pick(state, &s, p, k))
             }
         }
     }
@@ -119,6 +129,6 @@ impl TyreNonlinearMode {
     /// The sweep panel (right of the chart); what the user asked of it.
     pub fn panel_ui(&self, ui: &mut egui::Ui) -> Option<SweepAction> {
         super::handles::mark(ui, "panel.sweep", ui.max_rect());
-        tyre_sweep_panel_ui(ui, &self.sweep, self.pick.as_ref())
+        tyre_sweep_panel_ui(ui, &self.sweep, &self.branches, self.pick.as_ref())
     }
 }

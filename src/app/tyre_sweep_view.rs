@@ -5,9 +5,12 @@
 //! start buttons run the live simulation there from just inside or just outside the unstable
 //! cycle. Drawing only: the job advances in the update step.
 
-use super::sweep_pick::{SweepPick, pick_at};
+use super::sweep_pick::{PickBranch, SweepPick, pick_at};
+use super::tyre_branch_job::{TyreBranchJob, TyreBranchSettings};
 use super::tyre_sweep_job::TyreSweepJob;
 use super::tyre_sweep_state::TyreSweepSettings;
+use crate::orbit::tyre::param;
+use crate::orbit::{BranchEvent, BranchPoint};
 use crate::sim::sweep::{Direction, SweepPoint};
 use egui::Color32;
 use egui_plot::{Legend, Line, LineStyle, MarkerShape, Points, Span};
@@ -16,6 +19,7 @@ const UP: Color32 = Color32::from_rgb(20, 90, 200);
 const DOWN: Color32 = Color32::from_rgb(20, 140, 60);
 const UNSTABLE: Color32 = Color32::from_rgb(200, 40, 40);
 const LINEAR: Color32 = Color32::from_rgba_premultiplied(120, 30, 30, 40);
+const ORBIT: Color32 = Color32::from_rgb(130, 40, 170);
 
 /// What the user asked of the panel.
 #[derive(Clone, Debug, PartialEq)]
@@ -30,9 +34,13 @@ pub enum SweepAction {
     Start(usize),
 }
 
-/// The sweep's settings in the side panel; true when one changed.
-pub fn tyre_sweep_controls_ui(ui: &mut egui::Ui, s: &mut TyreSweepSettings) -> bool {
-    let before = *s;
+/// The sweep's settings in the side panel, and the orbit branches'; true when one changed.
+pub fn tyre_sweep_controls_ui(
+    ui: &mut egui::Ui,
+    s: &mut TyreSweepSettings,
+    b: &mut TyreBranchSettings,
+) -> bool {
+    let before = (*s, *b);
     ui.label(egui::RichText::new("Speed sweep (Fig 5.23, the rig of Table 5.4)").strong());
     let (l0, l1) = TyreSweepSettings::L_RANGE_M;
     let l = ui.add(
@@ -74,13 +82,28 @@ pub fn tyre_sweep_controls_ui(ui: &mut egui::Ui, s: &mut TyreSweepSettings) -> b
             "at each linearly stable speed, bisect the kick between a start that decays and one \
              that reaches the stable cycle: the edge of straight rolling's basin",
         );
-    *s != before
+    ui.horizontal_wrapped(|ui| {
+        let r = ui
+            .checkbox(&mut b.on, "orbit branches (pure rolling), mesh")
+            .on_hover_text(
+                "the periodic orbits of the rig's contact line without sliding, continued in v \
+                 from each Hopf point: solid where stable, dashed where unstable, folds marked \
+                 (at l = 0.3 m: mesh 20 about 7 s, mesh 40 about 30 s natively, several times \
+                 that in the browser)",
+            );
+        super::handles::mark(ui, "toggle.branches", r.rect);
+        for m in TyreBranchSettings::MESHES {
+            ui.selectable_value(&mut b.mesh, m, m.to_string());
+        }
+    });
+    (*s, *b) != before
 }
 
 /// The sweep panel: heading, progress, the two diagrams and the pick; the user's action, if any.
 pub fn tyre_sweep_panel_ui(
     ui: &mut egui::Ui,
     job: &TyreSweepJob,
+    branches: &TyreBranchJob,
     pick: Option<&SweepPick>,
 ) -> Option<SweepAction> {
     let mut action = None;
@@ -128,14 +151,34 @@ pub fn tyre_sweep_panel_ui(
     if let Some(e) = &job.error {
         ui.colored_label(Color32::from_rgb(220, 60, 40), e);
     }
+    branches_status_ui(ui, branches);
     let w = ui.available_width();
     let h_all = ui.available_height() - 70.0;
-    let h = (h_all * 0.58).max(120.0);
     let range = (s.from_m_per_s, s.to_m_per_s);
-    if let Some(p) = amplitude_plot_ui(ui, job, pick, range, egui::vec2(w, h)) {
-        action = Some(SweepAction::Picked(p));
+    let drawn = branches.mesh().is_some();
+    if s.sliding {
+        // the sliding sweep's cycles are small (≲ 0.02 rad): the pure-rolling orbits (up to
+        // ≈ 0.6 rad) get a diagram of their own below the sweep's two
+        let h = (h_all * if drawn { 0.4 } else { 0.58 }).max(110.0);
+        let hp = (h_all * if drawn { 0.25 } else { 0.42 }).max(80.0);
+        if let Some(p) = amplitude_plot_ui(ui, job, None, pick, range, egui::vec2(w, h)) {
+            action = Some(SweepAction::Picked(p));
+        }
+        power_plot_ui(ui, job, range, egui::vec2(w, hp));
+        if drawn {
+            let hb = (h_all - h - hp).max(110.0);
+            if let Some(p) = branch_plot_ui(ui, branches, pick, range, egui::vec2(w, hb)) {
+                action = Some(SweepAction::Picked(p));
+            }
+        }
+    } else {
+        // pure rolling: the sweep's settled cycles lie on the stable orbits, drawn together; no
+        // sliding power
+        let h = h_all.max(160.0);
+        if let Some(p) = amplitude_plot_ui(ui, job, Some(branches), pick, range, egui::vec2(w, h)) {
+            action = Some(SweepAction::Picked(p));
+        }
     }
-    power_plot_ui(ui, job, range, egui::vec2(w, (h_all - h).max(80.0)));
     match pick {
         Some(p) => {
             ui.label(format!(
@@ -175,9 +218,11 @@ fn series(points: &[SweepPoint], d: Direction, y: impl Fn(&SweepPoint) -> f64) -
 
 /// The linearly unstable interval(s), shaded across the plot.
 fn linear_spans(plot: &mut egui_plot::PlotUi<'_>, job: &TyreSweepJob) {
-    for &(a, b) in &job.unstable_intervals {
+    for (k, &(a, b)) in job.unstable_intervals.iter().enumerate() {
+        // one legend entry for all of them (a span's name is its legend entry)
+        let name = if k == 0 { "linearly unstable" } else { "" };
         plot.span(
-            Span::new("linearly unstable", a..=b)
+            Span::new(name, a..=b)
                 .fill(LINEAR)
                 .border_color(Color32::from_rgb(150, 20, 30))
                 .border_style(LineStyle::dashed_loose()),
@@ -185,10 +230,95 @@ fn linear_spans(plot: &mut egui_plot::PlotUi<'_>, job: &TyreSweepJob) {
     }
 }
 
-/// Fig 5.23c: A_ψ against v; a click picks the nearest point.
+/// The orbit branches' progress line: points, folds, the time, the mesh.
+fn branches_status_ui(ui: &mut egui::Ui, b: &TyreBranchJob) {
+    let Some(mesh) = b.mesh() else {
+        return;
+    };
+    if let Some(e) = &b.error {
+        ui.colored_label(Color32::from_rgb(220, 60, 40), e);
+        return;
+    }
+    let folds = b
+        .branches()
+        .iter()
+        .flat_map(|br| &br.events)
+        .filter(|e| matches!(e, BranchEvent::Fold { .. }))
+        .count();
+    let hopf: Vec<String> = b.hopf_speeds().iter().map(|v| format!("{v:.4}")).collect();
+    let state = if b.pending() {
+        format!("computing, {:.1} s of work", b.busy_s)
+    } else {
+        b.finished_after_s.map_or(String::new(), |t| {
+            format!("done in {:.1} s of work ({t:.0} s)", b.busy_s)
+        })
+    };
+    let r = ui.label(format!(
+        "Orbit branches (pure rolling, mesh {mesh}): {} points, {folds} folds, Hopf at v = {} m/s; {state}",
+        b.points(),
+        if hopf.is_empty() { "–".to_string() } else { hopf.join(", ") },
+    ));
+    super::handles::mark(ui, "branches.status", r.rect);
+}
+
+/// The branch's points as runs of equal stability, each run with the next run's first point so
+/// that the drawn curve has no gaps.
+fn stability_runs(points: &[BranchPoint]) -> Vec<(bool, Vec<[f64; 2]>)> {
+    let mut runs: Vec<(bool, Vec<[f64; 2]>)> = Vec::new();
+    for p in points {
+        let xy = [p.params[param::V], p.amplitude[0]];
+        if !(xy[0].is_finite() && xy[1].is_finite()) {
+            continue;
+        }
+        match runs.last_mut() {
+            Some((st, pts)) if *st == p.stable => pts.push(xy),
+            Some((_, pts)) => {
+                pts.push(xy);
+                runs.push((p.stable, vec![xy]));
+            }
+            None => runs.push((p.stable, vec![xy])),
+        }
+    }
+    runs
+}
+
+/// The pure-rolling orbit branches: solid stable, dashed unstable, folds as diamonds.
+fn orbit_branches(plot: &mut egui_plot::PlotUi<'_>, b: &TyreBranchJob) {
+    let mut folds = Vec::new();
+    for br in b.branches() {
+        for (stable, pts) in stability_runs(&br.points) {
+            let (name, style) = if stable {
+                ("stable orbits (pure rolling)", LineStyle::Solid)
+            } else {
+                ("unstable orbits (pure rolling)", LineStyle::dashed_dense())
+            };
+            plot.line(Line::new(name, pts).color(ORBIT).width(2.0).style(style));
+        }
+        for e in &br.events {
+            if let BranchEvent::Fold { after, .. } = e
+                && let Some(p) = br.points.get(*after)
+            {
+                folds.push([p.params[param::V], p.amplitude[0]]);
+            }
+        }
+    }
+    if !folds.is_empty() {
+        plot.points(
+            Points::new("fold", folds)
+                .shape(MarkerShape::Diamond)
+                .filled(true)
+                .radius(5.0)
+                .color(ORBIT),
+        );
+    }
+}
+
+/// Fig 5.23c: A_ψ against v (with the orbit branches where they are the same model: pure
+/// rolling); a click picks the nearest point.
 fn amplitude_plot_ui(
     ui: &mut egui::Ui,
     job: &TyreSweepJob,
+    branches: Option<&TyreBranchJob>,
     pick: Option<&SweepPick>,
     range: (f64, f64),
     size: egui::Vec2,
@@ -204,6 +334,9 @@ fn amplitude_plot_ui(
         .legend(Legend::default().position(egui_plot::Corner::LeftTop))
         .show(ui, |plot| {
             linear_spans(plot, job);
+            if let Some(b) = branches {
+                orbit_branches(plot, b);
+            }
             let amp = |p: &SweepPoint| p.amplitude_psi_rad;
             for (d, name, colour, shape) in [
                 (Direction::Up, "up sweep", UP, MarkerShape::Up),
@@ -253,7 +386,55 @@ fn amplitude_plot_ui(
         });
     super::handles::mark_plot(ui, "sweep.diagram", &response.transform);
     let c = clicked?;
-    pick_at(r, c.x, c.y, span)
+    let (bs, mesh) = branches.map_or((&[][..], 0), |b| (b.branches(), b.mesh().unwrap_or(0)));
+    pick_at(r, bs, mesh, c.x, c.y, span)
+}
+
+/// The pure-rolling orbit branches alone (beside a sliding sweep), over the linearly unstable
+/// interval; a click picks the nearest orbit.
+fn branch_plot_ui(
+    ui: &mut egui::Ui,
+    branches: &TyreBranchJob,
+    pick: Option<&SweepPick>,
+    range: (f64, f64),
+    size: egui::Vec2,
+) -> Option<SweepPick> {
+    let mut clicked = None;
+    let mut span = (range.1 - range.0, 0.5);
+    let response =
+        super::fixed_plot::fixed_plot("sweep_branches", size, "v [m/s]", "A_ψ [rad], pure rolling")
+            .include_x(range.0)
+            .include_x(range.1)
+            .include_y(0.0)
+            .include_y(0.05)
+            .legend(Legend::default().position(egui_plot::Corner::LeftTop))
+            .show(ui, |plot| {
+                orbit_branches(plot, branches);
+                if let Some(p) = pick.filter(|p| matches!(p.branch, PickBranch::Orbit { .. })) {
+                    plot.points(
+                        Points::new("picked", vec![[p.v_m_per_s, p.amplitude_psi_rad]])
+                            .shape(MarkerShape::Circle)
+                            .filled(false)
+                            .radius(8.0)
+                            .color(Color32::from_rgb(20, 20, 20)),
+                    );
+                }
+                let b = plot.plot_bounds();
+                span = (b.width(), b.height());
+                if plot.response().clicked() {
+                    clicked = plot.pointer_coordinate();
+                }
+            });
+    super::handles::mark_plot(ui, "sweep.branches", &response.transform);
+    let c = clicked?;
+    pick_at(
+        &crate::sim::sweep::SweepResult::default(),
+        branches.branches(),
+        branches.mesh().unwrap_or(0),
+        c.x,
+        c.y,
+        span,
+    )
 }
 
 /// Fig 5.23d: the mean sliding power against v.

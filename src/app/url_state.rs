@@ -28,7 +28,7 @@ pub fn to_fragment(s: &ExplorerState) -> String {
         "model={}&V={}&L={}&zeta={}&Sigma={}&K={}&B={}&kappa={}&chi={}&Vmin={}&Vmax={}&Lmin={}&Lmax={}\
          &speed={}&sliding={}&coupled={}&Fz={}&mus={}&mud={}&kick={}&wn={}&a={}&ktyre={}&mesh={}\
          &tilt={}&exag={}&waterfall={}&dim={}{}&mode={}&bl={}&nlv={}&nll={}&diagram={}&psi0={}\
-         &sweep={}&swl={}&swja={}&swfrom={}&swto={}&swn={}&swslide={}&swedge={}&senses={}&zones={}",
+         &sweep={}&swl={}&swja={}&swfrom={}&swto={}&swn={}&swslide={}&swedge={}&swbr={}&swbm={}&senses={}&zones={}",
         p.kind.name(),
         p.v,
         p.l,
@@ -77,6 +77,8 @@ pub fn to_fragment(s: &ExplorerState) -> String {
         s.tyre_sweep.speeds,
         flag(s.tyre_sweep.sliding),
         flag(s.tyre_sweep.unstable_branch),
+        flag(s.tyre_branches.on),
+        s.tyre_branches.mesh,
         flag(s.senses_on),
         flag(s.zones_on),
     )
@@ -146,6 +148,10 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
     let mut nl = state.nonlinear;
     let mut nonlinear_mode = state.nonlinear_mode;
     let mut sw = state.tyre_sweep;
+    let (mut br_on, mut br_mesh) = (
+        flag(state.tyre_branches.on),
+        state.tyre_branches.mesh as f64,
+    );
     let (mut sweep_on, mut senses_on, mut zones_on, mut sw_n, mut sw_slide, mut sw_edge) = (
         flag(state.tyre_sweep_on),
         flag(state.senses_on),
@@ -227,6 +233,8 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
             "swn" => Some(&mut sw_n),
             "swslide" => Some(&mut sw_slide),
             "swedge" => Some(&mut sw_edge),
+            "swbr" => Some(&mut br_on),
+            "swbm" => Some(&mut br_mesh),
             "senses" => Some(&mut senses_on),
             "zones" => Some(&mut zones_on),
             _ => None,
@@ -283,6 +291,19 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
         sw = defaults.tyre_sweep;
     }
     state.tyre_sweep = sw;
+    let br = super::tyre_branch_job::TyreBranchSettings {
+        on: br_on != 0.0,
+        mesh: whole_count(br_mesh),
+    };
+    match br.check() {
+        Ok(()) => state.tyre_branches = br,
+        Err(e) => {
+            notices.push(format!(
+                "orbit branch settings in the link rejected ({e}): kept the defaults"
+            ));
+            state.tyre_branches = defaults.tyre_branches;
+        }
+    }
     state.tyre_sweep_on = sweep_on != 0.0;
     state.senses_on = senses_on != 0.0;
     state.zones_on = zones_on != 0.0;

@@ -231,7 +231,7 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
             let (done, all) = m.sweep.progress();
             let (sup, sub, none) = m.senses.counts();
             format!(
-                "sweep={}/{}:pending={}:cancelled={}:points={}:unstable={}:sweepS={:.2}:sweepBusyS={:.2}:maxStepMs={:.1}:restarts={}:senses={}/{}:super={}:sub={}:none={}:zones={}:senseMaxS={:.2}:sensesS={:.2}:maxJobMs={:.1}",
+                "sweep={}/{}:pending={}:cancelled={}:points={}:unstable={}:sweepS={:.2}:sweepBusyS={:.2}:maxStepMs={:.1}:restarts={}:senses={}/{}:super={}:sub={}:none={}:zones={}:senseMaxS={:.2}:sensesS={:.2}:maxJobMs={:.1}:branches={}:branchPoints={}:branchesPending={}:branchBusyS={:.2}:branchMaxStepMs={:.1}:pick={}",
                 done,
                 all,
                 m.sweep.pending(),
@@ -251,6 +251,14 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
                 m.senses.max_step_s,
                 m.senses.finished_after_s.unwrap_or(-1.0),
                 1e3 * m.max_frame_s,
+                m.branches.branches().len(),
+                m.branches.points(),
+                m.branches.pending(),
+                m.branches.busy_s,
+                1e3 * m.branches.max_step_s,
+                m.pick
+                    .as_ref()
+                    .map_or("none".to_string(), |p| p.branch.label().replace(' ', "-")),
             )
         }
         None => "off".to_string(),

@@ -17,10 +17,11 @@ use serde_json::{Value, json};
 /// then the flags.
 #[derive(Args, Debug, Clone)]
 pub struct TrolleyPoint {
-    /// The model (only `rigid` has periodic orbits here so far).
+    /// The model: rigid (ch. 3), or the tyre's string | steer (pure rolling, the contact line
+    /// meshed; brush has no orbit layer).
     #[arg(long, value_enum, default_value = "rigid")]
     pub model: ModelArg,
-    /// B3.8: point B of Fig 3.8.
+    /// B3.8 (point B of Fig 3.8); the tyre's A..K (Table 4.2), rig, M1..M4, S1..S4, Q.
     #[arg(long)]
     pub preset: Option<String>,
     /// Towing speed v [m/s].
@@ -119,6 +120,10 @@ pub struct CyclesArgs {
     /// The tyre's flags (with --model string|steer).
     #[command(flatten)]
     pub tyre: super::tyre_orbits::TyreFlags,
+    /// Tyres: the rig's added inertia J_A+ [kg m²] of (5.1) (with --preset rig, M1–M4, S1–S4, Q;
+    /// default: the point's, 0 for `rig`).
+    #[arg(long = "JA-plus", value_parser = finite, allow_hyphen_values = true)]
+    pub ja_plus: Option<f64>,
 }
 
 fn report_json(r: &CycleReport) -> Value {
@@ -137,6 +142,12 @@ fn report_json(r: &CycleReport) -> Value {
 pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
     if matches!(a.point.model, ModelArg::String | ModelArg::Steer) {
         return super::tyre_orbits::cycles(a);
+    }
+    if a.ja_plus.is_some() {
+        return Err(CliError(
+            "--JA-plus belongs to the tyre rig (--model steer --preset rig, M1–M4, S1–S4, Q)"
+                .into(),
+        ));
     }
     let t = a.point.trolley()?;
     if a.n > 5000 {

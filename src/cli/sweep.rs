@@ -4,9 +4,8 @@
 use super::args::{CliError, finite, positive};
 use super::commands::out;
 use super::simulate::FrictionFlags;
-use super::tyre_orbits::{TyreFlags, VaryArg, tyre_point};
+use super::tyre_orbits::{TyreFlags, VaryArg, rig_config, tyre_point};
 use crate::model::ModelKind;
-use crate::model::presets::Presets;
 use crate::sim::sweep::{SweepJob, SweepPoint, SweepResult, SweepSpec};
 use crate::sim::tyre::{Friction, TyreSimConfig};
 use clap::Args;
@@ -53,60 +52,25 @@ pub struct SweepArgs {
 
 /// The first speed's configuration and the linear model, from the preset and flags.
 fn sweep_config(a: &SweepArgs) -> Result<(TyreSimConfig, ModelKind), CliError> {
-    let ps = Presets::get();
     let name = a.preset.as_str();
-    let rig_point = ps
-        .rig_points
-        .iter()
-        .find(|p| p.name.eq_ignore_ascii_case(name));
-    let is_rig = name.eq_ignore_ascii_case("rig") || rig_point.is_some();
-    if !is_rig && a.ja_plus.is_some() {
-        return Err(CliError(
-            "--JA-plus belongs to the rig (--preset rig, M1–M4, S1–S4, Q)".into(),
-        ));
-    }
-    if a.ja_plus.is_some() && a.tyre.set.ja.is_some() {
-        return Err(CliError(
-            "give either --JA-plus (the rig's added inertia, J_A from (5.1)) or --JA, not both"
-                .into(),
-        ));
-    }
-    let (mut cfg, kind) = if is_rig {
-        let l = match (a.l, rig_point) {
-            (Some(l), _) => l,
-            (None, Some(p)) => p.tyre.caster_m,
-            (None, None) => {
-                return Err(CliError(
-                    "--preset rig needs --l (caster length [m])".into(),
-                ));
-            }
-        };
-        let extra = a
-            .ja_plus
-            .or_else(|| rig_point.map(|p| ps.rig.extra_inertia_kgm2(&p.tyre)))
-            .unwrap_or(0.0);
-        let mut t = ps.rig.tyre(a.from, l, extra);
-        a.tyre.set.apply(&mut t);
-        let mut cfg = tyre_point(
-            super::args::ModelArg::Steer,
-            Some("M1"),
-            Some(a.from),
-            Some(l),
-            &a.tyre,
-        )?;
-        cfg.tyre = t;
-        // chapter 5's runs start with ψ̇(0) = −0.1 rad/s
-        cfg.psi_dot0_rad_per_s = -0.1;
-        (cfg, ModelKind::Steer)
-    } else {
-        let cfg = tyre_point(
-            super::args::ModelArg::String,
-            Some(name),
-            Some(a.from),
-            a.l,
-            &a.tyre,
-        )?;
-        (cfg, ModelKind::String)
+    let rig = rig_config(name, a.from, a.l, a.ja_plus, &a.tyre)?;
+    let is_rig = rig.is_some();
+    let (mut cfg, kind) = match rig {
+        Some(mut cfg) => {
+            // chapter 5's runs start with ψ̇(0) = −0.1 rad/s
+            cfg.psi_dot0_rad_per_s = -0.1;
+            (cfg, ModelKind::Steer)
+        }
+        None => {
+            let cfg = tyre_point(
+                super::args::ModelArg::String,
+                Some(name),
+                Some(a.from),
+                a.l,
+                &a.tyre,
+            )?;
+            (cfg, ModelKind::String)
+        }
     };
     cfg.friction = a.friction.friction(if is_rig {
         Friction::rig()

@@ -132,6 +132,57 @@ pub fn tyre_point(
     Ok(cfg)
 }
 
+/// The rig's configuration (Table 5.4 with J_A(l) of (5.1), the steering model) when `name` is
+/// `rig` or one of its points (M1–M4, S1–S4, Q): at speed `v`, caster `l` (the point's if not
+/// given; required for `rig`), added inertia `ja_plus` (the point's if not given, 0 for `rig`),
+/// then the tyre flags; `None` for any other preset. Shared by `sweep` and `cycles`.
+pub fn rig_config(
+    name: &str,
+    v: f64,
+    l: Option<f64>,
+    ja_plus: Option<f64>,
+    fl: &TyreFlags,
+) -> Result<Option<TyreSimConfig>, CliError> {
+    let ps = Presets::get();
+    let rig_point = ps
+        .rig_points
+        .iter()
+        .find(|p| p.name.eq_ignore_ascii_case(name));
+    let is_rig = name.eq_ignore_ascii_case("rig") || rig_point.is_some();
+    if !is_rig {
+        if ja_plus.is_some() {
+            return Err(CliError(
+                "--JA-plus belongs to the rig (--preset rig, M1–M4, S1–S4, Q)".into(),
+            ));
+        }
+        return Ok(None);
+    }
+    if ja_plus.is_some() && fl.set.ja.is_some() {
+        return Err(CliError(
+            "give either --JA-plus (the rig's added inertia, J_A from (5.1)) or --JA, not both"
+                .into(),
+        ));
+    }
+    let l = match (l, rig_point) {
+        (Some(l), _) => l,
+        (None, Some(p)) => p.tyre.caster_m,
+        (None, None) => {
+            return Err(CliError(
+                "--preset rig needs --l (caster length [m])".into(),
+            ));
+        }
+    };
+    let extra = ja_plus
+        .or_else(|| rig_point.map(|p| ps.rig.extra_inertia_kgm2(&p.tyre)))
+        .unwrap_or(0.0);
+    let mut t = ps.rig.tyre(v, l, extra);
+    fl.set.apply(&mut t);
+    let mut cfg = tyre_point(ModelArg::Steer, Some("M1"), Some(v), Some(l), fl)?;
+    cfg.tyre = t;
+    cfg.validate().map_err(|e| CliError(e.0))?;
+    Ok(Some(cfg))
+}
+
 fn point_json(c: &TyreSimConfig) -> Value {
     let t = &c.tyre;
     json!({"v_m_per_s": t.speed_m_per_s, "l_m": t.caster_m, "mesh": c.mesh, "tails": format!("{:?}", c.tails)})
@@ -140,7 +191,19 @@ fn point_json(c: &TyreSimConfig) -> Value {
 /// `shimmy cycles --model string|steer`.
 pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
     let p = &a.point;
-    let cfg = tyre_point(p.model, p.preset.as_deref(), p.v, p.l, &a.tyre)?;
+    let rig = match p.preset.as_deref() {
+        Some(name) => rig_config(name, p.v.unwrap_or(0.5), p.l, a.ja_plus, &a.tyre)?,
+        None if a.ja_plus.is_some() => {
+            return Err(CliError(
+                "--JA-plus belongs to the rig (--preset rig, M1–M4, S1–S4, Q)".into(),
+            ));
+        }
+        None => None,
+    };
+    let cfg = match rig {
+        Some(c) => c,
+        None => tyre_point(p.model, p.preset.as_deref(), p.v, p.l, &a.tyre)?,
+    };
     if a.n > 5000 {
         return Err(CliError(format!("--n {} is above the bound 5000", a.n)));
     }

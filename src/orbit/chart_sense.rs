@@ -13,7 +13,7 @@ use super::criticality::{Sense, criticality};
 use super::field::Family;
 use super::find_hopf_points;
 use super::hopf::{HopfPoint, branch_from_hopf};
-use super::tyre::{TyreFamily, branch_settings, equilibrium, param};
+use super::tyre::{TyreFamily, branch_settings, equilibrium, long_branch_settings, param};
 use crate::model::{ModelParams, TyreDimensional};
 use crate::sim::tyre::TyreSimConfig;
 use crate::stability::boundary::{BoundaryKind, BoundarySpec, boundaries};
@@ -327,18 +327,11 @@ pub(crate) fn hopf_near(
 
 /// Points of the branch followed from each boundary point.
 const BRANCH_MAX_POINTS: usize = 60;
-/// The longest continuation step there (scaled; the branches' default is 0.08): the tyre's
-/// pure-rolling branches are flat in the parameter and grow in A_ψ, and at the default step 40
-/// points reach only A_ψ ≈ 0.2 rad.
-const BRANCH_H_MAX: f64 = 0.5;
-/// A_ψ beyond which the branch is not followed [rad] (the contact line's geometry holds to
-/// |ψ| < π/2).
-const BRANCH_AMPLITUDE_MAX_RAD: f64 = 1.0;
 /// Samples of the equilibrium's stability across each stable-cycle interval (then bisected).
 const EQUILIBRIUM_SAMPLES: usize = 48;
 
 /// The branch born at a Hopf point followed one continuation point per [`Self::step`]
-/// ([`BRANCH_MAX_POINTS`] points at most, A_ψ ≤ [`BRANCH_AMPLITUDE_MAX_RAD`], the chart's window
+/// ([`BRANCH_MAX_POINTS`] points at most, A_ψ ≤ [`super::tyre::LONG_BRANCH_AMPLITUDE_MAX_RAD`], the chart's window
 /// widened by half its width), so that a page can spread it over frames; [`Self::finish`] reads
 /// off its folds, where its orbits are stable, and where the meshed field's equilibrium is stable
 /// as well (sampled, and each change of stability bisected to 1e-6 of the interval).
@@ -354,13 +347,11 @@ impl BranchScan {
     /// Starts the branch at `h` (its two small orbits: about one sense point's work).
     pub(crate) fn start(f: TyreFamily, eq: Vec<f64>, h: &HopfPoint, scan: Scan) -> Self {
         let w = scan.window.1 - scan.window.0;
-        let mut bs = branch_settings(
+        let bs = long_branch_settings(
             scan.param,
             (scan.window.0 - 0.5 * w, scan.window.1 + 0.5 * w),
+            BRANCH_MAX_POINTS,
         );
-        bs.max_points = BRANCH_MAX_POINTS;
-        bs.arclength.h_max = BRANCH_H_MAX;
-        bs.amplitude_max = Some((0, BRANCH_AMPLITUDE_MAX_RAD));
         let mut mark = BranchMark::default();
         let branch = match branch_from_hopf(&f, &eq, h, 0.02, bs) {
             Ok(b) => Some(b),

@@ -14,6 +14,7 @@ pub mod field;
 pub mod flow;
 pub mod fold;
 pub mod hopf;
+pub mod hopf_branches;
 pub mod plane_sense;
 pub mod rigid;
 pub mod shooting;

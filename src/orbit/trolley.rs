@@ -16,6 +16,7 @@ use super::field::Family;
 use super::flow::FlowSettings;
 use super::fold::{FoldCurve, FoldPoint, FoldSpan, FoldTracer, refine_fold};
 use super::hopf::{branch_from_hopf, find_hopf_points};
+use super::hopf_branches::HopfBranches;
 use super::rigid::{RigidFamily, param};
 use super::shooting::{ORBIT_NEWTON, Orbit, solve_orbit_on};
 use crate::continuation::EvalError;
@@ -573,6 +574,8 @@ pub struct BranchesJob {
     done_units: usize,
     cycles: Vec<(Orbit, CycleReport)>,
     crossings_queued: bool,
+    /// The branches from the Hopf points, stepped first.
+    hopf: Option<HopfBranches<RigidFamily>>,
 }
 
 impl BranchesJob {
@@ -600,6 +603,7 @@ impl BranchesJob {
         if here >= lo && here <= hi {
             tasks.extend(simulation_starts().into_iter().map(BranchTask::Simulate));
         }
+        let hopf = HopfBranches::new(f, EQUILIBRIUM.to_vec(), settings.clone(), 0.01, 60);
         Ok(BranchesJob {
             f,
             settings,
@@ -609,17 +613,24 @@ impl BranchesJob {
             done_units: 0,
             cycles: Vec::new(),
             crossings_queued: false,
+            hopf: Some(hopf),
         })
     }
 
-    /// The branches so far.
+    /// The branches so far (while the Hopf points' branches run, which come first, theirs).
     pub fn branches(&self) -> &[Branch<RigidFamily>] {
-        &self.branches
+        match &self.hopf {
+            Some(h) => h.branches(),
+            None => &self.branches,
+        }
     }
 
     /// What failed on the way (the rest was kept).
     pub fn notes(&self) -> &[String] {
-        &self.notes
+        match &self.hopf {
+            Some(h) => h.notes(),
+            None => &self.notes,
+        }
     }
 
     /// Units done and left (a branch point, a simulation, the Hopf search).
@@ -655,29 +666,16 @@ impl BranchesJob {
         self.done_units += 1;
         match task {
             BranchTask::Hopf => {
-                match find_hopf_points(&self.f, &EQUILIBRIUM, p, self.settings.range, 60) {
-                    Ok(hs) => {
-                        for h in hs {
-                            match branch_from_hopf(
-                                &self.f,
-                                &EQUILIBRIUM,
-                                &h,
-                                0.01,
-                                self.settings.clone(),
-                            ) {
-                                Ok(b) => {
-                                    self.branches.push(b);
-                                    self.tasks
-                                        .push_front(BranchTask::Run(self.branches.len() - 1, None));
-                                }
-                                Err(e) => self.notes.push(format!(
-                                    "branch from the Hopf point at {:.5}: {e}",
-                                    h.value
-                                )),
-                            }
-                        }
+                // the Hopf points' branches, one slice per step (the shared job), then moved here
+                if let Some(h) = self.hopf.as_mut() {
+                    if h.step() {
+                        self.tasks.push_front(BranchTask::Hopf);
+                    } else {
+                        let (bs, notes) = h.take();
+                        self.branches.extend(bs);
+                        self.notes.extend(notes);
+                        self.hopf = None;
                     }
-                    Err(e) => self.notes.push(format!("Hopf points: {e}")),
                 }
             }
             BranchTask::Simulate(x0) => {

@@ -330,8 +330,8 @@ impl Family for TyreFamily {
 }
 
 /// Branch settings for the tyre in parameter `param` over `range`: a tighter integrator (shots of
-/// n ≈ 100 components carry more integration noise than the rigid wheel's three) and start
-/// tolerances above that noise.
+/// n ≈ 100 components carry more integration noise than the rigid wheel's three) and start and
+/// corrector tolerances above that noise.
 pub fn branch_settings(param: usize, range: (f64, f64)) -> super::BranchSettings {
     let mut s = super::BranchSettings::new(param, range);
     s.flow = super::FlowSettings {
@@ -340,6 +340,34 @@ pub fn branch_settings(param: usize, range: (f64, f64)) -> super::BranchSettings
         max_steps: 200_000,
     };
     s.start_tol = 1e-5;
+    // the corrector's tolerance above that noise as well: at 1e-6 the rig's branches (mesh 40,
+    // l = 0.3 m) stall past their first fold, where the residual floor of a shot is ~1e-6 and the
+    // step falls to 1e-5 after seconds of retries; at 1e-5 they pass it (the fold moves by 4e-6 m/s)
+    s.arclength.newton.tol = 1e-5;
     s.max_points = 100;
+    s
+}
+
+/// The longest continuation step of [`long_branch_settings`] (scaled; the branches' default is
+/// 0.08): the tyre's pure-rolling branches are flat in the parameter and grow in A_ψ, and at the
+/// default step 40 points reach only A_ψ ≈ 0.2 rad.
+pub const LONG_BRANCH_H_MAX: f64 = 0.5;
+/// A_ψ beyond which [`long_branch_settings`] end a branch [rad] (the contact line's geometry holds
+/// to |ψ| < π/2).
+pub const LONG_BRANCH_AMPLITUDE_MAX_RAD: f64 = 1.0;
+
+/// [`branch_settings`] for following a branch through its folds to large orbits: steps up to
+/// [`LONG_BRANCH_H_MAX`], at most `max_points` points, A_ψ ≤ [`LONG_BRANCH_AMPLITUDE_MAX_RAD`].
+/// The CLI's `cycles --continue`, the page's orbit branches and the chart senses' branch scans
+/// use it.
+pub fn long_branch_settings(
+    param: usize,
+    range: (f64, f64),
+    max_points: usize,
+) -> super::BranchSettings {
+    let mut s = branch_settings(param, range);
+    s.max_points = max_points.clamp(1, 5000);
+    s.arclength.h_max = LONG_BRANCH_H_MAX;
+    s.amplitude_max = Some((0, LONG_BRANCH_AMPLITUDE_MAX_RAD));
     s
 }

@@ -3,12 +3,13 @@
 //! semi-discretised field (4.5), (4.20) in v or l with their sense ([`super::criticality`]); the
 //! branches born there.
 
-use super::branch::Branch;
+use super::branch::{Branch, BranchSettings};
 use super::criticality::{Criticality, criticality};
 use super::flow::FlowSettings;
 use super::hopf::{HopfPoint, find_hopf_points};
+use super::hopf_branches::HopfBranches;
 use super::shooting::{Orbit, orbit_samples, solve_orbit};
-use super::tyre::{TyreFamily, branch_settings, equilibrium};
+use super::tyre::{TyreFamily, branch_settings, equilibrium, long_branch_settings};
 use crate::continuation::{EvalError, NewtonSettings};
 use crate::sim::Status;
 use crate::sim::tyre::{TyreSim, TyreSimConfig};
@@ -135,34 +136,27 @@ pub fn criticalities(
         .collect())
 }
 
-/// The branches born at the Hopf points in `param` over `range`, each run to `max_points`; the
-/// notes say which could not be started and why.
+/// The branches born at the Hopf points in `param` over `range` (40 samples), each followed
+/// through its folds ([`long_branch_settings`]) to `max_points` ([`HopfBranches`] to its end; a
+/// branch that comes back to a later Hopf point ends there and stands for that point's branch);
+/// the notes say which could not be started and why.
 pub fn branches(
     cfg: &TyreSimConfig,
     param: usize,
     range: (f64, f64),
     max_points: usize,
 ) -> Result<(Vec<Branch<TyreFamily>>, Vec<String>), EvalError> {
-    let f = TyreFamily::new(cfg)?;
-    let eq = equilibrium(f.mesh());
-    let mut out = Vec::new();
-    let mut notes = Vec::new();
-    for h in find_hopf_points(&f, &eq, param, range, 40)? {
-        let mut bs = branch_settings(param, range);
-        bs.max_points = max_points.clamp(1, 5000);
-        match super::hopf::branch_from_hopf(&f, &eq, &h, 0.02, bs) {
-            Ok(mut b) => {
-                b.run();
-                out.push(b);
-            }
-            Err(e) => notes.push(format!(
-                "the branch at the Hopf point {} = {:.6} could not be started: {e}",
-                f.param_names().get(param).copied().unwrap_or("?"),
-                h.value
-            )),
-        }
-    }
-    Ok((out, notes))
+    Ok(hopf_branches(cfg, long_branch_settings(param, range, max_points))?.run())
 }
 
-use super::field::Family;
+/// The stepped job behind [`branches`] at the configuration: the Hopf points of the
+/// semi-discretised field in `settings.param` over `settings.range` from 40 samples, each branch
+/// started from orbits of A_ψ ≈ 0.02 and 0.04 rad.
+pub fn hopf_branches(
+    cfg: &TyreSimConfig,
+    settings: BranchSettings,
+) -> Result<HopfBranches<TyreFamily>, EvalError> {
+    let f = TyreFamily::new(cfg)?;
+    let eq = equilibrium(f.mesh());
+    Ok(HopfBranches::new(f, eq, settings, 0.02, 40))
+}
