@@ -7,10 +7,9 @@
 //! the large stable orbit attracts, the unstable one between it and straight rolling parts two
 //! starts just inside and just outside — a bistable interval below the lower Hopf speed.
 
-use shimmy::model::presets::Presets;
 use shimmy::orbit::hopf_branches::HopfBranches;
 use shimmy::orbit::tyre::{TyreFamily, long_branch_settings, param};
-use shimmy::orbit::tyre_cycles::hopf_branches;
+use shimmy::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling};
 use shimmy::orbit::{BranchEnd, BranchEvent, BranchPoint};
 use shimmy::sim::Status;
 use shimmy::sim::tyre::{TyreSim, TyreSimConfig};
@@ -22,12 +21,7 @@ const L_M: f64 = 0.3;
 const JA_PLUS: f64 = 3.17;
 
 fn row_config(v: f64) -> TyreSimConfig {
-    let t = Presets::get().rig.tyre(v, L_M, JA_PLUS);
-    TyreSimConfig {
-        mesh: MESH,
-        friction: None,
-        ..TyreSimConfig::new(t)
-    }
+    rig_pure_rolling(v, L_M, JA_PLUS, MESH)
 }
 
 /// The page's job on the row (its settings: 400 points, h_max 0.5, A_ψ ≤ 1 rad), run to the end.

@@ -13,7 +13,7 @@ use super::tyre_sweep_state::TyreSweepSettings;
 use crate::orbit::Branch;
 use crate::orbit::hopf_branches::HopfBranches;
 use crate::orbit::tyre::{TyreFamily, long_branch_settings, param};
-use crate::orbit::tyre_cycles::hopf_branches;
+use crate::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling};
 use crate::sim::tyre::TyreSimConfig;
 use serde::{Deserialize, Serialize};
 use web_time::{Duration, Instant};
@@ -61,16 +61,7 @@ struct Key {
 
 /// The rig's pure-rolling configuration at the row's first speed.
 pub fn row_config(s: &TyreSweepSettings, mesh: usize) -> TyreSimConfig {
-    let t = crate::model::presets::Presets::get().rig.tyre(
-        s.from_m_per_s,
-        s.caster_m,
-        s.extra_inertia_kgm2,
-    );
-    TyreSimConfig {
-        mesh,
-        friction: None,
-        ..TyreSimConfig::new(t)
-    }
+    rig_pure_rolling(s.from_m_per_s, s.caster_m, s.extra_inertia_kgm2, mesh)
 }
 
 /// Progressive branches for one row.

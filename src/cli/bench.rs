@@ -235,7 +235,30 @@ pub fn orbit_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
         rate: Some((FoldChartSpec::fig_3_8(0.5).columns as f64, "region columns")),
     });
     figs.push(tyre_orbit_figure(now_ms, reps));
+    figs.push(tyre_row_figure(now_ms));
     figs
+}
+
+/// The page's orbit branches of the Fig 5.23 row (issue 10): the rig's contact line at mesh 20,
+/// l = 0.3 m, J_A+ = 3.17 kg m², pure rolling, v over 0.2–0.9 m/s, [`HopfBranches`] run to its end
+/// (one branch through five folds from the lower Hopf speed to the upper); once (≈ 5 s natively).
+///
+/// [`HopfBranches`]: crate::orbit::hopf_branches::HopfBranches
+fn tyre_row_figure(now_ms: &dyn Fn() -> f64) -> Figure {
+    use crate::orbit::tyre::{long_branch_settings, param};
+    use crate::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling};
+    let cfg = rig_pure_rolling(0.2, 0.3, 3.17, 20);
+    let (ms, n) = best_of(1, now_ms, || {
+        match hopf_branches(&cfg, long_branch_settings(param::V, (0.2, 0.9), 400)) {
+            Ok(job) => job.run().0.iter().map(|b| b.points.len()).sum(),
+            Err(_) => 0,
+        }
+    });
+    Figure {
+        name: "tyre orbit branches of the Fig 5.23 row, pure rolling, mesh 20 (the page's)".into(),
+        ms,
+        rate: Some((n as f64, "points")),
+    }
 }
 
 /// One tyre orbit at mesh 100 (issue 10): shooting with Newton (monodromy by the variational

@@ -14,6 +14,25 @@ use crate::continuation::{EvalError, NewtonSettings};
 use crate::sim::Status;
 use crate::sim::tyre::{TyreSim, TyreSimConfig};
 
+/// The rig of Table 5.4 in pure rolling (J_A(l) of (5.1) with the added inertia `extra_inertia_kgm2`)
+/// at speed `v_m_per_s`, caster `caster_m`, the contact line at `mesh` intervals: the configuration
+/// of the rig rows' orbit branches (Fig 5.23's row: l = 0.3 m, J_A+ = 3.17 kg m²).
+pub fn rig_pure_rolling(
+    v_m_per_s: f64,
+    caster_m: f64,
+    extra_inertia_kgm2: f64,
+    mesh: usize,
+) -> TyreSimConfig {
+    let t = crate::model::presets::Presets::get()
+        .rig
+        .tyre(v_m_per_s, caster_m, extra_inertia_kgm2);
+    TyreSimConfig {
+        mesh,
+        friction: None,
+        ..TyreSimConfig::new(t)
+    }
+}
+
 /// A shooting-refined cycle with its ψ amplitude.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TyreCycle {

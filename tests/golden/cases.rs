@@ -37,6 +37,34 @@ pub struct Golden {
     /// `libm::pow`, not the platform's `powf`).
     #[serde(default)]
     pub orbit_b: Vec<u64>,
+    /// Bits of the tyre's pure-rolling branch on the Fig 5.23 row (rig, l = 0.3 m, J_A+ = 3.17,
+    /// mesh 20) to its first fold: each point's v and A_ψ, then the fold's estimate. A long
+    /// continuation (Newton on the shooting system, Floquet multipliers) gives the same bits in
+    /// wasm.
+    #[serde(default)]
+    pub tyre_branch: Vec<u64>,
+}
+
+/// The first 70 points of the Fig 5.23 row's branch in pure rolling (mesh 20): past its first
+/// fold (0.4707 m/s, after point 65).
+fn tyre_branch() -> Vec<u64> {
+    use shimmy::orbit::BranchEvent;
+    use shimmy::orbit::tyre::{long_branch_settings, param};
+    use shimmy::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling};
+    let cfg = rig_pure_rolling(0.2, 0.3, 3.17, 20);
+    let job = hopf_branches(&cfg, long_branch_settings(param::V, (0.2, 0.9), 70)).expect("the rig");
+    let (bs, _) = job.run();
+    let b = bs.first().expect("a branch");
+    let mut bits: Vec<u64> = b
+        .points
+        .iter()
+        .flat_map(|p| [p.params[param::V].to_bits(), p.amplitude[0].to_bits()])
+        .collect();
+    bits.extend(b.events.iter().filter_map(|e| match e {
+        BranchEvent::Fold { value, .. } => Some(value.to_bits()),
+        _ => None,
+    }));
+    bits
 }
 
 /// The stable orbit at point B (v = 3 m/s, l = 0.1 m, b_l = 0.5 N s/m) from a fixed guess.
@@ -195,6 +223,7 @@ pub fn compute() -> Golden {
         psi_s,
         sims: sims(),
         orbit_b: orbit_b(),
+        tyre_branch: tyre_branch(),
     }
 }
 
@@ -230,6 +259,10 @@ pub fn assert_same(a: &Golden, b: &Golden) {
         assert_eq!(x, y, "simulation {k} differs in its bits");
     }
     assert_eq!(a.orbit_b, b.orbit_b, "point B's orbit differs in its bits");
+    assert_eq!(
+        a.tyre_branch, b.tyre_branch,
+        "the tyre row's branch differs in its bits"
+    );
 }
 
 /// A few of the seed's statements (also run natively by tests/seed_linear.rs in more detail).
