@@ -614,31 +614,6 @@ impl ExplorerApp {
     fn tyre_area_ui(&mut self, ui: &mut egui::Ui, controls: bool) {
         let mut act = SimActions::default();
         let full_w = ui.available_width();
-        let full_h = ui.available_height();
-        if controls && full_w >= 1.6 * full_h && full_w >= 600.0 {
-            // a landscape phone: the controls in a column on the left, the view the full height
-            let column_w = (0.3 * full_w).clamp(220.0, 300.0);
-            ui.horizontal_top(|ui| {
-                ui.allocate_ui_with_layout(
-                    egui::vec2(column_w, full_h),
-                    egui::Layout::top_down(egui::Align::Min),
-                    |ui| {
-                        ui.set_width(column_w);
-                        egui::ScrollArea::vertical()
-                            .id_salt("tyre_controls")
-                            .show(ui, |ui| {
-                                act = sim_controls_ui(ui, &mut self.sim, &mut self.state);
-                                sim_status_ui(ui, &self.sim);
-                            });
-                    },
-                );
-                let size = egui::vec2(ui.available_width(), full_h);
-                act.hero = tyre_hero_ui(ui, &self.sim, &mut self.state, self.gpu, self.hero, size)
-                    .or(act.hero);
-            });
-            self.sim_actions(ui.ctx(), act);
-            return;
-        }
         if controls {
             act = sim_controls_ui(ui, &mut self.sim, &mut self.state);
             sim_status_ui(ui, &self.sim);
