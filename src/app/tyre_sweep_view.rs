@@ -153,20 +153,27 @@ pub fn tyre_sweep_panel_ui(
     }
     branches_status_ui(ui, branches);
     let w = ui.available_width();
-    let h_all = ui.available_height() - 70.0;
+    // room below the plots for the pick's line and its two start buttons
+    let h_all = ui.available_height() - 100.0;
     let range = (s.from_m_per_s, s.to_m_per_s);
     let drawn = branches.mesh().is_some();
     if s.sliding {
         // the sliding sweep's cycles are small (≲ 0.02 rad): the pure-rolling orbits (up to
         // ≈ 0.6 rad) get a diagram of their own below the sweep's two
-        let h = (h_all * if drawn { 0.4 } else { 0.58 }).max(110.0);
-        let hp = (h_all * if drawn { 0.25 } else { 0.42 }).max(80.0);
+        let h = (h_all * if drawn { 0.36 } else { 0.58 }).max(100.0);
+        let hp = (h_all * if drawn { 0.2 } else { 0.42 }).max(70.0);
         if let Some(p) = amplitude_plot_ui(ui, job, None, pick, range, egui::vec2(w, h)) {
             action = Some(SweepAction::Picked(p));
         }
         power_plot_ui(ui, job, range, egui::vec2(w, hp));
         if drawn {
-            let hb = (h_all - h - hp).max(110.0);
+            ui.label(
+                egui::RichText::new(
+                    "Pure-rolling orbits (purple): solid stable, dashed unstable, diamonds at the folds",
+                )
+                .small(),
+            );
+            let hb = (h_all - h - hp - 18.0).max(100.0);
             if let Some(p) = branch_plot_ui(ui, branches, pick, range, egui::vec2(w, hb)) {
                 action = Some(SweepAction::Picked(p));
             }
@@ -370,7 +377,7 @@ fn amplitude_plot_ui(
             );
             if let Some(p) = pick {
                 plot.points(
-                    Points::new("picked", vec![[p.v_m_per_s, p.amplitude_psi_rad]])
+                    Points::new("", vec![[p.v_m_per_s, p.amplitude_psi_rad]])
                         .shape(MarkerShape::Circle)
                         .filled(false)
                         .radius(8.0)
@@ -412,7 +419,7 @@ fn branch_plot_ui(
                 orbit_branches(plot, branches);
                 if let Some(p) = pick.filter(|p| matches!(p.branch, PickBranch::Orbit { .. })) {
                     plot.points(
-                        Points::new("picked", vec![[p.v_m_per_s, p.amplitude_psi_rad]])
+                        Points::new("", vec![[p.v_m_per_s, p.amplitude_psi_rad]])
                             .shape(MarkerShape::Circle)
                             .filled(false)
                             .radius(8.0)
@@ -445,7 +452,6 @@ fn power_plot_ui(ui: &mut egui::Ui, job: &TyreSweepJob, range: (f64, f64), size:
             .include_x(range.0)
             .include_x(range.1)
             .include_y(0.0)
-            .legend(Legend::default().position(egui_plot::Corner::LeftTop))
             .show(ui, |plot| {
                 linear_spans(plot, job);
                 let power = |p: &SweepPoint| p.mean_sliding_power_w;
