@@ -646,3 +646,35 @@ fn orbit_branches_are_stepped_and_a_picked_orbit_starts_the_simulation_on_it() {
 fn app_scale(psi_dot: f64, o: &shimmy::orbit::BranchPoint) -> f64 {
     psi_dot / o.x0[1]
 }
+
+/// Stop keeps what the orbit branches found and does no more work; unticking and ticking the
+/// branches again starts them afresh; a mesh the page does not offer is refused with a message.
+#[test]
+fn orbit_branches_stop_keep_their_points_and_restart_when_asked() {
+    use shimmy::app::tyre_branch_job::TyreBranchJob;
+    let s = TyreSweepSettings::default();
+    let on = TyreBranchSettings::default();
+    let mut job = TyreBranchJob::default();
+    job.sync(&s, &on);
+    while job.points() < 10 {
+        assert!(job.advance(Duration::from_millis(6)));
+    }
+    job.stop();
+    let n = job.points();
+    assert!(!job.pending() && !job.advance(Duration::from_millis(50)));
+    assert_eq!(job.points(), n);
+    job.sync(&s, &on); // the same row: still stopped
+    assert!(!job.pending() && job.points() == n);
+    job.sync(&s, &TyreBranchSettings { on: false, ..on });
+    assert_eq!((job.points(), job.pending()), (0, false));
+    job.sync(&s, &on);
+    assert!(job.pending() && job.error.is_none());
+    let mut bad = TyreBranchJob::default();
+    bad.sync(&s, &TyreBranchSettings { on: true, mesh: 30 });
+    assert!(
+        bad.error.as_deref().is_some_and(|e| e.contains("mesh 30")),
+        "{:?}",
+        bad.error
+    );
+    assert!(!bad.pending());
+}

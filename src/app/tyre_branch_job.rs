@@ -80,6 +80,8 @@ pub struct TyreBranchJob {
     started: Option<Instant>,
     /// Wall time from the restart to the end [s].
     pub finished_after_s: Option<f64>,
+    /// The user stopped it (what it found stays).
+    pub stopped: bool,
 }
 
 impl TyreBranchJob {
@@ -108,6 +110,7 @@ impl TyreBranchJob {
         self.max_step_s = 0.0;
         self.started = Some(Instant::now());
         self.finished_after_s = None;
+        self.stopped = false;
         let made = s.check().and_then(|()| b.check()).and_then(|()| {
             let bs = long_branch_settings(
                 param::V,
@@ -150,9 +153,14 @@ impl TyreBranchJob {
         self.job.as_ref().map_or(&[], |j| j.notes())
     }
 
-    /// Whether work remains.
+    /// Whether work remains (and the user has not stopped it).
     pub fn pending(&self) -> bool {
-        self.job.as_ref().is_some_and(|j| !j.done())
+        !self.stopped && self.job.as_ref().is_some_and(|j| !j.done())
+    }
+
+    /// Stops where it is; the branches so far stay drawn (a change of the row starts again).
+    pub fn stop(&mut self) {
+        self.stopped = true;
     }
 
     /// Continuation points computed so far, over all branches.
@@ -163,6 +171,9 @@ impl TyreBranchJob {
     /// Steps while `budget` is not spent (a step, once begun, runs to its end); true while work
     /// remains.
     pub fn advance(&mut self, budget: Duration) -> bool {
+        if self.stopped {
+            return false;
+        }
         let Some(job) = self.job.as_mut() else {
             return false;
         };

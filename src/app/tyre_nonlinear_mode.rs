@@ -108,6 +108,10 @@ impl TyreNonlinearMode {
                 self.sweep.cancel();
                 None
             }
+            SweepAction::StopBranches => {
+                self.branches.stop();
+                None
+            }
             SweepAction::Restart => {
                 self.sweep.restart(&state.tyre_sweep);
                 self.pick = None;

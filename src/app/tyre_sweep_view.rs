@@ -32,6 +32,8 @@ pub enum SweepAction {
     Picked(SweepPick),
     /// Run the live simulation from the picked point's start 0 (inside) or 1 (outside).
     Start(usize),
+    /// Stop the orbit branches where they are.
+    StopBranches,
 }
 
 /// The sweep's settings in the side panel, and the orbit branches'; true when one changed.
@@ -151,7 +153,9 @@ pub fn tyre_sweep_panel_ui(
     if let Some(e) = &job.error {
         ui.colored_label(Color32::from_rgb(220, 60, 40), e);
     }
-    branches_status_ui(ui, branches);
+    if branches_status_ui(ui, branches) {
+        action = Some(SweepAction::StopBranches);
+    }
     let w = ui.available_width();
     // room below the plots for the pick's line and its two start buttons
     let h_all = ui.available_height() - 100.0;
@@ -237,14 +241,15 @@ fn linear_spans(plot: &mut egui_plot::PlotUi<'_>, job: &TyreSweepJob) {
     }
 }
 
-/// The orbit branches' progress line: points, folds, the time, the mesh.
-fn branches_status_ui(ui: &mut egui::Ui, b: &TyreBranchJob) {
+/// The orbit branches' progress line: points, folds, the time, the mesh, and Stop while they
+/// run; true when Stop was clicked.
+fn branches_status_ui(ui: &mut egui::Ui, b: &TyreBranchJob) -> bool {
     let Some(mesh) = b.mesh() else {
-        return;
+        return false;
     };
     if let Some(e) = &b.error {
         ui.colored_label(Color32::from_rgb(220, 60, 40), e);
-        return;
+        return false;
     }
     let folds = b
         .branches()
@@ -255,17 +260,30 @@ fn branches_status_ui(ui: &mut egui::Ui, b: &TyreBranchJob) {
     let hopf: Vec<String> = b.hopf_speeds().iter().map(|v| format!("{v:.4}")).collect();
     let state = if b.pending() {
         format!("computing, {:.1} s of work", b.busy_s)
+    } else if b.stopped {
+        format!("stopped after {:.1} s of work", b.busy_s)
     } else {
         b.finished_after_s.map_or(String::new(), |t| {
             format!("done in {:.1} s of work ({t:.0} s)", b.busy_s)
         })
     };
-    let r = ui.label(format!(
-        "Orbit branches (pure rolling, mesh {mesh}): {} points, {folds} folds, Hopf at v = {} m/s; {state}",
-        b.points(),
-        if hopf.is_empty() { "–".to_string() } else { hopf.join(", ") },
-    ));
-    super::handles::mark(ui, "branches.status", r.rect);
+    let mut stop = false;
+    ui.horizontal_wrapped(|ui| {
+        let r = ui.label(format!(
+            "Orbit branches (pure rolling, mesh {mesh}): {} points, {folds} folds, Hopf at v = {} m/s; {state}",
+            b.points(),
+            if hopf.is_empty() { "–".to_string() } else { hopf.join(", ") },
+        ));
+        super::handles::mark(ui, "branches.status", r.rect);
+        if b.pending() {
+            let s = ui
+                .small_button("Stop")
+                .on_hover_text("stop following the branches; what they found stays");
+            super::handles::mark(ui, "branches.stop", s.rect);
+            stop = s.clicked();
+        }
+    });
+    stop
 }
 
 /// The branch's points as runs of equal stability, each run with the next run's first point so
