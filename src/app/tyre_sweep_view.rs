@@ -169,6 +169,7 @@ pub fn tyre_sweep_panel_ui(
         if let Some(p) = amplitude_plot_ui(ui, job, None, pick, range, egui::vec2(w, h)) {
             action = Some(SweepAction::Picked(p));
         }
+        ui.label(egui::RichText::new("Mean sliding power P against v (Fig 5.23d)").small());
         power_plot_ui(ui, job, range, egui::vec2(w, hp));
         if drawn {
             ui.label(
@@ -177,7 +178,7 @@ pub fn tyre_sweep_panel_ui(
                 )
                 .small(),
             );
-            let hb = (h_all - h - hp - 18.0).max(100.0);
+            let hb = (h_all - h - hp - 36.0).max(100.0);
             if let Some(p) = branch_plot_ui(ui, branches, pick, range, egui::vec2(w, hb)) {
                 action = Some(SweepAction::Picked(p));
             }
@@ -426,30 +427,35 @@ fn branch_plot_ui(
 ) -> Option<SweepPick> {
     let mut clicked = None;
     let mut span = (range.1 - range.0, 0.5);
-    let response =
-        super::fixed_plot::fixed_plot("sweep_branches", size, "v [m/s]", "A_ψ [rad], pure rolling")
-            .include_x(range.0)
-            .include_x(range.1)
-            .include_y(0.0)
-            .include_y(0.05)
-            .legend(Legend::default().position(egui_plot::Corner::LeftTop))
-            .show(ui, |plot| {
-                orbit_branches(plot, branches);
-                if let Some(p) = pick.filter(|p| matches!(p.branch, PickBranch::Orbit { .. })) {
-                    plot.points(
-                        Points::new("", vec![[p.v_m_per_s, p.amplitude_psi_rad]])
-                            .shape(MarkerShape::Circle)
-                            .filled(false)
-                            .radius(8.0)
-                            .color(Color32::from_rgb(20, 20, 20)),
-                    );
-                }
-                let b = plot.plot_bounds();
-                span = (b.width(), b.height());
-                if plot.response().clicked() {
-                    clicked = plot.pointer_coordinate();
-                }
-            });
+    let top = branches
+        .branches()
+        .iter()
+        .flat_map(|b| &b.points)
+        .map(|p| p.amplitude[0])
+        .filter(|a| a.is_finite())
+        .fold(0.05, f64::max);
+    let response = super::fixed_plot::fixed_plot("sweep_branches", size, "v [m/s]", "A_ψ [rad]")
+        .include_x(range.0)
+        .include_x(range.1)
+        .include_y(0.0)
+        .include_y(1.1 * top)
+        .show(ui, |plot| {
+            orbit_branches(plot, branches);
+            if let Some(p) = pick.filter(|p| matches!(p.branch, PickBranch::Orbit { .. })) {
+                plot.points(
+                    Points::new("", vec![[p.v_m_per_s, p.amplitude_psi_rad]])
+                        .shape(MarkerShape::Circle)
+                        .filled(false)
+                        .radius(8.0)
+                        .color(Color32::from_rgb(20, 20, 20)),
+                );
+            }
+            let b = plot.plot_bounds();
+            span = (b.width(), b.height());
+            if plot.response().clicked() {
+                clicked = plot.pointer_coordinate();
+            }
+        });
     super::handles::mark_plot(ui, "sweep.branches", &response.transform);
     let c = clicked?;
     pick_at(
@@ -465,29 +471,28 @@ fn branch_plot_ui(
 /// Fig 5.23d: the mean sliding power against v.
 fn power_plot_ui(ui: &mut egui::Ui, job: &TyreSweepJob, range: (f64, f64), size: egui::Vec2) {
     let r = &job.result;
-    let response =
-        super::fixed_plot::fixed_plot("sweep_power", size, "v [m/s]", "mean sliding power [W]")
-            .include_x(range.0)
-            .include_x(range.1)
-            .include_y(0.0)
-            .show(ui, |plot| {
-                linear_spans(plot, job);
-                let power = |p: &SweepPoint| p.mean_sliding_power_w;
-                for (d, name, colour, shape) in [
-                    (Direction::Up, "up sweep", UP, MarkerShape::Up),
-                    (Direction::Down, "down sweep", DOWN, MarkerShape::Down),
-                ] {
-                    let mut pts = series(&r.points, d, power);
-                    pts.sort_by(|a, b| a[0].total_cmp(&b[0]));
-                    plot.line(Line::new(name, pts.clone()).color(colour).width(1.0));
-                    plot.points(
-                        Points::new(name, pts)
-                            .shape(shape)
-                            .filled(true)
-                            .radius(4.0)
-                            .color(colour),
-                    );
-                }
-            });
+    let response = super::fixed_plot::fixed_plot("sweep_power", size, "v [m/s]", "P [W]")
+        .include_x(range.0)
+        .include_x(range.1)
+        .include_y(0.0)
+        .show(ui, |plot| {
+            linear_spans(plot, job);
+            let power = |p: &SweepPoint| p.mean_sliding_power_w;
+            for (d, name, colour, shape) in [
+                (Direction::Up, "up sweep", UP, MarkerShape::Up),
+                (Direction::Down, "down sweep", DOWN, MarkerShape::Down),
+            ] {
+                let mut pts = series(&r.points, d, power);
+                pts.sort_by(|a, b| a[0].total_cmp(&b[0]));
+                plot.line(Line::new(name, pts.clone()).color(colour).width(1.0));
+                plot.points(
+                    Points::new(name, pts)
+                        .shape(shape)
+                        .filled(true)
+                        .radius(4.0)
+                        .color(colour),
+                );
+            }
+        });
     super::handles::mark_plot(ui, "sweep.power", &response.transform);
 }
