@@ -86,8 +86,10 @@ try {
     summary.push(line);
     const progressTexts = texts.filter((x) => /[\d.]+ of [\d.]+ MB/.test(x));
     const last = progressTexts[progressTexts.length - 1] || '';
+    // the last text the 10 ms poll saw reaches the total within the display's 0.1 MB (the very last
+    // chunk and "Starting…" can come in one task)
     const m = /([\d.]+) of ([\d.]+) MB/.exec(last) || [];
-    check(`${mode}: the loading indicator shows the download's progress`, progressTexts.length >= 3 && Number(m[1]) === Number(m[2]) && texts.includes('Starting…'),
+    check(`${mode}: the loading indicator shows the download's progress`, progressTexts.length >= 3 && Number(m[2]) - Number(m[1]) <= 0.1 + 1e-9 && texts.includes('Starting…'),
       `${progressTexts.length} progress texts, first "${progressTexts[0] || ''}", last "${last}", then ${JSON.stringify(texts.slice(-1)[0] || '')}`);
     check(`${mode}: the page reaches the finest chart under throttling`, finished && t.progress < wasmEnd && t.downloaded <= t.firstChart && t.firstChart <= t.finestChart,
       JSON.stringify(t));
