@@ -155,15 +155,11 @@ pub fn pick_at(
             branch,
             starts: [
                 (
-                    format!(
-                        "inside: {ORBIT_INSIDE} × the {what} orbit's state (pure rolling, mesh {mesh})"
-                    ),
+                    format!("inside: {ORBIT_INSIDE} × the {what} orbit"),
                     start(ORBIT_INSIDE),
                 ),
                 (
-                    format!(
-                        "outside: {ORBIT_OUTSIDE} × the {what} orbit's state (pure rolling, mesh {mesh})"
-                    ),
+                    format!("outside: {ORBIT_OUTSIDE} × the {what} orbit"),
                     start(ORBIT_OUTSIDE),
                 ),
             ],

@@ -158,7 +158,7 @@ pub fn tyre_sweep_panel_ui(
     }
     let w = ui.available_width();
     // room below the plots for the pick's line and its two start buttons
-    let h_all = ui.available_height() - 100.0;
+    let h_all = ui.available_height() - 120.0;
     let range = (s.from_m_per_s, s.to_m_per_s);
     let drawn = branches.mesh().is_some();
     if s.sliding {
@@ -194,10 +194,16 @@ pub fn tyre_sweep_panel_ui(
     match pick {
         Some(p) => {
             ui.label(format!(
-                "Picked: v = {:.3} m/s, A_ψ = {:.4} rad ({}). Run the simulation from",
+                "Picked: v = {:.3} m/s, A_ψ = {:.4} rad ({}{}). Run the simulation from",
                 p.v_m_per_s,
                 p.amplitude_psi_rad,
-                p.branch.label()
+                p.branch.label(),
+                match &p.starts[0].1 {
+                    super::sweep_pick::SimStart::Orbit { mesh, .. } => {
+                        format!(", its whole state, pure rolling, mesh {mesh}")
+                    }
+                    super::sweep_pick::SimStart::Kick(_) => String::new(),
+                }
             ));
             ui.horizontal_wrapped(|ui| {
                 for (k, (label, _)) in p.starts.iter().enumerate() {
@@ -394,7 +400,12 @@ fn amplitude_plot_ui(
                     .radius(3.0)
                     .color(UNSTABLE),
             );
-            if let Some(p) = pick {
+            // an orbit's pick only where the orbits are drawn (it would stretch a sliding sweep's axis)
+            let shown = pick.filter(|p| {
+                branches.is_some()
+                    || !matches!(p.branch, super::sweep_pick::PickBranch::Orbit { .. })
+            });
+            if let Some(p) = shown {
                 plot.points(
                     Points::new("", vec![[p.v_m_per_s, p.amplitude_psi_rad]])
                         .shape(MarkerShape::Circle)
