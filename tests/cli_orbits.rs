@@ -79,8 +79,46 @@ fn bad_input_is_refused_with_one_line() {
         ("folds --columns 100000", "columns"),
         ("hopf --V 1 --L 1 --zeta 2", "ζ"),
         ("hopf --V 1 --v 2 --L 1 --zeta 0.1", "not both"),
+        // the tyre rig's row (issue 10): --JA-plus belongs to the rig and its points
+        (
+            "cycles --model steer --preset A --JA-plus 3.17",
+            "belongs to the rig",
+        ),
+        ("cycles --model steer --JA-plus 3.17", "belongs to the rig"),
+        (
+            "cycles --model rigid --JA-plus 3.17",
+            "belongs to the tyre rig",
+        ),
+        ("cycles --model steer --preset rig", "needs --l"),
+        (
+            "cycles --model steer --preset rig --l 0.3 --JA-plus 1 --JA 2",
+            "not both",
+        ),
+        (
+            "cycles --model steer --preset rig --l 0.3 --JA-plus nan",
+            "finite",
+        ),
     ] {
         let e = run(args).expect_err(args);
         assert!(e.contains(needle) && !e.contains('\n'), "{args}: {e}");
     }
+}
+
+/// `shimmy cycles --model steer --preset rig --JA-plus 3.17 --l 0.3 --continue v` (issue 10, the
+/// Fig 5.23 row in pure rolling, 30 points at mesh 20): the branch starts at the meshed field's
+/// Hopf speed, next to the linear row crossing 0.43685 m/s (0.2 % at this mesh; the seed: about
+/// 0.44), with stable orbits (supercritical; `tests/orbit_tyre_row.rs` follows it to its folds).
+#[test]
+fn cycles_continue_on_the_rig_row_starts_at_its_hopf_speed() {
+    let v = run(
+        "cycles --model steer --preset rig --JA-plus 3.17 --l 0.3 --continue v --from 0.2 --to 0.9 --mesh 20 --n 30",
+    )
+    .unwrap();
+    assert_eq!(v["point"]["l_m"], 0.3);
+    assert_eq!(v["point"]["mesh"], 20);
+    let b = &v["branches"][0]["points"];
+    let v0 = b[0]["v_m_per_s"].as_f64().unwrap();
+    assert!((v0 - 0.43685).abs() < 2e-3 * 0.43685, "{v0}");
+    assert_eq!(b.as_array().map(|a| a.len()), Some(30));
+    assert!(b[1]["stable"].as_bool().unwrap() && b[29]["v_m_per_s"].as_f64().unwrap() > v0);
 }
