@@ -501,14 +501,6 @@ pub fn fixed_rect_ui<R>(
 
 /// The drawing's settings beside the tyre view: the exaggeration of q and the camera's tilt.
 pub fn view_controls_ui(ui: &mut egui::Ui, s: &mut super::state::SimSettings) {
-    // each label with its slider on one row of the wrapped layout: a slider placed after its
-    // label at the row's end was clipped (the laptop's tilt)
-    let room = |ui: &mut egui::Ui| {
-        if ui.available_width() < 190.0 {
-            ui.end_row();
-        }
-    };
-    room(ui);
     ui.label("q x");
     ui.add(
         egui::Slider::new(&mut s.exaggeration, 1.0..=20.0)
@@ -516,7 +508,6 @@ pub fn view_controls_ui(ui: &mut egui::Ui, s: &mut super::state::SimSettings) {
             .max_decimals(1),
     )
     .on_hover_text("The contact line's deformation is drawn exaggerated by this factor");
-    room(ui);
     ui.label("tilt");
     ui.add(
         egui::Slider::new(&mut s.tilt_deg, 0.0..=70.0)
