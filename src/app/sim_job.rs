@@ -139,9 +139,14 @@ impl SimJob {
             }
             return;
         }
-        match config_for(state)
-            .and_then(|c| TyreSim::new(c).map_err(|e| format!("Simulation: {e}")))
-        {
+        self.install(
+            config_for(state).and_then(|c| TyreSim::new(c).map_err(|e| format!("Simulation: {e}"))),
+        );
+    }
+
+    /// Runs `made` from its first sample, or shows why there is none.
+    fn install(&mut self, made: Result<TyreSim, String>) {
+        match made {
             Ok(sim) => {
                 self.trace.push(&sim);
                 self.sim = Some(sim);
@@ -168,17 +173,7 @@ impl SimJob {
         });
         self.trace = Trace::default();
         self.track.clear();
-        match made {
-            Ok(sim) => {
-                self.trace.push(&sim);
-                self.sim = Some(sim);
-                self.error = None;
-            }
-            Err(e) => {
-                self.sim = None;
-                self.error = Some(e);
-            }
-        }
+        self.install(made);
     }
 
     /// The tyre simulation, if one runs.

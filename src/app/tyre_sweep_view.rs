@@ -293,6 +293,17 @@ fn branches_status_ui(ui: &mut egui::Ui, b: &TyreBranchJob) -> bool {
     stop
 }
 
+/// The ring around the picked point (out of the legend).
+fn picked_ring(plot: &mut egui_plot::PlotUi<'_>, p: &SweepPick) {
+    plot.points(
+        Points::new("", vec![[p.v_m_per_s, p.amplitude_psi_rad]])
+            .shape(MarkerShape::Circle)
+            .filled(false)
+            .radius(8.0)
+            .color(Color32::from_rgb(20, 20, 20)),
+    );
+}
+
 /// The branch's points as runs of equal stability, each run with the next run's first point so
 /// that the drawn curve has no gaps.
 fn stability_runs(points: &[BranchPoint]) -> Vec<(bool, Vec<[f64; 2]>)> {
@@ -406,13 +417,7 @@ fn amplitude_plot_ui(
                     || !matches!(p.branch, super::sweep_pick::PickBranch::Orbit { .. })
             });
             if let Some(p) = shown {
-                plot.points(
-                    Points::new("", vec![[p.v_m_per_s, p.amplitude_psi_rad]])
-                        .shape(MarkerShape::Circle)
-                        .filled(false)
-                        .radius(8.0)
-                        .color(Color32::from_rgb(20, 20, 20)),
-                );
+                picked_ring(plot, p);
             }
             let b = plot.plot_bounds();
             span = (b.width(), b.height());
@@ -453,13 +458,7 @@ fn branch_plot_ui(
         .show(ui, |plot| {
             orbit_branches(plot, branches);
             if let Some(p) = pick.filter(|p| matches!(p.branch, PickBranch::Orbit { .. })) {
-                plot.points(
-                    Points::new("", vec![[p.v_m_per_s, p.amplitude_psi_rad]])
-                        .shape(MarkerShape::Circle)
-                        .filled(false)
-                        .radius(8.0)
-                        .color(Color32::from_rgb(20, 20, 20)),
-                );
+                picked_ring(plot, p);
             }
             let b = plot.plot_bounds();
             span = (b.width(), b.height());

@@ -190,16 +190,6 @@ impl<F: Family> HopfBranches<F> {
         &self.notes
     }
 
-    /// The field (at the window's start value as given).
-    pub fn field(&self) -> &F {
-        &self.f
-    }
-
-    /// The job's settings.
-    pub fn settings(&self) -> &BranchSettings {
-        &self.settings
-    }
-
     /// (slices done, a bound on those left): the search, then per Hopf point its start and at
     /// most `max_points` points.
     pub fn progress(&self) -> (usize, usize) {
