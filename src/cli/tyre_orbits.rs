@@ -242,6 +242,11 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
     let (Some(from), Some(to)) = (a.from, a.to) else {
         return Err(CliError("--continue needs --from and --to".into()));
     };
+    if from >= to {
+        return Err(CliError(format!(
+            "--from {from} must be below --to {to} (cannot continue over that window)"
+        )));
+    }
     let (bs, notes) = branches(&cfg, pi, (from, to), a.n).map_err(|e| CliError(e.0))?;
     let mut folds = Vec::new();
     let out_b: Vec<Value> = bs
