@@ -33,17 +33,16 @@ fn main() {
             log::error!("no <canvas id=the_canvas_id> on the page");
             return;
         };
-        // wgpu on WebGL2 by default: asking for a WebGPU adapter where the browser has none makes
-        // Chromium print "No available adapters." on the console. `?webgpu` in the URL opts in.
+        // wgpu's web backend is chosen at build time: web/build.sh builds the page twice, with the
+        // cargo feature `webgpu` (no shader translator: the smaller download) and with `webgl`, and
+        // index.html loads the WebGPU build only where the browser gives it a WebGPU adapter.
+        // A build with both (a developer's `--features webgl,webgpu`) asks for WebGL2 unless the
+        // URL has `?webgpu`: asking for WebGPU where the browser has none makes Chromium print
+        // "No available adapters." on the console.
         let mut options = eframe::WebOptions::default();
-        let want_webgpu = web_sys::window()
-            .and_then(|w| w.location().search().ok())
-            .is_some_and(|q| q.contains("webgpu"));
-        if !want_webgpu
-            && let eframe::egui_wgpu::WgpuSetup::CreateNew(setup) =
-                &mut options.wgpu_options.wgpu_setup
+        if let eframe::egui_wgpu::WgpuSetup::CreateNew(setup) = &mut options.wgpu_options.wgpu_setup
         {
-            setup.instance_descriptor.backends = eframe::wgpu::Backends::GL;
+            setup.instance_descriptor.backends = web_backends();
         }
         let result = eframe::WebRunner::new()
             .start(
@@ -64,4 +63,20 @@ fn main() {
             }
         }
     });
+}
+
+/// The wgpu backends this build asks for (see `main`).
+#[cfg(target_arch = "wasm32")]
+fn web_backends() -> eframe::wgpu::Backends {
+    use eframe::wgpu::Backends;
+    let has_webgl = cfg!(feature = "webgl");
+    let has_webgpu = cfg!(feature = "webgpu");
+    let want_webgpu = web_sys::window()
+        .and_then(|w| w.location().search().ok())
+        .is_some_and(|q| q.contains("webgpu"));
+    if has_webgpu && (!has_webgl || want_webgpu) {
+        Backends::BROWSER_WEBGPU
+    } else {
+        Backends::GL
+    }
 }

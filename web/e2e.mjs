@@ -4,16 +4,24 @@
 // Widgets are found by the names the app publishes with their places (`data-widgets`,
 // src/app/handles.rs), not by pixel positions, so that a layout change does not break the test.
 // Prints "N passed, N failed" and exits non-zero on any failure.
+// The page has two builds (web/build.sh) and loads the WebGPU one where the browser has a WebGPU
+// adapter: SHIMMY_E2E_BUILD=webgpu (the default) runs Chromium with SwiftShader's WebGPU adapter
+// (`--enable-unsafe-webgpu`), =webgl without one. SHIMMY_E2E_SMOKE=1 runs the first page's checks
+// only (load, canvas, tyre view, slider, chart click, console); its screenshots go to
+// web/screenshots/<build>/.
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { launchChromium } from './chromium.mjs';
 import { serveDist } from './static_server.mjs';
 import { decodePng, regionStats, diffFraction } from './png.mjs';
 import { randomLinks } from './links.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
-const shots = path.join(here, 'screenshots');
+const build = process.env.SHIMMY_E2E_BUILD || 'webgpu';
+if (!['webgpu', 'webgl'].includes(build)) throw new Error(`SHIMMY_E2E_BUILD=${build}: webgpu or webgl`);
+const smoke = process.env.SHIMMY_E2E_SMOKE === '1';
+const shots = smoke ? path.join(here, 'screenshots', build) : path.join(here, 'screenshots');
 fs.mkdirSync(shots, { recursive: true });
 
 const { server, base } = await serveDist();
@@ -21,11 +29,7 @@ const { server, base } = await serveDist();
 const results = [];
 const check = (name, ok, detail = '') => { results.push({ name, ok }); console.log(`${ok ? 'ok  ' : 'FAIL'} ${name}${detail ? ' — ' + detail : ''}`); };
 
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-quic', '--no-first-run',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
+const browser = await launchChromium(build);
 const W = 1280, H = 800;
 
 // A widget by its name in `data-widgets` (waits until the app has drawn it): its rectangle in the
@@ -87,6 +91,11 @@ try {
     const canvas = await page.evaluate(() => { const c = document.querySelector('canvas'); return c ? [c.clientWidth, c.clientHeight] : [0, 0]; });
     check('page loads and the app starts', canvas[0] === W && canvas[1] === H && /^string:V=/.test(d0.params || '') && d0.chartDone === 'true',
       `app ready ${readyMs} ms, chart refined ${doneMs} ms after navigation; canvas ${canvas.join('×')}, ${d0.params}`);
+  }
+  {
+    const d = await data(page);
+    const backend = build === 'webgpu' ? 'BrowserWebGpu' : 'Gl';
+    check(`the page loaded the ${build} build and runs on wgpu's ${backend} backend`, d.build === build && d.gpuBackend === backend, `build ${d.build}, backend ${d.gpuBackend}`);
   }
   const img1 = await shot(page, '01-loaded.png');
   const chartBox = (await widget(page, 'chart')).box;
@@ -163,364 +172,368 @@ try {
   check('clicking the chart moves the operating point', d3.params !== d2.params, `${d2.params} → ${d3.params}`);
   await shot(page, '03-point-moved.png');
   await page.close();
+  // everything else: the full run only
+  if (!smoke) {
 
-  // preset A, then play (space bar): the caster angle grows (A is linearly unstable, Fig 4.15)
-  {
-    const p4 = await browser.newPage({ viewport: { width: W, height: H } });
-    p4.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
-    p4.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
-    await p4.goto(base + '#model=string&zeta=0.012');
-    await p4.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
-    await clickWidget(p4, 'preset.A'); // Table 4.2 preset "A" in the left panel (ζ = 0.01: a new chart refines)
-    await p4.waitForTimeout(200);
-    // the empty panel area right of the "Presets" heading: nothing keeps the keyboard focus
-    const heading = await widget(p4, 'heading.presets');
-    await p4.mouse.click(heading.x + heading.w + 40, heading.cy);
-    await p4.keyboard.press('Space');
-    const sim = async () => {
-      const d = await data(p4);
-      const m = /t=([\d.]+):psimax=([\d.]+):psirecent=([\d.]+):playing=(\w+):status=(\w+)/.exec(d.sim || '') || [];
-      return { raw: d.sim, params: d.params, done: d.chartDone, t: Number(m[1]), recent: Number(m[3]), playing: m[4], status: m[5] };
-    };
-    // frames per second while the simulation plays and the new chart refines
-    const fps = await p4.evaluate(() => new Promise((resolve) => {
-      let n = 0; const t0 = performance.now();
-      const f = () => { n++; if (performance.now() - t0 < 3000) requestAnimationFrame(f); else resolve(n / ((performance.now() - t0) / 1000)); };
-      requestAnimationFrame(f);
-    }));
-    const cpu = [];
-    for (let i = 0; i < 10; i++) { cpu.push(Number((await data(p4)).frameMs)); await p4.waitForTimeout(150); }
-    cpu.sort((x, y) => x - y);
-    const s1 = await sim();
-    console.log(`measure: ${fps.toFixed(1)} frames/s in headless Chromium (SwiftShader, software GL) while the simulation plays and the chart refines (chart done: ${s1.done}); app CPU per frame median ${cpu[5]} ms (min ${cpu[0]}, max ${cpu[9]})`);
-    check('preset A sets the operating point and Space starts the simulation', /^string:V=0\.2999\d+:L=5\.0+:zeta=0\.010/.test(s1.params || '') && s1.playing === 'true', `${s1.params} | ${s1.raw}`);
-    await p4.waitForTimeout(4000);
-    const s2 = await sim();
-    check('playing makes ψ(t) grow at point A', s2.t > s1.t + 2 && s2.recent > 1.15 * s1.recent && s2.status === 'running', `t ${s1.t} → ${s2.t} s, max|ψ| over the last second ${s1.recent} → ${s2.recent} rad`);
-    await shot(p4, '06-simulation-A.png');
-    await p4.keyboard.press('Space');
-    await p4.waitForTimeout(300);
-    const s3 = await sim();
-    check('Space pauses the simulation', s3.playing === 'false', s3.raw);
-    await p4.close();
-  }
-
-  // keyboard only: Tab reaches the V slider (after the model selector), the arrow keys move it
-  {
-    const { page: p5 } = await openPage();
-    const before = (await data(p5)).params;
-    await p5.keyboard.press('Tab');
-    await p5.keyboard.press('Tab');
-    await p5.keyboard.press('ArrowRight');
-    await p5.keyboard.press('ArrowRight');
-    await p5.waitForTimeout(300);
-    const after = (await data(p5)).params;
-    const v = (t) => Number((/V=([\d.]+)/.exec(t || '') || [])[1]);
-    check('the controls are keyboard-reachable (Tab, arrow keys)', v(after) > v(before), `${before} → ${after}`);
-    await p5.close();
-  }
-
-  // a shared link restores its state
-  {
-    const { page: p2 } = await openPage('#model=rigid&V=4&L=3&zeta=0.1&kappa=0.203&chi=5.67');
-    const d = await data(p2);
-    check('a link with state restores it', /^rigid:V=4\.000000:L=3\.000000:zeta=0\.100000/.test(d.params || '') && !d.notice, `${d.params} | notice: ${d.notice}`);
-    await shot(p2, '04-link-rigid.png');
-    await p2.close();
-  }
-  // a link with garbage opens the page anyway and says what it ignored
-  {
-    const { page: p3 } = await openPage('#model=rigid&V=abc&zeta=NaN&foo=%3Cscript%3E&Vmin=9&Vmax=1');
-    const d = await data(p3);
-    check('a link with garbage shows a notice and keeps working', /^rigid:/.test(d.params || '') && /not a number/.test(d.notice || '') && /foo/.test(d.notice || ''), `${d.params} | notice: ${d.notice}`);
-    await shot(p3, '05-link-garbage.png');
-    await p3.close();
-  }
-  // ≥ 100 random and extreme links typed into the address bar of one running page: each is applied
-  // (data-links counts them), shows a notice, and the page keeps drawing (a frame within 1 s)
-  {
-    const { page: pl } = await openPage();
-    const links = randomLinks(Number(process.env.SHIMMY_E2E_LINKS || 120));
-    const failures = [];
-    let worst = 0;
-    for (const h of links) {
-      const before = Number((await data(pl)).links || 0);
-      await pl.evaluate((x) => { location.hash = x; }, h);
-      try {
-        await pl.waitForFunction((b) => Number(document.body.dataset.links || 0) > b, before, { timeout: 5000 });
-      } catch (e) {
-        failures.push(`${h}: not applied in 5 s`);
-        continue;
-      }
-      const frameMs = await pl.evaluate(() => new Promise((r) => {
-        const t = performance.now();
-        requestAnimationFrame(() => r(performance.now() - t));
-        setTimeout(() => r(Infinity), 1000);
-      }));
-      worst = Math.max(worst, frameMs);
-      const d = await data(pl);
-      if (!(frameMs <= 1000)) failures.push(`${h}: no frame within 1 s`);
-      if (!d.notice) failures.push(`${h}: no notice (${d.params})`);
-    }
-    check(`${links.length} random and extreme links each show a notice and the page stays responsive`, failures.length === 0,
-      `worst wait for a frame ${worst.toFixed(0)} ms${failures.length ? '; ' + failures.length + ' failed: ' + failures.slice(0, 3).join(' | ') : ''}`);
-    await pl.close();
-  }
-  // the rig's (v, l) chart of Fig 5.10(b) from a link; a click on its upper island puts the point on
-  // the rig there (L = l/a with a = 39.5 mm) without restarting the chart
-  {
-    const { page: p6 } = await openPage('#model=steer&V=0.2&L=3.54&zeta=0.1&Sigma=3.29&K=0&B=260&rig=3.17');
-    const d = await data(p6);
-    const crossings = Number((/crossings=(\d+)/.exec(d.chart || '') || [])[1]);
-    check('a link opens the rig chart of Fig 5.10(b) with its boundary crossings', /:rig=3\.17:/.test(d.chart || '') && crossings > 100, d.chart);
-    await shot(p6, '07-rig-chart.png');
-    // v = 0.5 m/s, l = 0.27 m, placed by the chart's published frame and data window
-    const at = await plotPoint(p6, 'chart', 0.5, 0.27);
-    await p6.mouse.click(at.x, at.y);
-    await p6.waitForTimeout(500);
-    const e = await data(p6);
-    const L = Number((/L=([-\d.]+)/.exec(e.params || '') || [])[1]);
-    check('clicking the rig chart puts the point on the rig', Math.abs(L - 0.27 / 0.0395) < 0.1 && e.chart === d.chart, `${d.params} → ${e.params} | ${e.chart}`);
-    await shot(p6, '08-rig-point.png');
-    await p6.close();
-  }
-  // a touch tablet (1024×768, touch events only): a tap on the chart moves the operating point
-  {
-    const ctx = await browser.newContext({ viewport: { width: 1024, height: 768 }, hasTouch: true });
-    const p7 = await ctx.newPage();
-    p7.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
-    p7.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
-    await p7.goto(base);
-    await p7.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
-    await p7.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 120000 });
-    const before = (await data(p7)).params;
-    const tap = (await widget(p7, 'chart')).at(0.35, 0.45);
-    await p7.touchscreen.tap(tap.x, tap.y);
-    await p7.waitForTimeout(800);
-    const after = (await data(p7)).params;
-    check('on a touch tablet a tap on the chart moves the operating point', after !== before, `${before} → ${after}`);
-    await p7.screenshot({ path: path.join(shots, '09-tablet-tap.png') });
-    await ctx.close();
-  }
-  // the rigid wheel's nonlinear mode from a link: the trolley's Fig 3.8 chart at b_l = 0.5 fills in
-  // slices (Hopf boundary, folds, bistable region), then moving the b_l slider restarts it
-  {
-    const p8 = await browser.newPage({ viewport: { width: W, height: H } });
-    p8.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
-    p8.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
-    const t0 = Date.now();
-    await p8.goto(base + '#model=rigid&mode=nonlinear&bl=0.5&nlv=3&nll=0.1&diagram=l&psi0=0.5');
-    await p8.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
-    const field = (d, k) => Number((new RegExp(`${k}=([-\\d.]+)`).exec(d.nonlinear || '') || [])[1]);
-    let ok = true;
-    await p8.waitForFunction(() => /foldDone=true/.test(document.body.dataset.nonlinear || ''), null, { timeout: 180000 }).catch(() => { ok = false; });
-    const d = await data(p8);
-    const foldMs = Date.now() - t0;
-    check('the nonlinear mode computes the fold chart of Fig 3.8 in slices', ok && field(d, 'hopf') > 10 && field(d, 'folds') >= 1 && field(d, 'bistable') >= 1,
-      `${d.nonlinear}; finished ${(foldMs / 1000).toFixed(1)} s after navigation (job ${field(d, 'foldS')} s), app CPU per frame ${d.frameMs} ms`);
-    await p8.waitForFunction(() => /diagramDone=true/.test(document.body.dataset.nonlinear || ''), null, { timeout: 120000 }).catch(() => {});
-    await p8.waitForTimeout(1500);
-    const dd = await data(p8);
-    check('the bifurcation diagram and the orbits at point B', field(dd, 'branches') >= 1 && field(dd, 'cycles') >= 1, dd.nonlinear);
-    const img8 = await shot(p8, '10-nonlinear.png');
-    check('the nonlinear view draws (chart, diagram, phase space)', regionStats(img8, ...(await widget(p8, 'panel.central')).box).colors > 8);
-    // the b_l slider (0…2 N s/m): a click at 22 % of its rail sets b_l ≈ 0.44 N s/m
-    const before = dd.nonlinear;
-    const bl = (await widget(p8, 'slider.bl')).at(0.22);
-    await p8.mouse.click(bl.x, bl.y);
-    await p8.waitForTimeout(800);
-    const d2 = await data(p8);
-    check('moving the b_l slider restarts the fold chart', field(d2, 'restarts') > field(dd, 'restarts') && field(d2, 'bl') !== field(dd, 'bl'), `${before} → ${d2.nonlinear}`);
-    await shot(p8, '11-nonlinear-bl-moved.png');
-    await p8.close();
-  }
-  // the tyre's micro-shimmy set (Fig 5.23) from its preset button: the rig chart at J_A+ = 3.17 with
-  // the point at l = 0.3 m, the speed sweep with sliding advancing in slices (progress, Cancel), the
-  // senses of the rig chart's Hopf boundaries; a click on the diagram puts the point there and plays
-  {
-    const { page: pa } = await openPage();
-    const tfield = (d, k) => Number((new RegExp(`(?:^|:)${k}=([-\\d.]+)`).exec(d.tyre || '') || [])[1]);
-    const t0 = Date.now();
-    await clickWidget(pa, 'preset.fig523');
-    await pa.waitForFunction(() => /sweep=/.test(document.body.dataset.tyre || ''), null, { timeout: 10000 }).catch(() => {});
-    const d0 = await data(pa);
-    const hash = await pa.evaluate(() => location.hash);
-    check('the Fig 5.23 preset opens the rig chart at J_A+ = 3.17, the sweep and the senses', /^steer:/.test(d0.params || '') && /rig=3\.17/.test(hash) && /sweep=1/.test(hash) && /senses=1/.test(hash) && /pending=true/.test(d0.tyre || ''),
-      `${d0.params} | ${d0.tyre}`);
-    let progressed = true;
-    await pa.waitForFunction(() => /:points=([3-9]|\d\d)/.test(document.body.dataset.tyre || ''), null, { timeout: 240000 }).catch(() => { progressed = false; });
-    const d1 = await data(pa);
-    check('the sweep progresses in slices with a progress bar', progressed && tfield(d1, 'points') >= 3,
-      `${d1.tyre}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the click; app CPU per frame ${d1.frameMs} ms`);
-    const img = await shot(pa, '14-fig-5-23.png');
-    check('the sweep panel draws', regionStats(img, ...(await widget(pa, 'panel.sweep')).box).colors > 8);
-    await clickWidget(pa, 'sweep.cancel');
-    await pa.waitForTimeout(1500);
-    const d2 = await data(pa);
-    await pa.waitForTimeout(3000);
-    const d3 = await data(pa);
-    check('Cancel stops the sweep', /cancelled=true/.test(d2.tyre || '') && tfield(d3, 'points') === tfield(d2, 'points') && tfield(d3, 'sweepBusyS') === tfield(d2, 'sweepBusyS'),
-      `${d2.tyre} → ${d3.tyre}`);
-    // the first up-sweep point (v = 0.2 m/s, decayed: A ≈ 0)
-    const before = d3.params;
-    const at = await plotPoint(pa, 'sweep.diagram', 0.2, 0.0);
-    await pa.mouse.click(at.x, at.y);
-    await pa.waitForTimeout(1500);
-    const d4 = await data(pa);
-    check('a click on the diagram puts the point on the rig there and plays the simulation', d4.params !== before && /playing=true/.test(d4.sim || ''),
-      `${before} → ${d4.params}; ${d4.sim}`);
-    await shot(pa, '15-fig-5-23-picked.png');
-    // the pure-rolling orbit branches of the row (mesh 20): one branch joining the two Hopf
-    // speeds; a click on its large stable orbit (v = 0.5 m/s, A_ψ ≈ 0.6 rad) starts the simulation
-    // on that orbit in pure rolling
-    let branched = true;
-    await pa.waitForFunction(() => /branchesPending=false/.test(document.body.dataset.tyre || ''), null, { timeout: 300000 }).catch(() => { branched = false; });
-    const d5 = await data(pa);
-    check('the orbit branches of the row are computed in slices (one branch, over 100 points)', branched && tfield(d5, 'branches') === 1 && tfield(d5, 'branchPoints') > 100,
-      `${d5.tyre}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the preset`);
-    const orbitAt = await plotPoint(pa, 'sweep.branches', 0.5, 0.597);
-    await pa.mouse.click(orbitAt.x, orbitAt.y);
-    await pa.waitForTimeout(1500);
-    const d6 = await data(pa);
-    check('a click on the branch picks the stable orbit and plays the simulation from it', /pick=stable-pure-rolling-orbit/.test(d6.tyre || '') && /playing=true/.test(d6.sim || '') && Number((/psimax=([\d.]+)/.exec(d6.sim || '') || [])[1]) > 0.3,
-      `${d6.tyre}; ${d6.sim}`);
-    await shot(pa, '16-fig-5-23-branches.png');
-    await pa.close();
-  }
-  // a lesson from a link (#lesson=1&step=1, 1-based): the panel shows the step, the task (lower L
-  // below L_cr ≈ 3.15 at V = 4) done through the L slider flips data-lesson to done=true, Next
-  // advances to step 2 and sets its state; a bad lesson number gives a notice and the page goes on
-  {
-    const { page: p9 } = await openPage('#lesson=1&step=1');
-    const lesson = async () => (await data(p9)).lesson || '';
-    const d0 = await data(p9);
-    const hash0 = await p9.evaluate(() => location.hash);
-    let shown = true;
-    await widget(p9, 'lessons.next').catch(() => { shown = false; });
-    check('a lesson link opens the lessons panel at its step', shown && d0.lesson === '1/1:done=false' && /^rigid:V=4\.000000:L=4\.000000:zeta=0\.100000/.test(d0.params || '') && /&lesson=1&step=1$/.test(hash0) && !d0.notice,
-      `data-lesson ${d0.lesson}, ${d0.params}, fragment ends ${hash0.slice(-20)}, notice: ${d0.notice || 'none'}`);
-    // the L slider's rail spans L = 0…5: a click at 30 % sets L ≈ 1.5, below L_cr(4)
-    const rail = (await widget(p9, 'slider.L')).at(0.3);
-    await p9.mouse.click(rail.x, rail.y);
-    let flipped = true;
-    await p9.waitForFunction(() => document.body.dataset.lesson === '1/1:done=true', null, { timeout: 15000 }).catch(() => { flipped = false; });
-    const d1 = await data(p9);
-    check('doing the task (L below L_cr through the slider) marks the step done', flipped, `${d0.lesson} → ${d1.lesson}; ${d1.params}`);
-    await shot(p9, '12-lesson.png');
-    await clickWidget(p9, 'lessons.next');
-    let advanced = true;
-    await p9.waitForFunction(() => document.body.dataset.lesson === '1/2:done=false', null, { timeout: 10000 }).catch(() => { advanced = false; });
-    const d2 = await data(p9);
-    const hash2 = await p9.evaluate(() => location.hash);
-    check('Next advances to step 2 and sets its state', advanced && /^rigid:V=8\.000000:L=1\.500000:zeta=0\.050000/.test(d2.params || '') && /&lesson=1&step=2$/.test(hash2),
-      `${d1.lesson} → ${d2.lesson}; ${d2.params}; fragment ends ${hash2.slice(-20)}`);
-    await shot(p9, '13-lesson-next.png');
-    const before = Number(d2.links || 0);
-    await p9.evaluate(() => { location.hash = '#lesson=99&step=1'; });
-    await p9.waitForFunction((b) => Number(document.body.dataset.links || 0) > b, before, { timeout: 5000 }).catch(() => {});
-    const d3 = await data(p9);
-    check('a bad lesson number in a link gives a notice and the page keeps working', /lesson = `99`/.test(d3.notice || '') && /^rigid:/.test(d3.params || ''), `notice: ${d3.notice}; lesson ${d3.lesson}`);
-    await p9.close();
-  }
-  // the classroom's screens (issue 12): a phone upright and landscape, a touch-only tablet, a
-  // laptop and a 1080p projector in projector mode. The app publishes the whole rects of its main
-  // views (`view.*`, `plot.*`, not clipped): each must lie inside the window with a useful size,
-  // the chart and the tyre the largest. The root locus job's time is read from data-locus.
-  {
-    const screens = [
-      { name: 'phone', width: 390, height: 844, touch: true, layout: 'tabs' },
-      { name: 'phone-landscape', width: 844, height: 390, touch: true, layout: 'tabs' },
-      { name: 'tablet', width: 820, height: 1180, touch: true, layout: 'tabs' },
-      { name: 'laptop', width: 1400, height: 900, touch: false, layout: 'wide' },
-      { name: 'projector', width: 1920, height: 1080, touch: false, layout: 'wide', projector: true },
-    ];
-    const sizes = [];
-    for (const sc of screens) {
-      const ctx = await browser.newContext({ viewport: { width: sc.width, height: sc.height }, hasTouch: sc.touch });
-      const pg = await ctx.newPage();
-      pg.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
-      pg.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
-      await pg.goto(base + '#model=string&V=0.3&L=5&zeta=0.01&Sigma=2');
-      await pg.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
-      const press = async (r) => { if (sc.touch) await pg.touchscreen.tap(r.cx, r.cy); else await pg.mouse.click(r.cx, r.cy); };
-      if (sc.projector) {
-        await press(await widget(pg, 'check.projector'));
-        await pg.waitForTimeout(800);
-      }
-      await pg.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 120000 });
-      let locusOk = true;
-      await pg.waitForFunction(() => /done=true/.test(document.body.dataset.locus || ''), null, { timeout: 120000 }).catch(() => { locusOk = false; });
-      await pg.waitForTimeout(500);
-      const d = await data(pg);
-      const views = sc.layout === 'wide'
-        ? [['view.chart', 300, 200], ['view.tyre', 200, 120], ['view.locus', 200, 150], ['plot.psi', 80, 50], ['plot.contact', 80, 50], ['plot.phase', 80, 50], ['plot.spectrum', 80, 50]]
-        : [['view.chart', 0.8 * Math.min(sc.width, 1.4 * sc.height), 150], ['view.locus', 200, 100]];
-      const measure = async (list) => {
-        const all = JSON.parse((await data(pg)).widgets || '{}');
-        const out = {};
-        const bad = [];
-        for (const [n, mw, mh] of list) {
-          const r = all[n];
-          if (!Array.isArray(r)) { bad.push(`${n} missing`); continue; }
-          const [x, y, w, h] = r;
-          out[n] = `${Math.round(w)}x${Math.round(h)}`;
-          if (x < -0.5 || y < -0.5 || x + w > sc.width + 0.5 || y + h > sc.height + 0.5) bad.push(`${n} [${r.join(',')}] cut off`);
-          if (w < mw || h < mh) bad.push(`${n} ${Math.round(w)}x${Math.round(h)} < ${Math.round(mw)}x${mh}`);
-        }
-        return { out, bad, all };
+    // preset A, then play (space bar): the caster angle grows (A is linearly unstable, Fig 4.15)
+    {
+      const p4 = await browser.newPage({ viewport: { width: W, height: H } });
+      p4.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
+      p4.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
+      await p4.goto(base + '#model=string&zeta=0.012');
+      await p4.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
+      await clickWidget(p4, 'preset.A'); // Table 4.2 preset "A" in the left panel (ζ = 0.01: a new chart refines)
+      await p4.waitForTimeout(200);
+      // the empty panel area right of the "Presets" heading: nothing keeps the keyboard focus
+      const heading = await widget(p4, 'heading.presets');
+      await p4.mouse.click(heading.x + heading.w + 40, heading.cy);
+      await p4.keyboard.press('Space');
+      const sim = async () => {
+        const d = await data(p4);
+        const m = /t=([\d.]+):psimax=([\d.]+):psirecent=([\d.]+):playing=(\w+):status=(\w+)/.exec(d.sim || '') || [];
+        return { raw: d.sim, params: d.params, done: d.chartDone, t: Number(m[1]), recent: Number(m[3]), playing: m[4], status: m[5] };
       };
-      const m1 = await measure(views);
-      await pg.screenshot({ path: path.join(shots, `20-${sc.name}.png`) });
-      let bad = m1.bad;
-      let found = { ...m1.out };
-      if (sc.layout === 'wide') {
-        const area = (n) => { const r = m1.all[n]; return r ? r[2] * r[3] : 0; };
-        const small = ['plot.psi', 'plot.contact', 'plot.phase', 'plot.spectrum'].filter((n) => area(n) > Math.min(area('view.chart'), area('view.tyre')));
-        if (small.length) bad = bad.concat(small.map((n) => `${n} larger than the chart or the tyre`));
-      } else {
-        // the Tyre tab: the tyre view across the screen
-        await press(await widget(pg, 'tab.tyre'));
-        await pg.waitForTimeout(800);
-        const m2 = await measure([['view.tyre', 0.9 * sc.width, 0.3 * sc.height]]);
-        bad = bad.concat(m2.bad);
-        found = { ...found, ...m2.out };
-        await pg.screenshot({ path: path.join(shots, `21-${sc.name}-tyre.png`) });
+      // frames per second while the simulation plays and the new chart refines
+      const fps = await p4.evaluate(() => new Promise((resolve) => {
+        let n = 0; const t0 = performance.now();
+        const f = () => { n++; if (performance.now() - t0 < 3000) requestAnimationFrame(f); else resolve(n / ((performance.now() - t0) / 1000)); };
+        requestAnimationFrame(f);
+      }));
+      const cpu = [];
+      for (let i = 0; i < 10; i++) { cpu.push(Number((await data(p4)).frameMs)); await p4.waitForTimeout(150); }
+      cpu.sort((x, y) => x - y);
+      const s1 = await sim();
+      console.log(`measure: ${fps.toFixed(1)} frames/s in headless Chromium (SwiftShader, software GL) while the simulation plays and the chart refines (chart done: ${s1.done}); app CPU per frame median ${cpu[5]} ms (min ${cpu[0]}, max ${cpu[9]})`);
+      check('preset A sets the operating point and Space starts the simulation', /^string:V=0\.2999\d+:L=5\.0+:zeta=0\.010/.test(s1.params || '') && s1.playing === 'true', `${s1.params} | ${s1.raw}`);
+      await p4.waitForTimeout(4000);
+      const s2 = await sim();
+      check('playing makes ψ(t) grow at point A', s2.t > s1.t + 2 && s2.recent > 1.15 * s1.recent && s2.status === 'running', `t ${s1.t} → ${s2.t} s, max|ψ| over the last second ${s1.recent} → ${s2.recent} rad`);
+      await shot(p4, '06-simulation-A.png');
+      await p4.keyboard.press('Space');
+      await p4.waitForTimeout(300);
+      const s3 = await sim();
+      check('Space pauses the simulation', s3.playing === 'false', s3.raw);
+      await p4.close();
+    }
+
+    // keyboard only: Tab reaches the V slider (after the model selector), the arrow keys move it
+    {
+      const { page: p5 } = await openPage();
+      const before = (await data(p5)).params;
+      // a frame between the keys, as a person types (egui moves the focus once per frame; at
+      // SwiftShader's 4 frames/s four keys in one millisecond can land in one frame)
+      for (const key of ['Tab', 'Tab', 'ArrowRight', 'ArrowRight']) {
+        await p5.keyboard.press(key);
+        await p5.waitForTimeout(300);
       }
-      const layoutOk = (d.layout || '').startsWith(sc.layout);
-      sizes.push(`${sc.name} ${sc.width}x${sc.height}: ${Object.entries(found).map(([k, v]) => `${k} ${v}`).join(', ')}`);
-      console.log(`measure: ${sc.name}: root locus ${d.locus}`);
-      check(`at ${sc.name} size (${sc.width}x${sc.height}) the ${sc.layout} layout shows every main view inside the window`, layoutOk && locusOk && bad.length === 0,
-        `layout ${d.layout}; ${Object.entries(found).map(([k, v]) => `${k} ${v}`).join(', ')}${bad.length ? '; ' + bad.join('; ') : ''}${locusOk ? '' : '; the root locus did not finish'}`);
+      const after = (await data(p5)).params;
+      const v = (t) => Number((/V=([\d.]+)/.exec(t || '') || [])[1]);
+      check('the controls are keyboard-reachable (Tab, arrow keys)', v(after) > v(before), `${before} → ${after}`);
+      await p5.close();
+    }
+
+    // a shared link restores its state
+    {
+      const { page: p2 } = await openPage('#model=rigid&V=4&L=3&zeta=0.1&kappa=0.203&chi=5.67');
+      const d = await data(p2);
+      check('a link with state restores it', /^rigid:V=4\.000000:L=3\.000000:zeta=0\.100000/.test(d.params || '') && !d.notice, `${d.params} | notice: ${d.notice}`);
+      await shot(p2, '04-link-rigid.png');
+      await p2.close();
+    }
+    // a link with garbage opens the page anyway and says what it ignored
+    {
+      const { page: p3 } = await openPage('#model=rigid&V=abc&zeta=NaN&foo=%3Cscript%3E&Vmin=9&Vmax=1');
+      const d = await data(p3);
+      check('a link with garbage shows a notice and keeps working', /^rigid:/.test(d.params || '') && /not a number/.test(d.notice || '') && /foo/.test(d.notice || ''), `${d.params} | notice: ${d.notice}`);
+      await shot(p3, '05-link-garbage.png');
+      await p3.close();
+    }
+    // ≥ 100 random and extreme links typed into the address bar of one running page: each is applied
+    // (data-links counts them), shows a notice, and the page keeps drawing (a frame within 1 s)
+    {
+      const { page: pl } = await openPage();
+      const links = randomLinks(Number(process.env.SHIMMY_E2E_LINKS || 120));
+      const failures = [];
+      let worst = 0;
+      for (const h of links) {
+        const before = Number((await data(pl)).links || 0);
+        await pl.evaluate((x) => { location.hash = x; }, h);
+        try {
+          await pl.waitForFunction((b) => Number(document.body.dataset.links || 0) > b, before, { timeout: 5000 });
+        } catch (e) {
+          failures.push(`${h}: not applied in 5 s`);
+          continue;
+        }
+        const frameMs = await pl.evaluate(() => new Promise((r) => {
+          const t = performance.now();
+          requestAnimationFrame(() => r(performance.now() - t));
+          setTimeout(() => r(Infinity), 1000);
+        }));
+        worst = Math.max(worst, frameMs);
+        const d = await data(pl);
+        if (!(frameMs <= 1000)) failures.push(`${h}: no frame within 1 s`);
+        if (!d.notice) failures.push(`${h}: no notice (${d.params})`);
+      }
+      check(`${links.length} random and extreme links each show a notice and the page stays responsive`, failures.length === 0,
+        `worst wait for a frame ${worst.toFixed(0)} ms${failures.length ? '; ' + failures.length + ' failed: ' + failures.slice(0, 3).join(' | ') : ''}`);
+      await pl.close();
+    }
+    // the rig's (v, l) chart of Fig 5.10(b) from a link; a click on its upper island puts the point on
+    // the rig there (L = l/a with a = 39.5 mm) without restarting the chart
+    {
+      const { page: p6 } = await openPage('#model=steer&V=0.2&L=3.54&zeta=0.1&Sigma=3.29&K=0&B=260&rig=3.17');
+      const d = await data(p6);
+      const crossings = Number((/crossings=(\d+)/.exec(d.chart || '') || [])[1]);
+      check('a link opens the rig chart of Fig 5.10(b) with its boundary crossings', /:rig=3\.17:/.test(d.chart || '') && crossings > 100, d.chart);
+      await shot(p6, '07-rig-chart.png');
+      // v = 0.5 m/s, l = 0.27 m, placed by the chart's published frame and data window
+      const at = await plotPoint(p6, 'chart', 0.5, 0.27);
+      await p6.mouse.click(at.x, at.y);
+      await p6.waitForTimeout(500);
+      const e = await data(p6);
+      const L = Number((/L=([-\d.]+)/.exec(e.params || '') || [])[1]);
+      check('clicking the rig chart puts the point on the rig', Math.abs(L - 0.27 / 0.0395) < 0.1 && e.chart === d.chart, `${d.params} → ${e.params} | ${e.chart}`);
+      await shot(p6, '08-rig-point.png');
+      await p6.close();
+    }
+    // a touch tablet (1024×768, touch events only): a tap on the chart moves the operating point
+    {
+      const ctx = await browser.newContext({ viewport: { width: 1024, height: 768 }, hasTouch: true });
+      const p7 = await ctx.newPage();
+      p7.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
+      p7.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
+      await p7.goto(base);
+      await p7.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
+      await p7.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 120000 });
+      const before = (await data(p7)).params;
+      const tap = (await widget(p7, 'chart')).at(0.35, 0.45);
+      await p7.touchscreen.tap(tap.x, tap.y);
+      await p7.waitForTimeout(800);
+      const after = (await data(p7)).params;
+      check('on a touch tablet a tap on the chart moves the operating point', after !== before, `${before} → ${after}`);
+      await p7.screenshot({ path: path.join(shots, '09-tablet-tap.png') });
       await ctx.close();
     }
-    fs.writeFileSync(path.join(shots, 'view-sizes.txt'), sizes.join('\n') + '\n');
-  }
-  // the tyre view as the hero: Enlarge puts it in the central area, Full screen over the whole
-  // window, Back returns it beside the plots
-  {
-    const ph = await browser.newPage({ viewport: { width: W, height: H } });
-    ph.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
-    ph.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
-    await ph.goto(base + '#model=string&V=0.3&L=5&zeta=0.01&Sigma=2');
-    await ph.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
-    const small = await widget(ph, 'view.tyre');
-    await clickWidget(ph, 'button.hero');
-    await ph.waitForFunction(() => /hero=Central/.test(document.body.dataset.layout || ''), null, { timeout: 10000 }).catch(() => {});
-    await ph.waitForTimeout(500);
-    const big = await widget(ph, 'view.tyre');
-    await shot(ph, '22-tyre-hero.png');
-    await clickWidget(ph, 'button.fullscreen');
-    await ph.waitForFunction(() => /hero=Full/.test(document.body.dataset.layout || ''), null, { timeout: 10000 }).catch(() => {});
-    await ph.waitForTimeout(800);
-    const full = await widget(ph, 'view.tyre');
-    const imgFull = await shot(ph, '23-tyre-full.png');
-    const drawn = regionStats(imgFull, ...full.box);
-    await clickWidget(ph, 'button.hero');
-    await ph.waitForFunction(() => /hero=Off/.test(document.body.dataset.layout || ''), null, { timeout: 10000 }).catch(() => {});
-    const back = (await data(ph)).layout;
-    check('the tyre view enlarges to the central area, then to the whole window, and goes back', big.w * big.h > 2.5 * small.w * small.h && full.w > 0.95 * W && full.h > 0.85 * H && drawn.colors > 3 && /hero=Off/.test(back || ''),
-      `${Math.round(small.w)}x${Math.round(small.h)} -> ${Math.round(big.w)}x${Math.round(big.h)} -> ${Math.round(full.w)}x${Math.round(full.h)} (${drawn.colors} colours) -> ${back}`);
-    await ph.close();
+    // the rigid wheel's nonlinear mode from a link: the trolley's Fig 3.8 chart at b_l = 0.5 fills in
+    // slices (Hopf boundary, folds, bistable region), then moving the b_l slider restarts it
+    {
+      const p8 = await browser.newPage({ viewport: { width: W, height: H } });
+      p8.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
+      p8.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
+      const t0 = Date.now();
+      await p8.goto(base + '#model=rigid&mode=nonlinear&bl=0.5&nlv=3&nll=0.1&diagram=l&psi0=0.5');
+      await p8.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
+      const field = (d, k) => Number((new RegExp(`${k}=([-\\d.]+)`).exec(d.nonlinear || '') || [])[1]);
+      let ok = true;
+      await p8.waitForFunction(() => /foldDone=true/.test(document.body.dataset.nonlinear || ''), null, { timeout: 180000 }).catch(() => { ok = false; });
+      const d = await data(p8);
+      const foldMs = Date.now() - t0;
+      check('the nonlinear mode computes the fold chart of Fig 3.8 in slices', ok && field(d, 'hopf') > 10 && field(d, 'folds') >= 1 && field(d, 'bistable') >= 1,
+        `${d.nonlinear}; finished ${(foldMs / 1000).toFixed(1)} s after navigation (job ${field(d, 'foldS')} s), app CPU per frame ${d.frameMs} ms`);
+      await p8.waitForFunction(() => /diagramDone=true/.test(document.body.dataset.nonlinear || ''), null, { timeout: 120000 }).catch(() => {});
+      await p8.waitForTimeout(1500);
+      const dd = await data(p8);
+      check('the bifurcation diagram and the orbits at point B', field(dd, 'branches') >= 1 && field(dd, 'cycles') >= 1, dd.nonlinear);
+      const img8 = await shot(p8, '10-nonlinear.png');
+      check('the nonlinear view draws (chart, diagram, phase space)', regionStats(img8, ...(await widget(p8, 'panel.central')).box).colors > 8);
+      // the b_l slider (0…2 N s/m): a click at 22 % of its rail sets b_l ≈ 0.44 N s/m
+      const before = dd.nonlinear;
+      const bl = (await widget(p8, 'slider.bl')).at(0.22);
+      await p8.mouse.click(bl.x, bl.y);
+      await p8.waitForTimeout(800);
+      const d2 = await data(p8);
+      check('moving the b_l slider restarts the fold chart', field(d2, 'restarts') > field(dd, 'restarts') && field(d2, 'bl') !== field(dd, 'bl'), `${before} → ${d2.nonlinear}`);
+      await shot(p8, '11-nonlinear-bl-moved.png');
+      await p8.close();
+    }
+    // the tyre's micro-shimmy set (Fig 5.23) from its preset button: the rig chart at J_A+ = 3.17 with
+    // the point at l = 0.3 m, the speed sweep with sliding advancing in slices (progress, Cancel), the
+    // senses of the rig chart's Hopf boundaries; a click on the diagram puts the point there and plays
+    {
+      const { page: pa } = await openPage();
+      const tfield = (d, k) => Number((new RegExp(`(?:^|:)${k}=([-\\d.]+)`).exec(d.tyre || '') || [])[1]);
+      const t0 = Date.now();
+      await clickWidget(pa, 'preset.fig523');
+      await pa.waitForFunction(() => /sweep=/.test(document.body.dataset.tyre || ''), null, { timeout: 10000 }).catch(() => {});
+      const d0 = await data(pa);
+      const hash = await pa.evaluate(() => location.hash);
+      check('the Fig 5.23 preset opens the rig chart at J_A+ = 3.17, the sweep and the senses', /^steer:/.test(d0.params || '') && /rig=3\.17/.test(hash) && /sweep=1/.test(hash) && /senses=1/.test(hash) && /pending=true/.test(d0.tyre || ''),
+        `${d0.params} | ${d0.tyre}`);
+      let progressed = true;
+      await pa.waitForFunction(() => /:points=([3-9]|\d\d)/.test(document.body.dataset.tyre || ''), null, { timeout: 240000 }).catch(() => { progressed = false; });
+      const d1 = await data(pa);
+      check('the sweep progresses in slices with a progress bar', progressed && tfield(d1, 'points') >= 3,
+        `${d1.tyre}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the click; app CPU per frame ${d1.frameMs} ms`);
+      const img = await shot(pa, '14-fig-5-23.png');
+      check('the sweep panel draws', regionStats(img, ...(await widget(pa, 'panel.sweep')).box).colors > 8);
+      await clickWidget(pa, 'sweep.cancel');
+      await pa.waitForTimeout(1500);
+      const d2 = await data(pa);
+      await pa.waitForTimeout(3000);
+      const d3 = await data(pa);
+      check('Cancel stops the sweep', /cancelled=true/.test(d2.tyre || '') && tfield(d3, 'points') === tfield(d2, 'points') && tfield(d3, 'sweepBusyS') === tfield(d2, 'sweepBusyS'),
+        `${d2.tyre} → ${d3.tyre}`);
+      // the first up-sweep point (v = 0.2 m/s, decayed: A ≈ 0)
+      const before = d3.params;
+      const at = await plotPoint(pa, 'sweep.diagram', 0.2, 0.0);
+      await pa.mouse.click(at.x, at.y);
+      await pa.waitForTimeout(1500);
+      const d4 = await data(pa);
+      check('a click on the diagram puts the point on the rig there and plays the simulation', d4.params !== before && /playing=true/.test(d4.sim || ''),
+        `${before} → ${d4.params}; ${d4.sim}`);
+      await shot(pa, '15-fig-5-23-picked.png');
+      // the pure-rolling orbit branches of the row (mesh 20): one branch joining the two Hopf
+      // speeds; a click on its large stable orbit (v = 0.5 m/s, A_ψ ≈ 0.6 rad) starts the simulation
+      // on that orbit in pure rolling
+      let branched = true;
+      await pa.waitForFunction(() => /branchesPending=false/.test(document.body.dataset.tyre || ''), null, { timeout: 300000 }).catch(() => { branched = false; });
+      const d5 = await data(pa);
+      check('the orbit branches of the row are computed in slices (one branch, over 100 points)', branched && tfield(d5, 'branches') === 1 && tfield(d5, 'branchPoints') > 100,
+        `${d5.tyre}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the preset`);
+      const orbitAt = await plotPoint(pa, 'sweep.branches', 0.5, 0.597);
+      await pa.mouse.click(orbitAt.x, orbitAt.y);
+      await pa.waitForTimeout(1500);
+      const d6 = await data(pa);
+      check('a click on the branch picks the stable orbit and plays the simulation from it', /pick=stable-pure-rolling-orbit/.test(d6.tyre || '') && /playing=true/.test(d6.sim || '') && Number((/psimax=([\d.]+)/.exec(d6.sim || '') || [])[1]) > 0.3,
+        `${d6.tyre}; ${d6.sim}`);
+      await shot(pa, '16-fig-5-23-branches.png');
+      await pa.close();
+    }
+    // a lesson from a link (#lesson=1&step=1, 1-based): the panel shows the step, the task (lower L
+    // below L_cr ≈ 3.15 at V = 4) done through the L slider flips data-lesson to done=true, Next
+    // advances to step 2 and sets its state; a bad lesson number gives a notice and the page goes on
+    {
+      const { page: p9 } = await openPage('#lesson=1&step=1');
+      const lesson = async () => (await data(p9)).lesson || '';
+      const d0 = await data(p9);
+      const hash0 = await p9.evaluate(() => location.hash);
+      let shown = true;
+      await widget(p9, 'lessons.next').catch(() => { shown = false; });
+      check('a lesson link opens the lessons panel at its step', shown && d0.lesson === '1/1:done=false' && /^rigid:V=4\.000000:L=4\.000000:zeta=0\.100000/.test(d0.params || '') && /&lesson=1&step=1$/.test(hash0) && !d0.notice,
+        `data-lesson ${d0.lesson}, ${d0.params}, fragment ends ${hash0.slice(-20)}, notice: ${d0.notice || 'none'}`);
+      // the L slider's rail spans L = 0…5: a click at 30 % sets L ≈ 1.5, below L_cr(4)
+      const rail = (await widget(p9, 'slider.L')).at(0.3);
+      await p9.mouse.click(rail.x, rail.y);
+      let flipped = true;
+      await p9.waitForFunction(() => document.body.dataset.lesson === '1/1:done=true', null, { timeout: 15000 }).catch(() => { flipped = false; });
+      const d1 = await data(p9);
+      check('doing the task (L below L_cr through the slider) marks the step done', flipped, `${d0.lesson} → ${d1.lesson}; ${d1.params}`);
+      await shot(p9, '12-lesson.png');
+      await clickWidget(p9, 'lessons.next');
+      let advanced = true;
+      await p9.waitForFunction(() => document.body.dataset.lesson === '1/2:done=false', null, { timeout: 10000 }).catch(() => { advanced = false; });
+      const d2 = await data(p9);
+      const hash2 = await p9.evaluate(() => location.hash);
+      check('Next advances to step 2 and sets its state', advanced && /^rigid:V=8\.000000:L=1\.500000:zeta=0\.050000/.test(d2.params || '') && /&lesson=1&step=2$/.test(hash2),
+        `${d1.lesson} → ${d2.lesson}; ${d2.params}; fragment ends ${hash2.slice(-20)}`);
+      await shot(p9, '13-lesson-next.png');
+      const before = Number(d2.links || 0);
+      await p9.evaluate(() => { location.hash = '#lesson=99&step=1'; });
+      await p9.waitForFunction((b) => Number(document.body.dataset.links || 0) > b, before, { timeout: 5000 }).catch(() => {});
+      const d3 = await data(p9);
+      check('a bad lesson number in a link gives a notice and the page keeps working', /lesson = `99`/.test(d3.notice || '') && /^rigid:/.test(d3.params || ''), `notice: ${d3.notice}; lesson ${d3.lesson}`);
+      await p9.close();
+    }
+    // the classroom's screens (issue 12): a phone upright and landscape, a touch-only tablet, a
+    // laptop and a 1080p projector in projector mode. The app publishes the whole rects of its main
+    // views (`view.*`, `plot.*`, not clipped): each must lie inside the window with a useful size,
+    // the chart and the tyre the largest. The root locus job's time is read from data-locus.
+    {
+      const screens = [
+        { name: 'phone', width: 390, height: 844, touch: true, layout: 'tabs' },
+        { name: 'phone-landscape', width: 844, height: 390, touch: true, layout: 'tabs' },
+        { name: 'tablet', width: 820, height: 1180, touch: true, layout: 'tabs' },
+        { name: 'laptop', width: 1400, height: 900, touch: false, layout: 'wide' },
+        { name: 'projector', width: 1920, height: 1080, touch: false, layout: 'wide', projector: true },
+      ];
+      const sizes = [];
+      for (const sc of screens) {
+        const ctx = await browser.newContext({ viewport: { width: sc.width, height: sc.height }, hasTouch: sc.touch });
+        const pg = await ctx.newPage();
+        pg.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
+        pg.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
+        await pg.goto(base + '#model=string&V=0.3&L=5&zeta=0.01&Sigma=2');
+        await pg.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
+        const press = async (r) => { if (sc.touch) await pg.touchscreen.tap(r.cx, r.cy); else await pg.mouse.click(r.cx, r.cy); };
+        if (sc.projector) {
+          await press(await widget(pg, 'check.projector'));
+          await pg.waitForTimeout(800);
+        }
+        await pg.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 120000 });
+        let locusOk = true;
+        await pg.waitForFunction(() => /done=true/.test(document.body.dataset.locus || ''), null, { timeout: 120000 }).catch(() => { locusOk = false; });
+        await pg.waitForTimeout(500);
+        const d = await data(pg);
+        const views = sc.layout === 'wide'
+          ? [['view.chart', 300, 200], ['view.tyre', 200, 120], ['view.locus', 200, 150], ['plot.psi', 80, 50], ['plot.contact', 80, 50], ['plot.phase', 80, 50], ['plot.spectrum', 80, 50]]
+          : [['view.chart', 0.8 * Math.min(sc.width, 1.4 * sc.height), 150], ['view.locus', 200, 100]];
+        const measure = async (list) => {
+          const all = JSON.parse((await data(pg)).widgets || '{}');
+          const out = {};
+          const bad = [];
+          for (const [n, mw, mh] of list) {
+            const r = all[n];
+            if (!Array.isArray(r)) { bad.push(`${n} missing`); continue; }
+            const [x, y, w, h] = r;
+            out[n] = `${Math.round(w)}x${Math.round(h)}`;
+            if (x < -0.5 || y < -0.5 || x + w > sc.width + 0.5 || y + h > sc.height + 0.5) bad.push(`${n} [${r.join(',')}] cut off`);
+            if (w < mw || h < mh) bad.push(`${n} ${Math.round(w)}x${Math.round(h)} < ${Math.round(mw)}x${mh}`);
+          }
+          return { out, bad, all };
+        };
+        const m1 = await measure(views);
+        await pg.screenshot({ path: path.join(shots, `20-${sc.name}.png`) });
+        let bad = m1.bad;
+        let found = { ...m1.out };
+        if (sc.layout === 'wide') {
+          const area = (n) => { const r = m1.all[n]; return r ? r[2] * r[3] : 0; };
+          const small = ['plot.psi', 'plot.contact', 'plot.phase', 'plot.spectrum'].filter((n) => area(n) > Math.min(area('view.chart'), area('view.tyre')));
+          if (small.length) bad = bad.concat(small.map((n) => `${n} larger than the chart or the tyre`));
+        } else {
+          // the Tyre tab: the tyre view across the screen
+          await press(await widget(pg, 'tab.tyre'));
+          await pg.waitForTimeout(800);
+          const m2 = await measure([['view.tyre', 0.9 * sc.width, 0.3 * sc.height]]);
+          bad = bad.concat(m2.bad);
+          found = { ...found, ...m2.out };
+          await pg.screenshot({ path: path.join(shots, `21-${sc.name}-tyre.png`) });
+        }
+        const layoutOk = (d.layout || '').startsWith(sc.layout);
+        sizes.push(`${sc.name} ${sc.width}x${sc.height}: ${Object.entries(found).map(([k, v]) => `${k} ${v}`).join(', ')}`);
+        console.log(`measure: ${sc.name}: root locus ${d.locus}`);
+        check(`at ${sc.name} size (${sc.width}x${sc.height}) the ${sc.layout} layout shows every main view inside the window`, layoutOk && locusOk && bad.length === 0,
+          `layout ${d.layout}; ${Object.entries(found).map(([k, v]) => `${k} ${v}`).join(', ')}${bad.length ? '; ' + bad.join('; ') : ''}${locusOk ? '' : '; the root locus did not finish'}`);
+        await ctx.close();
+      }
+      fs.writeFileSync(path.join(shots, 'view-sizes.txt'), sizes.join('\n') + '\n');
+    }
+    // the tyre view as the hero: Enlarge puts it in the central area, Full screen over the whole
+    // window, Back returns it beside the plots
+    {
+      const ph = await browser.newPage({ viewport: { width: W, height: H } });
+      ph.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
+      ph.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
+      await ph.goto(base + '#model=string&V=0.3&L=5&zeta=0.01&Sigma=2');
+      await ph.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
+      const small = await widget(ph, 'view.tyre');
+      await clickWidget(ph, 'button.hero');
+      await ph.waitForFunction(() => /hero=Central/.test(document.body.dataset.layout || ''), null, { timeout: 10000 }).catch(() => {});
+      await ph.waitForTimeout(500);
+      const big = await widget(ph, 'view.tyre');
+      await shot(ph, '22-tyre-hero.png');
+      await clickWidget(ph, 'button.fullscreen');
+      await ph.waitForFunction(() => /hero=Full/.test(document.body.dataset.layout || ''), null, { timeout: 10000 }).catch(() => {});
+      await ph.waitForTimeout(800);
+      const full = await widget(ph, 'view.tyre');
+      const imgFull = await shot(ph, '23-tyre-full.png');
+      const drawn = regionStats(imgFull, ...full.box);
+      await clickWidget(ph, 'button.hero');
+      await ph.waitForFunction(() => /hero=Off/.test(document.body.dataset.layout || ''), null, { timeout: 10000 }).catch(() => {});
+      const back = (await data(ph)).layout;
+      check('the tyre view enlarges to the central area, then to the whole window, and goes back', big.w * big.h > 2.5 * small.w * small.h && full.w > 0.95 * W && full.h > 0.85 * H && drawn.colors > 3 && /hero=Off/.test(back || ''),
+        `${Math.round(small.w)}x${Math.round(small.h)} -> ${Math.round(big.w)}x${Math.round(big.h)} -> ${Math.round(full.w)}x${Math.round(full.h)} (${drawn.colors} colours) -> ${back}`);
+      await ph.close();
+    }
   }
 } catch (e) {
   check('browser session', false, String(e && e.stack || e));
@@ -528,13 +541,19 @@ try {
 
 // Chromium's GL driver reports a "GPU stall due to ReadPixels" when the harness takes a screenshot
 // of a WebGL canvas (SwiftShader): that is the test's own doing, not the page's.
+// In a Chromium whose navigator.gpu has no adapter (the WebGL2 run), the page's one probe that picks
+// its build (index.html) is answered with Chromium's own warning "No available adapters.": expected
+// there, once per page.
 const harness = /GPU stall due to ReadPixels/;
-const bad = console_.filter((m) => (m.type === 'error' || m.type === 'warning' || m.type === 'pageerror') && !harness.test(m.text));
+const probe = /^No available adapters\.$/;
+const probes = console_.filter((m) => m.type === 'warning' && probe.test(m.text)).length;
+const bad = console_.filter((m) => (m.type === 'error' || m.type === 'warning' || m.type === 'pageerror') && !harness.test(m.text) && !(build === 'webgl' && probe.test(m.text)));
+if (build === 'webgl') console.log(`measure: ${probes} "No available adapters." warning(s) from the build probe`);
 check('no console errors or warnings', bad.length === 0, bad.map((m) => `${m.type}: ${m.text}`).join(' | ').slice(0, 800));
 fs.writeFileSync(path.join(shots, 'console.log'), console_.map((m) => `${m.type}: ${m.text}`).join('\n') + '\n');
 
 await browser.close();
 server.close();
 const passed = results.filter((r) => r.ok).length, failed = results.length - passed;
-console.log(`e2e: ${passed} passed, ${failed} failed`);
+console.log(`${process.env.SHIMMY_E2E_LABEL || 'e2e'}: ${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);

@@ -12,7 +12,7 @@
 // max(10 %, 2 MiB) above the largest of the first third, for both the JS heap and the wasm memory.
 import fs from 'node:fs';
 import path from 'node:path';
-import { chromium } from 'playwright-core';
+import { launchChromium } from './chromium.mjs';
 import { dist, serveDist } from './static_server.mjs';
 
 const arg = (name, dflt) => {
@@ -29,11 +29,7 @@ const MIB = 1024 * 1024;
 if (!fs.existsSync(path.join(dist, 'index.html'))) { console.error(`no ${dist}/index.html: run web/build.sh first`); process.exit(2); }
 const { server, base } = await serveDist();
 
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-quic', '--no-first-run',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
+const browser = await launchChromium(process.env.SHIMMY_BUILD || 'webgpu');
 const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
 const errors = [];
 page.on('pageerror', (e) => errors.push(String(e)));

@@ -1,12 +1,9 @@
 // One-off measurement (not part of web/test.sh): the Fig 5.23 preset's sweep (15 speeds up and down,
 // the bisections) run to its end in the page, senses off; prints the page's data-tyre.
-import { chromium } from 'playwright-core';
+import { launchChromium } from './chromium.mjs';
 import { serveDist } from './static_server.mjs';
 const { server, base } = await serveDist();
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
+const browser = await launchChromium(process.env.SHIMMY_BUILD || 'webgpu');
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   await page.goto(base);

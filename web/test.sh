@@ -44,10 +44,11 @@ suite() {
 }
 
 # Runs a node script that ends with a line "NAME: N passed, N failed" and adds its counts (a script
-# that dies before that line counts as one failure).
+# that dies before that line counts as one failure); any further arguments are VAR=value for it.
 node_suite() {
   local name="$1" script="$2" line rc
-  node "$script" 2>&1 | tee "$logs/$name.log"
+  shift 2
+  env "$@" node "$script" 2>&1 | tee "$logs/$name.log"
   rc=${PIPESTATUS[0]}
   line=$(grep -E "^$name: [0-9]+ passed, [0-9]+ failed" "$logs/$name.log" | tail -1)
   if [ -n "$line" ]; then
@@ -68,6 +69,8 @@ one fmt cargo fmt --all -- --check
 one clippy-native cargo clippy --all-targets --locked -- -D warnings
 one clippy-core-only cargo clippy --all-targets --no-default-features --locked -- -D warnings
 one clippy-wasm32 cargo clippy --target wasm32-unknown-unknown --lib --bins --tests --locked -- -D warnings
+# the page's other build (web/build.sh): wgpu's WebGPU backend only
+one clippy-wasm32-webgpu cargo clippy --target wasm32-unknown-unknown --bin shimmy-explorer --no-default-features --features webgpu --locked -- -D warnings
 
 step "the numerical core without any UI crate (native)"
 one core-has-no-ui-deps bash -c '! cargo tree --no-default-features -e normal --prefix none --locked | grep -E "^(egui|eframe|wgpu|web-sys|winit) "'
@@ -90,8 +93,11 @@ if [ "$need_browser" = 1 ]; then
 
   step "the page in headless Chromium (end to end)"
   one build-dist bash web/build.sh
-  node_suite e2e web/e2e.mjs
-  echo "screenshots: web/screenshots/"
+  # every check on the WebGPU build (Chromium with SwiftShader's WebGPU adapter), the first page's
+  # on the WebGL2 one (Chromium without a WebGPU adapter)
+  node_suite e2e web/e2e.mjs SHIMMY_E2E_BUILD=webgpu
+  node_suite e2e-webgl web/e2e.mjs SHIMMY_E2E_BUILD=webgl SHIMMY_E2E_SMOKE=1 SHIMMY_E2E_LABEL=e2e-webgl
+  echo "screenshots: web/screenshots/ (and web/screenshots/webgl/)"
 
   step "the page on a throttled 10 Mbit/s connection (time to the first chart)"
   node_suite throttle web/throttle.mjs

@@ -6,17 +6,20 @@
 // navigation to the loading indicator's first progress text, to the end of the .wasm's download,
 // to the first (coarse, 40×40) chart and to the finest (300×300, refinement done) chart, and checks
 // that the loading indicator showed the download's progress ("N of M MB", more than one value).
+// It does so for each of the page's two builds (web/build.sh): the WebGPU one in a Chromium with a
+// WebGPU adapter (SwiftShader's, `--enable-unsafe-webgpu`), the WebGL2 one in a Chromium without.
 // Prints "throttle: N passed, N failed" and exits non-zero on any failure.
 //   SHIMMY_THROTTLE_MODES=plain,gzip (default both)   SHIMMY_THROTTLE_BPS=1250000   SHIMMY_THROTTLE_LATENCY=40
 import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
-import { chromium } from 'playwright-core';
+import { launchChromium } from './chromium.mjs';
 import { dist, serveDist, warmGzip } from './static_server.mjs';
 
 const bps = Number(process.env.SHIMMY_THROTTLE_BPS || 1.25e6);
 const latency = Number(process.env.SHIMMY_THROTTLE_LATENCY || 40);
 const modes = (process.env.SHIMMY_THROTTLE_MODES || 'plain,gzip').split(',').filter(Boolean);
+const builds = (process.env.SHIMMY_THROTTLE_BUILDS || 'webgpu,webgl').split(',').filter(Boolean);
 
 const results = [];
 const check = (name, ok, detail = '') => { results.push({ name, ok }); console.log(`${ok ? 'ok  ' : 'FAIL'} ${name}${detail ? ' — ' + detail : ''}`); };
@@ -42,21 +45,20 @@ const recorder = () => {
   poll();
 };
 
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-quic', '--no-first-run',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
-const wasmFile = path.join(dist, 'shimmy_explorer_bg.wasm');
-const wasmBytes = fs.statSync(wasmFile).size;
-const wasmGz = zlib.gzipSync(fs.readFileSync(wasmFile), { level: 9 }).length;
-console.log(`throttle: ${(bps * 8 / 1e6).toFixed(1)} Mbit/s down, ${latency} ms latency, cache disabled; .wasm ${(wasmBytes / 1e6).toFixed(2)} MB (${(wasmGz / 1e6).toFixed(2)} MB gzip -9)`);
+const launch = (build) => launchChromium(build);
 const consoleBad = [];
 const summary = [];
-try {
-  for (const mode of modes) {
-    const { server, base } = await serveDist({ gzip: mode === 'gzip' });
-    if (mode === 'gzip') warmGzip();
+for (const build of builds) {
+  const wasmFile = path.join(dist, `shimmy_explorer_${build}_bg.wasm`);
+  const wasmBytes = fs.statSync(wasmFile).size;
+  const wasmGz = zlib.gzipSync(fs.readFileSync(wasmFile), { level: 9 }).length;
+  console.log(`throttle, ${build} build: ${(bps * 8 / 1e6).toFixed(1)} Mbit/s down, ${latency} ms latency, cache disabled; .wasm ${(wasmBytes / 1e6).toFixed(2)} MB (${(wasmGz / 1e6).toFixed(2)} MB gzip -9)`);
+  const browser = await launch(build);
+  try {
+  for (const mode0 of modes) {
+    const mode = `${build} ${mode0}`;
+    const { server, base } = await serveDist({ gzip: mode0 === 'gzip' });
+    if (mode0 === 'gzip') warmGzip();
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') consoleBad.push(`${mode}: ${m.type()}: ${m.text()}`); });
     page.on('pageerror', (e) => consoleBad.push(`${mode}: pageerror: ${e}`));
@@ -95,18 +97,22 @@ try {
       JSON.stringify(t));
     const gone = await page.evaluate(() => !document.getElementById('loading'));
     check(`${mode}: the loading indicator is gone once the app runs`, gone);
-    if (mode === 'gzip') check('gzip: the .wasm went over the wire gzip-encoded', wasmTransfer > 0 && wasmTransfer < 0.8 * wasmBytes, `${wasmTransfer} of ${wasmBytes} bytes`);
+    if (mode0 === 'gzip') check(`${mode}: the .wasm went over the wire gzip-encoded`, wasmTransfer > 0 && wasmTransfer < 0.8 * wasmBytes, `${wasmTransfer} of ${wasmBytes} bytes`);
+    const ran = await page.evaluate(() => ({ build: document.body.dataset.build, backend: document.body.dataset.gpuBackend }));
+    check(`${mode}: the page loaded the ${build} build and runs on its backend`, ran.build === build && ran.backend === (build === 'webgpu' ? 'BrowserWebGpu' : 'Gl'), JSON.stringify(ran));
     await page.close();
     server.close();
   }
-} catch (e) {
-  check('browser session', false, String(e && e.stack || e));
+  } catch (e) {
+    check(`${build}: browser session`, false, String(e && e.stack || e));
+  }
+  await browser.close();
 }
 // as in e2e.mjs: SwiftShader's "GPU stall due to ReadPixels" is the GL driver's note, not the page's
-const harness = /GPU stall due to ReadPixels/;
+// and the WebGL2 run's build probe is answered with Chromium's "No available adapters." (e2e.mjs)
+const harness = /GPU stall due to ReadPixels|^webgl [a-z]+: warning: No available adapters\.$/;
 consoleBad.splice(0, consoleBad.length, ...consoleBad.filter((m) => !harness.test(m)));
 check('no console errors or warnings', consoleBad.length === 0, consoleBad.join(' | ').slice(0, 800));
-await browser.close();
 const passed = results.filter((r) => r.ok).length, failed = results.length - passed;
 console.log(`throttle: ${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);

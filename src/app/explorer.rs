@@ -109,6 +109,7 @@ impl ExplorerApp {
             .and_then(|json| serde_json::from_str(&json).ok())
             .unwrap_or_default();
         let gpu = if let Some(rs) = cc.wgpu_render_state.as_ref() {
+            platform::publish_gpu_backend(&format!("{:?}", rs.adapter.get_info().backend));
             TyreRenderer::install(rs);
             PhaseRenderer::install(rs);
             true

@@ -6,6 +6,9 @@ use super::handles::Handles;
 /// Nothing to publish natively.
 pub fn publish(_app: &ExplorerApp, _ctx: &egui::Context, _handles: &Handles) {}
 
+/// Nothing to publish natively.
+pub fn publish_gpu_backend(_backend: &str) {}
+
 /// Writes `text` to `name` in the working directory; returns where it went.
 pub fn save_text(name: &str, text: &str) -> Result<String, String> {
     save_bytes(name, "text/csv", text.as_bytes())

@@ -499,8 +499,11 @@ pub fn fixed_rect_ui<R>(
     .inner
 }
 
-/// The drawing's settings beside the tyre view: the exaggeration of q and the camera's tilt.
+/// The drawing's settings beside the tyre view: the exaggeration of q and the camera's tilt. In a
+/// wrapped row each label starts a new row together with its slider when the two do not fit in what
+/// is left of the row (a slider does not wrap by itself: it would be cut at the row's end).
 pub fn view_controls_ui(ui: &mut egui::Ui, s: &mut super::state::SimSettings) {
+    labelled_slider_break(ui);
     ui.label("q x");
     ui.add(
         egui::Slider::new(&mut s.exaggeration, 1.0..=20.0)
@@ -508,6 +511,7 @@ pub fn view_controls_ui(ui: &mut egui::Ui, s: &mut super::state::SimSettings) {
             .max_decimals(1),
     )
     .on_hover_text("The contact line's deformation is drawn exaggerated by this factor");
+    labelled_slider_break(ui);
     ui.label("tilt");
     ui.add(
         egui::Slider::new(&mut s.tilt_deg, 0.0..=70.0)
@@ -515,6 +519,16 @@ pub fn view_controls_ui(ui: &mut egui::Ui, s: &mut super::state::SimSettings) {
             .max_decimals(0),
     )
     .on_hover_text("0°: from above; tilted: the wheel stands up as a disc");
+}
+
+/// Ends a wrapped row when a short label, a slider and its value box no longer fit in it.
+fn labelled_slider_break(ui: &mut egui::Ui) {
+    let spacing = ui.spacing();
+    let needed =
+        40.0 + spacing.slider_width + 1.5 * spacing.interact_size.x + 3.0 * spacing.item_spacing.x;
+    if ui.available_size_before_wrap().x < needed {
+        ui.end_row();
+    }
 }
 
 /// Writes the exaggeration factor and the colours' meaning in the view's top-left corner, one per

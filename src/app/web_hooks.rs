@@ -119,6 +119,17 @@ pub fn initial_fragment() -> Option<String> {
     (hash.len() > 1).then_some(hash)
 }
 
+/// The wgpu backend the page's adapter runs on ("Gl" or "BrowserWebGpu"), as `data-gpu-backend`:
+/// the e2e test checks that each of the page's two builds (web/build.sh) runs on its own.
+pub fn publish_gpu_backend(backend: &str) {
+    if let Some(body) = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.body())
+    {
+        let _ = body.dataset().set("gpuBackend", backend);
+    }
+}
+
 /// Writes the fragment and the attributes (only when they change); `handles` are the places of
 /// this frame's marked widgets.
 pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
