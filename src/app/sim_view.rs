@@ -524,8 +524,9 @@ pub fn view_controls_ui(ui: &mut egui::Ui, s: &mut super::state::SimSettings) {
 /// Ends a wrapped row when a short label, a slider and its value box no longer fit in it.
 fn labelled_slider_break(ui: &mut egui::Ui) {
     let spacing = ui.spacing();
+    // the label (20-30 points), the rail, the value box (at least interact_size.x) and the gaps
     let needed =
-        40.0 + spacing.slider_width + 1.5 * spacing.interact_size.x + 3.0 * spacing.item_spacing.x;
+        36.0 + spacing.slider_width + spacing.interact_size.x + 3.0 * spacing.item_spacing.x;
     if ui.available_size_before_wrap().x < needed {
         ui.end_row();
     }
