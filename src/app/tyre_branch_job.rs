@@ -2,12 +2,13 @@
 //! periodic orbits of the rig's semi-discretised contact line (Table 5.4 tyre at the sweep's l and
 //! J_A+ (5.1), no sliding) born at each Hopf point in v over the sweep's speed range, continued
 //! with their Floquet stability and folds ([`HopfBranches`], the core's one stepped job), one
-//! continuation point per step under the frame budget; restarted when the row changes.
+//! shooting residual per step under the frame budget; restarted when the row changes.
 //!
 //! Measured natively at l = 0.300 m, J_A+ = 3.17 kg m², 0.2–0.9 m/s (the Fig 5.23 preset): one
 //! branch joins the two Hopf points (0.437 and 0.756 m/s) through five folds; mesh 20: 188 points
-//! in 6.5 s, longest step 0.23 s; mesh 40: 253 points in 28 s, longest step 0.85 s (the
-//! A_ψ ≈ 0.6 rad orbits cost the most).
+//! in 611 steps, 4.3 s, longest step 15 ms (the Hopf search; before a continuation point was split
+//! into its corrector's residuals, 0.23 s); mesh 40: 253 points in 808 steps, 17 s, longest step
+//! 53 ms (0.85 s before).
 
 use super::tyre_sweep_state::TyreSweepSettings;
 use crate::orbit::Branch;
@@ -168,8 +169,8 @@ impl TyreBranchJob {
         self.branches().iter().map(|b| b.points.len()).sum()
     }
 
-    /// Steps while `budget` is not spent (a step, once begun, runs to its end); true while work
-    /// remains.
+    /// Steps while `budget` is not spent (a step, one shooting residual, once begun runs to its
+    /// end); true while work remains.
     pub fn advance(&mut self, budget: Duration) -> bool {
         if self.stopped {
             return false;

@@ -2,9 +2,11 @@
 //! u + h t, correct by Newton on [F(u); t·(u − u_pred)] = 0, take the new tangent as the null
 //! vector of F's Jacobian. Unknowns are scaled (z = u / scale) so that one step length fits
 //! quantities of different units. One accepted point per [`Arclength::step`], so a caller can
-//! spread a branch over frames and stop whenever it likes.
+//! spread a branch over frames and stop whenever it likes; [`Arclength::step_slice`] goes finer,
+//! one evaluation of F at a time (one shooting residual of an orbit branch).
 
-use super::{EvalError, NewtonSettings, SolveError, newton, null_vector};
+use super::newton::NewtonRun;
+use super::{EvalError, NewtonSettings, SolveError, null_vector};
 use nalgebra::{DMatrix, DVector};
 
 /// A curve F(u) = 0 with F: ℝ^{m+1} → ℝ^m.
@@ -76,6 +78,16 @@ pub struct Arclength<C: Curve> {
     scale: DVector<f64>,
     h: f64,
     s: ArclengthSettings,
+    /// The step under way in [`Arclength::step_slice`], if one is.
+    attempt: Option<Attempt>,
+}
+
+/// A step being tried: its length, the predicted point and the corrector from it.
+#[derive(Clone, Debug)]
+struct Attempt {
+    h: f64,
+    pred: DVector<f64>,
+    run: NewtonRun,
 }
 
 impl<C: Curve> Arclength<C> {
@@ -118,6 +130,7 @@ impl<C: Curve> Arclength<C> {
             scale,
             h,
             s,
+            attempt: None,
         })
     }
 
@@ -141,9 +154,10 @@ impl<C: Curve> Arclength<C> {
         self.h
     }
 
-    /// Sets the next step length (clamped to the settings' range).
+    /// Sets the next step length (clamped to the settings' range); a step under way is dropped.
     pub fn set_step_length(&mut self, h: f64) {
         self.h = h.clamp(self.s.h_min, self.s.h_max);
+        self.attempt = None;
     }
 
     /// The curve.
@@ -157,55 +171,80 @@ impl<C: Curve> Arclength<C> {
     }
 
     /// One accepted step: predictor, corrector, new tangent. Halves the step on failure until
-    /// it falls below `h_min`.
+    /// it falls below `h_min`. The same as [`Self::step_slice`] called until it has a point.
     pub fn step(&mut self) -> Result<StepInfo, SolveError> {
         loop {
-            match self.try_step(self.h) {
-                Ok(info) => {
-                    if info.iterations <= self.s.fast_iterations {
-                        self.h = (self.h * self.s.grow).min(self.s.h_max);
-                    }
-                    return Ok(info);
-                }
-                Err(e) => {
-                    self.h *= 0.5;
-                    if self.h < self.s.h_min {
-                        return Err(SolveError::StepTooSmall {
-                            h: self.h,
-                            last: Box::new(e),
-                        });
-                    }
-                }
+            if let Some(info) = self.step_slice()? {
+                return Ok(info);
             }
         }
     }
 
-    fn try_step(&mut self, h: f64) -> Result<StepInfo, SolveError> {
-        let pred = &self.z + &self.t * h;
-        let (t, scale) = (self.t.clone(), self.scale.clone());
+    /// A slice of a step: one evaluation of F (the predictor, a corrector iteration or a
+    /// backtracking trial). `Some` once a point is accepted, `None` while the step goes on (a
+    /// refused attempt is retried at half the length); the error of [`Self::step`] when the step
+    /// falls below `h_min`.
+    pub fn step_slice(&mut self) -> Result<Option<StepInfo>, SolveError> {
+        let attempt = match self.attempt.take() {
+            Some(a) => Ok(a),
+            None => {
+                let pred = &self.z + &self.t * self.h;
+                NewtonRun::new(pred.clone(), &self.s.newton).map(|run| Attempt {
+                    h: self.h,
+                    pred,
+                    run,
+                })
+            }
+        };
+        match attempt.and_then(|a| self.advance(a)) {
+            Ok(Some(info)) => {
+                if info.iterations <= self.s.fast_iterations {
+                    self.h = (self.h * self.s.grow).min(self.s.h_max);
+                }
+                Ok(Some(info))
+            }
+            Ok(None) => Ok(None),
+            Err(e) => {
+                self.h *= 0.5;
+                if self.h < self.s.h_min {
+                    return Err(SolveError::StepTooSmall {
+                        h: self.h,
+                        last: Box::new(e),
+                    });
+                }
+                Ok(None)
+            }
+        }
+    }
+
+    /// One corrector evaluation of `attempt`; at its convergence the new tangent and the checks
+    /// that refuse a corrector that wandered off.
+    fn advance(&mut self, mut attempt: Attempt) -> Result<Option<StepInfo>, SolveError> {
         let m = self.z.len() - 1;
+        let (t, scale, pred) = (&self.t, &self.scale, &attempt.pred);
         let curve = &mut self.curve;
-        let solved = newton(
-            |z: &DVector<f64>| {
-                let u = z.component_mul(&scale);
-                let (f, j) = curve.eval(&u)?;
-                let mut g = DVector::zeros(m + 1);
-                g.rows_mut(0, m).copy_from(&f);
-                g[m] = (z - &pred).dot(&t);
-                let mut jg = DMatrix::zeros(m + 1, m + 1);
-                jg.view_mut((0, 0), (m, m + 1))
-                    .copy_from(&scale_columns(&j, &scale));
-                jg.row_mut(m).copy_from(&t.transpose());
-                Ok((g, jg))
-            },
-            pred.clone(),
-            &self.s.newton,
-        )?;
+        let solved = attempt.run.advance(&mut |z: &DVector<f64>| {
+            let u = z.component_mul(scale);
+            let (f, j) = curve.eval(&u)?;
+            let mut g = DVector::zeros(m + 1);
+            g.rows_mut(0, m).copy_from(&f);
+            g[m] = (z - pred).dot(t);
+            let mut jg = DMatrix::zeros(m + 1, m + 1);
+            jg.view_mut((0, 0), (m, m + 1))
+                .copy_from(&scale_columns(&j, scale));
+            jg.row_mut(m).copy_from(&t.transpose());
+            Ok((g, jg))
+        })?;
+        let Some(solved) = solved else {
+            self.attempt = Some(attempt);
+            return Ok(None);
+        };
+        let h = attempt.h;
         let jf = solved.jacobian.rows(0, m).into_owned();
         let tn = null_vector(&jf, &self.t).ok_or(SolveError::Singular)?;
         // a corrector that wandered off (to a neighbouring branch near a fold) or a tangent that
         // turned sharply: retry with a shorter step
-        let moved = (&solved.x - &pred).norm();
+        let moved = (&solved.x - &attempt.pred).norm();
         let turn = tn.dot(&self.t);
         if moved > self.s.max_correction * h || turn < self.s.min_tangent_cos {
             return Err(SolveError::NoConvergence {
@@ -218,10 +257,10 @@ impl<C: Curve> Arclength<C> {
         self.t = tn;
         let u = self.point();
         self.curve.accept(&u);
-        Ok(StepInfo {
+        Ok(Some(StepInfo {
             iterations: solved.iterations,
             h,
-        })
+        }))
     }
 }
 

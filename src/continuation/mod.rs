@@ -10,7 +10,7 @@ mod arclength;
 mod newton;
 
 pub use arclength::{Arclength, ArclengthSettings, Curve, StepInfo};
-pub use newton::{NewtonSettings, Solved, newton, null_vector};
+pub use newton::{NewtonRun, NewtonSettings, Solved, newton, null_vector};
 
 use std::fmt;
 

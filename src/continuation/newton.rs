@@ -39,92 +39,182 @@ pub struct Solved {
 }
 
 /// Solves F(x) = 0 for square F from `x0`. `f` returns F and its Jacobian, or why it cannot be
-/// evaluated there.
+/// evaluated there. Runs a [`NewtonRun`] to its end.
 pub fn newton<F>(mut f: F, x0: DVector<f64>, s: &NewtonSettings) -> Result<Solved, SolveError>
 where
     F: FnMut(&DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), EvalError>,
 {
-    if x0.iter().any(|v| !v.is_finite()) {
-        return Err(SolveError::BadStart(format!(
-            "start point has non-finite entries: {:?}",
-            x0.as_slice()
-        )));
-    }
-    let mut x = x0;
-    let (mut r, mut j) = f(&x)?;
-    if j.nrows() != r.len() || j.ncols() != x.len() || r.len() != x.len() {
-        return Err(SolveError::BadStart(format!(
-            "{} equations, {}×{} Jacobian, {} unknowns",
-            r.len(),
-            j.nrows(),
-            j.ncols(),
-            x.len()
-        )));
-    }
-    let mut last_step = f64::INFINITY;
-    for it in 1..=s.max_iterations {
-        let dx = j.clone().lu().solve(&r).ok_or(SolveError::Singular)?;
-        if dx.iter().any(|v| !v.is_finite()) {
-            return Err(SolveError::Singular);
+    let mut run = NewtonRun::new(x0, s)?;
+    loop {
+        if let Some(solved) = run.advance(&mut f)? {
+            return Ok(solved);
         }
-        let r_norm = r.norm();
-        if dx.norm() < s.tol {
+    }
+}
+
+/// A Newton solve in progress, advanced one evaluation of F at a time ([`NewtonRun::advance`]):
+/// a caller can spread a solve whose every evaluation is expensive (a shooting residual with its
+/// monodromy matrix) over frames. The iteration is [`newton`]'s, evaluation for evaluation.
+#[derive(Clone, Debug)]
+pub struct NewtonRun {
+    s: NewtonSettings,
+    x: DVector<f64>,
+    /// F and its Jacobian at `x`, once evaluated.
+    at_x: Option<(DVector<f64>, DMatrix<f64>)>,
+    /// The current iteration's correction while it is being tried.
+    trial: Option<Trial>,
+    /// Iterations begun.
+    iterations: usize,
+    /// Length of the last accepted correction.
+    last_step: f64,
+    ended: bool,
+}
+
+/// One Newton iteration's correction and its backtracking.
+#[derive(Clone, Debug)]
+struct Trial {
+    dx: DVector<f64>,
+    r_norm: f64,
+    /// The correction is below the tolerance: one last full step is taken, whatever it does.
+    last: bool,
+    lam: f64,
+    /// Step lengths tried and refused (at most 11: λ = 1 … 1/1024).
+    refused: usize,
+    last_err: Option<EvalError>,
+}
+
+impl NewtonRun {
+    /// A solve from `x0` (refused if it has non-finite entries); nothing is evaluated yet.
+    pub fn new(x0: DVector<f64>, s: &NewtonSettings) -> Result<Self, SolveError> {
+        if x0.iter().any(|v| !v.is_finite()) {
+            return Err(SolveError::BadStart(format!(
+                "start point has non-finite entries: {:?}",
+                x0.as_slice()
+            )));
+        }
+        Ok(NewtonRun {
+            s: *s,
+            x: x0,
+            at_x: None,
+            trial: None,
+            iterations: 0,
+            last_step: f64::INFINITY,
+            ended: false,
+        })
+    }
+
+    /// Evaluates `f` once and moves the iteration on: `Some` when it has converged, `None` while
+    /// it goes on, an error when it fails (then, and after `Some`, the run has ended).
+    pub fn advance<F>(&mut self, f: &mut F) -> Result<Option<Solved>, SolveError>
+    where
+        F: FnMut(&DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), EvalError>,
+    {
+        if self.ended {
+            return Err(SolveError::BadStart("the Newton solve has ended".into()));
+        }
+        let out = self.advance_once(f);
+        if !matches!(out, Ok(None)) {
+            self.ended = true;
+        }
+        out
+    }
+
+    fn advance_once<F>(&mut self, f: &mut F) -> Result<Option<Solved>, SolveError>
+    where
+        F: FnMut(&DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), EvalError>,
+    {
+        let Some((r, j)) = &self.at_x else {
+            let (r, j) = f(&self.x)?;
+            if j.nrows() != r.len() || j.ncols() != self.x.len() || r.len() != self.x.len() {
+                return Err(SolveError::BadStart(format!(
+                    "{} equations, {}×{} Jacobian, {} unknowns",
+                    r.len(),
+                    j.nrows(),
+                    j.ncols(),
+                    self.x.len()
+                )));
+            }
+            self.at_x = Some((r, j));
+            return Ok(None);
+        };
+        let trial = match &mut self.trial {
+            Some(t) => t,
+            None => {
+                if self.iterations >= self.s.max_iterations {
+                    return Err(SolveError::NoConvergence {
+                        iterations: self.s.max_iterations,
+                        step_norm: self.last_step,
+                        residual_norm: r.norm(),
+                    });
+                }
+                self.iterations += 1;
+                let dx = j.clone().lu().solve(r).ok_or(SolveError::Singular)?;
+                if dx.iter().any(|v| !v.is_finite()) {
+                    return Err(SolveError::Singular);
+                }
+                let last = dx.norm() < self.s.tol;
+                self.trial.insert(Trial {
+                    dx,
+                    r_norm: r.norm(),
+                    last,
+                    lam: 1.0,
+                    refused: 0,
+                    last_err: None,
+                })
+            }
+        };
+        if trial.last {
             // converged: one last full step, whatever the residual does at rounding level
-            let xt = &x - &dx;
+            let xt = &self.x - &trial.dx;
             let (rt, jt) = f(&xt)?;
-            return Ok(Solved {
+            return Ok(Some(Solved {
                 x: xt,
                 residual: rt,
                 jacobian: jt,
-                iterations: it,
-            });
+                iterations: self.iterations,
+            }));
         }
-        let mut lam = 1.0;
-        let mut last_err: Option<EvalError> = None;
-        let mut accepted = false;
-        for _ in 0..=10 {
-            let xt = &x - &dx * lam;
-            match f(&xt) {
-                Ok((rt, jt)) => {
-                    let ok = rt.iter().all(|v| v.is_finite())
-                        && (!s.damped || lam < 1.0 / 512.0 || rt.norm() < r_norm || r_norm < 1e-14);
-                    if ok {
-                        x = xt;
-                        r = rt;
-                        j = jt;
-                        accepted = true;
-                        break;
+        let xt = &self.x - &trial.dx * trial.lam;
+        match f(&xt) {
+            Ok((rt, jt)) => {
+                let ok = rt.iter().all(|v| v.is_finite())
+                    && (!self.s.damped
+                        || trial.lam < 1.0 / 512.0
+                        || rt.norm() < trial.r_norm
+                        || trial.r_norm < 1e-14);
+                if ok {
+                    let lam = trial.lam;
+                    self.last_step = lam * trial.dx.norm();
+                    self.trial = None;
+                    self.x = xt;
+                    if lam == 1.0 && self.last_step < self.s.tol {
+                        return Ok(Some(Solved {
+                            x: self.x.clone(),
+                            residual: rt,
+                            jacobian: jt,
+                            iterations: self.iterations,
+                        }));
                     }
+                    self.at_x = Some((rt, jt));
+                    return Ok(None);
                 }
-                Err(e) => last_err = Some(e),
             }
-            lam *= 0.5;
+            Err(e) => trial.last_err = Some(e),
         }
-        if !accepted {
-            return Err(match last_err {
+        trial.lam *= 0.5;
+        trial.refused += 1;
+        if trial.refused > 10 {
+            return Err(match trial.last_err.take() {
                 Some(e) => SolveError::Eval(e),
                 None => SolveError::NoConvergence {
-                    iterations: it,
-                    step_norm: dx.norm(),
-                    residual_norm: r_norm,
+                    iterations: self.iterations,
+                    step_norm: trial.dx.norm(),
+                    residual_norm: trial.r_norm,
                 },
             });
         }
-        last_step = lam * dx.norm();
-        if lam == 1.0 && last_step < s.tol {
-            return Ok(Solved {
-                x,
-                residual: r,
-                jacobian: j,
-                iterations: it,
-            });
-        }
+        Ok(None)
     }
-    Err(SolveError::NoConvergence {
-        iterations: s.max_iterations,
-        step_norm: last_step,
-        residual_norm: r.norm(),
-    })
 }
 
 /// The unit null vector τ of an m × (m+1) matrix `j`, oriented so that τ·`guess` > 0: the

@@ -65,6 +65,17 @@ pub enum BranchEvent {
     },
 }
 
+/// What one [`Branch::advance`] did.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Advance {
+    /// Part of a step (a corrector evaluation); no new point yet.
+    Working,
+    /// A new point was added; the branch goes on.
+    Point,
+    /// The branch has ended (see [`Branch::end`]); a last point may have been added.
+    Ended,
+}
+
 /// Why a branch ended.
 #[derive(Clone, Debug, PartialEq)]
 pub enum BranchEnd {
@@ -502,18 +513,45 @@ impl<F: Family> Branch<F> {
 
     /// Computes one more point; returns `false` once the branch has ended (see [`Self::end`]).
     pub fn step(&mut self) -> bool {
+        loop {
+            match self.advance() {
+                Advance::Working => {}
+                Advance::Point => return true,
+                Advance::Ended => return false,
+            }
+        }
+    }
+
+    /// A slice of [`Self::step`]: one shooting residual of the corrector
+    /// ([`Arclength::step_slice`]), and when that accepts a point, the point with its Floquet
+    /// multipliers and the checks that may end the branch.
+    pub fn advance(&mut self) -> Advance {
         if self.end.is_some() {
-            return false;
+            return Advance::Ended;
         }
         if self.points.len() >= self.s.max_points {
             self.end = Some(BranchEnd::MaxPoints);
-            return false;
+            return Advance::Ended;
         }
+        match self.stepper.step_slice() {
+            Ok(Some(_)) => {}
+            Ok(None) => return Advance::Working,
+            Err(e) => {
+                self.end = Some(BranchEnd::Failed(e));
+                return Advance::Ended;
+            }
+        }
+        if self.accept_point() {
+            Advance::Point
+        } else {
+            Advance::Ended
+        }
+    }
+
+    /// Keeps the point the stepper has just accepted (or ends the branch there); false once the
+    /// branch has ended.
+    fn accept_point(&mut self) -> bool {
         let n = self.field().dim();
-        if let Err(e) = self.stepper.step() {
-            self.end = Some(BranchEnd::Failed(e));
-            return false;
-        }
         let u = self.stepper.point();
         let p = u[n + 1];
         if p < self.s.range.0 || p > self.s.range.1 {

@@ -2,12 +2,12 @@
 //! parameter over a window (the bifurcation diagrams of seed sec. 3.4 and, for the tyre, the
 //! pure-rolling diagram behind Fig 5.23c), computed a slice at a time: first the Hopf search
 //! ([`find_hopf_points`]), then each branch's two small start orbits ([`branch_from_hopf`]), then
-//! one continuation point per [`HopfBranches::step`]. Generic over [`Family`]: the rigid wheel's
+//! its continuation points, one corrector evaluation per [`HopfBranches::step`]. Generic over [`Family`]: the rigid wheel's
 //! diagram ([`super::trolley::BranchesJob`]) and the tyre's ([`super::tyre_cycles::branches`], the
 //! page's pure-rolling branches) both run it, so a page can spread either over its frames.
 
 use super::BranchSettings;
-use super::branch::{Branch, BranchEnd};
+use super::branch::{Advance, Branch, BranchEnd};
 use super::field::Family;
 use super::hopf::{HopfPoint, branch_from_hopf, find_hopf_points};
 
@@ -62,8 +62,8 @@ impl<F: Family> HopfBranches<F> {
         }
     }
 
-    /// One slice of work (the search, one branch start, or one continuation point); false once
-    /// everything is done.
+    /// One slice of work (the search, one branch start, or one shooting residual of a
+    /// continuation step: [`Branch::advance`]); false once everything is done.
     pub fn step(&mut self) -> bool {
         let p = self.settings.param;
         match self.stage {
@@ -93,7 +93,12 @@ impl<F: Family> HopfBranches<F> {
                 }
             }
             Stage::Run(b, i) => {
-                let more = self.branches[b].step();
+                let more = match self.branches[b].advance() {
+                    // a corrector evaluation: no unit of work is complete
+                    Advance::Working => return true,
+                    Advance::Point => true,
+                    Advance::Ended => false,
+                };
                 // a later Hopf point reached: the branch ends there, and that point is done
                 let met = (i + 1..self.hopf.len())
                     .find(|&j| !self.joined_ix.contains(&j) && self.reaches(b, j));
@@ -190,8 +195,8 @@ impl<F: Family> HopfBranches<F> {
         &self.notes
     }
 
-    /// (slices done, a bound on those left): the search, then per Hopf point its start and at
-    /// most `max_points` points.
+    /// (units done, a bound on those left), a unit being the search, a branch start or a point:
+    /// the search, then per Hopf point its start and at most `max_points` points.
     pub fn progress(&self) -> (usize, usize) {
         let per = self.settings.max_points + 1;
         let left = match self.stage {
