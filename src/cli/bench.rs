@@ -265,9 +265,8 @@ fn tyre_row_figure(now_ms: &dyn Fn() -> f64) -> Figure {
 /// equations on the sparse Jacobian) at Table 4.2 point A from the simulation's state after 24 s
 /// (the simulation is not timed); the rate is the Newton iterations' shots.
 fn tyre_orbit_figure(now_ms: &dyn Fn() -> f64, reps: usize) -> Figure {
-    use crate::continuation::NewtonSettings;
     use crate::orbit::tyre::TyreFamily;
-    use crate::orbit::tyre_cycles::simulated_start;
+    use crate::orbit::tyre_cycles::{SETTLED_ORBIT_NEWTON, simulated_start};
     use crate::orbit::{FlowSettings, solve_orbit};
     let name =
         "one tyre orbit at mesh 100 (point A, shooting from the simulated state)".to_string();
@@ -291,11 +290,7 @@ fn tyre_orbit_figure(now_ms: &dyn Fn() -> f64, reps: usize) -> Figure {
                 &x0,
                 period,
                 &FlowSettings::default(),
-                &NewtonSettings {
-                    max_iterations: 10,
-                    tol: 1e-5,
-                    damped: true,
-                },
+                &SETTLED_ORBIT_NEWTON,
             )
             .is_ok(),
         )

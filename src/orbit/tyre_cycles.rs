@@ -87,6 +87,14 @@ pub fn simulated_start(
     Ok(Some((x0, period)))
 }
 
+/// The Newton settings of the shooting that refines a simulated cycle ([`settled_cycle`], and the
+/// bench's tyre-orbit figure): the tyre's shot has a residual floor of ≈ 1e-6, so 1e-5.
+pub const SETTLED_ORBIT_NEWTON: NewtonSettings = NewtonSettings {
+    max_iterations: 10,
+    tol: 1e-5,
+    damped: true,
+};
+
 /// The simulation's settled cycle from the configuration's start (sec. 4.8: ψ̇(0) = −2 rad/s),
 /// run for `t_settle_s`, then refined by shooting from its next upward zero crossing of ψ.
 /// `Ok(None)` when the run decays to the straight rolling or stops (domain, divergence).
@@ -100,11 +108,7 @@ pub fn settled_cycle(cfg: &TyreSimConfig, t_settle_s: f64) -> Result<Option<Tyre
         &x0,
         period,
         &FlowSettings::default(),
-        &NewtonSettings {
-            max_iterations: 10,
-            tol: 1e-5,
-            damped: true,
-        },
+        &SETTLED_ORBIT_NEWTON,
     )
     .map_err(|e| EvalError(format!("shooting from the simulated cycle failed: {e}")))?;
     let a = psi_amplitude(&f, &o)?;
