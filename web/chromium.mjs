@@ -18,3 +18,10 @@ export function launchChromium(build = 'webgl') {
       '--use-angle=swiftshader', '--enable-unsafe-swiftshader', ...gpu],
   });
 }
+
+/** The wgpu backend the app publishes (`data-gpu-backend`) when it runs the given build. */
+export const backendOf = (build) => (build === 'webgpu' ? 'BrowserWebGpu' : 'Gl');
+
+/** Chromium's answer to the page's build probe (index.html) where navigator.gpu has no adapter:
+ *  expected, once per page, in the WebGL2 runs only. */
+export const BUILD_PROBE_WARNING = /^No available adapters\.$/;

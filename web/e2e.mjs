@@ -12,7 +12,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchChromium } from './chromium.mjs';
+import { BUILD_PROBE_WARNING, backendOf, launchChromium } from './chromium.mjs';
 import { serveDist } from './static_server.mjs';
 import { decodePng, regionStats, diffFraction } from './png.mjs';
 import { randomLinks } from './links.mjs';
@@ -94,7 +94,7 @@ try {
   }
   {
     const d = await data(page);
-    const backend = build === 'webgpu' ? 'BrowserWebGpu' : 'Gl';
+    const backend = backendOf(build);
     check(`the page loaded the ${build} build and runs on wgpu's ${backend} backend`, d.build === build && d.gpuBackend === backend, `build ${d.build}, backend ${d.gpuBackend}`);
   }
   const img1 = await shot(page, '01-loaded.png');
@@ -545,9 +545,8 @@ try {
 // its build (index.html) is answered with Chromium's own warning "No available adapters.": expected
 // there, once per page.
 const harness = /GPU stall due to ReadPixels/;
-const probe = /^No available adapters\.$/;
-const probes = console_.filter((m) => m.type === 'warning' && probe.test(m.text)).length;
-const bad = console_.filter((m) => (m.type === 'error' || m.type === 'warning' || m.type === 'pageerror') && !harness.test(m.text) && !(build === 'webgl' && probe.test(m.text)));
+const probes = console_.filter((m) => m.type === 'warning' && BUILD_PROBE_WARNING.test(m.text)).length;
+const bad = console_.filter((m) => (m.type === 'error' || m.type === 'warning' || m.type === 'pageerror') && !harness.test(m.text) && !(build === 'webgl' && BUILD_PROBE_WARNING.test(m.text)));
 if (build === 'webgl') console.log(`measure: ${probes} "No available adapters." warning(s) from the build probe`);
 check('no console errors or warnings', bad.length === 0, bad.map((m) => `${m.type}: ${m.text}`).join(' | ').slice(0, 800));
 fs.writeFileSync(path.join(shots, 'console.log'), console_.map((m) => `${m.type}: ${m.text}`).join('\n') + '\n');

@@ -13,7 +13,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
-import { launchChromium } from './chromium.mjs';
+import { BUILD_PROBE_WARNING, backendOf, launchChromium } from './chromium.mjs';
 import { dist, serveDist, warmGzip } from './static_server.mjs';
 
 const bps = Number(process.env.SHIMMY_THROTTLE_BPS || 1.25e6);
@@ -45,7 +45,6 @@ const recorder = () => {
   poll();
 };
 
-const launch = (build) => launchChromium(build);
 const consoleBad = [];
 const summary = [];
 for (const build of builds) {
@@ -53,56 +52,56 @@ for (const build of builds) {
   const wasmBytes = fs.statSync(wasmFile).size;
   const wasmGz = zlib.gzipSync(fs.readFileSync(wasmFile), { level: 9 }).length;
   console.log(`throttle, ${build} build: ${(bps * 8 / 1e6).toFixed(1)} Mbit/s down, ${latency} ms latency, cache disabled; .wasm ${(wasmBytes / 1e6).toFixed(2)} MB (${(wasmGz / 1e6).toFixed(2)} MB gzip -9)`);
-  const browser = await launch(build);
+  const browser = await launchChromium(build);
   try {
-  for (const mode0 of modes) {
-    const mode = `${build} ${mode0}`;
-    const { server, base } = await serveDist({ gzip: mode0 === 'gzip' });
-    if (mode0 === 'gzip') warmGzip();
-    const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-    page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') consoleBad.push(`${mode}: ${m.type()}: ${m.text()}`); });
-    page.on('pageerror', (e) => consoleBad.push(`${mode}: pageerror: ${e}`));
-    const cdp = await page.context().newCDPSession(page);
-    await cdp.send('Network.enable');
-    await cdp.send('Network.setCacheDisabled', { cacheDisabled: true });
-    await cdp.send('Network.emulateNetworkConditions', { offline: false, latency, downloadThroughput: bps, uploadThroughput: bps / 4 });
-    await page.addInitScript(recorder);
-    const wall0 = Date.now();
-    await page.goto(base, { waitUntil: 'commit' });
-    let finished = true;
-    await page.waitForFunction(() => 'finestChart' in (window.__shimmyTimes || {}), null, { timeout: 150000, polling: 100 }).catch(() => { finished = false; });
-    const t = await page.evaluate(() => window.__shimmyTimes || {});
-    const texts = await page.evaluate(() => window.__shimmyTexts || []);
-    // the .wasm's network timing: when its last byte arrived, and how many bytes came over the wire
-    const res = await page.evaluate(() => {
-      const e = performance.getEntriesByType('resource').find((r) => /\.wasm$/.test(r.name));
-      return e ? { end: Math.round(e.responseEnd), encoded: e.encodedBodySize, decoded: e.decodedBodySize } : null;
-    });
-    const wasmEnd = res ? res.end : null;
-    const wasmTransfer = res ? res.encoded : 0;
-    const s = (k) => (k in t ? `${(t[k] / 1000).toFixed(2)} s` : 'never');
-    const line = `${mode}: .wasm ${(wasmTransfer / 1e6).toFixed(2)} MB over the wire; first progress text ${s('progress')}, .wasm downloaded ` +
-      `${wasmEnd !== null ? `${(wasmEnd / 1000).toFixed(2)} s` : '?'} (all of it handed to the compiler by ${s('downloaded')}), app ready ${s('ready')}, first chart ${s('firstChart')}, finest chart ${s('finestChart')}` +
-      ` (wall ${((Date.now() - wall0) / 1000).toFixed(1)} s)`;
-    console.log(`measure: ${line}`);
-    summary.push(line);
-    const progressTexts = texts.filter((x) => /[\d.]+ of [\d.]+ MB/.test(x));
-    const last = progressTexts[progressTexts.length - 1] || '';
-    // the last text the 10 ms poll saw reaches the total within the display's 0.1 MB (the very last
-    // chunk and "Starting…" can come in one task)
-    const m = /([\d.]+) of ([\d.]+) MB/.exec(last) || [];
-    check(`${mode}: the loading indicator shows the download's progress`, progressTexts.length >= 3 && Number(m[2]) - Number(m[1]) <= 0.1 + 1e-9 && texts.includes('Starting…'),
-      `${progressTexts.length} progress texts, first "${progressTexts[0] || ''}", last "${last}", then ${JSON.stringify(texts.slice(-1)[0] || '')}`);
-    check(`${mode}: the page reaches the finest chart under throttling`, finished && t.progress < wasmEnd && t.downloaded <= t.firstChart && t.firstChart <= t.finestChart,
-      JSON.stringify(t));
-    const gone = await page.evaluate(() => !document.getElementById('loading'));
-    check(`${mode}: the loading indicator is gone once the app runs`, gone);
-    if (mode0 === 'gzip') check(`${mode}: the .wasm went over the wire gzip-encoded`, wasmTransfer > 0 && wasmTransfer < 0.8 * wasmBytes, `${wasmTransfer} of ${wasmBytes} bytes`);
-    const ran = await page.evaluate(() => ({ build: document.body.dataset.build, backend: document.body.dataset.gpuBackend }));
-    check(`${mode}: the page loaded the ${build} build and runs on its backend`, ran.build === build && ran.backend === (build === 'webgpu' ? 'BrowserWebGpu' : 'Gl'), JSON.stringify(ran));
-    await page.close();
-    server.close();
-  }
+    for (const mode0 of modes) {
+      const mode = `${build} ${mode0}`;
+      const { server, base } = await serveDist({ gzip: mode0 === 'gzip' });
+      if (mode0 === 'gzip') warmGzip();
+      const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+      page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') consoleBad.push({ build, text: m.text(), line: `${mode}: ${m.type()}: ${m.text()}` }); });
+      page.on('pageerror', (e) => consoleBad.push({ build, text: String(e), line: `${mode}: pageerror: ${e}` }));
+      const cdp = await page.context().newCDPSession(page);
+      await cdp.send('Network.enable');
+      await cdp.send('Network.setCacheDisabled', { cacheDisabled: true });
+      await cdp.send('Network.emulateNetworkConditions', { offline: false, latency, downloadThroughput: bps, uploadThroughput: bps / 4 });
+      await page.addInitScript(recorder);
+      const wall0 = Date.now();
+      await page.goto(base, { waitUntil: 'commit' });
+      let finished = true;
+      await page.waitForFunction(() => 'finestChart' in (window.__shimmyTimes || {}), null, { timeout: 150000, polling: 100 }).catch(() => { finished = false; });
+      const t = await page.evaluate(() => window.__shimmyTimes || {});
+      const texts = await page.evaluate(() => window.__shimmyTexts || []);
+      // the .wasm's network timing: when its last byte arrived, and how many bytes came over the wire
+      const res = await page.evaluate(() => {
+        const e = performance.getEntriesByType('resource').find((r) => /\.wasm$/.test(r.name));
+        return e ? { end: Math.round(e.responseEnd), encoded: e.encodedBodySize, decoded: e.decodedBodySize } : null;
+      });
+      const wasmEnd = res ? res.end : null;
+      const wasmTransfer = res ? res.encoded : 0;
+      const s = (k) => (k in t ? `${(t[k] / 1000).toFixed(2)} s` : 'never');
+      const line = `${mode}: .wasm ${(wasmTransfer / 1e6).toFixed(2)} MB over the wire; first progress text ${s('progress')}, .wasm downloaded ` +
+        `${wasmEnd !== null ? `${(wasmEnd / 1000).toFixed(2)} s` : '?'} (all of it handed to the compiler by ${s('downloaded')}), app ready ${s('ready')}, first chart ${s('firstChart')}, finest chart ${s('finestChart')}` +
+        ` (wall ${((Date.now() - wall0) / 1000).toFixed(1)} s)`;
+      console.log(`measure: ${line}`);
+      summary.push(line);
+      const progressTexts = texts.filter((x) => /[\d.]+ of [\d.]+ MB/.test(x));
+      const last = progressTexts[progressTexts.length - 1] || '';
+      // the last text the 10 ms poll saw reaches the total within the display's 0.1 MB (the very last
+      // chunk and "Starting…" can come in one task)
+      const m = /([\d.]+) of ([\d.]+) MB/.exec(last) || [];
+      check(`${mode}: the loading indicator shows the download's progress`, progressTexts.length >= 3 && Number(m[2]) - Number(m[1]) <= 0.1 + 1e-9 && texts.includes('Starting…'),
+        `${progressTexts.length} progress texts, first "${progressTexts[0] || ''}", last "${last}", then ${JSON.stringify(texts.slice(-1)[0] || '')}`);
+      check(`${mode}: the page reaches the finest chart under throttling`, finished && t.progress < wasmEnd && t.downloaded <= t.firstChart && t.firstChart <= t.finestChart,
+        JSON.stringify(t));
+      const gone = await page.evaluate(() => !document.getElementById('loading'));
+      check(`${mode}: the loading indicator is gone once the app runs`, gone);
+      if (mode0 === 'gzip') check(`${mode}: the .wasm went over the wire gzip-encoded`, wasmTransfer > 0 && wasmTransfer < 0.8 * wasmBytes, `${wasmTransfer} of ${wasmBytes} bytes`);
+      const ran = await page.evaluate(() => ({ build: document.body.dataset.build, backend: document.body.dataset.gpuBackend }));
+      check(`${mode}: the page loaded the ${build} build and runs on its backend`, ran.build === build && ran.backend === backendOf(build), JSON.stringify(ran));
+      await page.close();
+      server.close();
+    }
   } catch (e) {
     check(`${build}: browser session`, false, String(e && e.stack || e));
   }
@@ -110,9 +109,9 @@ for (const build of builds) {
 }
 // as in e2e.mjs: SwiftShader's "GPU stall due to ReadPixels" is the GL driver's note, not the page's
 // and the WebGL2 run's build probe is answered with Chromium's "No available adapters." (e2e.mjs)
-const harness = /GPU stall due to ReadPixels|^webgl [a-z]+: warning: No available adapters\.$/;
-consoleBad.splice(0, consoleBad.length, ...consoleBad.filter((m) => !harness.test(m)));
-check('no console errors or warnings', consoleBad.length === 0, consoleBad.join(' | ').slice(0, 800));
+const harness = /GPU stall due to ReadPixels/;
+consoleBad.splice(0, consoleBad.length, ...consoleBad.filter((m) => !harness.test(m.text) && !(m.build === 'webgl' && BUILD_PROBE_WARNING.test(m.text))));
+check('no console errors or warnings', consoleBad.length === 0, consoleBad.map((m) => m.line).join(' | ').slice(0, 800));
 const passed = results.filter((r) => r.ok).length, failed = results.length - passed;
 console.log(`throttle: ${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);
