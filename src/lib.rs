@@ -7,6 +7,7 @@
 pub mod cli;
 pub mod continuation;
 pub mod model;
+pub mod num;
 pub mod orbit;
 pub mod parallel;
 pub mod sim;

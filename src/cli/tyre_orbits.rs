@@ -282,6 +282,16 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
     ))
 }
 
+/// How the senses are decided, in the output.
+const SENSE_RULE: &str = "sense: the sign of the first Lyapunov coefficient l1 (> 0 subcritical, < 0 supercritical; undecided where |l1| <= l1_error, its mesh difference); branch_sense: the side of the branch's orbit at A_psi ~ 0.04 rad (towards the linearly unstable side: supercritical; the stable side: subcritical)";
+
+/// Copies the fields of the object `add` into the object `v`.
+fn merge(v: &mut Value, add: Value) {
+    if let (Some(o), Value::Object(a)) = (v.as_object_mut(), add) {
+        o.extend(a);
+    }
+}
+
 /// The parameter of `shimmy criticality --vary`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum VaryArg {
@@ -387,28 +397,34 @@ pub fn criticality(a: &CriticalityArgs) -> Result<String, CliError> {
     let cs = criticalities(&cfg, pi, (from, to), a.samples).map_err(|e| CliError(e.0))?;
     let pts: Vec<Value> = cs
         .iter()
-        .map(|(h, c)| match c {
-            Ok(c) => json!({
+        .map(|(h, c)| {
+            let mut v = json!({
                 "value": h.value,
                 "frequency_hz": h.omega_rad_per_s / (2.0 * std::f64::consts::PI),
                 "re_dlambda_dp": h.re_dlambda_dp,
-                "sense": c.sense.name(),
-                "first_point": {"value": c.first.params[pi], "amplitude_psi_rad": c.first.amplitude[0], "stable": c.first.stable},
-            }),
-            Err(e) => json!({
-                "value": h.value,
-                "frequency_hz": h.omega_rad_per_s / (2.0 * std::f64::consts::PI),
-                "re_dlambda_dp": h.re_dlambda_dp,
-                "sense": null,
-                "error": e,
-            }),
+            });
+            match c {
+                Ok((c, m)) => {
+                    merge(&mut v, json!(c.summary()));
+                    v["l1_by_mesh"] =
+                        json!([[m.mesh as f64, m.l1], [m.other_mesh as f64, m.l1_other]]);
+                    if c.agree() == Some(false) {
+                        v["note"] = json!("the normal form and the branch disagree on the sense");
+                    }
+                }
+                Err(e) => {
+                    v["sense"] = Value::Null;
+                    v["error"] = json!(e);
+                }
+            }
+            v
         })
         .collect();
     Ok(out(&json!({
         "point": point_json(&cfg),
         "vary": if pi == param::V { "v" } else { "l" },
         "hopf": pts,
-        "sense_rule": "supercritical: the branch leaves towards the linearly unstable side; subcritical: towards the stable side",
+        "sense_rule": SENSE_RULE,
     })))
 }
 
@@ -509,9 +525,7 @@ fn senses_json(pts: &[SensePoint], head: Value) -> Value {
     v["subcritical"] = json!(count(Sense::Subcritical));
     v["failed"] = json!(pts.iter().filter(|p| p.sense.is_none()).count());
     v["bistable_zones"] = json!(zones);
-    v["sense_rule"] = json!(
-        "supercritical: the branch leaves towards the linearly unstable side; subcritical: towards the stable side"
-    );
+    v["sense_rule"] = json!(SENSE_RULE);
     if pts.is_empty() {
         v["note"] = json!(
             "no Hopf boundary of the linear theory was traced in this window (it holds none, or it \

@@ -9,11 +9,12 @@
 
 use super::bistable::{Polygon, equilibrium_stable, stack_columns};
 use super::branch::BranchEvent;
-use super::criticality::{Sense, criticality};
+use super::criticality::{Sense, SenseSummary};
 use super::field::Family;
 use super::find_hopf_points;
 use super::hopf::{HopfPoint, branch_from_hopf};
-use super::tyre::{TyreFamily, branch_settings, equilibrium, long_branch_settings, param};
+use super::tyre::{TyreFamily, equilibrium, long_branch_settings, param};
+use super::tyre_sense::tyre_criticality;
 use crate::model::{ModelParams, TyreDimensional};
 use crate::sim::tyre::TyreSimConfig;
 use crate::stability::boundary::{BoundaryKind, BoundarySpec, boundaries};
@@ -83,6 +84,9 @@ pub struct SensePoint {
     pub amplitude_psi_rad: Option<f64>,
     /// Whether that orbit is stable.
     pub stable: Option<bool>,
+    /// l₁, its error, the branch's sense and whether they agree.
+    #[serde(flatten)]
+    pub summary: Option<SenseSummary>,
     /// The branch born here (with [`ChartSenseSpec::folds`]).
     pub branch: Option<BranchMark>,
     /// Why there is no sense here.
@@ -213,6 +217,7 @@ pub fn sense_marks(spec: &ChartSenseSpec) -> Result<Vec<SensePoint>, String> {
                 sense: None,
                 amplitude_psi_rad: None,
                 stable: None,
+                summary: None,
                 branch: None,
                 error: None,
             }
@@ -280,20 +285,16 @@ pub(crate) fn sense_of(
     pt: &mut SensePoint,
 ) -> Result<(), String> {
     let (f, eq, h) = hopf_near(cfg, scan)?;
-    let (pi, here, scale) = (scan.param, scan.here, scan.scale);
+    let (here, scale) = (scan.here, scan.scale);
     let half = 0.03 * here.abs().max(0.05 * scale);
     pt.hopf_value = Some(h.value / scale);
-    let c = criticality(
-        &f,
-        &eq,
-        &h,
-        0.02,
-        branch_settings(pi, (here - half, here + half)),
-    )
-    .map_err(|e| e.to_string())?;
+    let (c, _) =
+        tyre_criticality(cfg, &h, (here - half, here + half)).map_err(|e| e.to_string())?;
     pt.sense = Some(c.sense);
-    pt.amplitude_psi_rad = c.first.amplitude.first().copied();
-    pt.stable = Some(c.first.stable);
+    let sum = c.summary();
+    pt.amplitude_psi_rad = sum.branch_amplitude_psi_rad;
+    pt.stable = sum.branch_orbit_stable;
+    pt.summary = Some(sum);
     if scan.folds {
         let mut b = BranchScan::start(f, eq, &h, scan.clone());
         while b.step() {}

@@ -77,6 +77,20 @@ pub trait VectorField {
         Ok(false)
     }
 
+    /// The exact second and third directional derivatives D²f(x)[u, u] into `d2` and
+    /// D³f(x)[u, u, u] into `d3`, where the field is written over [`crate::num::Real`] and can be
+    /// evaluated in Taylor jets ([`crate::num::Jet3`]; then `Ok(true)`). The Hopf normal form
+    /// ([`super::normal_form`]) needs them. Default: `Ok(false)`.
+    fn directional_derivatives(
+        &self,
+        _x: &[f64],
+        _u: &[f64],
+        _d2: &mut [f64],
+        _d3: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        Ok(false)
+    }
+
     /// Typical size of each state component, for scaling continuation steps (default 1).
     fn state_scale(&self) -> Vec<f64> {
         vec![1.0; self.dim()]

@@ -189,6 +189,57 @@ pub fn small_orbit<F: Family>(
     small_orbit_on(f, eq, h, eps, settings).map(|(u, _)| u)
 }
 
+/// The critical eigenvector s1 at a Hopf point in the field's scaled state (x / state_scale),
+/// rotated so that Re s1 ⟂ Im s1 and scaled to |Re s1| = 1: the small orbits start at
+/// x_eq + ε Re s1 (scaled).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CriticalPlane {
+    /// The critical eigenvalue.
+    pub lambda: C64,
+    /// Re s1 (scaled).
+    pub re: Vec<f64>,
+    /// Im s1 (scaled).
+    pub im: Vec<f64>,
+    /// The field's state scale.
+    pub scale: Vec<f64>,
+}
+
+impl CriticalPlane {
+    /// The plane of `f`'s Hopf point `h` of equilibrium `eq`.
+    pub fn at<F: Family>(f: &F, eq: &[f64], h: &HopfPoint) -> Result<Self, SolveError> {
+        let n = f.dim();
+        let g = f.with_param(h.param, h.value)?;
+        let j = jacobian_matrix(&g, eq)?;
+        let (lam, v) = critical_pair(&j).ok_or(SolveError::Singular)?;
+        let sc = f.state_scale();
+        let a0: Vec<f64> = v.iter().zip(&sc).map(|(c, s)| c.re / s).collect();
+        let b0: Vec<f64> = v.iter().zip(&sc).map(|(c, s)| c.im / s).collect();
+        let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(a, b)| a * b).sum::<f64>();
+        let th = 0.5 * (-2.0 * dot(&a0, &b0)).atan2(dot(&a0, &a0) - dot(&b0, &b0));
+        let (c, s) = (th.cos(), th.sin());
+        let mut re: Vec<f64> = (0..n).map(|i| a0[i] * c - b0[i] * s).collect();
+        let mut im: Vec<f64> = (0..n).map(|i| a0[i] * s + b0[i] * c).collect();
+        let rn = dot(&re, &re).sqrt();
+        if !(rn.is_finite() && rn > 0.0) {
+            return Err(SolveError::Singular);
+        }
+        re.iter_mut().for_each(|x| *x /= rn);
+        im.iter_mut().for_each(|x| *x /= rn);
+        Ok(CriticalPlane {
+            lambda: lam,
+            re,
+            im,
+            scale: sc,
+        })
+    }
+
+    /// The amplitude of component `k` (unscaled) of the linear cycle x_eq + ε Re(s1 e^{iωt}):
+    /// ε · scale_k · |s1_k|.
+    pub fn amplitude(&self, eps: f64, k: usize) -> f64 {
+        eps * self.scale[k] * self.re[k].hypot(self.im[k])
+    }
+}
+
 /// The orbit of amplitude ε (in the field's scaled state) near Hopf point `h`: Newton on
 /// [G(x0; T) − x0 (the return map of the field's closure, [`Closure`]); ⟨Im s1, x0 − x_eq⟩; ⟨Re s1, x0 − x_eq⟩ − ε|Re s1|²] in (x0, T, p).
 /// Returns u = (x0, T, p) and the phase plane's normal (through `eq`): the same for every ε at
@@ -201,27 +252,17 @@ pub fn small_orbit_on<F: Family>(
     settings: &BranchSettings,
 ) -> Result<(DVector<f64>, Vec<f64>), SolveError> {
     let n = f.dim();
-    let g = f.with_param(h.param, h.value)?;
-    let j = jacobian_matrix(&g, eq)?;
-    let (lam, v) = critical_pair(&j).ok_or(SolveError::Singular)?;
-    // in scaled coordinates (x / state_scale): rotate s1 so that Re s1 ⟂ Im s1, |Re s1| = 1
-    let sc = f.state_scale();
-    let a0: Vec<f64> = v.iter().zip(&sc).map(|(c, s)| c.re / s).collect();
-    let b0: Vec<f64> = v.iter().zip(&sc).map(|(c, s)| c.im / s).collect();
-    let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(a, b)| a * b).sum::<f64>();
-    let th = 0.5 * (-2.0 * dot(&a0, &b0)).atan2(dot(&a0, &a0) - dot(&b0, &b0));
-    let (c, s) = (th.cos(), th.sin());
-    let mut re: Vec<f64> = (0..n).map(|i| a0[i] * c - b0[i] * s).collect();
-    let mut im: Vec<f64> = (0..n).map(|i| a0[i] * s + b0[i] * c).collect();
-    let rn = dot(&re, &re).sqrt();
-    if !(rn.is_finite() && rn > 0.0) {
-        return Err(SolveError::Singular);
-    }
-    re.iter_mut().for_each(|x| *x /= rn);
-    im.iter_mut().for_each(|x| *x /= rn);
+    let plane = CriticalPlane::at(f, eq, h)?;
+    let (re, lam) = (&plane.re, plane.lambda);
     // condition rows act on x (unscaled): weights re_i / sc_i, im_i / sc_i
-    let re_w: Vec<f64> = re.iter().zip(&sc).map(|(a, s)| a / s).collect();
-    let im_w: Vec<f64> = im.iter().zip(&sc).map(|(a, s)| a / s).collect();
+    let re_w: Vec<f64> = re.iter().zip(&plane.scale).map(|(a, s)| a / s).collect();
+    let im_w: Vec<f64> = plane
+        .im
+        .iter()
+        .zip(&plane.scale)
+        .map(|(a, s)| a / s)
+        .collect();
+    let sc = &plane.scale;
     let mut u = DVector::zeros(n + 2);
     for i in 0..n {
         u[i] = eq[i] + eps * re[i] * sc[i];

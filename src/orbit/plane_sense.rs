@@ -109,6 +109,7 @@ pub fn plane_sense_marks(spec: &PlaneSenseSpec) -> Result<Vec<SensePoint>, Strin
                 sense: None,
                 amplitude_psi_rad: None,
                 stable: None,
+                summary: None,
                 branch: None,
                 error: None,
             });

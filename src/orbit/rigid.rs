@@ -2,10 +2,10 @@
 //! parameters v [m/s], l [m], b_l [N s/m], k_l [N/m] over the trolley of Table 3.1 (with the
 //! inferred k_l = 100 N/m and the χ-consistent J_wy, NONLINEAR.md correction 2).
 
-use super::dual::Dual;
 use super::field::{Family, VectorField};
 use crate::continuation::EvalError;
 use crate::model::TrolleyDimensional;
+use crate::num::{Dual, Jet3};
 use crate::sim::rigid::{PSI_LIMIT, inertia, rhs, rhs_of};
 
 /// Parameter indices of [`RigidFamily`].
@@ -110,6 +110,32 @@ impl VectorField for RigidFamily {
         for (r, yr) in y.iter().enumerate() {
             out_f[r] = yr.re;
             out_j[3 * r..3 * r + 3].copy_from_slice(&yr.eps);
+        }
+        Ok(true)
+    }
+
+    /// (3.19) in Taylor jets ([`rhs_of`]): exact.
+    fn directional_derivatives(
+        &self,
+        x: &[f64],
+        u: &[f64],
+        d2: &mut [f64],
+        d3: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        if x[0].abs() >= PSI_LIMIT || !x.iter().all(|v| v.is_finite()) {
+            return Err(self.outside(x[0]));
+        }
+        let y = rhs_of(
+            &self.p,
+            [
+                Jet3::var(x[0], u[0]),
+                Jet3::var(x[1], u[1]),
+                Jet3::var(x[2], u[2]),
+            ],
+        );
+        for (k, yk) in y.iter().enumerate() {
+            d2[k] = yk.d2();
+            d3[k] = yk.d3();
         }
         Ok(true)
     }

@@ -12,6 +12,7 @@
 
 use super::field::{Family, SparseJacobian, VectorField};
 use crate::continuation::EvalError;
+use crate::num::{Jet3, Real};
 use crate::sim::tyre::TyreSimConfig;
 use crate::sim::tyre::contact::ContactLine;
 use crate::sim::tyre::sim::SLOPE_LIMIT;
@@ -260,6 +261,32 @@ impl VectorField for TyreFamily {
                 out.push(2 + j, d);
             }
             out.end_row();
+        }
+        Ok(true)
+    }
+
+    /// The contact line's right-hand side (4.5), (4.20), (4.57) in Taylor jets
+    /// ([`ContactLine::rhs_of`]): exact, the same stencils as [`Self::rhs`].
+    fn directional_derivatives(
+        &self,
+        x: &[f64],
+        u: &[f64],
+        d2: &mut [f64],
+        d3: &mut [f64],
+    ) -> Result<bool, EvalError> {
+        self.domain(x)?;
+        let n = self.line.n;
+        let j: Vec<Jet3> = x.iter().zip(u).map(|(&a, &b)| Jet3::var(a, b)).collect();
+        let mut qd = vec![Jet3::cst(0.0); n + 1];
+        let (_, psi_ddot) = self
+            .line
+            .rhs_of(j[0], j[1], &j[2..], &mut qd, Jet3::cst(0.0));
+        let out = std::iter::once(j[1])
+            .chain(std::iter::once(psi_ddot))
+            .chain(qd);
+        for (k, y) in out.enumerate() {
+            d2[k] = y.d2();
+            d3[k] = y.d3();
         }
         Ok(true)
     }

@@ -4,12 +4,13 @@
 //! branches born there.
 
 use super::branch::{Branch, BranchSettings};
-use super::criticality::{Criticality, criticality};
+use super::criticality::Criticality;
 use super::flow::FlowSettings;
 use super::hopf::{HopfPoint, find_hopf_points};
 use super::hopf_branches::HopfBranches;
 use super::shooting::{Orbit, orbit_samples, solve_orbit};
-use super::tyre::{TyreFamily, branch_settings, equilibrium, long_branch_settings};
+use super::tyre::{TyreFamily, equilibrium, long_branch_settings};
+use super::tyre_sense::{MeshedL1, tyre_criticality};
 use crate::continuation::{EvalError, NewtonSettings};
 use crate::sim::Status;
 use crate::sim::tyre::{TyreSim, TyreSimConfig};
@@ -135,11 +136,11 @@ pub fn hopf_points(
     find_hopf_points(&f, &equilibrium(f.mesh()), param, range, samples)
 }
 
-/// A Hopf point with its sense, or why its branch could not be started.
-pub type HopfSense = (HopfPoint, Result<Criticality, String>);
+/// A Hopf point with its sense and l₁ at two meshes, or why the sense could not be computed.
+pub type HopfSense = (HopfPoint, Result<(Criticality, MeshedL1), String>);
 
-/// Every Hopf point in `param` over `range` with its sense, or why its branch could not be
-/// started (the others are kept).
+/// Every Hopf point in `param` over `range` with its sense ([`tyre_criticality`]: l₁ with its
+/// mesh error, checked by the branch), or why it could not be computed (the others are kept).
 pub fn criticalities(
     cfg: &TyreSimConfig,
     param: usize,
@@ -152,8 +153,7 @@ pub fn criticalities(
     Ok(hs
         .into_iter()
         .map(|h| {
-            let c = criticality(&f, &eq, &h, 0.02, branch_settings(param, range))
-                .map_err(|e| e.to_string());
+            let c = tyre_criticality(cfg, &h, range).map_err(|e| e.to_string());
             (h, c)
         })
         .collect())

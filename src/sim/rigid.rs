@@ -6,7 +6,7 @@
 
 use super::{SimError, Status};
 use crate::model::TrolleyDimensional;
-use crate::orbit::dual::Real;
+use crate::num::Real;
 
 /// State (ψ [rad], β = ψ̇ [rad/s], q [m]).
 pub type State = [f64; 3];

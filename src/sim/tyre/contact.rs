@@ -10,6 +10,7 @@
 #![allow(clippy::needless_range_loop)] // mesh stencils read best with the node index
 
 use super::config::{ContactModel, Reversal, TailTransport, TyreSimConfig};
+use crate::num::Real;
 
 /// Geometry, parameters and mesh of one simulation (immutable while it runs).
 #[derive(Clone, Debug)]
@@ -110,15 +111,20 @@ impl ContactLine {
 
     /// Transport speed C at node i (4.5): points move towards −x when C > 0.
     pub fn transport(&self, cos_psi: f64, q: f64, psi_dot: f64) -> f64 {
+        self.transport_of(cos_psi, q, psi_dot)
+    }
+
+    /// [`Self::transport`] over any [`Real`].
+    fn transport_of<T: Real>(&self, cos_psi: T, q: T, psi_dot: T) -> T {
         match self.reversal {
-            Reversal::InflowEdge => self.v * cos_psi - q * psi_dot,
-            Reversal::RimSpeed => self.v * cos_psi,
+            Reversal::InflowEdge => T::cst(self.v) * cos_psi - q * psi_dot,
+            Reversal::RimSpeed => T::cst(self.v) * cos_psi,
         }
     }
 
     /// q at node j, extended one or two nodes beyond the patch: the tail (4.28) for the string,
     /// linear extrapolation for the brush (used only on the inflow side).
-    fn ghost(&self, q: &[f64], j: isize) -> f64 {
+    fn ghost<T: Real>(&self, q: &[T], j: isize) -> T {
         let n = self.n as isize;
         if (0..=n).contains(&j) {
             return q[j as usize];
@@ -130,14 +136,14 @@ impl ContactLine {
         };
         match self.contact {
             ContactModel::String => {
-                let decay = self.tail_decay;
+                let decay = T::cst(self.tail_decay);
                 if steps == 1 {
                     edge * decay
                 } else {
                     edge * decay * decay
                 }
             }
-            ContactModel::Brush => edge + steps as f64 * (edge - inner),
+            ContactModel::Brush => edge + T::cst(steps as f64) * (edge - inner),
         }
     }
 
@@ -149,33 +155,39 @@ impl ContactLine {
 
     /// Upwind q′ at node i for transport speed `speed` (see the module docs).
     pub fn slope(&self, q: &[f64], i: usize, speed: f64) -> f64 {
+        self.slope_of(q, i, speed)
+    }
+
+    /// [`Self::slope`] over any [`Real`] (the stencil is chosen by the sign of `speed`'s value).
+    fn slope_of<T: Real>(&self, q: &[T], i: usize, speed: f64) -> T {
         let (n, dx) = (self.n, self.dx);
         let g = |j: isize| self.ghost(q, j);
+        let k = T::cst;
         let ii = i as isize;
         if speed >= 0.0 {
             // Upstream is +x; L is the inflow edge.
             if i == n {
                 return match self.contact {
-                    ContactModel::String => -q[n] / self.sigma,
-                    ContactModel::Brush => (q[n] - q[n - 1]) / dx,
+                    ContactModel::String => -q[n] / k(self.sigma),
+                    ContactModel::Brush => (q[n] - q[n - 1]) / k(dx),
                 };
             }
             if i == 0 {
-                return (-3.0 * q[0] + 4.0 * q[1] - q[2]) / (2.0 * dx);
+                return (k(-3.0) * q[0] + k(4.0) * q[1] - q[2]) / k(2.0 * dx);
             }
-            (-2.0 * g(ii - 1) - 3.0 * g(ii) + 6.0 * g(ii + 1) - g(ii + 2)) / (6.0 * dx)
+            (k(-2.0) * g(ii - 1) - k(3.0) * g(ii) + k(6.0) * g(ii + 1) - g(ii + 2)) / k(6.0 * dx)
         } else {
             // Reversed: upstream is −x; R is the inflow edge.
             if i == 0 {
                 return match self.contact {
-                    ContactModel::String => q[0] / self.sigma,
-                    ContactModel::Brush => (q[1] - q[0]) / dx,
+                    ContactModel::String => q[0] / k(self.sigma),
+                    ContactModel::Brush => (q[1] - q[0]) / k(dx),
                 };
             }
             if i == n {
-                return (3.0 * q[n] - 4.0 * q[n - 1] + q[n - 2]) / (2.0 * dx);
+                return (k(3.0) * q[n] - k(4.0) * q[n - 1] + q[n - 2]) / k(2.0 * dx);
             }
-            (2.0 * g(ii + 1) + 3.0 * g(ii) - 6.0 * g(ii - 1) + g(ii - 2)) / (6.0 * dx)
+            (k(2.0) * g(ii + 1) + k(3.0) * g(ii) - k(6.0) * g(ii - 1) + g(ii - 2)) / k(6.0 * dx)
         }
     }
 
@@ -188,7 +200,11 @@ impl ContactLine {
 
     /// The rolling source of (4.4)/(4.5): dq/dt of a sticking point, v sin ψ + (l − x) ψ̇ [m/s].
     pub fn rolling_rate(&self, sin_psi: f64, psi_dot: f64, i: usize) -> f64 {
-        self.v * sin_psi + (self.l - self.x[i]) * psi_dot
+        self.rolling_rate_of(sin_psi, psi_dot, i)
+    }
+
+    fn rolling_rate_of<T: Real>(&self, sin_psi: T, psi_dot: T, i: usize) -> T {
+        T::cst(self.v) * sin_psi + T::cst(self.l - self.x[i]) * psi_dot
     }
 
     /// q̇ on the nodes by (4.5) with the inflow condition, and ψ̈ by (4.20)/(4.57).
@@ -201,45 +217,71 @@ impl ContactLine {
         q_dot: &mut [f64],
         slip_moment_nm: f64,
     ) -> Moments {
-        let (s, c) = (libm::sin(psi), libm::cos(psi));
+        let (tyre_nm, psi_ddot) = self.rhs_of(psi, psi_dot, q, q_dot, slip_moment_nm);
+        Moments { tyre_nm, psi_ddot }
+    }
+
+    /// [`Self::rhs`] over any [`Real`]: (tyre moment, ψ̈), q̇ into `q_dot`. In `f64` the same
+    /// operations as ever (so the same bits); in [`crate::num::Jet3`] it gives the field's exact
+    /// directional derivatives for the Hopf normal form. The upwind stencils and the brush's
+    /// pinned edge are chosen by the value of the transport speed.
+    pub fn rhs_of<T: Real>(
+        &self,
+        psi: T,
+        psi_dot: T,
+        q: &[T],
+        q_dot: &mut [T],
+        slip_moment_nm: T,
+    ) -> (T, T) {
+        let (s, c) = (psi.sin(), psi.cos());
         for i in 0..=self.n {
-            let speed = self.transport(c, q[i], psi_dot);
-            q_dot[i] = if self.pinned(i, speed) {
-                0.0
+            let speed = self.transport_of(c, q[i], psi_dot);
+            q_dot[i] = if self.pinned(i, speed.value()) {
+                T::cst(0.0)
             } else {
-                self.rolling_rate(s, psi_dot, i) + self.slope(q, i, speed) * speed
+                self.rolling_rate_of(s, psi_dot, i) + self.slope_of(q, i, speed.value()) * speed
             };
         }
-        let tyre_nm = self.moment(s, c, psi_dot, q, q_dot) + slip_moment_nm;
-        Moments {
-            tyre_nm,
-            psi_ddot: (-self.kt * psi - self.bt * psi_dot - tyre_nm) / self.inertia,
-        }
+        let tyre_nm = self.moment_of(s, c, psi_dot, q, q_dot) + slip_moment_nm;
+        let psi_ddot =
+            (T::cst(-self.kt) * psi - T::cst(self.bt) * psi_dot - tyre_nm) / T::cst(self.inertia);
+        (tyre_nm, psi_ddot)
     }
 
     /// M_R + M_P + M_L of (4.57) (brush: M_P only) [N m].
     pub fn moment(&self, s: f64, c: f64, psi_dot: f64, q: &[f64], q_dot: &[f64]) -> f64 {
+        self.moment_of(s, c, psi_dot, q, q_dot)
+    }
+
+    /// [`Self::moment`] over any [`Real`].
+    fn moment_of<T: Real>(&self, s: T, c: T, psi_dot: T, q: &[T], q_dot: &[T]) -> T {
         let (a, l, v, k, b) = (self.a, self.l, self.v, self.k, self.b);
-        let stiff: f64 = (0..=self.n)
-            .map(|i| self.w[i] * (l - self.x[i]) * q[i])
-            .sum();
-        let m_p = k * stiff
-            + b * (2.0 * a * l * v * s + (2.0 * a * l * l + 2.0 * a.powi(3) / 3.0) * psi_dot);
+        let r = T::cst;
+        // summed from −0.0 as `Iterator::sum` of f64 does, so the f64 bits are unchanged
+        let mut stiff = r(-0.0);
+        for i in 0..=self.n {
+            stiff = stiff + r(self.w[i] * (l - self.x[i])) * q[i];
+        }
+        let m_p = r(k) * stiff
+            + r(b)
+                * (r(2.0 * a * l * v) * s + r(2.0 * a * l * l + 2.0 * a.powi(3) / 3.0) * psi_dot);
         if self.contact == ContactModel::Brush {
             return m_p;
         }
         let sg = self.sigma;
         let (q_r, q_l) = (q[0], q[self.n]);
         let (xdot_r, xdot_l) = match self.tails {
-            TailTransport::Rim | TailTransport::TailLocal => (-v * c, -v * c),
-            TailTransport::Edge => (-v * c + q_r * psi_dot, -v * c + q_l * psi_dot),
-            TailTransport::Straight => (-v, -v),
+            TailTransport::Rim | TailTransport::TailLocal => (r(-v) * c, r(-v) * c),
+            TailTransport::Edge => (r(-v) * c + q_r * psi_dot, r(-v) * c + q_l * psi_dot),
+            TailTransport::Straight => (r(-v), r(-v)),
         };
-        let mut m_r = sg * (l + a + sg) * (k * q_r + b * (q_dot[0] + q_r * xdot_r / sg));
-        let mut m_l = sg * (l - a - sg) * (k * q_l + b * (q_dot[self.n] - q_l * xdot_l / sg));
+        let mut m_r =
+            r(sg * (l + a + sg)) * (r(k) * q_r + r(b) * (q_dot[0] + q_r * xdot_r / r(sg)));
+        let mut m_l =
+            r(sg * (l - a - sg)) * (r(k) * q_l + r(b) * (q_dot[self.n] - q_l * xdot_l / r(sg)));
         if self.tails == TailTransport::TailLocal {
-            m_l -= b * q_l * q_l * psi_dot * (l - a - sg / 2.0) / 2.0;
-            m_r += b * q_r * q_r * psi_dot * (l + a + sg / 2.0) / 2.0;
+            m_l = m_l - r(b) * q_l * q_l * psi_dot * r(l - a - sg / 2.0) / r(2.0);
+            m_r = m_r + r(b) * q_r * q_r * psi_dot * r(l + a + sg / 2.0) / r(2.0);
         }
         m_r + m_p + m_l
     }

@@ -2,41 +2,8 @@
 //! over [`Real`] gives its value and N directional derivatives, e.g. the rigid wheel's whole 3 × 3
 //! Jacobian of (3.19) exactly, for the variational equations of the monodromy matrix.
 
+use super::Real;
 use std::ops::{Add, Div, Mul, Neg, Sub};
-
-/// The arithmetic a right-hand side needs; `f64` and [`Dual`] implement it.
-pub trait Real:
-    Copy
-    + Add<Output = Self>
-    + Sub<Output = Self>
-    + Mul<Output = Self>
-    + Div<Output = Self>
-    + Neg<Output = Self>
-{
-    /// A constant.
-    fn cst(x: f64) -> Self;
-    /// sin.
-    fn sin(self) -> Self;
-    /// cos.
-    fn cos(self) -> Self;
-    /// The value part.
-    fn value(self) -> f64;
-}
-
-impl Real for f64 {
-    fn cst(x: f64) -> Self {
-        x
-    }
-    fn sin(self) -> Self {
-        libm::sin(self)
-    }
-    fn cos(self) -> Self {
-        libm::cos(self)
-    }
-    fn value(self) -> f64 {
-        self
-    }
-}
 
 /// a + Σ εᵢ bᵢ with N infinitesimal parts.
 #[derive(Clone, Copy, Debug, PartialEq)]
