@@ -11,6 +11,7 @@ use super::simulate::TailsArg;
 use crate::model::TyreDimensional;
 use crate::model::presets::Presets;
 use crate::orbit::BranchEvent;
+use crate::orbit::bautin::bautin_points;
 use crate::orbit::chart_sense::{ChartSenseSpec, SensePoint, bistable_zones, chart_senses};
 use crate::orbit::criticality::Sense;
 use crate::orbit::plane_sense::{PlaneSenseSpec, plane_senses};
@@ -465,7 +466,8 @@ fn chart_criticality(a: &CriticalityArgs) -> Result<String, CliError> {
     }
     spec.folds = a.folds;
     let pts = chart_senses(&spec).map_err(CliError)?;
-    Ok(out(&senses_json(
+    let (bautin, bautin_failed) = bautin_points(&spec, &pts).map_err(CliError)?;
+    let mut v = senses_json(
         &pts,
         json!({
             "model": base.kind.name(),
@@ -474,7 +476,12 @@ fn chart_criticality(a: &CriticalityArgs) -> Result<String, CliError> {
             "tyre": {"a_m": spec.half_contact_m, "k_n_per_m2": spec.stiffness_n_per_m2,
                      "omega_n_rad_per_s": spec.omega_n_rad_per_s, "mesh": spec.mesh},
         }),
-    )))
+    );
+    v["bautin"] = json!(bautin);
+    if !bautin_failed.is_empty() {
+        v["bautin_failed"] = json!(bautin_failed);
+    }
+    Ok(out(&v))
 }
 
 /// `shimmy criticality --rig J_A+ --V-min … --V-max … --L-min … --L-max …`: the sense of

@@ -4,6 +4,7 @@
 //! rigid wheel (3.19) and the tyre's semi-discretised contact line use the same code; continued
 //! by the one pseudo-arclength routine of [`crate::continuation`].
 
+pub mod bautin;
 pub mod bistable;
 pub mod branch;
 pub mod census;
