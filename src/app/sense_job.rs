@@ -12,6 +12,7 @@
 //! point per step ([`BranchScan`]: its start costs about a sense point, each point ≈ 0.1 s natively).
 
 use super::state::{ChartKey, ExplorerState};
+use crate::orbit::bautin::{BautinPoint, BautinSearch};
 use crate::orbit::bistable::Polygon;
 use crate::orbit::chart_sense::{
     BranchScan, ChartSenseSpec, SensePoint, bistable_zones, sense_at, sense_marks,
@@ -100,6 +101,12 @@ pub struct SenseJob {
     pub zone_done: usize,
     /// The branch being followed, one continuation point per step.
     branch: Option<BranchScan>,
+    /// The search for Bautin points (a (V, L) chart's, after every sense is known).
+    bautin: Option<BautinSearch>,
+    /// Whether the Bautin search has ended (or does not apply).
+    bautin_done: bool,
+    /// The Bautin points found (l₁ = 0 on a Hopf curve).
+    pub bautin_points: Vec<BautinPoint>,
     /// The bistable zones of the points computed, in chart coordinates.
     pub zones: Vec<Polygon>,
     /// Why there are no senses, for a notice.
@@ -134,6 +141,9 @@ impl SenseJob {
         self.zone_queue.clear();
         self.zone_done = 0;
         self.branch = None;
+        self.bautin = None;
+        self.bautin_done = false;
+        self.bautin_points.clear();
         self.busy_s = 0.0;
         self.max_step_s = 0.0;
         self.started = Some(Instant::now());
@@ -158,10 +168,11 @@ impl SenseJob {
         matches!(self.target, Some(SenseTarget::Plane(_)))
     }
 
-    /// Whether points are left (senses, or branches of wanted zones).
+    /// Whether points are left (senses, the Bautin search, or branches of wanted zones).
     pub fn pending(&self) -> bool {
         self.target.is_some()
             && (self.done < self.points.len()
+                || !self.bautin_done
                 || (self.zones_wanted && self.zone_done < self.zone_queue.len()))
     }
 
@@ -198,8 +209,11 @@ impl SenseJob {
                     };
                     let mut q = of(Sense::Subcritical);
                     q.extend(of(Sense::Supercritical));
+                    q.extend(of(Sense::Undecided));
                     self.zone_queue = q;
                 }
+            } else if !self.bautin_done {
+                self.bautin_step(&t);
             } else {
                 // one step of the current branch: its start, a continuation point, or its end
                 let i = self.zone_queue[self.zone_done];
@@ -232,6 +246,30 @@ impl SenseJob {
             }
         }
         self.pending()
+    }
+
+    /// One step of the Bautin search of a (V, L) chart: its start (the brackets of opposite
+    /// senses), or one l₁ of a bisection; the rig's plane has none.
+    fn bautin_step(&mut self, t: &SenseTarget) {
+        let SenseTarget::Chart(spec) = t else {
+            self.bautin_done = true;
+            return;
+        };
+        match self.bautin.as_mut() {
+            None => match BautinSearch::new(spec, &self.points) {
+                Ok(b) => {
+                    self.bautin_done = b.remaining() == 0;
+                    self.bautin = Some(b);
+                }
+                Err(_) => self.bautin_done = true,
+            },
+            Some(b) => {
+                if !b.step() {
+                    self.bautin_done = true;
+                }
+                self.bautin_points = b.found.clone();
+            }
+        }
     }
 
     /// (supercritical, subcritical, without a sense) among the points computed.

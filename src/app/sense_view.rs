@@ -1,7 +1,9 @@
 //! The senses on a tyre chart: each Hopf boundary drawn through its computed points, solid where
-//! the bifurcation is supercritical and dashed where it is subcritical (a stretch between points
-//! of different senses split at its middle), points without a sense as grey crosses, and the
-//! bistable zones (linearly stable, with a stable cycle) shaded. Drawing only.
+//! the bifurcation is supercritical (first Lyapunov coefficient l₁ < 0), dashed where it is
+//! subcritical (l₁ > 0), dotted grey where l₁ is within its error (a stretch between points of
+//! different senses split at its middle), the Bautin points (l₁ = 0) as diamonds, points without
+//! a sense as grey crosses, and the bistable zones (linearly stable, with a stable cycle) shaded.
+//! Drawing only.
 
 use super::sense_job::SenseJob;
 use crate::orbit::chart_sense::SensePoint;
@@ -11,6 +13,8 @@ use egui_plot::{Line, LineStyle, MarkerShape, PlotUi, Points, Polygon};
 
 const SUPER: Color32 = Color32::from_rgb(110, 0, 20);
 const SUB: Color32 = Color32::from_rgb(230, 90, 0);
+const UNDECIDED: Color32 = Color32::from_rgb(120, 120, 120);
+const BAUTIN: Color32 = Color32::from_rgb(0, 110, 160);
 const BISTABLE: Color32 = Color32::from_rgba_premultiplied(120, 70, 0, 90);
 
 /// Neighbours farther apart than this many times the median spacing of neighbours (in the
@@ -82,6 +86,11 @@ pub fn senses_overlay(plot: &mut PlotUi<'_>, job: &SenseJob) {
         let (name, colour, style) = match sense {
             Sense::Supercritical => ("Hopf, supercritical", SUPER, LineStyle::Solid),
             Sense::Subcritical => ("Hopf, subcritical", SUB, LineStyle::dashed_dense()),
+            Sense::Undecided => (
+                "Hopf, sense undecided (|l1| within its error)",
+                UNDECIDED,
+                LineStyle::dotted_dense(),
+            ),
         };
         if run.len() >= 2 {
             plot.line(
@@ -92,6 +101,16 @@ pub fn senses_overlay(plot: &mut PlotUi<'_>, job: &SenseJob) {
             );
         }
         plot.points(Points::new(name, run).radius(2.5).color(colour));
+    }
+    if !job.bautin_points.is_empty() {
+        let b: Vec<[f64; 2]> = job.bautin_points.iter().map(|p| [p.v, p.l]).collect();
+        plot.points(
+            Points::new("Bautin point (l1 = 0: the sense changes)", b)
+                .shape(MarkerShape::Diamond)
+                .filled(true)
+                .radius(6.0)
+                .color(BAUTIN),
+        );
     }
     let failed: Vec<[f64; 2]> = pts
         .iter()
@@ -139,7 +158,16 @@ pub fn senses_status_ui(ui: &mut egui::Ui, job: &SenseJob) {
         ui.label(egui::RichText::new(format!("solid: {sup} supercritical")).color(SUPER));
         ui.label(egui::RichText::new(format!("dashed: {sub} subcritical")).color(SUB));
         if none > 0 {
-            ui.label(format!("crosses: {none} without a sense"));
+            ui.label(format!("crosses or dots: {none} without a decided sense"));
+        }
+        if !job.bautin_points.is_empty() {
+            ui.label(
+                egui::RichText::new(format!(
+                    "diamonds: {} Bautin point(s), where l1 changes sign",
+                    job.bautin_points.len()
+                ))
+                .color(BAUTIN),
+            );
         }
         if job.zones_wanted {
             ui.label(

@@ -242,7 +242,7 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
             let (done, all) = m.sweep.progress();
             let (sup, sub, none) = m.senses.counts();
             format!(
-                "sweep={}/{}:pending={}:cancelled={}:points={}:unstable={}:sweepS={:.2}:sweepBusyS={:.2}:maxStepMs={:.1}:restarts={}:senses={}/{}:super={}:sub={}:none={}:zones={}:senseMaxS={:.2}:sensesS={:.2}:maxJobMs={:.1}:branches={}:branchPoints={}:branchesPending={}:branchBusyS={:.2}:branchMaxStepMs={:.1}:pick={}",
+                "sweep={}/{}:pending={}:cancelled={}:points={}:unstable={}:sweepS={:.2}:sweepBusyS={:.2}:maxStepMs={:.1}:restarts={}:senses={}/{}:super={}:sub={}:none={}:bautin={}:zones={}:senseMaxS={:.2}:sensesS={:.2}:maxJobMs={:.1}:branches={}:branchPoints={}:branchesPending={}:branchBusyS={:.2}:branchMaxStepMs={:.1}:pick={}",
                 done,
                 all,
                 m.sweep.pending(),
@@ -258,6 +258,7 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
                 sup,
                 sub,
                 none,
+                m.senses.bautin_points.len(),
                 m.senses.zones.len(),
                 m.senses.max_step_s,
                 m.senses.finished_after_s.unwrap_or(-1.0),

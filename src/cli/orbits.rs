@@ -366,6 +366,7 @@ pub fn hopf(a: &HopfArgs) -> Result<String, CliError> {
         "L_cr": r.l_cr,
         "omega_over_omega_n": r.omega,
         "delta": r.delta,
+        "delta_seed": r.delta_seed,
         "sense": r.sense,
         "zeta_cr": r.zeta_cr,
         "zeta_cr_est": r.zeta_cr_est,

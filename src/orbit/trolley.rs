@@ -119,6 +119,8 @@ pub struct HopfReport {
     pub omega: Option<f64>,
     /// Poincaré–Lyapunov coefficient Δ (3.34).
     pub delta: Option<f64>,
+    /// Δ in the seed's printed normalisation (3.35), the curve of Fig 3.5.
+    pub delta_seed: Option<f64>,
     /// "subcritical" (Δ > 0: unstable cycles around the stable rolling) or "supercritical".
     pub sense: Option<&'static str>,
     /// ζ where Δ changes sign at this V, κ, χ (Fig 3.5), searched where the Hopf frequency exists.
@@ -142,6 +144,7 @@ pub fn hopf_report(v: f64, l: f64, zeta: f64, kappa: f64, chi: f64) -> HopfRepor
         l_cr: r.l_cr(),
         omega: r.hopf_omega(),
         delta,
+        delta_seed: r.delta_seed(),
         sense: delta.map(|d| {
             if d > 0.0 {
                 "subcritical"

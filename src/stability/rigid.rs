@@ -122,6 +122,18 @@ impl Rigid {
         Some((3.0 * a30 + a12 + b21 + 3.0 * b03) / 8.0)
     }
 
+    /// Δ in the seed's printed normalisation (3.35), ω_n = 1:
+    /// Δ = a² X / (8V (a² + u)(1 + a² u)), u = ω², X of [`Self::delta_sign_factor`]. It is
+    /// [`Self::delta`] divided by V(1 + a²u)² (a positive factor from the eigenvectors'
+    /// normalisation, docs/physics), so the sign and ζ_cr are the same; this is the curve of
+    /// Fig 3.5 (V = 8, κ = 0.203, χ = 5.67: 0.0236 at ζ = 0, zero at ζ_cr = 0.117).
+    pub fn delta_seed(&self) -> Option<f64> {
+        let w = self.hopf_omega()?;
+        let (a, u) = (self.a(), w * w);
+        let x = self.delta_sign_factor()?;
+        Some(a * a * x / (8.0 * self.v * (a * a + u) * (1.0 + a * a * u)))
+    }
+
     /// The sign-setting factor X = ζ + κV − a u (2 − ζκV + χ(u − 2)), u = ω² (3.35).
     pub fn delta_sign_factor(&self) -> Option<f64> {
         let w = self.hopf_omega()?;
