@@ -57,6 +57,14 @@ pub struct CensusSettings {
     pub flow: FlowSettings,
 }
 
+/// Newton on the crossings of a branch with a parameter value ([`crossings`]): damped, 12
+/// iterations, corrections to 1e-8.
+pub const CROSSING_NEWTON: NewtonSettings = NewtonSettings {
+    max_iterations: 12,
+    tol: 1e-8,
+    damped: true,
+};
+
 /// Where the branch crosses parameter value `p`: Newton from the interpolated orbit.
 pub fn crossings<F: Family>(
     f: &F,
@@ -64,6 +72,19 @@ pub fn crossings<F: Family>(
     param: usize,
     p: f64,
     flow: &FlowSettings,
+) -> Vec<Orbit> {
+    crossings_with(f, pts, param, p, flow, &CROSSING_NEWTON)
+}
+
+/// [`crossings`] with Newton's settings given (the tyre's shots have a residual floor of ≈ 1e-6,
+/// so its crossings are refined to a looser tolerance).
+pub fn crossings_with<F: Family>(
+    f: &F,
+    pts: &[BranchPoint],
+    param: usize,
+    p: f64,
+    flow: &FlowSettings,
+    newton: &NewtonSettings,
 ) -> Vec<Orbit> {
     let mut out = Vec::new();
     for w in pts.windows(2) {
@@ -79,17 +100,7 @@ pub fn crossings<F: Family>(
                 .map(|(x, y)| x + t * (y - x))
                 .collect();
         let per = a.period_s + t * (b.period_s - a.period_s);
-        if let Ok(o) = solve_orbit(
-            f,
-            &x0,
-            per,
-            flow,
-            &NewtonSettings {
-                max_iterations: 12,
-                tol: 1e-8,
-                damped: true,
-            },
-        ) {
+        if let Ok(o) = solve_orbit(f, &x0, per, flow, newton) {
             out.push(o);
         }
     }
@@ -119,6 +130,22 @@ pub fn settle<F: Family>(
         Some((x, p, true)) => Some((x, p)),
         _ => None,
     }
+}
+
+/// A start for Newton from a simulation from `x0`: its last upward crossing of component 0
+/// through `eq[0]` and the period before it, whether or not consecutive crossings repeat to
+/// [`settle`]'s 1e-4 (`None` if the motion decays or leaves the domain). Newton decides whether
+/// an orbit is there: a sharp orbit's crossing state, linearly interpolated between the
+/// integrator's steps, carries an error above that 1e-4 (the rigid wheel's cycle at B3.8,
+/// k_l = 200 N/m crosses ψ = 0 at ψ̇ ≈ 207 rad/s), so [`settle`] alone would miss it.
+pub fn cycle_guess<F: Family>(
+    f: &F,
+    eq: &[f64],
+    x0: &[f64],
+    t_max_s: f64,
+    flow: &FlowSettings,
+) -> Option<(Vec<f64>, f64)> {
+    crossing_guess(f, eq, x0, t_max_s, flow).map(|(x, p, _)| (x, p))
 }
 
 /// The last upward crossing of component 0 through `eq[0]` of a simulation from `x0` and the
@@ -237,7 +264,7 @@ pub fn cycles_at<F: Family>(
         }
     }
     for x0 in &s.starts {
-        let Some((xc, per)) = settle(f, eq, x0, s.t_max_s, &s.flow) else {
+        let Some((xc, per)) = cycle_guess(f, eq, x0, s.t_max_s, &s.flow) else {
             continue;
         };
         let Ok(o) = solve_orbit_on(

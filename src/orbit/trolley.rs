@@ -10,7 +10,7 @@ use super::bistable::{
 };
 use super::branch::{Branch, BranchEnd, BranchPoint, BranchSettings, passes_through};
 use super::census::{
-    CensusSettings, Cycle, crossing_section, crossings, cycle_of, cycles_at, settle,
+    CensusSettings, Cycle, crossing_section, crossings, cycle_guess, cycle_of, cycles_at, settle,
 };
 use super::field::Family;
 use super::flow::FlowSettings;
@@ -680,8 +680,9 @@ impl BranchesJob {
             }
             BranchTask::Simulate(x0) => {
                 let here = self.f.param(p);
+                // the last crossing whether or not it repeated to 1e-4: Newton decides
                 if let Some((xc, per)) =
-                    settle(&self.f, &EQUILIBRIUM, &x0, 40.0, &self.settings.flow)
+                    cycle_guess(&self.f, &EQUILIBRIUM, &x0, 40.0, &self.settings.flow)
                     && let Ok(o) = solve_orbit_on(
                         &self.f,
                         &xc,
