@@ -162,6 +162,22 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
                 .map_err(|e| CliError(e.0))?;
         let mut job = job;
         while job.step() {}
+        // the rigid wheel's branches carry no amplitude bound (they run to |psi| → pi/2); one
+        // that stopped at a bound would hide the orbits beyond it, so it is reported
+        let beyond = job
+            .branches()
+            .iter()
+            .filter_map(|b| match b.end {
+                Some(crate::orbit::BranchEnd::AmplitudeBound { amplitude }) => Some(amplitude),
+                _ => None,
+            })
+            .fold(None, |m: Option<f64>, a| Some(m.map_or(a, |m| m.max(a))));
+        let mut notes = job.notes().to_vec();
+        if let Some(a) = beyond {
+            notes.push(format!(
+                "not computed beyond A_psi = {a:.4} rad: a branch stopped at its amplitude bound"
+            ));
+        }
         let cycles: Vec<Value> = job
             .cycles_here()
             .iter()
@@ -170,8 +186,9 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
         return Ok(out(&json!({
             "point": point_json(&t),
             "cycles": cycles,
-            "found_by": "branches in l over the window from the Hopf point and through the cycles that simulations from psi0 = 1.0 and 1.4 rad settle on, each crossing of the point refined by Newton",
-            "notes": job.notes(),
+            "found_by": "branches in l over the window from the Hopf point and through the cycles that simulations from psi0 = 1.0 and 1.4 rad settle on (Newton from their last crossing of psi = 0), each crossing of the point refined by Newton",
+            "not_computed_beyond_rad": beyond,
+            "notes": notes,
         })));
     };
     let p = match which {

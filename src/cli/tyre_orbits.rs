@@ -14,8 +14,9 @@ use crate::orbit::BranchEvent;
 use crate::orbit::chart_sense::{ChartSenseSpec, SensePoint, bistable_zones, chart_senses};
 use crate::orbit::criticality::Sense;
 use crate::orbit::plane_sense::{PlaneSenseSpec, plane_senses};
+use crate::orbit::tyre::LONG_BRANCH_AMPLITUDE_MAX_RAD;
 use crate::orbit::tyre::param;
-use crate::orbit::tyre_cycles::{branches, criticalities, settled_cycle};
+use crate::orbit::tyre_cycles::{branches, census, criticalities};
 use crate::sim::tyre::{ContactModel, TailTransport, TyreSimConfig};
 use crate::stability::plane::DimensionalPlane;
 use clap::{Args, ValueEnum};
@@ -211,8 +212,9 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
         if a.from.is_some() || a.to.is_some() {
             return Err(CliError("--from/--to need --continue v|l".into()));
         }
-        let c = settled_cycle(&cfg, 24.0).map_err(|e| CliError(e.0))?;
+        let c = census(&cfg, 24.0).map_err(|e| CliError(e.0))?;
         let cycles: Vec<Value> = c
+            .cycles
             .iter()
             .map(|c| {
                 json!({
@@ -221,13 +223,23 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
                     "amplitude_psi_rad": c.amplitude_psi_rad,
                     "stable": c.orbit.stable(),
                     "floquet_max_abs": c.orbit.floquet_max_abs(),
+                    "found": c.found,
                 })
             })
             .collect();
+        let mut notes = c.notes.clone();
+        if let Some(a) = c.not_computed_beyond_rad {
+            notes.push(format!(
+                "not computed beyond A_psi = {a:.4} rad: a branch stopped at its amplitude bound ({LONG_BRANCH_AMPLITUDE_MAX_RAD} rad; the model's limit is |psi| < pi/2)"
+            ));
+        }
         return Ok(out(&json!({
             "point": point_json(&cfg),
             "cycles": cycles,
-            "found_by": "the cycle a 24 s simulation (psi_dot0 = -2 rad/s) settles on, refined by shooting; unstable cycles come with --continue v|l",
+            "window_v_m_per_s": [c.window.0, c.window.1],
+            "not_computed_beyond_rad": c.not_computed_beyond_rad,
+            "found_by": "branches in v over the window from its Hopf points, each crossing of the point refined by Newton, and the cycle a 24 s simulation (psi_dot0 = -2 rad/s) settles on (if it settles), refined by shooting, with its own branch if it lies on none of them",
+            "notes": notes,
         })));
     };
     let pi = match which {
@@ -247,7 +259,19 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
             "--from {from} must be below --to {to} (cannot continue over that window)"
         )));
     }
-    let (bs, notes) = branches(&cfg, pi, (from, to), a.n).map_err(|e| CliError(e.0))?;
+    let (bs, mut notes) = branches(&cfg, pi, (from, to), a.n).map_err(|e| CliError(e.0))?;
+    let beyond = bs
+        .iter()
+        .filter_map(|b| match b.end {
+            Some(crate::orbit::BranchEnd::AmplitudeBound { amplitude }) => Some(amplitude),
+            _ => None,
+        })
+        .fold(None, |m: Option<f64>, a| Some(m.map_or(a, |m| m.max(a))));
+    if let Some(a) = beyond {
+        notes.push(format!(
+            "not computed beyond A_psi = {a:.4} rad: a branch stopped at its amplitude bound ({LONG_BRANCH_AMPLITUDE_MAX_RAD} rad; the model's limit is |psi| < pi/2)"
+        ));
+    }
     let mut folds = Vec::new();
     let out_b: Vec<Value> = bs
         .iter()
@@ -278,7 +302,7 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
         })
         .collect();
     Ok(out(
-        &json!({"point": point_json(&cfg), "branches": out_b, "folds": folds, "notes": notes}),
+        &json!({"point": point_json(&cfg), "branches": out_b, "folds": folds, "not_computed_beyond_rad": beyond, "notes": notes}),
     ))
 }
 

@@ -118,9 +118,10 @@ impl std::fmt::Display for BranchEnd {
                 write!(f, "shrank to the equilibrium (a Hopf point) at {value:.6}")
             }
             BranchEnd::PeriodBound { period_s } => write!(f, "period grew to {period_s:.3} s"),
-            BranchEnd::AmplitudeBound { amplitude } => {
-                write!(f, "amplitude grew to {amplitude:.4}")
-            }
+            BranchEnd::AmplitudeBound { amplitude } => write!(
+                f,
+                "not computed beyond A_ψ = {amplitude:.4} rad (the branch's amplitude bound, below the model's own limit)"
+            ),
             BranchEnd::Failed(e) => write!(f, "continuation failed: {e}"),
         }
     }

@@ -3,12 +3,15 @@
 //! semi-discretised field (4.5), (4.20) in v or l with their sense ([`super::criticality`]); the
 //! branches born there.
 
-use super::branch::{Branch, BranchSettings};
+use super::branch::{Branch, BranchEnd, BranchSettings, passes_through};
+use super::census::crossings_with;
 use super::criticality::{Criticality, criticality};
+use super::field::Family;
 use super::flow::FlowSettings;
 use super::hopf::{HopfPoint, find_hopf_points};
 use super::hopf_branches::HopfBranches;
 use super::shooting::{Orbit, orbit_samples, solve_orbit};
+use super::tyre::param as tyre_param;
 use super::tyre::{TyreFamily, branch_settings, equilibrium, long_branch_settings};
 use crate::continuation::{EvalError, NewtonSettings};
 use crate::sim::Status;
@@ -182,4 +185,291 @@ pub fn hopf_branches(
     let f = TyreFamily::new(cfg)?;
     let eq = equilibrium(f.mesh());
     Ok(HopfBranches::new(f, eq, settings, 0.02, 40))
+}
+
+/// What a simulation from the configuration's start did over its last three upward zero
+/// crossings of ψ after the settling time.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SimulatedMotion {
+    /// Consecutive periods and ψ peaks repeat to [`SETTLED_REPEAT`]: a cycle. The state at the
+    /// last crossing and the period before it.
+    Settled {
+        /// A state on the cycle (at an upward crossing of ψ = 0).
+        x0: Vec<f64>,
+        /// Its period [s].
+        period_s: f64,
+        /// max |ψ| over the last period [rad].
+        amplitude_psi_rad: f64,
+    },
+    /// Still drifting: the ψ peak changed by `drift` (relative) over the last period.
+    Drifting {
+        /// max |ψ| over the last period [rad].
+        amplitude_psi_rad: f64,
+        /// Its relative change from the period before.
+        drift: f64,
+    },
+    /// Decayed to the straight rolling, left the domain, or no oscillation within 20 s.
+    None,
+}
+
+/// Relative agreement of consecutive periods and ψ peaks for a simulation to count as settled.
+pub const SETTLED_REPEAT: f64 = 1e-3;
+
+/// The simulation of `cfg` (pure rolling) run for `t_settle_s`, then to three more upward zero
+/// crossings of ψ (at most 20 s): settled, drifting or gone ([`SimulatedMotion`]).
+pub fn simulated_motion(
+    cfg: &TyreSimConfig,
+    t_settle_s: f64,
+) -> Result<SimulatedMotion, EvalError> {
+    let mut sim = TyreSim::new(TyreSimConfig {
+        friction: None,
+        ..*cfg
+    })
+    .map_err(|e| EvalError(e.0))?;
+    if !matches!(sim.advance(t_settle_s, || true), Status::Running) {
+        return Ok(SimulatedMotion::None);
+    }
+    let mut prev = sim.psi_rad();
+    // (time, state, max |ψ| since the crossing before)
+    let mut ups: Vec<(f64, Vec<f64>, f64)> = Vec::new();
+    let mut peak = 0.0f64;
+    let max_steps = (20.0 / cfg.dt_s) as usize;
+    for _ in 0..max_steps {
+        if !matches!(sim.step(), Status::Running) {
+            return Ok(SimulatedMotion::None);
+        }
+        let p = sim.psi_rad();
+        peak = peak.max(p.abs());
+        if prev < 0.0 && p >= 0.0 {
+            let mut x = vec![p, sim.psi_dot_rad_per_s()];
+            x.extend_from_slice(sim.deformation_m());
+            ups.push((sim.t(), x, peak));
+            peak = 0.0;
+            if ups.len() == 3 {
+                break;
+            }
+        }
+        prev = p;
+    }
+    let [(t0, _, _), (t1, _, a1), (t2, x2, a2)] = ups.as_slice() else {
+        return Ok(SimulatedMotion::None);
+    };
+    if x2[1].abs() < 1e-6 || *a2 < 1e-6 {
+        return Ok(SimulatedMotion::None); // decayed
+    }
+    let (p1, p2) = (t1 - t0, t2 - t1);
+    let drift = (a2 - a1) / a2;
+    if (p2 - p1).abs() < SETTLED_REPEAT * p2 && drift.abs() < SETTLED_REPEAT {
+        Ok(SimulatedMotion::Settled {
+            x0: x2.clone(),
+            period_s: p2,
+            amplitude_psi_rad: *a2,
+        })
+    } else {
+        Ok(SimulatedMotion::Drifting {
+            amplitude_psi_rad: *a2,
+            drift,
+        })
+    }
+}
+
+/// How a census orbit was found.
+pub use super::census::Found;
+
+/// One orbit of [`census`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct CensusCycle {
+    /// The orbit (Newton-refined at the configuration's mesh).
+    pub orbit: Orbit,
+    /// max |ψ| over it [rad].
+    pub amplitude_psi_rad: f64,
+    /// How it was found.
+    pub found: Found,
+}
+
+/// Every orbit found at the configuration's point, and how far the search went.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Census {
+    /// The orbits, smallest A_ψ first.
+    pub cycles: Vec<CensusCycle>,
+    /// The speed window of the branches [m/s].
+    pub window: (f64, f64),
+    /// The largest A_ψ at which a branch stopped at its amplitude bound (orbits beyond were not
+    /// computed), if one did.
+    pub not_computed_beyond_rad: Option<f64>,
+    /// What the simulation did, what failed and was retried (the rest was kept).
+    pub notes: Vec<String>,
+}
+
+/// Half-width of the census's speed window, relative to v.
+pub const CENSUS_WINDOW: f64 = 0.05;
+/// Point bound of each census branch.
+pub const CENSUS_MAX_POINTS: usize = 300;
+
+/// Newton on the crossings of the census's branches with the point (the tyre's shot has a
+/// residual floor of ≈ 1e-6, as for [`SETTLED_ORBIT_NEWTON`]).
+pub const CROSSING_NEWTON_TYRE: NewtonSettings = NewtonSettings {
+    max_iterations: 12,
+    tol: 1e-5,
+    damped: true,
+};
+
+/// The same orbit: periods to 1e-4 and A_ψ to 1e-3 (relative).
+fn same_cycle(a: &CensusCycle, period_s: f64, amp: f64) -> bool {
+    (a.orbit.period_s - period_s).abs() < 1e-4 * period_s
+        && (a.amplitude_psi_rad - amp).abs() <= 1e-3 * amp.max(a.amplitude_psi_rad)
+}
+
+/// Every periodic orbit at the configuration's point (pure rolling), found two ways:
+/// 1. the branches in v born at the Hopf points of the window v·(1 ± [`CENSUS_WINDOW`])
+///    ([`long_branch_settings`], [`CENSUS_MAX_POINTS`] points), each crossing of the point refined
+///    by Newton (so the unstable orbits of a bistable zone are listed with the stable ones);
+/// 2. the cycle a `t_settle_s` simulation from the configuration's start settles on (only if
+///    consecutive periods and peaks repeat, [`SimulatedMotion::Settled`]), refined by shooting
+///    (default integrator and 10 iterations, then the branches' tighter integrator and 25
+///    iterations); if it lies on none of the branches, its own branch both ways is continued too.
+///
+/// A settled simulated cycle is an orbit: if every shooting from it fails and no branch orbit
+/// matches it (period within 1 %, A_ψ within 3 %), the error names it.
+pub fn census(cfg: &TyreSimConfig, t_settle_s: f64) -> Result<Census, EvalError> {
+    let f = TyreFamily::new(cfg)?;
+    let eq = equilibrium(f.mesh());
+    let v = f.param(tyre_param::V);
+    let window = ((1.0 - CENSUS_WINDOW) * v, (1.0 + CENSUS_WINDOW) * v);
+    let bs = long_branch_settings(tyre_param::V, window, CENSUS_MAX_POINTS);
+    let mut out = Census {
+        cycles: Vec::new(),
+        window,
+        not_computed_beyond_rad: None,
+        notes: Vec::new(),
+    };
+    let add = |out: &mut Census, o: Orbit, found: Found| -> Result<(), EvalError> {
+        let a = psi_amplitude(&f, &o)?;
+        if !out.cycles.iter().any(|c| same_cycle(c, o.period_s, a)) {
+            out.cycles.push(CensusCycle {
+                orbit: o,
+                amplitude_psi_rad: a,
+                found,
+            });
+        }
+        Ok(())
+    };
+    let take_branch = |out: &mut Census, b: &Branch<TyreFamily>, found: Found| {
+        if let Some(BranchEnd::AmplitudeBound { amplitude }) = b.end {
+            out.not_computed_beyond_rad = Some(
+                out.not_computed_beyond_rad
+                    .map_or(amplitude, |m: f64| m.max(amplitude)),
+            );
+        }
+        for o in crossings_with(
+            &f,
+            &b.points,
+            tyre_param::V,
+            v,
+            &bs.flow,
+            &CROSSING_NEWTON_TYRE,
+        ) {
+            if let Err(e) = add(out, o, found) {
+                out.notes.push(format!("an orbit's amplitude: {e}"));
+            }
+        }
+    };
+    let (branches, notes) = hopf_branches(cfg, bs.clone())?.run();
+    out.notes.extend(notes);
+    for b in &branches {
+        take_branch(&mut out, b, Found::HopfBranch);
+    }
+    match simulated_motion(cfg, t_settle_s)? {
+        SimulatedMotion::None => out.notes.push(format!(
+            "the {t_settle_s} s simulation (psi_dot0 = {} rad/s) decayed or stopped",
+            cfg.psi_dot0_rad_per_s
+        )),
+        SimulatedMotion::Drifting {
+            amplitude_psi_rad,
+            drift,
+        } => out.notes.push(format!(
+            "the {t_settle_s} s simulation (psi_dot0 = {} rad/s) had not settled: A_psi = {amplitude_psi_rad:.4} rad, changing by {:.2} % per period (a transient, not taken for a cycle)",
+            cfg.psi_dot0_rad_per_s,
+            100.0 * drift
+        )),
+        SimulatedMotion::Settled {
+            x0,
+            period_s,
+            amplitude_psi_rad,
+        } => {
+            let tries = [
+                (FlowSettings::default(), SETTLED_ORBIT_NEWTON),
+                (
+                    bs.flow,
+                    NewtonSettings {
+                        max_iterations: 25,
+                        ..SETTLED_ORBIT_NEWTON
+                    },
+                ),
+            ];
+            let mut errors = Vec::new();
+            let mut solved = None;
+            for (flow, ns) in &tries {
+                match solve_orbit(&f, &x0, period_s, flow, ns) {
+                    Ok(o) => {
+                        solved = Some(o);
+                        break;
+                    }
+                    Err(e) => errors.push(e.to_string()),
+                }
+            }
+            match solved {
+                Some(o) => {
+                    let a = psi_amplitude(&f, &o)?;
+                    let known = out.cycles.iter().any(|c| same_cycle(c, o.period_s, a));
+                    // on a Hopf branch already (A_psi compared: `passes_through` zips the
+                    // amplitudes with the one given)
+                    let on_known = branches
+                        .iter()
+                        .any(|b| passes_through(&b.points, tyre_param::V, v, o.period_s, &[a]));
+                    if !known {
+                        add(&mut out, o.clone(), Found::Simulation)?;
+                    }
+                    if !on_known {
+                        // its own branch both ways: the unstable partner of an isola
+                        for sense in [1.0, -1.0] {
+                            match Branch::from_orbit(f.clone(), &o, eq.clone(), sense, bs.clone())
+                            {
+                                Ok(mut b) => {
+                                    b.run();
+                                    take_branch(&mut out, &b, Found::SimulatedBranch);
+                                }
+                                Err(e) => out
+                                    .notes
+                                    .push(format!("the simulated cycle's branch: {e}")),
+                            }
+                        }
+                    }
+                }
+                None => {
+                    let matched = out.cycles.iter().any(|c| {
+                        (c.orbit.period_s - period_s).abs() < 0.01 * period_s
+                            && (c.amplitude_psi_rad - amplitude_psi_rad).abs()
+                                < 0.03 * amplitude_psi_rad
+                    });
+                    if matched {
+                        out.notes.push(format!(
+                            "shooting from the simulated cycle (A_psi = {amplitude_psi_rad:.4} rad, period {period_s:.4} s) failed ({}); the branch's orbit there stands for it",
+                            errors.join("; ")
+                        ));
+                    } else {
+                        return Err(EvalError(format!(
+                            "the simulation settled on a cycle of A_psi = {amplitude_psi_rad:.4} rad and period {period_s:.4} s, but shooting from it failed every way ({}) and no branch in v over [{:.4}, {:.4}] m/s passes through it",
+                            errors.join("; "),
+                            window.0,
+                            window.1
+                        )));
+                    }
+                }
+            }
+        }
+    }
+    out.cycles
+        .sort_by(|a, b| a.amplitude_psi_rad.total_cmp(&b.amplitude_psi_rad));
+    Ok(out)
 }
