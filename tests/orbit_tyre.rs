@@ -224,13 +224,17 @@ fn hopf_branch_follows_the_square_root_law_with_its_sense() {
         d2 / d1
     );
     assert!(d1 * d2 > 0.0 && (d2 / d1 - 4.0).abs() < 0.4, "{d1} {d2}");
-    let c = criticality(&f, &eq, h, eps, bs).unwrap();
+    // the normal form's sense (l₁) agrees with the side of these small orbits, and with the
+    // branch's check orbit at A_ψ ≈ 0.04 rad
+    let c = criticality(&f, &eq, h, bs).unwrap();
     assert_eq!(c.sense, sense_of(d1, h.re_dlambda_dp));
+    assert_eq!(c.agree(), Some(true), "{:?}", c.check);
+    let check = c.check.as_ref().unwrap();
     eprintln!(
-        "sense {:?}, first point A_ψ = {} at l = {}",
-        c.sense, c.first.amplitude[0], c.first.params[1]
+        "sense {:?} (l1 {}), check orbit A_ψ = {} at l = {}",
+        c.sense, c.normal_form.l1, check.orbit.amplitude[0], check.orbit.params[1]
     );
-    assert!(c.first.amplitude[0] > 0.0 && c.first.amplitude[0] < 0.05);
+    assert!((check.orbit.amplitude[0] - 0.04).abs() < 0.004);
 }
 
 fn cli(args: &str) -> Result<serde_json::Value, String> {
@@ -263,13 +267,11 @@ fn cli_cycles_and_criticality_for_the_string_tyre() {
     .unwrap();
     let h = &v["hopf"].as_array().unwrap()[0];
     assert!((h["value"].as_f64().unwrap() - 0.1068).abs() < 1e-3, "{h}");
-    // the branch start may stall at the integration noise (then the point carries the reason
-    // instead of a sense: a known limit, see the README); where it starts, it is supercritical
-    if h["sense"].is_null() {
-        assert!(h["error"].as_str().is_some_and(|e| !e.is_empty()), "{h}");
-    } else {
-        assert_eq!(h["sense"], "supercritical");
-    }
+    // supercritical by l₁ and by the branch's side (the two independent methods agree)
+    assert_eq!(h["sense"], "supercritical", "{h}");
+    assert_eq!(h["branch_sense"], "supercritical", "{h}");
+    assert_eq!(h["agree"], true, "{h}");
+    assert!(h["l1"].as_f64().unwrap() < -h["l1_error"].as_f64().unwrap(), "{h}");
     assert!(cli("cycles --model brush --preset A --json").is_err());
     assert!(cli("cycles --model string --preset A --mesh 7 --json").is_err());
     assert!(cli("cycles --model string --preset A --continue bl --from 0 --to 1 --json").is_err());

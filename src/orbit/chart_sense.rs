@@ -567,6 +567,7 @@ mod tests {
             sense: Some(Sense::Subcritical),
             amplitude_psi_rad: Some(0.01),
             stable: Some(false),
+            summary: None,
             branch: Some(BranchMark {
                 bistable,
                 ..BranchMark::default()
