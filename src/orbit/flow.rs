@@ -1,7 +1,12 @@
 //! The flow x(t) = Φ(t; x0) of a [`VectorField`] with its variational equations: Dormand–Prince
-//! 5(4) with error control on the state alone, so the tangents (columns of the monodromy matrix
-//! ∂Φ/∂x0, and parameter sensitivities ∂Φ/∂p) follow the same steps. Bounded in steps; a field
-//! that leaves its domain makes the step shrink, then stops the integration with the reason.
+//! 5(4) on the state and the tangents together (columns of the monodromy matrix ∂Φ/∂x0, and
+//! parameter sensitivities ∂Φ/∂p), all on the same steps. The step's error norm is the largest of
+//! the state's and each tangent's ([`integrate`]): a tangent excites every mode of the linearised
+//! field, the state of a small orbit only the slow ones, so a controller that watched the state
+//! alone took steps beyond the explicit method's stability limit for the stiff modes of the tyre's
+//! contact line (4.5) (upwind transport, eigenvalues of J down to ≈ −650 s⁻¹ at mesh 100), and the
+//! tangents, hence the Floquet multipliers, blew up (issue 18). Bounded in steps; a field that
+//! leaves its domain makes the step shrink, then stops the integration with the reason.
 
 use super::field::{SparseJacobian, VectorField};
 use crate::continuation::EvalError;
@@ -13,15 +18,26 @@ pub struct FlowSettings {
     pub rtol: f64,
     /// Absolute tolerance (in the state's units).
     pub atol: f64,
+    /// Relative tolerance of the tangents (each to its own size, [`integrate`]). Loose: the
+    /// tangents' test is there to keep the step inside the method's stability region for the
+    /// stiff modes they carry and the state does not; their slow part is as accurate as the
+    /// state's steps make it. At 1e-3 the tyre's multipliers at mesh 100 agree with those of a
+    /// 5× finer integration (rtol 1e-12) to 1e-9, for 17 % (full shot) to 40 % (half shot)
+    /// more steps than the state alone; at 1e-4 and 1e-6 the half shot takes 2× and 5× the steps.
+    pub tangent_rtol: f64,
     /// Step bound.
     pub max_steps: usize,
 }
+
+/// The default [`FlowSettings::tangent_rtol`].
+pub const TANGENT_RTOL: f64 = 1e-3;
 
 impl Default for FlowSettings {
     fn default() -> Self {
         FlowSettings {
             rtol: 1e-7,
             atol: 1e-9,
+            tangent_rtol: TANGENT_RTOL,
             max_steps: 200_000,
         }
     }
@@ -92,6 +108,13 @@ const E: [f64; 7] = [
 /// Integrates ẋ = f(x) from `x0` over [0, `t_end`] with `tangents` (v' = J v) and `forced`
 /// tangents (w' = J w + g(x), starting at 0). `on_step(t, x)` sees every accepted step (and the
 /// start) and may stop the integration early by returning `false`.
+///
+/// A step is accepted when the local error estimate (5th minus 4th order) meets the tolerances in
+/// the state (RMS of e_j / (atol + rtol |x_j|)) and in every tangent v alike (RMS of
+/// e_j / (tangent_rtol (|v_j| + ‖v‖ s_j)), ‖v‖ = max_j |v_j| / s_j with s the field's
+/// [`VectorField::state_scale`]: each tangent relative to its own size). The tangents
+/// carry the stiff modes that a small orbit's state lacks, so their error estimate is what holds
+/// the step inside the method's stability region there (on the negative real axis |hλ| ≲ 3.3).
 pub fn integrate<F: VectorField>(
     f: &F,
     x0: &[f64],
@@ -113,6 +136,16 @@ pub fn integrate<F: VectorField>(
             "cannot integrate over {t_end} s from {x0:?}"
         )));
     }
+    // the tangents' error scale: the field's typical component sizes (positive, else 1)
+    let scale: Vec<f64> = {
+        let sc = f.state_scale();
+        (0..n)
+            .map(|j| match sc.get(j) {
+                Some(v) if v.is_finite() && *v > 0.0 => *v,
+                _ => 1.0,
+            })
+            .collect()
+    };
     let kf = tangents.len();
     let k = kf + forced.len();
     // y = [x, v_1 .. v_k], each block n long
@@ -224,6 +257,27 @@ pub fn integrate<F: VectorField>(
                 err += (hs * e / sc).powi(2);
             }
             err = (err / n as f64).sqrt();
+            // each tangent's own norm, relative to its size in the field's state scale
+            for b in 1..=k {
+                let off = n * b;
+                let size = (0..n).fold(0.0f64, |m, j| {
+                    m.max(y[off + j].abs().max(ynew[off + j].abs()) / scale[j])
+                });
+                if size == 0.0 {
+                    continue; // a forced tangent at its start, before any forcing
+                }
+                let mut eb = 0.0;
+                for j in 0..n {
+                    let mut e = 0.0;
+                    for (m, w) in E.iter().enumerate() {
+                        e += w * ks[m][off + j];
+                    }
+                    let mag = y[off + j].abs().max(ynew[off + j].abs());
+                    let sc = s.tangent_rtol * (mag + size * scale[j]);
+                    eb += (hs * e / sc).powi(2);
+                }
+                err = err.max((eb / n as f64).sqrt());
+            }
             if !err.is_finite() || ynew.iter().any(|v| !v.is_finite()) {
                 err = f64::INFINITY;
             }

@@ -337,6 +337,7 @@ pub fn branch_settings(param: usize, range: (f64, f64)) -> super::BranchSettings
     s.flow = super::FlowSettings {
         rtol: 1e-9,
         atol: 1e-12,
+        tangent_rtol: super::flow::TANGENT_RTOL,
         max_steps: 200_000,
     };
     s.start_tol = 1e-5;
