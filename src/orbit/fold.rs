@@ -103,7 +103,7 @@ impl<F: Family> FoldSystem<F> {
     fn eval_z(&mut self, z: &DVector<f64>) -> Result<(DVector<f64>, DMatrix<f64>), EvalError> {
         let n = self.f.dim();
         let nf = self.free.len();
-        let (r, j, shot, g) = shooting_system(
+        let (r, j, _, g) = shooting_system(
             &self.f,
             z,
             &self.free,
@@ -129,15 +129,32 @@ impl<F: Family> FoldSystem<F> {
         let gval = vg[n + 1];
         let v = vg.rows(0, n + 1).into_owned();
         let w = wg.rows(0, n + 1).into_owned();
-        // (∂A/∂z_j) v by forward differences of (∂G/∂x0) v_x + (∂G/∂T) v_T
+        // (∂A/∂z_j) v by forward differences of (∂G/∂x0) v_x + (∂G/∂T) v_T, each side integrated
+        // with the one tangent v_x: the integrator's steps follow the tangents' error too
+        // (super::flow), so the base and the perturbed shots must carry the same tangents for
+        // their steps, and so their truncation errors, to match
         let vx: Vec<f64> = v.rows(0, n).iter().copied().collect();
-        let m = shot
-            .map_jacobian
-            .as_ref()
-            .ok_or_else(|| EvalError("no return-map Jacobian".into()))?;
-        let base: Vec<f64> = (0..n)
-            .map(|i| (0..n).map(|c| m[(i, c)] * vx[c]).sum::<f64>() + shot.f_end[i] * v[n])
-            .collect();
+        let tf = self.closure.time_factor();
+        let along = |gp: &F, zp: &DVector<f64>| -> Result<Vec<f64>, EvalError> {
+            let x0p: Vec<f64> = zp.rows(0, n).iter().copied().collect();
+            let mut end = integrate(
+                gp,
+                &x0p,
+                self.closure.shot_time(zp[n]),
+                std::slice::from_ref(&vx),
+                &[],
+                &self.flow,
+                |_, _| true,
+            )?;
+            let mut fe = vec![0.0; n];
+            gp.rhs(&end.x, &mut fe)?;
+            self.closure.mirror(&mut fe);
+            self.closure.mirror(&mut end.tangents[0]);
+            Ok((0..n)
+                .map(|i| end.tangents[0][i] + tf * fe[i] * v[n])
+                .collect())
+        };
+        let base = along(&g, z)?;
         let mut dg = DVector::zeros(n + 1 + nf);
         let scale_x = g.state_scale();
         for jz in 0..n + 1 + nf {
@@ -154,25 +171,10 @@ impl<F: Family> FoldSystem<F> {
             if jz > n {
                 gp.set_param(self.free[jz - n - 1], zp[jz])?;
             }
-            let x0p: Vec<f64> = zp.rows(0, n).iter().copied().collect();
-            let mut end = integrate(
-                &gp,
-                &x0p,
-                self.closure.shot_time(zp[n]),
-                std::slice::from_ref(&vx),
-                &[],
-                &self.flow,
-                |_, _| true,
-            )?;
-            let mut fe = vec![0.0; n];
-            gp.rhs(&end.x, &mut fe)?;
-            self.closure.mirror(&mut fe);
-            self.closure.mirror(&mut end.tangents[0]);
-            let tf = self.closure.time_factor();
+            let now = along(&gp, &zp)?;
             let mut d = 0.0;
             for i in 0..n {
-                let now = end.tangents[0][i] + tf * fe[i] * v[n];
-                d += w[i] * (now - base[i]) / h;
+                d += w[i] * (now[i] - base[i]) / h;
             }
             dg[jz] = -d;
         }
