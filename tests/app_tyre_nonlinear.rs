@@ -519,6 +519,7 @@ fn sense_runs_split_at_sense_changes_and_jumps() {
         sense,
         amplitude_psi_rad: None,
         stable: None,
+        summary: None,
         branch: None,
         error: None,
     };

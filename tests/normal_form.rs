@@ -135,7 +135,7 @@ fn point_b_row_sense_agrees_with_the_branch_for_every_tail_reading() {
         let f = TyreFamily::new(&cfg).unwrap();
         let h =
             find_hopf_points(&f, &equilibrium(100), param::V, (0.36, 0.38), 4).unwrap()[0].clone();
-        let (c, m) = tyre_criticality(&cfg, &h, (0.36, 0.40)).unwrap();
+        let (c, m) = tyre_criticality(&cfg, &h, (0.36, 0.40), true).unwrap();
         let check = c.check.as_ref().unwrap();
         eprintln!(
             "{tails:?}: l1 {:.6} ± {:.1e} (mesh {} / {}: {:.6}), branch Δv = {:.3e}, A_ψ {:.5} vs predicted {:?}",

@@ -271,7 +271,10 @@ fn cli_cycles_and_criticality_for_the_string_tyre() {
     assert_eq!(h["sense"], "supercritical", "{h}");
     assert_eq!(h["branch_sense"], "supercritical", "{h}");
     assert_eq!(h["agree"], true, "{h}");
-    assert!(h["l1"].as_f64().unwrap() < -h["l1_error"].as_f64().unwrap(), "{h}");
+    assert!(
+        h["l1"].as_f64().unwrap() < -h["l1_error"].as_f64().unwrap(),
+        "{h}"
+    );
     assert!(cli("cycles --model brush --preset A --json").is_err());
     assert!(cli("cycles --model string --preset A --mesh 7 --json").is_err());
     assert!(cli("cycles --model string --preset A --continue bl --from 0 --to 1 --json").is_err());

@@ -48,11 +48,13 @@ impl SenseTarget {
                 rows: PAGE_ROWS,
                 mesh: PAGE_MESH,
                 folds: false,
+                check_orbit: false,
                 ..PlaneSenseSpec::new(r.plane(), r.v_m_per_s, r.l_m, PAGE_POINTS)
             }),
             ChartKey::Dimensionless(base, w) => SenseTarget::Chart(ChartSenseSpec {
                 mesh: PAGE_MESH,
                 folds: false,
+                check_orbit: false,
                 half_contact_m: state.sim.half_contact_m,
                 stiffness_n_per_m2: state.sim.stiffness_n_per_m2,
                 omega_n_rad_per_s: state.sim.omega_n_rad_per_s,

@@ -236,7 +236,51 @@ pub fn orbit_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
     });
     figs.push(tyre_orbit_figure(now_ms, reps));
     figs.push(tyre_row_figure(now_ms));
+    figs.push(sense_figure(now_ms, false));
+    figs.push(sense_figure(now_ms, true));
     figs
+}
+
+/// The senses of 10 points of a string tyre chart's Hopf curves (ζ = 0.01, Σ = 2, V 0.3–0.6,
+/// L 2–5.5, the upper island's edge with its Bautin point), mesh 40, one after the other: l₁ at
+/// mesh 40 and 80 per point (the page's step), and with `check_orbit` also the branch's orbit at
+/// A_ψ ≈ 0.04 rad (the CLI's); the rate is the time per point.
+fn sense_figure(now_ms: &dyn Fn() -> f64, check_orbit: bool) -> Figure {
+    use crate::orbit::chart_sense::{ChartSenseSpec, sense_at, sense_marks};
+    let base = ModelParams {
+        zeta: 0.01,
+        sigma: 2.0,
+        ..ModelParams::new(ModelKind::String)
+    };
+    let spec = ChartSenseSpec {
+        mesh: 40,
+        check_orbit,
+        ..ChartSenseSpec::new(base, (0.3, 0.6), (2.0, 5.5), 10)
+    };
+    let (ms, n) = best_of(1, now_ms, || {
+        let Ok(mut pts) = sense_marks(&spec) else {
+            return 0;
+        };
+        let mut n = 0;
+        for p in pts.iter_mut() {
+            if sense_at(&spec, p).is_ok() && p.sense.is_some() {
+                n += 1;
+            }
+        }
+        n
+    });
+    Figure {
+        name: format!(
+            "tyre chart senses, 10 points, mesh 40, one thread: l1 at 40 and 80{}",
+            if check_orbit {
+                " + the branch's check orbit (the CLI's)"
+            } else {
+                " (the page's step)"
+            }
+        ),
+        ms,
+        rate: Some((n as f64, "points")),
+    }
 }
 
 /// The page's orbit branches of the Fig 5.23 row (issue 10): the rig's contact line at mesh 20,

@@ -431,8 +431,10 @@ pub fn criticality(a: &CriticalityArgs) -> Result<String, CliError> {
             match c {
                 Ok((c, m)) => {
                     merge(&mut v, json!(c.summary()));
-                    v["l1_by_mesh"] =
-                        json!([[m.mesh as f64, m.l1], [m.other_mesh as f64, m.l1_other]]);
+                    v["l1_by_mesh"] = json!([
+                        {"mesh": m.mesh, "l1": m.l1, "hopf_value": h.value},
+                        {"mesh": m.other_mesh, "l1": m.l1_other, "hopf_value": m.hopf_other},
+                    ]);
                     if c.agree() == Some(false) {
                         v["note"] = json!("the normal form and the branch disagree on the sense");
                     }

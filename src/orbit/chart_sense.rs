@@ -42,6 +42,10 @@ pub struct ChartSenseSpec {
     /// Also follow each point's branch ([`SensePoint::branch`]: folds, stable cycles and the
     /// bistable intervals, from which [`bistable_zones`] draws the zones).
     pub folds: bool,
+    /// Also check each sense by the branch's orbit at A_ψ ≈ 0.04 rad (the second, independent
+    /// method; about two thirds of a point's work at mesh 40). The CLI checks; the page draws l₁'s
+    /// sense alone (the validation table and the CLI cross-check it).
+    pub check_orbit: bool,
 }
 
 impl ChartSenseSpec {
@@ -57,6 +61,7 @@ impl ChartSenseSpec {
             stiffness_n_per_m2: 62600.0,
             omega_n_rad_per_s: 4.0 * std::f64::consts::PI,
             folds: false,
+            check_orbit: true,
         }
     }
 }
@@ -262,6 +267,7 @@ pub(crate) fn chart_scan(
             window.0.max(window.1) * scale,
         ),
         folds: spec.folds,
+        check_orbit: spec.check_orbit,
     };
     Ok((cfg, scan))
 }
@@ -275,6 +281,7 @@ pub(crate) struct Scan {
     pub scale: f64,
     pub window: (f64, f64),
     pub folds: bool,
+    pub check_orbit: bool,
 }
 
 /// The meshed field's Hopf point within ±3 % of `scan.here`, its sense, and with `scan.folds` the
@@ -288,8 +295,8 @@ pub(crate) fn sense_of(
     let (here, scale) = (scan.here, scan.scale);
     let half = 0.03 * here.abs().max(0.05 * scale);
     pt.hopf_value = Some(h.value / scale);
-    let (c, _) =
-        tyre_criticality(cfg, &h, (here - half, here + half)).map_err(|e| e.to_string())?;
+    let (c, _) = tyre_criticality(cfg, &h, (here - half, here + half), scan.check_orbit)
+        .map_err(|e| e.to_string())?;
     pt.sense = Some(c.sense);
     let sum = c.summary();
     pt.amplitude_psi_rad = sum.branch_amplitude_psi_rad;

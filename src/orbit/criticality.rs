@@ -169,24 +169,27 @@ pub fn criticality<F: Family>(
     settings: BranchSettings,
 ) -> Result<Criticality, SolveError> {
     let nf = normal_form(f, eq, h, 0)?;
-    Ok(criticality_from(f, eq, h, nf, 0.0, settings))
+    Ok(criticality_from(f, eq, h, nf, 0.0, Some(settings)))
 }
 
 /// The sense of Hopf point `h` from its normal form `nf` (l₁ known to within `l1_error`, e.g. a
 /// mesh difference) and from the branch's orbit of amplitude A_ψ ≈ [`CHECK_AMPLITUDE_RAD`]
-/// (component 0 is ψ for both wheels); a failed check orbit is reported in
-/// [`Criticality::check`].
+/// (component 0 is ψ for both wheels) with `check` = the branch's settings (`None`: l₁ alone);
+/// a failed or skipped check orbit is reported in [`Criticality::check`].
 pub fn criticality_from<F: Family>(
     f: &F,
     eq: &[f64],
     h: &HopfPoint,
     nf: HopfNormalForm,
     l1_error: f64,
-    settings: BranchSettings,
+    check: Option<BranchSettings>,
 ) -> Criticality {
     let err = l1_error.max(nf.l1_rounding);
     let sense = Sense::of_l1(nf.l1, err);
-    let check = check_orbit(f, eq, h, &nf, settings).map_err(|e| e.to_string());
+    let check = match check {
+        Some(settings) => check_orbit(f, eq, h, &nf, settings).map_err(|e| e.to_string()),
+        None => Err("not checked (l1 alone)".into()),
+    };
     Criticality {
         hopf: h.clone(),
         normal_form: nf,

@@ -29,6 +29,8 @@ pub struct PlaneSenseSpec {
     pub mesh: usize,
     /// Also follow each subcritical point's branch to its fold.
     pub folds: bool,
+    /// Also check each sense by the branch's orbit ([`super::chart_sense::ChartSenseSpec::check_orbit`]).
+    pub check_orbit: bool,
 }
 
 impl PlaneSenseSpec {
@@ -47,6 +49,7 @@ impl PlaneSenseSpec {
             points,
             mesh: 100,
             folds: false,
+            check_orbit: true,
         }
     }
 
@@ -147,6 +150,7 @@ pub(crate) fn plane_scan(
         scale: 1.0,
         window: spec.v_range_m_per_s,
         folds: spec.folds,
+        check_orbit: spec.check_orbit,
     };
     Ok((cfg, scan))
 }

@@ -156,7 +156,7 @@ pub fn criticalities(
     Ok(hs
         .into_iter()
         .map(|h| {
-            let c = tyre_criticality(cfg, &h, range).map_err(|e| e.to_string());
+            let c = tyre_criticality(cfg, &h, range, true).map_err(|e| e.to_string());
             (h, c)
         })
         .collect())

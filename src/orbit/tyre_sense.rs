@@ -4,7 +4,8 @@
 //! from l₁ and checks it with the branch's orbit at A_ψ ≈ 0.04 rad.
 
 use super::criticality::{Criticality, criticality_from};
-use super::hopf::{HopfPoint, find_hopf_points};
+use super::field::Family;
+use super::hopf::{HopfPoint, critical_eigenvalue, jacobian_matrix};
 use super::normal_form::{HopfNormalForm, normal_form};
 use super::tyre::{TyreFamily, branch_settings, equilibrium};
 use crate::continuation::{EvalError, SolveError};
@@ -38,7 +39,7 @@ pub fn other_mesh(mesh: usize) -> usize {
 }
 
 /// The normal form of the tyre at `cfg`'s mesh at its Hopf point `h`, and l₁ at
-/// [`other_mesh`] (its Hopf point found again within ±2 % of `h`).
+/// [`other_mesh`] (its Hopf point found again next to `h`).
 pub fn meshed_l1(
     cfg: &TyreSimConfig,
     h: &HopfPoint,
@@ -51,20 +52,7 @@ pub fn meshed_l1(
         ..*cfg
     })?;
     let eqo = equilibrium(other);
-    let half = 0.02 * h.value.abs().max(1e-3);
-    let ho = find_hopf_points(&fo, &eqo, h.param, (h.value - half, h.value + half), 4)?
-        .into_iter()
-        .min_by(|a, b| {
-            (a.value - h.value)
-                .abs()
-                .total_cmp(&(b.value - h.value).abs())
-        })
-        .ok_or_else(|| {
-            EvalError(format!(
-                "no Hopf point of the mesh-{other} contact line within ±2 % of {:.6}",
-                h.value
-            ))
-        })?;
+    let ho = hopf_moved(&fo, &eqo, h)?;
     let nfo = normal_form(&fo, &eqo, &ho, 0)?;
     let m = MeshedL1 {
         mesh: cfg.mesh,
@@ -76,16 +64,69 @@ pub fn meshed_l1(
     Ok((nf, m))
 }
 
+/// The Hopf point of `f` (another mesh of the same tyre) next to `h`: secant iterations on the
+/// critical eigenvalue's real part from h's value and d(Re λ)/dp (the mesh moves a Hopf point by
+/// ~1e-4 relative, so three or four eigenvalue evaluations settle), at most 20, each within
+/// ±2 % of h.
+fn hopf_moved(f: &TyreFamily, eq: &[f64], h: &HopfPoint) -> Result<HopfPoint, SolveError> {
+    let re_at = |p: f64| -> Result<(f64, f64), SolveError> {
+        let g = f.with_param(h.param, p)?;
+        critical_eigenvalue(&jacobian_matrix(&g, eq)?)
+            .map(|l| (l.re, l.im))
+            .ok_or(SolveError::Singular)
+    };
+    let half = 0.02 * h.value.abs().max(1e-3);
+    let (lo, hi) = (h.value - half, h.value + half);
+    let (mut p0, (mut r0, _)) = (h.value, re_at(h.value)?);
+    let slope = if h.re_dlambda_dp.is_finite() && h.re_dlambda_dp != 0.0 {
+        h.re_dlambda_dp
+    } else {
+        return Err(SolveError::Singular);
+    };
+    let mut p1 = (p0 - r0 / slope).clamp(lo, hi);
+    for _ in 0..20 {
+        let (r1, w1) = re_at(p1)?;
+        // settled: the step at the eigenvalue's rounding level, or Re λ at it (1e-13 of ω)
+        if r1.abs() <= 1e-13 * w1.abs() || (p1 - p0).abs() <= 1e-11 * p1.abs().max(1e-3) {
+            return Ok(HopfPoint {
+                param: h.param,
+                value: p1,
+                omega_rad_per_s: w1,
+                re_dlambda_dp: if p1 != p0 {
+                    (r1 - r0) / (p1 - p0)
+                } else {
+                    slope
+                },
+            });
+        }
+        let next = if r1 != r0 {
+            p1 - r1 * (p1 - p0) / (r1 - r0)
+        } else {
+            p1 - r1 / slope
+        };
+        (p0, r0) = (p1, r1);
+        p1 = next.clamp(lo, hi);
+    }
+    Err(SolveError::Eval(EvalError(format!(
+        "the Hopf point of the mesh-{} contact line near {:.6} did not settle in 20 secant steps",
+        f.mesh(),
+        h.value
+    ))))
+}
+
 /// The sense of the tyre's Hopf point `h` at `cfg`: l₁ with its mesh error ([`meshed_l1`]),
-/// checked by the branch's orbit (branch settings of [`branch_settings`] over `range`).
+/// with `check_orbit` checked by the branch's orbit (branch settings of [`branch_settings`] over
+/// `range`).
 pub fn tyre_criticality(
     cfg: &TyreSimConfig,
     h: &HopfPoint,
     range: (f64, f64),
+    check_orbit: bool,
 ) -> Result<(Criticality, MeshedL1), SolveError> {
     let f = TyreFamily::new(cfg)?;
     let eq = equilibrium(f.mesh());
     let (nf, m) = meshed_l1(cfg, h)?;
-    let c = criticality_from(&f, &eq, h, nf, m.error(), branch_settings(h.param, range));
+    let settings = branch_settings(h.param, range);
+    let c = criticality_from(&f, &eq, h, nf, m.error(), check_orbit.then_some(settings));
     Ok((c, m))
 }
