@@ -250,21 +250,23 @@ impl SenseJob {
         self.pending()
     }
 
-    /// One step of the Bautin search of a (V, L) chart: its start (the brackets of opposite
-    /// senses), or one l₁ of a bisection; the rig's plane has none.
+    /// One step of the Bautin search: its start (the brackets of opposite senses), or one l₁ of
+    /// a bisection.
     fn bautin_step(&mut self, t: &SenseTarget) {
-        let SenseTarget::Chart(spec) = t else {
-            self.bautin_done = true;
-            return;
-        };
         match self.bautin.as_mut() {
-            None => match BautinSearch::new(spec, &self.points) {
-                Ok(b) => {
-                    self.bautin_done = b.remaining() == 0;
-                    self.bautin = Some(b);
+            None => {
+                let search = match t {
+                    SenseTarget::Chart(spec) => BautinSearch::new(spec, &self.points),
+                    SenseTarget::Plane(spec) => Ok(BautinSearch::for_plane(spec, &self.points)),
+                };
+                match search {
+                    Ok(b) => {
+                        self.bautin_done = b.remaining() == 0;
+                        self.bautin = Some(b);
+                    }
+                    Err(_) => self.bautin_done = true,
                 }
-                Err(_) => self.bautin_done = true,
-            },
+            }
             Some(b) => {
                 if !b.step() {
                     self.bautin_done = true;

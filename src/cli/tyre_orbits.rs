@@ -11,7 +11,7 @@ use super::simulate::TailsArg;
 use crate::model::TyreDimensional;
 use crate::model::presets::Presets;
 use crate::orbit::BranchEvent;
-use crate::orbit::bautin::bautin_points;
+use crate::orbit::bautin::{BautinSearch, bautin_points, run_to_end};
 use crate::orbit::chart_sense::{ChartSenseSpec, SensePoint, bistable_zones, chart_senses};
 use crate::orbit::criticality::Sense;
 use crate::orbit::plane_sense::{PlaneSenseSpec, plane_senses};
@@ -536,7 +536,8 @@ fn rig_chart_criticality(a: &CriticalityArgs, extra: f64) -> Result<String, CliE
     }
     spec.folds = a.folds;
     let pts = plane_senses(&spec).map_err(CliError)?;
-    Ok(out(&senses_json(
+    let (bautin, bautin_failed) = run_to_end(BautinSearch::for_plane(&spec, &pts));
+    let mut v = senses_json(
         &pts,
         json!({
             "model": "steer",
@@ -544,7 +545,12 @@ fn rig_chart_criticality(a: &CriticalityArgs, extra: f64) -> Result<String, CliE
             "window": {"v_m_per_s": [v_range.0, v_range.1], "l_m": [l_range.0, l_range.1]},
             "units": "points' V is v [m/s], L is l [m]; hopf_value and fold values are v [m/s]",
         }),
-    )))
+    );
+    v["bautin"] = json!(bautin);
+    if !bautin_failed.is_empty() {
+        v["bautin_failed"] = json!(bautin_failed);
+    }
+    Ok(out(&v))
 }
 
 /// The senses' JSON: `head`'s fields, the points, the counts, the bistable zones and a note when
