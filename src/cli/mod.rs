@@ -13,6 +13,7 @@ pub mod orbits;
 pub mod simulate;
 pub mod sweep;
 pub mod tyre_orbits;
+pub mod validate;
 
 pub use args::CliError;
 use clap::{Parser, Subcommand};
@@ -65,6 +66,8 @@ pub enum Command {
     Criticality(tyre_orbits::CriticalityArgs),
     /// Speed sweeps of the tyre simulation up and down, with the basin edge (Fig 5.23c).
     Sweep(sweep::SweepArgs),
+    /// The validation table: every nonlinear number by two independent methods (fails on a disagreement).
+    Validate(validate::ValidateArgs),
     /// Timings of charts, boundaries, roots and simulations.
     Bench(bench::BenchArgs),
 }
@@ -87,6 +90,7 @@ impl Command {
             Command::Hopf(a) => orbits::hopf(a),
             Command::Criticality(a) => tyre_orbits::criticality(a),
             Command::Sweep(a) => sweep::sweep(a),
+            Command::Validate(a) => validate::validate(a, false, now_ms),
             Command::Bench(a) => {
                 let figs = if a.orbits {
                     bench::orbit_figures(now_ms, if a.quick { 1 } else { 3 })
@@ -104,7 +108,10 @@ impl Command {
 pub fn run(argv: &[String], now_ms: &dyn Fn() -> f64) -> Result<String, CliError> {
     let full = std::iter::once("shimmy".to_string()).chain(argv.iter().cloned());
     match Cli::try_parse_from(full) {
-        Ok(cli) => cli.command.run(now_ms),
+        Ok(cli) => match &cli.command {
+            Command::Validate(a) => validate::validate(a, cli.json, now_ms),
+            c => c.run(now_ms),
+        },
         Err(e) => match e.kind() {
             clap::error::ErrorKind::DisplayHelp
             | clap::error::ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand

@@ -23,6 +23,7 @@ pub mod trolley;
 pub mod tyre;
 pub mod tyre_cycles;
 pub mod tyre_sense;
+pub mod validation;
 
 pub use branch::{Branch, BranchEnd, BranchEvent, BranchPoint, BranchSettings};
 pub use field::{Family, SparseJacobian, VectorField};
