@@ -199,13 +199,34 @@ pub fn criticality_from<F: Family>(
     }
 }
 
-/// The orbit of amplitude A_ψ ≈ [`CHECK_AMPLITUDE_RAD`] born at `h` and the side it lies on.
+/// The orbit of amplitude A_ψ ≈ [`CHECK_AMPLITUDE_RAD`] born at `h` and the side it lies on;
+/// where its parameter lies too close to the Hopf point to tell the side (a small l₁ against a
+/// steep d(Re λ)/dp), the orbit of twice that amplitude (four times the offset).
 fn check_orbit<F: Family>(
     f: &F,
     eq: &[f64],
     h: &HopfPoint,
     nf: &HopfNormalForm,
+    settings: BranchSettings,
+) -> Result<BranchCheck, SolveError> {
+    let first = check_orbit_at(f, eq, h, nf, settings.clone(), CHECK_AMPLITUDE_RAD)?;
+    if first.sense != Sense::Undecided {
+        return Ok(first);
+    }
+    match check_orbit_at(f, eq, h, nf, settings, 2.0 * CHECK_AMPLITUDE_RAD) {
+        Ok(second) if second.sense != Sense::Undecided => Ok(second),
+        _ => Ok(first),
+    }
+}
+
+/// [`check_orbit`] at amplitude A_ψ ≈ `amplitude_psi_rad`.
+fn check_orbit_at<F: Family>(
+    f: &F,
+    eq: &[f64],
+    h: &HopfPoint,
+    nf: &HopfNormalForm,
     mut settings: BranchSettings,
+    amplitude_psi_rad: f64,
 ) -> Result<BranchCheck, SolveError> {
     let n = f.dim();
     let plane = CriticalPlane::at(f, eq, h)?;
@@ -219,7 +240,7 @@ fn check_orbit<F: Family>(
     // ≥ 1e3 tolerances from the Hopf point at this amplitude
     settings.start_tol *= 0.1;
     let tol = 0.01 * settings.start_tol;
-    let eps = CHECK_AMPLITUDE_RAD / per_eps;
+    let eps = amplitude_psi_rad / per_eps;
     let (u, _) = small_orbit_on(f, eq, h, eps, &settings)?;
     let g = f.with_param(h.param, u[n + 1])?;
     let x0: Vec<f64> = u.rows(0, n).iter().copied().collect();

@@ -160,7 +160,8 @@ fn sim_sense_row<F: Simulated>(
 /// A stable orbit found twice: the settled simulation from `x_start` (after `t_settle_s`) and
 /// shooting started from it (each of `tries`' integrator and Newton in turn until one
 /// converges); rows for its amplitude, frequency and leading multiplier (against
-/// the decay of a simulation started 2 % off it). `Ok(None)`: the simulation does not oscillate.
+/// the decay of a simulation started off it). `Ok(None)`: the simulation does not oscillate or
+/// has not settled (a drift above 1e-4 of the peak per period).
 pub fn orbit_rows<F: Simulated>(
     f: &F,
     x_start: &[f64],
@@ -187,6 +188,11 @@ pub fn orbit_rows<F: Simulated>(
         }
     }
     let Some(m) = s else { return Ok(None) };
+    // still drifting by more than 1e-4 of its peak per period after the settling: a transient
+    // (a slow decay to the straight rolling, as at Table 4.2's point B), no orbit to compare
+    if m.drift.abs() > 1e-4 {
+        return Ok(None);
+    }
     let mut errors = Vec::new();
     let mut solved = None;
     for (flow, newton) in tries {
