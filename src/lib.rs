@@ -1,19 +1,12 @@
-//! Shimmy Explorer: the dynamics of towed wheels after D. Takács, *Dynamics of towed wheels:
-//! nonlinear theory and experiments* (PhD dissertation, 2010; `shared/seed`).
+//! Shimmy Explorer, the app: the web page (wasm32) and the native window, a thin view over the
+//! numerical core (crate `shimmy-core`, re-exported here under its layers' names). The physics is
+//! that of D. Takács, *Dynamics of towed wheels: nonlinear theory and experiments* (PhD
+//! dissertation, 2010), written up in `docs/physics/`.
 //!
-//! The numerical core — [`model`], [`stability`] — depends on no UI or web crate and is tested
-//! natively and in wasm alike; `app` and `render` (feature `app`) are a thin view over it.
+//! [`app`] holds the state, the jobs that compute off the UI and the views that draw; [`render`]
+//! the wgpu drawing of the deforming tyre.
 
-pub mod cli;
-pub mod continuation;
-pub mod model;
-pub mod num;
-pub mod orbit;
-pub mod parallel;
-pub mod sim;
-pub mod stability;
+pub use shimmy_core::{continuation, model, num, orbit, parallel, sim, stability};
 
-#[cfg(feature = "app")]
 pub mod app;
-#[cfg(feature = "app")]
 pub mod render;

@@ -66,18 +66,20 @@ SHIMMY_NEED_BROWSER=$need_browser bash web/setup.sh || { echo "setup failed"; ec
 
 step "format and lints"
 one fmt cargo fmt --all -- --check
-one clippy-native cargo clippy --all-targets --locked -- -D warnings
-one clippy-core-only cargo clippy --all-targets --no-default-features --locked -- -D warnings
-one clippy-wasm32 cargo clippy --target wasm32-unknown-unknown --lib --bins --tests --locked -- -D warnings
-# the page's other build (web/build.sh): wgpu's WebGPU backend only
-one clippy-wasm32-webgpu cargo clippy --target wasm32-unknown-unknown --bin shimmy-explorer --no-default-features --features webgpu --locked -- -D warnings
+# every crate of the workspace, natively and for the page's target; the page's other build
+# (web/build.sh: wgpu's WebGPU backend only) apart
+one clippy-native cargo clippy --workspace --all-targets --locked -- -D warnings
+one clippy-wasm32 cargo clippy --workspace --target wasm32-unknown-unknown --lib --bins --tests --locked -- -D warnings
+one clippy-wasm32-webgpu cargo clippy -p shimmy --target wasm32-unknown-unknown --bin shimmy-explorer --no-default-features --features webgpu --locked -- -D warnings
 
-step "the numerical core without any UI crate (native)"
-one core-has-no-ui-deps bash -c '! cargo tree --no-default-features -e normal --prefix none --locked | grep -E "^(egui|eframe|wgpu|web-sys|winit) "'
-suite core-tests cargo test --no-default-features --tests --locked
+step "the layers"
+# the compiler keeps shimmy-core free of the UI (it is its own crate); this says so in the log
+one core-has-no-ui-deps bash -c '! cargo tree -p shimmy-core -e normal --prefix none --locked | grep -E "^(egui|eframe|wgpu|web-sys|winit|wasm-bindgen|clap) "'
+one cli-has-no-ui-deps bash -c '! cargo tree -p shimmy-cli -e normal --prefix none --locked | grep -E "^(egui|eframe|wgpu|web-sys|winit) "'
+one no-import-cycles cargo test -p shimmy --test app --locked -- module_graph
 
-step "everything natively (with the app)"
-suite app-tests cargo test --lib --bins --tests --locked
+step "every crate natively (core, cli, app): each test once"
+suite native-tests cargo test --workspace --lib --bins --tests --locked
 
 if [ "$need_browser" = 1 ]; then
   step "the core in headless Chromium (wasm-bindgen-test)"
@@ -88,7 +90,7 @@ if [ "$need_browser" = 1 ]; then
   # --chrome` does, without installing wasm-pack)
   suite wasm-tests env CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
     CHROMEDRIVER="$(command -v chromedriver)" WASM_BINDGEN_TEST_ONLY_WEB=1 \
-    cargo test --release --target wasm32-unknown-unknown --no-default-features --locked --test wasm_core -- --nocapture
+    cargo test -p shimmy-cli --release --target wasm32-unknown-unknown --locked --test wasm_core -- --nocapture
   grep -A8 'shimmy bench (wasm32' "$logs/wasm-tests.log" || true
 
   step "the page in headless Chromium (end to end)"

@@ -33,6 +33,7 @@ pub mod platform;
 pub mod png_export;
 pub mod point_view;
 pub mod presets_ui;
+pub mod rig_chart;
 pub mod rigid_live;
 pub mod sense_job;
 pub mod sense_view;

@@ -5,7 +5,7 @@
 use crate::orbit::rigid::param;
 use serde::{Deserialize, Serialize};
 
-/// The inferred lateral stiffness of the king-pin support [N/m] (NONLINEAR.md).
+/// The inferred lateral stiffness of the king-pin support [N/m] (docs/physics/nonlinear.md).
 pub const KL_N_PER_M: f64 = 100.0;
 
 /// The parameter the bifurcation diagram is continued in.

@@ -1,6 +1,6 @@
 //! The rigid wheel in the live view: the third-order form (3.23) at the chart's own V, L, ζ, κ, χ
 //! (so the motion belongs to the chart shown), in T = ω_n t. Times and rates are shown in seconds
-//! with the Table 3.1 trolley's ω_n and lengths with its l_c (k_l = 100 N/m inferred, NONLINEAR.md).
+//! with the Table 3.1 trolley's ω_n and lengths with its l_c (k_l = 100 N/m inferred, docs/physics/nonlinear.md).
 
 use crate::model::ModelParams;
 use crate::model::presets::Presets;

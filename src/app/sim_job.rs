@@ -289,7 +289,7 @@ impl SimJob {
         );
         let mut cache = self.spectrum.borrow_mut();
         if (cache.0, cache.1) != key {
-            *cache = (key.0, key.1, super::sim_view::spectrum_of(self));
+            *cache = (key.0, key.1, spectrum_of(self));
         }
         cache.2.clone()
     }
@@ -366,4 +366,15 @@ impl Engine for RigidLive {
             self.q_m().abs(),
         );
     }
+}
+
+/// The spectrum shown: a_t over the last 10 s of samples.
+fn spectrum_of(job: &SimJob) -> crate::sim::spectrum::Spectrum {
+    let tr = &job.trace;
+    if tr.len() < 16 {
+        return crate::sim::spectrum::Spectrum::default();
+    }
+    let from = tr.len().saturating_sub(2000);
+    let at: Vec<f64> = tr.tangential_acceleration_m_per_s2()[from..].to_vec();
+    crate::sim::spectrum::Spectrum::of(&at, tr.t_s[1] - tr.t_s[0])
 }

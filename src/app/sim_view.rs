@@ -7,7 +7,6 @@ use super::state::ExplorerState;
 use super::waterfall_view::WaterfallView;
 use crate::render::{TyreScene, tyre_view_ui};
 use crate::sim::Status;
-use crate::sim::spectrum::Spectrum;
 use egui_plot::{Line, Plot, PlotPoint, PlotPoints, Points, Text};
 
 /// Most points drawn per plotted line.
@@ -407,17 +406,6 @@ fn contact_plot_ui(
         })
         .response
         .rect
-}
-
-/// The spectrum shown: a_t over the last 10 s of samples.
-pub fn spectrum_of(job: &SimJob) -> Spectrum {
-    let tr = &job.trace;
-    if tr.len() < 16 {
-        return Spectrum::default();
-    }
-    let from = tr.len().saturating_sub(2000);
-    let at: Vec<f64> = tr.tangential_acceleration_m_per_s2()[from..].to_vec();
-    Spectrum::of(&at, tr.t_s[1] - tr.t_s[0])
 }
 
 /// The tyre view in `size` with its buttons above it (Enlarge / Full screen, or Back) and the

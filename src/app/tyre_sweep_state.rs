@@ -65,7 +65,7 @@ impl TyreSweepSettings {
         }
         if !within(
             self.extra_inertia_kgm2,
-            (0.0, super::state::RigChart::MAX_EXTRA_INERTIA_KGM2),
+            (0.0, super::rig_chart::RigChart::MAX_EXTRA_INERTIA_KGM2),
         ) {
             bad.push(format!("J_A+ = {} kg m² (0–10)", self.extra_inertia_kgm2));
         }

@@ -1,0 +1,10 @@
+//! The app's tests (state, jobs, layouts, lessons, links): one binary, modules by topic.
+
+mod handles;
+mod layout;
+mod lessons;
+mod locus;
+mod logic;
+mod module_graph;
+mod nonlinear;
+mod tyre_nonlinear;

@@ -1,0 +1,146 @@
+//! The rigid wheel's nonlinear mode without a window: its link keys, its jobs advancing under the
+//! frame budget, restarting when b_l changes, and bad input shown, not applied.
+
+use shimmy::app::ExplorerApp;
+use shimmy::app::fold_job::FoldJob;
+use shimmy::app::nonlinear_state::{DiagramParam, NonlinearSettings};
+use shimmy::app::state::ExplorerState;
+use shimmy::app::url_state::{from_fragment, to_fragment};
+use web_time::{Duration, Instant};
+
+#[test]
+fn the_nonlinear_keys_survive_the_round_trip() {
+    let mut s = ExplorerState {
+        nonlinear_mode: true,
+        ..ExplorerState::default()
+    };
+    s.nonlinear = NonlinearSettings {
+        v_m_per_s: 2.52,
+        l_m: 0.06,
+        bl_ns_per_m: 0.269,
+        diagram: DiagramParam::Damping,
+        psi0_rad: -0.75,
+    };
+    let f = to_fragment(&s);
+    assert!(f.contains("mode=nonlinear") && f.contains("diagram=bl") && f.contains("psi0=-0.75"));
+    let (back, notices) = from_fragment(&f, &ExplorerState::default());
+    assert!(notices.is_empty(), "{notices:?}");
+    assert_eq!(back, s);
+}
+
+#[test]
+fn bad_nonlinear_values_in_a_link_are_reported_and_not_applied() {
+    let base = ExplorerState::default();
+    let (s, n) = from_fragment("#mode=sideways&bl=7&psi0=abc&diagram=zeta&nll=-1", &base);
+    assert!(!s.nonlinear_mode);
+    assert_eq!(s.nonlinear, NonlinearSettings::default());
+    for word in ["mode", "diagram", "not a number", "b_l"] {
+        assert!(n.iter().any(|x| x.contains(word)), "{word}: {n:?}");
+    }
+}
+
+#[test]
+fn the_fold_chart_advances_under_the_budget_and_restarts_when_bl_changes() {
+    let mut job = FoldJob::new(0.5);
+    let budget = Duration::from_millis(6);
+    let mut frames = 0;
+    let mut worst = Duration::ZERO;
+    let t0 = Instant::now();
+    while job.advance(budget) {
+        let t = Instant::now();
+        frames += 1;
+        assert!(frames < 100_000);
+        worst = worst.max(t.elapsed());
+        if frames == 3 {
+            assert!(job.progress().is_some());
+        }
+    }
+    let elapsed = t0.elapsed();
+    assert!(frames > 10, "sliced over frames: {frames}");
+    assert!(job.error.is_none(), "{:?}", job.error);
+    assert!(!job.chart.hopf.is_empty() && !job.chart.folds.is_empty());
+    assert!(
+        !job.chart.bistable.is_empty(),
+        "Fig 3.8's bistable region: {:?}",
+        job.chart.notes
+    );
+    eprintln!(
+        "fold chart b_l = 0.5: {frames} frames, {:.2} s, busy {:.2} s",
+        elapsed.as_secs_f64(),
+        job.busy_s
+    );
+    let restarts = job.restarts;
+    job.sync(0.5);
+    assert_eq!(job.restarts, restarts, "same b_l: no restart");
+    job.sync(0.3);
+    assert_eq!(job.restarts, restarts + 1);
+    assert!(job.chart.hopf.is_empty() && job.progress().is_some());
+}
+
+#[test]
+fn one_frame_of_the_mode_stays_near_its_budget() {
+    let s = ExplorerState {
+        nonlinear_mode: true,
+        ..ExplorerState::default()
+    };
+    let mut app = ExplorerApp::with_state(s, false);
+    let budget = Duration::from_millis(6);
+    let settings = app.state.nonlinear;
+    let m = app.nonlinear.as_mut().expect("the mode's jobs");
+    let mut frames = 0;
+    while m.frame(&settings, budget, 0.016, Duration::from_millis(4)) && frames < 400 {
+        frames += 1;
+    }
+    // one slice may overrun the budget: measured 218 ms once (the one-off search of the orbits at
+    // the point, `cycles_here`, and their samples run in a single frame; not sliced yet)
+    assert!(
+        m.max_frame_s < 0.5,
+        "worst frame {:.1} ms",
+        1e3 * m.max_frame_s
+    );
+    assert!(m.phase.t_s() > 1.0, "the trajectory advanced");
+    // a b_l change restarts the chart and the diagram, ψ0 only the trajectory
+    let (fr, dr) = (m.fold.restarts, m.diagram.restarts);
+    app.state.nonlinear.psi0_rad = 1.2;
+    app.on_nonlinear_changed();
+    let m = app.nonlinear.as_ref().expect("jobs");
+    assert_eq!((m.fold.restarts, m.diagram.restarts), (fr, dr));
+    assert!(m.phase.t_s() == 0.0);
+    app.state.nonlinear.bl_ns_per_m = 0.4;
+    app.on_nonlinear_changed();
+    let m = app.nonlinear.as_ref().expect("jobs");
+    assert_eq!((m.fold.restarts, m.diagram.restarts), (fr + 1, dr + 1));
+    app.state.nonlinear_mode = false;
+    app.on_nonlinear_changed();
+    assert!(app.nonlinear.is_none(), "leaving the mode cancels its jobs");
+}
+
+#[test]
+fn point_b_diagram_finds_the_stable_orbit() {
+    let s = ExplorerState {
+        nonlinear_mode: true,
+        ..ExplorerState::default()
+    };
+    let mut app = ExplorerApp::with_state(s, false);
+    let settings = app.state.nonlinear;
+    let m = app.nonlinear.as_mut().expect("jobs");
+    let mut frames = 0;
+    while (m.diagram.pending() || !m.diagram.cycles_ready) && frames < 20_000 {
+        m.diagram.advance(Duration::from_millis(6));
+        frames += 1;
+    }
+    m.frame(&settings, Duration::ZERO, 0.0, Duration::ZERO);
+    assert!(m.diagram.error.is_none(), "{:?}", m.diagram.error);
+    let stable = m.phase.orbits.iter().filter(|o| o.stable).count();
+    let unstable = m.phase.orbits.len() - stable;
+    assert!(
+        stable >= 1 && unstable >= 1,
+        "orbits at B: {:?}",
+        m.phase
+            .orbits
+            .iter()
+            .map(|o| (o.stable, o.frequency_hz, o.amplitude_psi_rad))
+            .collect::<Vec<_>>()
+    );
+    assert!(m.phase.orbits.iter().all(|o| o.points.len() > 10));
+}

@@ -1,0 +1,295 @@
+//! Shared by tests/golden.rs (native) and tests/wasm_core.rs (browser): a fixed set of core
+//! computations whose results are stored in tests/golden/core.json.
+#![allow(dead_code)]
+
+use serde::{Deserialize, Serialize};
+use shimmy_core::model::presets::Presets;
+use shimmy_core::model::{ModelKind, ModelParams, stationary};
+use shimmy_core::sim::rigid::RigidSim;
+use shimmy_core::sim::tyre::{ContactModel, Friction, SlidingMethod, TyreSim, TyreSimConfig};
+use shimmy_core::stability::chart::{ChartSpec, StabilityChart};
+use shimmy_core::stability::crossings::row_crossings;
+use shimmy_core::stability::plane::DimensionalPlane;
+use shimmy_core::stability::rigid::{self, Rigid};
+use shimmy_core::stability::{Region, spectrum};
+
+/// The golden results.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Golden {
+    /// Unstable counts of a 24×24 chart per model.
+    pub charts: Vec<Vec<Vec<Option<u16>>>>,
+    /// Rightmost roots (re, im) of Table 4.2's points A–K.
+    pub roots: Vec<Vec<(f64, f64)>>,
+    /// Crossings (V, ω) along L = 2.5 (string, ζ = 0.01).
+    pub crossings: Vec<(f64, f64)>,
+    /// The rig's (v, l) chart (J_A+ = 3.17, Fig 5.10b window, 24×24) and its crossings
+    /// (v [m/s], f/f_n) along l = 0.04 m.
+    pub rig_chart: Vec<Vec<Option<u16>>>,
+    pub rig_crossings: Vec<(f64, f64)>,
+    /// ζ_cr at V = 8 (trolley) and ψs at K.
+    pub zeta_cr: f64,
+    pub psi_s: f64,
+    /// Bits of short nonlinear runs (ψ every 0.1 s, then the final ψ̇ and q on the nodes): native and
+    /// wasm must agree exactly (sin/cos/exp from `libm`).
+    pub sims: Vec<Vec<u64>>,
+    /// Bits of the stable periodic orbit at point B of Fig 3.8 (period and x0) by shooting from a
+    /// fixed guess: the orbit layer gives the same bits in wasm (the integrator's step control uses
+    /// `libm::pow`, not the platform's `powf`).
+    #[serde(default)]
+    pub orbit_b: Vec<u64>,
+    /// Bits of the tyre's pure-rolling branch on the Fig 5.23 row (rig, l = 0.3 m, J_A+ = 3.17,
+    /// mesh 20) to its first fold: each point's v and A_ψ, then the fold's estimate. A long
+    /// continuation (Newton on the shooting system, Floquet multipliers) gives the same bits in
+    /// wasm.
+    #[serde(default)]
+    pub tyre_branch: Vec<u64>,
+}
+
+/// The first 70 points of the Fig 5.23 row's branch in pure rolling (mesh 20): past its first
+/// fold (0.4707 m/s, after point 65).
+fn tyre_branch() -> Vec<u64> {
+    use shimmy_core::orbit::BranchEvent;
+    use shimmy_core::orbit::tyre::{long_branch_settings, param};
+    use shimmy_core::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling};
+    let cfg = rig_pure_rolling(0.2, 0.3, 3.17, 20);
+    let job = hopf_branches(&cfg, long_branch_settings(param::V, (0.2, 0.9), 70)).expect("the rig");
+    let (bs, _) = job.run();
+    let b = bs.first().expect("a branch");
+    let mut bits: Vec<u64> = b
+        .points
+        .iter()
+        .flat_map(|p| [p.params[param::V].to_bits(), p.amplitude[0].to_bits()])
+        .collect();
+    bits.extend(b.events.iter().filter_map(|e| match e {
+        BranchEvent::Fold { value, .. } => Some(value.to_bits()),
+        _ => None,
+    }));
+    bits
+}
+
+/// The stable orbit at point B (v = 3 m/s, l = 0.1 m, b_l = 0.5 N s/m) from a fixed guess.
+fn orbit_b() -> Vec<u64> {
+    use shimmy_core::orbit::FlowSettings;
+    use shimmy_core::orbit::rigid::RigidFamily;
+    use shimmy_core::orbit::shooting::{Section, solve_orbit_on};
+    use shimmy_core::orbit::trolley::trolley;
+    let f = RigidFamily::new(trolley(3.0, 0.1, 0.5, 100.0)).expect("point B");
+    let o = solve_orbit_on(
+        &f,
+        &[0.0, 88.5, -0.34],
+        0.2946,
+        &Section { k: 0, value: 0.0 },
+        &FlowSettings::default(),
+        &shimmy_core::orbit::shooting::ORBIT_NEWTON,
+    )
+    .expect("the stable orbit");
+    let mut bits = vec![o.period_s.to_bits()];
+    bits.extend(o.x0.iter().map(|x| x.to_bits()));
+    bits
+}
+
+fn chart(kind: ModelKind, v: (f64, f64), l: (f64, f64)) -> Vec<Vec<Option<u16>>> {
+    let base = ModelParams {
+        zeta: 0.02,
+        ..ModelParams::new(kind)
+    };
+    StabilityChart::new(&ChartSpec {
+        base,
+        v_range: v,
+        l_range: l,
+        n_v: 24,
+        n_l: 24,
+    })
+    .expect("spec")
+    .compute_all()
+    .unstable
+}
+
+fn tyre_bits(cfg: TyreSimConfig, t_end: f64) -> Vec<u64> {
+    let mut sim = TyreSim::new(cfg).expect("config");
+    let mut bits = Vec::new();
+    let mut next = 0.0;
+    while sim.t() < t_end {
+        sim.step();
+        if sim.t() >= next {
+            bits.push(sim.psi_rad().to_bits());
+            next += 0.1;
+        }
+    }
+    bits.push(sim.psi_dot_rad_per_s().to_bits());
+    bits.extend(sim.deformation_m().iter().map(|q| q.to_bits()));
+    bits
+}
+
+/// Short runs of each nonlinear engine.
+fn sims() -> Vec<Vec<u64>> {
+    let ps = Presets::get();
+    let tyre = |n: &str| TyreSimConfig::new(ps.tyre(n).expect("preset").tyre);
+    let mut rigid = RigidSim::new(
+        shimmy_core::model::TrolleyDimensional {
+            speed_m_per_s: 3.0,
+            caster_m: 0.1,
+            lateral_damping_ns_per_m: 0.5,
+            wheel_jy_kgm2: ps.trolley_jwy_chi_consistent_kgm2,
+            ..ps.trolley
+        },
+        [1.0, 0.0, 0.0],
+        1e-4,
+    )
+    .expect("rigid");
+    rigid.run_until(0.5, |_, _| {});
+    vec![
+        tyre_bits(tyre("A"), 2.0),
+        tyre_bits(
+            TyreSimConfig {
+                friction: Some(Friction::fig_4_17()),
+                ..tyre("A")
+            },
+            1.0,
+        ),
+        tyre_bits(
+            TyreSimConfig {
+                friction: Some(Friction {
+                    method: SlidingMethod::Coupled,
+                    ..Friction::rig()
+                }),
+                ..tyre("S3")
+            },
+            1.0,
+        ),
+        tyre_bits(
+            TyreSimConfig {
+                contact: ContactModel::Brush,
+                ..tyre("I")
+            },
+            0.5,
+        ),
+        rigid.state.iter().map(|x| x.to_bits()).collect(),
+    ]
+}
+
+/// Computes everything on this target.
+pub fn compute() -> Golden {
+    let charts = vec![
+        chart(ModelKind::Rigid, (0.0, 25.0), (0.0, 5.0)),
+        chart(ModelKind::Brush, (0.0, 0.6), (-1.0, 4.0)),
+        chart(ModelKind::String, (0.0, 0.5), (0.0, 6.0)),
+        chart(ModelKind::Steer, (0.0, 0.5), (0.0, 6.0)),
+    ];
+    let roots = Presets::get()
+        .table_4_2
+        .iter()
+        .map(|t| {
+            let p = t.tyre.to_params(ModelKind::String).expect("preset");
+            spectrum(&p, Region::default())
+                .expect("spectrum")
+                .roots
+                .iter()
+                .take(4)
+                .map(|r| (r.re, r.im))
+                .collect()
+        })
+        .collect();
+    let p = ModelParams {
+        zeta: 0.01,
+        l: 2.5,
+        ..ModelParams::new(ModelKind::String)
+    };
+    let crossings = row_crossings(&p.at(0.01, 2.5), 0.01, 0.6)
+        .expect("row")
+        .iter()
+        .map(|c| (c.v, c.omega))
+        .collect();
+    let zeta_cr = rigid::zeta_cr(8.0, 0.203, 5.67, 0.01, 0.2).expect("ζ_cr");
+    let psi_s = stationary::psi_s(&Presets::get().tyre("K").expect("K").tyre).expect("ψs");
+    let plane = DimensionalPlane::rig(3.17);
+    let rig_chart = StabilityChart::new_dimensional(plane, (0.0, 4.0), (0.0, 0.3), 24, 24)
+        .expect("rig chart")
+        .compute_all()
+        .unstable;
+    let rig_crossings = plane
+        .row_crossings(0.04, (0.0, 1.0))
+        .expect("rig row")
+        .iter()
+        .map(|c| (c.speed_m_per_s, c.frequency_ratio))
+        .collect();
+    Golden {
+        charts,
+        roots,
+        crossings,
+        rig_chart,
+        rig_crossings,
+        zeta_cr,
+        psi_s,
+        sims: sims(),
+        orbit_b: orbit_b(),
+        tyre_branch: tyre_branch(),
+    }
+}
+
+/// Counts identical; floating-point results equal to 1e-10 (relative).
+pub fn assert_same(a: &Golden, b: &Golden) {
+    assert_eq!(a.charts, b.charts, "chart counts differ");
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-10 * (1.0 + x.abs().max(y.abs()));
+    assert_eq!(a.roots.len(), b.roots.len());
+    for (ra, rb) in a.roots.iter().zip(&b.roots) {
+        assert_eq!(ra.len(), rb.len());
+        for (x, y) in ra.iter().zip(rb) {
+            assert!(close(x.0, y.0) && close(x.1, y.1), "root {x:?} vs {y:?}");
+        }
+    }
+    assert_eq!(a.crossings.len(), b.crossings.len());
+    for (x, y) in a.crossings.iter().zip(&b.crossings) {
+        assert!(
+            close(x.0, y.0) && close(x.1, y.1),
+            "crossing {x:?} vs {y:?}"
+        );
+    }
+    assert_eq!(a.rig_chart, b.rig_chart, "rig chart counts differ");
+    assert_eq!(a.rig_crossings.len(), b.rig_crossings.len());
+    for (x, y) in a.rig_crossings.iter().zip(&b.rig_crossings) {
+        assert!(
+            close(x.0, y.0) && close(x.1, y.1),
+            "rig crossing {x:?} vs {y:?}"
+        );
+    }
+    assert!(close(a.zeta_cr, b.zeta_cr) && close(a.psi_s, b.psi_s));
+    assert_eq!(a.sims.len(), b.sims.len());
+    for (k, (x, y)) in a.sims.iter().zip(&b.sims).enumerate() {
+        assert_eq!(x, y, "simulation {k} differs in its bits");
+    }
+    assert_eq!(a.orbit_b, b.orbit_b, "point B's orbit differs in its bits");
+    assert_eq!(
+        a.tyre_branch, b.tyre_branch,
+        "the tyre row's branch differs in its bits"
+    );
+}
+
+/// A few of the seed's statements (also run natively by tests/seed_linear.rs in more detail).
+pub fn seed_statements() {
+    let z = rigid::zeta_cr(8.0, 0.203, 5.67, 0.01, 0.2).expect("ζ_cr");
+    assert!((z - 0.117).abs() < 0.001, "ζ_cr = {z}");
+    let est = Rigid {
+        v: 8.0,
+        zeta: 0.1,
+        kappa: 0.203,
+        chi: 5.67,
+    }
+    .zeta_cr_est();
+    assert!((est - 0.132).abs() < 5e-4);
+    let psi = stationary::psi_s(&Presets::get().tyre("K").expect("K").tyre).expect("ψs");
+    assert!((psi - 0.718).abs() < 5e-4, "ψs = {psi}");
+    let count = |n: &str| {
+        let p = Presets::get()
+            .tyre(n)
+            .expect("preset")
+            .tyre
+            .to_params(ModelKind::String)
+            .expect("params");
+        spectrum(&p, Region::default()).expect("spectrum").unstable
+    };
+    assert!(count("A") > 0);
+    assert_eq!(count("B"), 0);
+    assert_eq!(count("J"), 0);
+    assert_eq!(count("K") % 2, 1);
+}

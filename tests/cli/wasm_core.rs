@@ -1,0 +1,79 @@
+//! The numerical core in the browser (wasm-bindgen-test, headless Chromium) against golden
+//! values written by the native run (`tests/cli/golden/core.json`, checked natively by
+//! `tests/golden.rs`): integer counts must be identical, roots equal to 1e-10.
+#![cfg(target_arch = "wasm32")]
+
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+#[path = "golden/cases.rs"]
+mod cases;
+
+#[wasm_bindgen_test]
+fn core_results_in_the_browser_equal_the_native_golden_values() {
+    let golden: cases::Golden =
+        serde_json::from_str(include_str!("golden/core.json")).expect("golden json");
+    let now = cases::compute();
+    cases::assert_same(&golden, &now);
+}
+
+#[wasm_bindgen_test]
+fn seed_statements_hold_in_the_browser() {
+    cases::seed_statements();
+}
+
+#[wasm_bindgen_test]
+fn wasm_bench_prints_figures() {
+    // the test runs in a browser page (run_in_browser): no window.performance is a failure of
+    // the set-up, not a reason to pass without measuring
+    let perf = web_sys::window()
+        .and_then(|w| w.performance())
+        .expect("window.performance in the browser test page");
+    let now = move || perf.now();
+    let figs = shimmy_cli::bench::run_linear(&now, false);
+    let text = shimmy_cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread");
+    web_sys::console::log_1(&text.clone().into());
+    wasm_bindgen_test::console_log!("{}", text);
+    assert_eq!(figs.len(), 12);
+}
+
+/// The periodic orbits' figures, once each (a test that blocks the page for 20 s times the
+/// runner out, so they are a test of their own).
+#[wasm_bindgen_test]
+fn wasm_orbit_bench_prints_figures() {
+    let perf = web_sys::window()
+        .and_then(|w| w.performance())
+        .expect("window.performance in the browser test page");
+    let now = move || perf.now();
+    let figs = shimmy_cli::bench::orbit_figures(&now, 1);
+    let text = shimmy_cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread, orbits");
+    web_sys::console::log_1(&text.clone().into());
+    wasm_bindgen_test::console_log!("{}", text);
+    assert!(
+        figs.iter()
+            .all(|f| f.ms.is_finite() && f.rate.is_some_and(|r| r.0 > 0.0)),
+        "{text}"
+    );
+}
+
+/// The 15-speed sweep with sliding of Fig 5.23c's setting (issue 10's target: < 30 s in wasm), a
+/// test of its own (it blocks the page for seconds).
+#[wasm_bindgen_test]
+fn wasm_sweep_bench_prints_its_figure() {
+    let perf = web_sys::window()
+        .and_then(|w| w.performance())
+        .expect("window.performance in the browser test page");
+    let now = move || perf.now();
+    let fig = shimmy_cli::bench::sweep_figure(&now);
+    let text = shimmy_cli::bench::format(
+        std::slice::from_ref(&fig),
+        "wasm32 in headless Chromium, 1 thread, sweep",
+    );
+    web_sys::console::log_1(&text.clone().into());
+    wasm_bindgen_test::console_log!("{}", text);
+    assert!(
+        fig.ms.is_finite() && fig.rate.is_some_and(|r| r.0 > 0.0),
+        "{text}"
+    );
+}

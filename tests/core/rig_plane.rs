@@ -1,0 +1,149 @@
+//! The rig's stability chart in the dimensional (v, l) plane (sec. 5.3, Figs 5.9–5.10, Table 5.5).
+
+use shimmy_core::model::presets::{Presets, Rig};
+use shimmy_core::model::{ModelKind, TyreDimensional};
+use shimmy_core::stability::boundary::BoundaryKind;
+use shimmy_core::stability::chart::{StabilityChart, count_at};
+use shimmy_core::stability::plane::DimensionalPlane;
+
+/// The belt's slowest speed, 0.5 km/h (sec. 5.1).
+const V_MIN_M_PER_S: f64 = Rig::BELT_MIN_M_PER_S;
+
+fn extra_inertia(t: &TyreDimensional) -> f64 {
+    let rig = Presets::get().rig;
+    rig.extra_inertia_kgm2(t)
+}
+
+/// Table 5.5 / sec. 5.3.2: M1 and M2 lie in the theoretically stable domain, S1–S4 in the unstable
+/// one; the plane's count at each point is the count of the preset's own dimensionless point.
+#[test]
+fn table_5_5_points_are_stable_or_unstable_as_the_seed_says() {
+    for t in &Presets::get().rig_points {
+        let plane = DimensionalPlane::rig(extra_inertia(&t.tyre));
+        let n = plane
+            .count_at(t.tyre.speed_m_per_s, t.tyre.caster_m)
+            .unwrap_or_else(|| panic!("{} has no count", t.name));
+        let p = t.tyre.to_params(ModelKind::Steer).unwrap();
+        assert_eq!(Some(n), count_at(&p, p.v, p.l), "{}", t.name);
+        match t.name.as_str() {
+            "M1" | "M2" => assert_eq!(n, 0, "{} should be linearly stable", t.name),
+            s if s.starts_with('S') => assert!(n >= 2, "{} should shimmy, count {n}", t.name),
+            _ => {}
+        }
+    }
+}
+
+/// Table 5.4's dimensionless numbers: Σ = 3.29, K = 0, B = 260.
+#[test]
+fn the_rig_plane_has_table_5_4_dimensionless_numbers_on_every_row() {
+    let plane = DimensionalPlane::rig(3.17);
+    for l in [0.02, 0.1, 0.3] {
+        let p = plane.params_at(1.0, l).unwrap();
+        assert!((p.sigma - 3.29).abs() < 0.005, "Σ = {}", p.sigma);
+        assert_eq!(p.k, 0.0);
+        assert!((p.b - 260.0).abs() < 1.0, "B = {}", p.b);
+        assert!((p.l - l / 0.0395).abs() < 1e-12);
+    }
+}
+
+/// Fig 5.9: with J_A+ = 0 there is no unstable island above the lower boundary in the realisable
+/// window (v ≥ 0.5 km/h, l ≤ 0.3 m); adding J_A+ = 3.17 kg m² brings the upper island into it.
+#[test]
+fn added_inertia_brings_the_upper_island_into_the_rig_window() {
+    let upper = |extra: f64| {
+        let plane = DimensionalPlane::rig(extra);
+        let mut unstable = 0;
+        for i in 0..20 {
+            let l = 0.2 + 0.005 * i as f64;
+            for j in 0..40 {
+                let v = V_MIN_M_PER_S + 0.05 * j as f64;
+                if plane.count_at(v, l).unwrap_or(0) > 0 {
+                    unstable += 1;
+                }
+            }
+        }
+        unstable
+    };
+    assert_eq!(upper(0.0), 0);
+    assert!(upper(3.17) > 20, "upper island cells: {}", upper(3.17));
+    let plane = DimensionalPlane::rig(3.17);
+    assert_eq!(plane.count_at(0.5, 0.27), Some(2));
+    assert_eq!(plane.count_at(0.5, 0.18), Some(0));
+}
+
+/// Along a row the count changes exactly at the plane's crossings, by their `delta_unstable`, and
+/// the Hopf crossing at S3's caster (l = 0.04 m, J_A+ = 3.17) lies between M3 and S3.
+#[test]
+fn counts_change_at_the_row_crossings() {
+    let plane = DimensionalPlane::rig(3.17);
+    let l = 0.04;
+    let xs = plane.row_crossings(l, (0.0, 1.0)).unwrap();
+    assert!(!xs.is_empty());
+    for x in &xs {
+        assert_eq!(x.kind, BoundaryKind::Hopf);
+        let before = plane.count_at(x.speed_m_per_s * (1.0 - 1e-4), l).unwrap() as i32;
+        let after = plane.count_at(x.speed_m_per_s * (1.0 + 1e-4), l).unwrap() as i32;
+        assert_eq!(
+            after - before,
+            x.delta_unstable,
+            "at v = {}",
+            x.speed_m_per_s
+        );
+        assert!(x.frequency_ratio > 0.3 && x.frequency_ratio < 1.2);
+    }
+    let last = xs.last().unwrap().speed_m_per_s;
+    assert!(last > 0.186 && last < 0.25, "boundary at v = {last}");
+    // ω_n of the row: (2ka³S)/J_A(l) with J_A(l) of (5.1)
+    let t = Presets::get().rig.tyre(0.0, l, 3.17);
+    assert_eq!(
+        xs[0].omega_n_rad_per_s,
+        t.omega_n_rad_per_s(ModelKind::Steer)
+    );
+}
+
+/// A dimensional chart computed over several calls equals one computed at once, cell by cell equal
+/// to the plane's counts, and its CSV says its axes are dimensional.
+#[test]
+fn a_dimensional_chart_refines_row_by_row() {
+    let plane = DimensionalPlane::rig(0.0);
+    let make = || StabilityChart::new_dimensional(plane, (0.0, 4.0), (0.0, 0.3), 12, 9).unwrap();
+    let whole = make().compute_all();
+    let mut parts = make();
+    while !parts.is_complete() {
+        parts.compute_rows(2);
+    }
+    assert_eq!(whole, parts);
+    for (i, &l) in whole.l_axis.iter().enumerate() {
+        for (j, &v) in whole.v_axis.iter().enumerate() {
+            assert_eq!(whole.unstable[i][j], plane.count_at(v, l));
+        }
+    }
+    assert!(whole.to_csv().starts_with("v_m_per_s,l_m,unstable\n"));
+    assert!(
+        StabilityChart::new_dimensional(plane, (1.0, 0.5), (0.0, 0.3), 4, 4).is_err(),
+        "an empty speed range is rejected"
+    );
+}
+
+/// Point Q (sec. 5.3.4, Fig 5.18: quasi-periodic vibration measured at l = 0.015 m, v = 0.28 m/s,
+/// J_A+ = 0) lies just on the stable side of the theory's lower Hopf boundary, whose frequency is
+/// near the seed's f1 ≈ 0.23 f_n (theory here ≈ 0.17 f_n).
+#[test]
+fn point_q_is_next_to_the_low_frequency_hopf_boundary() {
+    let q = Presets::get().tyre("Q").unwrap();
+    assert_eq!(q.source, "Fig 5.18");
+    let (v, l) = (q.tyre.speed_m_per_s, q.tyre.caster_m);
+    let plane = DimensionalPlane::rig(extra_inertia(&q.tyre));
+    assert_eq!(extra_inertia(&q.tyre), 0.0);
+    assert_eq!(plane.count_at(v, l), Some(0));
+    let first = plane.row_crossings(l, (0.0, 4.0)).unwrap()[0];
+    assert_eq!(first.kind, BoundaryKind::Hopf);
+    assert!(
+        first.speed_m_per_s > v && first.speed_m_per_s < 1.06 * v,
+        "{first:?}"
+    );
+    assert!(
+        first.frequency_ratio > 0.15 && first.frequency_ratio < 0.23,
+        "{first:?}"
+    );
+}
