@@ -17,7 +17,8 @@ fi
 if [ "$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')" != "$WASM_BINDGEN_VERSION" ]; then
   log "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (about 2 min)"
   # --locked fails for this version on this index (webpki-roots 1.0.11 missing): see WEB-TOOLCHAIN.md.
-  cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION"
+  # --force: the binary may be missing while cargo still lists it as installed
+  cargo install --force wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION"
 fi
 
 if [ "$need_browser" = 1 ] && { ! command -v chromium >/dev/null || ! command -v chromedriver >/dev/null; }; then

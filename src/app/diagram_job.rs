@@ -3,9 +3,10 @@
 //! changes; when finished, the orbits at the operating point (for the phase-space view).
 
 use super::nonlinear_state::NonlinearSettings;
+use crate::orbit::branches_job::BranchesJob;
 use crate::orbit::rigid::RigidFamily;
 use crate::orbit::shooting::Orbit;
-use crate::orbit::trolley::{BranchesJob, CycleReport};
+use crate::orbit::trolley::CycleReport;
 use web_time::{Duration, Instant};
 
 /// Most points per branch.

@@ -2,7 +2,7 @@
 //! bistable region) at one b_l, advanced a slice at a time under the frame budget and restarted
 //! when b_l changes.
 
-use crate::orbit::trolley::{FoldChart, FoldChartJob, FoldChartSpec};
+use crate::orbit::fold_chart::{FoldChart, FoldChartJob, FoldChartSpec};
 use web_time::{Duration, Instant};
 
 /// Progressive computation of the fold chart for one b_l.

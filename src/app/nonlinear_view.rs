@@ -8,7 +8,7 @@ use super::fold_job::FoldJob;
 use super::nonlinear_state::{DiagramParam, NonlinearSettings};
 use super::phase_job::PhaseJob;
 use crate::orbit::branch::BranchEvent;
-use crate::orbit::trolley::HopfMark;
+use crate::orbit::fold_chart::HopfMark;
 use crate::render::{OrbitCamera, PhaseCurve, phase_view_ui};
 use egui::Color32;
 use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoints, Points, Polygon, VLine};

@@ -7,4 +7,5 @@ mod locus;
 mod logic;
 mod module_graph;
 mod nonlinear;
+mod tyre_branches;
 mod tyre_nonlinear;

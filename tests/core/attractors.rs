@@ -9,9 +9,10 @@
 //!     simulation started 5 % inside it decays, 5 % outside it grows to the stable one).
 
 use shimmy_core::model::presets::Presets;
+use shimmy_core::orbit::branches_job::BranchesJob;
 use shimmy_core::orbit::rigid::param;
-use shimmy_core::orbit::trolley::{BranchesJob, trolley};
-use shimmy_core::orbit::tyre_cycles::census;
+use shimmy_core::orbit::trolley::trolley;
+use shimmy_core::orbit::tyre_census::census;
 use shimmy_core::sim::rigid::RigidSim;
 use shimmy_core::sim::signal::SettledMotion;
 use shimmy_core::sim::trace::record;

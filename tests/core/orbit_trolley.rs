@@ -3,11 +3,11 @@
 //! asserted is the seed's; the tolerances say how close this reading comes.
 
 use shimmy_core::orbit::bistable::equilibrium_stable;
+use shimmy_core::orbit::branches_job::BranchesJob;
 use shimmy_core::orbit::fold::{FoldSpan, FoldTracer, refine_fold};
+use shimmy_core::orbit::fold_chart::{FoldChartJob, FoldChartSpec};
 use shimmy_core::orbit::rigid::{RigidFamily, param};
-use shimmy_core::orbit::trolley::{
-    BranchesJob, EQUILIBRIUM, FoldChartJob, FoldChartSpec, hopf_report, trolley,
-};
+use shimmy_core::orbit::trolley::{EQUILIBRIUM, hopf_report, trolley};
 use shimmy_core::orbit::{
     BranchEnd, BranchEvent, BranchSettings, Family, FlowSettings, branch_from_hopf,
     find_hopf_points,

@@ -168,8 +168,10 @@ pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
 /// The rigid wheel's periodic orbits (ch. 3): a 200-point branch from the Hopf point (v = 5 m/s,
 /// b_l = 0.2 N s/m, continued in l), all orbits at point B, and the whole Fig 3.8 chart.
 pub fn orbit_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
+    use crate::orbit::branches_job::BranchesJob;
+    use crate::orbit::fold_chart::{FoldChartJob, FoldChartSpec};
     use crate::orbit::rigid::{RigidFamily, param};
-    use crate::orbit::trolley::{BranchesJob, EQUILIBRIUM, FoldChartJob, FoldChartSpec, trolley};
+    use crate::orbit::trolley::{EQUILIBRIUM, trolley};
     use crate::orbit::{BranchSettings, branch_from_hopf, find_hopf_points};
     let mut figs = Vec::new();
     let (ms, n) = best_of(reps, now_ms, || {

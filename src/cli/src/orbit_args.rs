@@ -2,7 +2,7 @@
 
 use super::args::{CliError, ModelArg, finite, positive};
 use crate::model::TrolleyDimensional;
-use crate::orbit::trolley::{self};
+use crate::orbit::trolley;
 use clap::{Args, ValueEnum};
 
 /// The rigid wheel's point in SI units: Table 3.1 with the inferred k_l = 100 N/m and the

@@ -8,8 +8,10 @@ use super::commands::out;
 use super::orbit_args::{ContinueArg, CyclesArgs, TrolleyPoint};
 use crate::model::TrolleyDimensional;
 use crate::orbit::BranchEvent;
+use crate::orbit::branches_job::{self, BranchesJob};
+use crate::orbit::fold_chart::{FoldChartJob, FoldChartSpec};
 use crate::orbit::rigid::param;
-use crate::orbit::trolley::{self, CycleReport, FoldChartJob, FoldChartSpec, hopf_report};
+use crate::orbit::trolley::{CycleReport, hopf_report};
 use clap::Args;
 use serde_json::{Value, json};
 fn report_json(r: &CycleReport) -> Value {
@@ -43,9 +45,8 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
         if a.from.is_some() || a.to.is_some() {
             return Err(CliError("--from/--to need --continue v|l|bl".into()));
         }
-        let job =
-            trolley::BranchesJob::new(t, param::L, 0.001, (3.0 * t.caster_m).clamp(0.3, 2.0), a.n)
-                .map_err(|e| CliError(e.0))?;
+        let job = BranchesJob::new(t, param::L, 0.001, (3.0 * t.caster_m).clamp(0.3, 2.0), a.n)
+            .map_err(|e| CliError(e.0))?;
         let mut job = job;
         while job.step() {}
         // the rigid wheel's branches carry no amplitude bound (they run to |psi| → pi/2); one
@@ -85,7 +86,7 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
     let (Some(from), Some(to)) = (a.from, a.to) else {
         return Err(CliError("--continue needs --from and --to".into()));
     };
-    let (bs, notes) = trolley::branches(&t, p, from, to, a.n).map_err(|e| CliError(e.0))?;
+    let (bs, notes) = branches_job::branches(&t, p, from, to, a.n).map_err(|e| CliError(e.0))?;
     let mut folds = Vec::new();
     let branches: Vec<Value> = bs
         .iter()

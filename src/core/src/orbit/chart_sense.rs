@@ -13,6 +13,7 @@ use super::criticality::{Sense, SenseSummary};
 use super::field::Family;
 use super::find_hopf_points;
 use super::hopf::{HopfPoint, branch_from_hopf};
+use super::intervals::{merge_intervals, stable_runs};
 use super::tyre::{TyreFamily, equilibrium, long_branch_settings, param};
 use super::tyre_sense::tyre_criticality;
 use crate::model::{ModelParams, TyreDimensional};
@@ -449,7 +450,7 @@ impl BranchScan {
         };
         for &(lo, hi) in &cycles {
             mark.bistable.extend(
-                stable_runs(lo, hi, &stable_eq)
+                stable_runs(lo, hi, EQUILIBRIUM_SAMPLES, &stable_eq)
                     .into_iter()
                     .map(|(a, b)| (a / k, b / k)),
             );
@@ -457,61 +458,6 @@ impl BranchScan {
         mark.stable_cycles = cycles.into_iter().map(|(a, b)| (a / k, b / k)).collect();
         mark
     }
-}
-
-/// Sorted, overlapping intervals joined.
-fn merge_intervals(mut iv: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
-    iv.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut out: Vec<(f64, f64)> = Vec::new();
-    for (a, b) in iv {
-        match out.last_mut() {
-            Some(last) if a <= last.1 => last.1 = last.1.max(b),
-            _ => out.push((a, b)),
-        }
-    }
-    out
-}
-
-/// The sub-intervals of [lo, hi] where `stable` holds: [`EQUILIBRIUM_SAMPLES`] samples, each
-/// change between neighbours bisected.
-fn stable_runs(lo: f64, hi: f64, stable: &dyn Fn(f64) -> bool) -> Vec<(f64, f64)> {
-    if hi <= lo {
-        return Vec::new();
-    }
-    let n = EQUILIBRIUM_SAMPLES;
-    let xs: Vec<f64> = (0..=n)
-        .map(|i| lo + (hi - lo) * i as f64 / n as f64)
-        .collect();
-    let st: Vec<bool> = xs.iter().map(|&x| stable(x)).collect();
-    let tol = 1e-6 * (hi - lo);
-    let edge = |mut a: f64, mut b: f64, sa: bool| {
-        while b - a > tol {
-            let m = 0.5 * (a + b);
-            if stable(m) == sa {
-                a = m;
-            } else {
-                b = m;
-            }
-        }
-        0.5 * (a + b)
-    };
-    let mut out = Vec::new();
-    let mut start = st[0].then_some(lo);
-    for i in 0..n {
-        if st[i] != st[i + 1] {
-            let x = edge(xs[i], xs[i + 1], st[i]);
-            match start.take() {
-                Some(s) => out.push((s, x)),
-                None => start = Some(x),
-            }
-        }
-    }
-    if let Some(s) = start {
-        out.push((s, hi));
-    }
-    // a run no wider than the bisection's tolerance is a touch at an end, not a zone
-    out.retain(|(a, b)| b - a > 10.0 * tol);
-    out
 }
 
 /// The bistable zones of the chart (linearly stable, with a stable cycle; seed sec. 3.3 for the
@@ -588,17 +534,5 @@ mod tests {
         assert!((z[0].area() - 1.5).abs() < 1e-12, "{z:?}");
         assert!(z[0].contains(1.5, 0.5) && !z[0].contains(2.8, 0.2));
         assert_eq!(z[1].0, vec![[4.0, 5.0], [4.5, 5.0]]);
-    }
-
-    /// The equilibrium's stable runs inside an interval are found to the bisection's tolerance.
-    #[test]
-    fn stable_runs_bisect_the_changes() {
-        let r = stable_runs(0.0, 1.0, &|x| (0.3..0.71).contains(&x));
-        assert_eq!(r.len(), 1);
-        assert!(
-            (r[0].0 - 0.3).abs() < 1e-5 && (r[0].1 - 0.71).abs() < 1e-5,
-            "{r:?}"
-        );
-        assert!(stable_runs(0.0, 1.0, &|x| x == 0.0).is_empty());
     }
 }

@@ -3,7 +3,7 @@
 //! pure-rolling diagram behind Fig 5.23c), computed a slice at a time: first the Hopf search
 //! ([`find_hopf_points`]), then each branch's two small start orbits ([`branch_from_hopf`]), then
 //! its continuation points, one corrector evaluation per [`HopfBranches::step`]. Generic over [`Family`]: the rigid wheel's
-//! diagram ([`super::trolley::BranchesJob`]) and the tyre's ([`super::tyre_cycles::branches`], the
+//! diagram ([`super::branches_job::BranchesJob`]) and the tyre's ([`super::tyre_cycles::branches`], the
 //! page's pure-rolling branches) both run it, so a page can spread either over its frames.
 
 use super::BranchSettings;

@@ -1,0 +1,345 @@
+//! The explorer app shell: the app's parts, the per-frame chart budget, persistence. Its
+//! methods are grouped by what they do: [`lessons`] (links and lessons), [`side`] (the side
+//! and simulation panels), [`areas`] (the chart area and the layouts of each screen size).
+
+mod areas;
+mod lessons;
+mod side;
+
+use super::chart_job::ChartJob;
+use super::chart_view::{ChartView, frequency_panel_ui};
+use super::layout::{Hero, LayoutKind, Tab, touch_style_ui};
+use super::lesson_progress::{LessonKeys, LessonProgress};
+use super::lessons::{Condition, Observation};
+use super::lessons_view::{LessonAction, lessons_bar_ui, lessons_panel_ui};
+use super::locus_job::{LocusJob, LocusKey};
+use super::locus_view::locus_view_ui;
+use super::nonlinear_mode::NonlinearMode;
+use super::nonlinear_view::nonlinear_controls_ui;
+use super::params_ui::params_ui;
+use super::platform;
+use super::point_view::{PointAnalysis, root_view_ui};
+use super::presets_ui::presets_ui;
+use super::sim_job::SimJob;
+use super::sim_view::{
+    SimActions, sim_controls_ui, sim_plots_ui, sim_status_ui, simulation_panel_ui, tyre_hero_ui,
+};
+use super::state::ExplorerState;
+use super::tyre_nonlinear_mode::TyreNonlinearMode;
+use super::tyre_sweep_view::tyre_sweep_controls_ui;
+use super::url_state::from_fragment;
+use crate::render::{PhaseRenderer, TyreRenderer};
+use web_time::Duration;
+
+/// Storage key of the persisted state, as JSON (eframe's `get_value` would need RON, and with it
+/// the `ron` crate in the page: 0.26 MB of code; the browser's storage is localStorage).
+const STATE_KEY: &str = "shimmy_explorer_state_json";
+
+/// Main-thread time given to chart refinement per frame (at least; see [`chart_budget`]).
+pub const CHART_BUDGET: Duration = Duration::from_millis(6);
+/// The most a slow frame gives to chart refinement.
+pub const CHART_BUDGET_MAX: Duration = Duration::from_millis(30);
+
+/// The chart refinement's share of a frame that took `frame_s` (egui's stable frame time): a
+/// quarter of it, between [`CHART_BUDGET`] and [`CHART_BUDGET_MAX`]. At 60 frames/s that is the
+/// 6 ms floor; where drawing is slow (software GL, an old laptop) the work gets a fixed share of
+/// the time instead of a fixed slice per frame, so a chart does not take 5× longer than drawing
+/// it would allow, while the frame grows by at most a quarter.
+pub fn chart_budget(frame_s: f64) -> Duration {
+    let quarter = if frame_s.is_finite() && frame_s > 0.0 {
+        Duration::from_secs_f64((0.25 * frame_s).min(1.0))
+    } else {
+        CHART_BUDGET
+    };
+    quarter.clamp(CHART_BUDGET, CHART_BUDGET_MAX)
+}
+/// Shortest time between two root computations of a moving operating point.
+pub const POINT_INTERVAL: Duration = Duration::from_millis(150);
+/// Main-thread time given to the live simulation per frame.
+pub const SIM_BUDGET: Duration = Duration::from_millis(4);
+
+/// The app.
+pub struct ExplorerApp {
+    /// What the user set (persisted).
+    pub state: ExplorerState,
+    /// Chart work for the current state.
+    pub chart: ChartJob,
+    chart_view: ChartView,
+    /// Message for parameters that the model rejects.
+    pub notice: Option<String>,
+    /// What was wrong with the link the page was opened with.
+    pub link_notice: Option<String>,
+    /// Links applied while running (a fragment edited in the address bar; published for tests).
+    pub links_applied: u64,
+    /// Result of the last export.
+    export_notice: Option<String>,
+    /// Unstable roots at the operating point (recomputed only when it changes).
+    point: PointAnalysis,
+    /// The operating point changed and its roots are not recomputed yet; when they were last.
+    point_stale: bool,
+    point_at: Option<web_time::Instant>,
+    /// The live simulation at the operating point.
+    pub sim: SimJob,
+    /// CPU time of the last frame, as eframe measures it [s].
+    pub frame_cpu_s: f32,
+    /// A PNG export waiting for its screenshot.
+    shot: super::png_export::PendingShot,
+    waterfall: super::waterfall_view::WaterfallView,
+    gpu: bool,
+    /// The rigid wheel's nonlinear mode's jobs, while it is on.
+    pub nonlinear: Option<NonlinearMode>,
+    /// The guided lessons and the learner's place in them.
+    pub lessons: LessonProgress,
+    /// The root locus at the operating point's caster length (Figs 5.15–5.17).
+    pub locus: LocusJob,
+    /// The arrangement of the last frame (chosen by the window's size).
+    pub layout: LayoutKind,
+    /// The tab shown in the tab layout.
+    pub tab: Tab,
+    /// Where the tyre view is.
+    pub hero: Hero,
+    /// The tyre's nonlinear picture (speed sweep, senses), while it is on.
+    pub tyre_nl: Option<TyreNonlinearMode>,
+    /// The simulation panel's height as a share of the window, once the user has dragged its
+    /// top edge.
+    pub sim_panel_frac: Option<f32>,
+}
+
+impl ExplorerApp {
+    /// Restores the state from storage (or defaults) and installs the GPU resources.
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        cc.egui_ctx.set_fonts(super::fonts::definitions());
+        let stored: ExplorerState = cc
+            .storage
+            .and_then(|s| s.get_string(STATE_KEY))
+            .and_then(|json| serde_json::from_str(&json).ok())
+            .unwrap_or_default();
+        let gpu = if let Some(rs) = cc.wgpu_render_state.as_ref() {
+            platform::publish_gpu_backend(&format!("{:?}", rs.adapter.get_info().backend));
+            TyreRenderer::install(rs);
+            PhaseRenderer::install(rs);
+            true
+        } else {
+            false
+        };
+        let mut app = Self::with_state(stored, gpu);
+        platform::watch_fragment(&cc.egui_ctx);
+        // a link's fragment wins over the stored state; what it gets wrong is shown, not applied
+        if let Some(f) = platform::initial_fragment() {
+            let notices = app.take_link(&f);
+            app.set_link_notice(&notices);
+        }
+        app
+    }
+
+    /// An app over a given state (also used by tests without a window).
+    pub fn with_state(state: ExplorerState, gpu: bool) -> Self {
+        let chart = ChartJob::new(state.chart_key());
+        let state_for_locus = state.clone();
+        let mut app = ExplorerApp {
+            state,
+            chart,
+            chart_view: ChartView::default(),
+            notice: None,
+            link_notice: None,
+            links_applied: 0,
+            export_notice: None,
+            point: PointAnalysis::default(),
+            point_stale: false,
+            point_at: None,
+            sim: SimJob::default(),
+            frame_cpu_s: 0.0,
+            shot: Default::default(),
+            waterfall: Default::default(),
+            gpu,
+            nonlinear: None,
+            tyre_nl: None,
+            sim_panel_frac: None,
+            lessons: LessonProgress::builtin(),
+            locus: LocusJob::new(LocusKey::of(&state_for_locus)),
+            layout: LayoutKind::Wide,
+            tab: Tab::default(),
+            hero: Hero::Off,
+        };
+        app.on_params_changed();
+        app.on_nonlinear_changed();
+        app
+    }
+
+    /// Starts, restarts or cancels the nonlinear mode's jobs after its settings changed.
+    pub fn on_nonlinear_changed(&mut self) {
+        if !self.state.nonlinear_mode {
+            self.nonlinear = None;
+            return;
+        }
+        let s = self.state.nonlinear;
+        match self.nonlinear.as_mut() {
+            Some(m) => m.sync(&s),
+            None => self.nonlinear = Some(NonlinearMode::new(&s)),
+        }
+    }
+
+    /// Starts, restarts or ends the tyre's nonlinear picture after its settings or the model
+    /// changed.
+    pub fn on_tyre_nonlinear_changed(&mut self) {
+        if !self.state.tyre_nonlinear() {
+            self.tyre_nl = None;
+            return;
+        }
+        match self.tyre_nl.as_mut() {
+            Some(m) => m.sync(&self.state),
+            None => self.tyre_nl = Some(TyreNonlinearMode::new(&self.state)),
+        }
+    }
+
+    /// Does what the sweep panel asked; a pick puts the operating point there and plays the
+    /// simulation from the chosen start.
+    pub fn sweep_action(&mut self, action: super::tyre_sweep_view::SweepAction) {
+        let Some(m) = self.tyre_nl.as_mut() else {
+            return;
+        };
+        let Some(played) = m.act(&mut self.state, action) else {
+            return;
+        };
+        self.on_params_changed();
+        match played {
+            super::sweep_pick::Played::Kick => self.sim.reset(&self.state),
+            super::sweep_pick::Played::FromState(x) => self.sim.reset_from_state(&self.state, &x),
+        }
+        self.sim.playing = true;
+    }
+
+    /// Restarts the chart if its key changed and refreshes the operating-point summary.
+    pub fn on_params_changed(&mut self) {
+        if *self.chart.key() != self.state.chart_key() {
+            self.chart = ChartJob::new(self.state.chart_key());
+        }
+        match self.state.params.check_ranges() {
+            Err(e) => {
+                self.notice = Some(format!("Parameters rejected: {e}"));
+                self.point = PointAnalysis::default();
+            }
+            Ok(()) => {
+                self.notice = None;
+                self.point_stale = true;
+            }
+        }
+        self.sim.sync(&self.state);
+        self.on_tyre_nonlinear_changed();
+        self.locus.sync(&self.state);
+    }
+
+    /// Moves the tyre view (the hero buttons): the browser's full screen follows [`Hero::Full`].
+    pub fn set_hero(&mut self, ctx: &egui::Context, hero: Hero) {
+        if (hero == Hero::Full) != (self.hero == Hero::Full) {
+            platform::set_fullscreen(ctx, hero == Hero::Full);
+        }
+        self.hero = hero;
+    }
+
+    /// Recomputes the operating point's roots if it changed, at most every [`POINT_INTERVAL`] while
+    /// it keeps moving (a drag would otherwise spend ≈ 10 ms of every frame on them).
+    fn refresh_point(&mut self, ctx: &egui::Context) {
+        if !self.point_stale {
+            return;
+        }
+        let due = self.point_at.is_none_or(|t| t.elapsed() >= POINT_INTERVAL);
+        if due {
+            self.point = PointAnalysis::of(&self.state.params);
+            self.point_stale = false;
+            self.point_at = Some(web_time::Instant::now());
+        } else {
+            ctx.request_repaint_after(POINT_INTERVAL);
+        }
+    }
+}
+
+impl eframe::App for ExplorerApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        self.frame_cpu_s = frame.info().cpu_usage.unwrap_or(0.0);
+        if let Some(f) = platform::edited_fragment() {
+            self.apply_link(&f);
+        }
+        let ctx = ui.ctx().clone();
+        let want = if self.state.dark {
+            egui::Theme::Dark
+        } else {
+            egui::Theme::Light
+        };
+        if ctx.theme() != want {
+            ctx.set_theme(want);
+        }
+        let zoom = super::layout::zoom_for(self.state.projector);
+        if (ctx.zoom_factor() - zoom).abs() > 1e-3 {
+            ctx.set_zoom_factor(zoom);
+        }
+        let wall_dt = f64::from(ctx.input(|i| i.stable_dt));
+        let budget = chart_budget(wall_dt);
+        if let Some(m) = self.nonlinear.as_mut() {
+            // the nonlinear mode takes the chart's budget; the linear chart and simulation wait
+            if m.frame(&self.state.nonlinear, budget, wall_dt, SIM_BUDGET) {
+                ui.ctx().request_repaint();
+            }
+        } else {
+            // the chart first; the root locus in the frames the chart leaves free
+            let start = web_time::Instant::now();
+            let chart_busy = self.chart.advance(budget);
+            if chart_busy || self.locus.advance(budget) {
+                ui.ctx().request_repaint();
+            }
+            // the tyre's sweep and senses take what the chart left of the budget
+            if let Some(m) = self.tyre_nl.as_mut()
+                && m.frame(&self.state, budget.saturating_sub(start.elapsed()))
+            {
+                ui.ctx().request_repaint();
+            }
+            if ctx.input(|i| i.key_pressed(egui::Key::Space))
+                && ctx.memory(|m| m.focused().is_none())
+            {
+                self.sim.playing = !self.sim.playing;
+            }
+            self.sim.frame(&self.state.sim, wall_dt, SIM_BUDGET);
+            if self.sim.playing {
+                ui.ctx().request_repaint();
+            }
+            self.refresh_point(&ctx);
+        }
+        if let Some(image) = self.shot.take() {
+            let name = format!("shimmy-{}.png", self.state.params.kind.name());
+            self.export_notice = Some(
+                super::png_export::encode_png(&image)
+                    .and_then(|bytes| platform::save_bytes(&name, "image/png", &bytes))
+                    .unwrap_or_else(|e| e),
+            );
+        }
+        self.panels_ui(ui);
+        let handles = super::handles::take(&ctx);
+        platform::publish(self, &ctx, &handles);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        if let Ok(json) = serde_json::to_string(&self.state) {
+            storage.set_string(STATE_KEY, json);
+        }
+    }
+}
+
+/// A thin strip across the top of a bottom panel that resizes it: the vertical drag this frame
+/// [points] (down is positive).
+fn resize_strip_ui(ui: &mut egui::Ui) -> f32 {
+    let (rect, r) =
+        ui.allocate_exact_size(egui::vec2(ui.available_width(), 6.0), egui::Sense::drag());
+    super::handles::mark(ui, "sim.resize", rect);
+    let r = r.on_hover_cursor(egui::CursorIcon::ResizeVertical);
+    let c = if r.hovered() || r.dragged() {
+        ui.visuals().widgets.hovered.bg_stroke.color
+    } else {
+        ui.visuals().widgets.noninteractive.bg_stroke.color
+    };
+    ui.painter().hline(
+        rect.x_range().shrink(0.4 * rect.width()),
+        rect.center().y,
+        egui::Stroke::new(2.0, c),
+    );
+    if r.dragged() { r.drag_delta().y } else { 0.0 }
+}

@@ -1,0 +1,369 @@
+//! The tyre's senses and orbit branches in the app: the senses job, picking on the drawn
+//! diagram, the sense runs, the branches stepped and restarted.
+
+use shimmy::app::ExplorerApp;
+use shimmy::app::presets_ui::apply_fig_5_23;
+use shimmy::app::state::ExplorerState;
+use shimmy::app::sweep_pick::{ORBIT_INSIDE, ORBIT_OUTSIDE, PickBranch, SimStart, pick_at};
+use shimmy::app::tyre_branch_job::TyreBranchSettings;
+use shimmy::app::tyre_sweep_state::TyreSweepSettings;
+use shimmy::app::tyre_sweep_view::SweepAction;
+use shimmy::orbit::tyre::param;
+use shimmy::sim::sweep::Direction;
+use shimmy::sim::sweep::SweepResult;
+use web_time::{Duration, Instant};
+
+/// The senses job on the string's (V, L) chart of Fig 4.10 (ζ = 0.01, Σ = 2), where the CLI finds
+/// both senses, and on the Fig 5.23 state (the rig's chart at J_A+ = 3.17): the points along the
+/// linear Hopf boundaries, one per step at the page's coarse mesh, each with a sense or a reason,
+/// drawn as runs of one sense; on the rig also the bistable zones from the subcritical points'
+/// branches, stepped one continuation point at a time.
+#[test]
+fn the_senses_job_steps_point_by_point_and_gives_both_senses() {
+    use shimmy::app::sense_job::{PAGE_MESH, SenseJob};
+    use shimmy::app::sense_view::sense_runs;
+    let mut string = ExplorerState::default();
+    string.params.zeta = 0.01;
+    string.params.sigma = 2.0;
+    string.senses_on = true;
+    let mut rig = ExplorerState::default();
+    assert!(apply_fig_5_23(&mut rig));
+    rig.zones_on = true;
+    for (name, state) in [("string ζ = 0.01, Σ = 2", string), ("rig J_A+ = 3.17", rig)] {
+        let mut job = SenseJob::default();
+        job.sync(&state);
+        assert!(job.error.is_none(), "{name}: {:?}", job.error);
+        let n = job.points.len();
+        assert!(n >= 10, "{name}: {n} points");
+        let t0 = Instant::now();
+        let mut frames = 0;
+        while job.done < n {
+            assert!(job.advance(Duration::from_millis(6)) || job.done == n);
+            frames += 1;
+            assert!(frames <= n, "one point per frame at most under 6 ms");
+        }
+        let senses_s = t0.elapsed().as_secs_f64();
+        let (sup, sub, none) = job.counts();
+        let per_point = job.busy_s / n as f64;
+        let longest = job.max_step_s;
+        // the zones: the subcritical points' branches come first, one continuation point per
+        // step (the supercritical ones follow; not waited for here)
+        let mut steps = 0;
+        while job.zone_done < sub && job.advance(Duration::from_millis(6)) {
+            steps += 1;
+            assert!(steps < 20_000, "{name}: the branches end");
+        }
+        eprintln!(
+            "{name}: {n} points at mesh {PAGE_MESH} in {senses_s:.1} s ({per_point:.3} s per point, longest {longest:.2} s): \
+             {sup} super, {sub} sub, {none} without; zones: {:?} branches in {:.1} s (longest {:.1} s), {} zones",
+            job.zone_progress(),
+            t0.elapsed().as_secs_f64() - senses_s,
+            job.max_step_s,
+            job.zones.len()
+        );
+        for p in job.points.iter().filter(|p| p.error.is_some()).take(3) {
+            eprintln!("  ({:.3}, {:.3}): {:?}", p.v, p.l, p.error);
+        }
+        assert!(sup + sub >= n / 2, "{name}: most points get a sense");
+        assert!(
+            job.max_step_s < 2.0,
+            "{name}: a branch step stays short too: {} s",
+            job.max_step_s
+        );
+        assert!(
+            longest < 2.0,
+            "{name}: a sense step stays short: {longest} s"
+        );
+        assert!(!sense_runs(&job.points).is_empty());
+        if name.starts_with("string") {
+            assert!(
+                sup > 0 && sub > 0,
+                "{name}: both senses along the islands' boundaries"
+            );
+            assert!(job.zone_progress().is_none() && job.zones.is_empty());
+            assert!(!job.pending());
+        } else {
+            assert_eq!(job.zone_progress(), Some((sub, sub + sup)));
+            assert!(
+                !job.zones.is_empty(),
+                "{name}: the subcritical points' zones"
+            );
+        }
+    }
+}
+
+/// The sweep panel drawn headless (as the page lays it out): its widgets are marked, and a click
+/// on the diagram at the unstable branch's point picks that point.
+#[test]
+fn a_click_on_the_drawn_diagram_picks_the_nearest_point() {
+    use eframe::egui;
+    use shimmy::app::tyre_nonlinear_mode::TyreNonlinearMode;
+    use shimmy::sim::sweep::{EdgePoint, SweepPoint};
+    let state = ExplorerState {
+        tyre_sweep_on: true,
+        ..ExplorerState::default()
+    };
+    let mut m = TyreNonlinearMode::new(&state);
+    let point = |v: f64, d: Direction, a: f64| SweepPoint {
+        v_m_per_s: v,
+        direction: d,
+        amplitude_psi_rad: a,
+        frequency_hz: Some(3.6),
+        mean_sliding_power_w: 0.3 * a / 0.02,
+        settled: true,
+        outcome: "cycle",
+        note: None,
+        simulated_s: 20.0,
+    };
+    m.sweep.result.points = vec![
+        point(0.4, Direction::Up, 1e-6),
+        point(0.5, Direction::Up, 0.0156),
+        point(0.5, Direction::Down, 0.0156),
+        point(0.4, Direction::Down, 0.0197),
+    ];
+    m.sweep.result.unstable = vec![EdgePoint {
+        v_m_per_s: 0.4,
+        amplitude_psi_rad: 0.0031,
+        kick_decays_rad_per_s: 0.0723,
+        kick_grows_rad_per_s: 0.0730,
+        cycle_amplitude_psi_rad: 0.0197,
+    }];
+    let ctx = egui::Context::default();
+    let screen = egui::vec2(1280.0, 800.0);
+    let run = |events: Vec<egui::Event>| {
+        let input = egui::RawInput {
+            screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, screen)),
+            events,
+            ..Default::default()
+        };
+        let mut action = None;
+        let mut output = ctx.run_ui(input, |ui| {
+            egui::Panel::right("tyre_sweep")
+                .default_size(560.0)
+                .show(ui, |ui| action = m.panel_ui(ui));
+        });
+        output.textures_delta.clear();
+        (shimmy::app::handles::take(&ctx), action)
+    };
+    run(Vec::new());
+    let (h, _) = run(Vec::new());
+    for name in [
+        "panel.sweep",
+        "sweep.progress",
+        "sweep.cancel",
+        "sweep.diagram",
+        "sweep.power",
+    ] {
+        assert!(
+            h.get(name).is_some(),
+            "{name}: {:?}",
+            h.names().collect::<Vec<_>>()
+        );
+    }
+    let f = h.get("sweep.diagram").expect("frame");
+    let d = h.get("sweep.diagram.data").expect("data window");
+    let at = |v: f64, a: f64| {
+        egui::pos2(
+            f[0] + ((v as f32 - d[0]) / d[2]) * f[2],
+            f[1] + f[3] - ((a as f32 - d[1]) / d[3]) * f[3],
+        )
+    };
+    let pos = at(0.401, 0.0033);
+    let button = |pressed| egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: Default::default(),
+    };
+    run(vec![egui::Event::PointerMoved(pos)]);
+    let (_, a1) = run(vec![button(true)]);
+    let (_, a2) = run(vec![button(false)]);
+    let picked = a1.or(a2).expect("a click on the diagram is an action");
+    match picked {
+        SweepAction::Picked(p) => {
+            assert_eq!((p.branch, p.v_m_per_s), (PickBranch::Unstable, 0.4));
+            assert_eq!(p.starts[0].1, SimStart::Kick(-0.9 * 0.0723));
+            assert_eq!(p.starts[1].1, SimStart::Kick(-1.1 * 0.0730));
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+/// The boundary is drawn as runs of one sense: a change of sense splits a stretch at its middle,
+/// a jump (the rig's "k-th crossing of a row" moving to another boundary) or a point without a
+/// sense ends a run.
+#[test]
+fn sense_runs_split_at_sense_changes_and_jumps() {
+    use shimmy::app::sense_view::sense_runs;
+    use shimmy::orbit::chart_sense::SensePoint;
+    use shimmy::orbit::criticality::Sense;
+    let pt = |v: f64, l: f64, sense: Option<Sense>| SensePoint {
+        v,
+        l,
+        omega: 1.0,
+        curve: 0,
+        hopf_value: None,
+        scanned: "V",
+        sense,
+        amplitude_psi_rad: None,
+        stable: None,
+        summary: None,
+        branch: None,
+        error: None,
+    };
+    let (sup, sub) = (Some(Sense::Supercritical), Some(Sense::Subcritical));
+    let pts = vec![
+        pt(0.10, 0.00, sup),
+        pt(0.10, 0.01, sup),
+        pt(0.10, 0.02, sub),
+        pt(0.10, 0.03, sub),
+        pt(0.90, 0.04, sub), // a jump across the window
+        pt(0.90, 0.05, sub),
+        pt(0.90, 0.06, None),
+        pt(0.90, 0.07, sup),
+    ];
+    let runs = sense_runs(&pts);
+    let shape: Vec<(Sense, usize)> = runs.iter().map(|(s, r)| (*s, r.len())).collect();
+    assert_eq!(
+        shape,
+        [
+            (Sense::Supercritical, 3),
+            (Sense::Subcritical, 3),
+            (Sense::Subcritical, 2),
+            (Sense::Supercritical, 1)
+        ],
+        "{runs:?}"
+    );
+    // the super and sub runs meet at the middle of their stretch
+    assert_eq!(runs[0].1[2], runs[1].1[0]);
+    assert!((runs[0].1[2][1] - 0.015).abs() < 1e-12);
+}
+
+/// The sweep's pure-rolling orbit branches in the page (the Fig 5.23 row: l = 0.3 m, J_A+ = 3.17,
+/// 0.2–0.9 m/s, mesh 20), stepped under a 6 ms frame budget: one branch from the lower Hopf speed
+/// to the upper one (the core's test `orbit_tyre_row` checks its orbits against the simulation).
+/// A click on its unstable part picks that orbit; the two starts put the live simulation on the
+/// rig in pure rolling at the branch's mesh from 0.95 and 1.05 × the orbit's state, and the runs
+/// part: the inside one decays, the outside one grows to the large stable cycle.
+#[test]
+fn orbit_branches_are_stepped_and_a_picked_orbit_starts_the_simulation_on_it() {
+    let state = ExplorerState {
+        params: shimmy::model::ModelParams::new(shimmy::model::ModelKind::Steer),
+        tyre_sweep_on: true,
+        ..ExplorerState::default()
+    };
+    assert_eq!(
+        state.tyre_branches,
+        TyreBranchSettings { on: true, mesh: 20 }
+    );
+    let mut app = ExplorerApp::with_state(state, false);
+    let m = app.tyre_nl.as_mut().expect("the tyre's picture is on");
+    m.sweep.cancel();
+    let mut frames = 0u64;
+    while m.branches.advance(Duration::from_millis(6)) {
+        frames += 1;
+        assert!(frames < 100_000);
+    }
+    let b = &m.branches;
+    eprintln!(
+        "{frames} frames, {} points, {:.1} s of work, longest step {:.3} s, Hopf {:?}",
+        b.points(),
+        b.busy_s,
+        b.max_step_s,
+        b.hopf_speeds()
+    );
+    assert!(
+        b.error.is_none() && b.notes().is_empty(),
+        "{:?} {:?}",
+        b.error,
+        b.notes()
+    );
+    assert_eq!(b.branches().len(), 1);
+    assert_eq!(b.hopf_speeds().len(), 2);
+    assert!(b.points() > 100);
+    // the unstable orbit nearest to v = 0.40 m/s, below the lower Hopf speed (0.437)
+    let hopf = b.hopf_speeds()[0];
+    let target = b.branches()[0]
+        .points
+        .iter()
+        .filter(|p| !p.stable && p.params[param::V] < hopf - 0.02)
+        .min_by(|x, y| {
+            let d = |p: &shimmy::orbit::BranchPoint| (p.params[param::V] - 0.40).abs();
+            d(x).total_cmp(&d(y))
+        })
+        .expect("an unstable orbit below the Hopf speed")
+        .clone();
+    let (v, a) = (target.params[param::V], target.amplitude[0]);
+    let pick =
+        pick_at(&SweepResult::default(), b.branches(), 20, v, a, (0.7, 0.6)).expect("a pick");
+    assert_eq!(pick.branch, PickBranch::Orbit { stable: false });
+    assert_eq!((pick.v_m_per_s, pick.amplitude_psi_rad), (v, a));
+    for (k, c) in [ORBIT_INSIDE, ORBIT_OUTSIDE].into_iter().enumerate() {
+        assert_eq!(
+            pick.starts[k].1,
+            SimStart::Orbit {
+                state: target.x0.clone(),
+                scale: c,
+                mesh: 20
+            }
+        );
+    }
+    let settle = |app: &mut ExplorerApp, action: SweepAction| {
+        app.sweep_action(action);
+        assert!(!app.state.sim.sliding && app.state.sim.mesh == 20 && app.sim.playing);
+        let (pv, pl) = app.state.point_m();
+        assert!(
+            (pv - v).abs() < 1e-9 && (pl - 0.3).abs() < 1e-9,
+            "({pv}, {pl})"
+        );
+        let sim = app.sim.sim().expect("a simulation");
+        assert!(
+            (sim.psi_rad() / target.x0[0] - app_scale(sim.psi_dot_rad_per_s(), &target)).abs()
+                < 1e-9
+        );
+        app.sim.advance(40.0, Duration::from_secs(600));
+        app.sim.recent_amplitude_rad(3.0)
+    };
+    let inside = settle(&mut app, SweepAction::Picked(pick));
+    let outside = settle(&mut app, SweepAction::Start(1));
+    eprintln!("orbit A_ψ {a:.4} at v = {v:.4}: inside → {inside:.5}, outside → {outside:.4}");
+    assert!(inside < 0.5 * a, "the inside start decays: {inside}");
+    assert!(outside > 1.1 * a, "the outside start grows: {outside}");
+}
+
+/// The factor a simulation's start carries on the orbit's state (from ψ̇ against the orbit's).
+fn app_scale(psi_dot: f64, o: &shimmy::orbit::BranchPoint) -> f64 {
+    psi_dot / o.x0[1]
+}
+
+/// Stop keeps what the orbit branches found and does no more work; unticking and ticking the
+/// branches again starts them afresh; a mesh the page does not offer is refused with a message.
+#[test]
+fn orbit_branches_stop_keep_their_points_and_restart_when_asked() {
+    use shimmy::app::tyre_branch_job::TyreBranchJob;
+    let s = TyreSweepSettings::default();
+    let on = TyreBranchSettings::default();
+    let mut job = TyreBranchJob::default();
+    job.sync(&s, &on);
+    while job.points() < 10 {
+        assert!(job.advance(Duration::from_millis(6)));
+    }
+    job.stop();
+    let n = job.points();
+    assert!(!job.pending() && !job.advance(Duration::from_millis(50)));
+    assert_eq!(job.points(), n);
+    job.sync(&s, &on); // the same row: still stopped
+    assert!(!job.pending() && job.points() == n);
+    job.sync(&s, &TyreBranchSettings { on: false, ..on });
+    assert_eq!((job.points(), job.pending()), (0, false));
+    job.sync(&s, &on);
+    assert!(job.pending() && job.error.is_none());
+    let mut bad = TyreBranchJob::default();
+    bad.sync(&s, &TyreBranchSettings { on: true, mesh: 30 });
+    assert!(
+        bad.error.as_deref().is_some_and(|e| e.contains("mesh 30")),
+        "{:?}",
+        bad.error
+    );
+    assert!(!bad.pending());
+}
