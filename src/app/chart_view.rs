@@ -4,7 +4,7 @@
 use super::chart_job::ChartJob;
 use super::state::{ChartKey, ChartWindow, ExplorerState, RigChart};
 use crate::model::ModelKind;
-use crate::model::presets::{Presets, Rig};
+use crate::model::presets::{PresetKind, Presets, Rig};
 use crate::stability::boundary::{Boundaries, BoundaryKind, frequency_ratio};
 use crate::stability::chart::{CountRegion, StabilityChart};
 use crate::stability::rigid::{self, Rigid};
@@ -235,11 +235,11 @@ fn rig_overlay(plot: &mut egui_plot::PlotUi<'_>, job: &ChartJob, r: &RigChart) {
                 .style(egui_plot::LineStyle::dashed_loose()),
         );
     }
-    for (name, v, l, extra) in rig_points() {
+    for (name, v, l, extra, measured) in rig_points() {
         if (extra - r.extra_inertia_kgm2).abs() > 1e-9 {
             continue;
         }
-        let colour = if name.starts_with('M') {
+        let colour = if measured {
             Color32::from_rgb(200, 20, 20)
         } else {
             Color32::from_rgb(20, 20, 160)
@@ -251,7 +251,7 @@ fn rig_overlay(plot: &mut egui_plot::PlotUi<'_>, job: &ChartJob, r: &RigChart) {
                 .color(colour),
         );
         // measured points labelled on the left, simulated ones on the right (M4, S4 nearly coincide)
-        let (text, anchor) = if name.starts_with('M') {
+        let (text, anchor) = if measured {
             (format!("{name}  "), egui::Align2::RIGHT_BOTTOM)
         } else {
             (format!("  {name}"), egui::Align2::LEFT_BOTTOM)
@@ -272,7 +272,8 @@ fn rig_overlay(plot: &mut egui_plot::PlotUi<'_>, job: &ChartJob, r: &RigChart) {
 }
 
 /// (name, v [m/s], l [m], J_A+ [kg m²]) of Table 5.5's points and of Q (sec. 5.3.4, Fig 5.18).
-pub fn rig_points() -> Vec<(String, f64, f64, f64)> {
+/// The rig's preset points: name, v [m/s], l [m], J_A+ [kg m²], and whether it was measured.
+pub fn rig_points() -> Vec<(String, f64, f64, f64, bool)> {
     let ps = Presets::get();
     ps.rig_points
         .iter()
@@ -282,6 +283,7 @@ pub fn rig_points() -> Vec<(String, f64, f64, f64)> {
                 t.tyre.speed_m_per_s,
                 t.tyre.caster_m,
                 ps.rig.extra_inertia_kgm2(&t.tyre),
+                t.kind == PresetKind::Measured,
             )
         })
         .collect()

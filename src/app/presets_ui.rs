@@ -1,7 +1,7 @@
 //! One-click parameter sets of the seed.
 
 use super::state::{ChartWindow, ExplorerState, RigChart};
-use crate::model::presets::Presets;
+use crate::model::presets::{PresetKind, Presets};
 use crate::model::{ModelKind, ModelParams};
 
 /// A row of figure presets: its label, four (button text, parameters), and the chart window (the
@@ -143,19 +143,19 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
         let ps = Presets::get();
         for t in &ps.rig_points {
             let extra = ps.rig.extra_inertia_kgm2(&t.tyre);
-            let what = match t.name.chars().next() {
-                Some('Q') if t.name == "Q21" => {
+            let what = match t.kind {
+                PresetKind::QuasiPeriodicSimulated => {
                     "the seed's simulated quasi-periodic point (Figs 5.19-5.21): sliding on, kick -0.1 rad/s; \
                      look at the a_t spectrum for f1 = 0.23 f_n and its third harmonic"
                 }
-                Some('S') => {
+                PresetKind::Simulated => {
                     "simulated with sliding (Table 5.5): F_z = 180 N, µs = 1.5, µd = 1.0, kick −0.1 rad/s"
                 }
-                Some('Q') => {
+                PresetKind::QuasiPeriodicMeasured => {
                     "quasi-periodic vibration measured here (Fig 5.18); the theory puts Q just on the \
                      stable side of the Hopf boundary (v ≈ 0.295 m/s, f ≈ 0.17 f_n); sliding on"
                 }
-                _ => "measured point (Table 5.5)",
+                PresetKind::Measured | PresetKind::Table42 => "measured point (Table 5.5)",
             };
             let hover = format!(
                 "v = {} m/s, l = {} m, J_A+ = {extra:.2} kg m², J_A = {:.4} kg m² (5.1); {what}",
@@ -170,7 +170,7 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
                     t.tyre.caster_m,
                 )
             {
-                if !t.name.starts_with('M') {
+                if t.kind.slides() {
                     state.sim.sliding = true;
                     state.sim.normal_load_n = 180.0;
                     state.sim.mu_static = 1.5;

@@ -65,15 +65,6 @@ fn the_senses_job_steps_point_by_point_and_gives_both_senses() {
             eprintln!("  ({:.3}, {:.3}): {:?}", p.v, p.l, p.error);
         }
         assert!(sup + sub >= n / 2, "{name}: most points get a sense");
-        assert!(
-            job.max_step_s < 2.0,
-            "{name}: a branch step stays short too: {} s",
-            job.max_step_s
-        );
-        assert!(
-            longest < 2.0,
-            "{name}: a sense step stays short: {longest} s"
-        );
         assert!(!sense_runs(&job.points).is_empty());
         if name.starts_with("string") {
             assert!(

@@ -22,6 +22,15 @@ fn cycles_at_point_b_list_the_stable_3_40_hz_orbit_and_the_unstable_one() {
     ] {
         assert!(c[0].get(key).is_some(), "{key} missing");
     }
+    for x in c {
+        let (t, f) = (
+            x["period_s"].as_f64().unwrap(),
+            x["frequency_hz"].as_f64().unwrap(),
+        );
+        assert!((t * f - 1.0).abs() < 1e-9, "T f = 1: {x}");
+        let mu = x["floquet_max_abs"].as_f64().unwrap();
+        assert_eq!(x["stable"] == true, mu < 1.0, "stable iff |mu|max < 1: {x}");
+    }
     let stable: Vec<&Value> = c.iter().filter(|x| x["stable"] == true).collect();
     assert_eq!(stable.len(), 1);
     let f = stable[0]["frequency_hz"].as_f64().unwrap();
@@ -34,16 +43,21 @@ fn continuation_in_l_reports_branches_and_the_hopf_branch_fold() {
     let b = v["branches"].as_array().unwrap();
     assert!(!b.is_empty());
     let p = &b[0]["points"][0];
-    for key in [
-        "v_m_per_s",
-        "l_m",
-        "bl_ns_per_m",
-        "frequency_hz",
-        "amplitude_psi_rad",
-        "stable",
-    ] {
-        assert!(p.get(key).is_some(), "{key} missing");
-    }
+    // the point's fixed parameters are B3.8's (Fig 3.8: v = 3 m/s, b_l = 0.5 N s/m), the
+    // continued l is in the window, the orbit a real one
+    let num = |key: &str| p[key].as_f64().unwrap_or_else(|| panic!("{key}: {p}"));
+    assert_eq!(num("v_m_per_s"), 3.0, "{p}");
+    assert_eq!(num("bl_ns_per_m"), 0.5, "{p}");
+    assert!((0.005..=0.3).contains(&num("l_m")), "{p}");
+    assert!(
+        num("frequency_hz") > 0.5 && num("frequency_hz") < 50.0,
+        "{p}"
+    );
+    assert!(
+        num("amplitude_psi_rad") > 0.0 && num("amplitude_psi_rad") < 1.6,
+        "{p}"
+    );
+    assert!(p["stable"].is_boolean(), "{p}");
     assert!(
         v["folds"]
             .as_array()

@@ -314,6 +314,10 @@ fn sweep_reports_both_directions_with_the_issues_fields() {
         ] {
             assert!(p.get(k).is_some(), "{k} missing in {p}");
         }
+        assert!(p["settled"].is_boolean(), "{p}");
+        let a = p["amplitude_psi_rad"].as_f64().unwrap();
+        let w = p["mean_sliding_power_w"].as_f64().unwrap();
+        assert!((0.0..1.6).contains(&a) && w >= 0.0, "{p}");
     }
     assert!(v["unstable"].as_array().unwrap().is_empty());
     assert_eq!(v["linear"].as_array().unwrap().len(), 2);

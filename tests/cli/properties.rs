@@ -167,14 +167,15 @@ fn run(argv: Vec<String>) -> Result<String, String> {
     shimmy_cli::run(&argv, &|| 0.0).map_err(|e| e.0)
 }
 
-/// The output is JSON of finite numbers (serde_json writes a non-finite f64 as null, which no
-/// contract has) or CSV; an error is one line.
+/// The output is a non-empty JSON object without a non-finite number spelled out (serde_json
+/// writes a non-finite f64 as null; a hand-written `NaN` or `inf` would not parse) or CSV; an
+/// error is one line.
 fn check_output(r: &Result<String, String>) -> Result<(), TestCaseError> {
     match r {
         Ok(s) if s.starts_with('{') => {
             let v: serde_json::Value = serde_json::from_str(s)
                 .map_err(|e| TestCaseError::fail(format!("not JSON: {e}")))?;
-            prop_assert!(v.is_object());
+            prop_assert!(v.as_object().is_some_and(|o| !o.is_empty()), "{}", s);
         }
         Ok(_) => {}
         Err(e) => prop_assert!(!e.is_empty() && !e.contains('\n'), "{}", e),

@@ -10,6 +10,7 @@ mod normal_form;
 mod orbit_layer;
 mod orbit_trolley;
 mod orbit_tyre_row;
+mod pins;
 mod rig_plane;
 mod seed_linear;
 mod sim_rigid;

@@ -147,3 +147,26 @@ fn point_q_is_next_to_the_low_frequency_hopf_boundary() {
         "{first:?}"
     );
 }
+
+/// Table 5.5's points are typed as the seed prints them: M1–M4 measured, S1–S4 their
+/// simulations with sliding; Q measured (Fig 5.18), Q21 simulated (Figs 5.19–5.21); A–K are
+/// Table 4.2's and not the rig's.
+#[test]
+fn preset_kinds_are_the_seeds() {
+    use shimmy_core::model::presets::PresetKind;
+    let ps = Presets::get();
+    for p in &ps.rig_points {
+        let want = match p.name.as_str() {
+            "Q" => PresetKind::QuasiPeriodicMeasured,
+            "Q21" => PresetKind::QuasiPeriodicSimulated,
+            n if n.starts_with('M') => PresetKind::Measured,
+            n if n.starts_with('S') => PresetKind::Simulated,
+            n => panic!("unexpected rig point {n}"),
+        };
+        assert_eq!(p.kind, want, "{}", p.name);
+        assert!(p.is_rig() && p.kind.slides() == (want != PresetKind::Measured));
+        assert_eq!(p.source, p.kind.source());
+    }
+    assert_eq!(ps.rig_points.len(), 10);
+    assert!(ps.table_4_2.iter().all(|p| !p.is_rig() && p.source == "Table 4.2"));
+}

@@ -11,11 +11,11 @@ use shimmy_core::sim::trace::{Trace, record};
 use shimmy_core::sim::tyre::{Friction, SlidingMethod, TyreSim, TyreSimConfig};
 use shimmy_core::stability::{Region, spectrum};
 
-fn config(name: &str) -> TyreSimConfig {
+pub(crate) fn config(name: &str) -> TyreSimConfig {
     TyreSimConfig::new(Presets::get().tyre(name).expect("preset").tyre)
 }
 
-fn run(cfg: TyreSimConfig, t_end: f64) -> (Status, Trace) {
+pub(crate) fn run(cfg: TyreSimConfig, t_end: f64) -> (Status, Trace) {
     let mut sim = TyreSim::new(cfg).expect("valid");
     record(&mut sim, t_end, 5)
 }
@@ -52,10 +52,7 @@ fn point_a_settles_on_a_periodic_motion_below_quarter_pi() {
         sum.max_deformation_m > 0.08 && sum.max_deformation_m < 0.25,
         "{sum:?}"
     );
-    // Regression pin: 2.040 Hz is this program's own figure (the seed prints no frequency for A).
-    // It guards against change and proves nothing about correctness.
-    let f = sum.frequency_hz.unwrap();
-    assert!((f - 2.040).abs() < 0.005, "f = {f} Hz");
+    // its frequency is this program's own figure (the seed prints none for A): tests/core/pins.rs
 }
 
 #[test]

@@ -186,7 +186,7 @@ pub fn tyre_config(a: &SimulateArgs, kind: ModelKind) -> Result<TyreSimConfig, C
     let preset = ps
         .tyre(name)
         .ok_or_else(|| CliError(format!("unknown --preset `{name}` (A–K, M1–M4, S1–S4, Q)")))?;
-    let rig = preset.source != "Table 4.2";
+    let rig = preset.is_rig();
     let mut t: TyreDimensional = preset.tyre;
     t.speed_m_per_s = a.v.unwrap_or(t.speed_m_per_s);
     t.caster_m = a.l.unwrap_or(t.caster_m);

@@ -7,12 +7,60 @@ use std::sync::OnceLock;
 
 const PRESETS_JSON: &str = include_str!("../../../../assets/presets.json");
 
-/// A named dimensional tyre point (Table 4.2 points A–K, rig points M1–M4, S1–S4).
+/// What a tyre preset is: a point of Table 4.2's simulations, or one of the rig's (ch. 5),
+/// measured or simulated. Stored with each rig point in `assets/presets.json` (`"kind"`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PresetKind {
+    /// Table 4.2's points A–K (the string tyre of Table 4.1, sec. 4.8).
+    Table42,
+    /// A shimmy measured on the rig (Table 5.5: M1–M4).
+    Measured,
+    /// The seed's simulation of a measured point with partial sliding (Table 5.5: S1–S4).
+    Simulated,
+    /// The quasi-periodic vibration measured on the rig (sec. 5.3.4, Fig 5.18: Q).
+    QuasiPeriodicMeasured,
+    /// The seed's simulated quasi-periodic vibration (Figs 5.19–5.21: Q21).
+    QuasiPeriodicSimulated,
+}
+
+impl PresetKind {
+    /// Where the point is printed.
+    pub fn source(self) -> &'static str {
+        match self {
+            PresetKind::Table42 => "Table 4.2",
+            PresetKind::Measured | PresetKind::Simulated => "Table 5.5",
+            PresetKind::QuasiPeriodicMeasured => "Fig 5.18",
+            PresetKind::QuasiPeriodicSimulated => "Figs 5.19-5.21",
+        }
+    }
+
+    /// A point of the Table 5.4 rig.
+    pub fn is_rig(self) -> bool {
+        self != PresetKind::Table42
+    }
+
+    /// A rig point the seed runs (or the rig showed) with partial sliding: F_z = 180 N,
+    /// µs = 1.5, µd = 1.0 and a −0.1 rad/s kick (Table 5.5, sec. 5.3.4); the measured shimmies
+    /// M1–M4 are shown in pure rolling.
+    pub fn slides(self) -> bool {
+        matches!(
+            self,
+            PresetKind::Simulated
+                | PresetKind::QuasiPeriodicMeasured
+                | PresetKind::QuasiPeriodicSimulated
+        )
+    }
+}
+
+/// A named dimensional tyre point (Table 4.2 points A–K, rig points M1–M4, S1–S4, Q, Q21).
 #[derive(Clone, Debug, PartialEq)]
 pub struct TyrePreset {
     /// Point name as printed in the seed.
     pub name: String,
-    /// Where it comes from.
+    /// What it is.
+    pub kind: PresetKind,
+    /// Where it comes from (`kind.source()`).
     pub source: &'static str,
     /// Its dimensional parameters.
     pub tyre: TyreDimensional,
@@ -22,7 +70,7 @@ impl TyrePreset {
     /// True for the rig's points (Table 5.5, Fig 5.18's Q): the Table 5.4 rig, whose king pin has
     /// its own stiffness k_t and damping b_t.
     pub fn is_rig(&self) -> bool {
-        self.source != "Table 4.2"
+        self.kind.is_rig()
     }
 
     /// The model a preset carries: the rig's points need the string with steering spring and
@@ -102,6 +150,7 @@ impl Rig {
 #[derive(Deserialize)]
 struct RigPoint {
     name: String,
+    kind: PresetKind,
     speed_m_per_s: f64,
     caster_m: f64,
     extra_inertia_kgm2: f64,
@@ -165,11 +214,8 @@ impl Presets {
             .points
             .into_iter()
             .map(|p| TyrePreset {
-                source: match p.name.as_str() {
-                    "Q" => "Fig 5.18",
-                    "Q21" => "Figs 5.19-5.21",
-                    _ => "Table 5.5",
-                },
+                source: p.kind.source(),
+                kind: p.kind,
                 name: p.name,
                 tyre: rig.tyre(p.speed_m_per_s, p.caster_m, p.extra_inertia_kgm2),
             })
@@ -183,7 +229,8 @@ impl Presets {
                 .into_iter()
                 .map(|t| TyrePreset {
                     name: t.name,
-                    source: "Table 4.2",
+                    kind: PresetKind::Table42,
+                    source: PresetKind::Table42.source(),
                     tyre: t.tyre,
                 })
                 .collect(),
