@@ -158,6 +158,10 @@ fn simulate_rigid_point_b_reports_the_stable_cycle() {
     let f = v["summary"]["frequency_hz"].as_f64().unwrap();
     // the seed's 3.40 Hz (sec. 3.4, Fig 3.8 point B), to its printed digits
     assert!((f - 3.40).abs() <= 0.005, "{f}");
+    // the rigid wheel's summary speaks the tyres' keys (units in the names), old keys as aliases
+    let a = v["summary"]["amplitude_psi_rad"].as_f64().unwrap();
+    assert!(a > 0.1 && a < 1.6, "{a}");
+    assert_eq!(v["summary"]["amplitude"], v["summary"]["amplitude_psi_rad"]);
     assert!((v["t"].as_array().unwrap().len() as i64 - 2000).abs() <= 2);
     let e = run("simulate --model rigid --preset A --t-end 1").unwrap_err();
     assert!(e.contains("B3.8"), "{e}");
@@ -168,8 +172,10 @@ fn simulate_tyre_preset_k_is_ok_with_psi_final_psi_s() {
     let out = run("simulate --preset K --t-end 8 --sample-hz 50").unwrap();
     let v = out;
     assert_eq!(v["status"], "ok");
-    let psi = v["summary"]["psi_final"].as_f64().unwrap();
+    let psi = v["summary"]["psi_final_rad"].as_f64().unwrap();
     assert!((psi.abs() - 0.718).abs() < 1e-3, "{psi}");
+    // the key without its unit stays one release as an alias
+    assert_eq!(v["summary"]["psi_final"], v["summary"]["psi_final_rad"]);
     assert_eq!(v["t"].as_array().unwrap().len(), 401);
 }
 

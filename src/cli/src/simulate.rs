@@ -244,6 +244,9 @@ fn simulate_tyre(a: &SimulateArgs, kind: ModelKind) -> Result<String, CliError> 
         "reason": reason,
         "settled": matches!(status, Status::Settled { .. }),
         "summary": summary.map(|s| json!({
+            "psi_final_rad": s.psi_final_rad,
+            "amplitude_psi_rad": s.amplitude_rad,
+            // the keys before units were in the names: aliases for one release
             "psi_final": s.psi_final_rad,
             "amplitude": s.amplitude_rad,
             "frequency_hz": s.frequency_hz,
@@ -327,7 +330,8 @@ fn simulate_rigid(a: &SimulateArgs) -> Result<String, CliError> {
     };
     Ok(out(
         &json!({"model": "rigid", "status": status_s, "reason": reason,
-        "summary": {"psi_final": sim.state[0], "amplitude": settled.map(|x| x.0), "frequency_hz": settled.map(|x| x.1), "q_final_m": sim.state[2]},
+        "summary": {"psi_final_rad": sim.state[0], "amplitude_psi_rad": settled.map(|x| x.0), "frequency_hz": settled.map(|x| x.1), "q_final_m": sim.state[2],
+            "psi_final": sim.state[0], "amplitude": settled.map(|x| x.0)},
         "t": ts, "psi": psi}),
     ))
 }
@@ -371,8 +375,9 @@ fn simulate_rigid_cubic(
     let (status_s, reason) = status_json(&status);
     Ok(out(
         &json!({"model": "rigid", "form": "cubic (3.23)", "status": status_s, "reason": reason,
-        "summary": {"psi_final": sim.state[0], "amplitude": settled.map(|x| x.0),
-            "frequency_hz": settled.map(|x| x.1), "q_final_m": sim.state[2] * lc},
+        "summary": {"psi_final_rad": sim.state[0], "amplitude_psi_rad": settled.map(|x| x.0),
+            "frequency_hz": settled.map(|x| x.1), "q_final_m": sim.state[2] * lc,
+            "psi_final": sim.state[0], "amplitude": settled.map(|x| x.0)},
         "t": ts, "psi": psi}),
     ))
 }
