@@ -171,10 +171,11 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
                 )
             {
                 if t.kind.slides() {
+                    let rig = crate::sim::tyre::Friction::rig();
                     state.sim.sliding = true;
-                    state.sim.normal_load_n = 180.0;
-                    state.sim.mu_static = 1.5;
-                    state.sim.mu_dynamic = 1.0;
+                    state.sim.normal_load_n = rig.normal_load_n;
+                    state.sim.mu_static = rig.mu_static;
+                    state.sim.mu_dynamic = rig.mu_dynamic;
                     state.sim.kick_rad_per_s = -0.1;
                 }
                 changed = true;

@@ -11,7 +11,11 @@ use crate::sim::tyre::{ContactModel, Friction, SlidingMethod, TyreSim, TyreSimCo
 use web_time::{Duration, Instant};
 
 /// Table 4.1: half contact length a [m], stiffness k [N/m²], natural angular frequency ω_n [rad/s].
-pub const TABLE_4_1: (f64, f64, f64) = (0.0395, 62600.0, 4.0 * std::f64::consts::PI);
+pub const TABLE_4_1: (f64, f64, f64) = (
+    crate::model::presets::TABLE_4_1.half_contact_m,
+    crate::model::presets::TABLE_4_1.stiffness_n_per_m2,
+    crate::model::presets::TABLE_4_1.omega_n_rad_per_s,
+);
 /// Samples kept for the plots (at 200 Hz: 20 s).
 const KEEP_SAMPLES: usize = 4000;
 /// Samples of the ground track drawn (3 s at 200 Hz).

@@ -3,6 +3,7 @@
 use super::nonlinear_state::NonlinearSettings;
 pub use super::rig_chart::RigChart;
 use super::tyre_sweep_state::TyreSweepSettings;
+use crate::model::presets::TABLE_4_1;
 use crate::model::{ModelKind, ModelParams};
 use serde::{Deserialize, Serialize};
 
@@ -142,9 +143,9 @@ impl Default for SimSettings {
             kick_rad_per_s: -2.0,
             exaggeration: 1.0,
             mesh: 100,
-            omega_n_rad_per_s: 4.0 * std::f64::consts::PI,
-            half_contact_m: 0.0395,
-            stiffness_n_per_m2: 62600.0,
+            omega_n_rad_per_s: TABLE_4_1.omega_n_rad_per_s,
+            half_contact_m: TABLE_4_1.half_contact_m,
+            stiffness_n_per_m2: TABLE_4_1.stiffness_n_per_m2,
             waterfall: false,
             force_plot: false,
             tilt_deg: 0.0,

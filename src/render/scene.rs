@@ -52,7 +52,7 @@ impl Default for TyreScene {
     fn default() -> Self {
         TyreScene {
             caster_m: 0.1975,
-            half_contact_m: 0.0395,
+            half_contact_m: crate::model::presets::TABLE_4_1.half_contact_m,
             relaxation_m: 0.079,
             wheel_radius_m: 0.15,
             psi_rad: 0.0,

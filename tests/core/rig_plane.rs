@@ -168,5 +168,9 @@ fn preset_kinds_are_the_seeds() {
         assert_eq!(p.source, p.kind.source());
     }
     assert_eq!(ps.rig_points.len(), 10);
-    assert!(ps.table_4_2.iter().all(|p| !p.is_rig() && p.source == "Table 4.2"));
+    assert!(
+        ps.table_4_2
+            .iter()
+            .all(|p| !p.is_rig() && p.source == "Table 4.2")
+    );
 }

@@ -375,3 +375,27 @@ fn the_dimensional_tyre_is_recovered_from_the_dimensionless_point() {
         }
     }
 }
+
+/// Table 4.2's points are the Table 4.1 tyre's (a = 39.5 mm, k = 62 600 N/m²): the presets' file
+/// and the constant the page and the senses start from agree.
+#[test]
+fn table_4_2_points_carry_table_4_1s_tyre() {
+    use shimmy_core::model::presets::TABLE_4_1;
+    assert_eq!(TABLE_4_1.half_contact_m, 0.0395);
+    assert_eq!(TABLE_4_1.stiffness_n_per_m2, 62600.0);
+    assert!((TABLE_4_1.omega_n_rad_per_s / (2.0 * std::f64::consts::PI) - 2.0).abs() < 1e-12);
+    let ps = Presets::get();
+    assert_eq!(ps.table_4_2.len(), 11);
+    for p in &ps.table_4_2 {
+        assert_eq!(
+            p.tyre.half_contact_m, TABLE_4_1.half_contact_m,
+            "{}",
+            p.name
+        );
+        assert_eq!(
+            p.tyre.stiffness_n_per_m2, TABLE_4_1.stiffness_n_per_m2,
+            "{}",
+            p.name
+        );
+    }
+}

@@ -5,6 +5,26 @@ use super::params::ModelKind;
 use serde::Deserialize;
 use std::sync::OnceLock;
 
+/// The tyre of Table 4.1 (the string of secs 4.6–4.8, every Table 4.2 point's): half contact
+/// length a [m], lateral stiffness k [N/m²] and ω_n [rad/s] (4π: f_n = 2 Hz).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Table41 {
+    /// a [m].
+    pub half_contact_m: f64,
+    /// k [N/m²].
+    pub stiffness_n_per_m2: f64,
+    /// ω_n [rad/s].
+    pub omega_n_rad_per_s: f64,
+}
+
+/// Table 4.1's values (the Table 4.2 points of `assets/presets.json` carry the same a and k:
+/// tests/core/seed_linear.rs).
+pub const TABLE_4_1: Table41 = Table41 {
+    half_contact_m: 0.0395,
+    stiffness_n_per_m2: 62600.0,
+    omega_n_rad_per_s: 4.0 * std::f64::consts::PI,
+};
+
 const PRESETS_JSON: &str = include_str!("../../../../assets/presets.json");
 
 /// What a tyre preset is: a point of Table 4.2's simulations, or one of the rig's (ch. 5),

@@ -16,6 +16,7 @@ use super::hopf::{HopfPoint, branch_from_hopf};
 use super::intervals::{merge_intervals, stable_runs};
 use super::tyre::{TyreFamily, equilibrium, long_branch_settings, param};
 use super::tyre_sense::tyre_criticality;
+use crate::model::presets::TABLE_4_1;
 use crate::model::{ModelParams, TyreDimensional};
 use crate::sim::tyre::TyreSimConfig;
 use crate::stability::boundary::{BoundaryKind, BoundarySpec, boundaries};
@@ -58,9 +59,9 @@ impl ChartSenseSpec {
             l_range,
             points,
             mesh: 100,
-            half_contact_m: 0.0395,
-            stiffness_n_per_m2: 62600.0,
-            omega_n_rad_per_s: 4.0 * std::f64::consts::PI,
+            half_contact_m: TABLE_4_1.half_contact_m,
+            stiffness_n_per_m2: TABLE_4_1.stiffness_n_per_m2,
+            omega_n_rad_per_s: TABLE_4_1.omega_n_rad_per_s,
             folds: false,
             check_orbit: true,
         }
