@@ -66,11 +66,11 @@ SHIMMY_NEED_BROWSER=$need_browser bash web/setup.sh || { echo "setup failed"; ec
 
 step "format and lints"
 one fmt cargo fmt --all -- --check
-# every crate of the workspace, natively and for the page's target; the page's other build
-# (web/build.sh: wgpu's WebGPU backend only) apart
+# every crate of the workspace, natively and for the page's target
 one clippy-native cargo clippy --workspace --all-targets --locked -- -D warnings
-one clippy-wasm32 cargo clippy --workspace --target wasm32-unknown-unknown --lib --bins --tests --locked -- -D warnings
-one clippy-wasm32-webgpu cargo clippy -p shimmy --target wasm32-unknown-unknown --bin shimmy-explorer --no-default-features --features webgpu --locked -- -D warnings
+# wasm32 with both of wgpu's web backends on (the page is built once with each, web/build.sh): one
+# check of the union instead of one per backend
+one clippy-wasm32 cargo clippy --workspace --target wasm32-unknown-unknown --lib --bins --tests --features shimmy/webgpu --locked -- -D warnings
 
 step "the layers"
 # the compiler keeps shimmy-core free of the UI (it is its own crate); this says so in the log
