@@ -76,7 +76,8 @@ step "the layers"
 # the compiler keeps shimmy-core free of the UI (it is its own crate); this says so in the log
 one core-has-no-ui-deps bash -c '! cargo tree -p shimmy-core -e normal --prefix none --locked | grep -E "^(egui|eframe|wgpu|web-sys|winit|wasm-bindgen|clap) "'
 one cli-has-no-ui-deps bash -c '! cargo tree -p shimmy-cli -e normal --prefix none --locked | grep -E "^(egui|eframe|wgpu|web-sys|winit) "'
-one no-import-cycles cargo test -p shimmy --test app --locked -- module_graph
+# (--workspace: the same features as the full run below, so its build is reused there)
+one no-import-cycles cargo test --workspace --test app --locked -- module_graph
 
 step "every crate natively (core, cli, app): each test once"
 suite native-tests cargo test --workspace --lib --bins --tests --locked
