@@ -32,6 +32,20 @@ impl Jet3 {
         6.0 * self.c[3]
     }
 
+    /// The line x + t u through a state, one jet per component.
+    pub fn line(x: &[f64], u: &[f64]) -> Vec<Self> {
+        x.iter().zip(u).map(|(&a, &b)| Jet3::var(a, b)).collect()
+    }
+
+    /// Writes the second and third directional derivatives of each of `ys` into `d2` and `d3`
+    /// (what [`crate::orbit::field::VectorField::directional_derivatives`] returns).
+    pub fn write_derivatives(ys: impl IntoIterator<Item = Self>, d2: &mut [f64], d3: &mut [f64]) {
+        for ((y, a), b) in ys.into_iter().zip(d2.iter_mut()).zip(d3.iter_mut()) {
+            *a = y.d2();
+            *b = y.d3();
+        }
+    }
+
     /// The jet with its constant term set to 0 (h(t) = f(t) − f(0)).
     fn tail(self) -> Self {
         Jet3 {

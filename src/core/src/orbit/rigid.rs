@@ -64,6 +64,12 @@ impl RigidFamily {
             Ok(())
         } else {
             let name = NAMES.get(i).copied().unwrap_or("?");
+            // 1e-200 as 1e-200, not as two hundred digits
+            let x = if x != 0.0 && (x.abs() < 1e-4 || x.abs() >= 1e7) {
+                format!("{x:e}")
+            } else {
+                format!("{x}")
+            };
             Err(EvalError(format!(
                 "{name} = {x} is outside the rigid wheel's range (v in (0, 1000] m/s, l in (1e-6, 10] m, b_l in [0, 1e4] N s/m, k_l in (1e-6, 1e8] N/m)"
             )))
@@ -133,10 +139,7 @@ impl VectorField for RigidFamily {
                 Jet3::var(x[2], u[2]),
             ],
         );
-        for (k, yk) in y.iter().enumerate() {
-            d2[k] = yk.d2();
-            d3[k] = yk.d3();
-        }
+        Jet3::write_derivatives(y, d2, d3);
         Ok(true)
     }
 

@@ -276,7 +276,7 @@ impl VectorField for TyreFamily {
     ) -> Result<bool, EvalError> {
         self.domain(x)?;
         let n = self.line.n;
-        let j: Vec<Jet3> = x.iter().zip(u).map(|(&a, &b)| Jet3::var(a, b)).collect();
+        let j = Jet3::line(x, u);
         let mut qd = vec![Jet3::cst(0.0); n + 1];
         let (_, psi_ddot) = self
             .line
@@ -284,10 +284,7 @@ impl VectorField for TyreFamily {
         let out = std::iter::once(j[1])
             .chain(std::iter::once(psi_ddot))
             .chain(qd);
-        for (k, y) in out.enumerate() {
-            d2[k] = y.d2();
-            d3[k] = y.d3();
-        }
+        Jet3::write_derivatives(out, d2, d3);
         Ok(true)
     }
 
