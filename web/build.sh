@@ -20,7 +20,7 @@
 #           text-shaping and serialisation crates (wgpu*, naga, harfrust, skrifa, epaint, eframe,
 #           egui_plot, ron, ...), 3 for shimmy, the numeric crates (nalgebra, simba, rustfft, libm,
 #           num-*, ...) and egui/vello_cpu/fearless_simd (they grow at "z"); wgpu's WebGL2 backend
-#           only; -O2: 6.92 MB (2.65 MB gz); then the app's own subset fonts (src/app/fonts.rs) and
+#           only; -O2: 6.92 MB (2.65 MB gz); then the app's own subset fonts (src/app/widgets/fonts.rs) and
 #           no eframe persistence (ron): 5.99 MB (2.26 MB gz); with the tyre page, classroom panels
 #           and orbit branches: 6.35 MB (2.39 MB gz)
 #   now:    the WebGPU build 4.70 MB (1.75 MB gz), the WebGL2 build 6.35 MB (2.39 MB gz)

@@ -2,7 +2,7 @@
 // in headless Chromium (Debian's, driven by playwright-core), wait for the app, check the console,
 // the canvas and that moving the ζ slider changes the chart. Screenshots go to web/screenshots/.
 // Widgets are found by the names the app publishes with their places (`data-widgets`,
-// src/app/handles.rs), not by pixel positions, so that a layout change does not break the test.
+// src/app/widgets/handles.rs), not by pixel positions, so that a layout change does not break the test.
 // Prints "N passed, N failed" and exits non-zero on any failure.
 // The page has two builds (web/build.sh) and loads the WebGPU one where the browser has a WebGPU
 // adapter: SHIMMY_E2E_BUILD=webgpu (the default) runs Chromium with SwiftShader's WebGPU adapter
@@ -27,7 +27,9 @@ fs.mkdirSync(shots, { recursive: true });
 const { server, base } = await serveDist();
 
 const results = [];
-const check = (name, ok, detail = '') => { results.push({ name, ok }); console.log(`${ok ? 'ok  ' : 'FAIL'} ${name}${detail ? ' — ' + detail : ''}`); };
+// each line ends with the seconds since the start, so a CI log shows where the time goes
+const started = Date.now();
+const check = (name, ok, detail = '') => { results.push({ name, ok }); console.log(`${ok ? 'ok  ' : 'FAIL'} ${name}${detail ? ' — ' + detail : ''} [${((Date.now() - started) / 1000).toFixed(0)} s]`); };
 
 const browser = await launchChromium(build);
 const W = 1280, H = 800;

@@ -36,7 +36,7 @@ page.on('pageerror', (e) => errors.push(String(e)));
 page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
 const cdp = await page.context().newCDPSession(page);
 const data = () => page.evaluate(() => ({ ...document.body.dataset }));
-// a widget's rectangle by its name in data-widgets (src/app/handles.rs)
+// a widget's rectangle by its name in data-widgets (src/app/widgets/handles.rs)
 const widget = async (name) => {
   await page.waitForFunction((n) => Boolean(JSON.parse(document.body.dataset.widgets || '{}')[n]), name, { timeout: 30000 });
   const [x, y, w, h] = await page.evaluate((n) => JSON.parse(document.body.dataset.widgets)[n], name);

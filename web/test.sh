@@ -80,7 +80,9 @@ one cli-has-no-ui-deps bash -c '! cargo tree -p shimmy-cli -e normal --prefix no
 one no-import-cycles cargo test --workspace --test app --locked -- module_graph
 
 step "every crate natively (core, cli, app): each test once"
-suite native-tests cargo test --workspace --lib --bins --tests --locked
+# (--tests: every target with tests; the app's library and binary have none of their own, so they
+# are compiled once, not again as test harnesses: Cargo.toml `test = false`)
+suite native-tests cargo test --workspace --tests --locked
 
 if [ "$need_browser" = 1 ]; then
   step "the core in headless Chromium (wasm-bindgen-test)"

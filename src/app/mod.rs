@@ -1,54 +1,37 @@
-//! The explorer app: a thin egui view over the numerical core.
+//! The explorer app: a thin egui view over the numerical core (`shimmy-core`).
 //!
-//! [`ExplorerState`] is what a user would call "the state" (persisted, serialisable); GPU
-//! resources live in egui-wgpu's callback resources and chart work in [`ChartJob`], never in the state.
+//! Folders by feature; within each, the rule is state ← jobs ← views: `state/` is what a user would
+//! call "the state" (persisted, serialisable, in links) and imports no job or view; a `*_job.rs`
+//! computes from the state (never inside a render function); a `*_view.rs` / `*_ui` function only
+//! draws. GPU resources live in egui-wgpu's callback resources (`crate::render`), never in the state.
+//!
+//! - `explorer/`: the shell (`ExplorerApp`: layouts, panels, link and lesson actions)
+//! - `state/`: the persisted state and its URL-fragment form
+//! - `chart/`: the linear stability chart, the root locus and the operating point's roots
+//! - `sim/`: the live simulation and its panels
+//! - `rigid_nonlinear/`: the rigid wheel's fold chart, bifurcation diagram and phase space
+//! - `tyre_nonlinear/`: the tyre's speed sweep, orbit branches and Hopf senses
+//! - `lessons/`: the guided lessons
+//! - `widgets/`: shared widgets (parameters, presets, plots, export, fonts, widget names)
+//! - `platform/`: what the app tells its host (the page or nothing)
 
-pub mod chart_job;
-pub mod chart_view;
-pub mod diagram_job;
+pub mod chart;
 pub mod explorer;
-pub mod fixed_plot;
-pub mod fold_job;
-pub mod fonts;
-pub mod handles;
-pub mod layout;
-pub mod lesson_progress;
 pub mod lessons;
-pub mod lessons_view;
-pub mod locus_job;
-pub mod locus_view;
-pub mod nonlinear_mode;
-pub mod nonlinear_state;
-pub mod nonlinear_view;
-pub mod params_ui;
-pub mod phase_job;
-/// What the app tells its host: the page (`web_hooks.rs`: URL fragment, `data-*` attributes) or nothing.
+/// What the app tells its host: the page (`platform/web_hooks.rs`: URL fragment, `data-*` attributes).
 #[cfg(target_arch = "wasm32")]
-#[path = "web_hooks.rs"]
+#[path = "platform/web_hooks.rs"]
 pub mod platform;
-/// What the app tells its host: the page (`web_hooks.rs`: URL fragment, `data-*` attributes) or nothing.
+/// What the app tells its host: nothing natively (`platform/native_hooks.rs`).
 #[cfg(not(target_arch = "wasm32"))]
-#[path = "native_hooks.rs"]
+#[path = "platform/native_hooks.rs"]
 pub mod platform;
-pub mod png_export;
-pub mod point_view;
-pub mod presets_ui;
-pub mod rig_chart;
-pub mod rigid_live;
-pub mod sense_job;
-pub mod sense_view;
-pub mod sim_job;
-pub mod sim_view;
+pub mod rigid_nonlinear;
+pub mod sim;
 pub mod state;
-pub mod sweep_pick;
-pub mod tyre_branch_job;
-pub mod tyre_nonlinear_mode;
-pub mod tyre_sweep_job;
-pub mod tyre_sweep_state;
-pub mod tyre_sweep_view;
-pub mod url_state;
-pub mod waterfall_view;
+pub mod tyre_nonlinear;
+pub mod widgets;
 
-pub use chart_job::ChartJob;
+pub use chart::chart_job::ChartJob;
 pub use explorer::ExplorerApp;
-pub use state::ExplorerState;
+pub use state::explorer_state::ExplorerState;

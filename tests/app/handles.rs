@@ -1,13 +1,13 @@
-//! The widget handles the end-to-end tests click by (`src/app/handles.rs`): the panel's widgets
+//! The widget handles the end-to-end tests click by (`src/app/widgets/handles.rs`): the panel's widgets
 //! are marked under their names, inside the screen, without overlapping, and a click at a place a
 //! handle gives does what the test expects of it (the slider's rail maps to its range, a preset
 //! button applies its preset). Native, headless: egui frames without a window.
 
 use eframe::egui;
 use shimmy::app::ExplorerState;
-use shimmy::app::handles::{Handles, take};
-use shimmy::app::params_ui::params_ui;
-use shimmy::app::presets_ui::presets_ui;
+use shimmy::app::widgets::handles::{Handles, take};
+use shimmy::app::widgets::params_ui::params_ui;
+use shimmy::app::widgets::presets_ui::presets_ui;
 
 const SCREEN: egui::Vec2 = egui::vec2(1280.0, 800.0);
 

@@ -6,8 +6,8 @@
 use eframe::egui;
 use shimmy::app::ExplorerApp;
 use shimmy::app::ExplorerState;
-use shimmy::app::handles::{Handles, take};
-use shimmy::app::layout::{Hero, LayoutKind, Tab};
+use shimmy::app::widgets::handles::{Handles, take};
+use shimmy::app::widgets::layout::{Hero, LayoutKind, Tab};
 
 /// One frame of the app's panels on a `size` window (points) with the given events.
 fn frame(

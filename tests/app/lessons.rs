@@ -1,4 +1,4 @@
-//! The guided lessons (`assets/lessons.json`, `src/app/lessons.rs`): every lesson parses, every
+//! The guided lessons (`assets/lessons.json`, `src/app/lessons/course.rs`): every lesson parses, every
 //! step's link (and example) applies without a notice, every condition names a known parameter,
 //! and on a headless app each step's task is not done right after the step is opened and becomes
 //! done when the state is changed as the task asks. Also the lesson keys of the link
@@ -7,11 +7,11 @@
 use eframe::egui;
 use shimmy::app::ExplorerApp;
 use shimmy::app::ExplorerState;
-use shimmy::app::handles::take;
-use shimmy::app::lesson_progress::{LessonKeys, LessonProgress};
-use shimmy::app::lessons::{Condition, LESSONS_JSON, Lesson};
-use shimmy::app::lessons_view::{LessonAction, lessons_panel_ui};
-use shimmy::app::url_state::{from_fragment, to_fragment};
+use shimmy::app::lessons::course::{Condition, LESSONS_JSON, Lesson};
+use shimmy::app::lessons::lesson_progress::{LessonKeys, LessonProgress};
+use shimmy::app::lessons::lessons_view::{LessonAction, lessons_panel_ui};
+use shimmy::app::state::url_state::{from_fragment, to_fragment};
+use shimmy::app::widgets::handles::take;
 
 fn lessons() -> Vec<Lesson> {
     Lesson::builtin().expect("assets/lessons.json parses")

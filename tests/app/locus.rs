@@ -5,8 +5,10 @@
 
 use serde_json::Value;
 use shimmy::app::ExplorerState;
-use shimmy::app::locus_job::{LOCUS_F_OVER_FN_MAX, LOCUS_IM_MAX, LOCUS_POINTS, LocusJob, LocusKey};
-use shimmy::app::state::RigChart;
+use shimmy::app::chart::locus_job::{
+    LOCUS_F_OVER_FN_MAX, LOCUS_IM_MAX, LOCUS_POINTS, LocusJob, LocusKey,
+};
+use shimmy::app::state::explorer_state::RigChart;
 use std::time::{Duration, Instant};
 
 fn cli(args: &str) -> Value {

@@ -1,6 +1,6 @@
 //! App logic without a window: chart jobs refine and restart, presets and model switches.
 
-use shimmy::app::chart_job::{ChartJob, LEVELS};
+use shimmy::app::chart::chart_job::{ChartJob, LEVELS};
 use shimmy::app::{ExplorerApp, ExplorerState};
 use shimmy::model::ModelKind;
 use shimmy::stability::chart::count_at;
@@ -72,7 +72,7 @@ fn switching_model_keeps_zeta_and_takes_the_model_window() {
 /// The live simulation follows the operating point: preset A's chart state gives the Table 4.2 tyre.
 #[test]
 fn the_live_simulation_runs_the_operating_point_and_restarts_only_on_physics() {
-    use shimmy::app::sim_job::SimJob;
+    use shimmy::app::sim::sim_job::SimJob;
     use shimmy::model::presets::Presets;
     let a = Presets::get().tyre("A").unwrap().tyre;
     let mut state = ExplorerState {
@@ -124,7 +124,7 @@ fn the_live_simulation_runs_the_operating_point_and_restarts_only_on_physics() {
 /// A run that leaves the model's domain stops playing and keeps its reason.
 #[test]
 fn a_diverging_live_simulation_stops_with_a_reason() {
-    use shimmy::app::sim_job::SimJob;
+    use shimmy::app::sim::sim_job::SimJob;
     use shimmy::model::presets::Presets;
     use shimmy::sim::Status;
     let mut state = ExplorerState {
@@ -156,7 +156,7 @@ fn a_diverging_live_simulation_stops_with_a_reason() {
 /// counts, scans its rows for crossings, and moving the point does not restart it.
 #[test]
 fn the_rig_chart_job_follows_the_rig_plane() {
-    use shimmy::app::state::RigChart;
+    use shimmy::app::state::explorer_state::RigChart;
     use shimmy::model::presets::Presets;
     let s4 = Presets::get().tyre("S4").unwrap().tyre;
     let mut app = ExplorerApp::with_state(ExplorerState::for_model(ModelKind::Steer), false);
@@ -206,7 +206,7 @@ fn the_rig_chart_job_follows_the_rig_plane() {
 /// the count jumps by a pair, and none in a (V, L) chart's texture.
 #[test]
 fn the_rig_chart_image_draws_its_boundaries_into_the_texture() {
-    use shimmy::app::chart_view::chart_image;
+    use shimmy::app::chart::chart_view::chart_image;
     use shimmy::stability::chart::{ChartSpec, StabilityChart};
     use shimmy::stability::plane::DimensionalPlane;
     let hopf = egui::Color32::from_rgb(150, 20, 20);
@@ -235,7 +235,7 @@ fn the_rig_chart_image_draws_its_boundaries_into_the_texture() {
 
 /// Every non-ASCII character in a string literal of the crate (labels, hover texts, notices and the
 /// core's error messages, which the page shows; the CLI's `src/cli` aside) and in the lessons
-/// (assets/lessons.json) is in the app's fonts (src/app/fonts.rs: egui's fonts cut to the scripts
+/// (assets/lessons.json) is in the app's fonts (src/app/widgets/fonts.rs: egui's fonts cut to the scripts
 /// the explorer shows by web/subset_fonts.sh). A missing one is drawn
 /// by eframe's browser fallback (a Canvas 2D readback per glyph, which Chromium warns about on the
 /// console), natively as a replacement box. Comment lines are skipped.
@@ -257,7 +257,7 @@ fn every_character_in_the_crates_strings_is_in_eguis_fonts() {
         &mut files,
     );
     let ctx = eframe::egui::Context::default();
-    ctx.set_fonts(shimmy::app::fonts::definitions());
+    ctx.set_fonts(shimmy::app::widgets::fonts::definitions());
     let mut output = ctx.run_ui(Default::default(), |_| {});
     output.textures_delta.clear();
     let font = eframe::egui::FontId::proportional(14.0);
@@ -311,7 +311,9 @@ fn chart_refinement_gets_a_quarter_of_a_slow_frame() {
     use shimmy::app::explorer::{CHART_BUDGET, CHART_BUDGET_MAX, chart_budget};
     assert_eq!(chart_budget(1.0 / 60.0), CHART_BUDGET);
     assert_eq!(chart_budget(0.08), Duration::from_millis(20));
-    assert_eq!(chart_budget(0.22), CHART_BUDGET_MAX);
+    assert_eq!(chart_budget(0.22), Duration::from_millis(55));
+    assert_eq!(chart_budget(0.5), CHART_BUDGET_MAX);
+    assert_eq!(CHART_BUDGET_MAX, Duration::from_millis(80));
     assert_eq!(chart_budget(f64::NAN), CHART_BUDGET);
     assert_eq!(chart_budget(-1.0), CHART_BUDGET);
 }

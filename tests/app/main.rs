@@ -7,5 +7,8 @@ mod locus;
 mod logic;
 mod module_graph;
 mod nonlinear;
+mod png_export;
+mod render_scene;
 mod tyre_branches;
 mod tyre_nonlinear;
+mod url_state;

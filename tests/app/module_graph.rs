@@ -329,6 +329,38 @@ fn module_graph_core_layers_point_down() {
     assert!(upward.is_empty(), "upward imports:\n{}", upward.join("\n"));
 }
 
+/// The app's rule, state ← jobs ← views: a file of `app/state/` leans on no other part of the app,
+/// and a job (`*_job.rs`) on no view (`*_view.rs`), widget, lesson or the shell.
+#[test]
+fn module_graph_app_state_jobs_views_point_one_way() {
+    let g = graph(&root().join("src"), &["core", "cli"]);
+    let is = |m: &[String], folder: &str| m.len() >= 2 && m[0] == "app" && m[1] == folder;
+    let is_job = |m: &[String]| m.last().is_some_and(|f| f.ends_with("_job"));
+    let is_view = |m: &[String]| {
+        m.last()
+            .is_some_and(|f| f.ends_with("_view") || f.ends_with("_ui"))
+            || ["widgets", "lessons", "explorer"].iter().any(|f| is(m, f))
+    };
+    let mut wrong = Vec::new();
+    let mut state_files = 0;
+    for (m, to) in &g {
+        if is(m, "state") {
+            state_files += 1;
+        }
+        for t in to {
+            let app_part = t.len() >= 2 && t[0] == "app";
+            if is(m, "state") && app_part && !is(t, "state") {
+                wrong.push(format!("state → {}: {}", t.join("/"), m.join("/")));
+            }
+            if is_job(m) && is_view(t) {
+                wrong.push(format!("job → view: {} → {}", m.join("/"), t.join("/")));
+            }
+        }
+    }
+    assert!(state_files >= 5, "app/state read: {state_files} files");
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
+
 /// The reader finds what it must: a known edge and a known non-edge (so a parser that finds no
 /// path at all cannot pass the tests above).
 #[test]

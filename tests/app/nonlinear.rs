@@ -2,10 +2,10 @@
 //! frame budget, restarting when b_l changes, and bad input shown, not applied.
 
 use shimmy::app::ExplorerApp;
-use shimmy::app::fold_job::FoldJob;
-use shimmy::app::nonlinear_state::{DiagramParam, NonlinearSettings};
-use shimmy::app::state::ExplorerState;
-use shimmy::app::url_state::{from_fragment, to_fragment};
+use shimmy::app::rigid_nonlinear::fold_job::FoldJob;
+use shimmy::app::state::explorer_state::ExplorerState;
+use shimmy::app::state::nonlinear_state::{DiagramParam, NonlinearSettings};
+use shimmy::app::state::url_state::{from_fragment, to_fragment};
 use web_time::{Duration, Instant};
 
 #[test]

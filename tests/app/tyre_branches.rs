@@ -2,12 +2,14 @@
 //! diagram, the sense runs, the branches stepped and restarted.
 
 use shimmy::app::ExplorerApp;
-use shimmy::app::presets_ui::apply_fig_5_23;
-use shimmy::app::state::ExplorerState;
-use shimmy::app::sweep_pick::{ORBIT_INSIDE, ORBIT_OUTSIDE, PickBranch, SimStart, pick_at};
-use shimmy::app::tyre_branch_job::TyreBranchSettings;
-use shimmy::app::tyre_sweep_state::TyreSweepSettings;
-use shimmy::app::tyre_sweep_view::SweepAction;
+use shimmy::app::state::explorer_state::ExplorerState;
+use shimmy::app::state::presets::apply_fig_5_23;
+use shimmy::app::state::tyre_sweep_state::TyreBranchSettings;
+use shimmy::app::state::tyre_sweep_state::TyreSweepSettings;
+use shimmy::app::tyre_nonlinear::sweep_pick::{
+    ORBIT_INSIDE, ORBIT_OUTSIDE, PickBranch, SimStart, pick_at,
+};
+use shimmy::app::tyre_nonlinear::tyre_sweep_view::SweepAction;
 use shimmy::orbit::tyre::param;
 use shimmy::sim::sweep::Direction;
 use shimmy::sim::sweep::SweepResult;
@@ -20,8 +22,8 @@ use web_time::{Duration, Instant};
 /// branches, stepped one continuation point at a time.
 #[test]
 fn the_senses_job_steps_point_by_point_and_gives_both_senses() {
-    use shimmy::app::sense_job::{PAGE_MESH, SenseJob};
-    use shimmy::app::sense_view::sense_runs;
+    use shimmy::app::tyre_nonlinear::sense_job::sense_runs;
+    use shimmy::app::tyre_nonlinear::sense_job::{PAGE_MESH, SenseJob};
     let mut string = ExplorerState::default();
     string.params.zeta = 0.01;
     string.params.sigma = 2.0;
@@ -88,7 +90,7 @@ fn the_senses_job_steps_point_by_point_and_gives_both_senses() {
 #[test]
 fn a_click_on_the_drawn_diagram_picks_the_nearest_point() {
     use eframe::egui;
-    use shimmy::app::tyre_nonlinear_mode::TyreNonlinearMode;
+    use shimmy::app::tyre_nonlinear::tyre_nonlinear_mode::TyreNonlinearMode;
     use shimmy::sim::sweep::{EdgePoint, SweepPoint};
     let state = ExplorerState {
         tyre_sweep_on: true,
@@ -134,7 +136,7 @@ fn a_click_on_the_drawn_diagram_picks_the_nearest_point() {
                 .show(ui, |ui| action = m.panel_ui(ui));
         });
         output.textures_delta.clear();
-        (shimmy::app::handles::take(&ctx), action)
+        (shimmy::app::widgets::handles::take(&ctx), action)
     };
     run(Vec::new());
     let (h, _) = run(Vec::new());
@@ -185,7 +187,7 @@ fn a_click_on_the_drawn_diagram_picks_the_nearest_point() {
 /// sense ends a run.
 #[test]
 fn sense_runs_split_at_sense_changes_and_jumps() {
-    use shimmy::app::sense_view::sense_runs;
+    use shimmy::app::tyre_nonlinear::sense_job::sense_runs;
     use shimmy::orbit::chart_sense::SensePoint;
     use shimmy::orbit::criticality::Sense;
     let pt = |v: f64, l: f64, sense: Option<Sense>| SensePoint {
@@ -331,7 +333,7 @@ fn app_scale(psi_dot: f64, o: &shimmy::orbit::BranchPoint) -> f64 {
 /// branches again starts them afresh; a mesh the page does not offer is refused with a message.
 #[test]
 fn orbit_branches_stop_keep_their_points_and_restart_when_asked() {
-    use shimmy::app::tyre_branch_job::TyreBranchJob;
+    use shimmy::app::tyre_nonlinear::tyre_branch_job::TyreBranchJob;
     let s = TyreSweepSettings::default();
     let on = TyreBranchSettings::default();
     let mut job = TyreBranchJob::default();

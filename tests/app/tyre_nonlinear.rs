@@ -5,14 +5,14 @@
 //! link keys.
 
 use shimmy::app::ExplorerApp;
-use shimmy::app::presets_ui::apply_fig_5_23;
-use shimmy::app::state::{ExplorerState, RigChart};
-use shimmy::app::sweep_pick::{PickBranch, pick_at};
-use shimmy::app::tyre_branch_job::TyreBranchSettings;
-use shimmy::app::tyre_sweep_job::TyreSweepJob;
-use shimmy::app::tyre_sweep_state::TyreSweepSettings;
-use shimmy::app::tyre_sweep_view::SweepAction;
-use shimmy::app::url_state::{from_fragment, to_fragment};
+use shimmy::app::state::explorer_state::{ExplorerState, RigChart};
+use shimmy::app::state::presets::apply_fig_5_23;
+use shimmy::app::state::tyre_sweep_state::TyreBranchSettings;
+use shimmy::app::state::tyre_sweep_state::TyreSweepSettings;
+use shimmy::app::state::url_state::{from_fragment, to_fragment};
+use shimmy::app::tyre_nonlinear::sweep_pick::{PickBranch, pick_at};
+use shimmy::app::tyre_nonlinear::tyre_sweep_job::TyreSweepJob;
+use shimmy::app::tyre_nonlinear::tyre_sweep_view::SweepAction;
 use shimmy::sim::sweep::Direction;
 use web_time::{Duration, Instant};
 
@@ -171,7 +171,7 @@ fn a_pick_sets_the_point_and_the_start_and_the_motion_parts_at_the_edge() {
         -0.9 * edge.kick_decays_rad_per_s
     );
     // the live simulation runs the sweep's tyre
-    let live = shimmy::app::sim_job::config_for(&app.state).expect("config");
+    let live = shimmy::app::sim::sim_job::config_for(&app.state).expect("config");
     let swept = app.state.tyre_sweep.spec().expect("spec").at(0.40);
     for (a, b) in [
         (live.tyre.speed_m_per_s, swept.tyre.speed_m_per_s),

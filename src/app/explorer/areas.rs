@@ -18,7 +18,7 @@ impl ExplorerApp {
                     .on_hover_text("V, L (or v, l) and the unstable-root count of every cell")
             });
             if let Some(b) = &csv {
-                crate::app::handles::mark(ui, "button.csv", b.rect);
+                crate::app::widgets::handles::mark(ui, "button.csv", b.rect);
             }
             if let Some(chart) = &self.chart.shown
                 && csv.is_some_and(|b| b.clicked())
@@ -34,7 +34,7 @@ impl ExplorerApp {
             let png = ui
                 .button("Export PNG")
                 .on_hover_text("The whole view as an image");
-            crate::app::handles::mark(ui, "button.png", png.rect);
+            crate::app::widgets::handles::mark(ui, "button.png", png.rect);
             if png.clicked() {
                 self.shot.request(ui.ctx());
             }
@@ -100,7 +100,7 @@ impl ExplorerApp {
                         .map(|m| &m.senses)
                         .filter(|s| s.target().is_some());
                     if let Some(s) = senses {
-                        crate::app::sense_view::senses_status_ui(ui, s);
+                        crate::app::tyre_nonlinear::sense_view::senses_status_ui(ui, s);
                     }
                     moved = self
                         .chart_view
@@ -149,7 +149,7 @@ impl ExplorerApp {
 
     pub(super) fn chart_panel_ui(&mut self, ui: &mut egui::Ui) {
         egui::CentralPanel::default().show(ui, |ui| {
-            crate::app::handles::mark(ui, "panel.central", ui.max_rect());
+            crate::app::widgets::handles::mark(ui, "panel.central", ui.max_rect());
             self.chart_area_ui(ui);
         });
     }
@@ -157,7 +157,7 @@ impl ExplorerApp {
     /// The tyre in the central area (the hero), the chart's place.
     pub(super) fn tyre_central_ui(&mut self, ui: &mut egui::Ui) {
         egui::CentralPanel::default().show(ui, |ui| {
-            crate::app::handles::mark(ui, "panel.central", ui.max_rect());
+            crate::app::widgets::handles::mark(ui, "panel.central", ui.max_rect());
             self.tyre_area_ui(ui, false);
         });
     }
@@ -167,7 +167,7 @@ impl ExplorerApp {
     /// headless context).
     pub fn panels_ui(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
-        crate::app::layout::set_projector(&ctx, self.state.projector);
+        crate::app::widgets::layout::set_projector(&ctx, self.state.projector);
         if self.hero != Hero::Off && ctx.input(|i| i.key_pressed(egui::Key::Escape)) {
             self.set_hero(&ctx, Hero::Off);
         }
@@ -222,7 +222,7 @@ impl ExplorerApp {
                 for t in Tab::ALL {
                     let r =
                         ui.selectable_label(self.tab == t, egui::RichText::new(t.label()).strong());
-                    crate::app::handles::mark(ui, t.handle(), r.rect);
+                    crate::app::widgets::handles::mark(ui, t.handle(), r.rect);
                     if r.clicked() {
                         self.tab = t;
                     }
@@ -236,7 +236,7 @@ impl ExplorerApp {
             self.lesson_action(a);
         }
         egui::CentralPanel::default().show(ui, |ui| {
-            crate::app::handles::mark(ui, "panel.central", ui.max_rect());
+            crate::app::widgets::handles::mark(ui, "panel.central", ui.max_rect());
             match self.tab {
                 Tab::Chart => match self.nonlinear.as_mut() {
                     Some(m) => {

@@ -6,28 +6,28 @@ mod areas;
 mod lessons;
 mod side;
 
-use super::chart_job::ChartJob;
-use super::chart_view::{ChartView, frequency_panel_ui};
-use super::layout::{Hero, LayoutKind, Tab, touch_style_ui};
-use super::lesson_progress::{LessonKeys, LessonProgress};
-use super::lessons::{Condition, Observation};
-use super::lessons_view::{LessonAction, lessons_bar_ui, lessons_panel_ui};
-use super::locus_job::{LocusJob, LocusKey};
-use super::locus_view::locus_view_ui;
-use super::nonlinear_mode::NonlinearMode;
-use super::nonlinear_view::nonlinear_controls_ui;
-use super::params_ui::params_ui;
-use super::platform;
-use super::point_view::{PointAnalysis, root_view_ui};
-use super::presets_ui::presets_ui;
-use super::sim_job::SimJob;
-use super::sim_view::{
+use crate::app::chart::chart_job::ChartJob;
+use crate::app::chart::chart_view::{ChartView, frequency_panel_ui};
+use crate::app::chart::locus_job::{LocusJob, LocusKey};
+use crate::app::chart::locus_view::locus_view_ui;
+use crate::app::chart::point_view::{PointAnalysis, root_view_ui};
+use crate::app::lessons::course::{Condition, Observation};
+use crate::app::lessons::lesson_progress::{LessonKeys, LessonProgress};
+use crate::app::lessons::lessons_view::{LessonAction, lessons_bar_ui, lessons_panel_ui};
+use crate::app::platform;
+use crate::app::rigid_nonlinear::nonlinear_mode::NonlinearMode;
+use crate::app::rigid_nonlinear::nonlinear_view::nonlinear_controls_ui;
+use crate::app::sim::sim_job::SimJob;
+use crate::app::sim::sim_view::{
     SimActions, sim_controls_ui, sim_plots_ui, sim_status_ui, simulation_panel_ui, tyre_hero_ui,
 };
-use super::state::ExplorerState;
-use super::tyre_nonlinear_mode::TyreNonlinearMode;
-use super::tyre_sweep_view::tyre_sweep_controls_ui;
-use super::url_state::from_fragment;
+use crate::app::state::explorer_state::ExplorerState;
+use crate::app::state::url_state::from_fragment;
+use crate::app::tyre_nonlinear::tyre_nonlinear_mode::TyreNonlinearMode;
+use crate::app::tyre_nonlinear::tyre_sweep_view::tyre_sweep_controls_ui;
+use crate::app::widgets::layout::{Hero, LayoutKind, Tab, touch_style_ui};
+use crate::app::widgets::params_ui::params_ui;
+use crate::app::widgets::presets_ui::presets_ui;
 use crate::render::{PhaseRenderer, TyreRenderer};
 use web_time::Duration;
 
@@ -37,8 +37,11 @@ const STATE_KEY: &str = "shimmy_explorer_state_json";
 
 /// Main-thread time given to chart refinement per frame (at least; see [`chart_budget`]).
 pub const CHART_BUDGET: Duration = Duration::from_millis(6);
-/// The most a slow frame gives to chart refinement.
-pub const CHART_BUDGET_MAX: Duration = Duration::from_millis(30);
+/// The most a slow frame gives to computation: 80 ms, so a frame that drawing alone makes slow
+/// (software GL at ≈ 3 frames/s: 330 ms) grows by a quarter at most, never by more than 80 ms, while
+/// the analyses (the fold chart, the tyre's sweep, senses and branches) finish 2.7× sooner than with
+/// the 30 ms cap they had (issue 19: the page on a slow machine; issue 20 moves them to workers).
+pub const CHART_BUDGET_MAX: Duration = Duration::from_millis(80);
 
 /// The chart refinement's share of a frame that took `frame_s` (egui's stable frame time): a
 /// quarter of it, between [`CHART_BUDGET`] and [`CHART_BUDGET_MAX`]. At 60 frames/s that is the
@@ -83,8 +86,8 @@ pub struct ExplorerApp {
     /// CPU time of the last frame, as eframe measures it [s].
     pub frame_cpu_s: f32,
     /// A PNG export waiting for its screenshot.
-    shot: super::png_export::PendingShot,
-    waterfall: super::waterfall_view::WaterfallView,
+    shot: crate::app::widgets::png_export::PendingShot,
+    waterfall: crate::app::sim::waterfall_view::WaterfallView,
     gpu: bool,
     /// The rigid wheel's nonlinear mode's jobs, while it is on.
     pub nonlinear: Option<NonlinearMode>,
@@ -108,7 +111,8 @@ pub struct ExplorerApp {
 impl ExplorerApp {
     /// Restores the state from storage (or defaults) and installs the GPU resources.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
-        cc.egui_ctx.set_fonts(super::fonts::definitions());
+        cc.egui_ctx
+            .set_fonts(crate::app::widgets::fonts::definitions());
         let stored: ExplorerState = cc
             .storage
             .and_then(|s| s.get_string(STATE_KEY))
@@ -194,7 +198,10 @@ impl ExplorerApp {
 
     /// Does what the sweep panel asked; a pick puts the operating point there and plays the
     /// simulation from the chosen start.
-    pub fn sweep_action(&mut self, action: super::tyre_sweep_view::SweepAction) {
+    pub fn sweep_action(
+        &mut self,
+        action: crate::app::tyre_nonlinear::tyre_sweep_view::SweepAction,
+    ) {
         let Some(m) = self.tyre_nl.as_mut() else {
             return;
         };
@@ -203,8 +210,10 @@ impl ExplorerApp {
         };
         self.on_params_changed();
         match played {
-            super::sweep_pick::Played::Kick => self.sim.reset(&self.state),
-            super::sweep_pick::Played::FromState(x) => self.sim.reset_from_state(&self.state, &x),
+            crate::app::tyre_nonlinear::sweep_pick::Played::Kick => self.sim.reset(&self.state),
+            crate::app::tyre_nonlinear::sweep_pick::Played::FromState(x) => {
+                self.sim.reset_from_state(&self.state, &x)
+            }
         }
         self.sim.playing = true;
     }
@@ -269,7 +278,7 @@ impl eframe::App for ExplorerApp {
         if ctx.theme() != want {
             ctx.set_theme(want);
         }
-        let zoom = super::layout::zoom_for(self.state.projector);
+        let zoom = crate::app::widgets::layout::zoom_for(self.state.projector);
         if (ctx.zoom_factor() - zoom).abs() > 1e-3 {
             ctx.set_zoom_factor(zoom);
         }
@@ -307,13 +316,13 @@ impl eframe::App for ExplorerApp {
         if let Some(image) = self.shot.take() {
             let name = format!("shimmy-{}.png", self.state.params.kind.name());
             self.export_notice = Some(
-                super::png_export::encode_png(&image)
+                crate::app::widgets::png_export::encode_png(&image)
                     .and_then(|bytes| platform::save_bytes(&name, "image/png", &bytes))
                     .unwrap_or_else(|e| e),
             );
         }
         self.panels_ui(ui);
-        let handles = super::handles::take(&ctx);
+        let handles = crate::app::widgets::handles::take(&ctx);
         platform::publish(self, &ctx, &handles);
     }
 
@@ -329,7 +338,7 @@ impl eframe::App for ExplorerApp {
 fn resize_strip_ui(ui: &mut egui::Ui) -> f32 {
     let (rect, r) =
         ui.allocate_exact_size(egui::vec2(ui.available_width(), 6.0), egui::Sense::drag());
-    super::handles::mark(ui, "sim.resize", rect);
+    crate::app::widgets::handles::mark(ui, "sim.resize", rect);
     let r = r.on_hover_cursor(egui::CursorIcon::ResizeVertical);
     let c = if r.hovered() || r.dragged() {
         ui.visuals().widgets.hovered.bg_stroke.color

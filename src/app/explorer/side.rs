@@ -19,7 +19,7 @@ impl ExplorerApp {
                 "brute-force sweeps up and down in v on the rig, and the unstable branch by \
                  bisection: A_ψ and the mean sliding power against v",
             );
-        crate::app::handles::mark(ui, "toggle.sweep", sweep.rect);
+        crate::app::widgets::handles::mark(ui, "toggle.sweep", sweep.rect);
         changed |= sweep.changed();
         if self.state.tyre_sweep_on {
             changed |= tyre_sweep_controls_ui(
@@ -40,7 +40,7 @@ impl ExplorerApp {
                 "solid where supercritical, dashed where subcritical (from the first orbit of the \
                  contact line's branch at each point), bistable zones shaded",
             );
-        crate::app::handles::mark(ui, "toggle.senses", senses.rect);
+        crate::app::widgets::handles::mark(ui, "toggle.senses", senses.rect);
         changed |= senses.changed();
         if self.state.senses_on {
             changed |= ui
@@ -209,7 +209,7 @@ impl ExplorerApp {
         if let Some(m) = self.nonlinear.as_mut() {
             let s = &mut self.state.nonlinear;
             egui::CentralPanel::default().show(ui, |ui| {
-                crate::app::handles::mark(ui, "panel.central", ui.max_rect());
+                crate::app::widgets::handles::mark(ui, "panel.central", ui.max_rect());
                 moved = m.panel_ui(ui, s, gpu);
             });
         }

@@ -1,0 +1,60 @@
+//! Links (`src/app/state/url_state.rs`): a state survives the round trip through its URL fragment
+//! exactly, and garbage in a link is reported and never applied.
+
+use shimmy::app::state::explorer_state::{ChartWindow, ExplorerState, RigChart};
+use shimmy::app::state::url_state::{from_fragment, to_fragment};
+use shimmy::model::ModelKind;
+
+#[test]
+fn a_state_survives_the_round_trip_exactly() {
+    let mut s = ExplorerState::for_model(ModelKind::Steer);
+    s.params.v = 0.123456789012345;
+    s.params.k = 3.5;
+    s.params.b = 260.0;
+    s.window.l = (-1.0, 7.5);
+    s.sim.sliding = true;
+    s.sim.normal_load_n = 180.0;
+    s.sim.mu_static = 1.5;
+    s.sim.mu_dynamic = 1.0;
+    s.sim.kick_rad_per_s = -0.1;
+    s.sim.omega_n_rad_per_s = 7.25;
+    s.sim.tilt_deg = 35.0;
+    s.dimensional_axes = true;
+    let (back, notices) = from_fragment(&to_fragment(&s), &ExplorerState::default());
+    assert!(notices.is_empty(), "{notices:?}");
+    assert_eq!(back, s);
+}
+
+#[test]
+fn the_rig_chart_survives_the_round_trip_and_a_bad_inertia_is_refused() {
+    let mut s = ExplorerState::for_model(ModelKind::Steer);
+    let rig = RigChart::fig_5_10(3.17);
+    assert!(s.set_rig_point(&rig, 0.7, 0.14));
+    s.rig_chart = Some(rig);
+    let (back, notices) = from_fragment(&to_fragment(&s), &ExplorerState::default());
+    assert!(notices.is_empty(), "{notices:?}");
+    assert_eq!(back, s);
+    let (bad, notices) = from_fragment("#model=steer&rig=-4", &ExplorerState::default());
+    assert_eq!(bad.rig_chart, None);
+    assert!(notices.iter().any(|n| n.contains("rig")), "{notices:?}");
+}
+
+#[test]
+fn garbage_is_reported_and_never_applied() {
+    let base = ExplorerState::default();
+    let (s, n) = from_fragment("#model=rigid&V=abc&zeta=NaN&L=0&foo=1&Vmin=5&Vmax=1", &base);
+    assert_eq!(s.params.kind, ModelKind::Rigid);
+    assert!(s.params.validate().is_ok());
+    assert_eq!(s.window, ChartWindow::default_for(ModelKind::Rigid));
+    assert!(n.len() >= 4, "{n:?}");
+    assert!(n.iter().any(|x| x.contains("foo")) && n.iter().any(|x| x.contains("not a number")));
+    let (s3, n3) = from_fragment("#sliding=1&mus=0.5&mud=0.9&speed=1e9", &base);
+    assert_eq!(s3.sim, base.sim);
+    assert!(
+        n3.iter().any(|x| x.contains("simulation settings")),
+        "{n3:?}"
+    );
+    let (s2, n2) = from_fragment("model=hovercraft&V=1e308&L=-1e308", &base);
+    assert_eq!(s2.params.kind, base.params.kind);
+    assert!(!n2.is_empty() && s2.params.validate().is_ok());
+}
