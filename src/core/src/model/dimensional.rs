@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 
 /// The rigid towed wheel of ch. 3 in SI units (Table 3.1 notation).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct TrolleyDimensional {
     /// Towing speed v [m/s].
     pub speed_m_per_s: f64,
@@ -66,6 +67,7 @@ impl TrolleyDimensional {
 
 /// An elastic tyre on a caster in SI units (Tables 4.1, 4.2, 5.4 notation).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct TyreDimensional {
     /// Towing speed v [m/s].
     pub speed_m_per_s: f64,

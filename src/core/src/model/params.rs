@@ -9,6 +9,7 @@ use std::fmt;
 
 /// Which model of the seed a parameter point belongs to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum ModelKind {
     /// Rigid wheel, single contact point (ch. 3, eqs 3.23–3.24).
@@ -77,6 +78,7 @@ impl fmt::Display for ModelKind {
 
 /// A dimensionless parameter point.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct ModelParams {
     /// The model.
     pub kind: ModelKind,

@@ -20,6 +20,7 @@ const BISECTIONS: usize = 12;
 
 /// A Bautin point.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct BautinPoint {
     /// V on the linear boundary.
     #[serde(rename = "V")]

@@ -17,6 +17,7 @@ use crate::continuation::{EvalError, NewtonSettings};
 
 /// How an orbit was found.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Found {
     /// On the branch born at a Hopf point.

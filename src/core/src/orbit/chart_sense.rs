@@ -70,6 +70,7 @@ impl ChartSenseSpec {
 
 /// One point of a Hopf boundary with its sense.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct SensePoint {
     /// V of the linear boundary point.
     #[serde(rename = "V")]
@@ -102,6 +103,7 @@ pub struct SensePoint {
 
 /// One orbit of a [`BranchMark`].
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct BranchOrbit {
     /// The scanned coordinate (chart units).
     pub value: f64,
@@ -116,6 +118,7 @@ pub struct BranchOrbit {
 
 /// The branch born at a boundary point, followed along the scanned coordinate (chart units).
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct BranchMark {
     /// The folds met (values of the scanned coordinate).
     pub folds: Vec<f64>,

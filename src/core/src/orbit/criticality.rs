@@ -26,6 +26,7 @@ use serde::Serialize;
 
 /// The direction in which a Hopf branch leaves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Sense {
     /// The cycles exist where the equilibrium is unstable (small stable cycles).
@@ -117,12 +118,16 @@ impl Criticality {
 /// What a Hopf point's sense is, in numbers (the CLI's `criticality` and the chart senses'
 /// JSON): l₁ and its error, both senses and whether they agree, the check orbit.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct SenseSummary {
     /// The first Lyapunov coefficient l₁ = Re c₁/ω, q normalised to q_ψ = 1 [1/(s rad²)].
     pub l1: f64,
     /// Its error (mesh difference or rounding floor).
     pub l1_error: f64,
     /// The sense from l₁.
+    // nullable in the schema: a chart's `SensePoint` flattens this summary over its own
+    // `sense: Option<Sense>`, which is null where no summary was computed
+    #[cfg_attr(feature = "schemars", schemars(with = "Option<Sense>"))]
     pub sense: Sense,
     /// The sense from the branch's orbit at A_ψ ≈ [`CHECK_AMPLITUDE_RAD`] (`None`: not computed).
     pub branch_sense: Option<Sense>,

@@ -38,6 +38,7 @@ pub fn simulation_starts() -> Vec<Vec<f64>> {
 
 /// One orbit, as the CLI and the page report it.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct CycleReport {
     /// 1/T [Hz].
     pub frequency_hz: f64,

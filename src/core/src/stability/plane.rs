@@ -43,6 +43,7 @@ pub enum DimensionalPlane {
 
 /// Where a row of the plane meets a stability boundary.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct PlaneCrossing {
     /// Towing speed [m/s].
     pub speed_m_per_s: f64,

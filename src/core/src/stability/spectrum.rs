@@ -16,6 +16,7 @@ use std::fmt;
 
 /// A characteristic root with Im λ ≥ 0 (its conjugate is implied when Im λ > 0).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct Root {
     /// Re λ.
     pub re: f64,

@@ -43,6 +43,7 @@ use serde::Serialize;
 
 /// What a row compares.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Quantity {
     /// The sense of a Hopf bifurcation (+1 subcritical, −1 supercritical, 0 undecided).
@@ -75,6 +76,7 @@ impl Quantity {
 
 /// One row of the table.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct Row {
     /// "rigid" or "tyre".
     pub model: String,

@@ -17,6 +17,7 @@ use double_hopf::double_hopf_points;
 
 /// Kind of a boundary.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum BoundaryKind {
     /// A pair ±iω crosses (ω > 0).
