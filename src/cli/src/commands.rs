@@ -3,6 +3,14 @@
 use super::args::{CliError, Point, Window, finite, positive, req};
 use crate::model::presets::Presets;
 use crate::model::{ModelKind, stationary};
+use crate::output::boundary::{BoundaryCurveOut, BoundaryOutput, BoundaryPointOut, DoubleHopfOut};
+use crate::output::chart::{ChartOutput, DimensionalChart, DimensionlessChart};
+use crate::output::common::PointParams;
+use crate::output::crossings::{CrossingDetail, CrossingsOutput};
+use crate::output::presets::{PresetPoint, PresetsOutput, TrolleyPreset};
+use crate::output::{
+    asymptote::AsymptoteOutput, roots::RootsOutput, stationary::StationaryOutput, to_json,
+};
 use crate::stability::asymptote;
 use crate::stability::boundary::{BoundarySpec, boundaries, frequency_ratio};
 use crate::stability::chart::{ChartSpec, StabilityChart};
@@ -10,7 +18,6 @@ use crate::stability::crossings::row_crossings;
 use crate::stability::plane::DimensionalPlane;
 use crate::stability::{Region, spectrum};
 use clap::Args;
-use serde_json::{Value, json};
 
 /// `shimmy roots`.
 #[derive(Args, Debug)]
@@ -130,28 +137,6 @@ pub struct StationaryArgs {
 #[derive(Args, Debug)]
 pub struct PresetsArgs {}
 
-pub(super) fn params_json(p: &crate::model::ModelParams) -> Value {
-    let mut v = json!({"V": p.v, "L": p.l, "zeta": p.zeta});
-    match p.kind {
-        ModelKind::Rigid => {
-            v["kappa"] = json!(p.kappa);
-            v["chi"] = json!(p.chi);
-        }
-        ModelKind::Brush => {}
-        ModelKind::String => v["Sigma"] = json!(p.sigma),
-        ModelKind::Steer => {
-            v["Sigma"] = json!(p.sigma);
-            v["K"] = json!(p.k);
-            v["B"] = json!(p.b);
-        }
-    }
-    v
-}
-
-pub(super) fn out(v: &Value) -> String {
-    serde_json::to_string(v).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
-}
-
 /// `shimmy roots`.
 pub fn roots(a: &RootsArgs) -> Result<String, CliError> {
     let p = a.point.params(true)?;
@@ -173,14 +158,12 @@ pub fn roots(a: &RootsArgs) -> Result<String, CliError> {
             s.unstable, region.re_min, region.im_max, s.unstable_from_roots
         )));
     }
-    let roots: Vec<Value> = s
-        .roots
-        .iter()
-        .map(|r| json!({"re": r.re, "im": r.im}))
-        .collect();
-    Ok(out(
-        &json!({"model": p.kind.name(), "params": params_json(&p), "unstable": s.unstable, "roots": roots}),
-    ))
+    Ok(to_json(&RootsOutput {
+        model: p.kind.name(),
+        params: PointParams::of(&p),
+        unstable: s.unstable,
+        roots: s.roots,
+    }))
 }
 
 /// `shimmy crossings`.
@@ -220,13 +203,22 @@ pub fn crossings(a: &CrossingsArgs) -> Result<String, CliError> {
         vs.push(x.v);
         counts.push(last + i64::from(x.delta_unstable));
     }
-    let detail: Vec<Value> = c
+    let detail = c
         .iter()
-        .map(|x| json!({"V": x.v, "omega": x.omega, "delta": x.delta_unstable}))
+        .map(|x| CrossingDetail {
+            v: x.v,
+            omega: x.omega,
+            delta: x.delta_unstable,
+        })
         .collect();
-    Ok(out(
-        &json!({"model": p.kind.name(), "params": params_json(&p), "searched_from": start, "crossings": vs, "counts": counts, "detail": detail}),
-    ))
+    Ok(to_json(&CrossingsOutput {
+        model: p.kind.name(),
+        params: PointParams::of(&p),
+        searched_from: start,
+        crossings: vs,
+        counts,
+        detail,
+    }))
 }
 
 /// `shimmy chart --dimensional`: a (v, l) chart of a dimensional preset (Fig 3.4 for the trolley,
@@ -321,16 +313,14 @@ fn dimensional_chart(a: &ChartArgs) -> Result<String, CliError> {
     if a.csv {
         return Ok(chart.to_csv());
     }
-    if a.boundaries {
-        let rows = a.rows;
-        let crossings = plane.crossings(v, l, rows);
-        return Ok(out(
-            &json!({"preset": name, "v_m_per_s": chart.v_axis, "l_m": chart.l_axis, "unstable": chart.unstable, "crossings": crossings}),
-        ));
-    }
-    Ok(out(
-        &json!({"preset": name, "v_m_per_s": chart.v_axis, "l_m": chart.l_axis, "unstable": chart.unstable}),
-    ))
+    let crossings = a.boundaries.then(|| plane.crossings(v, l, a.rows));
+    Ok(to_json(&ChartOutput::Dimensional(DimensionalChart {
+        preset: name.to_string(),
+        v_m_per_s: chart.v_axis,
+        l_m: chart.l_axis,
+        unstable: chart.unstable,
+        crossings,
+    })))
 }
 
 /// `shimmy chart`.
@@ -371,9 +361,13 @@ pub fn chart(a: &ChartArgs) -> Result<String, CliError> {
     if a.csv {
         return Ok(c.to_csv());
     }
-    Ok(out(
-        &json!({"model": p.kind.name(), "params": params_json(&p), "V": c.v_axis, "L": c.l_axis, "unstable": c.unstable}),
-    ))
+    Ok(to_json(&ChartOutput::Dimensionless(DimensionlessChart {
+        model: p.kind.name(),
+        params: PointParams::of(&p),
+        v: c.v_axis,
+        l: c.l_axis,
+        unstable: c.unstable,
+    })))
 }
 
 /// `shimmy boundary`.
@@ -402,24 +396,45 @@ pub fn boundary(a: &BoundaryArgs) -> Result<String, CliError> {
         spec.omega_max = w;
     }
     let b = boundaries(&spec)?;
-    let curves: Vec<Value> = b
+    let curves = b
         .curves
         .iter()
-        .map(|c| {
-            let pts: Vec<Value> = c.points.iter().map(|q| json!({"V": q.v, "L": q.l, "omega": q.omega, "omega_over_omega_n": frequency_ratio(&p, q)})).collect();
-            json!({"kind": c.kind, "points": pts})
+        .map(|c| BoundaryCurveOut {
+            kind: c.kind,
+            points: c
+                .points
+                .iter()
+                .map(|q| BoundaryPointOut {
+                    v: q.v,
+                    l: q.l,
+                    omega: q.omega,
+                    omega_over_omega_n: frequency_ratio(&p, q),
+                })
+                .collect(),
         })
         .collect();
-    let dh: Vec<Value> = b
+    let f_over_omega_n = |omega: f64, v: f64| {
+        (if p.kind.is_tyre() { omega * v } else { omega }) / (2.0 * std::f64::consts::PI)
+    };
+    let double_hopf = b
         .double_hopf
         .iter()
-        .map(|d| json!({"V": d.v, "L": d.l, "omega1": d.omega1, "omega2": d.omega2,
-            "f1_over_omega_n": if p.kind.is_tyre() { d.omega1 * d.v } else { d.omega1 } / (2.0 * std::f64::consts::PI),
-            "f2_over_omega_n": if p.kind.is_tyre() { d.omega2 * d.v } else { d.omega2 } / (2.0 * std::f64::consts::PI)}))
+        .map(|d| DoubleHopfOut {
+            v: d.v,
+            l: d.l,
+            omega1: d.omega1,
+            omega2: d.omega2,
+            f1_over_omega_n: f_over_omega_n(d.omega1, d.v),
+            f2_over_omega_n: f_over_omega_n(d.omega2, d.v),
+        })
         .collect();
-    Ok(out(
-        &json!({"model": p.kind.name(), "params": params_json(&p), "omega_max": spec.omega_max, "curves": curves, "double_hopf": dh}),
-    ))
+    Ok(to_json(&BoundaryOutput {
+        model: p.kind.name(),
+        params: PointParams::of(&p),
+        omega_max: spec.omega_max,
+        curves,
+        double_hopf,
+    }))
 }
 
 /// `shimmy asymptote`.
@@ -448,9 +463,12 @@ pub fn asymptote(a: &AsymptoteArgs) -> Result<String, CliError> {
         }
     };
     let r = res.ok_or_else(|| CliError("no asymptote found in the search window".into()))?;
-    Ok(out(
-        &json!({"model": kind.name(), "V_cr": r.v_cr, "omega": r.omega, "touch_residual": r.residual}),
-    ))
+    Ok(to_json(&AsymptoteOutput {
+        model: kind.name(),
+        v_cr: r.v_cr,
+        omega: r.omega,
+        touch_residual: r.residual,
+    }))
 }
 
 /// `shimmy stationary`.
@@ -463,10 +481,11 @@ pub fn stationary(a: &StationaryArgs) -> Result<String, CliError> {
         .tyre(name)
         .ok_or_else(|| CliError(format!("unknown --preset `{name}`")))?
         .tyre;
-    let psi = stationary::psi_s(&t);
-    Ok(out(
-        &json!({"preset": name, "psi_s": psi, "psi_s_closed_form": stationary::psi_s_closed_form(&t)}),
-    ))
+    Ok(to_json(&StationaryOutput {
+        preset: name.to_string(),
+        psi_s: stationary::psi_s(&t),
+        psi_s_closed_form: stationary::psi_s_closed_form(&t),
+    }))
 }
 
 /// `shimmy presets`.
@@ -480,12 +499,22 @@ pub fn presets(_a: &PresetsArgs) -> Result<String, CliError> {
             ModelKind::String
         };
         let p = t.tyre.to_params(kind)?;
-        list.push(json!({"name": t.name, "source": t.source, "model": kind.name(), "dimensional": t.tyre, "params": params_json(&p),
-            "omega_n": t.tyre.omega_n_rad_per_s(kind)}));
+        list.push(PresetPoint {
+            name: t.name.clone(),
+            source: t.source,
+            model: kind.name(),
+            dimensional: t.tyre,
+            params: PointParams::of(&p),
+            omega_n: t.tyre.omega_n_rad_per_s(kind),
+        });
     }
     let trolley = ps.trolley.to_params()?;
-    Ok(out(
-        &json!({"tyre_points": list, "trolley": {"dimensional": ps.trolley, "params": params_json(&trolley),
-        "printed_kappa_chi": [ps.trolley_kappa_chi.0, ps.trolley_kappa_chi.1]}}),
-    ))
+    Ok(to_json(&PresetsOutput {
+        tyre_points: list,
+        trolley: TrolleyPreset {
+            dimensional: ps.trolley,
+            params: PointParams::of(&trolley),
+            printed_kappa_chi: [ps.trolley_kappa_chi.0, ps.trolley_kappa_chi.1],
+        },
+    }))
 }

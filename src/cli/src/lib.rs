@@ -2,8 +2,9 @@
 //! on stdout. [`run`] is the whole tool minus process I/O, so it is tested in-process.
 //!
 //! The flags are clap derive structs: adding a command is one [`Command`] variant, one `Args`
-//! struct (its flags, documented, typed) and one function `fn(&XArgs) -> Result<String, CliError>`,
-//! dispatched in [`Command::run`].
+//! struct (its flags, documented, typed), one output type in [`output`] (`Serialize` and
+//! `JsonSchema`, listed in [`output::COMMANDS`]) and one function
+//! `fn(&XArgs) -> Result<String, CliError>`, dispatched in [`Command::run`].
 
 // the core's layers under their own names, so `crate::orbit::…` reads as in the core
 use shimmy_core::{model, orbit, sim, stability};
@@ -14,6 +15,7 @@ pub mod commands;
 pub mod locus;
 pub mod orbit_args;
 pub mod orbits;
+pub mod output;
 pub mod simulate;
 pub mod sweep;
 pub mod tyre_args;

@@ -2,12 +2,13 @@
 //! the belt speed (Figs 5.15–5.17).
 
 use super::args::{CliError, Point, finite, positive, req};
-use super::commands::{out, params_json};
+use crate::output::common::{PointParams, ReIm};
+use crate::output::locus::{LineLocus, LocusOutput, LocusRow, RigLocus, RigLocusRow, RigRoot};
+use crate::output::to_json;
 use crate::stability::Region;
 use crate::stability::locus::{LocusLine, RootLocus, locus_point};
 use crate::stability::plane::DimensionalPlane;
 use clap::{Args, ValueEnum};
-use serde_json::{Value, json};
 
 /// The parameter `--vary` runs over.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -110,19 +111,33 @@ pub fn locus(a: &LocusArgs) -> Result<String, CliError> {
             Vary::K => q.k = x,
             Vary::B => q.b = x,
         }
-        let vary = vary.name();
         let pt = locus_point(x, &q, keep, Region::default())
-            .map_err(|e| CliError(format!("at {vary} = {x}: {e}")))?;
-        let roots: Vec<Value> = pt
-            .roots
-            .iter()
-            .map(|r| json!({"re": r.re, "im": r.im}))
-            .collect();
-        rows.push(json!({vary: x, "unstable": pt.unstable, "roots": roots}));
+            .map_err(|e| CliError(format!("at {} = {x}: {e}", vary.name())))?;
+        let mut row = LocusRow {
+            unstable: pt.unstable,
+            roots: pt
+                .roots
+                .iter()
+                .map(|r| ReIm { re: r.re, im: r.im })
+                .collect(),
+            ..LocusRow::default()
+        };
+        *match vary {
+            Vary::V => &mut row.v,
+            Vary::L => &mut row.l,
+            Vary::Zeta => &mut row.zeta,
+            Vary::Sigma => &mut row.sigma,
+            Vary::K => &mut row.k,
+            Vary::B => &mut row.b,
+        } = Some(x);
+        rows.push(row);
     }
-    Ok(out(
-        &json!({"model": p.kind.name(), "params": params_json(&p), "vary": vary.name(), "locus": rows}),
-    ))
+    Ok(to_json(&LocusOutput::Line(LineLocus {
+        model: p.kind.name(),
+        params: PointParams::of(&p),
+        vary: vary.name(),
+        locus: rows,
+    })))
 }
 
 /// `shimmy locus --rig J_A+ --l <m> --from <m/s> --to <m/s>`: the rightmost roots of the Table 5.4
@@ -168,19 +183,28 @@ fn rig_locus(a: &LocusArgs, extra: f64) -> Result<String, CliError> {
     let mut rows = Vec::new();
     while let Some(r) = job.step() {
         let pt = r.map_err(|(v, e)| CliError(format!("at v = {v} m/s: {e}")))?;
-        let roots: Vec<Value> = pt
+        let roots = pt
             .roots
             .iter()
-            .map(|r| {
-                json!({"re": r.re, "im": r.im, "f_hz": r.f_over_fn * omega_n / (2.0 * std::f64::consts::PI),
-                       "f_over_fn": r.f_over_fn})
+            .map(|r| RigRoot {
+                re: r.re,
+                im: r.im,
+                f_hz: r.f_over_fn * omega_n / (2.0 * std::f64::consts::PI),
+                f_over_fn: r.f_over_fn,
             })
             .collect();
-        rows.push(json!({"v_m_per_s": pt.x, "unstable": pt.unstable, "roots": roots}));
+        rows.push(RigLocusRow {
+            v_m_per_s: pt.x,
+            unstable: pt.unstable,
+            roots,
+        });
     }
-    Ok(out(&json!({
-        "rig_extra_inertia_kgm2": extra, "l_m": l, "omega_n_rad_per_s": omega_n,
-        "f_n_hz": omega_n / (2.0 * std::f64::consts::PI), "params": params_json(&plane.params_at(1.0, l)?),
-        "locus": rows
+    Ok(to_json(&LocusOutput::Rig(RigLocus {
+        rig_extra_inertia_kgm2: extra,
+        l_m: l,
+        omega_n_rad_per_s: omega_n,
+        f_n_hz: omega_n / (2.0 * std::f64::consts::PI),
+        params: PointParams::of(&plane.params_at(1.0, l)?),
+        locus: rows,
     })))
 }

@@ -4,26 +4,23 @@
 //! (Δ, the sense, ζ_cr and the Hopf amplitude estimate of (3.34)–(3.41)).
 
 use super::args::{CliError, ModelArg, finite, positive};
-use super::commands::out;
 use super::orbit_args::{ContinueArg, CyclesArgs, TrolleyPoint};
 use crate::model::TrolleyDimensional;
 use crate::orbit::BranchEvent;
 use crate::orbit::branches_job::{self, BranchesJob};
 use crate::orbit::fold_chart::{FoldChartJob, FoldChartSpec};
 use crate::orbit::rigid::param;
-use crate::orbit::trolley::{CycleReport, hopf_report};
+use crate::orbit::trolley::hopf_report;
+use crate::output::cycles::{
+    CyclesOutput, RigidBranch, RigidBranchEvent, RigidBranchPoint, RigidBranches, RigidCycles,
+    TrolleyPointOut,
+};
+use crate::output::folds::{
+    BistableRegion, FoldCurveOut, FoldPointOut, FoldsHopfPoint, FoldsOutput, VlPoint,
+};
+use crate::output::hopf::HopfOutput;
+use crate::output::to_json;
 use clap::Args;
-use serde_json::{Value, json};
-fn report_json(r: &CycleReport) -> Value {
-    json!({
-        "frequency_hz": r.frequency_hz,
-        "period_s": r.period_s,
-        "amplitude_psi_rad": r.amplitude_psi_rad,
-        "amplitude_q_m": r.amplitude_q_m,
-        "stable": r.stable,
-        "floquet_max_abs": r.floquet_max_abs,
-    })
-}
 
 /// `shimmy cycles`: every periodic orbit at the point (branches in l through it, from the Hopf
 /// point and from simulated cycles), or `--continue` branches with their folds.
@@ -65,17 +62,13 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
                 "not computed beyond A_psi = {a:.4} rad: a branch stopped at its amplitude bound"
             ));
         }
-        let cycles: Vec<Value> = job
-            .cycles_here()
-            .iter()
-            .map(|(_, r)| report_json(r))
-            .collect();
-        return Ok(out(&json!({
-            "point": point_json(&t),
-            "cycles": cycles,
-            "found_by": "branches in l over the window from the Hopf point and through the cycles that simulations from psi0 = 1.0 and 1.4 rad settle on (Newton from their last crossing of psi = 0), each crossing of the point refined by Newton",
-            "not_computed_beyond_rad": beyond,
-            "notes": notes,
+        let cycles = job.cycles_here().iter().map(|(_, r)| *r).collect();
+        return Ok(to_json(&CyclesOutput::RigidPoint(RigidCycles {
+            point: point_out(&t),
+            cycles,
+            found_by: "branches in l over the window from the Hopf point and through the cycles that simulations from psi0 = 1.0 and 1.4 rad settle on (Newton from their last crossing of psi = 0), each crossing of the point refined by Newton",
+            not_computed_beyond_rad: beyond,
+            notes,
         })));
     };
     let p = match which {
@@ -88,7 +81,7 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
     };
     let (bs, notes) = branches_job::branches(&t, p, from, to, a.n).map_err(|e| CliError(e.0))?;
     let mut folds = Vec::new();
-    let branches: Vec<Value> = bs
+    let branches = bs
         .iter()
         .map(|b| {
             for e in &b.events {
@@ -103,37 +96,45 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
                         .map(|f| f.params[p]),
                     _ => None,
                 };
-                folds.push(json!({"kind": kind, "estimate": value, "refined": refined}));
+                folds.push(RigidBranchEvent {
+                    kind,
+                    estimate: *value,
+                    refined,
+                });
             }
-            let pts: Vec<Value> = b
+            let points = b
                 .points
                 .iter()
-                .map(|q| {
-                    json!({
-                        "v_m_per_s": q.params[param::V],
-                        "l_m": q.params[param::L],
-                        "bl_ns_per_m": q.params[param::BL],
-                        "frequency_hz": 1.0 / q.period_s,
-                        "amplitude_psi_rad": q.amplitude[0],
-                        "stable": q.stable,
-                    })
+                .map(|q| RigidBranchPoint {
+                    v_m_per_s: q.params[param::V],
+                    l_m: q.params[param::L],
+                    bl_ns_per_m: q.params[param::BL],
+                    frequency_hz: 1.0 / q.period_s,
+                    amplitude_psi_rad: q.amplitude[0],
+                    stable: q.stable,
                 })
                 .collect();
-            json!({"points": pts, "end": b.end.as_ref().map(|e| e.to_string())})
+            RigidBranch {
+                points,
+                end: b.end.as_ref().map(|e| e.to_string()),
+            }
         })
         .collect();
-    Ok(out(
-        &json!({"point": point_json(&t), "branches": branches, "folds": folds, "notes": notes}),
-    ))
+    Ok(to_json(&CyclesOutput::RigidBranches(RigidBranches {
+        point: point_out(&t),
+        branches,
+        folds,
+        notes,
+    })))
 }
 
-fn point_json(t: &TrolleyDimensional) -> Value {
-    json!({
-        "v_m_per_s": t.speed_m_per_s,
-        "l_m": t.caster_m,
-        "bl_ns_per_m": t.lateral_damping_ns_per_m,
-        "kl_n_per_m": t.lateral_stiffness_n_per_m,
-    })
+fn point_out(t: &TrolleyDimensional) -> TrolleyPointOut {
+    TrolleyPointOut {
+        v_m_per_s: t.speed_m_per_s,
+        l_m: t.caster_m,
+        bl_ns_per_m: t.lateral_damping_ns_per_m,
+        kl_n_per_m: t.lateral_stiffness_n_per_m,
+    }
 }
 
 /// `shimmy folds`.
@@ -182,25 +183,58 @@ pub fn folds(a: &FoldsArgs) -> Result<String, CliError> {
         ..FoldChartSpec::fig_3_8(a.bl)
     };
     let chart = FoldChartJob::new(spec).map_err(|e| CliError(e.0))?.run();
-    let folds: Vec<Value> = chart
+    let folds = chart
         .folds
         .iter()
-        .map(|c| {
-            json!({
-                "points": c.points.iter().map(|p| json!({"v_m_per_s": p.params[param::V], "l_m": p.params[param::L], "period_s": p.period_s})).collect::<Vec<_>>(),
-                "end": c.end,
-                "bautin": c.bautin.iter().map(|p| json!({"v_m_per_s": p.params[param::V], "l_m": p.params[param::L]})).collect::<Vec<_>>(),
-            })
+        .map(|c| FoldCurveOut {
+            points: c
+                .points
+                .iter()
+                .map(|p| FoldPointOut {
+                    v_m_per_s: p.params[param::V],
+                    l_m: p.params[param::L],
+                    period_s: p.period_s,
+                })
+                .collect(),
+            end: c.end.clone(),
+            bautin: c
+                .bautin
+                .iter()
+                .map(|p| VlPoint {
+                    v_m_per_s: p.params[param::V],
+                    l_m: p.params[param::L],
+                })
+                .collect(),
         })
         .collect();
-    Ok(out(&json!({
-        "bl_ns_per_m": a.bl,
-        "kl_n_per_m": a.kl,
-        "hopf": chart.hopf.iter().map(|h| json!({"v_m_per_s": h.v_m_per_s, "l_m": h.l_m, "frequency_hz": h.frequency_hz, "sense": h.subcritical.map(|s| if s { "subcritical" } else { "supercritical" })})).collect::<Vec<_>>(),
-        "folds": folds,
-        "bistable": chart.bistable.iter().map(|p| json!({"polygon": p.0, "area_m2_per_s": p.area()})).collect::<Vec<_>>(),
-        "notes": chart.notes,
-    })))
+    let hopf = chart
+        .hopf
+        .iter()
+        .map(|h| FoldsHopfPoint {
+            v_m_per_s: h.v_m_per_s,
+            l_m: h.l_m,
+            frequency_hz: h.frequency_hz,
+            sense: h
+                .subcritical
+                .map(|s| if s { "subcritical" } else { "supercritical" }),
+        })
+        .collect();
+    let bistable = chart
+        .bistable
+        .iter()
+        .map(|p| BistableRegion {
+            polygon: p.0.clone(),
+            area_m2_per_s: p.area(),
+        })
+        .collect();
+    Ok(to_json(&FoldsOutput {
+        bl_ns_per_m: a.bl,
+        kl_n_per_m: a.kl,
+        hopf,
+        folds,
+        bistable,
+        notes: chart.notes,
+    }))
 }
 
 /// `shimmy hopf`.
@@ -265,15 +299,19 @@ pub fn hopf(a: &HopfArgs) -> Result<String, CliError> {
         )));
     }
     let r = hopf_report(v, l, zeta, kappa, chi);
-    Ok(out(&json!({
-        "V": v, "L": l, "zeta": zeta, "kappa": kappa, "chi": chi,
-        "L_cr": r.l_cr,
-        "omega_over_omega_n": r.omega,
-        "delta": r.delta,
-        "delta_seed": r.delta_seed,
-        "sense": r.sense,
-        "zeta_cr": r.zeta_cr,
-        "zeta_cr_est": r.zeta_cr_est,
-        "hopf_amplitude_psi_rad": r.amplitude_psi_rad,
-    })))
+    Ok(to_json(&HopfOutput {
+        v,
+        l,
+        zeta,
+        kappa,
+        chi,
+        l_cr: r.l_cr,
+        omega_over_omega_n: r.omega,
+        delta: r.delta,
+        delta_seed: r.delta_seed,
+        sense: r.sense,
+        zeta_cr: r.zeta_cr,
+        zeta_cr_est: r.zeta_cr_est,
+        hopf_amplitude_psi_rad: r.amplitude_psi_rad,
+    }))
 }

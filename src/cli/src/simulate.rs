@@ -2,17 +2,20 @@
 //! caster with an elastic tyre (4.20), pure rolling or partially sliding (sec. 4.9).
 
 use super::args::{CliError, ModelArg, finite, positive};
-use super::commands::out;
 use super::tyre_args::{TailsArg, TyreOverrides};
 use crate::model::presets::Presets;
 use crate::model::{ModelKind, TyreDimensional};
+use crate::output::common::status as status_json;
+use crate::output::simulate::{
+    RigidSimulation, RigidSummary, SimulateOutput, Snapshot, TyreSimulation, TyreSummary,
+};
+use crate::output::to_json;
 use crate::sim::Status;
 use crate::sim::trace::record;
 use crate::sim::tyre::{
     ContactModel, Friction, Reversal, SlidingMethod, TailTransport, TyreSim, TyreSimConfig,
 };
 use clap::{Args, ValueEnum};
-use serde_json::{Value, json};
 
 /// `--reversal`: where the no-kink condition goes when the transport speed changes sign.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
@@ -158,14 +161,6 @@ pub fn simulate(a: &SimulateArgs) -> Result<String, CliError> {
     simulate_tyre(a, kind)
 }
 
-/// (status, reason) as printed.
-fn status_json(status: &Status) -> (&'static str, Value) {
-    match status {
-        Status::Running | Status::Settled { .. } => ("ok", Value::Null),
-        Status::Diverged { reason, t } => ("diverged", json!(format!("{reason} (t = {t:.4} s)"))),
-    }
-}
-
 fn t_end_and_rate(a: &SimulateArgs) -> Result<(f64, f64), CliError> {
     let t_end = super::args::req(a.t_end, "t-end")?;
     if !(t_end > 0.0 && t_end <= 3600.0) {
@@ -238,36 +233,38 @@ fn simulate_tyre(a: &SimulateArgs, kind: ModelKind) -> Result<String, CliError> 
         .map(|j| -3.0 * line.a + 4.5 * line.a * j as f64 / 120.0)
         .collect();
     let q_snap: Vec<f64> = x_snap.iter().map(|&x| sim.deformation_at_m(x)).collect();
-    Ok(out(&json!({
-        "model": kind.name(),
-        "status": status_s,
-        "reason": reason,
-        "settled": matches!(status, Status::Settled { .. }),
-        "summary": summary.map(|s| json!({
-            "psi_final_rad": s.psi_final_rad,
-            "amplitude_psi_rad": s.amplitude_rad,
+    Ok(to_json(&SimulateOutput::Tyre(TyreSimulation {
+        model: kind.name(),
+        status: status_s,
+        reason,
+        settled: matches!(status, Status::Settled { .. }),
+        summary: summary.map(|s| TyreSummary {
+            psi_final_rad: s.psi_final_rad,
+            amplitude_psi_rad: s.amplitude_rad,
             // the keys before units were in the names: aliases for one release
-            "psi_final": s.psi_final_rad,
-            "amplitude": s.amplitude_rad,
-            "frequency_hz": s.frequency_hz,
-            "max_deformation_m": s.max_deformation_m,
-            "max_tangential_acceleration_m_per_s2": s.max_tangential_acceleration_m_per_s2,
-            "mean_sliding_power_w": s.mean_sliding_power_w,
-        })),
-        "t_end": sim.t(),
-        "energy_residual_j": sim.caster_energy_residual_j(),
-        "sliding_heat_j": sim.sliding_heat_j(),
-        "steps": sim.step_counts().0,
-        "substeps": sim.step_counts().1,
-        "snapshot": {"x_m": x_snap, "q_m": q_snap},
-        "t": trace.t_s,
-        "psi": trace.psi_rad,
+            psi_final: s.psi_final_rad,
+            amplitude: s.amplitude_rad,
+            frequency_hz: s.frequency_hz,
+            max_deformation_m: s.max_deformation_m,
+            max_tangential_acceleration_m_per_s2: s.max_tangential_acceleration_m_per_s2,
+            mean_sliding_power_w: s.mean_sliding_power_w,
+        }),
+        t_end: sim.t(),
+        energy_residual_j: sim.caster_energy_residual_j(),
+        sliding_heat_j: sim.sliding_heat_j(),
+        steps: sim.step_counts().0,
+        substeps: sim.step_counts().1,
+        snapshot: Snapshot {
+            x_m: x_snap,
+            q_m: q_snap,
+        },
+        t: trace.t_s,
+        psi: trace.psi_rad,
     })))
 }
 
 /// `shimmy simulate --model rigid`: the rigid wheel (3.19).
 fn simulate_rigid(a: &SimulateArgs) -> Result<String, CliError> {
-    use crate::sim::Status;
     use crate::sim::rigid::RigidSim;
     use crate::sim::signal::SettledMotion;
     let ps = Presets::get();
@@ -324,16 +321,23 @@ fn simulate_rigid(a: &SimulateArgs) -> Result<String, CliError> {
         }
     });
     let settled = motion.result();
-    let (status_s, reason) = match &status {
-        Status::Running | Status::Settled { .. } => ("ok", Value::Null),
-        Status::Diverged { reason, t } => ("diverged", json!(format!("{reason} (t = {t:.4} s)"))),
-    };
-    Ok(out(
-        &json!({"model": "rigid", "status": status_s, "reason": reason,
-        "summary": {"psi_final_rad": sim.state[0], "amplitude_psi_rad": settled.map(|x| x.0), "frequency_hz": settled.map(|x| x.1), "q_final_m": sim.state[2],
-            "psi_final": sim.state[0], "amplitude": settled.map(|x| x.0)},
-        "t": ts, "psi": psi}),
-    ))
+    let (status_s, reason) = status_json(&status);
+    Ok(to_json(&SimulateOutput::Rigid(RigidSimulation {
+        model: "rigid",
+        form: None,
+        status: status_s,
+        reason,
+        summary: RigidSummary {
+            psi_final_rad: sim.state[0],
+            amplitude_psi_rad: settled.map(|x| x.0),
+            frequency_hz: settled.map(|x| x.1),
+            q_final_m: sim.state[2],
+            psi_final: sim.state[0],
+            amplitude: settled.map(|x| x.0),
+        },
+        t: ts,
+        psi,
+    })))
 }
 
 /// `shimmy simulate --model rigid --cubic`: the third-order truncation (3.23) of the same trolley,
@@ -373,11 +377,20 @@ fn simulate_rigid_cubic(
     }
     let settled = motion.result();
     let (status_s, reason) = status_json(&status);
-    Ok(out(
-        &json!({"model": "rigid", "form": "cubic (3.23)", "status": status_s, "reason": reason,
-        "summary": {"psi_final_rad": sim.state[0], "amplitude_psi_rad": settled.map(|x| x.0),
-            "frequency_hz": settled.map(|x| x.1), "q_final_m": sim.state[2] * lc,
-            "psi_final": sim.state[0], "amplitude": settled.map(|x| x.0)},
-        "t": ts, "psi": psi}),
-    ))
+    Ok(to_json(&SimulateOutput::Rigid(RigidSimulation {
+        model: "rigid",
+        form: Some("cubic (3.23)"),
+        status: status_s,
+        reason,
+        summary: RigidSummary {
+            psi_final_rad: sim.state[0],
+            amplitude_psi_rad: settled.map(|x| x.0),
+            frequency_hz: settled.map(|x| x.1),
+            q_final_m: sim.state[2] * lc,
+            psi_final: sim.state[0],
+            amplitude: settled.map(|x| x.0),
+        },
+        t: ts,
+        psi,
+    })))
 }

@@ -2,15 +2,18 @@
 //! branch as the edge of straight rolling's basin (issue 10; the seed's Fig 5.23c).
 
 use super::args::{CliError, finite, positive};
-use super::commands::out;
 use super::simulate::FrictionFlags;
 use super::tyre_args::{TyreFlags, rig_config, tyre_point};
 use super::tyre_orbits::VaryArg;
 use crate::model::ModelKind;
+use crate::output::common::finite_or_null;
+use crate::output::sweep::{
+    EdgePointOut, LinearPoint, SlidingOut, SweepOutput, SweepPointOut, SweepSetting,
+};
+use crate::output::to_json;
 use crate::sim::sweep::{SweepJob, SweepPoint, SweepResult, SweepSpec};
 use crate::sim::tyre::{Friction, TyreSimConfig};
 use clap::Args;
-use serde_json::{Value, json};
 
 /// `shimmy sweep`.
 #[derive(Args, Debug)]
@@ -98,50 +101,63 @@ pub fn sweep_spec(a: &SweepArgs) -> Result<SweepSpec, CliError> {
     Ok(spec)
 }
 
-/// A finite number or null (no NaN in the output).
-fn num(x: f64) -> Value {
-    if x.is_finite() { json!(x) } else { Value::Null }
+fn point_out(p: &SweepPoint) -> SweepPointOut {
+    SweepPointOut {
+        v_m_per_s: p.v_m_per_s,
+        sweep: p.direction.name(),
+        amplitude_psi_rad: finite_or_null(p.amplitude_psi_rad),
+        frequency_hz: p.frequency_hz.and_then(finite_or_null),
+        mean_sliding_power_w: finite_or_null(p.mean_sliding_power_w),
+        settled: p.settled,
+        outcome: p.outcome,
+        note: p.note.clone(),
+        simulated_s: p.simulated_s,
+    }
 }
 
-fn point_json(p: &SweepPoint) -> Value {
-    json!({
-        "v_m_per_s": p.v_m_per_s,
-        "sweep": p.direction.name(),
-        "amplitude_psi_rad": num(p.amplitude_psi_rad),
-        "frequency_hz": p.frequency_hz.map(num),
-        "mean_sliding_power_w": num(p.mean_sliding_power_w),
-        "settled": p.settled,
-        "outcome": p.outcome,
-        "note": p.note,
-        "simulated_s": p.simulated_s,
-    })
-}
-
-/// The JSON of a sweep's result.
-pub fn result_json(spec: &SweepSpec, r: &SweepResult) -> Value {
+/// The output of a sweep's result.
+pub fn result_output(spec: &SweepSpec, r: &SweepResult) -> SweepOutput {
     let t = &spec.base.tyre;
-    json!({
-        "setting": {
-            "l_m": t.caster_m, "J_A_kgm2": t.inertia_kgm2, "mesh": spec.base.mesh,
-            "sliding": spec.base.friction.map(|f| json!({"F_z_n": f.normal_load_n, "mu_s": f.mu_static, "mu_d": f.mu_dynamic, "method": format!("{:?}", f.method)})),
-            "max_time_per_speed_s": spec.settle.max_time_s,
+    SweepOutput {
+        setting: SweepSetting {
+            l_m: t.caster_m,
+            j_a_kgm2: t.inertia_kgm2,
+            mesh: spec.base.mesh,
+            sliding: spec.base.friction.map(|f| SlidingOut {
+                f_z_n: f.normal_load_n,
+                mu_s: f.mu_static,
+                mu_d: f.mu_dynamic,
+                method: format!("{:?}", f.method),
+            }),
+            max_time_per_speed_s: spec.settle.max_time_s,
         },
-        "points": r.points.iter().map(point_json).collect::<Vec<_>>(),
-        "unstable": r.unstable.iter().map(|e| json!({
-            "v_m_per_s": e.v_m_per_s,
-            "amplitude_psi_rad": num(e.amplitude_psi_rad),
-            "kick_decays_rad_per_s": e.kick_decays_rad_per_s,
-            "kick_grows_rad_per_s": e.kick_grows_rad_per_s,
-            "cycle_amplitude_psi_rad": num(e.cycle_amplitude_psi_rad),
-        })).collect::<Vec<_>>(),
-        "linear": r.linear.iter().map(|(v, s)| json!({"v_m_per_s": v, "straight_rolling_stable": s})).collect::<Vec<_>>(),
-        "notes": r.notes,
-    })
+        points: r.points.iter().map(point_out).collect(),
+        unstable: r
+            .unstable
+            .iter()
+            .map(|e| EdgePointOut {
+                v_m_per_s: e.v_m_per_s,
+                amplitude_psi_rad: finite_or_null(e.amplitude_psi_rad),
+                kick_decays_rad_per_s: e.kick_decays_rad_per_s,
+                kick_grows_rad_per_s: e.kick_grows_rad_per_s,
+                cycle_amplitude_psi_rad: finite_or_null(e.cycle_amplitude_psi_rad),
+            })
+            .collect(),
+        linear: r
+            .linear
+            .iter()
+            .map(|&(v, s)| LinearPoint {
+                v_m_per_s: v,
+                straight_rolling_stable: s,
+            })
+            .collect(),
+        notes: r.notes.clone(),
+    }
 }
 
 /// `shimmy sweep`.
 pub fn sweep(a: &SweepArgs) -> Result<String, CliError> {
     let spec = sweep_spec(a)?;
     let job = SweepJob::new(&spec).map_err(|e| CliError(e.to_string()))?;
-    Ok(out(&result_json(&spec, &job.run())))
+    Ok(to_json(&result_output(&spec, &job.run())))
 }

@@ -5,7 +5,6 @@
 //! with `--zeta --Sigma --V-min …` the senses along a whole dimensionless chart's Hopf boundaries).
 
 use super::args::{CliError, ModelArg, Point, Window, finite, positive, req};
-use super::commands::out;
 use super::orbit_args::{ContinueArg, CyclesArgs};
 use super::tyre_args::{TyreFlags, rig_config, tyre_point};
 use crate::orbit::BranchEvent;
@@ -17,14 +16,27 @@ use crate::orbit::tyre::LONG_BRANCH_AMPLITUDE_MAX_RAD;
 use crate::orbit::tyre::param;
 use crate::orbit::tyre_census::census;
 use crate::orbit::tyre_cycles::{branches, criticalities};
+use crate::output::criticality::{
+    ChartCriticality, ChartTyre, ChartWindow, CriticalityOutput, HopfSenseDecided, HopfSenseFailed,
+    HopfSenseOut, LineCriticality, MeshL1, RigChartCriticality, RigSetting, RigWindow, Senses,
+};
+use crate::output::cycles::{
+    CyclesOutput, TyreBranch, TyreBranchEvent, TyreBranchPoint, TyreBranches, TyreCycle,
+    TyreCycles, TyrePointOut,
+};
+use crate::output::to_json;
 use crate::sim::tyre::TyreSimConfig;
 use crate::stability::plane::DimensionalPlane;
 use clap::{Args, ValueEnum};
-use serde_json::{Value, json};
 
-fn point_json(c: &TyreSimConfig) -> Value {
+fn point_out(c: &TyreSimConfig) -> TyrePointOut {
     let t = &c.tyre;
-    json!({"v_m_per_s": t.speed_m_per_s, "l_m": t.caster_m, "mesh": c.mesh, "tails": format!("{:?}", c.tails)})
+    TyrePointOut {
+        v_m_per_s: t.speed_m_per_s,
+        l_m: t.caster_m,
+        mesh: c.mesh,
+        tails: format!("{:?}", c.tails),
+    }
 }
 
 /// `shimmy cycles --model string|steer`.
@@ -51,18 +63,16 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
             return Err(CliError("--from/--to need --continue v|l".into()));
         }
         let c = census(&cfg, 24.0).map_err(|e| CliError(e.0))?;
-        let cycles: Vec<Value> = c
+        let cycles = c
             .cycles
             .iter()
-            .map(|c| {
-                json!({
-                    "frequency_hz": 1.0 / c.orbit.period_s,
-                    "period_s": c.orbit.period_s,
-                    "amplitude_psi_rad": c.amplitude_psi_rad,
-                    "stable": c.orbit.stable(),
-                    "floquet_max_abs": c.orbit.floquet_max_abs(),
-                    "found": c.found,
-                })
+            .map(|c| TyreCycle {
+                frequency_hz: 1.0 / c.orbit.period_s,
+                period_s: c.orbit.period_s,
+                amplitude_psi_rad: c.amplitude_psi_rad,
+                stable: c.orbit.stable(),
+                floquet_max_abs: c.orbit.floquet_max_abs(),
+                found: c.found,
             })
             .collect();
         let mut notes = c.notes.clone();
@@ -71,13 +81,13 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
                 "not computed beyond A_psi = {a:.4} rad: a branch stopped at its amplitude bound ({LONG_BRANCH_AMPLITUDE_MAX_RAD} rad; the model's limit is |psi| < pi/2)"
             ));
         }
-        return Ok(out(&json!({
-            "point": point_json(&cfg),
-            "cycles": cycles,
-            "window_v_m_per_s": [c.window.0, c.window.1],
-            "not_computed_beyond_rad": c.not_computed_beyond_rad,
-            "found_by": "branches in v over the window from its Hopf points, each crossing of the point refined by Newton, and the cycle a 24 s simulation (psi_dot0 = -2 rad/s) settles on (if it settles), refined by shooting, with its own branch if it lies on none of them",
-            "notes": notes,
+        return Ok(to_json(&CyclesOutput::TyrePoint(TyreCycles {
+            point: point_out(&cfg),
+            cycles,
+            window_v_m_per_s: [c.window.0, c.window.1],
+            not_computed_beyond_rad: c.not_computed_beyond_rad,
+            found_by: "branches in v over the window from its Hopf points, each crossing of the point refined by Newton, and the cycle a 24 s simulation (psi_dot0 = -2 rad/s) settles on (if it settles), refined by shooting, with its own branch if it lies on none of them",
+            notes,
         })));
     };
     let pi = match which {
@@ -111,7 +121,7 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
         ));
     }
     let mut folds = Vec::new();
-    let out_b: Vec<Value> = bs
+    let out_b = bs
         .iter()
         .map(|b| {
             for e in &b.events {
@@ -120,39 +130,40 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
                     BranchEvent::PeriodDoubling { value, .. } => ("period_doubling", value),
                     BranchEvent::Torus { value, .. } => ("torus", value),
                 };
-                folds.push(json!({"kind": kind, "estimate": value}));
+                folds.push(TyreBranchEvent {
+                    kind,
+                    estimate: *value,
+                });
             }
-            let pts: Vec<Value> = b
+            let points = b
                 .points
                 .iter()
-                .map(|q| {
-                    json!({
-                        "v_m_per_s": q.params[param::V],
-                        "l_m": q.params[param::L],
-                        "frequency_hz": 1.0 / q.period_s,
-                        "amplitude_psi_rad": q.amplitude[0],
-                        "stable": q.stable,
-                        "floquet_max_abs": q.floquet_max_abs,
-                    })
+                .map(|q| TyreBranchPoint {
+                    v_m_per_s: q.params[param::V],
+                    l_m: q.params[param::L],
+                    frequency_hz: 1.0 / q.period_s,
+                    amplitude_psi_rad: q.amplitude[0],
+                    stable: q.stable,
+                    floquet_max_abs: q.floquet_max_abs,
                 })
                 .collect();
-            json!({"points": pts, "end": b.end.as_ref().map(|e| e.to_string())})
+            TyreBranch {
+                points,
+                end: b.end.as_ref().map(|e| e.to_string()),
+            }
         })
         .collect();
-    Ok(out(
-        &json!({"point": point_json(&cfg), "branches": out_b, "folds": folds, "not_computed_beyond_rad": beyond, "notes": notes}),
-    ))
+    Ok(to_json(&CyclesOutput::TyreBranches(TyreBranches {
+        point: point_out(&cfg),
+        branches: out_b,
+        folds,
+        not_computed_beyond_rad: beyond,
+        notes,
+    })))
 }
 
 /// How the senses are decided, in the output.
 const SENSE_RULE: &str = "sense: the sign of the first Lyapunov coefficient l1 (> 0 subcritical, < 0 supercritical; undecided where |l1| <= l1_error, its mesh difference); branch_sense: the side of the branch's orbit at A_psi ~ 0.04 rad (towards the linearly unstable side: supercritical; the stable side: subcritical)";
-
-/// Copies the fields of the object `add` into the object `v`.
-fn merge(v: &mut Value, add: Value) {
-    if let (Some(o), Value::Object(a)) = (v.as_object_mut(), add) {
-        o.extend(a);
-    }
-}
 
 /// The parameter of `shimmy criticality --vary`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -257,38 +268,46 @@ pub fn criticality(a: &CriticalityArgs) -> Result<String, CliError> {
         VaryArg::L => param::L,
     };
     let cs = criticalities(&cfg, pi, (from, to), a.samples).map_err(|e| CliError(e.0))?;
-    let pts: Vec<Value> = cs
+    let pts = cs
         .iter()
         .map(|(h, c)| {
-            let mut v = json!({
-                "value": h.value,
-                "frequency_hz": h.omega_rad_per_s / (2.0 * std::f64::consts::PI),
-                "re_dlambda_dp": h.re_dlambda_dp,
-            });
+            let frequency_hz = h.omega_rad_per_s / (2.0 * std::f64::consts::PI);
             match c {
-                Ok((c, m)) => {
-                    merge(&mut v, json!(c.summary()));
-                    v["l1_by_mesh"] = json!([
-                        {"mesh": m.mesh, "l1": m.l1, "hopf_value": h.value},
-                        {"mesh": m.other_mesh, "l1": m.l1_other, "hopf_value": m.hopf_other},
-                    ]);
-                    if c.agree() == Some(false) {
-                        v["note"] = json!("the normal form and the branch disagree on the sense");
-                    }
-                }
-                Err(e) => {
-                    v["sense"] = Value::Null;
-                    v["error"] = json!(e);
-                }
+                Ok((c, m)) => HopfSenseOut::Decided(HopfSenseDecided {
+                    value: h.value,
+                    frequency_hz,
+                    re_dlambda_dp: h.re_dlambda_dp,
+                    summary: c.summary(),
+                    l1_by_mesh: [
+                        MeshL1 {
+                            mesh: m.mesh,
+                            l1: m.l1,
+                            hopf_value: h.value,
+                        },
+                        MeshL1 {
+                            mesh: m.other_mesh,
+                            l1: m.l1_other,
+                            hopf_value: m.hopf_other,
+                        },
+                    ],
+                    note: (c.agree() == Some(false))
+                        .then_some("the normal form and the branch disagree on the sense"),
+                }),
+                Err(e) => HopfSenseOut::Failed(HopfSenseFailed {
+                    value: h.value,
+                    frequency_hz,
+                    re_dlambda_dp: h.re_dlambda_dp,
+                    sense: None,
+                    error: e.clone(),
+                }),
             }
-            v
         })
         .collect();
-    Ok(out(&json!({
-        "point": point_json(&cfg),
-        "vary": if pi == param::V { "v" } else { "l" },
-        "hopf": pts,
-        "sense_rule": SENSE_RULE,
+    Ok(to_json(&CriticalityOutput::Line(LineCriticality {
+        point: point_out(&cfg),
+        vary: if pi == param::V { "v" } else { "l" },
+        hopf: pts,
+        sense_rule: SENSE_RULE,
     })))
 }
 
@@ -330,21 +349,21 @@ fn chart_criticality(a: &CriticalityArgs) -> Result<String, CliError> {
     spec.folds = a.folds;
     let pts = chart_senses(&spec).map_err(CliError)?;
     let (bautin, bautin_failed) = bautin_points(&spec, &pts).map_err(CliError)?;
-    let mut v = senses_json(
-        &pts,
-        json!({
-            "model": base.kind.name(),
-            "params": base,
-            "window": {"V": [v_range.0, v_range.1], "L": [l_range.0, l_range.1]},
-            "tyre": {"a_m": spec.half_contact_m, "k_n_per_m2": spec.stiffness_n_per_m2,
-                     "omega_n_rad_per_s": spec.omega_n_rad_per_s, "mesh": spec.mesh},
-        }),
-    );
-    v["bautin"] = json!(bautin);
-    if !bautin_failed.is_empty() {
-        v["bautin_failed"] = json!(bautin_failed);
-    }
-    Ok(out(&v))
+    Ok(to_json(&CriticalityOutput::Chart(ChartCriticality {
+        model: base.kind.name(),
+        params: base,
+        window: ChartWindow {
+            v: [v_range.0, v_range.1],
+            l: [l_range.0, l_range.1],
+        },
+        tyre: ChartTyre {
+            a_m: spec.half_contact_m,
+            k_n_per_m2: spec.stiffness_n_per_m2,
+            omega_n_rad_per_s: spec.omega_n_rad_per_s,
+            mesh: spec.mesh,
+        },
+        senses: senses(pts, bautin, bautin_failed),
+    })))
 }
 
 /// `shimmy criticality --rig J_A+ --V-min … --V-max … --L-min … --L-max …`: the sense of
@@ -374,39 +393,43 @@ fn rig_chart_criticality(a: &CriticalityArgs, extra: f64) -> Result<String, CliE
     spec.folds = a.folds;
     let pts = plane_senses(&spec).map_err(CliError)?;
     let (bautin, bautin_failed) = run_to_end(BautinSearch::for_plane(&spec, &pts));
-    let mut v = senses_json(
-        &pts,
-        json!({
-            "model": "steer",
-            "rig": {"extra_inertia_kgm2": extra, "mesh": spec.mesh, "rows": spec.rows},
-            "window": {"v_m_per_s": [v_range.0, v_range.1], "l_m": [l_range.0, l_range.1]},
-            "units": "points' V is v [m/s], L is l [m]; hopf_value and fold values are v [m/s]",
-        }),
-    );
-    v["bautin"] = json!(bautin);
-    if !bautin_failed.is_empty() {
-        v["bautin_failed"] = json!(bautin_failed);
-    }
-    Ok(out(&v))
+    Ok(to_json(&CriticalityOutput::RigChart(RigChartCriticality {
+        model: "steer",
+        rig: RigSetting {
+            extra_inertia_kgm2: extra,
+            mesh: spec.mesh,
+            rows: spec.rows,
+        },
+        window: RigWindow {
+            v_m_per_s: [v_range.0, v_range.1],
+            l_m: [l_range.0, l_range.1],
+        },
+        units: "points' V is v [m/s], L is l [m]; hopf_value and fold values are v [m/s]",
+        senses: senses(pts, bautin, bautin_failed),
+    })))
 }
 
-/// The senses' JSON: `head`'s fields, the points, the counts, the bistable zones and a note when
-/// the window holds no Hopf boundary.
-fn senses_json(pts: &[SensePoint], head: Value) -> Value {
+/// The senses of a chart: the points, the counts, the bistable zones, the Bautin points and a
+/// note when the window holds no Hopf boundary.
+fn senses(
+    pts: Vec<SensePoint>,
+    bautin: Vec<crate::orbit::bautin::BautinPoint>,
+    bautin_failed: Vec<String>,
+) -> Senses {
     let count = |s: Sense| pts.iter().filter(|p| p.sense == Some(s)).count();
-    let zones: Vec<Vec<[f64; 2]>> = bistable_zones(pts).into_iter().map(|p| p.0).collect();
-    let mut v = head;
-    v["points"] = json!(pts);
-    v["supercritical"] = json!(count(Sense::Supercritical));
-    v["subcritical"] = json!(count(Sense::Subcritical));
-    v["failed"] = json!(pts.iter().filter(|p| p.sense.is_none()).count());
-    v["bistable_zones"] = json!(zones);
-    v["sense_rule"] = json!(SENSE_RULE);
-    if pts.is_empty() {
-        v["note"] = json!(
+    let zones: Vec<Vec<[f64; 2]>> = bistable_zones(&pts).into_iter().map(|p| p.0).collect();
+    Senses {
+        supercritical: count(Sense::Supercritical),
+        subcritical: count(Sense::Subcritical),
+        failed: pts.iter().filter(|p| p.sense.is_none()).count(),
+        bistable_zones: zones,
+        sense_rule: SENSE_RULE,
+        note: pts.is_empty().then_some(
             "no Hopf boundary of the linear theory was traced in this window (it holds none, or it \
-             is so wide that the tracer's grid misses the islands: narrow it)"
-        );
+             is so wide that the tracer's grid misses the islands: narrow it)",
+        ),
+        points: pts,
+        bautin,
+        bautin_failed,
     }
-    v
 }

@@ -4,6 +4,8 @@
 
 use super::args::CliError;
 use crate::orbit::validation::{Size, markdown, run};
+use crate::output::to_json_pretty;
+use crate::output::validate::{Stage, ValidateOutput};
 use clap::{Args, ValueEnum};
 
 /// The table's size.
@@ -46,12 +48,18 @@ pub fn validate(
     })
     .map_err(|e| CliError(format!("validation: {e}")))?;
     let text = if json {
-        let stages: Vec<_> = stages
+        let stages = stages
             .iter()
-            .map(|(stage, seconds)| serde_json::json!({"stage": stage, "seconds": seconds}))
+            .map(|(stage, seconds)| Stage {
+                stage: stage.clone(),
+                seconds: *seconds,
+            })
             .collect();
-        serde_json::to_string_pretty(&serde_json::json!({"rows": rows, "stages": stages}))
-            .map_err(|e| CliError(e.to_string()))?
+        let out = ValidateOutput {
+            rows: rows.clone(),
+            stages,
+        };
+        to_json_pretty(&out).map_err(|e| CliError(e.to_string()))?
     } else {
         let mut t = markdown(&rows);
         t.push_str("\nWall time by stage (one core): ");
