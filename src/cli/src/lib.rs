@@ -16,6 +16,7 @@ pub mod locus;
 pub mod orbit_args;
 pub mod orbits;
 pub mod output;
+pub mod schema;
 pub mod simulate;
 pub mod sweep;
 pub mod tyre_args;
@@ -77,6 +78,8 @@ pub enum Command {
     Validate(validate::ValidateArgs),
     /// Timings of charts, boundaries, roots and simulations.
     Bench(bench::BenchArgs),
+    /// The JSON schema of a command's output (or of every command's with --all).
+    Schema(schema::SchemaArgs),
 }
 
 impl Command {
@@ -106,6 +109,7 @@ impl Command {
                 };
                 Ok(bench::format(&figs, "1 thread"))
             }
+            Command::Schema(a) => schema::schema(a),
         }
     }
 }
