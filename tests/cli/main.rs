@@ -6,3 +6,4 @@ mod commands;
 mod golden;
 mod orbit_tyre;
 mod properties;
+mod schemas;
