@@ -2,6 +2,7 @@
 //! against (tests/cli/wasm_core.rs): one binary, modules by topic.
 
 mod cli_orbits;
+mod command_line;
 mod commands;
 mod golden;
 mod orbit_tyre;

@@ -114,6 +114,12 @@ impl Command {
     }
 }
 
+/// The command line's definition (clap's `Command`: every subcommand, flag and help text), for
+/// the tests and the generated reference in docs/cli.md.
+pub fn command_line() -> clap::Command {
+    <Cli as clap::CommandFactory>::command()
+}
+
 /// Runs one command line (without the program name); returns what to print (`--help` and a bare
 /// `shimmy` return the help text). `now_ms` is the clock of `shimmy bench` (milliseconds, any origin).
 pub fn run(argv: &[String], now_ms: &dyn Fn() -> f64) -> Result<String, CliError> {
@@ -165,42 +171,4 @@ fn one_line(e: &clap::Error) -> CliError {
         msg.push_str(&format!(" (see `{u} --help`)"));
     }
     CliError(msg)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use clap::CommandFactory;
-
-    /// clap's own consistency checks of every command (unique ids, valid defaults, ...).
-    #[test]
-    fn the_command_line_definition_is_consistent() {
-        Cli::command().debug_assert();
-    }
-
-    #[test]
-    fn a_misspelt_flag_is_rejected_with_a_suggestion() {
-        let argv: Vec<String> = "roots --V 0.3 --L 5 --Zeta 0.5"
-            .split(' ')
-            .map(String::from)
-            .collect();
-        let e = run(&argv, &|| 0.0).unwrap_err().0;
-        assert!(e.contains("'--Zeta'") && e.contains("'--zeta'"), "{e}");
-        assert!(!e.contains('\n'), "{e}");
-    }
-
-    #[test]
-    fn every_command_has_its_own_help() {
-        for cmd in Cli::command().get_subcommands() {
-            let name = cmd.get_name().to_string();
-            if name == "help" {
-                continue;
-            }
-            let out = run(&[name.clone(), "--help".into()], &|| 0.0).expect(&name);
-            assert!(
-                out.contains(&format!("Usage: shimmy {name}")),
-                "{name}: {out}"
-            );
-        }
-    }
 }
