@@ -4,9 +4,9 @@
 
 use shimmy_core::model::TrolleyDimensional;
 use shimmy_core::model::presets::Presets;
-use shimmy_core::sim::Status;
 use shimmy_core::sim::rigid::RigidSim;
 use shimmy_core::sim::signal::amplitude_and_frequency;
+use shimmy_core::sim::{Divergence, Status};
 
 fn point_b() -> TrolleyDimensional {
     let ps = Presets::get();
@@ -88,8 +88,11 @@ fn bad_input_is_rejected_and_blow_up_is_reported() {
     let st = sim.run_until(60.0, |_, y| assert!(y.iter().all(|x| x.is_finite())));
     match st {
         Status::Diverged { reason, t } => assert!(
-            (reason.contains("π/2") || reason.contains("non-finite")) && t < 60.0,
-            "{reason} at {t}"
+            matches!(
+                reason,
+                Divergence::RigidCasterAngle { .. } | Divergence::NonFinite { .. }
+            ) && t < 60.0,
+            "{reason:?} at {t}"
         ),
         other => panic!("expected a stop, got {other:?}"),
     }

@@ -5,10 +5,10 @@
 
 use shimmy_core::model::presets::Presets;
 use shimmy_core::model::{ModelKind, stationary};
-use shimmy_core::sim::Status;
 use shimmy_core::sim::spectrum::Spectrum;
 use shimmy_core::sim::trace::{Trace, record};
 use shimmy_core::sim::tyre::{Friction, SlidingMethod, TyreSim, TyreSimConfig};
+use shimmy_core::sim::{Divergence, Status};
 use shimmy_core::stability::{Region, spectrum};
 
 pub(crate) fn config(name: &str) -> TyreSimConfig {
@@ -79,7 +79,11 @@ fn point_e_stops_on_a_near_vertical_contact_line() {
     let (s, tr) = record(&mut sim, 32.0, 5);
     match s {
         Status::Diverged { reason, t } => {
-            assert!(reason.contains("near-vertical"), "{reason}");
+            assert!(
+                matches!(reason, Divergence::NearVerticalContactLine { slope, .. } if slope > 20.0),
+                "{reason:?}"
+            );
+            assert!(reason.to_string().contains("near-vertical"), "{reason}");
             assert!(t > 2.0 && t < 32.0, "t = {t}");
         }
         other => panic!("E should stop, got {other:?}"),
@@ -129,7 +133,10 @@ fn points_g_and_h_grow_into_large_motions() {
         assert!(max_abs(&tr, 0.0, 1.0) > 1.0, "{name}");
         assert!(tr.psi_rad.iter().all(|x| x.is_finite()));
         if let Status::Diverged { reason, .. } = &s {
-            assert!(reason.contains("π/2"), "{name}: {reason}");
+            assert!(
+                matches!(reason, Divergence::TyreCasterAngle { psi_rad } if psi_rad.abs() >= 1.57),
+                "{name}: {reason:?}"
+            );
         }
         // Non-harmonic: the large motion has a strong third harmonic.
         let n = tr.len();

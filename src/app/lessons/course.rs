@@ -22,7 +22,7 @@ use serde::Deserialize;
 use crate::app::state::link_keys::{LINK_KEYS, LinkKey, LinkValue};
 
 /// The lessons' text, in the binary.
-pub const LESSONS_JSON: &str = include_str!("../../assets/lessons.json");
+pub const LESSONS_JSON: &str = include_str!("../../../assets/lessons.json");
 
 /// A parameter a condition can name: a numeric key of the link that the link-key table
 /// ([`LINK_KEYS`]) marks for the lessons (`in_lessons`).

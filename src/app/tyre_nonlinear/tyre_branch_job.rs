@@ -16,7 +16,6 @@ use crate::orbit::hopf_branches::HopfBranches;
 use crate::orbit::tyre::{TyreFamily, long_branch_settings, param};
 use crate::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling};
 use crate::sim::tyre::TyreSimConfig;
-use serde::{Deserialize, Serialize};
 use web_time::{Duration, Instant};
 
 /// What the branches depend on: the sweep's row (l, J_A+, speed range) and the mesh.

@@ -9,9 +9,9 @@
 use egui::{FontData, FontDefinitions, FontFamily, FontTweak};
 use std::sync::Arc;
 
-const UBUNTU_LIGHT: &[u8] = include_bytes!("../../assets/fonts/Ubuntu-Light.subset.ttf");
-const HACK: &[u8] = include_bytes!("../../assets/fonts/Hack-Regular.subset.ttf");
-const EGUI_ICONS: &[u8] = include_bytes!("../../assets/fonts/egui-icons.ttf");
+const UBUNTU_LIGHT: &[u8] = include_bytes!("../../../assets/fonts/Ubuntu-Light.subset.ttf");
+const HACK: &[u8] = include_bytes!("../../../assets/fonts/Hack-Regular.subset.ttf");
+const EGUI_ICONS: &[u8] = include_bytes!("../../../assets/fonts/egui-icons.ttf");
 
 /// The font definitions to install with `Context::set_fonts`.
 pub fn definitions() -> FontDefinitions {

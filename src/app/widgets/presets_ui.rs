@@ -1,6 +1,6 @@
 //! One-click parameter sets of the seed.
 
-use crate::app::state::explorer_state::{ChartWindow, ExplorerState};
+use crate::app::state::explorer_state::{ChartWindow, ExplorerState, RigChart};
 use crate::app::state::presets::{apply_fig_5_23, apply_point};
 use crate::model::presets::{PresetKind, Presets};
 use crate::model::{ModelKind, ModelParams};

@@ -4,7 +4,7 @@
 //! lateral displacement of the king pin on its spring k_l and damper b_l. Classical RK4 with a fixed
 //! step: deterministic, and the same operations natively and in wasm.
 
-use super::{SimError, Status};
+use super::{Divergence, SimError, Status};
 use crate::model::TrolleyDimensional;
 use crate::num::Real;
 
@@ -98,16 +98,15 @@ impl RigidSim {
         let next = [0, 1, 2].map(|i| y[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
         if !next.iter().all(|x| x.is_finite()) {
             return Status::Diverged {
-                reason: format!("the state became non-finite after {y:?}"),
+                reason: Divergence::NonFinite {
+                    after: Some(y.to_vec()),
+                },
                 t: self.t,
             };
         }
         if next[0].abs() >= PSI_LIMIT {
             return Status::Diverged {
-                reason: format!(
-                    "the caster angle reached ψ = {:.4} rad, where (3.19) is singular (|ψ| = π/2)",
-                    next[0]
-                ),
+                reason: Divergence::RigidCasterAngle { psi_rad: next[0] },
                 t: self.t + h,
             };
         }

@@ -4,7 +4,7 @@
 //! it shows what the Hopf calculation describes; [`super::rigid::RigidSim`] is the full (3.19).
 //! Classical RK4 with a fixed step.
 
-use super::{SimError, Status};
+use super::{Divergence, SimError, Status};
 use crate::stability::rigid::Rigid;
 use nalgebra::Vector3;
 
@@ -61,10 +61,7 @@ impl CubicRigidSim {
         // beyond |ψ| = 1 the third-order truncation has no meaning; stop before it blows up
         if !next.iter().all(|x| x.is_finite()) || next[0].abs() > 1.0 {
             return Status::Diverged {
-                reason: format!(
-                    "ψ = {:.3} rad: outside the range of the cubic truncation (3.23)",
-                    next[0]
-                ),
+                reason: Divergence::OutsideCubicRange { psi_rad: next[0] },
                 t: self.t,
             };
         }

@@ -5,7 +5,7 @@
 use super::config::TyreSimConfig;
 use super::contact::ContactLine;
 use super::sliding::SlipState;
-use crate::sim::{SimError, Status};
+use crate::sim::{Divergence, SimError, Status};
 
 /// Courant number of the sub-steps (SSP-RK3 with the third-order upwind stencil is stable to ≈ 1.6).
 const COURANT: f64 = 0.8;
@@ -271,9 +271,10 @@ impl TyreSim {
             .fold(self.line.v, f64::max);
         let sub = (dt * fastest / (COURANT * self.line.dx)).ceil().max(1.0);
         if sub.is_nan() || sub > MAX_SUBSTEPS as f64 {
-            return self.diverge(format!(
-                "the transport speed {fastest:.3e} m/s needs more than {MAX_SUBSTEPS} sub-steps per step"
-            ));
+            return self.diverge(Divergence::TooManySubsteps {
+                speed_m_per_s: fastest,
+                max: MAX_SUBSTEPS,
+            });
         }
         let n_sub = sub as usize;
         let h = dt / sub;
@@ -309,7 +310,7 @@ impl TyreSim {
         self.status.clone()
     }
 
-    fn diverge(&mut self, reason: String) -> Status {
+    fn diverge(&mut self, reason: Divergence) -> Status {
         self.status = Status::Diverged { reason, t: self.t };
         self.status.clone()
     }
@@ -321,22 +322,14 @@ impl TyreSim {
             && self.psi_ddot.is_finite()
             && self.q.iter().all(|q| q.is_finite());
         if !finite {
-            return self.diverge("the state became non-finite".into());
+            return self.diverge(Divergence::NonFinite { after: None });
         }
         if self.psi.abs() >= std::f64::consts::FRAC_PI_2 {
-            return self.diverge(format!(
-                "the caster angle reached ψ = {:.3} rad: beyond ±π/2 the leading and rear points swap, \
-                 which the model does not cover (sec. 4.8)",
-                self.psi
-            ));
+            return self.diverge(Divergence::TyreCasterAngle { psi_rad: self.psi });
         }
         let (slope, at) = self.line.steepest(&self.q);
         if slope > SLOPE_LIMIT {
-            return self.diverge(format!(
-                "the contact line became near-vertical: |dq/dx| = {slope:.1} at x = {:.1} mm \
-                 (the seed's solver stops here too, Fig 4.15 case E)",
-                at * 1e3
-            ));
+            return self.diverge(Divergence::NearVerticalContactLine { slope, at_m: at });
         }
         let qdot_max = self.q_dot.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         if self.psi_dot.abs() < SETTLED.0 && self.psi_ddot.abs() < SETTLED.1 && qdot_max < SETTLED.2
