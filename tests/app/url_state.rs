@@ -58,3 +58,57 @@ fn garbage_is_reported_and_never_applied() {
     assert_eq!(s2.params.kind, base.params.kind);
     assert!(!n2.is_empty() && s2.params.validate().is_ok());
 }
+
+/// The link-key table is the one list of keys: every key a state writes is in it once, reading
+/// the written link back gives no notice, and the user guide names every key.
+#[test]
+fn every_link_key_is_written_read_and_documented() {
+    use shimmy::app::state::link_keys::{LINK_KEYS, link_key};
+    let mut s = ExplorerState::for_model(ModelKind::Steer);
+    s.rig_chart = Some(RigChart::fig_5_10(3.17));
+    let f = to_fragment(&s);
+    let written: Vec<&str> = f
+        .split('&')
+        .map(|kv| kv.split_once('=').map_or(kv, |(k, _)| k))
+        .collect();
+    let names: Vec<&str> = LINK_KEYS.iter().map(|k| k.name).collect();
+    assert_eq!(written, names, "a link writes every key of the table, in its order");
+    for n in &names {
+        assert_eq!(names.iter().filter(|m| *m == n).count(), 1, "{n} twice");
+        assert!(link_key(n).is_some());
+    }
+    let (_, notices) = from_fragment(&f, &ExplorerState::default());
+    assert!(notices.is_empty(), "{notices:?}");
+    let guide = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/user-guide.md"))
+        .expect("docs/user-guide.md");
+    let section = guide
+        .split("## Links (URL keys)")
+        .nth(1)
+        .and_then(|s| s.split("\n## ").next())
+        .expect("the user guide's links section");
+    let missing: Vec<&&str> = names
+        .iter()
+        .filter(|n| !section.contains(&format!("`{n}`")))
+        .collect();
+    assert!(missing.is_empty(), "keys the user guide does not name: {missing:?}");
+}
+
+/// The lessons may name exactly the table's keys marked for them (the operating point's
+/// parameters, the rig's J_A+, the nonlinear mode's point and the simulation's kick and speed).
+#[test]
+fn the_lessons_parameters_come_from_the_link_key_table() {
+    use shimmy::app::lessons::course::Param;
+    let names: Vec<&str> = Param::all().map(|p| p.name()).collect();
+    for n in [
+        "V", "L", "zeta", "Sigma", "K", "B", "kappa", "chi", "rig", "bl", "nlv", "nll", "psi0",
+        "kick", "speed",
+    ] {
+        assert!(names.contains(&n), "{n}: {names:?}");
+        assert_eq!(Param::parse(n).map(|p| p.name()), Some(n));
+    }
+    assert_eq!(names.len(), 15, "{names:?}");
+    assert!(Param::parse("Vmin").is_none() && Param::parse("model").is_none());
+    let s = ExplorerState::default();
+    assert_eq!(Param::parse("zeta").and_then(|p| p.value(&s)), Some(s.params.zeta));
+    assert_eq!(Param::parse("rig").and_then(|p| p.value(&s)), None);
+}
