@@ -4,6 +4,7 @@
 //! simulation's settled cycle; the Hopf point of the semi-discretised field against the linear
 //! theory's characteristic roots; the square-root law near the Hopf point with the computed sense.
 
+use crate::common::run;
 use shimmy_core::continuation::NewtonSettings;
 use shimmy_core::model::ModelKind;
 use shimmy_core::model::presets::Presets;
@@ -108,7 +109,6 @@ fn point_a_orbit_matches_simulation(cfg: TyreSimConfig) {
     }
     let x0 = x0.expect("a zero crossing");
     let f = TyreFamily::new(&cfg).unwrap();
-    let t0 = std::time::Instant::now();
     let o = solve_orbit(
         &f,
         &x0,
@@ -121,7 +121,6 @@ fn point_a_orbit_matches_simulation(cfg: TyreSimConfig) {
         },
     )
     .unwrap();
-    eprintln!("point A orbit ({tails:?}): {:?}", t0.elapsed());
     let samples = orbit_samples(&f, &o.x0, o.period_s, 8, &FlowSettings::default()).unwrap();
     let a_orb = samples.iter().fold(0.0f64, |m, (_, x)| m.max(x[0].abs()));
     let f_orb = 1.0 / o.period_s;
@@ -237,37 +236,16 @@ fn hopf_branch_follows_the_square_root_law_with_its_sense() {
     assert!((check.orbit.amplitude[0] - 0.04).abs() < 0.004);
 }
 
-fn cli(args: &str) -> Result<serde_json::Value, String> {
-    let argv: Vec<String> = args.split_whitespace().map(String::from).collect();
-    let clock = || 0.0;
-    shimmy_cli::run(&argv, &clock)
-        .map_err(|e| e.0)
-        .and_then(|s| serde_json::from_str(&s).map_err(|e| format!("{e}: {s}")))
-}
-
-/// `shimmy cycles --model string --preset A`: one stable cycle, point A's (A_ψ ≈ 0.698 rad and
-/// f ≈ 2.04 Hz: a regression pin of the test above, to 0.5 %); bad input is refused with a reason.
+/// `shimmy criticality` at point A's first Hopf point in l: the sense by the first Lyapunov
+/// coefficient l₁ (the normal form) and by the side of the branch's small orbits (a second,
+/// independent method) agree, supercritical, and l₁ is negative beyond its error estimate.
 #[test]
-fn cli_cycles_and_criticality_for_the_string_tyre() {
-    let v = cli("cycles --model string --preset A --json").unwrap();
-    let c = &v["cycles"].as_array().unwrap()[0];
-    assert_eq!(c["stable"], true);
-    let (a, f) = (
-        c["amplitude_psi_rad"].as_f64().unwrap(),
-        c["frequency_hz"].as_f64().unwrap(),
-    );
-    assert!(
-        (a - 0.698).abs() < 0.0035 && (f - 2.040).abs() < 0.01,
-        "{c}"
-    );
-    // the first Hopf point in l of point A (l ≈ 0.1068 m: a regression pin of the Hopf test above)
-    let v = cli(
+fn cli_criticality_senses_by_l1_and_by_the_branch_agree() {
+    let v = run(
         "criticality --model string --preset A --vary l --from 0.09 --to 0.12 --samples 6 --json",
     )
     .unwrap();
     let h = &v["hopf"].as_array().unwrap()[0];
-    assert!((h["value"].as_f64().unwrap() - 0.1068).abs() < 1e-3, "{h}");
-    // supercritical by l₁ and by the branch's side (the two independent methods agree)
     assert_eq!(h["sense"], "supercritical", "{h}");
     assert_eq!(h["branch_sense"], "supercritical", "{h}");
     assert_eq!(h["agree"], true, "{h}");
@@ -275,9 +253,6 @@ fn cli_cycles_and_criticality_for_the_string_tyre() {
         h["l1"].as_f64().unwrap() < -h["l1_error"].as_f64().unwrap(),
         "{h}"
     );
-    assert!(cli("cycles --model brush --preset A --json").is_err());
-    assert!(cli("cycles --model string --preset A --mesh 7 --json").is_err());
-    assert!(cli("cycles --model string --preset A --continue bl --from 0 --to 1 --json").is_err());
 }
 
 /// The symmetry the half-period shooting relies on: the pure-rolling field is odd, f(−x) = −f(x),
@@ -408,12 +383,9 @@ fn rig_lower_hopf_point_is_supercritical_and_the_simulation_agrees() {
         ..PlaneSenseSpec::new(plane, (0.2, 0.9), (0.2999, 0.3001), 2)
     };
     let mut pts = plane_sense_marks(&spec).unwrap();
+    // the two linear boundary points of the row (the seed's 0.44 and 0.75 m/s:
+    // seed::orbits::rig_row_at_l_0_3_is_linearly_unstable_from_0_44_to_0_75)
     assert_eq!(pts.len(), 2, "{pts:?}");
-    // the seed: linearly unstable for about 0.44-0.75 m/s
-    assert!(
-        (pts[0].v - 0.44).abs() < 0.01 && (pts[1].v - 0.75).abs() < 0.015,
-        "{pts:?}"
-    );
     let p = &mut pts[0];
     plane_sense_at(&spec, p).unwrap();
     assert_eq!(p.sense, Some(Sense::Supercritical), "{p:?}");

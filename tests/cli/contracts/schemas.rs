@@ -6,17 +6,10 @@
 #[path = "schemas/check.rs"]
 mod check;
 
+use crate::common::run;
 use check::{check, output_keys};
 use serde_json::{Value, json};
 use shimmy_cli::output::{COMMANDS, schema_of};
-
-/// `args` through `shimmy_cli::run` (zero clock): the output parsed, or the error.
-fn run(args: &str) -> Result<Value, String> {
-    let argv: Vec<String> = args.split_whitespace().map(String::from).collect();
-    shimmy_cli::run(&argv, &|| 0.0)
-        .map_err(|e| e.0)
-        .map(|s| serde_json::from_str(&s).unwrap_or(Value::String(s)))
-}
 
 /// A representative invocation of every output shape of every command with JSON output.
 const INVOCATIONS: &[(&str, &str)] = &[
@@ -213,7 +206,10 @@ fn shimmy_schema_prints_each_commands_schema() {
     for (name, _) in COMMANDS {
         let printed = run(&format!("schema {name}")).unwrap();
         assert_eq!(printed, schema(name), "{name}");
-        assert!(printed.get("$schema").is_some(), "{name}: {printed}");
+        assert_eq!(
+            printed["$schema"], "https://json-schema.org/draft/2020-12/schema",
+            "{name}"
+        );
     }
     let all = run("schema --all").unwrap();
     let names: Vec<&str> = all
@@ -225,14 +221,14 @@ fn shimmy_schema_prints_each_commands_schema() {
     let mut expected: Vec<&str> = COMMANDS.iter().map(|c| c.0).collect();
     expected.sort_unstable();
     assert_eq!(names, expected);
-    for bad in [
-        "schema",
-        "schema bench",
-        "schema nosuch",
-        "schema roots --all",
+    for (bad, needle) in [
+        ("schema", "name a command"),
+        ("schema bench", "invalid value 'bench'"),
+        ("schema nosuch", "a similar value exists: 'locus'"),
+        ("schema roots --all", "cannot be used with '--all'"),
     ] {
         let e = run(bad).unwrap_err();
-        assert!(!e.contains('\n'), "{bad}: {e}");
+        assert!(e.contains(needle) && !e.contains('\n'), "{bad}: {e}");
     }
 }
 
