@@ -1,6 +1,6 @@
 //! The numerical core in the browser (wasm-bindgen-test, headless Chromium) against golden
 //! values written by the native run (`tests/cli/golden/core.json`, checked natively by
-//! `tests/golden.rs`): integer counts must be identical, roots equal to 1e-10.
+//! `pins::golden` of tests/cli/main.rs): integer counts must be identical, roots equal to 1e-10.
 #![cfg(target_arch = "wasm32")]
 
 use wasm_bindgen_test::*;

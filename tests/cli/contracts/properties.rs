@@ -5,7 +5,7 @@
 //! argument-principle count.
 //!
 //! Cases per property: `PROPTEST_CASES` (default below, a few thousand in all for CI). The long
-//! run of the README: `PROPTEST_CASES=100000 cargo test --release -p shimmy-cli --test cli contracts::properties`.
+//! run of the README: `PROPTEST_CASES=20000 cargo test --release -p shimmy-cli --test cli contracts::properties`.
 #![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;

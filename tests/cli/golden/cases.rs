@@ -1,5 +1,5 @@
-//! Shared by tests/golden.rs (native) and tests/wasm_core.rs (browser): a fixed set of core
-//! computations whose results are stored in tests/golden/core.json.
+//! Shared by tests/cli/pins/golden.rs (native, through tests/cli/common) and tests/cli/wasm_core.rs
+//! (browser): a fixed set of core computations whose results are stored in tests/cli/golden/core.json.
 #![allow(dead_code)]
 
 use serde::{Deserialize, Serialize};
@@ -265,7 +265,8 @@ pub fn assert_same(a: &Golden, b: &Golden) {
     );
 }
 
-/// A few of the seed's statements (also run natively by tests/seed_linear.rs in more detail).
+/// A few of the seed's statements (run natively as `seed::statements`; tests/core/seed_linear.rs
+/// asserts them in more detail).
 pub fn seed_statements() {
     let z = rigid::zeta_cr(8.0, 0.203, 5.67, 0.01, 0.2).expect("ζ_cr");
     assert!((z - 0.117).abs() < 0.001, "ζ_cr = {z}");
