@@ -1,5 +1,8 @@
-//! Numerical continuation shared by the whole core: a damped Newton solver ([`newton`]) and one
-//! pseudo-arclength predictor–corrector ([`Arclength`]) for curves F(u) = 0, F: ℝ^{m+1} → ℝ^m.
+//! Numerical continuation shared by the whole core: a damped Newton solver ([`newton`]), one
+//! pseudo-arclength predictor–corrector ([`Arclength`]) for curves F(u) = 0, F: ℝ^{m+1} → ℝ^m,
+//! and one branch driver on top of it: a direction ([`Leg`]) or both ways from a start
+//! ([`Tracer`]), clipped to a window, tested for closure, with an event hook and a typed [`End`];
+//! the problem-specific parts come in through [`BranchProblem`].
 //!
 //! Its users: the D-subdivision boundaries of the linear theory (`stability::boundary`, D(iω; V, L)
 //! = 0 and D(0; V, L) = 0, seed eqs 4.50–4.51), and the nonlinear theory of `orbit` (branches of
@@ -7,10 +10,18 @@
 //! a work bound and ends with a typed [`SolveError`] that carries the numbers.
 
 mod arclength;
+mod end;
+mod leg;
 mod newton;
+mod problem;
+mod tracer;
 
 pub use arclength::{Arclength, ArclengthSettings, Curve, StepInfo};
+pub use end::End;
+pub use leg::{Advance, ClosureTest, Leg, LegSettings};
 pub use newton::{NewtonRun, NewtonSettings, Solved, newton, null_vector};
+pub use problem::{BranchProblem, Hook, Located, Progress, TwoWay};
+pub use tracer::{Ends, LegState, Traced, Tracer};
 
 use std::fmt;
 
