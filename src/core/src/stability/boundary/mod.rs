@@ -7,10 +7,14 @@
 use super::charfn::{CharFnInV, char_fn_unchecked};
 use super::crossings::row_crossings_below;
 use super::quasi::C64;
-use crate::continuation::{Arclength, ArclengthSettings, Curve, EvalError, NewtonSettings};
+use crate::continuation::{
+    Arclength, ArclengthSettings, BranchProblem, ClosureTest, Curve, EvalError, LegSettings,
+    Located, NewtonSettings, Progress, SolveError, Tracer, TwoWay,
+};
 use crate::model::{ModelParams, ParamError};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector2, Vector3};
 use serde::Serialize;
+use std::convert::Infallible;
 
 mod double_hopf;
 use double_hopf::double_hopf_points;
@@ -325,19 +329,60 @@ fn boundary_settings(scale: Vec<f64>, grow: f64, fast: usize, tol: f64) -> Arcle
     }
 }
 
-/// Pseudo-arclength continuation of D(iω; V, L) = 0 (the shared stepper of
-/// [`crate::continuation`]) in unknowns scaled by (ΔV, ΔL, ω_max).
-fn trace_hopf(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
-    let wm = pb.spec.omega_max;
-    let scale = Vector3::new(pb.dv, pb.dl, wm);
-    let to_pt = |u: &Vector3<f64>| BoundaryPoint {
-        v: u[0] * scale[0],
-        l: u[1] * scale[1],
-        omega: u[2] * scale[2],
-    };
-    let jac = |u: &Vector3<f64>| {
-        let pt = to_pt(u);
-        let (d, dv, dl, dw, s) = pb.d(pt.v, pt.l, pt.omega);
+/// The driver's settings of a boundary: 6000 points per direction, and for the Hopf curves the
+/// closure test (back at the seed, scaled, after a journey of ten longest steps).
+fn boundary_leg(closure: bool) -> LegSettings {
+    LegSettings {
+        max_points: MAX_POINTS,
+        closure: closure.then_some(ClosureTest {
+            after_travel: Some(10.0 * H_MAX),
+            min_points: 0,
+            min_marks: 0,
+            factor: 1.5,
+            floor: H_MAX * 0.25,
+        }),
+    }
+}
+
+/// A Hopf curve for the branch driver: D(iω; V, L) = 0 in unknowns scaled by (ΔV, ΔL, ω_max),
+/// clipped to the window and to 0 < ω ≤ ω_max, closed when back at the seed (an unstable
+/// island).
+struct HopfTrace<'a, 'b> {
+    pb: &'a Problem<'b>,
+    scale: Vector3<f64>,
+    u0: DVector<f64>,
+    z0: Vector3<f64>,
+    /// The last point kept (scaled).
+    z: Vector3<f64>,
+}
+
+impl<'a, 'b> HopfTrace<'a, 'b> {
+    fn new(pb: &'a Problem<'b>, seed: &BoundaryPoint) -> Self {
+        let scale = Vector3::new(pb.dv, pb.dl, pb.spec.omega_max);
+        let u0 = DVector::from_vec(vec![seed.v, seed.l, seed.omega]);
+        let z0 = Vector3::new(u0[0] / scale[0], u0[1] / scale[1], u0[2] / scale[2]);
+        HopfTrace {
+            pb,
+            scale,
+            u0,
+            z0,
+            z: z0,
+        }
+    }
+
+    fn to_pt(&self, u: &Vector3<f64>) -> BoundaryPoint {
+        BoundaryPoint {
+            v: u[0] * self.scale[0],
+            l: u[1] * self.scale[1],
+            omega: u[2] * self.scale[2],
+        }
+    }
+
+    /// (Re D, Im D) / scale and their Jacobian in the scaled unknowns.
+    fn jac(&self, u: &Vector3<f64>) -> (Vector2<f64>, nalgebra::Matrix2x3<f64>) {
+        let scale = self.scale;
+        let pt = self.to_pt(u);
+        let (d, dv, dl, dw, s) = self.pb.d(pt.v, pt.l, pt.omega);
         let f = Vector2::new(d.re / s, d.im / s);
         let j = nalgebra::Matrix2x3::new(
             dv.re * scale[0] / s,
@@ -348,106 +393,157 @@ fn trace_hopf(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
             dw.im * scale[2] / s,
         );
         (f, j)
-    };
-    let scaled = |u: &DVector<f64>| Vector3::new(u[0] / scale[0], u[1] / scale[1], u[2] / scale[2]);
-    let u0 = DVector::from_vec(vec![seed.v, seed.l, seed.omega]);
-    let z0 = scaled(&u0);
-    let mut halves: Vec<Vec<BoundaryPoint>> = Vec::new();
-    let mut closed = false;
-    for dir in [1.0, -1.0] {
-        if closed {
-            break;
-        }
-        let settings = boundary_settings(vec![pb.dv, pb.dl, wm], 1.4, 3, 1e-11);
-        // the direction: ±(∇Re D × ∇Im D), the tangent's sense as the tracer always took it
-        let (_, j0) = jac(&z0);
-        let r0 = Vector3::new(j0[(0, 0)], j0[(0, 1)], j0[(0, 2)]);
-        let r1 = Vector3::new(j0[(1, 0)], j0[(1, 1)], j0[(1, 2)]);
-        let t0 = r0.cross(&r1) * dir;
-        let direction =
-            DVector::from_vec(vec![t0[0] * scale[0], t0[1] * scale[1], t0[2] * scale[2]]);
-        let Ok(mut st) = Arclength::new(HopfCurve { pb }, u0.clone(), &direction, settings) else {
-            break;
-        };
-        let mut pts = Vec::new();
-        let mut z = z0;
-        let mut travelled = 0.0;
-        while pts.len() < MAX_POINTS {
-            if st.step().is_err() {
-                break;
-            }
-            let x = scaled(&st.point());
-            let pt = to_pt(&x);
-            if !pb.inside(pt.v, pt.l) || pt.omega <= 0.0 || pt.omega > wm {
-                // end the curve on the window's edge (a corrected point), or drop the step
-                if let Some(e) = edge_point(pb, &z, &x, &scale, |y: &Vector3<f64>| jac(y)) {
-                    pts.push(e);
-                }
-                break;
-            }
-            travelled += (x - z).norm();
-            z = x;
-            pts.push(pt);
-            // a closed curve (an unstable island): back at the seed after a real journey
-            if travelled > 10.0 * H_MAX
-                && (z - z0).norm() < 1.5 * st.step_length().max(H_MAX * 0.25)
-            {
-                pts.push(seed);
-                closed = true;
-                break;
-            }
-        }
-        halves.push(pts);
     }
-    join(seed, halves, BoundaryKind::Hopf)
 }
 
-/// Continuation of D(0; V, L) = 0 in (V, L) scaled by (ΔV, ΔL), with the same stepper.
-fn trace_sn(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
-    let scale = Vector2::new(pb.dv, pb.dl);
-    let g = |u: &Vector2<f64>| {
+impl<'a, 'b> BranchProblem for HopfTrace<'a, 'b> {
+    type Curve = HopfCurve<'a, 'b>;
+    type Point = BoundaryPoint;
+    type Mark = ();
+    type Stop = Infallible;
+
+    fn locate(
+        &mut self,
+        st: &mut Arclength<HopfCurve<'a, 'b>>,
+        _points: &[BoundaryPoint],
+    ) -> Result<Located<BoundaryPoint, Infallible>, SolveError> {
+        let u = st.point();
+        let scale = self.scale;
+        let x = Vector3::new(u[0] / scale[0], u[1] / scale[1], u[2] / scale[2]);
+        let pt = self.to_pt(&x);
+        let wm = self.pb.spec.omega_max;
+        if !self.pb.inside(pt.v, pt.l) || pt.omega <= 0.0 || pt.omega > wm {
+            // end the curve on the window's edge (a corrected point), or drop the step
+            return Ok(Located::Outside {
+                crossing: edge_point(self.pb, &self.z, &x, &scale, |y| self.jac(y)),
+                at: vec![pt.v, pt.l, pt.omega],
+            });
+        }
+        let moved = (x - self.z).norm();
+        self.z = x;
+        Ok(Located::Inside {
+            point: pt,
+            progress: Some(Progress {
+                moved,
+                to_start: (self.z - self.z0).norm(),
+            }),
+        })
+    }
+}
+
+impl TwoWay for HopfTrace<'_, '_> {
+    fn start(&mut self, sense: f64) -> Result<Arclength<Self::Curve>, SolveError> {
+        let scale = self.scale;
+        let settings = boundary_settings(vec![self.pb.dv, self.pb.dl, scale[2]], 1.4, 3, 1e-11);
+        // the direction: ±(∇Re D × ∇Im D), the tangent's sense as the tracer always took it
+        let (_, j0) = self.jac(&self.z0);
+        let r0 = Vector3::new(j0[(0, 0)], j0[(0, 1)], j0[(0, 2)]);
+        let r1 = Vector3::new(j0[(1, 0)], j0[(1, 1)], j0[(1, 2)]);
+        let t0 = r0.cross(&r1) * sense;
+        let direction =
+            DVector::from_vec(vec![t0[0] * scale[0], t0[1] * scale[1], t0[2] * scale[2]]);
+        self.z = self.z0;
+        Arclength::new(
+            HopfCurve { pb: self.pb },
+            self.u0.clone(),
+            &direction,
+            settings,
+        )
+    }
+}
+
+/// Pseudo-arclength continuation of D(iω; V, L) = 0 (the shared stepper and branch driver of
+/// [`crate::continuation`]) in unknowns scaled by (ΔV, ΔL, ω_max).
+fn trace_hopf(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
+    let tracer = Tracer::new(HopfTrace::new(pb, &seed), seed, boundary_leg(true)).run();
+    BoundaryCurve {
+        kind: BoundaryKind::Hopf,
+        points: tracer.curve().points,
+    }
+}
+
+/// A saddle-node line for the branch driver: D(0; V, L) = 0 in (V, L) scaled by (ΔV, ΔL),
+/// clipped to the window.
+struct SnTrace<'a, 'b> {
+    pb: &'a Problem<'b>,
+    scale: Vector2<f64>,
+    u0: DVector<f64>,
+}
+
+impl SnTrace<'_, '_> {
+    /// D(0) / scale and its gradient in the scaled unknowns.
+    fn g(&self, u: &Vector2<f64>) -> (f64, Vector2<f64>) {
+        let scale = self.scale;
         let (v, l) = (u[0] * scale[0], u[1] * scale[1]);
-        let (d, dv, dl, _, s) = pb.d(v, l, 0.0);
+        let (d, dv, dl, _, s) = self.pb.d(v, l, 0.0);
         (
             d.re / s,
             Vector2::new(dv.re * scale[0] / s, dl.re * scale[1] / s),
         )
-    };
-    let u0 = DVector::from_vec(vec![seed.v, seed.l]);
-    let grad = g(&Vector2::new(seed.v / scale[0], seed.l / scale[1])).1;
-    let mut halves = Vec::new();
-    for dir in [1.0, -1.0] {
-        let mut pts = Vec::new();
-        let t0 = Vector2::new(-grad[1], grad[0]) * dir;
+    }
+}
+
+impl<'a, 'b> BranchProblem for SnTrace<'a, 'b> {
+    type Curve = SaddleNodeCurve<'a, 'b>;
+    type Point = BoundaryPoint;
+    type Mark = ();
+    type Stop = Infallible;
+
+    fn locate(
+        &mut self,
+        st: &mut Arclength<SaddleNodeCurve<'a, 'b>>,
+        points: &[BoundaryPoint],
+    ) -> Result<Located<BoundaryPoint, Infallible>, SolveError> {
+        let u = st.point();
+        let pt = BoundaryPoint {
+            v: u[0],
+            l: u[1],
+            omega: 0.0,
+        };
+        if !self.pb.inside(pt.v, pt.l) {
+            return Ok(Located::Outside {
+                crossing: sn_edge_point(self.pb, points, pt, &|y| self.g(y), &self.scale),
+                at: vec![pt.v, pt.l],
+            });
+        }
+        Ok(Located::Inside {
+            point: pt,
+            progress: None,
+        })
+    }
+}
+
+impl TwoWay for SnTrace<'_, '_> {
+    fn start(&mut self, sense: f64) -> Result<Arclength<Self::Curve>, SolveError> {
+        let scale = self.scale;
+        let grad = self
+            .g(&Vector2::new(self.u0[0] / scale[0], self.u0[1] / scale[1]))
+            .1;
+        let t0 = Vector2::new(-grad[1], grad[0]) * sense;
         let direction = DVector::from_vec(vec![t0[0] * scale[0], t0[1] * scale[1]]);
         // grows ×1.3 after every accepted step, as the tracer always did
-        let settings = boundary_settings(vec![pb.dv, pb.dl], 1.3, usize::MAX, 1e-12);
-        let Ok(mut st) = Arclength::new(SaddleNodeCurve { pb }, u0.clone(), &direction, settings)
-        else {
-            halves.push(pts);
-            continue;
-        };
-        while pts.len() < MAX_POINTS {
-            if st.step().is_err() {
-                break;
-            }
-            let u = st.point();
-            let pt = BoundaryPoint {
-                v: u[0],
-                l: u[1],
-                omega: 0.0,
-            };
-            if !pb.inside(pt.v, pt.l) {
-                if let Some(e) = sn_edge_point(pb, &pts, pt, &g, &scale) {
-                    pts.push(e);
-                }
-                break;
-            }
-            pts.push(pt);
-        }
-        halves.push(pts);
+        let settings = boundary_settings(vec![self.pb.dv, self.pb.dl], 1.3, usize::MAX, 1e-12);
+        Arclength::new(
+            SaddleNodeCurve { pb: self.pb },
+            self.u0.clone(),
+            &direction,
+            settings,
+        )
     }
-    join(seed, halves, BoundaryKind::SaddleNode)
+}
+
+/// Continuation of D(0; V, L) = 0 in (V, L) scaled by (ΔV, ΔL), with the same stepper and driver.
+fn trace_sn(pb: &Problem<'_>, seed: BoundaryPoint) -> BoundaryCurve {
+    let problem = SnTrace {
+        pb,
+        scale: Vector2::new(pb.dv, pb.dl),
+        u0: DVector::from_vec(vec![seed.v, seed.l]),
+    };
+    let tracer = Tracer::new(problem, seed, boundary_leg(false)).run();
+    BoundaryCurve {
+        kind: BoundaryKind::SaddleNode,
+        points: tracer.curve().points,
+    }
 }
 
 /// Where the segment from the last inside point `a` to `b` (scaled Hopf unknowns) leaves the
@@ -517,21 +613,4 @@ fn sn_edge_point(
         }
     }
     None
-}
-
-fn join(
-    seed: BoundaryPoint,
-    mut halves: Vec<Vec<BoundaryPoint>>,
-    kind: BoundaryKind,
-) -> BoundaryCurve {
-    let back = if halves.len() > 1 {
-        halves.remove(1)
-    } else {
-        Vec::new()
-    };
-    let fwd = halves.pop().unwrap_or_default();
-    let mut points: Vec<BoundaryPoint> = back.into_iter().rev().collect();
-    points.push(seed);
-    points.extend(fwd);
-    BoundaryCurve { kind, points }
 }
