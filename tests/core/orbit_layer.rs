@@ -214,12 +214,7 @@ fn the_fold_curve_is_mu_equal_minus_a_squared_over_four_and_ends_at_the_bautin_p
         branch_from_hopf(&f, &EQ, &hs[0], 0.01, BranchSettings::new(0, (-0.5, 0.5))).unwrap();
     b.run();
     let fp = refine_fold(&b, &b.events[0]).unwrap();
-    let span = FoldSpan {
-        params: (0, 1),
-        range1: (-2.0, 0.5),
-        range2: (-0.5, 2.0),
-        max_points: 200,
-    };
+    let span = FoldSpan::new((0, 1), (-2.0, 0.5), (-0.5, 2.0), 200);
     let c = fold_curve(&f, &EQ, &fp, span, FlowSettings::default()).unwrap();
     assert!(c.points.len() > 10);
     for p in &c.points {

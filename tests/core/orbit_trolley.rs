@@ -136,12 +136,7 @@ fn isola_is_born_near_b_l_0_269() {
         .find(|e| matches!(e, BranchEvent::Fold { .. }))
         .expect("b_l = 0.28: the Hopf branch folds");
     let fp = refine_fold(&b, e).unwrap();
-    let span = FoldSpan {
-        params: (param::L, param::BL),
-        range1: (0.001, 0.3),
-        range2: (0.0, 1.0),
-        max_points: 200,
-    };
+    let span = FoldSpan::new((param::L, param::BL), (0.001, 0.3), (0.0, 1.0), 200);
     let mut tr =
         FoldTracer::new(b.field(), &EQUILIBRIUM, &fp, span, FlowSettings::default()).unwrap();
     while tr.step() {}

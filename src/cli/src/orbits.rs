@@ -188,7 +188,7 @@ pub fn folds(a: &FoldsArgs) -> Result<String, CliError> {
         .map(|c| {
             json!({
                 "points": c.points.iter().map(|p| json!({"v_m_per_s": p.params[param::V], "l_m": p.params[param::L], "period_s": p.period_s})).collect::<Vec<_>>(),
-                "end": c.end,
+                "end": c.end.to_string(),
                 "bautin": c.bautin.iter().map(|p| json!({"v_m_per_s": p.params[param::V], "l_m": p.params[param::L]})).collect::<Vec<_>>(),
             })
         })

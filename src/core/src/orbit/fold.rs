@@ -11,7 +11,8 @@ use super::field::Family;
 use super::flow::{FlowSettings, integrate};
 use super::shooting::{Closure, align_to_section, shooting_system};
 use crate::continuation::{
-    Arclength, ArclengthSettings, Curve, EvalError, NewtonSettings, SolveError, newton,
+    Arclength, ArclengthSettings, BranchProblem, Curve, Ends, EvalError, Hook, LegSettings,
+    Located, NewtonSettings, SolveError, Traced, Tracer, TwoWay, newton,
 };
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
@@ -293,27 +294,33 @@ pub fn refine_fold<F: Family>(
 pub struct FoldCurve {
     /// The points in order.
     pub points: Vec<FoldPoint>,
-    /// Why it ended, in words with the numbers (both ways).
-    pub end: String,
+    /// Why it ended, both ways (its `Display` gives the numbers in words).
+    pub end: Ends<FoldStop>,
     /// Generalized Hopf (Bautin) points where it ended on the Hopf boundary.
     pub bautin: Vec<FoldPoint>,
 }
 
-/// Continues a fold in two parameters both ways from a start, one point per [`Self::step`].
-#[derive(Debug)]
-pub struct FoldTracer<F: Family> {
-    params: (usize, usize),
-    range1: (f64, f64),
-    range2: (f64, f64),
-    max_points: usize,
-    eq: Vec<f64>,
-    start: FoldPoint,
-    halves: Vec<(Vec<FoldPoint>, String)>,
-    current: Option<(Arclength<FoldSystem<F>>, Vec<FoldPoint>)>,
-    pending: Vec<FoldSystem<F>>,
-    z0: DVector<f64>,
-    settings: ArclengthSettings,
-    bautin: Vec<FoldPoint>,
+/// The event that stops a fold curve.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FoldStop {
+    /// The orbits shrink to the equilibrium: the fold curve meets the Hopf boundary at a
+    /// generalized Hopf (Bautin) point, where the Hopf bifurcation changes sense. Detected when
+    /// the fold's orbit comes within [`FoldSpan::bautin_size`] of the equilibrium.
+    Bautin {
+        /// The two parameters there.
+        at: (f64, f64),
+    },
+}
+
+impl std::fmt::Display for FoldStop {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FoldStop::Bautin { at: (a, b) } => write!(
+                f,
+                "reached a generalized Hopf (Bautin) point near ({a:.5}, {b:.5}): the orbits shrink to the equilibrium"
+            ),
+        }
+    }
 }
 
 /// Where a fold curve may go: its two parameters, their windows and a point bound per direction.
@@ -327,6 +334,117 @@ pub struct FoldSpan {
     pub range2: (f64, f64),
     /// Points per direction.
     pub max_points: usize,
+    /// The Bautin event's threshold: the curve stops at a Bautin point ([`FoldStop::Bautin`])
+    /// once the fold's orbit passes within this distance of the equilibrium (the largest
+    /// |x0,i − x_eq,i| in the field's state scale). [`BAUTIN_SIZE`] by default.
+    pub bautin_size: f64,
+}
+
+/// The default [`FoldSpan::bautin_size`]: 0.02 of the state scale, the threshold the fold tracer
+/// has always used. Towards a Bautin point the fold's orbits shrink to the equilibrium and the
+/// shooting system degenerates with them, so the curve is stopped a little before it.
+pub const BAUTIN_SIZE: f64 = 0.02;
+
+impl FoldSpan {
+    /// `params` within `range1` × `range2`, `max_points` per direction, the default Bautin
+    /// threshold.
+    pub fn new(
+        params: (usize, usize),
+        range1: (f64, f64),
+        range2: (f64, f64),
+        max_points: usize,
+    ) -> Self {
+        FoldSpan {
+            params,
+            range1,
+            range2,
+            max_points,
+            bautin_size: BAUTIN_SIZE,
+        }
+    }
+}
+
+/// A fold curve for the branch driver: the fold system in z = (x0, T, p1, p2), clipped to the
+/// two parameters' windows (the point outside dropped), stopped by the Bautin event.
+#[derive(Debug)]
+pub struct FoldTrace<F: Family> {
+    sys: FoldSystem<F>,
+    z0: DVector<f64>,
+    settings: ArclengthSettings,
+    eq: Vec<f64>,
+    span: FoldSpan,
+}
+
+impl<F: Family> BranchProblem for FoldTrace<F> {
+    type Curve = FoldSystem<F>;
+    type Point = FoldPoint;
+    type Mark = FoldPoint;
+    type Stop = FoldStop;
+
+    fn locate(
+        &mut self,
+        st: &mut Arclength<FoldSystem<F>>,
+        _points: &[FoldPoint],
+    ) -> Result<Located<FoldPoint, FoldStop>, SolveError> {
+        let n = self.eq.len();
+        let z = st.point();
+        let (a, b) = (z[n + 1], z[n + 2]);
+        let (r1, r2) = (self.span.range1, self.span.range2);
+        if a < r1.0 || a > r1.1 || b < r2.0 || b > r2.1 {
+            return Ok(Located::Outside {
+                crossing: None,
+                at: vec![a, b],
+            });
+        }
+        Ok(Located::Inside {
+            point: st.curve().point(&z),
+            progress: None,
+        })
+    }
+
+    /// The Bautin event: the fold's orbit within [`FoldSpan::bautin_size`] of the equilibrium.
+    fn event(
+        &mut self,
+        st: &Arclength<FoldSystem<F>>,
+        _points: &[FoldPoint],
+        p: &FoldPoint,
+    ) -> Hook<FoldPoint, FoldStop> {
+        let n = self.eq.len();
+        let z = st.point();
+        let sc = st.curve().field().state_scale();
+        let size = (0..n).fold(0.0f64, |m, i| m.max(((z[i] - self.eq[i]) / sc[i]).abs()));
+        if size < self.span.bautin_size {
+            Hook {
+                mark: Some(p.clone()),
+                stop: Some(FoldStop::Bautin {
+                    at: (z[n + 1], z[n + 2]),
+                }),
+            }
+        } else {
+            Hook::default()
+        }
+    }
+}
+
+impl<F: Family> TwoWay for FoldTrace<F> {
+    fn start(&mut self, sense: f64) -> Result<Arclength<FoldSystem<F>>, SolveError> {
+        let n = self.eq.len();
+        let mut dir = DVector::zeros(n + 3);
+        dir[n + 2] = sense;
+        dir[n + 1] = sense * 1e-3;
+        Arclength::new(
+            self.sys.clone(),
+            self.z0.clone(),
+            &dir,
+            self.settings.clone(),
+        )
+    }
+}
+
+/// Continues a fold in two parameters both ways from a start, one point per [`Self::step`].
+#[derive(Debug)]
+pub struct FoldTracer<F: Family> {
+    tracer: Tracer<FoldTrace<F>>,
 }
 
 impl<F: Family> FoldTracer<F> {
@@ -343,6 +461,7 @@ impl<F: Family> FoldTracer<F> {
             range1,
             range2,
             max_points,
+            ..
         } = span;
         let n = f.dim();
         let mut g = f.clone();
@@ -380,96 +499,40 @@ impl<F: Family> FoldTracer<F> {
             scale,
             ..ArclengthSettings::default()
         };
-        Ok(FoldTracer {
-            params,
-            range1,
-            range2,
-            max_points,
-            eq: eq.to_vec(),
-            start: start.clone(),
-            halves: Vec::new(),
-            current: None,
-            pending: vec![sys.clone(), sys],
+        let problem = FoldTrace {
+            sys,
             z0,
             settings,
-            bautin: Vec::new(),
+            eq: eq.to_vec(),
+            span,
+        };
+        let leg = LegSettings {
+            max_points,
+            closure: None,
+        };
+        Ok(FoldTracer {
+            tracer: Tracer::new(problem, start.clone(), leg),
         })
     }
 
     /// One more point (or the start of the second half); `false` once both halves have ended.
     pub fn step(&mut self) -> bool {
-        let n = self.eq.len();
-        if self.current.is_none() {
-            let Some(sys) = self.pending.pop() else {
-                return false;
-            };
-            let sense = if self.pending.is_empty() { -1.0 } else { 1.0 };
-            let mut dir = DVector::zeros(n + 3);
-            dir[n + 2] = sense;
-            dir[n + 1] = sense * 1e-3;
-            match Arclength::new(sys, self.z0.clone(), &dir, self.settings.clone()) {
-                Ok(st) => self.current = Some((st, Vec::new())),
-                Err(e) => self
-                    .halves
-                    .push((Vec::new(), format!("could not start: {e}"))),
-            }
-            return true;
-        }
-        let Some((st, pts)) = self.current.as_mut() else {
-            return false;
-        };
-        let end = if pts.len() >= self.max_points {
-            Some(format!("reached {} points", self.max_points))
-        } else if let Err(e) = st.step() {
-            Some(format!("{e}"))
-        } else {
-            let z = st.point();
-            let (a, b) = (z[n + 1], z[n + 2]);
-            let sc = st.curve().field().state_scale();
-            let size = (0..n).fold(0.0f64, |m, i| m.max(((z[i] - self.eq[i]) / sc[i]).abs()));
-            if a < self.range1.0 || a > self.range1.1 || b < self.range2.0 || b > self.range2.1 {
-                Some(format!("left the window at ({a:.5}, {b:.5})"))
-            } else if size < 0.02 {
-                let p = st.curve().point(&z);
-                self.bautin.push(p.clone());
-                pts.push(p);
-                Some(format!(
-                    "reached a generalized Hopf (Bautin) point near ({a:.5}, {b:.5}): the orbits shrink to the equilibrium"
-                ))
-            } else {
-                pts.push(st.curve().point(&z));
-                None
-            }
-        };
-        if let Some(end) = end
-            && let Some((_, pts)) = self.current.take()
-        {
-            self.halves.push((pts, end));
-        }
-        true
+        self.tracer.step()
     }
 
     /// Points so far (both halves, in order, the start between them).
     pub fn curve(&self) -> FoldCurve {
-        let mut halves = self.halves.clone();
-        if let Some((_, pts)) = &self.current {
-            halves.push((pts.clone(), "running".into()));
-        }
-        let fwd = halves.first().cloned().unwrap_or_default();
-        let back = halves.get(1).cloned().unwrap_or_default();
-        let mut points: Vec<FoldPoint> = back.0.into_iter().rev().collect();
-        points.push(self.start.clone());
-        points.extend(fwd.0);
+        let Traced { points, ends } = self.tracer.curve();
         FoldCurve {
             points,
-            end: format!("one way: {}; the other: {}", fwd.1, back.1),
-            bautin: self.bautin.clone(),
+            end: ends,
+            bautin: self.tracer.marks().to_vec(),
         }
     }
 
     /// The parameters it varies.
     pub fn params(&self) -> (usize, usize) {
-        self.params
+        self.tracer.problem().span.params
     }
 }
 

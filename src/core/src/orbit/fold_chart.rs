@@ -339,12 +339,7 @@ impl FoldChartJob {
                             b.field(),
                             &EQUILIBRIUM,
                             &fp,
-                            FoldSpan {
-                                params: (param::L, param::V),
-                                range1: (l0.max(1e-3), l1),
-                                range2: (v0, v1),
-                                max_points: 300,
-                            },
+                            FoldSpan::new((param::L, param::V), (l0.max(1e-3), l1), (v0, v1), 300),
                             FlowSettings::default(),
                         ) {
                             Ok(tr) => self.tasks.push_front(Task::Trace(Box::new(tr))),
