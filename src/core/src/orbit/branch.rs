@@ -10,7 +10,10 @@ use super::flow::FlowSettings;
 use super::shooting::{
     Closure, Orbit, Shot, align_to_section, orbit_samples, shooting_system, solve_orbit_on,
 };
-use crate::continuation::{Arclength, Curve, EvalError, NewtonSettings, SolveError};
+use crate::continuation::{
+    Arclength, BranchProblem, ClosureTest, Curve, End, EvalError, Hook, Leg, LegSettings, Located,
+    NewtonSettings, Progress, SolveError,
+};
 use nalgebra::{DMatrix, DVector};
 
 /// The shooting system in (x0, T, p) as a [`Curve`], with a fixed Poincaré section through the
@@ -130,19 +133,29 @@ pub struct PhasePlane {
     pub point: Vec<f64>,
 }
 
-/// A branch being computed.
+/// A branch being computed: one direction of the branch driver ([`Leg`]) on the shooting
+/// system, its points (the start first), events and end.
 #[derive(Debug)]
 pub struct Branch<F: Family> {
-    stepper: Arclength<OrbitCurve<F>>,
+    leg: Leg<OrbitTrace<F>>,
+    trace: OrbitTrace<F>,
     /// The points so far.
     pub points: Vec<BranchPoint>,
     /// Folds, period doublings and tori met so far.
     pub events: Vec<BranchEvent>,
     /// Set when the branch has ended.
     pub end: Option<BranchEnd>,
+}
+
+/// The orbit branch for the branch driver: its window in the free parameter, the period and
+/// amplitude bounds, each point with its Floquet multipliers, and the event hook that marks
+/// folds, period doublings and tori and stops where the orbits shrink to the equilibrium.
+#[derive(Debug)]
+struct OrbitTrace<F: Family> {
     s: BranchSettings,
     equilibrium: Vec<f64>,
     last_tangent_p: f64,
+    _family: std::marker::PhantomData<F>,
 }
 
 /// Scales of the unknowns (x0, T, p): the field's state scale, the period, and for the parameter
@@ -260,56 +273,132 @@ impl<F: Family> Branch<F> {
         curve.f_ref = phase.normal;
         curve.closure = closure;
         let stepper = Arclength::new(curve, u.clone(), &direction, s.arclength.clone())?;
-        let mut b = Branch {
+        let trace = OrbitTrace {
             last_tangent_p: stepper.tangent_scaled()[n + 1],
-            stepper,
-            points: Vec::new(),
-            events: Vec::new(),
-            end: None,
             s,
             equilibrium,
+            _family: std::marker::PhantomData,
         };
+        let mut leg = Leg::new(stepper, trace.leg_settings());
         // the start point: its monodromy from one more evaluation
-        let p0 = b.point_here(&u, None)?;
-        b.points.push(p0);
-        Ok(b)
+        let p0 = trace.point_here(leg.stepper_mut(), &u, None)?;
+        Ok(Branch {
+            leg,
+            trace,
+            points: vec![p0],
+            events: Vec::new(),
+            end: None,
+        })
     }
 
     /// The equilibrium the amplitudes are measured from.
     pub fn equilibrium(&self) -> &[f64] {
-        &self.equilibrium
+        &self.trace.equilibrium
     }
 
     /// The settings.
     pub fn settings(&self) -> &BranchSettings {
-        &self.s
+        &self.trace.s
     }
 
     /// The shooting curve (work counters).
     pub fn curve(&self) -> &OrbitCurve<F> {
-        self.stepper.curve()
+        self.leg.stepper().curve()
     }
 
     /// The field at the last accepted point.
     pub fn field(&self) -> &F {
-        self.stepper.curve().field()
+        self.leg.stepper().curve().field()
     }
 
+    /// Computes one more point; returns `false` once the branch has ended (see [`Self::end`]).
+    pub fn step(&mut self) -> bool {
+        loop {
+            match self.advance() {
+                Advance::Working => {}
+                Advance::Point => return true,
+                Advance::Ended => return false,
+            }
+        }
+    }
+
+    /// A slice of [`Self::step`]: one shooting residual of the corrector
+    /// ([`Arclength::step_slice`]), and when that accepts a point, the point with its Floquet
+    /// multipliers and the checks that may end the branch ([`Leg::advance`]).
+    pub fn advance(&mut self) -> Advance {
+        if self.end.is_some() {
+            return Advance::Ended;
+        }
+        let a = self
+            .leg
+            .advance(&mut self.trace, &mut self.points, &mut self.events);
+        if a == Advance::Ended {
+            let end = match self.leg.end() {
+                Some(End::LeftWindow { at }) => BranchEnd::Window {
+                    value: at.first().copied().unwrap_or(f64::NAN),
+                },
+                Some(End::Closed) => BranchEnd::Closed,
+                Some(End::Stopped(e)) => e.clone(),
+                Some(e @ (End::StepTooSmall { .. } | End::Failed(_) | End::StartFailed(_))) => {
+                    BranchEnd::Failed(e.error().unwrap_or(SolveError::Singular))
+                }
+                Some(End::MaxPoints { .. }) | None => BranchEnd::MaxPoints,
+            };
+            if let BranchEnd::Equilibrium { .. } = end {
+                // the parameter turns at the Hopf point itself, where the orbits shrink to the
+                // equilibrium: that is not a fold of cycles
+                if let Some(BranchEvent::Fold { after: a, .. }) = self.events.last()
+                    && *a + 2 >= self.points.len()
+                {
+                    self.events.pop();
+                }
+            }
+            self.end = Some(end);
+        }
+        a
+    }
+
+    /// Steps until the branch ends.
+    pub fn run(&mut self) -> &BranchEnd {
+        while self.step() {}
+        self.end.as_ref().unwrap_or(&BranchEnd::MaxPoints)
+    }
+}
+
+impl<F: Family> OrbitTrace<F> {
+    /// The driver's settings: the point bound, and closed when back at the start (scaled
+    /// distance in p, T and the amplitudes below two steps) after two events and nine points.
+    fn leg_settings(&self) -> LegSettings {
+        LegSettings {
+            max_points: self.s.max_points,
+            closure: Some(ClosureTest {
+                after_travel: None,
+                min_points: 9,
+                min_marks: 2,
+                factor: 2.0,
+                floor: self.s.arclength.h_max * 0.1,
+            }),
+        }
+    }
+
+    /// The branch point at u (its monodromy matrix `m` if the corrector kept it, else from one
+    /// more evaluation).
     fn point_here(
-        &mut self,
+        &self,
+        st: &mut Arclength<OrbitCurve<F>>,
         u: &DVector<f64>,
         m: Option<DMatrix<f64>>,
     ) -> Result<BranchPoint, SolveError> {
-        let n = self.field().dim();
+        let n = st.curve().field().dim();
         let m = match m {
             Some(m) => m,
             None => {
-                let (_, j) = self.stepper.curve_mut().eval(u)?;
+                let (_, j) = st.curve_mut().eval(u)?;
                 j.view((0, 0), (n, n)).into_owned() + DMatrix::identity(n, n)
             }
         };
         let x0: Vec<f64> = u.rows(0, n).iter().copied().collect();
-        let closure = self.stepper.curve().closure().clone();
+        let closure = st.curve().closure().clone();
         // a symmetric orbit about an equilibrium the symmetry fixes reaches its extremes in
         // either half
         let mut mirrored_eq = self.equilibrium.clone();
@@ -320,7 +409,7 @@ impl<F: Family> Branch<F> {
             u[n]
         };
         let orbit = Orbit::from_map_jacobian(x0.clone(), u[n], &m, closure)?;
-        let mut g = self.field().clone();
+        let mut g = st.curve().field().clone();
         g.set_param(self.s.param, u[n + 1])?;
         let samples = orbit_samples(&g, &x0, span, 4, &self.s.flow)?;
         let mut amp = vec![0.0f64; n];
@@ -347,152 +436,6 @@ impl<F: Family> Branch<F> {
         })
     }
 
-    /// Computes one more point; returns `false` once the branch has ended (see [`Self::end`]).
-    pub fn step(&mut self) -> bool {
-        loop {
-            match self.advance() {
-                Advance::Working => {}
-                Advance::Point => return true,
-                Advance::Ended => return false,
-            }
-        }
-    }
-
-    /// A slice of [`Self::step`]: one shooting residual of the corrector
-    /// ([`Arclength::step_slice`]), and when that accepts a point, the point with its Floquet
-    /// multipliers and the checks that may end the branch.
-    pub fn advance(&mut self) -> Advance {
-        if self.end.is_some() {
-            return Advance::Ended;
-        }
-        if self.points.len() >= self.s.max_points {
-            self.end = Some(BranchEnd::MaxPoints);
-            return Advance::Ended;
-        }
-        match self.stepper.step_slice() {
-            Ok(Some(_)) => {}
-            Ok(None) => return Advance::Working,
-            Err(e) => {
-                self.end = Some(BranchEnd::Failed(e));
-                return Advance::Ended;
-            }
-        }
-        if self.accept_point() {
-            Advance::Point
-        } else {
-            Advance::Ended
-        }
-    }
-
-    /// Keeps the point the stepper has just accepted (or ends the branch there); false once the
-    /// branch has ended.
-    fn accept_point(&mut self) -> bool {
-        let n = self.field().dim();
-        let u = self.stepper.point();
-        let p = u[n + 1];
-        if p < self.s.range.0 || p > self.s.range.1 {
-            // keep the point just outside: a crossing of the window's edge stays on the branch
-            let m = self.stepper.curve_mut().accepted_map_jacobian.take();
-            if let Ok(pt) = self.point_here(&u, m) {
-                self.points.push(pt);
-            }
-            self.end = Some(BranchEnd::Window { value: p });
-            return false;
-        }
-        if u[n] > self.s.period_max_s {
-            self.end = Some(BranchEnd::PeriodBound { period_s: u[n] });
-            return false;
-        }
-        let too_large = self.s.amplitude_max.and_then(|(k, max)| {
-            let a = self.points.last()?.amplitude.get(k).copied()?;
-            (a > max).then_some(a)
-        });
-        if let Some(amplitude) = too_large {
-            self.end = Some(BranchEnd::AmplitudeBound { amplitude });
-            return false;
-        }
-        let m = self.stepper.curve_mut().accepted_map_jacobian.take();
-        let pt = match self.point_here(&u, m) {
-            Ok(pt) => pt,
-            Err(e) => {
-                self.end = Some(BranchEnd::Failed(e));
-                return false;
-            }
-        };
-        let scale = self.s.arclength.scale.clone();
-        let tp = self.stepper.tangent_scaled()[n + 1];
-        let after = self.points.len() - 1;
-        if let Some(prev) = self.points.last() {
-            let pa = prev.params[self.s.param];
-            if tp.signum() != self.last_tangent_p.signum() && tp != 0.0 {
-                // p(s) quadratic between the two points: p' linear, zero at s*
-                let h = ((&u - self.prev_u(prev))
-                    .component_div(&DVector::from_column_slice(&scale)))
-                .norm();
-                let (ta, tb) = (self.last_tangent_p, tp);
-                let ds = h * ta / (ta - tb);
-                let value = pa + 0.5 * ta * ds * scale[n + 1];
-                self.events.push(BranchEvent::Fold { after, value });
-            } else if prev.unstable_multipliers != pt.unstable_multipliers {
-                let value = 0.5 * (pa + p);
-                let near = pt
-                    .multipliers
-                    .iter()
-                    .chain(prev.multipliers.iter())
-                    .min_by(|a, b| (a.norm() - 1.0).abs().total_cmp(&(b.norm() - 1.0).abs()));
-                match near {
-                    Some(m) if m.im.abs() > 1e-3 * m.norm() => {
-                        self.events.push(BranchEvent::Torus { after, value })
-                    }
-                    Some(m) if m.re < 0.0 => self
-                        .events
-                        .push(BranchEvent::PeriodDoubling { after, value }),
-                    _ => {}
-                }
-            }
-        }
-        self.last_tangent_p = tp;
-        let collapsed = pt
-            .amplitude
-            .iter()
-            .zip(self.field().state_scale())
-            .all(|(a, s)| *a < 1e-4 * s);
-        let first = &self.points[0];
-        let h = self.stepper.step_length();
-        // back at the start (scaled distance in p, T and the amplitudes below two steps)
-        let sc = self.field().state_scale();
-        let gap = ((p - first.params[self.s.param]) / scale[n + 1])
-            .abs()
-            .max((pt.period_s - first.period_s).abs() / scale[n])
-            .max(
-                pt.amplitude
-                    .iter()
-                    .zip(&first.amplitude)
-                    .zip(&sc)
-                    .fold(0.0f64, |m, ((a, b), s)| m.max((a - b).abs() / s)),
-            );
-        let closed = self.events.len() >= 2
-            && self.points.len() > 8
-            && gap < 2.0 * h.max(self.s.arclength.h_max * 0.1);
-        self.points.push(pt);
-        if closed {
-            self.end = Some(BranchEnd::Closed);
-            return false;
-        }
-        if collapsed {
-            // the parameter turns at the Hopf point itself, where the orbits shrink to the
-            // equilibrium: that is not a fold of cycles
-            if let Some(BranchEvent::Fold { after: a, .. }) = self.events.last()
-                && *a + 2 >= self.points.len()
-            {
-                self.events.pop();
-            }
-            self.end = Some(BranchEnd::Equilibrium { value: p });
-            return false;
-        }
-        true
-    }
-
     fn prev_u(&self, prev: &BranchPoint) -> DVector<f64> {
         let n = prev.x0.len();
         let mut u = DVector::zeros(n + 2);
@@ -501,10 +444,119 @@ impl<F: Family> Branch<F> {
         u[n + 1] = prev.params[self.s.param];
         u
     }
+}
 
-    /// Steps until the branch ends.
-    pub fn run(&mut self) -> &BranchEnd {
-        while self.step() {}
-        self.end.as_ref().unwrap_or(&BranchEnd::MaxPoints)
+impl<F: Family> BranchProblem for OrbitTrace<F> {
+    type Curve = OrbitCurve<F>;
+    type Point = BranchPoint;
+    type Mark = BranchEvent;
+    type Stop = BranchEnd;
+
+    /// The window in the free parameter (the point just outside kept: a crossing of the
+    /// window's edge stays on the branch), the period and amplitude bounds, the point with its
+    /// Floquet multipliers, and its distance from the start.
+    fn locate(
+        &mut self,
+        st: &mut Arclength<OrbitCurve<F>>,
+        points: &[BranchPoint],
+    ) -> Result<Located<BranchPoint, BranchEnd>, SolveError> {
+        let n = st.curve().field().dim();
+        let u = st.point();
+        let p = u[n + 1];
+        if p < self.s.range.0 || p > self.s.range.1 {
+            let m = st.curve_mut().accepted_map_jacobian.take();
+            return Ok(Located::Outside {
+                crossing: self.point_here(st, &u, m).ok(),
+                at: vec![p],
+            });
+        }
+        if u[n] > self.s.period_max_s {
+            return Ok(Located::Stopped(BranchEnd::PeriodBound { period_s: u[n] }));
+        }
+        let too_large = self.s.amplitude_max.and_then(|(k, max)| {
+            let a = points.last()?.amplitude.get(k).copied()?;
+            (a > max).then_some(a)
+        });
+        if let Some(amplitude) = too_large {
+            return Ok(Located::Stopped(BranchEnd::AmplitudeBound { amplitude }));
+        }
+        let m = st.curve_mut().accepted_map_jacobian.take();
+        let pt = self.point_here(st, &u, m)?;
+        let scale = &self.s.arclength.scale;
+        let sc = st.curve().field().state_scale();
+        // back at the start: the scaled distance in p, T and the amplitudes
+        let gap = points.first().map_or(f64::INFINITY, |first| {
+            ((p - first.params[self.s.param]) / scale[n + 1])
+                .abs()
+                .max((pt.period_s - first.period_s).abs() / scale[n])
+                .max(
+                    pt.amplitude
+                        .iter()
+                        .zip(&first.amplitude)
+                        .zip(&sc)
+                        .fold(0.0f64, |m, ((a, b), s)| m.max((a - b).abs() / s)),
+                )
+        });
+        Ok(Located::Inside {
+            point: pt,
+            progress: Some(Progress {
+                moved: 0.0,
+                to_start: gap,
+            }),
+        })
+    }
+
+    /// Folds where the tangent's parameter component changes sign, period doublings and tori
+    /// where the unstable multipliers change; stops where the orbits shrink to the equilibrium.
+    fn event(
+        &mut self,
+        st: &Arclength<OrbitCurve<F>>,
+        points: &[BranchPoint],
+        pt: &BranchPoint,
+    ) -> Hook<BranchEvent, BranchEnd> {
+        let n = st.curve().field().dim();
+        let u = st.point();
+        let p = u[n + 1];
+        let scale = &self.s.arclength.scale;
+        let tp = st.tangent_scaled()[n + 1];
+        let after = points.len() - 1;
+        let mut mark = None;
+        if let Some(prev) = points.last() {
+            let pa = prev.params[self.s.param];
+            if tp.signum() != self.last_tangent_p.signum() && tp != 0.0 {
+                // p(s) quadratic between the two points: p' linear, zero at s*
+                let h = ((&u - self.prev_u(prev))
+                    .component_div(&DVector::from_column_slice(scale)))
+                .norm();
+                let (ta, tb) = (self.last_tangent_p, tp);
+                let ds = h * ta / (ta - tb);
+                let value = pa + 0.5 * ta * ds * scale[n + 1];
+                mark = Some(BranchEvent::Fold { after, value });
+            } else if prev.unstable_multipliers != pt.unstable_multipliers {
+                let value = 0.5 * (pa + p);
+                let near = pt
+                    .multipliers
+                    .iter()
+                    .chain(prev.multipliers.iter())
+                    .min_by(|a, b| (a.norm() - 1.0).abs().total_cmp(&(b.norm() - 1.0).abs()));
+                mark = match near {
+                    Some(m) if m.im.abs() > 1e-3 * m.norm() => {
+                        Some(BranchEvent::Torus { after, value })
+                    }
+                    Some(m) if m.re < 0.0 => Some(BranchEvent::PeriodDoubling { after, value }),
+                    _ => None,
+                };
+            }
+        }
+        self.last_tangent_p = tp;
+        let collapsed = pt
+            .amplitude
+            .iter()
+            .zip(st.curve().field().state_scale())
+            .all(|(a, s)| *a < 1e-4 * s);
+        Hook {
+            mark,
+            stop: collapsed.then_some(BranchEnd::Equilibrium { value: p }),
+        }
     }
 }

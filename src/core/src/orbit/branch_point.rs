@@ -2,6 +2,7 @@
 //! end, and the settings of [`super::branch::Branch`].
 
 use super::flow::FlowSettings;
+pub use crate::continuation::Advance;
 use crate::continuation::{ArclengthSettings, NewtonSettings, SolveError};
 use crate::stability::C64;
 use serde::Serialize;
@@ -53,17 +54,6 @@ pub enum BranchEvent {
         /// The parameter there (linear estimate).
         value: f64,
     },
-}
-
-/// What one [`Branch::advance`] did.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Advance {
-    /// Part of a step (a corrector evaluation); no new point yet.
-    Working,
-    /// A new point was added; the branch goes on.
-    Point,
-    /// The branch has ended (see [`Branch::end`]); a last point may have been added.
-    Ended,
 }
 
 /// Why a branch ended.
