@@ -3,28 +3,25 @@
 
 use super::branch::{Branch, BranchEnd, BranchSettings, passes_through};
 use super::census::{crossing_section, crossings, cycle_guess, cycle_of};
-use super::field::Family;
 use super::hopf_branches::HopfBranches;
-use super::rigid::{RigidFamily, param};
+use super::rigid::RigidFamily;
 use super::shooting::{ORBIT_NEWTON, Orbit, solve_orbit_on};
+use super::study::StudyFamily;
 use crate::continuation::EvalError;
 use crate::model::TrolleyDimensional;
 use std::collections::VecDeque;
 
-/// The equilibrium (straight rolling): ψ = β = q = 0.
-use super::trolley::{CycleReport, EQUILIBRIUM, simulation_starts};
-
-enum BranchTask {
+enum BranchTask<F: StudyFamily> {
     Hopf,
     Simulate(Vec<f64>),
     /// Branch i, and the other direction from its start, run only if branch i does not close.
-    Run(usize, Option<Box<Branch<RigidFamily>>>),
+    Run(usize, Option<Box<Branch<F>>>),
     /// Where branch i crosses the point's own parameter value between its points k and k + 1.
     Crossing(usize, usize),
 }
 
-/// Branches in parameter `p` (see [`param`]) over [from, to] through the point `t`, computed at
-/// once ([`BranchesJob`] run to the end), with the notes of what failed.
+/// Branches in parameter `p` (see [`param`](super::rigid::param)) over [from, to] through the
+/// point `t`, computed at once ([`BranchesJob`] run to the end), with the notes of what failed.
 pub fn branches(
     t: &TrolleyDimensional,
     p: usize,
@@ -35,24 +32,27 @@ pub fn branches(
     Ok(BranchesJob::new(*t, p, from, to, max_points)?.run())
 }
 
-/// Branches through a point of the trolley in one parameter (the bifurcation diagram of the
+/// Branches through a point of a model family in one parameter (the bifurcation diagram of the
 /// page and of `shimmy cycles --continue`), computed a slice at a time: from each Hopf point of
 /// the parameter in [from, to], and through each cycle a simulation at the point settles on.
-pub struct BranchesJob {
-    f: RigidFamily,
+pub struct BranchesJob<F: StudyFamily = RigidFamily> {
+    f: F,
+    eq: Vec<f64>,
     settings: BranchSettings,
-    tasks: VecDeque<BranchTask>,
-    branches: Vec<Branch<RigidFamily>>,
+    tasks: VecDeque<BranchTask<F>>,
+    branches: Vec<Branch<F>>,
     notes: Vec<String>,
     done_units: usize,
-    cycles: Vec<(Orbit, CycleReport)>,
+    /// The orbits at the point, with their period and first amplitude (the duplicate test).
+    cycles: Vec<(Orbit, F::Report, (f64, f64))>,
     crossings_queued: bool,
     /// The branches from the Hopf points, stepped first.
-    hopf: Option<HopfBranches<RigidFamily>>,
+    hopf: Option<HopfBranches<F>>,
 }
 
-impl BranchesJob {
-    /// Branches of `t` in parameter `p` ([`param`]) over [from, to], at most `max_points` each.
+impl BranchesJob<RigidFamily> {
+    /// Branches of the trolley `t` in parameter `p` ([`param`](super::rigid::param)) over
+    /// [from, to], at most `max_points` each.
     pub fn new(
         t: TrolleyDimensional,
         p: usize,
@@ -60,9 +60,21 @@ impl BranchesJob {
         to: f64,
         max_points: usize,
     ) -> Result<Self, EvalError> {
-        let f = RigidFamily::new(t)?;
+        Self::for_family(RigidFamily::new(t)?, p, from, to, max_points)
+    }
+}
+
+impl<F: StudyFamily> BranchesJob<F> {
+    /// Branches of `f` in its parameter `p` over [from, to], at most `max_points` each.
+    pub fn for_family(
+        f: F,
+        p: usize,
+        from: f64,
+        to: f64,
+        max_points: usize,
+    ) -> Result<Self, EvalError> {
         let (lo, hi) = (from.min(to), from.max(to));
-        if !(lo.is_finite() && hi.is_finite() && hi > lo) || p > param::KL {
+        if !(lo.is_finite() && hi.is_finite() && hi > lo) || p >= f.param_names().len() {
             return Err(EvalError(format!(
                 "cannot continue parameter {p} over [{from}, {to}]"
             )));
@@ -74,11 +86,13 @@ impl BranchesJob {
         let mut tasks = VecDeque::from([BranchTask::Hopf]);
         let here = f.param(p);
         if here >= lo && here <= hi {
-            tasks.extend(simulation_starts().into_iter().map(BranchTask::Simulate));
+            tasks.extend(f.simulation_starts().into_iter().map(BranchTask::Simulate));
         }
-        let hopf = HopfBranches::new(f, EQUILIBRIUM.to_vec(), settings.clone(), 0.01, 60);
+        let eq = f.equilibrium();
+        let hopf = HopfBranches::new(f.clone(), eq.clone(), settings.clone(), 0.01, 60);
         Ok(BranchesJob {
             f,
+            eq,
             settings,
             tasks,
             branches: Vec::new(),
@@ -91,7 +105,7 @@ impl BranchesJob {
     }
 
     /// The branches so far (while the Hopf points' branches run, which come first, theirs).
-    pub fn branches(&self) -> &[Branch<RigidFamily>] {
+    pub fn branches(&self) -> &[Branch<F>] {
         match &self.hopf {
             Some(h) => h.branches(),
             None => &self.branches,
@@ -155,12 +169,12 @@ impl BranchesJob {
                 let here = self.f.param(p);
                 // the last crossing whether or not it repeated to 1e-4: Newton decides
                 if let Some((xc, per)) =
-                    cycle_guess(&self.f, &EQUILIBRIUM, &x0, 40.0, &self.settings.flow)
+                    cycle_guess(&self.f, &self.eq, &x0, 40.0, &self.settings.flow)
                     && let Ok(o) = solve_orbit_on(
                         &self.f,
                         &xc,
                         per,
-                        &crossing_section(&EQUILIBRIUM),
+                        &crossing_section(&self.eq),
                         &self.settings.flow,
                         &ORBIT_NEWTON,
                     )
@@ -175,9 +189,9 @@ impl BranchesJob {
                     if !known {
                         let mk = |sense: f64| {
                             Branch::from_orbit(
-                                self.f,
+                                self.f.clone(),
                                 &o,
-                                EQUILIBRIUM.to_vec(),
+                                self.eq.clone(),
                                 sense,
                                 self.settings.clone(),
                             )
@@ -205,17 +219,15 @@ impl BranchesJob {
                         let Ok(c) = cycle_of(&self.f, o) else {
                             continue;
                         };
-                        let r = CycleReport::of(&c);
-                        let dup = self.cycles.iter().any(|(_, q)| {
-                            (q.period_s - r.period_s).abs() < 1e-4 * r.period_s
-                                && (q.amplitude_psi_rad - r.amplitude_psi_rad).abs()
-                                    < 1e-3 * r.amplitude_psi_rad
+                        let r = self.f.report(&c);
+                        // the period and the first component's amplitude
+                        let (per, amp) = (c.orbit.period_s, c.amplitude[0]);
+                        let dup = self.cycles.iter().any(|(_, _, (qp, qa))| {
+                            (qp - per).abs() < 1e-4 * per && (qa - amp).abs() < 1e-3 * amp
                         });
                         if !dup {
-                            self.cycles.push((c.orbit, r));
-                            self.cycles.sort_by(|a, b| {
-                                a.1.amplitude_psi_rad.total_cmp(&b.1.amplitude_psi_rad)
-                            });
+                            self.cycles.push((c.orbit, r, (per, amp)));
+                            self.cycles.sort_by(|a, b| a.2.1.total_cmp(&b.2.1));
                         }
                     }
                 }
@@ -239,7 +251,7 @@ impl BranchesJob {
     }
 
     /// Runs to the end.
-    pub fn run(mut self) -> (Vec<Branch<RigidFamily>>, Vec<String>) {
+    pub fn run(mut self) -> (Vec<Branch<F>>, Vec<String>) {
         while self.step() {}
         (self.branches, self.notes)
     }
@@ -247,7 +259,10 @@ impl BranchesJob {
     /// The orbits at the point's own parameter value found so far (all of them once the job is
     /// done): every crossing of a branch with it, refined by Newton, each orbit once, smallest
     /// amplitude first.
-    pub fn cycles_here(&self) -> Vec<(Orbit, CycleReport)> {
-        self.cycles.clone()
+    pub fn cycles_here(&self) -> Vec<(Orbit, F::Report)> {
+        self.cycles
+            .iter()
+            .map(|(o, r, _)| (o.clone(), r.clone()))
+            .collect()
     }
 }

@@ -1,5 +1,7 @@
-//! The rigid wheel's (v, l) chart of Fig 3.8 at one b_l: the Hopf boundary with its sense,
-//! the fold curves of cycles and the bistable region, computed a slice at a time.
+//! The (v, l) chart of Fig 3.8 at one b_l: the Hopf boundary with its sense, the fold curves of
+//! cycles and the bistable region, computed a slice at a time. The job is generic over the model
+//! family ([`StudyFamily`]) and its two chart parameters; [`FoldChartJob::new`] runs it on the
+//! rigid wheel.
 
 use super::bistable::{
     Polygon, column_crossings, column_intervals, equilibrium_stable, stable_cycle_found,
@@ -12,13 +14,11 @@ use super::fold::{FoldCurve, FoldPoint, FoldSpan, FoldTracer, refine_fold};
 use super::hopf::{branch_from_hopf, find_hopf_points};
 use super::rigid::{RigidFamily, param};
 use super::shooting::{ORBIT_NEWTON, solve_orbit_on};
+use super::study::StudyFamily;
+use super::trolley::trolley;
 use crate::continuation::EvalError;
-use crate::stability::rigid::Rigid;
 use serde::Serialize;
 use std::collections::VecDeque;
-
-/// The equilibrium (straight rolling): ψ = β = q = 0.
-use super::trolley::{EQUILIBRIUM, simulation_starts, trolley};
 
 /// A point of the Hopf boundary in (v, l).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -76,7 +76,8 @@ impl FoldChartSpec {
         }
     }
 
-    fn validate(&self) -> Result<(), EvalError> {
+    /// The window and resolution checked, then the rigid wheel at the window's corner.
+    fn validate(&self) -> Result<RigidFamily, EvalError> {
         let (v0, v1) = self.v_m_per_s;
         let (l0, l1) = self.l_m;
         let ok = [v0, v1, l0, l1, self.bl_ns_per_m, self.kl_n_per_m]
@@ -91,7 +92,7 @@ impl FoldChartSpec {
             && (2..=400).contains(&self.columns)
             && (1..=32).contains(&self.seed_columns);
         if ok {
-            RigidFamily::new(trolley(v0, l0, self.bl_ns_per_m, self.kl_n_per_m)).map(|_| ())
+            RigidFamily::new(trolley(v0, l0, self.bl_ns_per_m, self.kl_n_per_m))
         } else {
             Err(EvalError(format!(
                 "fold chart window v {:?} m/s, l {:?} m with {} columns, {} seed columns: need 0 < v_min < v_max ≤ 100, 0 < l_min < l_max ≤ 2, 2–400 columns, 1–32 seed columns",
@@ -105,21 +106,28 @@ impl FoldChartSpec {
 /// below 1.3 rad; beyond, each shot costs up to ten times the integrator steps).
 pub const SEED_AMPLITUDE_MAX_RAD: f64 = 1.35;
 
-enum Task {
+enum Task<F: StudyFamily> {
     Hopf(usize),
     SeedHopf(f64),
     SeedSimulation(f64, Vec<f64>),
     /// A branch, and the other direction from its start, run only if the first does not close.
-    Run(Box<Branch<RigidFamily>>, Option<Box<Branch<RigidFamily>>>),
-    Refine(Box<Branch<RigidFamily>>, usize),
-    Trace(Box<FoldTracer<RigidFamily>>),
+    Run(Box<Branch<F>>, Option<Box<Branch<F>>>),
+    Refine(Box<Branch<F>>, usize),
+    Trace(Box<FoldTracer<F>>),
     Column(usize),
 }
 
-/// The Fig 3.8 chart, computed a slice at a time.
-pub struct FoldChartJob {
+/// The Fig 3.8 chart, computed a slice at a time: columns of the first chart parameter (v),
+/// each searched along the second (l).
+pub struct FoldChartJob<F: StudyFamily = RigidFamily> {
+    /// The window and resolution (its b_l, k_l only pick the rigid wheel in [`Self::new`]).
     spec: FoldChartSpec,
-    tasks: VecDeque<Task>,
+    /// The family at the window's corner.
+    base: F,
+    /// The chart's parameters: (the columns' v, the rows' l).
+    plane: (usize, usize),
+    eq: Vec<f64>,
+    tasks: VecDeque<Task<F>>,
     chart: FoldChart,
     columns: Vec<Vec<(f64, f64)>>,
     hopf_by_column: Vec<Vec<f64>>,
@@ -129,10 +137,18 @@ pub struct FoldChartJob {
     columns_queued: bool,
 }
 
-impl FoldChartJob {
-    /// A job for `spec` (rejected with the accepted ranges if out of range).
+impl FoldChartJob<RigidFamily> {
+    /// A job for `spec` on the rigid wheel (rejected with the accepted ranges if out of range).
     pub fn new(spec: FoldChartSpec) -> Result<Self, EvalError> {
-        spec.validate()?;
+        let base = spec.validate()?;
+        Ok(Self::with_family(base, (param::V, param::L), spec))
+    }
+}
+
+impl<F: StudyFamily> FoldChartJob<F> {
+    /// A job for the window of `spec` in the parameters `plane` = (v, l) of `base`.
+    pub fn with_family(base: F, plane: (usize, usize), spec: FoldChartSpec) -> Self {
+        let eq = base.equilibrium();
         let mut tasks = VecDeque::new();
         for j in 0..spec.columns {
             tasks.push_back(Task::Hopf(j));
@@ -141,12 +157,15 @@ impl FoldChartJob {
             let (v0, v1) = spec.v_m_per_s;
             let v = v0 + (k as f64 + 0.5) / spec.seed_columns as f64 * (v1 - v0);
             tasks.push_back(Task::SeedHopf(v));
-            for x0 in simulation_starts() {
+            for x0 in base.simulation_starts() {
                 tasks.push_back(Task::SeedSimulation(v, x0));
             }
         }
-        Ok(FoldChartJob {
+        FoldChartJob {
             spec,
+            base,
+            plane,
+            eq,
             tasks,
             chart: FoldChart::default(),
             columns: vec![Vec::new(); spec.columns],
@@ -154,7 +173,7 @@ impl FoldChartJob {
             seen: Vec::new(),
             done_units: 0,
             columns_queued: false,
-        })
+        }
     }
 
     fn column_v(&self, j: usize) -> f64 {
@@ -162,8 +181,10 @@ impl FoldChartJob {
         v0 + (j as f64 + 0.5) / self.spec.columns as f64 * (v1 - v0)
     }
 
-    fn family(&self, v: f64, l: f64) -> Result<RigidFamily, EvalError> {
-        RigidFamily::new(trolley(v, l, self.spec.bl_ns_per_m, self.spec.kl_n_per_m))
+    fn family(&self, v: f64, l: f64) -> Result<F, EvalError> {
+        self.base
+            .with_param(self.plane.0, v)?
+            .with_param(self.plane.1, l)
     }
 
     /// Whether everything is computed.
@@ -211,8 +232,9 @@ impl FoldChartJob {
         );
         let near = |c: &FoldCurve| {
             c.points.iter().any(|p| {
-                ((p.params[0] - fp.params[0]) / dv).abs() < 0.01
-                    && ((p.params[1] - fp.params[1]) / dl).abs() < 0.01
+                let (iv, il) = self.plane;
+                ((p.params[iv] - fp.params[iv]) / dv).abs() < 0.01
+                    && ((p.params[il] - fp.params[il]) / dl).abs() < 0.01
                     && (p.period_s - fp.period_s).abs() < 0.02 * fp.period_s
             })
         };
@@ -224,7 +246,8 @@ impl FoldChartJob {
     }
 
     fn branch_settings(&self) -> BranchSettings {
-        let mut bs = BranchSettings::new(param::L, (self.spec.l_m.0.max(0.001), self.spec.l_m.1));
+        let mut bs =
+            BranchSettings::new(self.plane.1, (self.spec.l_m.0.max(0.001), self.spec.l_m.1));
         bs.max_points = 400;
         // the seeds only have to pass the folds, which are refined from their events: long steps,
         // and no orbits swinging nearly to |ψ| = π/2
@@ -241,21 +264,20 @@ impl FoldChartJob {
         };
         self.done_units += 1;
         let (l0, l1) = self.spec.l_m;
+        let (pv, pl) = self.plane;
+        let eq = self.eq.clone();
         match task {
             Task::Hopf(j) => {
                 let v = self.column_v(j);
                 match self.family(v, l1).and_then(|f| {
-                    find_hopf_points(&f, &EQUILIBRIUM, param::L, (l0.max(1e-3), l1), 40)
+                    find_hopf_points(&f, &eq, pl, (l0.max(1e-3), l1), 40).map(|hs| (f, hs))
                 }) {
-                    Ok(hs) => {
+                    Ok((f, hs)) => {
                         for h in hs {
-                            let t =
-                                trolley(v, h.value, self.spec.bl_ns_per_m, self.spec.kl_n_per_m);
-                            let sub = t
-                                .to_params()
+                            let sub = f
+                                .with_param(pl, h.value)
                                 .ok()
-                                .and_then(|p| Rigid::of(&p).delta())
-                                .map(|d| d > 0.0);
+                                .and_then(|g| g.hopf_subcritical());
                             self.hopf_by_column[j].push(h.value);
                             self.chart.hopf.push(HopfMark {
                                 v_m_per_s: v,
@@ -274,10 +296,10 @@ impl FoldChartJob {
             Task::SeedHopf(v) => {
                 let bs = self.branch_settings();
                 if let Ok(f) = self.family(v, l1)
-                    && let Ok(hs) = find_hopf_points(&f, &EQUILIBRIUM, param::L, bs.range, 40)
+                    && let Ok(hs) = find_hopf_points(&f, &eq, pl, bs.range, 40)
                 {
                     for h in hs {
-                        match branch_from_hopf(&f, &EQUILIBRIUM, &h, 0.01, bs.clone()) {
+                        match branch_from_hopf(&f, &eq, &h, 0.01, bs.clone()) {
                             Ok(b) => self.tasks.push_front(Task::Run(Box::new(b), None)),
                             Err(e) => self
                                 .chart
@@ -291,23 +313,23 @@ impl FoldChartJob {
                 let bs = self.branch_settings();
                 let l = 0.5 * (bs.range.0 + bs.range.1);
                 if let Ok(f) = self.family(v, l)
-                    && let Some((xc, per)) = settle(&f, &EQUILIBRIUM, &x0, 40.0, &bs.flow)
+                    && let Some((xc, per)) = settle(&f, &eq, &x0, 40.0, &bs.flow)
                     && let Ok(o) = solve_orbit_on(
                         &f,
                         &xc,
                         per,
-                        &crossing_section(&EQUILIBRIUM),
+                        &crossing_section(&eq),
                         &bs.flow,
                         &ORBIT_NEWTON,
                     )
                     && let Ok(c) = cycle_of(&f, o.clone())
                     && !self.seen.iter().any(|pts| {
-                        pts.first().is_some_and(|p| p.params[param::V] == v)
-                            && passes_through(pts, param::L, l, o.period_s, &c.amplitude)
+                        pts.first().is_some_and(|p| p.params[pv] == v)
+                            && passes_through(pts, pl, l, o.period_s, &c.amplitude)
                     })
                 {
                     let mk = |sense: f64| {
-                        Branch::from_orbit(f, &o, EQUILIBRIUM.to_vec(), sense, bs.clone())
+                        Branch::from_orbit(f.clone(), &o, eq.clone(), sense, bs.clone())
                             .ok()
                             .map(Box::new)
                     };
@@ -337,9 +359,9 @@ impl FoldChartJob {
                         let (v0, v1) = self.spec.v_m_per_s;
                         match FoldTracer::new(
                             b.field(),
-                            &EQUILIBRIUM,
+                            &eq,
                             &fp,
-                            FoldSpan::new((param::L, param::V), (l0.max(1e-3), l1), (v0, v1), 300),
+                            FoldSpan::new((pl, pv), (l0.max(1e-3), l1), (v0, v1), 300),
                             FlowSettings::default(),
                         ) {
                             Ok(tr) => self.tasks.push_front(Task::Trace(Box::new(tr))),
@@ -366,26 +388,20 @@ impl FoldChartJob {
                     let pts: Vec<[f64; 2]> = c
                         .points
                         .iter()
-                        .map(|p| [p.params[0], p.params[1]])
+                        .map(|p| [p.params[pv], p.params[pl]])
                         .collect();
                     cuts.extend(column_crossings(&pts, v));
                 }
-                let (bl, kl) = (self.spec.bl_ns_per_m, self.spec.kl_n_per_m);
                 let flow = FlowSettings::default();
-                self.columns[j] = column_intervals(cuts, (l0, l1), |l| {
-                    let Ok(f) = RigidFamily::new(trolley(v, l, bl, kl)) else {
+                let starts = self.base.simulation_starts();
+                let column = column_intervals(cuts, (l0, l1), |l| {
+                    let Ok(f) = self.family(v, l) else {
                         return false;
                     };
-                    equilibrium_stable(&f, &EQUILIBRIUM).unwrap_or(false)
-                        && stable_cycle_found(
-                            &f,
-                            &EQUILIBRIUM,
-                            &simulation_starts(),
-                            12.0,
-                            0.05,
-                            &flow,
-                        )
+                    equilibrium_stable(&f, &eq).unwrap_or(false)
+                        && stable_cycle_found(&f, &eq, &starts, 12.0, 0.05, &flow)
                 });
+                self.columns[j] = column;
                 if j + 1 == self.spec.columns {
                     let xs: Vec<f64> = (0..self.spec.columns).map(|j| self.column_v(j)).collect();
                     self.chart.bistable = stack_columns(&xs, &self.columns)

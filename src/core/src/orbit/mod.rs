@@ -23,6 +23,7 @@ pub mod normal_form;
 pub mod plane_sense;
 pub mod rigid;
 pub mod shooting;
+pub mod study;
 pub mod trolley;
 pub mod tyre;
 pub mod tyre_census;

@@ -8,6 +8,7 @@ use super::branch::Branch;
 use super::census::{CensusSettings, Cycle, cycles_at};
 use super::flow::FlowSettings;
 use super::rigid::{RigidFamily, param};
+use super::study::StudyFamily;
 use crate::continuation::EvalError;
 use crate::model::TrolleyDimensional;
 use crate::model::presets::Presets;
@@ -34,6 +35,33 @@ pub fn trolley(v_m_per_s: f64, l_m: f64, bl_ns_per_m: f64, kl_n_per_m: f64) -> T
 /// stable cycles of Figs 3.7–3.10 reach 1–1.5 rad).
 pub fn simulation_starts() -> Vec<Vec<f64>> {
     vec![vec![1.0, 0.0, 0.0], vec![1.4, 0.0, 0.0]]
+}
+
+/// The rigid wheel in the orbit studies: straight rolling, the simulations from
+/// [`simulation_starts`], the Hopf sense from Δ (3.34), cycles as [`CycleReport`].
+impl StudyFamily for RigidFamily {
+    type Report = CycleReport;
+
+    fn equilibrium(&self) -> Vec<f64> {
+        EQUILIBRIUM.to_vec()
+    }
+
+    fn simulation_starts(&self) -> Vec<Vec<f64>> {
+        simulation_starts()
+    }
+
+    /// Δ > 0 (3.34): subcritical.
+    fn hopf_subcritical(&self) -> Option<bool> {
+        self.p
+            .to_params()
+            .ok()
+            .and_then(|p| Rigid::of(&p).delta())
+            .map(|d| d > 0.0)
+    }
+
+    fn report(&self, c: &Cycle) -> CycleReport {
+        CycleReport::of(c)
+    }
 }
 
 /// One orbit, as the CLI and the page report it.
