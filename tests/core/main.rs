@@ -5,6 +5,7 @@ mod attractors;
 mod boundaries;
 mod charts;
 mod continuation;
+mod driver;
 mod floquet_small_orbits;
 mod normal_form;
 mod orbit_layer;

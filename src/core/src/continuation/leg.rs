@@ -61,26 +61,12 @@ pub enum Advance {
 /// One direction of a branch in progress: the stepper, the distance travelled and, once it has
 /// ended, why. The points and marks are the caller's (passed to each step), so a branch may keep
 /// its start among them.
+#[derive(Debug)]
 pub struct Leg<P: BranchProblem> {
     stepper: Arclength<P::Curve>,
     settings: LegSettings,
     travelled: f64,
     end: Option<End<P::Stop>>,
-}
-
-impl<P: BranchProblem> std::fmt::Debug for Leg<P>
-where
-    Arclength<P::Curve>: std::fmt::Debug,
-    P::Stop: std::fmt::Debug,
-{
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Leg")
-            .field("stepper", &self.stepper)
-            .field("settings", &self.settings)
-            .field("travelled", &self.travelled)
-            .field("end", &self.end)
-            .finish()
-    }
 }
 
 impl<P: BranchProblem> Leg<P> {

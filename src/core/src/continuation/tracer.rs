@@ -51,12 +51,19 @@ pub struct Traced<T, S> {
     pub ends: Ends<S>,
 }
 
+/// A direction that has ended: its points (from the start outwards) and why.
+#[derive(Clone, Debug, PartialEq)]
+struct Half<T, S> {
+    points: Vec<T>,
+    end: End<S>,
+}
+
 /// A branch followed both ways from `start`.
 pub struct Tracer<P: TwoWay> {
     problem: P,
     start: P::Point,
     settings: LegSettings,
-    halves: Vec<(Vec<P::Point>, End<P::Stop>)>,
+    halves: Vec<Half<P::Point, P::Stop>>,
     current: Option<(Leg<P>, Vec<P::Point>)>,
     marks: Vec<P::Mark>,
 }
@@ -98,14 +105,17 @@ impl<P: TwoWay> Tracer<P> {
     /// (or the first closed on itself).
     pub fn step(&mut self) -> bool {
         let Some((leg, pts)) = self.current.as_mut() else {
-            let closed = self.halves.iter().any(|h| matches!(h.1, End::Closed));
+            let closed = self.halves.iter().any(|h| matches!(h.end, End::Closed));
             if self.halves.len() >= 2 || closed {
                 return false;
             }
             let sense = if self.halves.is_empty() { 1.0 } else { -1.0 };
             match self.problem.start(sense) {
                 Ok(st) => self.current = Some((Leg::new(st, self.settings), Vec::new())),
-                Err(e) => self.halves.push((Vec::new(), End::StartFailed(e))),
+                Err(e) => self.halves.push(Half {
+                    points: Vec::new(),
+                    end: End::StartFailed(e),
+                }),
             }
             return true;
         };
@@ -118,7 +128,7 @@ impl<P: TwoWay> Tracer<P> {
             if matches!(end, End::Closed) {
                 pts.push(self.start.clone());
             }
-            self.halves.push((pts, end));
+            self.halves.push(Half { points: pts, end });
         }
         true
     }
@@ -136,9 +146,9 @@ impl<P: TwoWay> Tracer<P> {
     {
         let mut ends = [LegState::Pending, LegState::Pending];
         let mut parts: [&[P::Point]; 2] = [&[], &[]];
-        for (k, (pts, end)) in self.halves.iter().enumerate().take(2) {
-            parts[k] = pts;
-            ends[k] = LegState::Ended(end.clone());
+        for (k, h) in self.halves.iter().enumerate().take(2) {
+            parts[k] = &h.points;
+            ends[k] = LegState::Ended(h.end.clone());
         }
         if let Some((_, pts)) = &self.current {
             let k = self.halves.len().min(1);
