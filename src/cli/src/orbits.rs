@@ -196,7 +196,7 @@ pub fn folds(a: &FoldsArgs) -> Result<String, CliError> {
                     period_s: p.period_s,
                 })
                 .collect(),
-            end: c.end.clone(),
+            end: c.end.to_string(),
             bautin: c
                 .bautin
                 .iter()
