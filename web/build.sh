@@ -38,8 +38,9 @@ cp index.html "$out/index.html.tmp"
 for build in $builds; do
   case "$build" in webgpu|webgl) ;; *) log "unknown build '$build' (webgpu or webgl)"; exit 1 ;; esac
   name="shimmy_explorer_$build"
-  log "cargo build --profile $profile --target wasm32-unknown-unknown --bin shimmy-explorer --no-default-features --features $build"
-  cargo build --profile "$profile" --target wasm32-unknown-unknown --bin shimmy-explorer --no-default-features --features "$build"
+  # -p shimmy: the app's own features only (the CLI's `schemars` on shimmy-core is not compiled in)
+  log "cargo build -p shimmy --profile $profile --target wasm32-unknown-unknown --bin shimmy-explorer --no-default-features --features $build"
+  cargo build -p shimmy --profile "$profile" --target wasm32-unknown-unknown --bin shimmy-explorer --no-default-features --features "$build"
   log "wasm-bindgen → $out/$name.js"
   wasm-bindgen --target web --no-typescript --out-dir "$out" --out-name "$name" \
     "target/wasm32-unknown-unknown/$profile/shimmy-explorer.wasm"
