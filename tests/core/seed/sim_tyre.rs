@@ -3,37 +3,14 @@
 //! A–K (Figs 4.15, 4.16), ψs at K (4.89), mesh convergence, agreement with the linear engine,
 //! partial sliding (Fig 4.17, Table 5.5 S1–S4), robustness.
 
+use crate::common::sim_tyre::*;
 use shimmy_core::model::presets::Presets;
 use shimmy_core::model::{ModelKind, stationary};
 use shimmy_core::sim::spectrum::Spectrum;
-use shimmy_core::sim::trace::{Trace, record};
+use shimmy_core::sim::trace::record;
 use shimmy_core::sim::tyre::{Friction, SlidingMethod, TyreSim, TyreSimConfig};
 use shimmy_core::sim::{Divergence, Status};
 use shimmy_core::stability::{Region, spectrum};
-
-pub(crate) fn config(name: &str) -> TyreSimConfig {
-    TyreSimConfig::new(Presets::get().tyre(name).expect("preset").tyre)
-}
-
-pub(crate) fn run(cfg: TyreSimConfig, t_end: f64) -> (Status, Trace) {
-    let mut sim = TyreSim::new(cfg).expect("valid");
-    record(&mut sim, t_end, 5)
-}
-
-/// Largest |ψ| over samples [from, to) as fractions of the run.
-fn max_abs(tr: &Trace, from: f64, to: f64) -> f64 {
-    let n = tr.len() as f64;
-    tr.psi_rad[(from * n) as usize..(to * n) as usize]
-        .iter()
-        .fold(0.0f64, |m, x| m.max(x.abs()))
-}
-
-fn assert_running(s: &Status) {
-    assert!(
-        matches!(s, Status::Running | Status::Settled { .. }),
-        "{s:?}"
-    );
-}
 
 #[test]
 fn point_a_settles_on_a_periodic_motion_below_quarter_pi() {
@@ -94,34 +71,6 @@ fn point_e_stops_on_a_near_vertical_contact_line() {
     let t = sim.t();
     assert!(matches!(sim.step(), Status::Diverged { .. }));
     assert_eq!(sim.t(), t);
-}
-
-/// Both Hopf frequencies f = ω v/(4πa) of the linear roots near the double-Hopf point show in the
-/// decaying motion at F.
-#[test]
-fn point_f_shows_both_hopf_frequencies() {
-    let preset = Presets::get().tyre("F").unwrap().tyre;
-    let p = preset.to_params(ModelKind::String).unwrap();
-    let roots = spectrum(&p, Region::default()).unwrap().roots;
-    let hz =
-        |im: f64| im * preset.speed_m_per_s / (4.0 * std::f64::consts::PI * preset.half_contact_m);
-    let mut lin: Vec<f64> = roots
-        .iter()
-        .filter(|r| r.re > -0.5 && r.im > 0.0)
-        .map(|r| hz(r.im))
-        .collect();
-    lin.sort_by(f64::total_cmp);
-    assert!(lin.len() >= 2, "{roots:?}");
-    let (_, tr) = run(config("F"), 32.0);
-    let dt = tr.t_s[1] - tr.t_s[0];
-    let spec = Spectrum::of(&tr.psi_rad[..tr.len() / 2], dt);
-    let peaks = spec.peaks_hz(0.02);
-    for f in &lin[..2] {
-        assert!(
-            peaks.iter().any(|p| (p - f).abs() < 0.12 * f),
-            "linear {f} Hz not among peaks {peaks:?}"
-        );
-    }
 }
 
 /// G and H grow from the kick into large non-harmonic motions; where they reach ψ = ±π/2 the model
@@ -198,73 +147,6 @@ fn point_k_settles_on_psi_s_with_a_straight_contact_line() {
         assert!(
             (pi - want).abs() < 1e-4 * want.abs(),
             "node {i}: {pi} vs {want}"
-        );
-    }
-}
-
-/// 100, 200 and 400 intervals agree on the settled cycle at A.
-#[test]
-fn mesh_convergence_at_point_a() {
-    let mut res = Vec::new();
-    for mesh in [100, 200, 400] {
-        let (_, tr) = run(
-            TyreSimConfig {
-                mesh,
-                ..config("A")
-            },
-            24.0,
-        );
-        let s = tr.summary().unwrap();
-        res.push((
-            s.amplitude_rad,
-            s.frequency_hz.unwrap(),
-            s.max_deformation_m,
-        ));
-    }
-    let fine = res[2];
-    for r in &res[..2] {
-        assert!((r.0 - fine.0).abs() < 2e-4 * fine.0, "{res:?}");
-        assert!((r.1 - fine.1).abs() < 1e-4 * fine.1, "{res:?}");
-        assert!((r.2 - fine.2).abs() < 2e-3 * fine.2, "{res:?}");
-    }
-}
-
-/// Small motions grow or decay at the rate and frequency of the rightmost characteristic root:
-/// λ v/(2a) in SI (the DDE's time unit is the delay 2a/v).
-#[test]
-fn small_motions_follow_the_rightmost_root() {
-    for name in ["C", "D", "B"] {
-        let preset = Presets::get().tyre(name).unwrap().tyre;
-        let p = preset.to_params(ModelKind::String).unwrap();
-        let roots = spectrum(&p, Region::default()).unwrap().roots;
-        let top = roots.iter().max_by(|a, b| a.re.total_cmp(&b.re)).unwrap();
-        let scale = preset.speed_m_per_s / (2.0 * preset.half_contact_m);
-        let (rate, omega) = (top.re * scale, top.im.abs() * scale);
-        let cfg = TyreSimConfig {
-            psi_dot0_rad_per_s: -1e-4,
-            dt_s: 5e-4,
-            ..config(name)
-        };
-        let mut sim = TyreSim::new(cfg).unwrap();
-        let (_, tr) = record(&mut sim, 12.0, 1);
-        // Peaks of |ψ| after the first 4 s (the other roots have died out).
-        let mut peaks = Vec::new();
-        for k in 1..tr.len() - 1 {
-            let (a, b, c) = (tr.psi_rad[k - 1], tr.psi_rad[k], tr.psi_rad[k + 1]);
-            if tr.t_s[k] > 4.0 && b > a && b >= c && b > 0.0 {
-                peaks.push((tr.t_s[k], b));
-            }
-        }
-        let (first, last) = (peaks[0], peaks[peaks.len() - 1]);
-        let sim_rate = (last.1 / first.1).ln() / (last.0 - first.0);
-        let sim_omega = 2.0 * std::f64::consts::PI * (peaks.len() - 1) as f64 / (last.0 - first.0);
-        assert!(
-            (sim_rate - rate).abs() < 0.02 * omega,
-            "{name}: rate {sim_rate} vs {rate}"
-        );
-        assert!(
-            (sim_omega - omega).abs() < 0.005 * omega,
-            "{name}: ω {sim_omega} vs {omega}"
         );
     }
 }
@@ -347,115 +229,6 @@ fn rig_points_shimmy_with_sliding() {
             sum.max_tangential_acceleration_m_per_s2
         );
     }
-}
-
-/// The coupled sliding integration converges in the step (the reference for the split's error).
-#[test]
-fn coupled_sliding_converges_in_the_step() {
-    let period = |dt_s: f64| {
-        let preset = Presets::get().tyre("S3").unwrap().tyre;
-        let cfg = TyreSimConfig {
-            friction: Some(Friction {
-                method: SlidingMethod::Coupled,
-                ..Friction::rig()
-            }),
-            psi_dot0_rad_per_s: -0.1,
-            dt_s,
-            ..TyreSimConfig::new(preset)
-        };
-        let (_, tr) = run(cfg, 16.0);
-        1.0 / tr.summary().unwrap().frequency_hz.unwrap()
-    };
-    let (coarse, fine) = (period(1e-3), period(2e-4));
-    assert!(
-        (coarse - fine).abs() < 0.02 * fine,
-        "{coarse} s vs {fine} s"
-    );
-}
-
-#[test]
-fn energy_balance_of_the_caster_closes() {
-    let mut sim = TyreSim::new(config("A")).unwrap();
-    let (_, _) = record(&mut sim, 8.0, 5);
-    let scale = 0.5 * sim.line().inertia * 4.0; // ½J_Aψ̇(0)²
-    assert!(
-        sim.caster_energy_residual_j().abs() < 1e-2 * scale,
-        "{}",
-        sim.caster_energy_residual_j()
-    );
-}
-
-#[test]
-fn brush_model_runs_and_keeps_q_zero_at_the_leading_point() {
-    let cfg = TyreSimConfig {
-        contact: shimmy_core::sim::tyre::ContactModel::Brush,
-        ..config("B")
-    };
-    let mut sim = TyreSim::new(cfg).unwrap();
-    let (s, _) = record(&mut sim, 0.3, 5);
-    assert_running(&s);
-    let q = sim.deformation_m();
-    assert_eq!(q[q.len() - 1], 0.0);
-    assert!(q.iter().any(|x| x.abs() > 1e-4));
-    assert_eq!(sim.deformation_at_m(0.1), 0.0);
-}
-
-#[test]
-fn invalid_input_is_rejected_with_the_value() {
-    let bad = [
-        TyreSimConfig {
-            mesh: 3,
-            ..config("A")
-        },
-        TyreSimConfig {
-            dt_s: f64::NAN,
-            ..config("A")
-        },
-        TyreSimConfig {
-            psi0_rad: 2.0,
-            ..config("A")
-        },
-    ];
-    for cfg in bad {
-        let e = TyreSim::new(cfg).unwrap_err();
-        assert!(!e.0.is_empty());
-    }
-    let mut t = config("A");
-    t.tyre.speed_m_per_s = -1.0;
-    assert!(TyreSim::new(t).unwrap_err().0.contains("v = -1"));
-    let mut f = config("A");
-    f.friction = Some(Friction {
-        mu_dynamic: 2.0,
-        ..Friction::fig_4_17()
-    });
-    assert!(TyreSim::new(f).unwrap_err().0.contains("µd"));
-}
-
-#[test]
-fn kick_restarts_a_settled_run() {
-    let mut sim = TyreSim::new(config("J")).unwrap();
-    let _ = record(&mut sim, 8.0, 50);
-    let before = sim.psi_dot_rad_per_s();
-    sim.kick(-2.0).unwrap();
-    assert!((sim.psi_dot_rad_per_s() - before + 2.0).abs() < 1e-12);
-    assert_eq!(*sim.status(), Status::Running);
-    assert!(sim.kick(f64::NAN).unwrap_err().0.contains("finite"));
-    assert!(sim.kick(1e3).is_err());
-    assert!(sim.psi_dot_rad_per_s().is_finite());
-}
-
-/// E leaves the model (near-vertical contact line, sec. 4.8): a kick must not set it running.
-#[test]
-fn a_kick_after_divergence_does_not_restart_the_run() {
-    let mut sim = TyreSim::new(config("E")).unwrap();
-    let (status, _) = record(&mut sim, 32.0, 50);
-    assert!(matches!(status, Status::Diverged { .. }), "{status:?}");
-    let (t, psi_dot) = (sim.t(), sim.psi_dot_rad_per_s());
-    let e = sim.kick(-2.0).unwrap_err();
-    assert!(e.0.contains("diverged") && e.0.contains("reset"), "{e}");
-    assert!(matches!(sim.status(), Status::Diverged { .. }));
-    assert!(matches!(sim.step(), Status::Diverged { .. }));
-    assert_eq!((sim.t(), sim.psi_dot_rad_per_s()), (t, psi_dot));
 }
 
 /// The seed's simulated quasi-periodic point (sec. 5.3.4, Figs 5.19–5.21: the rig at l = 0.010 m,

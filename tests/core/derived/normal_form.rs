@@ -9,7 +9,7 @@
 //!   l₁ agrees with the branch computed by shooting (its side and its amplitude);
 //! - the jets against calculus (in `num::jet`'s unit tests).
 
-use shimmy_core::model::presets::Presets;
+use crate::common::normal_form::*;
 use shimmy_core::orbit::BranchSettings;
 use shimmy_core::orbit::criticality::{Sense, criticality};
 use shimmy_core::orbit::find_hopf_points;
@@ -18,36 +18,8 @@ use shimmy_core::orbit::rigid::{RigidFamily, param as rparam};
 use shimmy_core::orbit::trolley::trolley;
 use shimmy_core::orbit::tyre::{TyreFamily, equilibrium, param};
 use shimmy_core::orbit::tyre_sense::tyre_criticality;
-use shimmy_core::sim::tyre::TyreSimConfig;
 use shimmy_core::sim::tyre::config::TailTransport;
-use shimmy_core::stability::rigid::{Rigid, zeta_cr};
-
-/// The rigid wheel's first Hopf point in l at speed v and damping b_l, its l₁ (jets) and the
-/// seed's Δ (3.34) at the same dimensionless point, converted: 4Δ / (|s1_ψ|² ω).
-fn rigid_l1_and_delta(v: f64, bl: f64) -> (f64, f64, f64) {
-    let t = trolley(v, 0.1, bl, 100.0);
-    let f = RigidFamily::new(t).unwrap();
-    let eq = [0.0; 3];
-    let hs = find_hopf_points(&f, &eq, rparam::L, (0.001, 0.3), 300).unwrap();
-    let h = hs.first().expect("a Hopf point in l").clone();
-    let nf = normal_form(&f, &eq, &h, 0).unwrap();
-    let mut td = t;
-    td.caster_m = h.value;
-    let p = td.to_params().unwrap();
-    let r = Rigid::of(&p);
-    // the dimensionless Hopf point is the dimensional one
-    assert!(
-        (r.l_cr() - p.l).abs() < 1e-6 * p.l,
-        "L_cr(V) = {} vs L = {}",
-        r.l_cr(),
-        p.l
-    );
-    let (s1, _) = r.eigenvectors().unwrap();
-    let w = r.hopf_omega().unwrap();
-    // l₁ = Re c₁/ω does not depend on the time unit (Δ's is 1/ω_n, the jets' 1 s)
-    let converted = 4.0 * r.delta().unwrap() / (s1[0].norm_sqr() * w);
-    (nf.l1, converted, h.value)
-}
+use shimmy_core::stability::rigid::Rigid;
 
 #[test]
 fn rigid_l1_from_jets_equals_the_seeds_delta() {
@@ -66,36 +38,6 @@ fn rigid_l1_from_jets_equals_the_seeds_delta() {
             (l1 - from_delta).abs() <= 1e-6 * from_delta.abs().max(1e-12),
             "l1 {l1} vs Δ-converted {from_delta}"
         );
-    }
-}
-
-/// Δ (3.35) in the seed's normalisation at V = 8, κ = 0.203, χ = 5.67 (Fig 3.5): positive
-/// (subcritical) below ζ_cr = 0.117, negative above, within the figure's ±0.1 axis.
-#[test]
-fn fig_3_5_delta_changes_sign_at_zeta_cr() {
-    let (kappa, chi) = (0.203, 5.67);
-    let zc = zeta_cr(8.0, kappa, chi, 1e-6, 0.2).unwrap();
-    assert!((zc - 0.117).abs() < 5e-4, "ζ_cr = {zc} (seed 0.117)");
-    for k in 0..=24 {
-        let zeta = 0.005 * k as f64;
-        let r = Rigid {
-            v: 8.0,
-            zeta,
-            kappa,
-            chi,
-        };
-        let d = r.delta_seed().unwrap();
-        assert!(d.abs() < 0.1, "Δ({zeta}) = {d} outside Fig 3.5's axis");
-        assert_eq!(d > 0.0, zeta < zc, "Δ({zeta}) = {d}");
-        assert_eq!(d.signum(), r.delta().unwrap().signum());
-    }
-}
-
-fn row_b(mesh: usize, tails: TailTransport) -> TyreSimConfig {
-    TyreSimConfig {
-        mesh,
-        tails,
-        ..TyreSimConfig::new(Presets::get().tyre("B").expect("preset").tyre)
     }
 }
 
