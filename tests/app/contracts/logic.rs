@@ -1,34 +1,8 @@
 //! App logic without a window: chart jobs refine and restart, presets and model switches.
 
-use shimmy::app::chart::chart_job::{ChartJob, LEVELS};
 use shimmy::app::{ExplorerApp, ExplorerState};
 use shimmy::model::ModelKind;
-use shimmy::stability::chart::count_at;
 use web_time::Duration;
-
-#[test]
-fn a_chart_job_refines_to_the_finest_level_with_exact_counts() {
-    let state = ExplorerState::default();
-    let mut job = ChartJob::new(state.chart_key());
-    let mut frames = 0;
-    while job.advance(Duration::from_millis(50)) {
-        frames += 1;
-        assert!(frames < 10_000);
-    }
-    let chart = job.shown.as_ref().expect("a chart");
-    assert_eq!(chart.v_axis.len(), LEVELS[LEVELS.len() - 1]);
-    assert_eq!(job.generation, LEVELS.len() as u64);
-    assert!(
-        job.boundaries
-            .as_ref()
-            .is_some_and(|b| !b.curves.is_empty())
-    );
-    let (i, j) = (chart.l_axis.len() / 3, chart.v_axis.len() / 2);
-    assert_eq!(
-        chart.unstable[i][j],
-        count_at(&state.params, chart.v_axis[j], chart.l_axis[i])
-    );
-}
 
 #[test]
 fn changing_zeta_restarts_the_chart_but_moving_the_point_does_not() {
@@ -149,57 +123,6 @@ fn a_diverging_live_simulation_stops_with_a_reason() {
         "{:?}",
         job.status
     );
-}
-
-/// The rig's (v, l) chart (Figs 5.9–5.10): a point put on the rig at S4 has the preset's own
-/// dimensionless parameters and ω_n, the job refines a dimensional chart whose cells are the plane's
-/// counts, scans its rows for crossings, and moving the point does not restart it.
-#[test]
-fn the_rig_chart_job_follows_the_rig_plane() {
-    use shimmy::app::state::explorer_state::RigChart;
-    use shimmy::model::presets::Presets;
-    let s4 = Presets::get().tyre("S4").unwrap().tyre;
-    let mut app = ExplorerApp::with_state(ExplorerState::for_model(ModelKind::Steer), false);
-    let rig = RigChart::fig_5_10(3.17);
-    assert!(app.state.set_rig_point(&rig, s4.speed_m_per_s, s4.caster_m));
-    app.state.rig_chart = Some(rig);
-    app.on_params_changed();
-    let p = s4.to_params(ModelKind::Steer).unwrap();
-    assert!(
-        (app.state.params.v - p.v).abs() < 1e-12 && (app.state.params.zeta - p.zeta).abs() < 1e-12
-    );
-    assert_eq!(
-        app.state.sim.omega_n_rad_per_s,
-        s4.omega_n_rad_per_s(ModelKind::Steer)
-    );
-    let (v, l) = app.state.point_m();
-    assert!((v - 0.7).abs() < 1e-12 && (l - 0.14).abs() < 1e-12);
-    let key = *app.chart.key();
-    let mut frames = 0;
-    while app.chart.advance(Duration::from_millis(50)) {
-        frames += 1;
-        assert!(frames < 10_000);
-    }
-    let chart = app.chart.shown.as_ref().expect("a chart");
-    assert!(chart.is_dimensional());
-    let plane = rig.plane();
-    let (i, j) = (chart.l_axis.len() / 2, chart.v_axis.len() / 5);
-    assert_eq!(
-        chart.unstable[i][j],
-        plane.count_at(chart.v_axis[j], chart.l_axis[i])
-    );
-    assert!(
-        app.chart
-            .crossings
-            .iter()
-            .any(|c| (c.caster_m - 0.14).abs() < 0.002 && (c.speed_m_per_s - 0.572).abs() < 0.01),
-        "the Hopf boundary below S4 at l = 0.14 m"
-    );
-    assert!(app.state.set_rig_point(&rig, 0.3, 0.25));
-    app.on_params_changed();
-    assert_eq!(*app.chart.key(), key, "the point is not a chart input");
-    app.state.set_model(ModelKind::Rigid);
-    assert_eq!(app.state.rig_chart, None);
 }
 
 /// The rig chart's texture carries its boundaries (it has no traced curves): Hopf edge cells where

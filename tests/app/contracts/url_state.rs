@@ -72,7 +72,10 @@ fn every_link_key_is_written_read_and_documented() {
         .map(|kv| kv.split_once('=').map_or(kv, |(k, _)| k))
         .collect();
     let names: Vec<&str> = LINK_KEYS.iter().map(|k| k.name).collect();
-    assert_eq!(written, names, "a link writes every key of the table, in its order");
+    assert_eq!(
+        written, names,
+        "a link writes every key of the table, in its order"
+    );
     for n in &names {
         assert_eq!(names.iter().filter(|m| *m == n).count(), 1, "{n} twice");
         assert!(link_key(n).is_some());
@@ -90,7 +93,10 @@ fn every_link_key_is_written_read_and_documented() {
         .iter()
         .filter(|n| !section.contains(&format!("`{n}`")))
         .collect();
-    assert!(missing.is_empty(), "keys the user guide does not name: {missing:?}");
+    assert!(
+        missing.is_empty(),
+        "keys the user guide does not name: {missing:?}"
+    );
 }
 
 /// The lessons may name exactly the table's keys marked for them (the operating point's
@@ -109,6 +115,9 @@ fn the_lessons_parameters_come_from_the_link_key_table() {
     assert_eq!(names.len(), 15, "{names:?}");
     assert!(Param::parse("Vmin").is_none() && Param::parse("model").is_none());
     let s = ExplorerState::default();
-    assert_eq!(Param::parse("zeta").and_then(|p| p.value(&s)), Some(s.params.zeta));
+    assert_eq!(
+        Param::parse("zeta").and_then(|p| p.value(&s)),
+        Some(s.params.zeta)
+    );
     assert_eq!(Param::parse("rig").and_then(|p| p.value(&s)), None);
 }

@@ -6,7 +6,7 @@ use shimmy::app::rigid_nonlinear::fold_job::FoldJob;
 use shimmy::app::state::explorer_state::ExplorerState;
 use shimmy::app::state::nonlinear_state::{DiagramParam, NonlinearSettings};
 use shimmy::app::state::url_state::{from_fragment, to_fragment};
-use web_time::{Duration, Instant};
+use web_time::Duration;
 
 #[test]
 fn the_nonlinear_keys_survive_the_round_trip() {
@@ -44,7 +44,6 @@ fn the_fold_chart_advances_under_the_budget_and_restarts_when_bl_changes() {
     let mut job = FoldJob::new(0.5);
     let budget = Duration::from_millis(6);
     let mut frames = 0;
-    let t0 = Instant::now();
     while job.advance(budget) {
         frames += 1;
         assert!(frames < 100_000);
@@ -52,7 +51,6 @@ fn the_fold_chart_advances_under_the_budget_and_restarts_when_bl_changes() {
             assert!(job.progress().is_some());
         }
     }
-    let elapsed = t0.elapsed();
     assert!(frames > 10, "sliced over frames: {frames}");
     assert!(job.error.is_none(), "{:?}", job.error);
     assert!(!job.chart.hopf.is_empty() && !job.chart.folds.is_empty());
@@ -60,11 +58,6 @@ fn the_fold_chart_advances_under_the_budget_and_restarts_when_bl_changes() {
         !job.chart.bistable.is_empty(),
         "Fig 3.8's bistable region: {:?}",
         job.chart.notes
-    );
-    eprintln!(
-        "fold chart b_l = 0.5: {frames} frames, {:.2} s, busy {:.2} s",
-        elapsed.as_secs_f64(),
-        job.busy_s
     );
     let restarts = job.restarts;
     job.sync(0.5);
@@ -103,34 +96,4 @@ fn one_frame_of_the_mode_stays_near_its_budget() {
     app.state.nonlinear_mode = false;
     app.on_nonlinear_changed();
     assert!(app.nonlinear.is_none(), "leaving the mode cancels its jobs");
-}
-
-#[test]
-fn point_b_diagram_finds_the_stable_orbit() {
-    let s = ExplorerState {
-        nonlinear_mode: true,
-        ..ExplorerState::default()
-    };
-    let mut app = ExplorerApp::with_state(s, false);
-    let settings = app.state.nonlinear;
-    let m = app.nonlinear.as_mut().expect("jobs");
-    let mut frames = 0;
-    while (m.diagram.pending() || !m.diagram.cycles_ready) && frames < 20_000 {
-        m.diagram.advance(Duration::from_millis(6));
-        frames += 1;
-    }
-    m.frame(&settings, Duration::ZERO, 0.0, Duration::ZERO);
-    assert!(m.diagram.error.is_none(), "{:?}", m.diagram.error);
-    let stable = m.phase.orbits.iter().filter(|o| o.stable).count();
-    let unstable = m.phase.orbits.len() - stable;
-    assert!(
-        stable >= 1 && unstable >= 1,
-        "orbits at B: {:?}",
-        m.phase
-            .orbits
-            .iter()
-            .map(|o| (o.stable, o.frequency_hz, o.amplitude_psi_rad))
-            .collect::<Vec<_>>()
-    );
-    assert!(m.phase.orbits.iter().all(|o| o.points.len() > 10));
 }

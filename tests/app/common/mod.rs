@@ -1,0 +1,5 @@
+//! Helpers shared by the groups, one file per topic; no tests.
+
+pub mod locus;
+pub mod tyre_branches;
+pub mod tyre_nonlinear;

@@ -1,0 +1,36 @@
+//! The rigid wheel's nonlinear mode at Fig 3.8's point B: the seed's stable orbit and the unstable
+//! one (Fig 3.10).
+
+use shimmy::app::ExplorerApp;
+use shimmy::app::state::explorer_state::ExplorerState;
+use web_time::Duration;
+
+#[test]
+fn point_b_diagram_finds_the_stable_orbit() {
+    let s = ExplorerState {
+        nonlinear_mode: true,
+        ..ExplorerState::default()
+    };
+    let mut app = ExplorerApp::with_state(s, false);
+    let settings = app.state.nonlinear;
+    let m = app.nonlinear.as_mut().expect("jobs");
+    let mut frames = 0;
+    while (m.diagram.pending() || !m.diagram.cycles_ready) && frames < 20_000 {
+        m.diagram.advance(Duration::from_millis(6));
+        frames += 1;
+    }
+    m.frame(&settings, Duration::ZERO, 0.0, Duration::ZERO);
+    assert!(m.diagram.error.is_none(), "{:?}", m.diagram.error);
+    let stable = m.phase.orbits.iter().filter(|o| o.stable).count();
+    let unstable = m.phase.orbits.len() - stable;
+    assert!(
+        stable >= 1 && unstable >= 1,
+        "orbits at B: {:?}",
+        m.phase
+            .orbits
+            .iter()
+            .map(|o| (o.stable, o.frequency_hz, o.amplitude_psi_rad))
+            .collect::<Vec<_>>()
+    );
+    assert!(m.phase.orbits.iter().all(|o| o.points.len() > 10));
+}
