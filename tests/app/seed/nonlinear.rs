@@ -1,12 +1,12 @@
-//! The rigid wheel's nonlinear mode at Fig 3.8's point B: the seed's stable orbit and the unstable
-//! one (Fig 3.10).
+//! The rigid wheel's nonlinear mode at Fig 3.8's point B: the seed's stable 3.40 Hz orbit and the
+//! unstable one inside it.
 
 use shimmy::app::ExplorerApp;
 use shimmy::app::state::explorer_state::ExplorerState;
 use web_time::Duration;
 
 #[test]
-fn point_b_diagram_finds_the_stable_orbit() {
+fn point_b_diagram_finds_the_stable_3_40_hz_orbit_and_an_unstable_one_inside() {
     let s = ExplorerState {
         nonlinear_mode: true,
         ..ExplorerState::default()
@@ -33,4 +33,25 @@ fn point_b_diagram_finds_the_stable_orbit() {
             .collect::<Vec<_>>()
     );
     assert!(m.phase.orbits.iter().all(|o| o.points.len() > 10));
+    // the seed's numbers (Fig 3.10): the stable orbit at 3.40 Hz, the unstable one inside it
+    // (the core's test `seed::orbit_trolley` asserts the same orbits to 0.01 Hz)
+    let s = m
+        .phase
+        .orbits
+        .iter()
+        .find(|o| o.stable)
+        .expect("a stable orbit");
+    assert!(
+        (s.frequency_hz - 3.40).abs() < 0.01,
+        "stable f = {} Hz (seed 3.40)",
+        s.frequency_hz
+    );
+    assert!(
+        m.phase
+            .orbits
+            .iter()
+            .filter(|o| !o.stable)
+            .all(|o| o.amplitude_psi_rad < s.amplitude_psi_rad),
+        "the unstable orbit lies inside the stable one"
+    );
 }
