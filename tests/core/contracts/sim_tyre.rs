@@ -37,9 +37,9 @@ fn invalid_input_is_rejected_with_the_value() {
             ..config("A")
         },
     ];
-    for cfg in bad {
+    for (cfg, names) in bad.into_iter().zip(["mesh = 3", "dt = NaN", "ψ(0)"]) {
         let e = TyreSim::new(cfg).unwrap_err();
-        assert!(!e.0.is_empty());
+        assert!(e.0.contains(names), "{e} should name {names}");
     }
     let mut t = config("A");
     t.tyre.speed_m_per_s = -1.0;

@@ -103,6 +103,8 @@ fn points_g_and_h_grow_into_large_motions() {
     }
 }
 
+/// The pushed tyre: I oscillates (at its rightmost root's frequency, a second method) and J
+/// decays (Fig 4.16).
 #[test]
 fn pushed_tyre_i_oscillates_j_decays() {
     let (s, i) = run(config("I"), 8.0);
@@ -112,7 +114,19 @@ fn pushed_tyre_i_oscillates_j_decays() {
         sum.amplitude_rad > 0.3 && sum.amplitude_rad < std::f64::consts::FRAC_PI_2,
         "{sum:?}"
     );
-    assert!(sum.frequency_hz.is_some());
+    let f = sum.frequency_hz.expect("a frequency");
+    let preset = Presets::get().tyre("I").unwrap().tyre;
+    let p = preset.to_params(ModelKind::String).unwrap();
+    let roots = spectrum(&p, Region::default()).unwrap().roots;
+    let top = roots.iter().max_by(|a, b| a.re.total_cmp(&b.re)).unwrap();
+    let f_lin = top.im.abs() * preset.speed_m_per_s
+        / (2.0 * preset.half_contact_m)
+        / (2.0 * std::f64::consts::PI);
+    // the developed oscillation keeps the unstable root's frequency (0.944 against 0.950 Hz)
+    assert!(
+        (f - f_lin).abs() < 0.05 * f_lin,
+        "I: {f} Hz vs the root's {f_lin} Hz"
+    );
     let (_, j) = run(config("J"), 8.0);
     assert!(max_abs(&j, 0.75, 1.0) < 0.2 * max_abs(&j, 0.0, 0.25));
 }
