@@ -4,7 +4,7 @@
 # Kept: Basic Latin, Latin-1, Latin Extended-A, combining marks, Greek, punctuation, super- and
 # subscripts, letterlike symbols, arrows, mathematical operators, technical symbols, geometric
 # shapes, miscellaneous symbols, dingbats, and every non-ASCII character in a string literal of
-# egui, egui_plot, eframe, epaint, this crate's src/ and assets/*.json (tests/app_logic.rs checks
+# egui, egui_plot, eframe, epaint, this crate's src/ and assets/*.json (tests/app/contracts/logic.rs checks
 # the crate's strings and the lessons against the result). Needs fonttools (PyPI):
 #   pip install fonttools==4.69.1 && bash web/subset_fonts.sh
 set -euo pipefail

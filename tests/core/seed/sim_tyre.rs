@@ -29,7 +29,7 @@ fn point_a_settles_on_a_periodic_motion_below_quarter_pi() {
         sum.max_deformation_m > 0.08 && sum.max_deformation_m < 0.25,
         "{sum:?}"
     );
-    // its frequency is this program's own figure (the seed prints none for A): tests/core/pins.rs
+    // its frequency is this program's own figure (the seed prints none for A): tests/core/pins/sim_tyre.rs
 }
 
 #[test]

@@ -18,7 +18,7 @@ pub struct Table41 {
 }
 
 /// Table 4.1's values (the Table 4.2 points of `assets/presets.json` carry the same a and k:
-/// tests/core/seed_linear.rs).
+/// tests/core/seed/linear.rs).
 pub const TABLE_4_1: Table41 = Table41 {
     half_contact_m: 0.0395,
     stiffness_n_per_m2: 62600.0,
