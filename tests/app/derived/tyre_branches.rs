@@ -15,7 +15,7 @@ use web_time::Duration;
 
 /// The sweep's pure-rolling orbit branches in the page (the Fig 5.23 row: l = 0.3 m, J_A+ = 3.17,
 /// 0.2–0.9 m/s, mesh 20), stepped under a 6 ms frame budget: one branch from the lower Hopf speed
-/// to the upper one (the core's test `seed::orbit_tyre_row` checks its orbits against the simulation).
+/// to the upper one (the core's test `derived::orbit_tyre_row` checks its orbits against the simulation).
 /// A click on its unstable part picks that orbit; the two starts put the live simulation on the
 /// rig in pure rolling at the branch's mesh from 0.95 and 1.05 × the orbit's state, and the runs
 /// part: the inside one decays, the outside one grows to the large stable cycle.

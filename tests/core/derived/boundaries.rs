@@ -114,6 +114,8 @@ fn rigid_hopf_boundary_is_l_cr_with_the_hopf_frequency() {
     }
 }
 
+/// Each double-Hopf point has two imaginary pairs that solve D = 0; also the seed's statement
+/// that the most relevant one lies in 0.2 < L < 0.5, 1/(4π) < V < 3/(4π) (sec. 4.6).
 #[test]
 fn double_hopf_points_have_two_imaginary_pairs() {
     // Fig 4.8/4.10: the stretched string with Σ = 2, ζ = 0.01 has double-Hopf points at small L

@@ -17,6 +17,7 @@ mod floquet_small_orbits;
 mod linear;
 mod normal_form;
 mod orbit_layer;
+mod orbit_tyre_row;
 mod rig_plane;
 mod sim_rigid;
 mod sim_tyre;

@@ -14,7 +14,6 @@ mod charts;
 mod linear;
 mod normal_form;
 mod orbit_trolley;
-mod orbit_tyre_row;
 mod rig_plane;
 mod sim_rigid;
 mod sim_tyre;

@@ -67,6 +67,8 @@ fn settle_from(p: &BranchPoint, c: f64, t_s: f64, tail_s: f64) -> f64 {
     a
 }
 
+/// The branch and the linear theory against the simulation; also the seed's Fig 5.23 (b) range
+/// 0.44–0.75 m/s for the Hopf speeds (to 0.01 m/s; `seed::sweep_fig_5_23` asserts it alone).
 #[test]
 fn one_branch_joins_the_rows_hopf_points_and_its_bistable_orbits_hold_in_simulation() {
     let job = row_job();
