@@ -90,7 +90,7 @@ fn rigid_routh_hurwitz_boundary_matches_the_exact_count() {
     }
 }
 
-/// V_ext is the maximum of L_cr(V), where L_cr = (1 − 2ζ)²/κ, and V_max its zero. The values
+/// V_ext is the maximum of L_cr(V), with L_cr(V_ext) = (1 − 2ζ)²/κ, and V_max its zero. The values
 /// 3.9409 and 23.645 are this program's (the seed prints neither): pins inside a derivation.
 #[test]
 fn rigid_v_ext_is_the_maximum_and_v_max_the_zero_of_l_cr() {

@@ -34,6 +34,9 @@ fn rigid_critical_damping_at_v8_is_0_117_and_the_estimate_0_132() {
     assert!((est - 0.132).abs() < 0.0005, "ζ_cr^est = {est}");
 }
 
+/// Table 3.1 gives the seed's κ = 0.203, and χ = 5.67 with the χ-consistent J_wy. Also checks the
+/// χ = 5.169 of the printed J_wy, which the seed does not print (this program's value, derived in
+/// docs/physics/nonlinear.md, correction 2).
 #[test]
 fn trolley_table_3_1_gives_kappa_0_203() {
     let t = Presets::get().trolley;
