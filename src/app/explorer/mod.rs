@@ -17,10 +17,10 @@ use crate::app::lessons::lessons_view::{LessonAction, lessons_bar_ui, lessons_pa
 use crate::app::platform;
 use crate::app::rigid_nonlinear::nonlinear_mode::NonlinearMode;
 use crate::app::rigid_nonlinear::nonlinear_view::nonlinear_controls_ui;
+use crate::app::sim::plots_view::sim_plots_ui;
 use crate::app::sim::sim_job::SimJob;
-use crate::app::sim::sim_view::{
-    SimActions, sim_controls_ui, sim_plots_ui, sim_status_ui, simulation_panel_ui, tyre_hero_ui,
-};
+use crate::app::sim::sim_view::{SimActions, sim_controls_ui, sim_status_ui, simulation_panel_ui};
+use crate::app::sim::tyre_panel_view::tyre_hero_ui;
 use crate::app::state::explorer_state::ExplorerState;
 use crate::app::state::url_state::from_fragment;
 use crate::app::tyre_nonlinear::tyre_nonlinear_mode::TyreNonlinearMode;
@@ -37,11 +37,15 @@ const STATE_KEY: &str = "shimmy_explorer_state_json";
 
 /// Main-thread time given to chart refinement per frame (at least; see [`chart_budget`]).
 pub const CHART_BUDGET: Duration = Duration::from_millis(6);
-/// The most a slow frame gives to computation: 80 ms, so a frame that drawing alone makes slow
-/// (software GL at ≈ 3 frames/s: 330 ms) grows by a quarter at most, never by more than 80 ms, while
-/// the analyses (the fold chart, the tyre's sweep, senses and branches) finish 2.7× sooner than with
-/// the 30 ms cap they had (issue 19: the page on a slow machine; issue 20 moves them to workers).
-pub const CHART_BUDGET_MAX: Duration = Duration::from_millis(80);
+/// The most a slow frame gives to the linear chart's refinement and the root locus: they answer a
+/// slider's drag, and the live simulation shares the frame with them.
+pub const CHART_BUDGET_MAX: Duration = Duration::from_millis(30);
+/// The most a slow frame gives to the long analyses (the rigid wheel's fold chart, diagram and
+/// phase space; the tyre's sweep, senses and orbit branches), which show progress and partial
+/// results while they run: with software GL at ≈ 3 frames/s (330 ms a frame) they get 80 ms, not
+/// 30, and finish 2.7× sooner while the frame grows by a quarter at most (issue 19; issue 20 moves
+/// them to workers).
+pub const ANALYSIS_BUDGET_MAX: Duration = Duration::from_millis(80);
 
 /// The chart refinement's share of a frame that took `frame_s` (egui's stable frame time): a
 /// quarter of it, between [`CHART_BUDGET`] and [`CHART_BUDGET_MAX`]. At 60 frames/s that is the
@@ -49,12 +53,21 @@ pub const CHART_BUDGET_MAX: Duration = Duration::from_millis(80);
 /// the time instead of a fixed slice per frame, so a chart does not take 5× longer than drawing
 /// it would allow, while the frame grows by at most a quarter.
 pub fn chart_budget(frame_s: f64) -> Duration {
-    let quarter = if frame_s.is_finite() && frame_s > 0.0 {
+    quarter_frame(frame_s).clamp(CHART_BUDGET, CHART_BUDGET_MAX)
+}
+
+/// The long analyses' share of a frame: a quarter of it, between [`CHART_BUDGET`] and
+/// [`ANALYSIS_BUDGET_MAX`].
+pub fn analysis_budget(frame_s: f64) -> Duration {
+    quarter_frame(frame_s).clamp(CHART_BUDGET, ANALYSIS_BUDGET_MAX)
+}
+
+fn quarter_frame(frame_s: f64) -> Duration {
+    if frame_s.is_finite() && frame_s > 0.0 {
         Duration::from_secs_f64((0.25 * frame_s).min(1.0))
     } else {
         CHART_BUDGET
-    };
-    quarter.clamp(CHART_BUDGET, CHART_BUDGET_MAX)
+    }
 }
 /// Shortest time between two root computations of a moving operating point.
 pub const POINT_INTERVAL: Duration = Duration::from_millis(150);
@@ -284,9 +297,10 @@ impl eframe::App for ExplorerApp {
         }
         let wall_dt = f64::from(ctx.input(|i| i.stable_dt));
         let budget = chart_budget(wall_dt);
+        let analysis = analysis_budget(wall_dt);
         if let Some(m) = self.nonlinear.as_mut() {
-            // the nonlinear mode takes the chart's budget; the linear chart and simulation wait
-            if m.frame(&self.state.nonlinear, budget, wall_dt, SIM_BUDGET) {
+            // the nonlinear mode takes the analyses' budget; the linear chart and simulation wait
+            if m.frame(&self.state.nonlinear, analysis, wall_dt, SIM_BUDGET) {
                 ui.ctx().request_repaint();
             }
         } else {
@@ -296,9 +310,9 @@ impl eframe::App for ExplorerApp {
             if chart_busy || self.locus.advance(budget) {
                 ui.ctx().request_repaint();
             }
-            // the tyre's sweep and senses take what the chart left of the budget
+            // the tyre's sweep, senses and branches take what the chart left of the analyses' budget
             if let Some(m) = self.tyre_nl.as_mut()
-                && m.frame(&self.state, budget.saturating_sub(start.elapsed()))
+                && m.frame(&self.state, analysis.saturating_sub(start.elapsed()))
             {
                 ui.ctx().request_repaint();
             }

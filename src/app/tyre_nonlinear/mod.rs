@@ -4,6 +4,7 @@
 pub mod sense_job;
 pub mod sense_view;
 pub mod sweep_pick;
+pub mod sweep_plots_view;
 pub mod tyre_branch_job;
 pub mod tyre_nonlinear_mode;
 pub mod tyre_sweep_job;

@@ -231,12 +231,19 @@ fn every_character_in_the_crates_strings_is_in_eguis_fonts() {
 /// most 30 ms; a frame time that is not a number gives the floor.
 #[test]
 fn chart_refinement_gets_a_quarter_of_a_slow_frame() {
-    use shimmy::app::explorer::{CHART_BUDGET, CHART_BUDGET_MAX, chart_budget};
+    use shimmy::app::explorer::{
+        ANALYSIS_BUDGET_MAX, CHART_BUDGET, CHART_BUDGET_MAX, analysis_budget, chart_budget,
+    };
     assert_eq!(chart_budget(1.0 / 60.0), CHART_BUDGET);
     assert_eq!(chart_budget(0.08), Duration::from_millis(20));
-    assert_eq!(chart_budget(0.22), Duration::from_millis(55));
-    assert_eq!(chart_budget(0.5), CHART_BUDGET_MAX);
-    assert_eq!(CHART_BUDGET_MAX, Duration::from_millis(80));
+    assert_eq!(chart_budget(0.22), CHART_BUDGET_MAX);
+    assert_eq!(CHART_BUDGET_MAX, Duration::from_millis(30));
+    // the long analyses: a quarter of a slow frame up to 80 ms
+    assert_eq!(analysis_budget(1.0 / 60.0), CHART_BUDGET);
+    assert_eq!(analysis_budget(0.22), Duration::from_millis(55));
+    assert_eq!(analysis_budget(0.5), ANALYSIS_BUDGET_MAX);
+    assert_eq!(ANALYSIS_BUDGET_MAX, Duration::from_millis(80));
+    assert_eq!(analysis_budget(f64::NAN), CHART_BUDGET);
     assert_eq!(chart_budget(f64::NAN), CHART_BUDGET);
     assert_eq!(chart_budget(-1.0), CHART_BUDGET);
 }

@@ -1,0 +1,273 @@
+//! The sweep panel's plots (seed sec. 5.3.5, Fig 5.23): (c) the amplitude A_ψ against the belt
+//! speed, both sweep directions, the unstable points and the linearly unstable band; the
+//! pure-rolling orbit branches with their stability; (d) the sliding power.
+
+use crate::app::tyre_nonlinear::sweep_pick::{PickBranch, SweepPick, pick_at};
+use crate::app::tyre_nonlinear::tyre_branch_job::TyreBranchJob;
+use crate::app::tyre_nonlinear::tyre_sweep_job::TyreSweepJob;
+use crate::orbit::tyre::param;
+use crate::orbit::{BranchEvent, BranchPoint};
+use crate::sim::sweep::{Direction, SweepPoint};
+use egui::Color32;
+use egui_plot::{Legend, Line, LineStyle, MarkerShape, Points, Span};
+
+pub const UP: Color32 = Color32::from_rgb(20, 90, 200);
+
+pub const DOWN: Color32 = Color32::from_rgb(20, 140, 60);
+
+pub const UNSTABLE: Color32 = Color32::from_rgb(200, 40, 40);
+
+pub const LINEAR: Color32 = Color32::from_rgba_premultiplied(120, 30, 30, 40);
+
+pub const ORBIT: Color32 = Color32::from_rgb(130, 40, 170);
+
+/// Points of one sweep direction as (v, y).
+pub fn series(
+    points: &[SweepPoint],
+    d: Direction,
+    y: impl Fn(&SweepPoint) -> f64,
+) -> Vec<[f64; 2]> {
+    points
+        .iter()
+        .filter(|p| p.direction == d && y(p).is_finite())
+        .map(|p| [p.v_m_per_s, y(p)])
+        .collect()
+}
+
+/// The linearly unstable interval(s), shaded across the plot.
+pub fn linear_spans(plot: &mut egui_plot::PlotUi<'_>, job: &TyreSweepJob) {
+    for (k, &(a, b)) in job.unstable_intervals.iter().enumerate() {
+        // one legend entry for all of them (a span's name is its legend entry)
+        let name = if k == 0 { "linearly unstable" } else { "" };
+        plot.span(
+            Span::new(name, a..=b)
+                .fill(LINEAR)
+                .border_color(Color32::from_rgb(150, 20, 30))
+                .border_style(LineStyle::dashed_loose()),
+        );
+    }
+}
+
+/// The ring around the picked point (out of the legend).
+pub fn picked_ring(plot: &mut egui_plot::PlotUi<'_>, p: &SweepPick) {
+    plot.points(
+        Points::new("", vec![[p.v_m_per_s, p.amplitude_psi_rad]])
+            .shape(MarkerShape::Circle)
+            .filled(false)
+            .radius(8.0)
+            .color(Color32::from_rgb(20, 20, 20)),
+    );
+}
+
+/// The branch's points as runs of equal stability, each run with the next run's first point so
+/// that the drawn curve has no gaps.
+pub fn stability_runs(points: &[BranchPoint]) -> Vec<(bool, Vec<[f64; 2]>)> {
+    let mut runs: Vec<(bool, Vec<[f64; 2]>)> = Vec::new();
+    for p in points {
+        let xy = [p.params[param::V], p.amplitude[0]];
+        if !(xy[0].is_finite() && xy[1].is_finite()) {
+            continue;
+        }
+        match runs.last_mut() {
+            Some((st, pts)) if *st == p.stable => pts.push(xy),
+            Some((_, pts)) => {
+                pts.push(xy);
+                runs.push((p.stable, vec![xy]));
+            }
+            None => runs.push((p.stable, vec![xy])),
+        }
+    }
+    runs
+}
+
+/// The pure-rolling orbit branches: solid stable, dashed unstable, folds as diamonds.
+pub fn orbit_branches(plot: &mut egui_plot::PlotUi<'_>, b: &TyreBranchJob) {
+    let mut folds = Vec::new();
+    for br in b.branches() {
+        for (stable, pts) in stability_runs(&br.points) {
+            let (name, style) = if stable {
+                ("stable orbits (pure rolling)", LineStyle::Solid)
+            } else {
+                ("unstable orbits (pure rolling)", LineStyle::dashed_dense())
+            };
+            plot.line(Line::new(name, pts).color(ORBIT).width(2.0).style(style));
+        }
+        for e in &br.events {
+            if let BranchEvent::Fold { after, .. } = e
+                && let Some(p) = br.points.get(*after)
+            {
+                folds.push([p.params[param::V], p.amplitude[0]]);
+            }
+        }
+    }
+    if !folds.is_empty() {
+        plot.points(
+            Points::new("fold", folds)
+                .shape(MarkerShape::Diamond)
+                .filled(true)
+                .radius(5.0)
+                .color(ORBIT),
+        );
+    }
+}
+
+/// Fig 5.23c: A_ψ against v (with the orbit branches where they are the same model: pure
+/// rolling); a click picks the nearest point.
+pub fn amplitude_plot_ui(
+    ui: &mut egui::Ui,
+    job: &TyreSweepJob,
+    branches: Option<&TyreBranchJob>,
+    pick: Option<&SweepPick>,
+    range: (f64, f64),
+    size: egui::Vec2,
+) -> Option<SweepPick> {
+    let r = &job.result;
+    let mut clicked = None;
+    let mut span = (range.1 - range.0, 0.02);
+    let response = crate::app::widgets::fixed_plot::fixed_plot(
+        "sweep_amplitude",
+        size,
+        "v [m/s]",
+        "A_ψ [rad]",
+    )
+    .include_x(range.0)
+    .include_x(range.1)
+    .include_y(0.0)
+    .include_y(0.005)
+    .legend(Legend::default().position(egui_plot::Corner::LeftTop))
+    .show(ui, |plot| {
+        linear_spans(plot, job);
+        if let Some(b) = branches {
+            orbit_branches(plot, b);
+        }
+        let amp = |p: &SweepPoint| p.amplitude_psi_rad;
+        for (d, name, colour, shape) in [
+            (Direction::Up, "up sweep", UP, MarkerShape::Up),
+            (Direction::Down, "down sweep", DOWN, MarkerShape::Down),
+        ] {
+            plot.points(
+                Points::new(name, series(&r.points, d, amp))
+                    .shape(shape)
+                    .filled(true)
+                    .radius(4.5)
+                    .color(colour),
+            );
+        }
+        let unstable: Vec<[f64; 2]> = r
+            .unstable
+            .iter()
+            .filter(|e| e.amplitude_psi_rad.is_finite())
+            .map(|e| [e.v_m_per_s, e.amplitude_psi_rad])
+            .collect();
+        plot.line(
+            Line::new("unstable branch (basin edge)", unstable.clone())
+                .color(UNSTABLE)
+                .width(2.0)
+                .style(LineStyle::dashed_dense()),
+        );
+        plot.points(
+            Points::new("unstable branch (basin edge)", unstable)
+                .shape(MarkerShape::Circle)
+                .radius(3.0)
+                .color(UNSTABLE),
+        );
+        // an orbit's pick only where the orbits are drawn (it would stretch a sliding sweep's axis)
+        let shown = pick.filter(|p| {
+            branches.is_some()
+                || !matches!(
+                    p.branch,
+                    crate::app::tyre_nonlinear::sweep_pick::PickBranch::Orbit { .. }
+                )
+        });
+        if let Some(p) = shown {
+            picked_ring(plot, p);
+        }
+        let b = plot.plot_bounds();
+        span = (b.width(), b.height());
+        let resp = plot.response();
+        if resp.clicked() {
+            clicked = plot.pointer_coordinate();
+        }
+    });
+    crate::app::widgets::handles::mark_plot(ui, "sweep.diagram", &response.transform);
+    let c = clicked?;
+    let (bs, mesh) = branches.map_or((&[][..], 0), |b| (b.branches(), b.mesh().unwrap_or(0)));
+    pick_at(r, bs, mesh, c.x, c.y, span)
+}
+
+/// The pure-rolling orbit branches alone (beside a sliding sweep), over the linearly unstable
+/// interval; a click picks the nearest orbit.
+pub fn branch_plot_ui(
+    ui: &mut egui::Ui,
+    branches: &TyreBranchJob,
+    pick: Option<&SweepPick>,
+    range: (f64, f64),
+    size: egui::Vec2,
+) -> Option<SweepPick> {
+    let mut clicked = None;
+    let mut span = (range.1 - range.0, 0.5);
+    let top = branches
+        .branches()
+        .iter()
+        .flat_map(|b| &b.points)
+        .map(|p| p.amplitude[0])
+        .filter(|a| a.is_finite())
+        .fold(0.05, f64::max);
+    let response =
+        crate::app::widgets::fixed_plot::fixed_plot("sweep_branches", size, "v [m/s]", "A_ψ [rad]")
+            .include_x(range.0)
+            .include_x(range.1)
+            .include_y(0.0)
+            .include_y(1.1 * top)
+            .show(ui, |plot| {
+                orbit_branches(plot, branches);
+                if let Some(p) = pick.filter(|p| matches!(p.branch, PickBranch::Orbit { .. })) {
+                    picked_ring(plot, p);
+                }
+                let b = plot.plot_bounds();
+                span = (b.width(), b.height());
+                if plot.response().clicked() {
+                    clicked = plot.pointer_coordinate();
+                }
+            });
+    crate::app::widgets::handles::mark_plot(ui, "sweep.branches", &response.transform);
+    let c = clicked?;
+    pick_at(
+        &crate::sim::sweep::SweepResult::default(),
+        branches.branches(),
+        branches.mesh().unwrap_or(0),
+        c.x,
+        c.y,
+        span,
+    )
+}
+
+/// Fig 5.23d: the mean sliding power against v.
+pub fn power_plot_ui(ui: &mut egui::Ui, job: &TyreSweepJob, range: (f64, f64), size: egui::Vec2) {
+    let r = &job.result;
+    let response =
+        crate::app::widgets::fixed_plot::fixed_plot("sweep_power", size, "v [m/s]", "P [W]")
+            .include_x(range.0)
+            .include_x(range.1)
+            .include_y(0.0)
+            .show(ui, |plot| {
+                linear_spans(plot, job);
+                let power = |p: &SweepPoint| p.mean_sliding_power_w;
+                for (d, name, colour, shape) in [
+                    (Direction::Up, "up sweep", UP, MarkerShape::Up),
+                    (Direction::Down, "down sweep", DOWN, MarkerShape::Down),
+                ] {
+                    let mut pts = series(&r.points, d, power);
+                    pts.sort_by(|a, b| a[0].total_cmp(&b[0]));
+                    plot.line(Line::new(name, pts.clone()).color(colour).width(1.0));
+                    plot.points(
+                        Points::new(name, pts)
+                            .shape(shape)
+                            .filled(true)
+                            .radius(4.0)
+                            .color(colour),
+                    );
+                }
+            });
+    crate::app::widgets::handles::mark_plot(ui, "sweep.power", &response.transform);
+}
