@@ -66,23 +66,27 @@ SHIMMY_NEED_BROWSER=$need_browser bash web/setup.sh || { echo "setup failed"; ec
 
 step "format and lints"
 one fmt cargo fmt --all -- --check
-# every crate of the workspace, natively and for the page's target
-one clippy-native cargo clippy --workspace --all-targets --locked -- -D warnings
-# wasm32 with both of wgpu's web backends on (the page is built once with each, web/build.sh): one
-# check of the union instead of one per backend
+# for the page's target: wasm32 with both of wgpu's web backends on (the page is built once with
+# each, web/build.sh), one check of the union instead of one per backend
 one clippy-wasm32 cargo clippy --workspace --target wasm32-unknown-unknown --lib --bins --tests --features shimmy/webgpu --locked -- -D warnings
+# natively, clippy lints every crate of the workspace while it compiles them for the tests (clippy's
+# own driver as the workspace's compiler, what `cargo clippy` does in check mode; warnings are
+# errors): the same lints over the same targets as `cargo clippy --workspace --all-targets -D
+# warnings` (there are no benches or examples), without compiling the workspace a second time
+native_env=(env RUSTC_WORKSPACE_WRAPPER="$(rustc --print sysroot)/bin/clippy-driver" RUSTFLAGS="${RUSTFLAGS:-} -D warnings")
+one clippy-native "${native_env[@]}" cargo test --workspace --tests --locked --no-run
 
 step "the layers"
 # the compiler keeps shimmy-core free of the UI (it is its own crate); this says so in the log
 one core-has-no-ui-deps bash -c '! cargo tree -p shimmy-core -e normal --prefix none --locked | grep -E "^(egui|eframe|wgpu|web-sys|winit|wasm-bindgen|clap) "'
 one cli-has-no-ui-deps bash -c '! cargo tree -p shimmy-cli -e normal --prefix none --locked | grep -E "^(egui|eframe|wgpu|web-sys|winit) "'
-# (--workspace: the same features as the full run below, so its build is reused there)
-one no-import-cycles cargo test --workspace --test app --locked -- module_graph
+# (the same features and flags as the build above, so nothing is compiled again)
+one no-import-cycles "${native_env[@]}" cargo test --workspace --test app --locked -- module_graph
 
 step "every crate natively (core, cli, app): each test once"
 # (--tests: every target with tests; the app's library and binary have none of their own, so they
 # are compiled once, not again as test harnesses: Cargo.toml `test = false`)
-suite native-tests cargo test --workspace --tests --locked
+suite native-tests "${native_env[@]}" cargo test --workspace --tests --locked
 
 if [ "$need_browser" = 1 ]; then
   step "the core in headless Chromium (wasm-bindgen-test)"
