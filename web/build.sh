@@ -43,7 +43,7 @@ for build in $builds; do
   cargo build -p shimmy --profile "$profile" --target wasm32-unknown-unknown --bin shimmy-explorer --no-default-features --features "$build"
   log "wasm-bindgen → $out/$name.js"
   wasm-bindgen --target web --no-typescript --out-dir "$out" --out-name "$name" \
-    "target/wasm32-unknown-unknown/$profile/shimmy-explorer.wasm"
+    "${CARGO_TARGET_DIR:-$root/target}/wasm32-unknown-unknown/$profile/shimmy-explorer.wasm"
   wasm="$out/${name}_bg.wasm"
   if [ "${SHIMMY_WASM_OPT:-1}" != 0 ]; then
     opt="$root/web/node_modules/.bin/wasm-opt"

@@ -64,6 +64,16 @@ step "tools"
 need_browser=1; [ "${SHIMMY_SKIP_BROWSER:-0}" = 1 ] && need_browser=0
 SHIMMY_NEED_BROWSER=$need_browser bash web/setup.sh || { echo "setup failed"; echo "0 passed, 1 failed"; exit 1; }
 
+# The page's two release builds run in the background from here (their fat-LTO links keep one core
+# busy each for minutes, the tests fill the other), in a target folder of their own so that neither
+# waits for the other's lock (they share no artifact with the tests: profile `web`); the end-to-end
+# tests below wait for them.
+if [ "$need_browser" = 1 ]; then
+  rm -f "$logs/build-dist.rc"
+  ( CARGO_TARGET_DIR="$root/target/page" bash web/build.sh > "$logs/build-dist.log" 2>&1; echo $? > "$logs/build-dist.rc" ) &
+  build_pid=$!
+fi
+
 step "format and lints"
 one fmt cargo fmt --all -- --check
 # for the page's target: wasm32 with both of wgpu's web backends on (the page is built once with
@@ -101,7 +111,13 @@ if [ "$need_browser" = 1 ]; then
   grep -A8 'shimmy bench (wasm32' "$logs/wasm-tests.log" || true
 
   step "the page in headless Chromium (end to end)"
-  one build-dist bash web/build.sh
+  wait "$build_pid"
+  if [ "$(cat "$logs/build-dist.rc" 2>/dev/null)" = 0 ]; then
+    passed=$((passed + 1)); echo "ok   build-dist (both page builds, in the background since the start)"
+  else
+    failed=$((failed + 1)); status=1; echo "FAIL build-dist (log: target/test-logs/build-dist.log)"; tail -30 "$logs/build-dist.log"
+  fi
+  grep -E '^\[build\] .* build ready' "$logs/build-dist.log" || true
   # every check on the WebGPU build (Chromium with SwiftShader's WebGPU adapter), the first page's
   # on the WebGL2 one (Chromium without a WebGPU adapter)
   node_suite e2e web/e2e.mjs SHIMMY_E2E_BUILD=webgpu
