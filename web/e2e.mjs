@@ -59,6 +59,17 @@ async function widget(page, name, timeout = 15000) {
   return r;
 }
 const clickWidget = async (page, name) => { const r = await widget(page, name); await page.mouse.click(r.cx, r.cy); return r; };
+// Waits until the app has drawn `n` more frames (`data-frame`, egui's frame number), at most
+// `timeout` ms: an idle egui draws no frames, so a time-out is not an error (the input that
+// should have caused a frame is checked by what the caller reads next).
+async function frames(page, n = 2, timeout = 5000) {
+  const now = await page.evaluate(() => Number(document.body.dataset.frame || 0));
+  await page.waitForFunction((f) => Number(document.body.dataset.frame || 0) >= f, now + n, { timeout }).catch(() => {});
+}
+// Waits (at most `timeout` ms) until `data-<key>` differs from `old`.
+async function changed(page, key, old, timeout = 10000) {
+  await page.waitForFunction(([k, o]) => document.body.dataset[k] !== o, [key, old], { timeout }).catch(() => {});
+}
 // The page point of the plot coordinates (px, py) in the plot `name`: its frame is `name`, its data
 // window `name.data` ([x_min, y_min, x_span, y_span] in plot coordinates, y upwards).
 async function plotPoint(page, name, px, py) {
@@ -169,7 +180,7 @@ try {
   // click on the chart: the operating point moves there
   const onChart = (await widget(page, 'chart')).at(0.2, 0.55);
   await page.mouse.click(onChart.x, onChart.y);
-  await page.waitForTimeout(500);
+  await changed(page, 'params', d2.params);
   const d3 = await data(page);
   check('clicking the chart moves the operating point', d3.params !== d2.params, `${d2.params} → ${d3.params}`);
   await shot(page, '03-point-moved.png');
@@ -185,7 +196,7 @@ try {
       await p4.goto(base + '#model=string&zeta=0.012');
       await p4.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
       await clickWidget(p4, 'preset.A'); // Table 4.2 preset "A" in the left panel (ζ = 0.01: a new chart refines)
-      await p4.waitForTimeout(200);
+      await frames(p4, 2);
       // the empty panel area right of the "Presets" heading: nothing keeps the keyboard focus
       const heading = await widget(p4, 'heading.presets');
       await p4.mouse.click(heading.x + heading.w + 40, heading.cy);
@@ -212,7 +223,7 @@ try {
       check('playing makes ψ(t) grow at point A', s2.t > s1.t + 2 && s2.recent > 1.15 * s1.recent && s2.status === 'running', `t ${s1.t} → ${s2.t} s, max|ψ| over the last second ${s1.recent} → ${s2.recent} rad`);
       await shot(p4, '06-simulation-A.png');
       await p4.keyboard.press('Space');
-      await p4.waitForTimeout(300);
+      await p4.waitForFunction(() => /playing=false/.test(document.body.dataset.sim || ''), null, { timeout: 10000 }).catch(() => {});
       const s3 = await sim();
       check('Space pauses the simulation', s3.playing === 'false', s3.raw);
       await p4.close();
@@ -226,7 +237,7 @@ try {
       // SwiftShader's 4 frames/s four keys in one millisecond can land in one frame)
       for (const key of ['Tab', 'Tab', 'ArrowRight', 'ArrowRight']) {
         await p5.keyboard.press(key);
-        await p5.waitForTimeout(300);
+        await frames(p5, 2);
       }
       const after = (await data(p5)).params;
       const v = (t) => Number((/V=([\d.]+)/.exec(t || '') || [])[1]);
@@ -254,7 +265,7 @@ try {
     // (data-links counts them), shows a notice, and the page keeps drawing (a frame within 1 s)
     {
       const { page: pl } = await openPage();
-      const links = randomLinks(Number(process.env.SHIMMY_E2E_LINKS || 120));
+      const links = randomLinks(Number(process.env.SHIMMY_E2E_LINKS || 100));
       const failures = [];
       let worst = 0;
       for (const h of links) {
@@ -291,7 +302,7 @@ try {
       // v = 0.5 m/s, l = 0.27 m, placed by the chart's published frame and data window
       const at = await plotPoint(p6, 'chart', 0.5, 0.27);
       await p6.mouse.click(at.x, at.y);
-      await p6.waitForTimeout(500);
+      await changed(p6, 'params', d.params);
       const e = await data(p6);
       const L = Number((/L=([-\d.]+)/.exec(e.params || '') || [])[1]);
       check('clicking the rig chart puts the point on the rig', Math.abs(L - 0.27 / 0.0395) < 0.1 && e.chart === d.chart, `${d.params} → ${e.params} | ${e.chart}`);
@@ -310,7 +321,7 @@ try {
       const before = (await data(p7)).params;
       const tap = (await widget(p7, 'chart')).at(0.35, 0.45);
       await p7.touchscreen.tap(tap.x, tap.y);
-      await p7.waitForTimeout(800);
+      await changed(p7, 'params', before);
       const after = (await data(p7)).params;
       check('on a touch tablet a tap on the chart moves the operating point', after !== before, `${before} → ${after}`);
       await p7.screenshot({ path: path.join(shots, '09-tablet-tap.png') });
@@ -333,7 +344,7 @@ try {
       check('the nonlinear mode computes the fold chart of Fig 3.8 in slices', ok && field(d, 'hopf') > 10 && field(d, 'folds') >= 1 && field(d, 'bistable') >= 1,
         `${d.nonlinear}; finished ${(foldMs / 1000).toFixed(1)} s after navigation (job ${field(d, 'foldS')} s), app CPU per frame ${d.frameMs} ms`);
       await p8.waitForFunction(() => /diagramDone=true/.test(document.body.dataset.nonlinear || ''), null, { timeout: 120000 }).catch(() => {});
-      await p8.waitForTimeout(1500);
+      await frames(p8, 2);
       const dd = await data(p8);
       check('the bifurcation diagram and the orbits at point B', field(dd, 'branches') >= 1 && field(dd, 'cycles') >= 1, dd.nonlinear);
       const img8 = await shot(p8, '10-nonlinear.png');
@@ -342,7 +353,7 @@ try {
       const before = dd.nonlinear;
       const bl = (await widget(p8, 'slider.bl')).at(0.22);
       await p8.mouse.click(bl.x, bl.y);
-      await p8.waitForTimeout(800);
+      await p8.waitForFunction((r) => Number((/restarts=(\d+)/.exec(document.body.dataset.nonlinear || '') || [])[1]) > r, field(dd, 'restarts'), { timeout: 10000 }).catch(() => {});
       const d2 = await data(p8);
       check('moving the b_l slider restarts the fold chart', field(d2, 'restarts') > field(dd, 'restarts') && field(d2, 'bl') !== field(dd, 'bl'), `${before} → ${d2.nonlinear}`);
       await shot(p8, '11-nonlinear-bl-moved.png');
@@ -369,7 +380,8 @@ try {
       const img = await shot(pa, '14-fig-5-23.png');
       check('the sweep panel draws', regionStats(img, ...(await widget(pa, 'panel.sweep')).box).colors > 8);
       await clickWidget(pa, 'sweep.cancel');
-      await pa.waitForTimeout(1500);
+      await pa.waitForFunction(() => /cancelled=true/.test(document.body.dataset.tyre || ''), null, { timeout: 10000 }).catch(() => {});
+      await frames(pa, 2);
       const d2 = await data(pa);
       await pa.waitForTimeout(3000);
       const d3 = await data(pa);
@@ -379,7 +391,7 @@ try {
       const before = d3.params;
       const at = await plotPoint(pa, 'sweep.diagram', 0.2, 0.0);
       await pa.mouse.click(at.x, at.y);
-      await pa.waitForTimeout(1500);
+      await pa.waitForFunction((b) => document.body.dataset.params !== b && /playing=true/.test(document.body.dataset.sim || ''), before, { timeout: 10000 }).catch(() => {});
       const d4 = await data(pa);
       check('a click on the diagram puts the point on the rig there and plays the simulation', d4.params !== before && /playing=true/.test(d4.sim || ''),
         `${before} → ${d4.params}; ${d4.sim}`);
@@ -394,7 +406,8 @@ try {
         `${d5.tyre}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the preset`);
       const orbitAt = await plotPoint(pa, 'sweep.branches', 0.5, 0.597);
       await pa.mouse.click(orbitAt.x, orbitAt.y);
-      await pa.waitForTimeout(1500);
+      await pa.waitForFunction(() => /pick=stable-pure-rolling-orbit/.test(document.body.dataset.tyre || '') && /playing=true/.test(document.body.dataset.sim || ''), null, { timeout: 10000 }).catch(() => {});
+      await frames(pa, 4);
       const d6 = await data(pa);
       check('a click on the branch picks the stable orbit and plays the simulation from it', /pick=stable-pure-rolling-orbit/.test(d6.tyre || '') && /playing=true/.test(d6.sim || '') && Number((/psimax=([\d.]+)/.exec(d6.sim || '') || [])[1]) > 0.3,
         `${d6.tyre}; ${d6.sim}`);

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The native app in a real window: starts target/<profile>/shimmy-explorer under Xvfb (Mesa's
-# llvmpipe through wgpu's Vulkan or GL backend), waits, takes a screenshot of the screen and checks
+# llvmpipe through wgpu's Vulkan or GL backend), waits, takes screenshots of the screen and checks
 # that the window shows the app (many colours, not a blank or black screen) and is still running.
 #   web/native_smoke.sh [binary] [seconds]
 # The screenshot goes to web/screenshots/native-window.png.
@@ -26,11 +26,18 @@ export DISPLAY="$display" XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-$(mktemp -d)}"
 # a fresh storage directory: the window opens with the default state, not a saved one
 HOME="$(mktemp -d)" RUST_LOG=warn "$bin" > "$root/target/native-window.log" 2>&1 &
 app=$!
+# at least `wait_s` seconds, then a screenshot every 3 s until the window shows the app (at most 60 s)
 sleep "$wait_s"
-if ! kill -0 "$app" 2>/dev/null; then
-  echo "native_smoke: the app exited early:"; tail -20 "$root/target/native-window.log"; exit 1
-fi
-import -window root "$shots/native-window.png"
-colours=$(convert "$shots/native-window.png" -format %k info:)
-echo "native window: $colours colours after ${wait_s} s ($(grep -o 'backend: [A-Za-z]*' "$root/target/native-window.log" | head -1))"
+waited="$wait_s"
+while :; do
+  if ! kill -0 "$app" 2>/dev/null; then
+    echo "native_smoke: the app exited early:"; tail -20 "$root/target/native-window.log"; exit 1
+  fi
+  import -window root "$shots/native-window.png"
+  colours=$(convert "$shots/native-window.png" -format %k info:)
+  [ "$colours" -gt 50 ] || [ "$waited" -ge 60 ] && break
+  sleep 3
+  waited=$((waited + 3))
+done
+echo "native window: $colours colours after ${waited} s ($(grep -o 'backend: [A-Za-z]*' "$root/target/native-window.log" | head -1))"
 [ "$colours" -gt 50 ]

@@ -68,22 +68,25 @@ SHIMMY_NEED_BROWSER=$need_browser bash web/setup.sh || { echo "setup failed"; ec
 # busy each for minutes, the tests fill the other), in a target folder of their own so that neither
 # waits for the other's lock (they share no artifact with the tests: profile `web`); the end-to-end
 # tests below wait for them.
+# Clippy lints the workspace's crates while they are compiled for what they are compiled for
+# anyway (clippy's own driver as the workspace's compiler, what `cargo clippy` does in check mode;
+# its warnings, and the compiler's, are errors): natively for the tests below; for wasm32 in the
+# page's two builds (the app with each of wgpu's web backends) and in the core's browser tests
+# (shimmy-core, shimmy-cli). Only the crates cargo is asked for by name are linted (the primary
+# packages), the same as `cargo clippy -p`. No separate `cargo clippy` compiles the whole stack
+# once more.
+lint_env=(env RUSTC_WORKSPACE_WRAPPER="$(rustc --print sysroot)/bin/clippy-driver" CLIPPY_ARGS="-D__CLIPPY_HACKERY__warnings__CLIPPY_HACKERY__")
 if [ "$need_browser" = 1 ]; then
   rm -f "$logs/build-dist.rc"
-  ( CARGO_TARGET_DIR="$root/target/page" bash web/build.sh > "$logs/build-dist.log" 2>&1; echo $? > "$logs/build-dist.rc" ) &
+  ( "${lint_env[@]}" CARGO_TARGET_DIR="$root/target/page" bash web/build.sh > "$logs/build-dist.log" 2>&1; echo $? > "$logs/build-dist.rc" ) &
   build_pid=$!
 fi
 
 step "format and lints"
 one fmt cargo fmt --all -- --check
-# for the page's target: wasm32 with both of wgpu's web backends on (the page is built once with
-# each, web/build.sh), one check of the union instead of one per backend
-one clippy-wasm32 cargo clippy --workspace --target wasm32-unknown-unknown --lib --bins --tests --features shimmy/webgpu --locked -- -D warnings
-# natively, clippy lints every crate of the workspace while it compiles them for the tests (clippy's
-# own driver as the workspace's compiler, what `cargo clippy` does in check mode; warnings are
-# errors): the same lints over the same targets as `cargo clippy --workspace --all-targets -D
-# warnings` (there are no benches or examples), without compiling the workspace a second time
-native_env=(env RUSTC_WORKSPACE_WRAPPER="$(rustc --print sysroot)/bin/clippy-driver" RUSTFLAGS="${RUSTFLAGS:-} -D warnings")
+# natively: the same lints over the same targets as `cargo clippy --workspace --all-targets -D
+# warnings` (there are no benches or examples), while the tests compile
+native_env=("${lint_env[@]}")
 one clippy-native "${native_env[@]}" cargo test --workspace --tests --locked --no-run
 
 step "the layers"
@@ -105,9 +108,10 @@ if [ "$need_browser" = 1 ]; then
   export WASM_BINDGEN_TEST_TIMEOUT="${WASM_BINDGEN_TEST_TIMEOUT:-600}"
   # wasm-bindgen-cli's own test runner drives Debian's chromedriver (what `wasm-pack test --headless
   # --chrome` does, without installing wasm-pack)
-  suite wasm-tests env CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+  # (-p shimmy-core: the core is linted for wasm32 too; it has no test of that name)
+  suite wasm-tests "${lint_env[@]}" CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
     CHROMEDRIVER="$(command -v chromedriver)" WASM_BINDGEN_TEST_ONLY_WEB=1 \
-    cargo test -p shimmy-cli --release --target wasm32-unknown-unknown --locked --test wasm_core -- --nocapture
+    cargo test -p shimmy-cli -p shimmy-core --release --target wasm32-unknown-unknown --locked --test wasm_core -- --nocapture
   grep -A8 'shimmy bench (wasm32' "$logs/wasm-tests.log" || true
 
   step "the page in headless Chromium (end to end)"
@@ -128,7 +132,7 @@ if [ "$need_browser" = 1 ]; then
   node_suite throttle web/throttle.mjs
 
   step "the native app in a window (Xvfb)"
-  one native-window bash web/native_smoke.sh "$root/target/debug/shimmy-explorer" 40
+  one native-window bash web/native_smoke.sh "$root/target/debug/shimmy-explorer" 15
   grep -h '^native window' "$logs/native-window.log" || true
 fi
 
