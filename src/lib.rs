@@ -6,7 +6,7 @@
 //! [`app`] holds the state, the jobs that compute off the UI and the views that draw; [`render`]
 //! the wgpu drawing of the deforming tyre.
 
-pub use shimmy_core::{continuation, model, num, orbit, parallel, sim, stability};
+pub use shimmy_core::{continuation, job, model, num, orbit, parallel, sim, stability};
 
 pub mod app;
 pub mod render;

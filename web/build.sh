@@ -67,4 +67,6 @@ done
 rm -f "$out/shimmy_explorer.js" "$out/shimmy_explorer_bg.wasm"   # the single build's names before issue 12's split
 mv "$out/index.html.tmp" "$out/index.html"
 mkdir -p "$out/assets" && cp assets/icon.svg "$out/assets/"
+# the worker pool's script (src/app/platform/web_pool.rs)
+cp web/worker.js "$out/worker.js"
 log "dist ready: $(ls "$out" | tr '\n' ' ')"

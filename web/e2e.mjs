@@ -131,6 +131,22 @@ try {
       `${Object.keys(all).length} widgets${bad.length ? '; missing or outside: ' + bad.join(', ') : ''}`);
   }
 
+  // the worker pool (issue 20): the chart's rows are counted by Web Workers (the page's own wasm
+  // module in each); the same chart with none (?workers=0: on the UI thread in slices, as before)
+  // and with two workers is the same chart, count for count
+  {
+    check('the chart rows run in the worker pool (data-workers)', /^[1-8] Web Workers?$/.test(d1.workers || ''), d1.workers);
+    const runs = [];
+    for (const w of [0, 2]) {
+      const { page: pw, doneMs: ms } = await openPage(`?workers=${w}`);
+      const dw = await data(pw);
+      runs.push({ w, chart: dw.chart, workers: dw.workers, ms });
+      await pw.close();
+    }
+    check('the chart is the same with no workers, with the default pool and with two workers', runs.every((r) => r.chart === d1.chart) && /^2 Web Workers$/.test(runs[1].workers || '') && /^no workers/.test(runs[0].workers || ''),
+      `default pool (${d1.workers}): ${d1.chart}, chart refined ${doneMs} ms; ` + runs.map((r) => `${r.workers}: ${r.chart}, ${r.ms} ms`).join('; '));
+  }
+
   // the chart's CSV export downloads one line per cell
   try {
     const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 10000 }), clickWidget(page, 'button.csv')]);

@@ -34,7 +34,9 @@ one() {
 }
 suite() {
   local name="$1"; shift
-  "$@" 2>&1 | tee "$logs/$name.log" | grep -E '^(test result|test .* FAILED|failures:|error)' || true
+  # (no `|| true` after the pipeline: with pipefail it would run when the suite fails and reset
+  # PIPESTATUS, and a suite that crashed before its "test result" lines would count as passed)
+  "$@" 2>&1 | tee "$logs/$name.log" | grep -E '^(test result|test .* FAILED|failures:|error)'
   local rc=${PIPESTATUS[0]}
   count_cargo "$logs/$name.log"
   if [ "$rc" != 0 ]; then
@@ -102,6 +104,9 @@ step "every crate natively (core, cli, app): each test once"
 suite native-tests "${native_env[@]}" cargo test --workspace --tests --locked
 
 if [ "$need_browser" = 1 ]; then
+  # the page's builds first: the browser tests' benchmarks block the test page for seconds, and
+  # on a loaded machine chromedriver gives up on a renderer that has not answered for 30 s
+  wait "$build_pid"
   step "the core in headless Chromium (wasm-bindgen-test)"
   # the runner's limit covers the whole suite (its default, 20 s, is shorter than the benchmarks
   # take on a loaded 2-core machine) and every single wait on the blocked page
@@ -115,7 +120,6 @@ if [ "$need_browser" = 1 ]; then
   grep -A8 'shimmy bench (wasm32' "$logs/wasm-tests.log" || true
 
   step "the page in headless Chromium (end to end)"
-  wait "$build_pid"
   if [ "$(cat "$logs/build-dist.rc" 2>/dev/null)" = 0 ]; then
     passed=$((passed + 1)); echo "ok   build-dist (both page builds, in the background since the start)"
   else

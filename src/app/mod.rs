@@ -13,7 +13,8 @@
 //! - `tyre_nonlinear/`: the tyre's speed sweep, orbit branches and Hopf senses
 //! - `lessons/`: the guided lessons
 //! - `widgets/`: shared widgets (parameters, presets, plots, export, fonts, widget names)
-//! - `platform/`: what the app tells its host (the page or nothing)
+//! - `platform/`: what the app tells its host (the page or nothing), and the worker pool that
+//!   runs the heavy jobs off the UI thread (Web Workers in the page, threads natively)
 
 pub mod chart;
 pub mod explorer;
@@ -26,6 +27,14 @@ pub mod platform;
 #[cfg(not(target_arch = "wasm32"))]
 #[path = "platform/native_hooks.rs"]
 pub mod platform;
+/// The worker pool in the page: Web Workers (`platform/web_pool.rs`).
+#[cfg(target_arch = "wasm32")]
+#[path = "platform/web_pool.rs"]
+pub mod pool;
+/// The worker pool natively: threads (`platform/native_pool.rs`).
+#[cfg(not(target_arch = "wasm32"))]
+#[path = "platform/native_pool.rs"]
+pub mod pool;
 pub mod rigid_nonlinear;
 pub mod sim;
 pub mod state;

@@ -18,6 +18,15 @@ fn core_results_in_the_browser_equal_the_native_golden_values() {
     cases::assert_same(&golden, &now);
 }
 
+/// The worker pool's path (issue 20): the golden charts counted in bands through JSON task
+/// messages, in the browser, equal the native single-thread golden charts.
+#[wasm_bindgen_test]
+fn charts_counted_through_task_messages_equal_the_native_golden_charts() {
+    let golden: cases::Golden =
+        serde_json::from_str(include_str!("golden/core.json")).expect("golden json");
+    assert_eq!(cases::charts_through_task_messages(), golden.charts);
+}
+
 #[wasm_bindgen_test]
 fn seed_statements_hold_in_the_browser() {
     cases::seed_statements();

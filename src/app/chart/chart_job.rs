@@ -1,7 +1,12 @@
-//! A stability chart refined over several frames: a coarse grid at once, then finer ones, each
-//! advanced under a per-frame time budget, restarted when a parameter changes.
+//! A stability chart refined over several frames: a coarse grid at once, then finer ones,
+//! restarted when a parameter changes. Its rows go to the worker pool in bands (issue 20: the
+//! page's Web Workers, the window's threads) where it has workers ready, else they are counted
+//! here under a per-frame time budget; either way each row is counted by the same code, so the
+//! chart is the same bit for bit.
 
+use crate::app::pool::{Finished, WorkerPool};
 use crate::app::state::explorer_state::ChartKey;
+use crate::job::{Task, TaskOutput};
 use crate::model::ParamError;
 use crate::stability::boundary::{Boundaries, BoundarySpec, boundaries};
 use crate::stability::chart::{ChartSpec, StabilityChart};
@@ -10,6 +15,9 @@ use web_time::{Duration, Instant};
 
 /// Grid sides of the successive refinements.
 pub const LEVELS: [usize; 3] = [40, 120, 300];
+
+/// Bands a refinement is split into for the pool (each a task of a few milliseconds).
+const BANDS_PER_LEVEL: usize = 16;
 
 /// Rows of the rig chart scanned for boundary crossings (l resolution 2 mm in the 0.3 m window).
 pub const CROSSING_ROWS: usize = 150;
@@ -30,6 +38,8 @@ pub struct ChartJob {
     /// Boundary crossings of the rig chart's rows, filled row by row after the coarse chart.
     pub crossings: Vec<PlaneCrossing>,
     crossing_rows_done: usize,
+    /// Bands of the refinement in progress out in the pool: task id and first row.
+    in_flight: Vec<(u64, usize)>,
 }
 
 impl ChartJob {
@@ -45,6 +55,7 @@ impl ChartJob {
             boundaries: None,
             crossings: Vec::new(),
             crossing_rows_done: 0,
+            in_flight: Vec::new(),
         };
         job.start_level();
         job
@@ -97,27 +108,26 @@ impl ChartJob {
         true
     }
 
-    /// Advances the work for at most `budget`; returns true while work remains.
-    pub fn advance(&mut self, budget: Duration) -> bool {
+    /// Advances the work: with workers ready in `pool`, hands the refinement's rows to them in
+    /// bands (and does only the rig's crossing rows here); else counts rows here for at most
+    /// `budget`. Returns true while work remains.
+    pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
         let start = Instant::now();
+        if pool.ready() > 0 {
+            self.dispatch(pool);
+        }
         loop {
             // the rig's boundary rows first (cheap, and the view needs them), then the finer grid
             let scanned = self.scan_crossing_row();
             if !scanned {
-                let Some(chart) = self.working.as_mut() else {
+                if pool.ready() > 0 || !self.in_flight.is_empty() {
+                    // the pool's bands come back through `receive`; rows it has not taken yet
+                    // are not counted here as well
+                    if pool.ready() > 0 || !self.count_here(2) {
+                        break;
+                    }
+                } else if !self.count_here(2) {
                     break;
-                };
-                chart.compute_rows(2);
-                if chart.is_complete() {
-                    self.shown = self.working.take();
-                    self.generation += 1;
-                    if let (None, ChartKey::Dimensionless(base, w)) = (&self.boundaries, self.key) {
-                        self.boundaries = boundaries(&BoundarySpec::new(base, w.v, w.l)).ok();
-                    }
-                    if self.level + 1 < LEVELS.len() {
-                        self.level += 1;
-                        self.start_level();
-                    }
                 }
             }
             if start.elapsed() >= budget {
@@ -125,6 +135,74 @@ impl ChartJob {
             }
         }
         self.working.is_some() || self.crossings_pending()
+    }
+
+    /// Counts up to `rows` rows here; false when there was none to count (no refinement in
+    /// progress, or every row of it handed out).
+    fn count_here(&mut self, rows: usize) -> bool {
+        let Some(chart) = self.working.as_mut() else {
+            return false;
+        };
+        let counted = chart.compute_rows(rows);
+        self.promote_if_complete();
+        counted > 0
+    }
+
+    /// Hands bands of the refinement to the pool, two per ready worker in flight at most.
+    fn dispatch(&mut self, pool: &mut WorkerPool) {
+        let Some(chart) = self.working.as_mut() else {
+            return;
+        };
+        let rows = chart.l_axis.len().div_ceil(BANDS_PER_LEVEL).max(1);
+        while self.in_flight.len() < 2 * pool.ready() {
+            let Some(band) = chart.next_band(rows) else {
+                break;
+            };
+            let first = band.first_row;
+            let id = pool.submit(Task::ChartBand(band));
+            self.in_flight.push((id, first));
+        }
+    }
+
+    /// Takes this job's bands among the pool's finished tasks (the others' are not its own); a
+    /// lost band is handed out again.
+    pub fn receive(&mut self, finished: &[Finished]) {
+        for (id, result) in finished {
+            let Some(k) = self.in_flight.iter().position(|(i, _)| i == id) else {
+                continue;
+            };
+            let (_, first) = self.in_flight.swap_remove(k);
+            let Some(chart) = self.working.as_mut() else {
+                continue;
+            };
+            match result {
+                Ok(TaskOutput::ChartBand(out)) => chart.put_band(out.clone()),
+                Err(_) => chart.release_band(first),
+            }
+        }
+        self.promote_if_complete();
+    }
+
+    /// Whether the pool's task `id` is one of this job's.
+    pub fn owns(&self, id: u64) -> bool {
+        self.in_flight.iter().any(|(i, _)| *i == id)
+    }
+
+    /// Shows the refinement once complete and starts the next.
+    fn promote_if_complete(&mut self) {
+        if !self.working.as_ref().is_some_and(|c| c.is_complete()) {
+            return;
+        }
+        self.shown = self.working.take();
+        self.in_flight.clear();
+        self.generation += 1;
+        if let (None, ChartKey::Dimensionless(base, w)) = (&self.boundaries, self.key) {
+            self.boundaries = boundaries(&BoundarySpec::new(base, w.v, w.l)).ok();
+        }
+        if self.level + 1 < LEVELS.len() {
+            self.level += 1;
+            self.start_level();
+        }
     }
 
     /// True while rows of the rig chart remain to be scanned for crossings.

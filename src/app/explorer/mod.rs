@@ -116,6 +116,8 @@ pub struct ExplorerApp {
     pub hero: Hero,
     /// The tyre's nonlinear picture (speed sweep, senses), while it is on.
     pub tyre_nl: Option<TyreNonlinearMode>,
+    /// Where the heavy jobs run off the UI thread (Web Workers, threads; issue 20).
+    pub pool: crate::app::pool::WorkerPool,
     /// The simulation panel's height as a share of the window, once the user has dragged its
     /// top edge.
     pub sim_panel_frac: Option<f32>,
@@ -171,6 +173,7 @@ impl ExplorerApp {
             gpu,
             nonlinear: None,
             tyre_nl: None,
+            pool: crate::app::pool::WorkerPool::start(),
             sim_panel_frac: None,
             lessons: LessonProgress::builtin(),
             locus: LocusJob::new(LocusKey::of(&state_for_locus)),
@@ -297,6 +300,11 @@ impl eframe::App for ExplorerApp {
         }
         let wall_dt = f64::from(ctx.input(|i| i.stable_dt));
         let budget = chart_budget(wall_dt);
+        // the pool's finished tasks go to their jobs; a stale job's waiting tasks are dropped
+        let finished = self.pool.poll();
+        self.chart.receive(&finished);
+        let chart = &self.chart;
+        self.pool.retain_queued(|id| chart.owns(id));
         let analysis = analysis_budget(wall_dt);
         if let Some(m) = self.nonlinear.as_mut() {
             // the nonlinear mode takes the analyses' budget; the linear chart and simulation wait
@@ -306,7 +314,7 @@ impl eframe::App for ExplorerApp {
         } else {
             // the chart first; the root locus in the frames the chart leaves free
             let start = web_time::Instant::now();
-            let chart_busy = self.chart.advance(budget);
+            let chart_busy = self.chart.advance(budget, &mut self.pool);
             if chart_busy || self.locus.advance(budget) {
                 ui.ctx().request_repaint();
             }

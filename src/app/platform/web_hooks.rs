@@ -306,6 +306,7 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
         ("frameMs", format!("{:.2}", 1e3 * app.frame_cpu_s)),
         // the frame's number: the end-to-end tests wait for frames, not for milliseconds
         ("frame", ctx.cumulative_frame_nr().to_string()),
+        ("workers", app.pool.status()),
         ("links", app.links_applied.to_string()),
         ("lesson", app.lessons.status()),
     ] {

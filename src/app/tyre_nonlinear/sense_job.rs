@@ -19,6 +19,7 @@ use crate::orbit::chart_sense::{
 };
 use crate::orbit::criticality::Sense;
 use crate::orbit::plane_sense::{PlaneSenseSpec, plane_sense_at, plane_sense_marks};
+use crate::orbit::sense_error::SenseError;
 use web_time::{Duration, Instant};
 
 /// Mesh intervals of the contact line in the page's senses (the CLI's default is 100).
@@ -64,7 +65,7 @@ impl SenseTarget {
         })
     }
 
-    fn marks(&self) -> Result<Vec<SensePoint>, String> {
+    fn marks(&self) -> Result<Vec<SensePoint>, SenseError> {
         match self {
             SenseTarget::Chart(s) => sense_marks(s),
             SenseTarget::Plane(s) => plane_sense_marks(s),
@@ -72,14 +73,14 @@ impl SenseTarget {
     }
 
     /// The branch of a computed point, to be stepped.
-    fn branch_at(&self, pt: &SensePoint) -> Result<BranchScan, String> {
+    fn branch_at(&self, pt: &SensePoint) -> Result<BranchScan, SenseError> {
         match self {
             SenseTarget::Chart(s) => BranchScan::at_chart_point(s, pt),
             SenseTarget::Plane(s) => BranchScan::at_plane_point(s, pt),
         }
     }
 
-    fn sense(&self, pt: &mut SensePoint) -> Result<(), String> {
+    fn sense(&self, pt: &mut SensePoint) -> Result<(), SenseError> {
         match self {
             SenseTarget::Chart(s) => sense_at(s, pt),
             SenseTarget::Plane(s) => plane_sense_at(s, pt),
@@ -223,7 +224,7 @@ impl SenseJob {
                     None => match t.branch_at(&self.points[i]) {
                         Ok(b) => self.branch = Some(b),
                         Err(e) => {
-                            self.points[i].error = Some(format!("its branch: {e}"));
+                            self.points[i].error = Some(SenseError::Branch(Box::new(e)));
                             self.zone_done += 1;
                         }
                     },

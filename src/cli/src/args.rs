@@ -24,6 +24,13 @@ impl From<crate::model::ParamError> for CliError {
     }
 }
 
+/// A sense study's error, in its own words (as before it was typed).
+impl From<crate::orbit::sense_error::SenseError> for CliError {
+    fn from(e: crate::orbit::sense_error::SenseError) -> Self {
+        CliError(e.to_string())
+    }
+}
+
 /// Value parser: a finite number (`nan`, `inf` and non-numbers are rejected).
 pub fn finite(s: &str) -> Result<f64, String> {
     match s.trim().parse::<f64>() {

@@ -157,9 +157,55 @@ pub fn sweep_figure(now_ms: &dyn Fn() -> f64) -> Figure {
     }
 }
 
-/// Everything: [`run_linear`], the periodic orbits' figures and the sweep with sliding.
+/// The 400² chart counted in 16-row bands as the worker pool counts them (issue 20), on 1, 2
+/// and all threads (natively: in the page the bench has one thread; its pool is measured by the
+/// end-to-end run).
+pub fn pooled_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
+    use crate::job::{Task, run_on_threads};
+    let all = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let mut threads = vec![1, 2, all];
+    threads.dedup();
+    let spec = ChartSpec {
+        base: bench_params(),
+        v_range: (0.0, 0.5),
+        l_range: (0.0, 6.0),
+        n_v: 400,
+        n_l: 400,
+    };
+    let mut figs = Vec::new();
+    for t in threads {
+        let (ms, cells) = best_of(reps, now_ms, || {
+            let Ok(mut chart) = StabilityChart::new(&spec) else {
+                return 0;
+            };
+            let mut tasks = Vec::new();
+            while let Some(b) = chart.next_band(16) {
+                tasks.push(Task::ChartBand(b));
+            }
+            for out in run_on_threads(tasks, t).into_iter().flatten() {
+                if let Some(o) = out.chart_band() {
+                    chart.put_band(o);
+                }
+            }
+            chart.rows_done() * 400
+        });
+        figs.push(Figure {
+            name: format!(
+                "chart 400x400 in 16-row tasks, {t} thread{}",
+                if t == 1 { "" } else { "s" }
+            ),
+            ms,
+            rate: Some((cells as f64 / ms * 1e3, "cells/s")),
+        });
+    }
+    figs
+}
+
+/// Everything: [`run_linear`], the pooled chart, the periodic orbits' figures and the sweep with
+/// sliding.
 pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
     let mut figs = run_linear(now_ms, quick);
+    figs.extend(pooled_figures(now_ms, if quick { 1 } else { 3 }));
     figs.extend(orbit_figures(now_ms, if quick { 1 } else { 3 }));
     figs.push(sweep_figure(now_ms));
     figs

@@ -7,7 +7,7 @@
 //! `fn(&XArgs) -> Result<String, CliError>`, dispatched in [`Command::run`].
 
 // the core's layers under their own names, so `crate::orbit::…` reads as in the core
-use shimmy_core::{model, orbit, sim, stability};
+use shimmy_core::{job, model, orbit, sim, stability};
 
 pub mod args;
 pub mod bench;

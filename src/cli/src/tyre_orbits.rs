@@ -298,7 +298,7 @@ pub fn criticality(a: &CriticalityArgs) -> Result<String, CliError> {
                     frequency_hz,
                     re_dlambda_dp: h.re_dlambda_dp,
                     sense: None,
-                    error: e.clone(),
+                    error: e.to_string(),
                 }),
             }
         })
@@ -347,8 +347,8 @@ fn chart_criticality(a: &CriticalityArgs) -> Result<String, CliError> {
         spec.stiffness_n_per_m2 = x;
     }
     spec.folds = a.folds;
-    let pts = chart_senses(&spec).map_err(CliError)?;
-    let (bautin, bautin_failed) = bautin_points(&spec, &pts).map_err(CliError)?;
+    let pts = chart_senses(&spec)?;
+    let (bautin, bautin_failed) = bautin_points(&spec, &pts)?;
     Ok(to_json(&CriticalityOutput::Chart(ChartCriticality {
         model: base.kind.name(),
         params: base,
@@ -391,7 +391,7 @@ fn rig_chart_criticality(a: &CriticalityArgs, extra: f64) -> Result<String, CliE
         spec.mesh = m;
     }
     spec.folds = a.folds;
-    let pts = plane_senses(&spec).map_err(CliError)?;
+    let pts = plane_senses(&spec)?;
     let (bautin, bautin_failed) = run_to_end(BautinSearch::for_plane(&spec, &pts));
     Ok(to_json(&CriticalityOutput::RigChart(RigChartCriticality {
         model: "steer",
@@ -414,7 +414,7 @@ fn rig_chart_criticality(a: &CriticalityArgs, extra: f64) -> Result<String, CliE
 fn senses(
     pts: Vec<SensePoint>,
     bautin: Vec<crate::orbit::bautin::BautinPoint>,
-    bautin_failed: Vec<String>,
+    bautin_failed: Vec<crate::orbit::sense_error::BracketFailure>,
 ) -> Senses {
     let count = |s: Sense| pts.iter().filter(|p| p.sense == Some(s)).count();
     let zones: Vec<Vec<[f64; 2]>> = bistable_zones(&pts).into_iter().map(|p| p.0).collect();
@@ -430,6 +430,6 @@ fn senses(
         ),
         points: pts,
         bautin,
-        bautin_failed,
+        bautin_failed: bautin_failed.iter().map(ToString::to_string).collect(),
     }
 }

@@ -9,11 +9,13 @@
 //! - [`sim`]: time simulations (rigid wheel, contact-line tyre with partial sliding);
 //! - [`orbit`]: periodic orbits, Floquet multipliers, branches, folds, normal forms, censuses;
 //! - [`continuation`]: Newton and pseudo-arclength continuation;
+//! - [`job`]: the heavy computations as stepped jobs and serialisable tasks for a worker pool;
 //! - [`num`]: dual numbers and Taylor jets for exact derivatives;
 //! - [`parallel`]: independent work items on every core (one after the other where there are no
 //!   threads).
 
 pub mod continuation;
+pub mod job;
 pub mod model;
 pub mod num;
 pub mod orbit;

@@ -185,7 +185,7 @@ fn sense_runs_split_at_sense_changes_and_jumps() {
         omega: 1.0,
         curve: 0,
         hopf_value: None,
-        scanned: "V",
+        scanned: shimmy::orbit::chart_sense::Scanned::V,
         sense,
         amplitude_psi_rad: None,
         stable: None,

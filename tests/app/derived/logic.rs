@@ -1,21 +1,18 @@
 //! The chart jobs, refined in slices, against the exact per-cell counts (the (V, L) chart) and
 //! the rig plane's counts (the (v, l) chart).
 
+use crate::common::chart::finish;
 use shimmy::app::chart::chart_job::{ChartJob, LEVELS};
+use shimmy::app::pool::WorkerPool;
 use shimmy::app::{ExplorerApp, ExplorerState};
 use shimmy::model::ModelKind;
-use shimmy::stability::chart::count_at;
-use web_time::Duration;
+use shimmy::stability::chart::{ChartSpec, StabilityChart, count_at};
 
 #[test]
 fn a_chart_job_refines_to_the_finest_level_with_exact_counts() {
     let state = ExplorerState::default();
     let mut job = ChartJob::new(state.chart_key());
-    let mut frames = 0;
-    while job.advance(Duration::from_millis(50)) {
-        frames += 1;
-        assert!(frames < 10_000);
-    }
+    finish(&mut job, &mut WorkerPool::with_workers(0));
     let chart = job.shown.as_ref().expect("a chart");
     assert_eq!(chart.v_axis.len(), LEVELS[LEVELS.len() - 1]);
     assert_eq!(job.generation, LEVELS.len() as u64);
@@ -29,6 +26,43 @@ fn a_chart_job_refines_to_the_finest_level_with_exact_counts() {
         chart.unstable[i][j],
         count_at(&state.params, chart.v_axis[j], chart.l_axis[i])
     );
+}
+
+/// The chart's rows counted in bands by a pool of 1 and of 3 threads equal the chart counted on
+/// one thread, bit for bit (issue 20), for the (V, L) chart and the rig's (v, l) chart.
+#[test]
+fn a_pooled_chart_equals_the_single_thread_chart() {
+    use shimmy::app::state::rig_chart::RigChart;
+    let state = ExplorerState::default();
+    let mut rig_state = ExplorerState::for_model(ModelKind::Steer);
+    rig_state.rig_chart = Some(RigChart::fig_5_10(3.17));
+    for key in [state.chart_key(), rig_state.chart_key()] {
+        let mut here = ChartJob::new(key);
+        finish(&mut here, &mut WorkerPool::with_workers(0));
+        let single = here.shown.clone().expect("a chart");
+        for workers in [1, 3] {
+            let mut pool = WorkerPool::with_workers(workers);
+            assert_eq!(pool.ready(), workers);
+            let mut pooled = ChartJob::new(key);
+            finish(&mut pooled, &mut pool);
+            assert_eq!(pooled.generation, LEVELS.len() as u64);
+            assert_eq!(pooled.shown.as_ref(), Some(&single), "{workers} workers");
+        }
+    }
+    // and against the chart of the core alone (no job, no pool)
+    let w = state.window;
+    let alone = StabilityChart::new(&ChartSpec {
+        base: state.params.at(1.0, 1.0),
+        v_range: w.v,
+        l_range: w.l,
+        n_v: LEVELS[LEVELS.len() - 1],
+        n_l: LEVELS[LEVELS.len() - 1],
+    })
+    .unwrap()
+    .compute_all();
+    let mut pooled = ChartJob::new(state.chart_key());
+    finish(&mut pooled, &mut WorkerPool::with_workers(2));
+    assert_eq!(pooled.shown.map(|c| c.unstable), Some(alone.unstable));
 }
 
 /// The rig's (v, l) chart (Figs 5.9–5.10): a point put on the rig at S4 has the preset's own
@@ -55,11 +89,7 @@ fn the_rig_chart_job_follows_the_rig_plane() {
     let (v, l) = app.state.point_m();
     assert!((v - 0.7).abs() < 1e-12 && (l - 0.14).abs() < 1e-12);
     let key = *app.chart.key();
-    let mut frames = 0;
-    while app.chart.advance(Duration::from_millis(50)) {
-        frames += 1;
-        assert!(frames < 10_000);
-    }
+    finish(&mut app.chart, &mut app.pool);
     let chart = app.chart.shown.as_ref().expect("a chart");
     assert!(chart.is_dimensional());
     let plane = rig.plane();

@@ -8,7 +8,7 @@ use crate::common::run;
 use shimmy_core::continuation::NewtonSettings;
 use shimmy_core::model::ModelKind;
 use shimmy_core::model::presets::Presets;
-use shimmy_core::orbit::chart_sense::BranchOrbit;
+use shimmy_core::orbit::chart_sense::{BranchOrbit, Scanned};
 use shimmy_core::orbit::criticality::{criticality, sense_of};
 use shimmy_core::orbit::field::{SparseJacobian, VectorField};
 use shimmy_core::orbit::find_hopf_points;
@@ -322,10 +322,10 @@ fn chart_senses_follow_the_linear_boundaries_and_classify_them() {
     let mut sensed = 0;
     for p in &pts {
         if let Some(h) = p.hopf_value {
-            let linear = if p.scanned == "V" { p.v } else { p.l };
+            let linear = if p.scanned == Scanned::V { p.v } else { p.l };
             assert!(
                 (h - linear).abs() < 0.02 * linear.abs().max(0.05),
-                "{} = {h} of the mesh-40 field against {linear} of (4.50)",
+                "{:?} = {h} of the mesh-40 field against {linear} of (4.50)",
                 p.scanned
             );
         }
@@ -431,7 +431,7 @@ fn string_subcritical_point_separates_decay_from_growth_in_simulation() {
     let mut pts = sense_marks(&spec).unwrap();
     let p = pts
         .iter_mut()
-        .find(|p| p.scanned == "V" && (p.l - 0.914).abs() < 0.01)
+        .find(|p| p.scanned == Scanned::V && (p.l - 0.914).abs() < 0.01)
         .expect("the boundary point near L = 0.914");
     sense_at(&spec, p).unwrap();
     assert_eq!(p.sense, Some(Sense::Subcritical), "{p:?}");

@@ -89,6 +89,10 @@ fn orbit_b() -> Vec<u64> {
 }
 
 fn chart(kind: ModelKind, v: (f64, f64), l: (f64, f64)) -> Vec<Vec<Option<u16>>> {
+    empty_chart(kind, v, l).compute_all().unstable
+}
+
+fn empty_chart(kind: ModelKind, v: (f64, f64), l: (f64, f64)) -> StabilityChart {
     let base = ModelParams {
         zeta: 0.02,
         ..ModelParams::new(kind)
@@ -101,9 +105,42 @@ fn chart(kind: ModelKind, v: (f64, f64), l: (f64, f64)) -> Vec<Vec<Option<u16>>>
         n_l: 24,
     })
     .expect("spec")
-    .compute_all()
-    .unstable
 }
+
+/// The golden charts counted as the worker pool counts them (issue 20): bands of 5 rows sent as
+/// JSON task messages, worked on, their replies read back and put in, last band first.
+#[allow(dead_code)] // used by the browser's run (wasm_core.rs)
+pub fn charts_through_task_messages() -> Vec<Vec<Vec<Option<u16>>>> {
+    use shimmy_core::job::{Task, TaskOutput, reply_of_json, run_json};
+    CHART_WINDOWS
+        .iter()
+        .map(|&(kind, v, l)| {
+            let mut c = empty_chart(kind, v, l);
+            let mut bands = Vec::new();
+            while let Some(b) = c.next_band(5) {
+                bands.push(b);
+            }
+            for b in bands.into_iter().rev() {
+                if let Ok(TaskOutput::ChartBand(out)) =
+                    reply_of_json(&run_json(&Task::ChartBand(b).to_json()))
+                {
+                    c.put_band(out);
+                }
+            }
+            c.unstable
+        })
+        .collect()
+}
+
+/// A golden chart's model, V window and L window.
+type ChartWindow = (ModelKind, (f64, f64), (f64, f64));
+
+/// The golden charts' models and windows.
+const CHART_WINDOWS: [ChartWindow; 3] = [
+    (ModelKind::Rigid, (0.0, 25.0), (0.0, 5.0)),
+    (ModelKind::Brush, (0.0, 0.6), (-1.0, 4.0)),
+    (ModelKind::String, (0.0, 0.5), (0.0, 6.0)),
+];
 
 fn tyre_bits(cfg: TyreSimConfig, t_end: f64) -> Vec<u64> {
     let mut sim = TyreSim::new(cfg).expect("config");
@@ -171,9 +208,9 @@ fn sims() -> Vec<Vec<u64>> {
 /// Computes everything on this target.
 pub fn compute() -> Golden {
     let charts = vec![
-        chart(ModelKind::Rigid, (0.0, 25.0), (0.0, 5.0)),
-        chart(ModelKind::Brush, (0.0, 0.6), (-1.0, 4.0)),
-        chart(ModelKind::String, (0.0, 0.5), (0.0, 6.0)),
+        chart(CHART_WINDOWS[0].0, CHART_WINDOWS[0].1, CHART_WINDOWS[0].2),
+        chart(CHART_WINDOWS[1].0, CHART_WINDOWS[1].1, CHART_WINDOWS[1].2),
+        chart(CHART_WINDOWS[2].0, CHART_WINDOWS[2].1, CHART_WINDOWS[2].2),
         chart(ModelKind::Steer, (0.0, 0.5), (0.0, 6.0)),
     ];
     let roots = Presets::get()

@@ -2,7 +2,7 @@
 
 use super::dimensional::{TrolleyDimensional, TyreDimensional};
 use super::params::ModelKind;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
 /// The tyre of Table 4.1 (the string of secs 4.6–4.8, every Table 4.2 point's): half contact
@@ -109,7 +109,7 @@ struct NamedTyre {
 }
 
 /// The experimental rig of ch. 5 (Table 5.4) with J_A(l) of (5.1).
-#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Rig {
     /// a [m].
     pub half_contact_m: f64,

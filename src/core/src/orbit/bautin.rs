@@ -8,10 +8,11 @@
 //! rig's (v, l) plane ([`super::plane_sense`]) the sense points are a row's crossings, and the
 //! bracket is the straight segment between two neighbouring rows' points.
 
-use super::chart_sense::{ChartSenseSpec, SensePoint, chart_scan, hopf_near};
+use super::chart_sense::{ChartSenseSpec, Scanned, SensePoint, chart_scan, hopf_near};
 use super::criticality::Sense;
 use super::normal_form::normal_form;
 use super::plane_sense::{PlaneSenseSpec, plane_scan};
+use super::sense_error::{BracketFailure, SenseError};
 use crate::stability::boundary::{BoundaryPoint, BoundarySpec, boundaries};
 use serde::Serialize;
 
@@ -42,7 +43,7 @@ pub struct BautinPoint {
 #[derive(Clone, Debug)]
 struct Bracket {
     curve: usize,
-    scanned: &'static str,
+    scanned: Scanned,
     path: Vec<BoundaryPoint>,
     s: [f64; 2],
     l1: [f64; 2],
@@ -65,8 +66,8 @@ impl Target {
         &self,
         p: &BoundaryPoint,
         curve: usize,
-        scanned: &'static str,
-    ) -> Result<(f64, f64), String> {
+        scanned: Scanned,
+    ) -> Result<(f64, f64), SenseError> {
         let pt = SensePoint {
             v: p.v,
             l: p.l,
@@ -86,7 +87,7 @@ impl Target {
             Target::Plane(spec) => plane_scan(spec, &pt)?,
         };
         let (f, eq, h) = hopf_near(&cfg, &scan)?;
-        let nf = normal_form(&f, &eq, &h, 0).map_err(|e| e.to_string())?;
+        let nf = normal_form(&f, &eq, &h, 0)?;
         Ok((nf.l1, h.value / scan.scale))
     }
 }
@@ -99,15 +100,14 @@ pub struct BautinSearch {
     /// The points found so far.
     pub found: Vec<BautinPoint>,
     /// Brackets that could not be bisected, with the reason.
-    pub failed: Vec<String>,
+    pub failed: Vec<BracketFailure>,
 }
 
 impl BautinSearch {
     /// The brackets between neighbouring points of one curve of a (V, L) chart whose decided
     /// senses differ, each along the curve's polyline between them.
-    pub fn new(spec: &ChartSenseSpec, pts: &[SensePoint]) -> Result<Self, String> {
-        let b = boundaries(&BoundarySpec::new(spec.base, spec.v_range, spec.l_range))
-            .map_err(|e| e.to_string())?;
+    pub fn new(spec: &ChartSenseSpec, pts: &[SensePoint]) -> Result<Self, SenseError> {
+        let b = boundaries(&BoundarySpec::new(spec.base, spec.v_range, spec.l_range))?;
         let queue = brackets(pts, |a, p| {
             let c = &b.curves.get(p.curve)?.points;
             let (sa, sb) = (nearest_vertex(c, a), nearest_vertex(c, p));
@@ -207,10 +207,12 @@ impl BautinSearch {
                 br.left -= 1;
                 self.queue.push(br);
             }
-            Err(e) => self.failed.push(format!(
-                "the Bautin bracket on curve {} near ({:.4}, {:.4}): {e}",
-                br.curve, p.v, p.l
-            )),
+            Err(error) => self.failed.push(BracketFailure {
+                curve: br.curve,
+                v: p.v,
+                l: p.l,
+                error,
+            }),
         }
         true
     }
@@ -250,7 +252,7 @@ fn brackets(
 }
 
 /// Runs a [`BautinSearch`] to its end: the points found and the brackets that failed.
-pub fn run_to_end(mut s: BautinSearch) -> (Vec<BautinPoint>, Vec<String>) {
+pub fn run_to_end(mut s: BautinSearch) -> (Vec<BautinPoint>, Vec<BracketFailure>) {
     // bounded: every step bisects a bracket (BISECTIONS + 1 steps each) or drops it
     let bound = (BISECTIONS + 2) * s.remaining() + 1;
     for _ in 0..bound {
@@ -265,7 +267,7 @@ pub fn run_to_end(mut s: BautinSearch) -> (Vec<BautinPoint>, Vec<String>) {
 pub fn bautin_points(
     spec: &ChartSenseSpec,
     pts: &[SensePoint],
-) -> Result<(Vec<BautinPoint>, Vec<String>), String> {
+) -> Result<(Vec<BautinPoint>, Vec<BracketFailure>), SenseError> {
     Ok(run_to_end(BautinSearch::new(spec, pts)?))
 }
 

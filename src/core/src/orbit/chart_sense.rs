@@ -8,19 +8,22 @@
 //! cores, in wasm one after the other ([`crate::parallel`]).
 
 use super::bistable::{Polygon, equilibrium_stable, stack_columns};
-use super::branch::BranchEvent;
+use super::branch::{BranchEnd, BranchEvent};
 use super::criticality::{Sense, SenseSummary};
 use super::field::Family;
 use super::find_hopf_points;
 use super::hopf::{HopfPoint, branch_from_hopf};
 use super::intervals::{merge_intervals, stable_runs};
+use super::sense_error::SenseError;
 use super::tyre::{TyreFamily, equilibrium, long_branch_settings, param};
 use super::tyre_sense::tyre_criticality;
+use crate::continuation::SolveError;
 use crate::model::presets::TABLE_4_1;
 use crate::model::{ModelParams, TyreDimensional};
 use crate::sim::tyre::TyreSimConfig;
 use crate::stability::boundary::{BoundaryKind, BoundarySpec, boundaries};
-use serde::Serialize;
+use serde::{Serialize, Serializer};
+use std::fmt;
 
 /// What to compute.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -84,8 +87,8 @@ pub struct SensePoint {
     pub curve: usize,
     /// The semi-discretised field's Hopf point in the scanned coordinate (V or L).
     pub hopf_value: Option<f64>,
-    /// Which coordinate was scanned ("V" or "L": the one across the curve).
-    pub scanned: &'static str,
+    /// Which coordinate was scanned (the one across the curve).
+    pub scanned: Scanned,
     /// The sense, if the branch could be started.
     pub sense: Option<Sense>,
     /// A_ψ of the branch's first orbit [rad].
@@ -98,7 +101,19 @@ pub struct SensePoint {
     /// The branch born here (with [`ChartSenseSpec::folds`]).
     pub branch: Option<BranchMark>,
     /// Why there is no sense here.
-    pub error: Option<String>,
+    #[cfg_attr(feature = "schemars", schemars(with = "Option<String>"))]
+    pub error: Option<SenseError>,
+}
+
+/// The chart coordinate scanned across a boundary curve at a sense point: V where the curve runs
+/// more along L, else L (dimensional planes: v).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
+pub enum Scanned {
+    /// The speed (V, or v in a dimensional plane).
+    V,
+    /// The caster length (L).
+    L,
 }
 
 /// One orbit of a [`BranchMark`].
@@ -132,13 +147,43 @@ pub struct BranchMark {
     /// A_ψ of the branch's last orbit [rad].
     pub last_amplitude_psi_rad: f64,
     /// How the branch ended (or that the point bound was reached).
-    pub end: String,
+    #[cfg_attr(feature = "schemars", schemars(with = "String"))]
+    pub end: MarkEnd,
+}
+
+/// How a [`BranchMark`]'s branch ended.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub enum MarkEnd {
+    /// Stopped where it was (not yet ended).
+    #[default]
+    Stopped,
+    /// The branch could not be started from its Hopf point.
+    NotStarted(SolveError),
+    /// It ended by itself.
+    Ended(BranchEnd),
+}
+
+impl fmt::Display for MarkEnd {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            MarkEnd::Stopped => f.write_str("stopped"),
+            MarkEnd::NotStarted(e) => write!(f, "the branch could not be started: {e}"),
+            MarkEnd::Ended(e) => e.fmt(f),
+        }
+    }
+}
+
+/// As its sentence (the CLI's JSON).
+impl Serialize for MarkEnd {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_str(self)
+    }
 }
 
 /// The sense at `points` points of the chart's Hopf boundaries (each point computed alone: a
 /// failure is reported at its point and the others are kept); an error if the chart's
 /// parameters or the spec are out of range. [`sense_marks`] then [`sense_at`] for each point.
-pub fn chart_senses(spec: &ChartSenseSpec) -> Result<Vec<SensePoint>, String> {
+pub fn chart_senses(spec: &ChartSenseSpec) -> Result<Vec<SensePoint>, SenseError> {
     let mut work = sense_marks(spec)?;
     crate::parallel::for_each_mut(&mut work, |pt| {
         if let Err(e) = sense_at(spec, pt) {
@@ -151,7 +196,7 @@ pub fn chart_senses(spec: &ChartSenseSpec) -> Result<Vec<SensePoint>, String> {
 /// The points along the linear theory's Hopf curves (4.50)–(4.51) whose sense [`sense_at`]
 /// computes, `points` of them spread evenly by scaled arclength, in order along each curve
 /// (cheap: the linear boundaries only). An error if the spec is out of range.
-pub fn sense_marks(spec: &ChartSenseSpec) -> Result<Vec<SensePoint>, String> {
+pub fn sense_marks(spec: &ChartSenseSpec) -> Result<Vec<SensePoint>, SenseError> {
     let ok = |x: f64, hi: f64| x.is_finite() && x > 0.0 && x <= hi;
     let valid = spec.base.kind.is_tyre()
         && (1..=400).contains(&spec.points)
@@ -160,18 +205,21 @@ pub fn sense_marks(spec: &ChartSenseSpec) -> Result<Vec<SensePoint>, String> {
         && ok(spec.stiffness_n_per_m2, 1e9)
         && ok(spec.omega_n_rad_per_s, 1e4);
     if !valid {
-        return Err(format!(
-            "chart senses: need a tyre model, 1–400 points, mesh 20–400, 0 < a ≤ 1 m, 0 < k ≤ 1e9 N/m², 0 < ω_n ≤ 1e4 rad/s (got {:?}, {} points, mesh {}, a {}, k {}, ω_n {})",
-            spec.base.kind,
-            spec.points,
-            spec.mesh,
-            spec.half_contact_m,
-            spec.stiffness_n_per_m2,
-            spec.omega_n_rad_per_s
-        ));
+        return Err(SenseError::Spec {
+            study: "chart senses",
+            needs: "a tyre model, 1–400 points, mesh 20–400, 0 < a ≤ 1 m, 0 < k ≤ 1e9 N/m², 0 < ω_n ≤ 1e4 rad/s",
+            got: format!(
+                "{:?}, {} points, mesh {}, a {}, k {}, ω_n {}",
+                spec.base.kind,
+                spec.points,
+                spec.mesh,
+                spec.half_contact_m,
+                spec.stiffness_n_per_m2,
+                spec.omega_n_rad_per_s
+            ),
+        });
     }
-    let b = boundaries(&BoundarySpec::new(spec.base, spec.v_range, spec.l_range))
-        .map_err(|e| e.to_string())?;
+    let b = boundaries(&BoundarySpec::new(spec.base, spec.v_range, spec.l_range))?;
     let (dv, dl) = (
         (spec.v_range.1 - spec.v_range.0).abs().max(1e-12),
         (spec.l_range.1 - spec.l_range.0).abs().max(1e-12),
@@ -223,7 +271,7 @@ pub fn sense_marks(spec: &ChartSenseSpec) -> Result<Vec<SensePoint>, String> {
                 omega: p.omega,
                 curve: ci,
                 hopf_value: None,
-                scanned: if steep { "V" } else { "L" },
+                scanned: if steep { Scanned::V } else { Scanned::L },
                 sense: None,
                 amplitude_psi_rad: None,
                 stable: None,
@@ -239,7 +287,7 @@ pub fn sense_marks(spec: &ChartSenseSpec) -> Result<Vec<SensePoint>, String> {
 /// [`ChartSenseSpec::folds`]): the dimensional tyre of Table 4.1's a, k, ω_n at the point,
 /// the meshed contact line's Hopf point within ±3 % across the curve, the sense from its first
 /// orbit. About 0.2 s at mesh 40 and 0.15–0.3 s at mesh 100 natively; a fold costs a branch.
-pub fn sense_at(spec: &ChartSenseSpec, pt: &mut SensePoint) -> Result<(), String> {
+pub fn sense_at(spec: &ChartSenseSpec, pt: &mut SensePoint) -> Result<(), SenseError> {
     let (cfg, scan) = chart_scan(spec, pt)?;
     sense_of(&cfg, &scan, pt)
 }
@@ -248,17 +296,16 @@ pub fn sense_at(spec: &ChartSenseSpec, pt: &mut SensePoint) -> Result<(), String
 pub(crate) fn chart_scan(
     spec: &ChartSenseSpec,
     pt: &SensePoint,
-) -> Result<(TyreSimConfig, Scan), String> {
+) -> Result<(TyreSimConfig, Scan), SenseError> {
     let (a, wn) = (spec.half_contact_m, spec.omega_n_rad_per_s);
     let p = spec.base.at(pt.v, pt.l);
-    let t = TyreDimensional::from_params(&p, a, spec.stiffness_n_per_m2, wn)
-        .map_err(|e| e.to_string())?;
+    let t = TyreDimensional::from_params(&p, a, spec.stiffness_n_per_m2, wn)?;
     let cfg = TyreSimConfig {
         mesh: spec.mesh,
         ..TyreSimConfig::new(t)
     };
     // the dimensional coordinate across the curve, its chart scale and the chart's window in it
-    let (pi, here, scale, window) = if pt.scanned == "V" {
+    let (pi, here, scale, window) = if pt.scanned == Scanned::V {
         (param::V, t.speed_m_per_s, 2.0 * a * wn, spec.v_range)
     } else {
         (param::L, t.caster_m, a, spec.l_range)
@@ -295,13 +342,12 @@ pub(crate) fn sense_of(
     cfg: &TyreSimConfig,
     scan: &Scan,
     pt: &mut SensePoint,
-) -> Result<(), String> {
+) -> Result<(), SenseError> {
     let (f, eq, h) = hopf_near(cfg, scan)?;
     let (here, scale) = (scan.here, scan.scale);
     let half = 0.03 * here.abs().max(0.05 * scale);
     pt.hopf_value = Some(h.value / scale);
-    let (c, _) = tyre_criticality(cfg, &h, (here - half, here + half), scan.check_orbit)
-        .map_err(|e| e.to_string())?;
+    let (c, _) = tyre_criticality(cfg, &h, (here - half, here + half), scan.check_orbit)?;
     pt.sense = Some(c.sense);
     let sum = c.summary();
     pt.amplitude_psi_rad = sum.branch_amplitude_psi_rad;
@@ -320,21 +366,16 @@ pub(crate) fn sense_of(
 pub(crate) fn hopf_near(
     cfg: &TyreSimConfig,
     scan: &Scan,
-) -> Result<(TyreFamily, Vec<f64>, HopfPoint), String> {
-    let f = TyreFamily::new(cfg).map_err(|e| e.0)?;
+) -> Result<(TyreFamily, Vec<f64>, HopfPoint), SenseError> {
+    let f = TyreFamily::new(cfg)?;
     let eq = equilibrium(f.mesh());
     let (pi, here, scale) = (scan.param, scan.here, scan.scale);
     let half = 0.03 * here.abs().max(0.05 * scale);
-    let hs = find_hopf_points(&f, &eq, pi, (here - half, here + half), 6).map_err(|e| e.0)?;
+    let hs = find_hopf_points(&f, &eq, pi, (here - half, here + half), 6)?;
     let h = hs
         .into_iter()
         .min_by(|x, y| (x.value - here).abs().total_cmp(&(y.value - here).abs()))
-        .ok_or_else(|| {
-            format!(
-                "no Hopf point of the mesh-{} contact line within ±3 % of the linear boundary",
-                cfg.mesh
-            )
-        })?;
+        .ok_or(SenseError::NoHopfNear { mesh: cfg.mesh })?;
     Ok((f, eq, h))
 }
 
@@ -369,7 +410,7 @@ impl BranchScan {
         let branch = match branch_from_hopf(&f, &eq, h, 0.02, bs) {
             Ok(b) => Some(b),
             Err(e) => {
-                mark.end = format!("the branch could not be started: {e}");
+                mark.end = MarkEnd::NotStarted(e);
                 None
             }
         };
@@ -383,7 +424,7 @@ impl BranchScan {
     }
 
     /// The branch of a point of [`sense_marks`] (its Hopf point found again, the branch started).
-    pub fn at_chart_point(spec: &ChartSenseSpec, pt: &SensePoint) -> Result<Self, String> {
+    pub fn at_chart_point(spec: &ChartSenseSpec, pt: &SensePoint) -> Result<Self, SenseError> {
         let (cfg, scan) = chart_scan(spec, pt)?;
         let (f, eq, h) = hopf_near(&cfg, &scan)?;
         Ok(Self::start(f, eq, &h, scan))
@@ -412,10 +453,7 @@ impl BranchScan {
             return mark;
         };
         let k = scan.scale;
-        mark.end = b
-            .end
-            .as_ref()
-            .map_or_else(|| "stopped".into(), |e| e.to_string());
+        mark.end = b.end.clone().map_or(MarkEnd::Stopped, MarkEnd::Ended);
         mark.folds = b
             .events
             .iter()
@@ -471,11 +509,11 @@ impl BranchScan {
 /// (V, L) or (v, l). A zone seen on one line only is a two-point polygon (a segment).
 pub fn bistable_zones(points: &[SensePoint]) -> Vec<Polygon> {
     let mut out = Vec::new();
-    for scanned in ["V", "L"] {
+    for scanned in [Scanned::V, Scanned::L] {
         let mut lines: Vec<(f64, Vec<(f64, f64)>)> = Vec::new();
         for p in points.iter().filter(|p| p.scanned == scanned) {
             let Some(b) = &p.branch else { continue };
-            let line = if scanned == "V" { p.l } else { p.v };
+            let line = if scanned == Scanned::V { p.l } else { p.v };
             match lines.iter_mut().find(|(x, _)| *x == line) {
                 Some((_, iv)) => iv.extend(b.bistable.iter().copied()),
                 None => lines.push((line, b.bistable.clone())),
@@ -488,7 +526,7 @@ pub fn bistable_zones(points: &[SensePoint]) -> Vec<Polygon> {
             .map(|(_, iv)| merge_intervals(iv))
             .collect();
         let swap = |p: Polygon| {
-            if scanned == "V" {
+            if scanned == Scanned::V {
                 Polygon(p.0.into_iter().map(|[x, y]| [y, x]).collect())
             } else {
                 p
@@ -510,7 +548,7 @@ mod tests {
             omega: 1.0,
             curve,
             hopf_value: Some(1.0),
-            scanned: "V",
+            scanned: Scanned::V,
             sense: Some(Sense::Subcritical),
             amplitude_psi_rad: Some(0.01),
             stable: Some(false),

@@ -93,7 +93,25 @@ pub struct Criticality {
     /// The sense from l₁.
     pub sense: Sense,
     /// The branch's side, or why it could not be computed.
-    pub check: Result<BranchCheck, String>,
+    pub check: Result<BranchCheck, CheckError>,
+}
+
+/// Why a [`Criticality`] has no check orbit.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CheckError {
+    /// None was asked for (l₁ alone).
+    NotChecked,
+    /// The check orbit could not be computed.
+    Failed(SolveError),
+}
+
+impl std::fmt::Display for CheckError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CheckError::NotChecked => f.write_str("not checked (l1 alone)"),
+            CheckError::Failed(e) => e.fmt(f),
+        }
+    }
 }
 
 impl Criticality {
@@ -159,7 +177,7 @@ impl Criticality {
             branch_amplitude_psi_rad: ok.and_then(|c| c.orbit.amplitude.first().copied()),
             predicted_amplitude_psi_rad: ok.and_then(|c| c.predicted_amplitude_psi_rad),
             branch_orbit_stable: ok.map(|c| c.orbit.stable),
-            branch_error: self.check.as_ref().err().cloned(),
+            branch_error: self.check.as_ref().err().map(ToString::to_string),
         }
     }
 }
@@ -192,8 +210,8 @@ pub fn criticality_from<F: Family>(
     let err = l1_error.max(nf.l1_rounding);
     let sense = Sense::of_l1(nf.l1, err);
     let check = match check {
-        Some(settings) => check_orbit(f, eq, h, &nf, settings).map_err(|e| e.to_string()),
-        None => Err("not checked (l1 alone)".into()),
+        Some(settings) => check_orbit(f, eq, h, &nf, settings).map_err(CheckError::Failed),
+        None => Err(CheckError::NotChecked),
     };
     Criticality {
         hopf: h.clone(),

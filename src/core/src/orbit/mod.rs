@@ -22,6 +22,7 @@ pub mod intervals;
 pub mod normal_form;
 pub mod plane_sense;
 pub mod rigid;
+pub mod sense_error;
 pub mod shooting;
 pub mod study;
 pub mod trolley;

@@ -6,7 +6,8 @@
 //! dimensionless chart ([`super::chart_sense`], whose [`SensePoint`] and
 //! [`super::chart_sense::bistable_zones`] serve both, here in (v [m/s], l [m])).
 
-use super::chart_sense::{BranchScan, Scan, SensePoint, hopf_near, sense_of};
+use super::chart_sense::{BranchScan, Scan, Scanned, SensePoint, hopf_near, sense_of};
+use super::sense_error::SenseError;
 use super::tyre::param;
 use crate::sim::tyre::TyreSimConfig;
 use crate::stability::boundary::BoundaryKind;
@@ -53,7 +54,7 @@ impl PlaneSenseSpec {
         }
     }
 
-    fn check(&self) -> Result<(), String> {
+    fn check(&self) -> Result<(), SenseError> {
         let (v0, v1) = self.v_range_m_per_s;
         let (l0, l1) = self.l_range_m;
         let window = [v0, v1, l0, l1].iter().all(|x| x.is_finite())
@@ -68,13 +69,17 @@ impl PlaneSenseSpec {
             || !(1..=400).contains(&self.points)
             || !(20..=400).contains(&self.mesh)
         {
-            return Err(format!(
-                "plane senses: need a tyre or the rig, 0 ≤ v_min < v_max ≤ 100 m/s, l_min < l_max within ±10 m, 2–400 rows, 1–400 points, mesh 20–400 (got {:?}, v {v0}..{v1}, l {l0}..{l1}, {} rows, {} points, mesh {})",
-                self.plane.kind(),
-                self.rows,
-                self.points,
-                self.mesh
-            ));
+            return Err(SenseError::Spec {
+                study: "plane senses",
+                needs: "a tyre or the rig, 0 ≤ v_min < v_max ≤ 100 m/s, l_min < l_max within ±10 m, 2–400 rows, 1–400 points, mesh 20–400",
+                got: format!(
+                    "{:?}, v {v0}..{v1}, l {l0}..{l1}, {} rows, {} points, mesh {}",
+                    self.plane.kind(),
+                    self.rows,
+                    self.points,
+                    self.mesh
+                ),
+            });
         }
         Ok(())
     }
@@ -83,7 +88,7 @@ impl PlaneSenseSpec {
 /// The points whose sense [`plane_sense_at`] computes: the Hopf crossings of the window's rows,
 /// numbered per row by v (the k-th crossing of each row is curve k), every s-th of them in order
 /// of curve and l so that about `points` remain. Cheap (the linear crossings only).
-pub fn plane_sense_marks(spec: &PlaneSenseSpec) -> Result<Vec<SensePoint>, String> {
+pub fn plane_sense_marks(spec: &PlaneSenseSpec) -> Result<Vec<SensePoint>, SenseError> {
     spec.check()?;
     let mut rows: Vec<(f64, Vec<(f64, f64)>)> = Vec::new();
     for c in spec
@@ -108,7 +113,7 @@ pub fn plane_sense_marks(spec: &PlaneSenseSpec) -> Result<Vec<SensePoint>, Strin
                 omega: ratio,
                 curve: k,
                 hopf_value: None,
-                scanned: "V",
+                scanned: Scanned::V,
                 sense: None,
                 amplitude_psi_rad: None,
                 stable: None,
@@ -126,7 +131,7 @@ pub fn plane_sense_marks(spec: &PlaneSenseSpec) -> Result<Vec<SensePoint>, Strin
 /// Fills in the sense of one point of [`plane_sense_marks`] (and its fold with
 /// [`PlaneSenseSpec::folds`]): the plane's tyre at (v, l), the meshed contact line's Hopf point
 /// in v within ±3 %, the sense from its first orbit.
-pub fn plane_sense_at(spec: &PlaneSenseSpec, pt: &mut SensePoint) -> Result<(), String> {
+pub fn plane_sense_at(spec: &PlaneSenseSpec, pt: &mut SensePoint) -> Result<(), SenseError> {
     let (cfg, scan) = plane_scan(spec, pt)?;
     sense_of(&cfg, &scan, pt)
 }
@@ -135,11 +140,11 @@ pub fn plane_sense_at(spec: &PlaneSenseSpec, pt: &mut SensePoint) -> Result<(), 
 pub(crate) fn plane_scan(
     spec: &PlaneSenseSpec,
     pt: &SensePoint,
-) -> Result<(TyreSimConfig, Scan), String> {
+) -> Result<(TyreSimConfig, Scan), SenseError> {
     let tyre = spec
         .plane
         .tyre_at(pt.v, pt.l)
-        .ok_or_else(|| "plane senses: the trolley has no contact line".to_string())?;
+        .ok_or(SenseError::NoContactLine)?;
     let cfg = TyreSimConfig {
         mesh: spec.mesh,
         ..TyreSimConfig::new(tyre)
@@ -157,7 +162,7 @@ pub(crate) fn plane_scan(
 
 /// [`plane_sense_marks`], then [`plane_sense_at`] for each (natively on all cores); a point's
 /// failure is kept at the point.
-pub fn plane_senses(spec: &PlaneSenseSpec) -> Result<Vec<SensePoint>, String> {
+pub fn plane_senses(spec: &PlaneSenseSpec) -> Result<Vec<SensePoint>, SenseError> {
     let mut work = plane_sense_marks(spec)?;
     crate::parallel::for_each_mut(&mut work, |pt| {
         if let Err(e) = plane_sense_at(spec, pt) {
@@ -170,7 +175,7 @@ pub fn plane_senses(spec: &PlaneSenseSpec) -> Result<Vec<SensePoint>, String> {
 impl BranchScan {
     /// The branch of a point of a dimensional plane's marks (its Hopf point found again along v,
     /// the branch started), as [`BranchScan::at_chart_point`] for the dimensionless chart.
-    pub fn at_plane_point(spec: &PlaneSenseSpec, pt: &SensePoint) -> Result<Self, String> {
+    pub fn at_plane_point(spec: &PlaneSenseSpec, pt: &SensePoint) -> Result<Self, SenseError> {
         let (cfg, scan) = plane_scan(spec, pt)?;
         let (f, eq, h) = hopf_near(&cfg, &scan)?;
         Ok(Self::start(f, eq, &h, scan))

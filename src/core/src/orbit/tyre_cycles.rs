@@ -11,7 +11,7 @@ use super::hopf_branches::HopfBranches;
 use super::shooting::{Orbit, orbit_samples, solve_orbit};
 use super::tyre::{TyreFamily, equilibrium, long_branch_settings};
 use super::tyre_sense::{MeshedL1, tyre_criticality};
-use crate::continuation::{EvalError, NewtonSettings};
+use crate::continuation::{EvalError, NewtonSettings, SolveError};
 use crate::sim::Status;
 use crate::sim::tyre::{TyreSim, TyreSimConfig};
 
@@ -137,7 +137,7 @@ pub fn hopf_points(
 }
 
 /// A Hopf point with its sense and l₁ at two meshes, or why the sense could not be computed.
-pub type HopfSense = (HopfPoint, Result<(Criticality, MeshedL1), String>);
+pub type HopfSense = (HopfPoint, Result<(Criticality, MeshedL1), SolveError>);
 
 /// Every Hopf point in `param` over `range` with its sense ([`tyre_criticality`]: l₁ with its
 /// mesh error, checked by the branch), or why it could not be computed (the others are kept).
@@ -153,7 +153,7 @@ pub fn criticalities(
     Ok(hs
         .into_iter()
         .map(|h| {
-            let c = tyre_criticality(cfg, &h, range, true).map_err(|e| e.to_string());
+            let c = tyre_criticality(cfg, &h, range, true);
             (h, c)
         })
         .collect())

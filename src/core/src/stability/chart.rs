@@ -8,8 +8,9 @@
 use super::charfn::char_fn;
 pub use super::count::{count_at, row_counts};
 use super::plane::DimensionalPlane;
+use crate::job::{ChartBand, ChartBandOutput};
 use crate::model::{ModelParams, ParamError};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Grid and parameters of a chart. Grid points are cell centres:
 /// `V_j = V_min + (j + ½)(V_max − V_min)/n_V`, likewise for L.
@@ -129,11 +130,17 @@ pub struct StabilityChart {
     source: Option<RowSource>,
     #[serde(skip)]
     rows_done: usize,
+    /// Rows handed out as bands ([`Self::next_band`]), from the first.
+    #[serde(skip)]
+    rows_claimed: usize,
+    /// Which rows hold their counts.
+    #[serde(skip)]
+    filled: Vec<bool>,
 }
 
 /// What a row of the chart is counted from.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum RowSource {
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum RowSource {
     /// (V, L) with the other dimensionless parameters fixed.
     Dimensionless(ModelParams),
     /// (v [m/s], l [m]) of a dimensional parameter set.
@@ -148,10 +155,12 @@ impl StabilityChart {
         let l_axis = spec.l_axis();
         Ok(StabilityChart {
             unstable: vec![vec![None; v_axis.len()]; l_axis.len()],
+            filled: vec![false; l_axis.len()],
             v_axis,
             l_axis,
             source: Some(RowSource::Dimensionless(spec.base)),
             rows_done: 0,
+            rows_claimed: 0,
         })
     }
 
@@ -181,20 +190,63 @@ impl StabilityChart {
         matches!(self.source, Some(RowSource::Plane(_)))
     }
 
-    /// Computes up to `max_rows` further rows; returns how many were done.
+    /// Computes up to `max_rows` further rows here; returns how many were done.
     pub fn compute_rows(&mut self, max_rows: usize) -> usize {
-        let Some(source) = self.source else { return 0 };
-        let mut done = 0;
-        while done < max_rows && self.rows_done < self.l_axis.len() {
-            let i = self.rows_done;
-            self.unstable[i] = match &source {
-                RowSource::Dimensionless(base) => row_counts(base, self.l_axis[i], &self.v_axis),
-                RowSource::Plane(plane) => plane.row_counts(self.l_axis[i], &self.v_axis),
-            };
-            self.rows_done += 1;
-            done += 1;
+        let Some(band) = self.next_band(max_rows) else {
+            return 0;
+        };
+        let out = band.compute();
+        let n = out.rows.len();
+        self.put_band(out);
+        n
+    }
+
+    /// The next `max_rows` rows not yet handed out, as a band to be computed anywhere
+    /// ([`ChartBand::compute`]) and put back with [`Self::put_band`]; `None` once every row has
+    /// been handed out (or the chart has no source).
+    pub fn next_band(&mut self, max_rows: usize) -> Option<ChartBand> {
+        let source = self.source?;
+        let first = self.rows_claimed;
+        let end = (first + max_rows.max(1)).min(self.l_axis.len());
+        if first >= end {
+            return None;
         }
-        done
+        self.rows_claimed = end;
+        Some(ChartBand {
+            source,
+            v_axis: self.v_axis.clone(),
+            first_row: first,
+            l: self.l_axis[first..end].to_vec(),
+        })
+    }
+
+    /// Puts a band's counts in (rows outside the chart, or of the wrong width, are ignored; a
+    /// row put twice counts once).
+    pub fn put_band(&mut self, out: ChartBandOutput) {
+        for (k, row) in out.rows.into_iter().enumerate() {
+            let i = out.first_row + k;
+            if i >= self.l_axis.len() || row.len() != self.v_axis.len() {
+                continue;
+            }
+            self.unstable[i] = row;
+            if !self.filled[i] {
+                self.filled[i] = true;
+                self.rows_done += 1;
+            }
+        }
+    }
+
+    /// Hands out again the rows of a band that was lost (its worker died): the next
+    /// [`Self::next_band`] starts at its first row if that row is still empty.
+    pub fn release_band(&mut self, first_row: usize) {
+        if first_row < self.rows_claimed && !self.filled.get(first_row).copied().unwrap_or(true) {
+            self.rows_claimed = first_row;
+        }
+    }
+
+    /// Whether every row has been handed out as a band (some may still be computing).
+    pub fn all_handed_out(&self) -> bool {
+        self.rows_claimed >= self.l_axis.len()
     }
 
     /// Computes all remaining rows.

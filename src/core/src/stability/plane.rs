@@ -12,14 +12,14 @@ use super::count::count_at;
 use super::crossings::row_crossings_below;
 use crate::model::presets::Rig;
 use crate::model::{ModelKind, ModelParams, ParamError, TrolleyDimensional, TyreDimensional};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Largest dimensionless frequency followed by [`DimensionalPlane::row_crossings`], as for the
 /// (V, L) boundaries (8π).
 const OMEGA_MAX: f64 = 8.0 * std::f64::consts::PI;
 
 /// A dimensional parameter set whose (v, l) plane is charted.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum DimensionalPlane {
     /// The Table 3.1 trolley (rigid wheel), ω_n = l √(k_l/J_0(l)) (3.21).
     Trolley(TrolleyDimensional),

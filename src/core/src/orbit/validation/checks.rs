@@ -1,7 +1,7 @@
 //! The checks, generic over a simulated [`Family`]: each returns rows comparing two independent
 //! methods for one nonlinear number.
 
-use super::sim::{Simulated, advance, decay_ratio, peaks_from, periods, settled};
+use super::sim::{Simulated, ValidationError, advance, decay_ratio, peaks_from, periods, settled};
 use super::{Quantity, Row};
 use crate::continuation::NewtonSettings;
 use crate::orbit::branch::{Branch, BranchEvent, BranchPoint};
@@ -105,19 +105,15 @@ fn sim_sense_row<F: Simulated>(
             Quantity::Sense,
             methods.0,
             methods.1,
-            "no check orbit".into(),
+            "no check orbit",
         );
     };
     let h = &c.hopf;
     let a = check.orbit.amplitude[0];
     let x0 = &check.orbit.x0;
-    let run = || -> Result<(i32, i32, i32), String> {
-        let g = f
-            .with_param(h.param, h.value + check.offset)
-            .map_err(|e| e.0)?;
-        let o = f
-            .with_param(h.param, h.value - check.offset)
-            .map_err(|e| e.0)?;
+    let run = || -> Result<(i32, i32, i32), ValidationError> {
+        let g = f.with_param(h.param, h.value + check.offset)?;
+        let o = f.with_param(h.param, h.value - check.offset)?;
         let scaled = |s: f64| -> Vec<f64> { x0.iter().map(|v| v * s).collect() };
         let t_max = check.orbit.period_s * (max_periods as f64 + 2.0);
         let noise = 1e-4 * a;
@@ -169,7 +165,7 @@ pub fn orbit_rows<F: Simulated>(
     tries: &[(FlowSettings, NewtonSettings)],
     model: &str,
     point: &str,
-) -> Result<Option<Vec<Row>>, String> {
+) -> Result<Option<Vec<Row>>, ValidationError> {
     let mut sim = f.simulator(x_start)?;
     // a run that leaves the model's domain (|ψ| → π/2) has no orbit to compare: skipped
     let Ok(mut s) = settled(sim.as_mut(), t_settle_s, 6) else {
@@ -201,13 +197,13 @@ pub fn orbit_rows<F: Simulated>(
                 solved = Some((o, flow));
                 break;
             }
-            Err(e) => errors.push(e.to_string()),
+            Err(e) => errors.push(e),
         }
     }
     let Some((o, flow)) = solved else {
-        return Err(errors.join("; then "));
+        return Err(ValidationError::NoOrbit(errors));
     };
-    let samples = orbit_samples(f, &o.x0, o.period_s, 8, flow).map_err(|e| e.0)?;
+    let samples = orbit_samples(f, &o.x0, o.period_s, 8, flow)?;
     // each component's amplitude (half its range) over the orbit; ψ's as max |ψ|
     let mut lo = vec![f64::INFINITY; f.dim()];
     let mut hi = vec![f64::NEG_INFINITY; f.dim()];
@@ -272,7 +268,7 @@ fn floquet_row<F: Simulated>(
     amplitudes: &[f64],
     model: &str,
     point: &str,
-) -> Result<Row, String> {
+) -> Result<Row, ValidationError> {
     let a = amplitudes.first().copied().unwrap_or(0.0);
     let mu = o
         .nontrivial_multipliers()
@@ -286,7 +282,7 @@ fn floquet_row<F: Simulated>(
             Quantity::Floquet,
             methods.0,
             methods.1,
-            "no multipliers".into(),
+            "no multipliers",
         ));
     };
     let r = mu.norm();
@@ -341,16 +337,14 @@ fn floquet_row<F: Simulated>(
                 mu.re, mu.im
             ),
         )),
-        Ok(None) => Err(format!(
-            "|mu| = {r:.4}, the perturbation falls below the simulation's noise within 3 periods"
-        )),
+        Ok(None) => Err(ValidationError::DecayTooFast { mu_abs: r }),
         Err(e) => Ok(Row::failed(
             model,
             point,
             Quantity::Floquet,
             methods.0,
             methods.1,
-            e,
+            e.to_string(),
         )),
     }
 }
@@ -450,13 +444,13 @@ pub fn fold_rows<F: Simulated>(
     let p = h.param;
     let name = f.param_names()[p];
     let dir = (fold - start.params[p]).signum();
-    let down = || -> Result<Option<(f64, f64)>, String> {
+    let down = || -> Result<Option<(f64, f64)>, ValidationError> {
         let mut x = start.x0.clone();
         let kmax = ((fold - start.params[p]).abs() / step).ceil() as usize + 6;
         let mut last_alive = start.params[p];
         for k in 1..=kmax {
             let pk = start.params[p] + dir * step * k as f64;
-            let g = f.with_param(p, pk).map_err(|e| e.0)?;
+            let g = f.with_param(p, pk)?;
             let mut sim = g.simulator(&x)?;
             advance(sim.as_mut(), t_step_s)?;
             let ps = periods(sim.as_mut(), 2, 20.0)?;
@@ -470,7 +464,7 @@ pub fn fold_rows<F: Simulated>(
         }
         Ok(None)
     };
-    let up = || -> Result<Option<(f64, f64)>, String> {
+    let up = || -> Result<Option<(f64, f64)>, ValidationError> {
         // from beyond the fold, or 15 steps before the Hopf point if the loop is wider (the
         // equilibrium stays attracting small starts across the whole loop; the edge is the point)
         let loop_steps = ((fold - h.value).abs() / step).ceil() + 2.0;
@@ -486,7 +480,7 @@ pub fn fold_rows<F: Simulated>(
         let mut x = kick(eq.len());
         for k in 0..=kmax {
             let pk = p0 - dir * step * k as f64;
-            let g = f.with_param(p, pk).map_err(|e| e.0)?;
+            let g = f.with_param(p, pk)?;
             if x[0].abs().max(x[1].abs() * 1e-2) < 1e-3 {
                 x = kick(eq.len());
             }
@@ -526,7 +520,7 @@ pub fn fold_rows<F: Simulated>(
             step,
             format!("{name}: decays at {quiet:.5}, grows at {grows:.5}; the hysteresis loop is [{fold:.5}, {:.5}]", h.value),
         )),
-        Ok(None) => rows.push(Row::failed(model, point, Quantity::HopfEdge, "Hopf point", "up-sweep", "no growth met".into())),
+        Ok(None) => rows.push(Row::failed(model, point, Quantity::HopfEdge, "Hopf point", "up-sweep", "no growth met")),
         Err(e) => rows.push(Row::failed(model, point, Quantity::HopfEdge, "Hopf point", "up-sweep", e)),
     }
     rows

@@ -130,14 +130,14 @@ impl Row {
         }
     }
 
-    /// A comparison that could not be made (counts as a disagreement).
+    /// A comparison that could not be made (counts as a disagreement), `why` in the note.
     pub fn failed(
         model: &str,
         point: &str,
         quantity: Quantity,
         a: &str,
         b: &str,
-        why: String,
+        why: impl std::fmt::Display,
     ) -> Row {
         Row {
             model: model.into(),
@@ -149,7 +149,7 @@ impl Row {
             value_b: None,
             tolerance: 0.0,
             agree: false,
-            note: why,
+            note: why.to_string(),
         }
     }
 }
@@ -528,7 +528,7 @@ fn rig_fold_rows(mesh: usize) -> Result<Vec<Row>, EvalError> {
             Quantity::Fold,
             "continuation",
             "sweep",
-            "no Hopf point".into(),
+            "no Hopf point",
         )]);
     };
     let mut b = branch_from_hopf(
@@ -547,7 +547,7 @@ fn rig_fold_rows(mesh: usize) -> Result<Vec<Row>, EvalError> {
             Quantity::Fold,
             "continuation",
             "sweep",
-            "no fold below the Hopf point".into(),
+            "no fold below the Hopf point",
         )]);
     };
     Ok(checks::fold_rows(

@@ -3,15 +3,82 @@
 //! adaptive integrator, and what is measured on their runs: ψ's upward zero crossings and the
 //! peak |ψ| of each period.
 
+use crate::continuation::{EvalError, SolveError};
 use crate::orbit::field::Family;
 use crate::orbit::rigid::RigidFamily;
 use crate::orbit::tyre::TyreFamily;
-use crate::sim::Status;
 use crate::sim::rigid::RigidSim;
 use crate::sim::tyre::TyreSim;
+use crate::sim::{SimError, Status};
 
 /// The rigid wheel's simulation step [s] (RK4; 1e-4 s puts its error far below 1e-6 rad).
 pub const RIGID_DT_S: f64 = 1e-4;
+
+/// Why a check of the validation could not be made (the row then says so, in these words).
+#[derive(Clone, Debug, PartialEq)]
+pub enum ValidationError {
+    /// A start state with the wrong number of components for the model.
+    StateLength {
+        /// The rigid wheel (3 components), else the tyre (at least 3).
+        rigid: bool,
+        /// The components given.
+        components: usize,
+    },
+    /// The simulator refused the start.
+    Start(SimError),
+    /// The run left the model's domain (or blew up).
+    LeftDomain {
+        /// When [s].
+        t_s: f64,
+    },
+    /// The field could not take the parameter value.
+    Eval(EvalError),
+    /// Shooting found no orbit from the settled simulation (each try's failure, in order).
+    NoOrbit(Vec<SolveError>),
+    /// The perturbation off a stable orbit fell below the simulation's noise within three
+    /// periods: its decay is too fast to measure.
+    DecayTooFast {
+        /// The leading nontrivial multiplier's modulus.
+        mu_abs: f64,
+    },
+}
+
+impl std::fmt::Display for ValidationError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ValidationError::StateLength {
+                rigid: true,
+                components,
+            } => write!(
+                f,
+                "the rigid wheel's state has 3 components, not {components}"
+            ),
+            ValidationError::StateLength {
+                rigid: false,
+                components,
+            } => write!(f, "a tyre state of {components} components"),
+            ValidationError::Start(e) => f.write_str(&e.0),
+            ValidationError::LeftDomain { t_s } => {
+                write!(f, "the simulation left the domain at t = {t_s:.3} s")
+            }
+            ValidationError::Eval(e) => e.fmt(f),
+            ValidationError::NoOrbit(tries) => {
+                let all: Vec<String> = tries.iter().map(ToString::to_string).collect();
+                f.write_str(&all.join("; then "))
+            }
+            ValidationError::DecayTooFast { mu_abs } => write!(
+                f,
+                "|mu| = {mu_abs:.4}, the perturbation falls below the simulation's noise within 3 periods"
+            ),
+        }
+    }
+}
+
+impl From<EvalError> for ValidationError {
+    fn from(e: EvalError) -> Self {
+        ValidationError::Eval(e)
+    }
+}
 
 /// A time simulation that can be stepped.
 pub trait Stepper {
@@ -68,27 +135,32 @@ impl Stepper for TyreSim {
 /// A field whose time simulation the library has.
 pub trait Simulated: Family {
     /// The simulation of this field (its current parameters) from state `x`.
-    fn simulator(&self, x: &[f64]) -> Result<Box<dyn Stepper>, String>;
+    fn simulator(&self, x: &[f64]) -> Result<Box<dyn Stepper>, ValidationError>;
 }
 
 impl Simulated for RigidFamily {
-    fn simulator(&self, x: &[f64]) -> Result<Box<dyn Stepper>, String> {
-        let s: [f64; 3] = x
-            .try_into()
-            .map_err(|_| format!("the rigid wheel's state has 3 components, not {}", x.len()))?;
+    fn simulator(&self, x: &[f64]) -> Result<Box<dyn Stepper>, ValidationError> {
+        let s: [f64; 3] = x.try_into().map_err(|_| ValidationError::StateLength {
+            rigid: true,
+            components: x.len(),
+        })?;
         Ok(Box::new(
-            RigidSim::new(self.p, s, RIGID_DT_S).map_err(|e| e.0)?,
+            RigidSim::new(self.p, s, RIGID_DT_S).map_err(ValidationError::Start)?,
         ))
     }
 }
 
 impl Simulated for TyreFamily {
-    fn simulator(&self, x: &[f64]) -> Result<Box<dyn Stepper>, String> {
+    fn simulator(&self, x: &[f64]) -> Result<Box<dyn Stepper>, ValidationError> {
         if x.len() < 3 {
-            return Err(format!("a tyre state of {} components", x.len()));
+            return Err(ValidationError::StateLength {
+                rigid: false,
+                components: x.len(),
+            });
         }
         Ok(Box::new(
-            TyreSim::from_state(*self.config(), x[0], x[1], &x[2..]).map_err(|e| e.0)?,
+            TyreSim::from_state(*self.config(), x[0], x[1], &x[2..])
+                .map_err(ValidationError::Start)?,
         ))
     }
 }
@@ -107,7 +179,7 @@ pub struct Period {
 }
 
 /// Runs `sim` for `t_s` seconds (no measurement); `Err` if it left the domain.
-pub fn advance(sim: &mut dyn Stepper, t_s: f64) -> Result<(), String> {
+pub fn advance(sim: &mut dyn Stepper, t_s: f64) -> Result<(), ValidationError> {
     let end = sim.t() + t_s;
     let max = (t_s / sim.dt()).ceil() as usize + 1;
     for _ in 0..max {
@@ -115,10 +187,7 @@ pub fn advance(sim: &mut dyn Stepper, t_s: f64) -> Result<(), String> {
             break;
         }
         if !sim.step() {
-            return Err(format!(
-                "the simulation left the domain at t = {:.3} s",
-                sim.t()
-            ));
+            return Err(ValidationError::LeftDomain { t_s: sim.t() });
         }
     }
     Ok(())
@@ -127,7 +196,11 @@ pub fn advance(sim: &mut dyn Stepper, t_s: f64) -> Result<(), String> {
 /// Runs `sim` until `n` whole periods have passed (the first upward crossing starts them) or
 /// `t_max_s` more seconds; returns the periods seen (fewer than `n` when it decayed or the time
 /// ran out).
-pub fn periods(sim: &mut dyn Stepper, n: usize, t_max_s: f64) -> Result<Vec<Period>, String> {
+pub fn periods(
+    sim: &mut dyn Stepper,
+    n: usize,
+    t_max_s: f64,
+) -> Result<Vec<Period>, ValidationError> {
     let mut out = Vec::with_capacity(n.min(1024));
     let mut prev = sim.psi();
     let mut prev_t = sim.t();
@@ -138,10 +211,7 @@ pub fn periods(sim: &mut dyn Stepper, n: usize, t_max_s: f64) -> Result<Vec<Peri
     let max_steps = (t_max_s / sim.dt()).ceil() as usize;
     for _ in 0..max_steps {
         if !sim.step() {
-            return Err(format!(
-                "the simulation left the domain at t = {:.3} s",
-                sim.t()
-            ));
+            return Err(ValidationError::LeftDomain { t_s: sim.t() });
         }
         let p = sim.psi();
         let y2 = p.abs();
@@ -202,7 +272,7 @@ pub fn settled(
     sim: &mut dyn Stepper,
     t_settle_s: f64,
     n: usize,
-) -> Result<Option<Settled>, String> {
+) -> Result<Option<Settled>, ValidationError> {
     advance(sim, t_settle_s)?;
     let ps = periods(sim, n.max(3), 40.0)?;
     let Some(last) = ps.last() else {
@@ -253,7 +323,7 @@ pub fn peaks_from<F: Simulated>(
     x: &[f64],
     n: usize,
     t_max_s: f64,
-) -> Result<Vec<f64>, String> {
+) -> Result<Vec<f64>, ValidationError> {
     let mut sim = f.simulator(x)?;
     Ok(periods(sim.as_mut(), n, t_max_s)?
         .into_iter()
