@@ -148,16 +148,15 @@ impl ChartJob {
         counted > 0
     }
 
-    /// Hands bands of the refinement to the pool, two per ready worker in flight at most.
+    /// Hands the refinement's rows to the pool, all of them at once in [`BANDS_PER_LEVEL`]
+    /// bands (the pool feeds its workers from its queue as they finish, between frames too; a
+    /// restarted chart's waiting bands are dropped from the queue).
     fn dispatch(&mut self, pool: &mut WorkerPool) {
         let Some(chart) = self.working.as_mut() else {
             return;
         };
         let rows = chart.l_axis.len().div_ceil(BANDS_PER_LEVEL).max(1);
-        while self.in_flight.len() < 2 * pool.ready() {
-            let Some(band) = chart.next_band(rows) else {
-                break;
-            };
+        while let Some(band) = chart.next_band(rows) {
             let first = band.first_row;
             let id = pool.submit(Task::ChartBand(band));
             self.in_flight.push((id, first));

@@ -75,6 +75,7 @@ impl WorkerPool {
     pub fn status(&self) -> String {
         match self.size {
             0 => "no workers (the jobs run in slices of the frame)".into(),
+            1 => "1 thread".into(),
             n => format!("{n} threads"),
         }
     }

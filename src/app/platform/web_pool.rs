@@ -29,45 +29,48 @@ pub fn shimmy_run_task(message: &str) -> String {
     crate::job::run_json(message)
 }
 
-/// What a worker said.
-enum Said {
-    Ready,
-    Failed(String),
-    Done(u64, String),
-    Died(String),
-}
-
+/// A worker and what it is doing.
 struct Slot {
     worker: web_sys::Worker,
     ready: bool,
     failed: Option<String>,
-    running: Option<(u64, String)>,
+    running: Option<u64>,
     restarts: u32,
-    _on_message: Closure<dyn FnMut(web_sys::MessageEvent)>,
-    _on_error: Closure<dyn FnMut(web_sys::ErrorEvent)>,
+}
+
+/// What the pool's message handlers and its frame-side methods share: a worker that finishes a
+/// task takes the next waiting one at once, in its message handler, so the workers do not wait
+/// for the page's next frame (which software rendering can make 300 ms apart).
+#[derive(Default)]
+struct Shared {
+    slots: Vec<Slot>,
+    queue: VecDeque<(u64, String)>,
+    finished: Vec<Finished>,
 }
 
 /// Web Workers running tasks.
 pub struct WorkerPool {
-    slots: Vec<Slot>,
-    inbox: Rc<RefCell<Vec<(usize, Said)>>>,
-    queue: VecDeque<(u64, String)>,
+    shared: Rc<RefCell<Shared>>,
+    /// The workers' message and error handlers (kept alive as long as the pool).
+    handlers: Vec<Handlers>,
     next_id: u64,
     /// Why there is no pool (no module, no Worker, `?workers=0`).
     unavailable: Option<String>,
-    finished: Vec<Finished>,
 }
+
+type Handlers = (
+    Closure<dyn FnMut(web_sys::MessageEvent)>,
+    Closure<dyn FnMut(web_sys::ErrorEvent)>,
+);
 
 impl WorkerPool {
     /// The page's pool (its size from the URL or the browser).
     pub fn start() -> Self {
         let mut pool = WorkerPool {
-            slots: Vec::new(),
-            inbox: Rc::new(RefCell::new(Vec::new())),
-            queue: VecDeque::new(),
+            shared: Rc::new(RefCell::new(Shared::default())),
+            handlers: Vec::new(),
             next_id: 1,
             unavailable: None,
-            finished: Vec::new(),
         };
         let n = wanted_workers();
         if n == 0 {
@@ -79,15 +82,18 @@ impl WorkerPool {
             return pool;
         };
         for k in 0..n {
-            match spawn(k, &init, &pool.inbox) {
-                Ok(slot) => pool.slots.push(slot),
+            match spawn(k, &init, &pool.shared) {
+                Ok((slot, h)) => {
+                    pool.shared.borrow_mut().slots.push(slot);
+                    pool.handlers.push(h);
+                }
                 Err(e) => {
                     pool.unavailable = Some(format!("a Web Worker could not start: {e}"));
                     break;
                 }
             }
         }
-        if pool.slots.is_empty() && pool.unavailable.is_none() {
+        if pool.handlers.is_empty() && pool.unavailable.is_none() {
             pool.unavailable = Some("no Web Worker started".into());
         }
         pool
@@ -95,7 +101,12 @@ impl WorkerPool {
 
     /// Workers ready to take tasks (0 while they start, or without a pool: run here).
     pub fn ready(&self) -> usize {
-        self.slots.iter().filter(|s| s.ready).count()
+        self.shared
+            .borrow()
+            .slots
+            .iter()
+            .filter(|s| s.ready)
+            .count()
     }
 
     /// What the pool is, for `data-workers` and the status line.
@@ -103,15 +114,13 @@ impl WorkerPool {
         if let Some(why) = &self.unavailable {
             return format!("no workers ({why}): the jobs run in slices of the frame");
         }
-        let ready = self.ready();
-        let failed: Vec<&String> = self
-            .slots
-            .iter()
-            .filter_map(|s| s.failed.as_ref())
-            .collect();
-        match (ready, failed.first()) {
+        let sh = self.shared.borrow();
+        let ready = sh.slots.iter().filter(|s| s.ready).count();
+        let failed = sh.slots.iter().find_map(|s| s.failed.clone());
+        match (ready, failed) {
             (0, Some(why)) => format!("no workers ({why}): the jobs run in slices of the frame"),
-            (0, None) => format!("{} Web Workers starting", self.slots.len()),
+            (0, None) => format!("{} Web Workers starting", sh.slots.len()),
+            (1, _) => "1 Web Worker".into(),
             (n, _) => format!("{n} Web Workers"),
         }
     }
@@ -120,91 +129,131 @@ impl WorkerPool {
     pub fn submit(&mut self, task: Task) -> u64 {
         let id = self.next_id;
         self.next_id += 1;
-        self.queue.push_back((id, task.to_json()));
-        self.dispatch();
+        let mut sh = self.shared.borrow_mut();
+        sh.queue.push_back((id, task.to_json()));
+        dispatch(&mut sh);
         id
     }
 
     /// Drops the waiting tasks whose ids `keep` refuses (a stale job's); a running one finishes
     /// and its result is ignored by its job.
     pub fn retain_queued(&mut self, keep: impl Fn(u64) -> bool) {
-        self.queue.retain(|(id, _)| keep(*id));
+        self.shared.borrow_mut().queue.retain(|(id, _)| keep(*id));
     }
 
     /// Tasks handed out and not yet back, plus those waiting.
     pub fn pending(&self) -> usize {
-        self.slots.iter().filter(|s| s.running.is_some()).count() + self.queue.len()
+        let sh = self.shared.borrow();
+        sh.slots.iter().filter(|s| s.running.is_some()).count() + sh.queue.len()
     }
 
-    /// The tasks finished since the last call (and what the workers said meanwhile).
+    /// The tasks finished since the last call; a worker that died is started again once.
     pub fn poll(&mut self) -> Vec<Finished> {
-        let said: Vec<(usize, Said)> = std::mem::take(&mut *self.inbox.borrow_mut());
-        for (k, s) in said {
-            self.heard(k, s);
+        let dead: Vec<usize> = {
+            let sh = self.shared.borrow();
+            sh.slots
+                .iter()
+                .enumerate()
+                .filter(|(_, s)| !s.ready && s.failed.is_some() && s.restarts == 0)
+                .map(|(k, _)| k)
+                .collect()
+        };
+        for k in dead {
+            self.restart(k);
         }
-        self.dispatch();
-        std::mem::take(&mut self.finished)
+        let mut sh = self.shared.borrow_mut();
+        dispatch(&mut sh);
+        std::mem::take(&mut sh.finished)
     }
 
-    fn heard(&mut self, k: usize, said: Said) {
-        let Some(slot) = self.slots.get_mut(k) else {
+    /// Replaces worker `k` (it died) by a fresh one, once.
+    fn restart(&mut self, k: usize) {
+        let fresh = init_message().map(|init| spawn(k, &init, &self.shared));
+        let mut sh = self.shared.borrow_mut();
+        let Some(slot) = sh.slots.get_mut(k) else {
             return;
         };
-        match said {
-            Said::Ready => slot.ready = true,
-            Said::Failed(why) => {
-                slot.ready = false;
-                slot.failed = Some(why);
-            }
-            Said::Done(id, reply) => {
-                if slot.running.as_ref().is_some_and(|(r, _)| *r == id) {
-                    slot.running = None;
-                }
-                self.finished.push((id, reply_of_json(&reply)));
-            }
-            Said::Died(why) => {
-                slot.ready = false;
-                if let Some((id, _)) = slot.running.take() {
-                    self.finished.push((id, Err(JobError::Lost(why.clone()))));
-                }
-                slot.worker.terminate();
-                if slot.restarts == 0
-                    && let Some(init) = init_message()
-                    && let Ok(mut fresh) = spawn(k, &init, &self.inbox)
-                {
-                    fresh.restarts = 1;
-                    *slot = fresh;
-                } else {
-                    slot.failed = Some(why);
+        slot.worker.terminate();
+        match fresh {
+            Some(Ok((mut new, h))) => {
+                new.restarts = slot.restarts + 1;
+                *slot = new;
+                if let Some(old) = self.handlers.get_mut(k) {
+                    *old = h;
                 }
             }
+            _ => slot.restarts += 1,
         }
     }
+}
 
-    /// Hands waiting tasks to the idle ready workers, one each.
-    fn dispatch(&mut self) {
-        for slot in self
-            .slots
-            .iter_mut()
-            .filter(|s| s.ready && s.running.is_none())
-        {
-            let Some((id, json)) = self.queue.pop_front() else {
-                break;
-            };
-            let msg = js_sys::Object::new();
-            let set = |k: &str, v: &JsValue| js_sys::Reflect::set(&msg, &JsValue::from_str(k), v);
-            let posted = set("type", &JsValue::from_str("task"))
-                .and_then(|_| set("id", &JsValue::from_f64(id as f64)))
-                .and_then(|_| set("task", &JsValue::from_str(&json)))
-                .and_then(|_| slot.worker.post_message(&msg));
-            match posted {
-                Ok(()) => slot.running = Some((id, json)),
-                Err(e) => self
-                    .finished
-                    .push((id, Err(JobError::Lost(format!("posting the task: {e:?}"))))),
-            }
+/// Hands waiting tasks to the idle ready workers, one each.
+fn dispatch(sh: &mut Shared) {
+    let Shared {
+        slots,
+        queue,
+        finished,
+    } = sh;
+    for slot in slots.iter_mut().filter(|s| s.ready && s.running.is_none()) {
+        let Some((id, json)) = queue.pop_front() else {
+            break;
+        };
+        match post_task(&slot.worker, id, &json) {
+            Ok(()) => slot.running = Some(id),
+            Err(e) => finished.push((id, Err(JobError::Lost(format!("posting the task: {e}"))))),
         }
     }
+}
+
+fn post_task(worker: &web_sys::Worker, id: u64, json: &str) -> Result<(), String> {
+    let msg = js_sys::Object::new();
+    let set = |k: &str, v: &JsValue| js_sys::Reflect::set(&msg, &JsValue::from_str(k), v);
+    set("type", &JsValue::from_str("task"))
+        .and_then(|_| set("id", &JsValue::from_f64(id as f64)))
+        .and_then(|_| set("task", &JsValue::from_str(json)))
+        .and_then(|_| worker.post_message(&msg))
+        .map_err(|e| format!("{e:?}"))
+}
+
+/// What worker `k` said: ready, failed to start, a task done (then it takes the next at once),
+/// or it died (its task is lost; [`WorkerPool::poll`] starts it again once).
+fn heard(sh: &mut Shared, k: usize, data: &JsValue) {
+    let get = |key: &str| js_sys::Reflect::get(data, &JsValue::from_str(key)).ok();
+    let kind = get("type").and_then(|v| v.as_string()).unwrap_or_default();
+    let Some(slot) = sh.slots.get_mut(k) else {
+        return;
+    };
+    match kind.as_str() {
+        "ready" => slot.ready = true,
+        "done" => {
+            let id = get("id").and_then(|v| v.as_f64()).unwrap_or(0.0) as u64;
+            let reply = get("reply").and_then(|v| v.as_string()).unwrap_or_default();
+            if slot.running == Some(id) {
+                slot.running = None;
+            }
+            sh.finished.push((id, reply_of_json(&reply)));
+        }
+        "failed" => {
+            slot.ready = false;
+            slot.failed = Some(get("error").and_then(|v| v.as_string()).unwrap_or_default());
+        }
+        other => {
+            slot.ready = false;
+            slot.failed = Some(format!("an unknown message `{other}`"));
+        }
+    }
+    dispatch(sh);
+}
+
+fn died(sh: &mut Shared, k: usize, why: String) {
+    let Some(slot) = sh.slots.get_mut(k) else {
+        return;
+    };
+    slot.ready = false;
+    if let Some(id) = slot.running.take() {
+        sh.finished.push((id, Err(JobError::Lost(why.clone()))));
+    }
+    slot.failed = Some(why);
 }
 
 /// `?workers=N`, else `navigator.hardwareConcurrency − 1`, within 1…[`MAX_WORKERS`] (N may be 0).
@@ -248,47 +297,37 @@ fn init_message() -> Option<js_sys::Object> {
 fn spawn(
     k: usize,
     init: &js_sys::Object,
-    inbox: &Rc<RefCell<Vec<(usize, Said)>>>,
-) -> Result<Slot, String> {
+    shared: &Rc<RefCell<Shared>>,
+) -> Result<(Slot, Handlers), String> {
     let opts = web_sys::WorkerOptions::new();
     opts.set_type(web_sys::WorkerType::Module);
     opts.set_name(&format!("shimmy-worker-{k}"));
     let worker =
         web_sys::Worker::new_with_options("./worker.js", &opts).map_err(|e| format!("{e:?}"))?;
-    let to = Rc::clone(inbox);
+    let sh = Rc::clone(shared);
     let on_message =
         Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |e: web_sys::MessageEvent| {
-            let data = e.data();
-            let get = |key: &str| js_sys::Reflect::get(&data, &JsValue::from_str(key)).ok();
-            let kind = get("type").and_then(|v| v.as_string()).unwrap_or_default();
-            let said = match kind.as_str() {
-                "ready" => Said::Ready,
-                "failed" => {
-                    Said::Failed(get("error").and_then(|v| v.as_string()).unwrap_or_default())
-                }
-                "done" => Said::Done(
-                    get("id").and_then(|v| v.as_f64()).unwrap_or(0.0) as u64,
-                    get("reply").and_then(|v| v.as_string()).unwrap_or_default(),
-                ),
-                other => Said::Failed(format!("an unknown message `{other}`")),
-            };
-            to.borrow_mut().push((k, said));
+            if let Ok(mut s) = sh.try_borrow_mut() {
+                heard(&mut s, k, &e.data());
+            }
         });
-    let to = Rc::clone(inbox);
+    let sh = Rc::clone(shared);
     let on_error = Closure::<dyn FnMut(web_sys::ErrorEvent)>::new(move |e: web_sys::ErrorEvent| {
-        to.borrow_mut()
-            .push((k, Said::Died(format!("the worker failed: {}", e.message()))));
+        if let Ok(mut s) = sh.try_borrow_mut() {
+            died(&mut s, k, format!("the worker failed: {}", e.message()));
+        }
     });
     worker.set_onmessage(Some(on_message.as_ref().unchecked_ref()));
     worker.set_onerror(Some(on_error.as_ref().unchecked_ref()));
     worker.post_message(init).map_err(|e| format!("{e:?}"))?;
-    Ok(Slot {
-        worker,
-        ready: false,
-        failed: None,
-        running: None,
-        restarts: 0,
-        _on_message: on_message,
-        _on_error: on_error,
-    })
+    Ok((
+        Slot {
+            worker,
+            ready: false,
+            failed: None,
+            running: None,
+            restarts: 0,
+        },
+        (on_message, on_error),
+    ))
 }
