@@ -176,7 +176,8 @@ impl ChartJob {
             };
             match result {
                 Ok(TaskOutput::ChartBand(out)) => chart.put_band(out.clone()),
-                Err(_) => chart.release_band(first),
+                // a lost band (or an answer that is not a band) is handed out again
+                Ok(_) | Err(_) => chart.release_band(first),
             }
         }
         self.promote_if_complete();

@@ -303,8 +303,12 @@ impl eframe::App for ExplorerApp {
         // the pool's finished tasks go to their jobs; a stale job's waiting tasks are dropped
         let finished = self.pool.poll();
         self.chart.receive(&finished);
-        let chart = &self.chart;
-        self.pool.retain_queued(|id| chart.owns(id));
+        if let Some(m) = self.tyre_nl.as_mut() {
+            m.receive(&finished);
+        }
+        let (chart, tyre) = (&self.chart, &self.tyre_nl);
+        self.pool
+            .retain_queued(|id| chart.owns(id) || tyre.as_ref().is_some_and(|m| m.owns(id)));
         let analysis = analysis_budget(wall_dt);
         if let Some(m) = self.nonlinear.as_mut() {
             // the nonlinear mode takes the analyses' budget; the linear chart and simulation wait
@@ -320,7 +324,11 @@ impl eframe::App for ExplorerApp {
             }
             // the tyre's sweep, senses and branches take what the chart left of the analyses' budget
             if let Some(m) = self.tyre_nl.as_mut()
-                && m.frame(&self.state, analysis.saturating_sub(start.elapsed()))
+                && m.frame(
+                    &self.state,
+                    analysis.saturating_sub(start.elapsed()),
+                    &mut self.pool,
+                )
             {
                 ui.ctx().request_repaint();
             }

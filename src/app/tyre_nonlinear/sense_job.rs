@@ -11,14 +11,15 @@
 //! beyond the fold of a supercritical branch too, as at the rig's l = 0.3 m), one continuation
 //! point per step ([`BranchScan`]: its start costs about a sense point, each point ≈ 0.1 s natively).
 
+use crate::app::pool::{Finished, WorkerPool};
 use crate::app::state::explorer_state::{ChartKey, ExplorerState};
+pub use crate::job::SenseTarget;
+use crate::job::{SenseMark, SensePointTask, Task, TaskOutput};
 use crate::orbit::bautin::{BautinPoint, BautinSearch};
 use crate::orbit::bistable::Polygon;
-use crate::orbit::chart_sense::{
-    BranchScan, ChartSenseSpec, SensePoint, bistable_zones, sense_at, sense_marks,
-};
+use crate::orbit::chart_sense::{BranchScan, ChartSenseSpec, SensePoint, bistable_zones};
 use crate::orbit::criticality::Sense;
-use crate::orbit::plane_sense::{PlaneSenseSpec, plane_sense_at, plane_sense_marks};
+use crate::orbit::plane_sense::PlaneSenseSpec;
 use crate::orbit::sense_error::SenseError;
 use web_time::{Duration, Instant};
 
@@ -29,73 +30,44 @@ pub const PAGE_POINTS: usize = 30;
 /// Rows of the rig chart whose crossings give the boundary points.
 pub const PAGE_ROWS: usize = 40;
 
-/// What the senses are computed for.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum SenseTarget {
-    /// A dimensionless (V, L) chart with Table 4.1's (or the simulated tyre's) a, k, ω_n.
-    Chart(ChartSenseSpec),
-    /// The rig's (v, l) chart.
-    Plane(PlaneSenseSpec),
-}
-
-impl SenseTarget {
-    /// The target of the state's chart (a tyre model's), at [`PAGE_MESH`], without folds.
-    pub fn of(state: &ExplorerState) -> Option<Self> {
-        if !state.params.kind.is_tyre() {
-            return None;
-        }
-        Some(match state.chart_key() {
-            ChartKey::Rig(r) => SenseTarget::Plane(PlaneSenseSpec {
-                rows: PAGE_ROWS,
-                mesh: PAGE_MESH,
-                folds: false,
-                check_orbit: false,
-                ..PlaneSenseSpec::new(r.plane(), r.v_m_per_s, r.l_m, PAGE_POINTS)
-            }),
-            ChartKey::Dimensionless(base, w) => SenseTarget::Chart(ChartSenseSpec {
-                mesh: PAGE_MESH,
-                folds: false,
-                check_orbit: false,
-                half_contact_m: state.sim.half_contact_m,
-                stiffness_n_per_m2: state.sim.stiffness_n_per_m2,
-                omega_n_rad_per_s: state.sim.omega_n_rad_per_s,
-                // the boundaries start at V > 0
-                ..ChartSenseSpec::new(base, (w.v.0.max(0.01 * w.v.1), w.v.1), w.l, PAGE_POINTS)
-            }),
-        })
+/// The target of the state's chart (a tyre model's), at [`PAGE_MESH`], without folds.
+pub fn target_of(state: &ExplorerState) -> Option<SenseTarget> {
+    if !state.params.kind.is_tyre() {
+        return None;
     }
-
-    fn marks(&self) -> Result<Vec<SensePoint>, SenseError> {
-        match self {
-            SenseTarget::Chart(s) => sense_marks(s),
-            SenseTarget::Plane(s) => plane_sense_marks(s),
-        }
-    }
-
-    /// The branch of a computed point, to be stepped.
-    fn branch_at(&self, pt: &SensePoint) -> Result<BranchScan, SenseError> {
-        match self {
-            SenseTarget::Chart(s) => BranchScan::at_chart_point(s, pt),
-            SenseTarget::Plane(s) => BranchScan::at_plane_point(s, pt),
-        }
-    }
-
-    fn sense(&self, pt: &mut SensePoint) -> Result<(), SenseError> {
-        match self {
-            SenseTarget::Chart(s) => sense_at(s, pt),
-            SenseTarget::Plane(s) => plane_sense_at(s, pt),
-        }
-    }
+    Some(match state.chart_key() {
+        ChartKey::Rig(r) => SenseTarget::Plane(PlaneSenseSpec {
+            rows: PAGE_ROWS,
+            mesh: PAGE_MESH,
+            folds: false,
+            check_orbit: false,
+            ..PlaneSenseSpec::new(r.plane(), r.v_m_per_s, r.l_m, PAGE_POINTS)
+        }),
+        ChartKey::Dimensionless(base, w) => SenseTarget::Chart(ChartSenseSpec {
+            mesh: PAGE_MESH,
+            folds: false,
+            check_orbit: false,
+            half_contact_m: state.sim.half_contact_m,
+            stiffness_n_per_m2: state.sim.stiffness_n_per_m2,
+            omega_n_rad_per_s: state.sim.omega_n_rad_per_s,
+            // the boundaries start at V > 0
+            ..ChartSenseSpec::new(base, (w.v.0.max(0.01 * w.v.1), w.v.1), w.l, PAGE_POINTS)
+        }),
+    })
 }
 
 /// Progressive senses of one chart.
 #[derive(Default)]
 pub struct SenseJob {
     target: Option<SenseTarget>,
-    /// The boundary points, those before [`Self::done`] with their sense (or error).
+    /// The boundary points, those [`Self::sensed`] with their sense (or error).
     pub points: Vec<SensePoint>,
+    /// Which points hold their sense (the pool's come back in any order).
+    pub sensed: Vec<bool>,
     /// Points computed.
     pub done: usize,
+    /// Points out in the pool: task id and index.
+    in_flight: Vec<(u64, usize)>,
     /// Whether the bistable zones are wanted (every sensed point's branch followed).
     pub zones_wanted: bool,
     /// The points whose branches are followed (indices into `points`).
@@ -129,7 +101,7 @@ impl SenseJob {
     /// Restarts for the state's chart unless it already computes it; takes the state's wish for
     /// the bistable zones.
     pub fn sync(&mut self, state: &ExplorerState) {
-        let t = SenseTarget::of(state);
+        let t = target_of(state);
         if t != self.target {
             self.restart(t);
         }
@@ -139,6 +111,8 @@ impl SenseJob {
     fn restart(&mut self, target: Option<SenseTarget>) {
         self.target = target;
         self.points.clear();
+        self.sensed.clear();
+        self.in_flight.clear();
         self.zones.clear();
         self.done = 0;
         self.zone_queue.clear();
@@ -155,7 +129,10 @@ impl SenseJob {
         self.error = None;
         if let Some(t) = &self.target {
             match t.marks() {
-                Ok(p) => self.points = p,
+                Ok(p) => {
+                    self.sensed = vec![false; p.len()];
+                    self.points = p;
+                }
                 Err(e) => self.error = Some(format!("Senses: {e}")),
             }
         }
@@ -186,69 +163,153 @@ impl SenseJob {
             .then_some((self.zone_done, self.zone_queue.len()))
     }
 
-    /// Computes points while `budget` is not spent (a point, once begun, runs to its end); true
-    /// while points are left.
-    pub fn advance(&mut self, budget: Duration) -> bool {
+    /// The points that hold their sense (or its error).
+    pub fn sensed_points(&self) -> impl Iterator<Item = &SensePoint> {
+        self.points
+            .iter()
+            .zip(&self.sensed)
+            .filter_map(|(p, &s)| s.then_some(p))
+    }
+
+    /// Computes while `budget` is not spent: with workers ready in `pool` the senses go to them,
+    /// one point per task, all at once (the Bautin search and the zones' branches, which follow
+    /// from every sense, run here); without, one point per step here (a point, once begun, runs
+    /// to its end). True while work is left.
+    pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
         let Some(t) = self.target else {
             return false;
         };
+        if pool.ready() > 0 {
+            self.dispatch(&t, pool);
+        }
         let start = Instant::now();
         let mut stepped = false;
         while self.pending() && start.elapsed() < budget {
             let s = Instant::now();
             if self.done < self.points.len() {
-                let pt = &mut self.points[self.done];
-                if let Err(e) = t.sense(pt) {
-                    pt.error = Some(e);
-                }
-                self.done += 1;
-                if self.done == self.points.len() {
-                    // the subcritical points first (their zones lie next to the boundary)
-                    let pts = &self.points;
-                    let of = |want: Sense| -> Vec<usize> {
-                        (0..pts.len())
-                            .filter(|&i| pts[i].sense == Some(want))
-                            .collect()
-                    };
-                    let mut q = of(Sense::Subcritical);
-                    q.extend(of(Sense::Supercritical));
-                    q.extend(of(Sense::Undecided));
-                    self.zone_queue = q;
+                if pool.ready() > 0 || !self.sense_one_here(&t) {
+                    // the pool's points come back through `receive`
+                    break;
                 }
             } else if !self.bautin_done {
                 self.bautin_step(&t);
             } else {
-                // one step of the current branch: its start, a continuation point, or its end
-                let i = self.zone_queue[self.zone_done];
-                match self.branch.as_mut() {
-                    None => match t.branch_at(&self.points[i]) {
-                        Ok(b) => self.branch = Some(b),
-                        Err(e) => {
-                            self.points[i].error = Some(SenseError::Branch(Box::new(e)));
-                            self.zone_done += 1;
-                        }
-                    },
-                    Some(b) => {
-                        if !b.step()
-                            && let Some(b) = self.branch.take()
-                        {
-                            self.points[i].branch = Some(b.finish());
-                            self.zone_done += 1;
-                        }
-                    }
-                }
+                self.zone_step(&t);
             }
             self.max_step_s = self.max_step_s.max(s.elapsed().as_secs_f64());
             stepped = true;
         }
         if stepped {
             self.busy_s += start.elapsed().as_secs_f64();
-            self.zones = bistable_zones(&self.points[..self.done]);
-            if !self.pending() {
-                self.finished_after_s = self.started.map(|s| s.elapsed().as_secs_f64());
-            }
+            self.after_progress();
         }
         self.pending()
+    }
+
+    /// Hands every point not yet sensed nor out to the pool.
+    fn dispatch(&mut self, t: &SenseTarget, pool: &mut WorkerPool) {
+        for i in 0..self.points.len() {
+            if self.sensed[i] || self.in_flight.iter().any(|(_, k)| *k == i) {
+                continue;
+            }
+            let task = Task::Sense(SensePointTask {
+                target: *t,
+                mark: SenseMark::of(&self.points[i]),
+            });
+            let id = pool.submit(task);
+            self.in_flight.push((id, i));
+        }
+    }
+
+    /// Takes this job's points among the pool's finished tasks; a lost one is computed again.
+    pub fn receive(&mut self, finished: &[Finished]) {
+        let mut got = false;
+        for (id, result) in finished {
+            let Some(k) = self.in_flight.iter().position(|(i, _)| i == id) else {
+                continue;
+            };
+            let (_, i) = self.in_flight.swap_remove(k);
+            if let Ok(TaskOutput::Sense(r)) = result
+                && let Some(pt) = self.points.get_mut(i)
+                && !self.sensed[i]
+            {
+                r.clone().apply(pt);
+                self.mark_sensed(i);
+                got = true;
+            }
+        }
+        if got {
+            self.after_progress();
+        }
+    }
+
+    /// Whether the pool's task `id` is one of this job's.
+    pub fn owns(&self, id: u64) -> bool {
+        self.in_flight.iter().any(|(i, _)| *i == id)
+    }
+
+    /// Senses the first point neither sensed nor out, here; false if there is none.
+    fn sense_one_here(&mut self, t: &SenseTarget) -> bool {
+        let out = |i: usize| self.in_flight.iter().any(|(_, k)| *k == i);
+        let Some(i) = (0..self.points.len()).find(|&i| !self.sensed[i] && !out(i)) else {
+            return false;
+        };
+        let pt = &mut self.points[i];
+        if let Err(e) = t.sense(pt) {
+            pt.error = Some(e);
+        }
+        self.mark_sensed(i);
+        true
+    }
+
+    /// Counts point `i` as sensed; once all are, queues the zones' branches.
+    fn mark_sensed(&mut self, i: usize) {
+        self.sensed[i] = true;
+        self.done += 1;
+        if self.done == self.points.len() {
+            // the subcritical points first (their zones lie next to the boundary)
+            let pts = &self.points;
+            let of = |want: Sense| -> Vec<usize> {
+                (0..pts.len())
+                    .filter(|&i| pts[i].sense == Some(want))
+                    .collect()
+            };
+            let mut q = of(Sense::Subcritical);
+            q.extend(of(Sense::Supercritical));
+            q.extend(of(Sense::Undecided));
+            self.zone_queue = q;
+        }
+    }
+
+    /// One step of the current zone branch: its start, a continuation point, or its end.
+    fn zone_step(&mut self, t: &SenseTarget) {
+        let i = self.zone_queue[self.zone_done];
+        match self.branch.as_mut() {
+            None => match t.branch_at(&self.points[i]) {
+                Ok(b) => self.branch = Some(b),
+                Err(e) => {
+                    self.points[i].error = Some(SenseError::Branch(Box::new(e)));
+                    self.zone_done += 1;
+                }
+            },
+            Some(b) => {
+                if !b.step()
+                    && let Some(b) = self.branch.take()
+                {
+                    self.points[i].branch = Some(b.finish());
+                    self.zone_done += 1;
+                }
+            }
+        }
+    }
+
+    /// The zones of the points so far, and the finish time once nothing is left.
+    fn after_progress(&mut self) {
+        let sensed: Vec<SensePoint> = self.sensed_points().cloned().collect();
+        self.zones = bistable_zones(&sensed);
+        if !self.pending() && self.finished_after_s.is_none() {
+            self.finished_after_s = self.started.map(|s| s.elapsed().as_secs_f64());
+        }
     }
 
     /// One step of the Bautin search: its start (the brackets of opposite senses), or one l₁ of
@@ -279,10 +340,9 @@ impl SenseJob {
 
     /// (supercritical, subcritical, without a sense) among the points computed.
     pub fn counts(&self) -> (usize, usize, usize) {
-        let pts = &self.points[..self.done];
-        let n = |s: Sense| pts.iter().filter(|p| p.sense == Some(s)).count();
+        let n = |s: Sense| self.sensed_points().filter(|p| p.sense == Some(s)).count();
         let (sup, sub) = (n(Sense::Supercritical), n(Sense::Subcritical));
-        (sup, sub, pts.len() - sup - sub)
+        (sup, sub, self.done - sup - sub)
     }
 }
 

@@ -6,6 +6,7 @@
 //! Drawing only (the runs of one sense come from `sense_job::sense_runs`).
 
 use crate::app::tyre_nonlinear::sense_job::{SenseJob, sense_runs};
+use crate::orbit::chart_sense::SensePoint;
 use crate::orbit::criticality::Sense;
 use egui::Color32;
 use egui_plot::{Line, LineStyle, MarkerShape, PlotUi, Points, Polygon};
@@ -25,8 +26,9 @@ pub fn senses_overlay(plot: &mut PlotUi<'_>, job: &SenseJob) {
                 .stroke(egui::Stroke::new(1.0, Color32::from_rgb(200, 120, 0))),
         );
     }
-    let pts = &job.points[..job.done];
-    for (sense, run) in sense_runs(pts) {
+    // the points sensed so far, in order along their curves (the pool's arrive in any order)
+    let pts: Vec<SensePoint> = job.sensed_points().cloned().collect();
+    for (sense, run) in sense_runs(&pts) {
         let (name, colour, style) = match sense {
             Sense::Supercritical => ("Hopf, supercritical", SUPER, LineStyle::Solid),
             Sense::Subcritical => ("Hopf, subcritical", SUB, LineStyle::dashed_dense()),

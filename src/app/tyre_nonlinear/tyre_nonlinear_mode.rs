@@ -2,6 +2,7 @@
 //! stability chart, with the live simulation below it, and the picked point of the diagram. Its
 //! jobs are kept in step with the settings and advanced under the frame budget the chart leaves.
 
+use crate::app::pool::{Finished, WorkerPool};
 use crate::app::state::explorer_state::ExplorerState;
 use crate::app::tyre_nonlinear::sense_job::SenseJob;
 use crate::app::tyre_nonlinear::sweep_pick::{Played, SweepPick, apply_pick};
@@ -56,8 +57,14 @@ impl TyreNonlinearMode {
     }
 
     /// One frame of work: the sweep, the orbit branches and the senses share `budget`, taking
-    /// turns to go first; true while anything is left to do.
-    pub fn frame(&mut self, state: &ExplorerState, budget: Duration) -> bool {
+    /// turns to go first (the senses go to the pool's workers where it has them); true while
+    /// anything is left to do.
+    pub fn frame(
+        &mut self,
+        state: &ExplorerState,
+        budget: Duration,
+        pool: &mut WorkerPool,
+    ) -> bool {
         let start = Instant::now();
         self.frames += 1;
         let sweep_on = state.tyre_sweep_on;
@@ -67,12 +74,22 @@ impl TyreNonlinearMode {
             going |= match (self.frames + k) % 3 {
                 0 => sweep_on && self.sweep.advance(left),
                 1 => sweep_on && self.branches.advance(left),
-                _ => self.senses.advance(left),
+                _ => self.senses.advance(left, pool),
             };
         }
         self.last_frame_s = start.elapsed().as_secs_f64();
         self.max_frame_s = self.max_frame_s.max(self.last_frame_s);
         going
+    }
+
+    /// Takes the jobs' results among the pool's finished tasks.
+    pub fn receive(&mut self, finished: &[Finished]) {
+        self.senses.receive(finished);
+    }
+
+    /// Whether the pool's task `id` is one of the jobs'.
+    pub fn owns(&self, id: u64) -> bool {
+        self.senses.owns(id)
     }
 
     /// Every error of the jobs, for notices.

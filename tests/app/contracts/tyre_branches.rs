@@ -1,6 +1,7 @@
 //! The tyre's senses and orbit branches in the app: the senses job, picking on the drawn
 //! diagram, the sense runs, the branches stepped and restarted.
 
+use shimmy::app::pool::WorkerPool;
 use shimmy::app::state::explorer_state::ExplorerState;
 use shimmy::app::state::presets::apply_fig_5_23;
 use shimmy::app::state::tyre_sweep_state::TyreBranchSettings;
@@ -16,6 +17,47 @@ use web_time::Duration;
 /// drawn as runs of one sense; on the rig also the bistable zones from the subcritical points'
 /// branches, stepped one continuation point at a time.
 #[test]
+fn the_senses_job_in_a_pool_of_two_equals_the_stepped_one() {
+    use shimmy::app::tyre_nonlinear::sense_job::SenseJob;
+    let mut state = ExplorerState::default();
+    state.params.zeta = 0.01;
+    state.params.sigma = 2.0;
+    state.senses_on = true;
+    let senses = |pool: &mut WorkerPool| {
+        let mut job = SenseJob::default();
+        job.sync(&state);
+        let mut frames = 0;
+        while job.done < job.points.len() {
+            let finished = pool.poll();
+            job.receive(&finished);
+            job.advance(Duration::from_millis(6), pool);
+            frames += 1;
+            assert!(frames < 1_000_000, "the senses end");
+            if pool.pending() > 0 {
+                std::thread::sleep(Duration::from_millis(1));
+            }
+        }
+        job.points
+    };
+    let stepped = senses(&mut WorkerPool::with_workers(0));
+    let pooled = senses(&mut WorkerPool::with_workers(2));
+    assert_eq!(stepped.len(), pooled.len());
+    for (a, b) in stepped.iter().zip(&pooled) {
+        assert_eq!(a.sense, b.sense);
+        assert_eq!(
+            a.hopf_value.map(f64::to_bits),
+            b.hopf_value.map(f64::to_bits)
+        );
+        assert_eq!(a.summary, b.summary);
+        assert_eq!(
+            a.error.as_ref().map(ToString::to_string),
+            b.error.as_ref().map(ToString::to_string)
+        );
+    }
+    assert!(stepped.iter().filter(|p| p.sense.is_some()).count() >= stepped.len() / 2);
+}
+
+#[test]
 fn the_senses_job_steps_point_by_point_and_gives_both_senses() {
     use shimmy::app::tyre_nonlinear::sense_job::sense_runs;
     use shimmy::app::tyre_nonlinear::sense_job::{PAGE_MESH, SenseJob};
@@ -28,13 +70,14 @@ fn the_senses_job_steps_point_by_point_and_gives_both_senses() {
     rig.zones_on = true;
     for (name, state) in [("string ζ = 0.01, Σ = 2", string), ("rig J_A+ = 3.17", rig)] {
         let mut job = SenseJob::default();
+        let mut here = WorkerPool::with_workers(0);
         job.sync(&state);
         assert!(job.error.is_none(), "{name}: {:?}", job.error);
         let n = job.points.len();
         assert!(n >= 10, "{name}: {n} points");
         let mut frames = 0;
         while job.done < n {
-            assert!(job.advance(Duration::from_millis(6)) || job.done == n);
+            assert!(job.advance(Duration::from_millis(6), &mut here) || job.done == n);
             frames += 1;
             assert!(frames <= n, "one point per frame at most under 6 ms");
         }
@@ -42,7 +85,7 @@ fn the_senses_job_steps_point_by_point_and_gives_both_senses() {
         // the zones: the subcritical points' branches come first, one continuation point per
         // step (the supercritical ones follow; not waited for here)
         let mut steps = 0;
-        while job.zone_done < sub && job.advance(Duration::from_millis(6)) {
+        while job.zone_done < sub && job.advance(Duration::from_millis(6), &mut here) {
             steps += 1;
             assert!(steps < 20_000, "{name}: the branches end");
         }

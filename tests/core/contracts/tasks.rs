@@ -1,6 +1,6 @@
-//! The worker pool's tasks (issue 20): a chart's rows sent as JSON messages and worked on
-//! elsewhere come back equal, bit for bit, to the chart counted on one thread; a message that is
-//! not a task gets a typed error back, never a panic.
+//! The worker pool's tasks (issue 20): a chart's rows and a chart's sense points sent as JSON
+//! messages and worked on elsewhere come back equal, bit for bit, to what one thread computes; a
+//! message that is not a task gets a typed error back, never a panic.
 
 use crate::common::charts::*;
 use shimmy_core::job::{JobError, Task, TaskOutput, reply_of_json, run_json};
@@ -19,6 +19,7 @@ fn through_messages(mut chart: StabilityChart, rows_per_band: usize) -> Stabilit
         let reply = run_json(&Task::ChartBand(band).to_json());
         match reply_of_json(&reply) {
             Ok(TaskOutput::ChartBand(out)) => chart.put_band(out),
+            Ok(other) => panic!("not a band: {other:?}"),
             Err(e) => panic!("a band failed: {e}"),
         }
     }
@@ -71,4 +72,59 @@ fn a_message_that_is_not_a_task_gets_a_typed_error() {
         reply_of_json(&run_json(&json)),
         Err(JobError::BadInput(_))
     ));
+}
+
+/// Sense points of the string tyre's chart (ζ = 0.01, Σ = 2, mesh 20) through task messages:
+/// the same Hopf points, senses and l₁ to the bit as [`SenseTarget::sense`] here, an error as its
+/// sentence.
+#[test]
+fn sense_points_through_messages_equal_the_one_thread_senses() {
+    use shimmy_core::job::{SenseMark, SensePointTask, SenseTarget};
+    use shimmy_core::model::ModelParams;
+    use shimmy_core::orbit::chart_sense::ChartSenseSpec;
+    let base = ModelParams {
+        zeta: 0.01,
+        sigma: 2.0,
+        ..ModelParams::new(ModelKind::String)
+    };
+    let target = SenseTarget::Chart(ChartSenseSpec {
+        mesh: 20,
+        check_orbit: false,
+        ..ChartSenseSpec::new(base, (0.01, 0.5), (0.0, 6.0), 3)
+    });
+    let mut marks = target.marks().unwrap();
+    // and one mark far off its curve: no Hopf point near it
+    let mut off = marks[0].clone();
+    off.v *= 3.0;
+    marks.push(off);
+    let mut sensed = 0;
+    for mark in &marks {
+        let mut here = mark.clone();
+        let here_err = target.sense(&mut here).err();
+        let task = Task::Sense(SensePointTask {
+            target,
+            mark: SenseMark::of(mark),
+        });
+        let Ok(TaskOutput::Sense(r)) = reply_of_json(&run_json(&task.to_json())) else {
+            panic!("no sense result");
+        };
+        let mut there = mark.clone();
+        r.apply(&mut there);
+        assert_eq!(
+            there.hopf_value.map(f64::to_bits),
+            here.hopf_value.map(f64::to_bits)
+        );
+        assert_eq!(there.sense, here.sense);
+        assert_eq!(
+            there.summary.as_ref().map(|s| s.l1.to_bits()),
+            here.summary.as_ref().map(|s| s.l1.to_bits())
+        );
+        assert_eq!(there.summary, here.summary);
+        assert_eq!(
+            there.error.map(|e| e.to_string()),
+            here_err.map(|e| e.to_string())
+        );
+        sensed += usize::from(here.sense.is_some());
+    }
+    assert!(sensed >= 2, "{sensed} of {} points sensed", marks.len());
 }

@@ -9,10 +9,12 @@
 //! result equals the single-thread one bit for bit.
 
 mod chart_band;
+mod sense_point;
 mod task;
 mod threads;
 
 pub use chart_band::{ChartBand, ChartBandJob, ChartBandOutput};
+pub use sense_point::{SenseMark, SensePointTask, SenseResult, SenseTarget};
 pub use task::{Task, TaskOutput, reply_of_json, run_json};
 pub use threads::run_on_threads;
 

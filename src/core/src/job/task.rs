@@ -3,7 +3,9 @@
 //! page the two cross the worker boundary as JSON ([`run_json`]; serde_json with exact float
 //! round trips, so a pooled result equals the single-thread one bit for bit).
 
-use super::{ChartBand, ChartBandJob, ChartBandOutput, JobError, run_to_end};
+use super::{
+    ChartBand, ChartBandJob, ChartBandOutput, JobError, SensePointTask, SenseResult, run_to_end,
+};
 use serde::{Deserialize, Serialize};
 
 /// Steps a task may take before it is stopped ([`JobError::WorkBound`]).
@@ -14,6 +16,8 @@ const MAX_TASK_STEPS: usize = 100_000;
 pub enum Task {
     /// Rows of a stability chart.
     ChartBand(ChartBand),
+    /// The sense of one point of a tyre chart's Hopf boundaries.
+    Sense(SensePointTask),
 }
 
 /// A task's result.
@@ -21,6 +25,8 @@ pub enum Task {
 pub enum TaskOutput {
     /// The rows' counts.
     ChartBand(ChartBandOutput),
+    /// The point's sense.
+    Sense(SenseResult),
 }
 
 impl TaskOutput {
@@ -28,6 +34,7 @@ impl TaskOutput {
     pub fn chart_band(self) -> Option<ChartBandOutput> {
         match self {
             TaskOutput::ChartBand(o) => Some(o),
+            TaskOutput::Sense(_) => None,
         }
     }
 }
@@ -40,6 +47,12 @@ impl Task {
                 let mut job = ChartBandJob::new(band)?;
                 run_to_end(&mut job, MAX_TASK_STEPS)?;
                 Ok(TaskOutput::ChartBand(job.into_output()))
+            }
+            // one point: a single bounded step of the sense study (its Newton solves and
+            // branch are bounded there)
+            Task::Sense(t) => {
+                t.validate()?;
+                Ok(TaskOutput::Sense(SenseResult::compute(&t.target, &t.mark)))
             }
         }
     }

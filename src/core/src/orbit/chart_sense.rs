@@ -22,11 +22,11 @@ use crate::model::presets::TABLE_4_1;
 use crate::model::{ModelParams, TyreDimensional};
 use crate::sim::tyre::TyreSimConfig;
 use crate::stability::boundary::{BoundaryKind, BoundarySpec, boundaries};
-use serde::{Serialize, Serializer};
+use serde::{Deserialize, Serialize, Serializer};
 use std::fmt;
 
 /// What to compute.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ChartSenseSpec {
     /// The chart's parameters other than V, L (a tyre model: string, steer or brush).
     pub base: ModelParams,
@@ -107,7 +107,7 @@ pub struct SensePoint {
 
 /// The chart coordinate scanned across a boundary curve at a sense point: V where the curve runs
 /// more along L, else L (dimensional planes: v).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub enum Scanned {
     /// The speed (V, or v in a dimensional plane).

@@ -22,10 +22,10 @@ use super::hopf::{CriticalPlane, HopfPoint, hopf_closure, small_orbit_on};
 use super::normal_form::{HopfNormalForm, normal_form};
 use super::shooting::{Orbit, orbit_samples, shoot};
 use crate::continuation::{EvalError, SolveError};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// The direction in which a Hopf branch leaves.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Sense {
@@ -135,7 +135,7 @@ impl Criticality {
 
 /// What a Hopf point's sense is, in numbers (the CLI's `criticality` and the chart senses'
 /// JSON): l₁ and its error, both senses and whether they agree, the check orbit.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct SenseSummary {
     /// The first Lyapunov coefficient l₁ = Re c₁/ω, q normalised to q_ψ = 1 [1/(s rad²)].

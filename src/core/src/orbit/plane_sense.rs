@@ -12,9 +12,10 @@ use super::tyre::param;
 use crate::sim::tyre::TyreSimConfig;
 use crate::stability::boundary::BoundaryKind;
 use crate::stability::plane::DimensionalPlane;
+use serde::{Deserialize, Serialize};
 
 /// What to compute.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PlaneSenseSpec {
     /// The plane (a tyre or the rig; not the trolley).
     pub plane: DimensionalPlane,

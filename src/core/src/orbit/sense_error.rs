@@ -36,6 +36,9 @@ pub enum SenseError {
     },
     /// The point's sense is known but its branch (for the bistable zones) could not be started.
     Branch(Box<SenseError>),
+    /// The error of a point computed in a worker of the page (issue 20), in its words: the
+    /// worker's typed error crosses the worker boundary as its sentence.
+    Elsewhere(String),
 }
 
 impl fmt::Display for SenseError {
@@ -55,6 +58,7 @@ impl fmt::Display for SenseError {
                 "no Hopf point of the mesh-{mesh} contact line within ±3 % of the linear boundary"
             ),
             SenseError::Branch(e) => write!(f, "its branch: {e}"),
+            SenseError::Elsewhere(why) => f.write_str(why),
         }
     }
 }
