@@ -10,8 +10,21 @@ wasm_bindgen_test_configure!(run_in_browser);
 #[path = "golden/cases.rs"]
 mod cases;
 
+/// Lets the page's event loop run before a test: the runner's chromedriver polls the page, and a
+/// page that does not answer for 30 s in a row (the tests back to back: the benchmarks take
+/// seconds each) makes it give up. Every test starts with it.
+async fn breathe() {
+    let promise = js_sys::Promise::new(&mut |resolve, _| {
+        if let Some(w) = web_sys::window() {
+            let _ = w.set_timeout_with_callback_and_timeout_and_arguments_0(&resolve, 0);
+        }
+    });
+    let _ = wasm_bindgen_futures::JsFuture::from(promise).await;
+}
+
 #[wasm_bindgen_test]
-fn core_results_in_the_browser_equal_the_native_golden_values() {
+async fn core_results_in_the_browser_equal_the_native_golden_values() {
+    breathe().await;
     let golden: cases::Golden =
         serde_json::from_str(include_str!("golden/core.json")).expect("golden json");
     let now = cases::compute();
@@ -21,19 +34,22 @@ fn core_results_in_the_browser_equal_the_native_golden_values() {
 /// The worker pool's path (issue 20): the golden charts counted in bands through JSON task
 /// messages, in the browser, equal the native single-thread golden charts.
 #[wasm_bindgen_test]
-fn charts_counted_through_task_messages_equal_the_native_golden_charts() {
+async fn charts_counted_through_task_messages_equal_the_native_golden_charts() {
+    breathe().await;
     let golden: cases::Golden =
         serde_json::from_str(include_str!("golden/core.json")).expect("golden json");
     assert_eq!(cases::charts_through_task_messages(), golden.charts);
 }
 
 #[wasm_bindgen_test]
-fn seed_statements_hold_in_the_browser() {
+async fn seed_statements_hold_in_the_browser() {
+    breathe().await;
     cases::seed_statements();
 }
 
 #[wasm_bindgen_test]
-fn wasm_bench_prints_figures() {
+async fn wasm_bench_prints_figures() {
+    breathe().await;
     // the test runs in a browser page (run_in_browser): no window.performance is a failure of
     // the set-up, not a reason to pass without measuring
     let perf = web_sys::window()
@@ -50,7 +66,8 @@ fn wasm_bench_prints_figures() {
 /// The periodic orbits' figures, once each (a test that blocks the page for 20 s times the
 /// runner out, so they are a test of their own).
 #[wasm_bindgen_test]
-fn wasm_orbit_bench_prints_figures() {
+async fn wasm_orbit_bench_prints_figures() {
+    breathe().await;
     let perf = web_sys::window()
         .and_then(|w| w.performance())
         .expect("window.performance in the browser test page");
@@ -69,7 +86,8 @@ fn wasm_orbit_bench_prints_figures() {
 /// The 15-speed sweep with sliding of Fig 5.23c's setting (issue 10's target: < 30 s in wasm), a
 /// test of its own (it blocks the page for seconds).
 #[wasm_bindgen_test]
-fn wasm_sweep_bench_prints_its_figure() {
+async fn wasm_sweep_bench_prints_its_figure() {
+    breathe().await;
     let perf = web_sys::window()
         .and_then(|w| w.performance())
         .expect("window.performance in the browser test page");

@@ -13,6 +13,7 @@ mod logic;
 mod module_graph;
 mod nonlinear;
 mod png_export;
+mod pool;
 mod render_scene;
 mod tyre_branches;
 mod tyre_nonlinear;

@@ -136,10 +136,11 @@ pub fn charts_through_task_messages() -> Vec<Vec<Vec<Option<u16>>>> {
 type ChartWindow = (ModelKind, (f64, f64), (f64, f64));
 
 /// The golden charts' models and windows.
-const CHART_WINDOWS: [ChartWindow; 3] = [
+const CHART_WINDOWS: [ChartWindow; 4] = [
     (ModelKind::Rigid, (0.0, 25.0), (0.0, 5.0)),
     (ModelKind::Brush, (0.0, 0.6), (-1.0, 4.0)),
     (ModelKind::String, (0.0, 0.5), (0.0, 6.0)),
+    (ModelKind::Steer, (0.0, 0.5), (0.0, 6.0)),
 ];
 
 fn tyre_bits(cfg: TyreSimConfig, t_end: f64) -> Vec<u64> {
@@ -207,12 +208,10 @@ fn sims() -> Vec<Vec<u64>> {
 
 /// Computes everything on this target.
 pub fn compute() -> Golden {
-    let charts = vec![
-        chart(CHART_WINDOWS[0].0, CHART_WINDOWS[0].1, CHART_WINDOWS[0].2),
-        chart(CHART_WINDOWS[1].0, CHART_WINDOWS[1].1, CHART_WINDOWS[1].2),
-        chart(CHART_WINDOWS[2].0, CHART_WINDOWS[2].1, CHART_WINDOWS[2].2),
-        chart(ModelKind::Steer, (0.0, 0.5), (0.0, 6.0)),
-    ];
+    let charts = CHART_WINDOWS
+        .iter()
+        .map(|&(kind, v, l)| chart(kind, v, l))
+        .collect();
     let roots = Presets::get()
         .table_4_2
         .iter()

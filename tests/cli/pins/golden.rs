@@ -25,3 +25,13 @@ fn golden_file_matches_the_native_results() {
             .expect("parse");
     cases::assert_same(&golden, &now);
 }
+
+/// The golden charts counted as the worker pool counts them (bands through JSON task messages)
+/// equal the single-thread ones natively too; the browser's run checks the same in wasm.
+#[test]
+fn charts_counted_through_task_messages_equal_the_golden_charts() {
+    assert_eq!(
+        cases::charts_through_task_messages(),
+        cases::compute().charts
+    );
+}
