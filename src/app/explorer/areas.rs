@@ -46,9 +46,15 @@ impl ExplorerApp {
                     egui::ProgressBar::new(f)
                         .desired_width(120.0)
                         .text(format!("{n}×{n}")),
-                );
+                )
+                .on_hover_text(format!("Computed by {}", self.pool.status()));
             }
         });
+        // where the page's workers could not start, the jobs run on the UI thread: say so
+        let pool = self.pool.status();
+        if pool.starts_with("no workers (") && !pool.contains("workers=0") {
+            ui.weak(pool);
+        }
         if let Some(e) = &self.chart.error {
             ui.colored_label(egui::Color32::from_rgb(220, 60, 40), e);
         }

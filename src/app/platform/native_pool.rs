@@ -34,7 +34,7 @@ impl WorkerPool {
             .ok()
             .and_then(|s| s.trim().parse::<usize>().ok())
             .unwrap_or_else(|| {
-                std::thread::available_parallelism().map_or(1, |n| n.get().saturating_sub(1))
+                std::thread::available_parallelism().map_or(1, |n| n.get().saturating_sub(1).max(1))
             });
         Self::with_workers(wanted)
     }
