@@ -1,6 +1,6 @@
 //! The module structure, read from the source: no import cycle among the files of any crate, and
 //! the numerical core's layers used only downwards (num < model < continuation < stability < sim
-//! < orbit). The crates themselves (shimmy-core < shimmy-cli, shimmy-core < shimmy) are kept
+//! < orbit < job). The crates themselves (shimmy-core < shimmy-cli, shimmy-core < shimmy) are kept
 //! apart by the compiler; this test keeps the files inside them apart.
 //!
 //! A file's references are the `crate::…`, `super::…` and `self::…` paths of its code (comments
@@ -309,7 +309,15 @@ fn module_graph_has_no_cycle() {
 
 #[test]
 fn module_graph_core_layers_point_down() {
-    let order = ["num", "model", "continuation", "stability", "sim", "orbit"];
+    let order = [
+        "num",
+        "model",
+        "continuation",
+        "stability",
+        "sim",
+        "orbit",
+        "job",
+    ];
     let rank = |m: &[String]| {
         m.first()
             .and_then(|top| order.iter().position(|o| o == top))

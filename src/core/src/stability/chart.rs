@@ -6,11 +6,12 @@
 //! against the D-subdivision crossings of [`crate::stability::crossings`].
 
 use super::charfn::char_fn;
+pub use super::chart_band::RowSource;
+use super::chart_band::{ChartBand, ChartBandOutput};
 pub use super::count::{count_at, row_counts};
 use super::plane::DimensionalPlane;
-use crate::job::{ChartBand, ChartBandOutput};
 use crate::model::{ModelParams, ParamError};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 /// Grid and parameters of a chart. Grid points are cell centres:
 /// `V_j = V_min + (j + ½)(V_max − V_min)/n_V`, likewise for L.
@@ -136,15 +137,6 @@ pub struct StabilityChart {
     /// Which rows hold their counts.
     #[serde(skip)]
     filled: Vec<bool>,
-}
-
-/// What a row of the chart is counted from.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub enum RowSource {
-    /// (V, L) with the other dimensionless parameters fixed.
-    Dimensionless(ModelParams),
-    /// (v [m/s], l [m]) of a dimensional parameter set.
-    Plane(DimensionalPlane),
 }
 
 impl StabilityChart {

@@ -5,6 +5,7 @@ pub mod asymptote;
 pub mod boundary;
 pub mod charfn;
 pub mod chart;
+pub mod chart_band;
 pub mod count;
 pub mod crossings;
 pub mod dde;
