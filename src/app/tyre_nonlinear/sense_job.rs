@@ -68,6 +68,9 @@ pub struct SenseJob {
     pub done: usize,
     /// Points out in the pool: task id and index.
     in_flight: Vec<(u64, usize)>,
+    /// The sensed points in order along their curves (refreshed when one is added, for the
+    /// zones and the view).
+    pub sensed_in_order: Vec<SensePoint>,
     /// Whether the bistable zones are wanted (every sensed point's branch followed).
     pub zones_wanted: bool,
     /// The points whose branches are followed (indices into `points`).
@@ -112,6 +115,7 @@ impl SenseJob {
         self.target = target;
         self.points.clear();
         self.sensed.clear();
+        self.sensed_in_order.clear();
         self.in_flight.clear();
         self.zones.clear();
         self.done = 0;
@@ -305,8 +309,8 @@ impl SenseJob {
 
     /// The zones of the points so far, and the finish time once nothing is left.
     fn after_progress(&mut self) {
-        let sensed: Vec<SensePoint> = self.sensed_points().cloned().collect();
-        self.zones = bistable_zones(&sensed);
+        self.sensed_in_order = self.sensed_points().cloned().collect();
+        self.zones = bistable_zones(&self.sensed_in_order);
         if !self.pending() && self.finished_after_s.is_none() {
             self.finished_after_s = self.started.map(|s| s.elapsed().as_secs_f64());
         }

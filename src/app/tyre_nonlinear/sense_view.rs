@@ -6,7 +6,6 @@
 //! Drawing only (the runs of one sense come from `sense_job::sense_runs`).
 
 use crate::app::tyre_nonlinear::sense_job::{SenseJob, sense_runs};
-use crate::orbit::chart_sense::SensePoint;
 use crate::orbit::criticality::Sense;
 use egui::Color32;
 use egui_plot::{Line, LineStyle, MarkerShape, PlotUi, Points, Polygon};
@@ -27,8 +26,7 @@ pub fn senses_overlay(plot: &mut PlotUi<'_>, job: &SenseJob) {
         );
     }
     // the points sensed so far, in order along their curves (the pool's arrive in any order)
-    let pts: Vec<SensePoint> = job.sensed_points().cloned().collect();
-    for (sense, run) in sense_runs(&pts) {
+    for (sense, run) in sense_runs(&job.sensed_in_order) {
         let (name, colour, style) = match sense {
             Sense::Supercritical => ("Hopf, supercritical", SUPER, LineStyle::Solid),
             Sense::Subcritical => ("Hopf, subcritical", SUB, LineStyle::dashed_dense()),
@@ -58,7 +56,8 @@ pub fn senses_overlay(plot: &mut PlotUi<'_>, job: &SenseJob) {
                 .color(BAUTIN),
         );
     }
-    let failed: Vec<[f64; 2]> = pts
+    let failed: Vec<[f64; 2]> = job
+        .sensed_in_order
         .iter()
         .filter(|p| p.sense.is_none())
         .map(|p| [p.v, p.l])

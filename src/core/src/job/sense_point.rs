@@ -76,20 +76,7 @@ impl SenseMark {
 
     /// The point, without its sense yet.
     pub fn point(&self) -> SensePoint {
-        SensePoint {
-            v: self.v,
-            l: self.l,
-            omega: self.omega,
-            curve: self.curve,
-            hopf_value: None,
-            scanned: self.scanned,
-            sense: None,
-            amplitude_psi_rad: None,
-            stable: None,
-            summary: None,
-            branch: None,
-            error: None,
-        }
+        SensePoint::unsensed(self.v, self.l, self.omega, self.curve, self.scanned)
     }
 }
 

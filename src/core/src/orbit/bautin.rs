@@ -68,20 +68,7 @@ impl Target {
         curve: usize,
         scanned: Scanned,
     ) -> Result<(f64, f64), SenseError> {
-        let pt = SensePoint {
-            v: p.v,
-            l: p.l,
-            omega: p.omega,
-            curve,
-            hopf_value: None,
-            scanned,
-            sense: None,
-            amplitude_psi_rad: None,
-            stable: None,
-            summary: None,
-            branch: None,
-            error: None,
-        };
+        let pt = SensePoint::unsensed(p.v, p.l, p.omega, curve, scanned);
         let (cfg, scan) = match self {
             Target::Chart(spec) => chart_scan(spec, &pt)?,
             Target::Plane(spec) => plane_scan(spec, &pt)?,

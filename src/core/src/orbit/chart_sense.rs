@@ -105,6 +105,27 @@ pub struct SensePoint {
     pub error: Option<SenseError>,
 }
 
+impl SensePoint {
+    /// A point on a linear boundary (its V, L, frequency ω and curve; the coordinate scanned
+    /// across the curve) before its sense is computed.
+    pub fn unsensed(v: f64, l: f64, omega: f64, curve: usize, scanned: Scanned) -> Self {
+        SensePoint {
+            v,
+            l,
+            omega,
+            curve,
+            hopf_value: None,
+            scanned,
+            sense: None,
+            amplitude_psi_rad: None,
+            stable: None,
+            summary: None,
+            branch: None,
+            error: None,
+        }
+    }
+}
+
 /// The chart coordinate scanned across a boundary curve at a sense point: V where the curve runs
 /// more along L, else L (dimensional planes: v).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -265,20 +286,8 @@ pub fn sense_marks(spec: &ChartSenseSpec) -> Result<Vec<SensePoint>, SenseError>
             let next = pts.get(k + 1).copied().unwrap_or(p);
             // scan across the curve: along V where the curve runs more in L, else along L
             let steep = ((next.l - prev.l) / dl).abs() > ((next.v - prev.v) / dv).abs();
-            SensePoint {
-                v: p.v,
-                l: p.l,
-                omega: p.omega,
-                curve: ci,
-                hopf_value: None,
-                scanned: if steep { Scanned::V } else { Scanned::L },
-                sense: None,
-                amplitude_psi_rad: None,
-                stable: None,
-                summary: None,
-                branch: None,
-                error: None,
-            }
+            let scanned = if steep { Scanned::V } else { Scanned::L };
+            SensePoint::unsensed(p.v, p.l, p.omega, ci, scanned)
         })
         .collect())
 }

@@ -108,20 +108,7 @@ pub fn plane_sense_marks(spec: &PlaneSenseSpec) -> Result<Vec<SensePoint>, Sense
     for (l, r) in &mut rows {
         r.sort_by(|a, b| a.0.total_cmp(&b.0));
         for (k, &(v, ratio)) in r.iter().enumerate() {
-            all.push(SensePoint {
-                v,
-                l: *l,
-                omega: ratio,
-                curve: k,
-                hopf_value: None,
-                scanned: Scanned::V,
-                sense: None,
-                amplitude_psi_rad: None,
-                stable: None,
-                summary: None,
-                branch: None,
-                error: None,
-            });
+            all.push(SensePoint::unsensed(v, *l, ratio, k, Scanned::V));
         }
     }
     all.sort_by(|a, b| a.curve.cmp(&b.curve).then(a.l.total_cmp(&b.l)));
