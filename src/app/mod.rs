@@ -11,6 +11,7 @@
 //! - `sim/`: the live simulation and its panels
 //! - `rigid_nonlinear/`: the rigid wheel's fold chart, bifurcation diagram and phase space
 //! - `tyre_nonlinear/`: the tyre's speed sweep, orbit branches and Hopf senses
+//! - `tasks/`: how a job's core tasks run (in the pool, or stepped here where it has no workers)
 //! - `lessons/`: the guided lessons
 //! - `widgets/`: shared widgets (parameters, presets, plots, export, fonts, widget names)
 //! - `platform/`: what the app tells its host (the page or nothing), and the worker pool that
@@ -38,6 +39,7 @@ pub mod pool;
 pub mod rigid_nonlinear;
 pub mod sim;
 pub mod state;
+pub mod tasks;
 pub mod tyre_nonlinear;
 pub mod widgets;
 

@@ -4,8 +4,9 @@
 //! here under a per-frame time budget; either way each row is counted by the same code, so the
 //! chart is the same bit for bit.
 
-use crate::app::pool::{Finished, WorkerPool};
+use crate::app::pool::WorkerPool;
 use crate::app::state::explorer_state::ChartKey;
+use crate::job::Report;
 use crate::job::{Task, TaskOutput};
 use crate::model::ParamError;
 use crate::stability::boundary::{Boundaries, BoundarySpec, boundaries};
@@ -165,8 +166,8 @@ impl ChartJob {
 
     /// Takes this job's bands among the pool's finished tasks (the others' are not its own); a
     /// lost band is handed out again.
-    pub fn receive(&mut self, finished: &[Finished]) {
-        for (id, result) in finished {
+    pub fn receive(&mut self, reports: &[Report]) {
+        for Report { id, result, .. } in reports.iter().filter(|r| r.last) {
             let Some(k) = self.in_flight.iter().position(|(i, _)| i == id) else {
                 continue;
             };

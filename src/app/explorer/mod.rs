@@ -300,19 +300,31 @@ impl eframe::App for ExplorerApp {
         }
         let wall_dt = f64::from(ctx.input(|i| i.stable_dt));
         let budget = chart_budget(wall_dt);
-        // the pool's finished tasks go to their jobs; a stale job's waiting tasks are dropped
-        let finished = self.pool.poll();
-        self.chart.receive(&finished);
+        // the pool's reports go to their jobs; a stale job's tasks are dropped or cancelled
+        let reports = self.pool.poll();
+        self.chart.receive(&reports);
         if let Some(m) = self.tyre_nl.as_mut() {
-            m.receive(&finished);
+            m.receive(&reports, &mut self.pool);
         }
-        let (chart, tyre) = (&self.chart, &self.tyre_nl);
-        self.pool
-            .retain_queued(|id| chart.owns(id) || tyre.as_ref().is_some_and(|m| m.owns(id)));
+        if let Some(m) = self.nonlinear.as_mut() {
+            m.receive(&reports, &mut self.pool);
+        }
+        let (chart, tyre, rigid) = (&self.chart, &self.tyre_nl, &self.nonlinear);
+        self.pool.retain(|id| {
+            chart.owns(id)
+                || tyre.as_ref().is_some_and(|m| m.owns(id))
+                || rigid.as_ref().is_some_and(|m| m.owns(id))
+        });
         let analysis = analysis_budget(wall_dt);
         if let Some(m) = self.nonlinear.as_mut() {
             // the nonlinear mode takes the analyses' budget; the linear chart and simulation wait
-            if m.frame(&self.state.nonlinear, analysis, wall_dt, SIM_BUDGET) {
+            if m.frame(
+                &self.state.nonlinear,
+                analysis,
+                wall_dt,
+                SIM_BUDGET,
+                &mut self.pool,
+            ) {
                 ui.ctx().request_repaint();
             }
         } else {

@@ -1,27 +1,36 @@
 //! The worker pool natively (issue 20): threads that run the core's [`Task`]s, so the window's
 //! frame only draws. The page's pool (`web_pool.rs`) has the same interface over Web Workers.
 //!
+//! A thread steps its task ([`TaskRun`]), checks between steps whether it was cancelled (so a
+//! [`WorkerPool::cancel`] frees it within one step) and reports what the task has found so far as
+//! it goes ([`Report`] with `last: false`, at most every [`PARTIAL_EVERY`]).
+//!
 //! `available_parallelism − 1` threads (at least 1, at most [`MAX_WORKERS`]); `SHIMMY_WORKERS`
 //! sets the number (0: no pool, every job on the UI thread in slices, as before issue 20).
 
-use crate::job::{JobError, Task, TaskOutput};
+use crate::job::{JobError, Progress, Report, Task, TaskRun};
 use std::collections::VecDeque;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
 
 /// The most workers a pool starts.
 pub const MAX_WORKERS: usize = 8;
 
-/// A finished task: its id and its result.
-pub type Finished = (u64, Result<TaskOutput, JobError>);
+/// Least time between two partial reports of a task.
+pub const PARTIAL_EVERY: Duration = Duration::from_millis(150);
+
+/// A task handed to the threads, with its cancel flag.
+type Handed = (u64, Task, Arc<AtomicBool>);
 
 /// Threads running tasks, fed from one queue.
 pub struct WorkerPool {
-    to_workers: Option<Sender<(u64, Task)>>,
-    from_workers: Receiver<Finished>,
+    to_workers: Option<Sender<Handed>>,
+    from_workers: Receiver<Report>,
     size: usize,
-    /// Ids handed to the threads and not yet back.
-    running: Vec<u64>,
+    /// Tasks handed to the threads and not yet back, with their cancel flags.
+    running: Vec<(u64, Arc<AtomicBool>)>,
     /// Tasks waiting (kept here so that a stale one can be dropped before it starts).
     queue: VecDeque<(u64, Task)>,
     next_id: u64,
@@ -42,16 +51,16 @@ impl WorkerPool {
     /// A pool of `n` threads (clamped to [`MAX_WORKERS`]; 0: none).
     pub fn with_workers(n: usize) -> Self {
         let n = n.min(MAX_WORKERS);
-        let (to_workers, tasks) = channel::<(u64, Task)>();
-        let (results, from_workers) = channel::<Finished>();
+        let (to_workers, tasks) = channel::<Handed>();
+        let (reports, from_workers) = channel::<Report>();
         let tasks = Arc::new(Mutex::new(tasks));
         let mut size = 0;
         for k in 0..n {
             let tasks = Arc::clone(&tasks);
-            let results = results.clone();
+            let reports = reports.clone();
             let spawned = std::thread::Builder::new()
                 .name(format!("shimmy-worker-{k}"))
-                .spawn(move || worker_loop(&tasks, &results));
+                .spawn(move || worker_loop(&tasks, &reports));
             if spawned.is_ok() {
                 size += 1;
             }
@@ -71,6 +80,11 @@ impl WorkerPool {
         self.size
     }
 
+    /// Whether tasks submitted now will run (it has threads).
+    pub fn usable(&self) -> bool {
+        self.size > 0
+    }
+
     /// What the pool is, for the page's `data-workers` and the status line.
     pub fn status(&self) -> String {
         match self.size {
@@ -80,7 +94,7 @@ impl WorkerPool {
         }
     }
 
-    /// Queues a task; its id comes back with its result from [`Self::poll`].
+    /// Queues a task; its id comes back with its reports from [`Self::poll`].
     pub fn submit(&mut self, task: Task) -> u64 {
         let id = self.next_id;
         self.next_id += 1;
@@ -89,23 +103,41 @@ impl WorkerPool {
         id
     }
 
-    /// Drops the waiting tasks whose ids `keep` refuses (a stale job's); a running one finishes
-    /// and its result is ignored by its job.
-    pub fn retain_queued(&mut self, keep: impl Fn(u64) -> bool) {
+    /// Drops the waiting tasks whose ids `keep` refuses (a stale job's) and cancels the running
+    /// ones (their threads stop within one step; nothing more is heard of them).
+    pub fn retain(&mut self, keep: impl Fn(u64) -> bool) {
         self.queue.retain(|(id, _)| keep(*id));
+        for (id, flag) in &self.running {
+            if !keep(*id) {
+                flag.store(true, Ordering::Relaxed);
+            }
+        }
     }
 
-    /// Tasks handed out and not yet back, plus those waiting.
+    /// Cancels task `id` (waiting or running).
+    pub fn cancel(&mut self, id: u64) {
+        self.retain(|i| i != id);
+    }
+
+    /// Tasks handed out and not yet back (cancelled ones until their thread is free), plus those
+    /// waiting.
     pub fn pending(&self) -> usize {
         self.running.len() + self.queue.len()
     }
 
-    /// The tasks finished since the last call.
-    pub fn poll(&mut self) -> Vec<Finished> {
-        let done: Vec<Finished> = self.from_workers.try_iter().collect();
-        self.running.retain(|id| done.iter().all(|(d, _)| d != id));
+    /// What the threads said since the last call (partial and last reports).
+    pub fn poll(&mut self) -> Vec<Report> {
+        let heard: Vec<Report> = self.from_workers.try_iter().collect();
+        let cancelled = |id: u64| {
+            self.running
+                .iter()
+                .any(|(i, f)| *i == id && f.load(Ordering::Relaxed))
+        };
+        let wanted: Vec<Report> = heard.iter().filter(|r| !cancelled(r.id)).cloned().collect();
+        self.running
+            .retain(|(id, _)| heard.iter().all(|r| !(r.last && r.id == *id)));
         self.dispatch();
-        done
+        wanted
     }
 
     /// Hands waiting tasks to the threads, two per thread at most in their channel (so that a
@@ -116,25 +148,112 @@ impl WorkerPool {
             let Some((id, task)) = self.queue.pop_front() else {
                 break;
             };
-            if tx.send((id, task)).is_err() {
+            let flag = Arc::new(AtomicBool::new(false));
+            if tx.send((id, task, Arc::clone(&flag))).is_err() {
                 break;
             }
-            self.running.push(id);
+            self.running.push((id, flag));
         }
     }
 }
 
-fn worker_loop(tasks: &Mutex<Receiver<(u64, Task)>>, results: &Sender<Finished>) {
+fn worker_loop(tasks: &Mutex<Receiver<Handed>>, reports: &Sender<Report>) {
     loop {
         let next = match tasks.lock() {
             Ok(rx) => rx.recv(),
             Err(_) => return,
         };
-        let Ok((id, task)) = next else { return };
-        let out = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| task.run()))
-            .unwrap_or_else(|_| Err(JobError::Lost("the task panicked".into())));
-        if results.send((id, out)).is_err() {
+        let Ok((id, task, cancel)) = next else { return };
+        let sent = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            work(id, task, &cancel, reports)
+        }));
+        let ok = sent.unwrap_or_else(|_| {
+            reports
+                .send(Report {
+                    id,
+                    result: Err(JobError::Lost("the task panicked".into())),
+                    last: true,
+                    busy_s: 0.0,
+                    max_step_s: 0.0,
+                    progress: Progress { done: 0, total: 1 },
+                })
+                .is_ok()
+        });
+        if !ok {
             return;
+        }
+    }
+}
+
+/// Steps one task to its end (or its cancel), reporting as it goes; false once nobody listens.
+fn work(id: u64, task: Task, cancel: &AtomicBool, reports: &Sender<Report>) -> bool {
+    let report = |result, last, busy: Duration, longest: Duration, progress| Report {
+        id,
+        result,
+        last,
+        busy_s: busy.as_secs_f64(),
+        max_step_s: longest.as_secs_f64(),
+        progress,
+    };
+    let nothing = Progress { done: 0, total: 1 };
+    let mut run = match TaskRun::new(task) {
+        Ok(run) => run,
+        Err(e) => {
+            return reports
+                .send(report(
+                    Err(e),
+                    true,
+                    Duration::ZERO,
+                    Duration::ZERO,
+                    nothing,
+                ))
+                .is_ok();
+        }
+    };
+    let (mut busy, mut longest) = (Duration::ZERO, Duration::ZERO);
+    let mut last_post = Instant::now();
+    let mut last_done = 0;
+    loop {
+        if cancel.load(Ordering::Relaxed) {
+            // the pool drops anything a cancelled task says: its last word frees its place
+            return reports
+                .send(report(
+                    Err(JobError::Lost("cancelled".into())),
+                    true,
+                    busy,
+                    longest,
+                    run.progress(),
+                ))
+                .is_ok();
+        }
+        let t = Instant::now();
+        let step = run.step();
+        let dt = t.elapsed();
+        busy += dt;
+        longest = longest.max(dt);
+        match step {
+            Err(e) => {
+                return reports
+                    .send(report(Err(e), true, busy, longest, nothing))
+                    .is_ok();
+            }
+            Ok(p) if p.finished() => {
+                return reports
+                    .send(report(Ok(run.report()), true, busy, longest, p))
+                    .is_ok();
+            }
+            Ok(p) => {
+                if p.done != last_done && last_post.elapsed() >= PARTIAL_EVERY {
+                    last_done = p.done;
+                    last_post = Instant::now();
+                    if reports
+                        .send(report(Ok(run.report()), false, busy, longest, p))
+                        .is_err()
+                    {
+                        return false;
+                    }
+                }
+            }
         }
     }
 }

@@ -3,13 +3,17 @@
 //! module, posted to it already compiled (`globalThis.shimmyWasm`, set by index.html: nothing is
 //! downloaded twice), and answers one task at a time: JSON in, JSON out ([`crate::job::run_json`]).
 //!
+//! A worker steps its task and yields between slices of steps, so a [`WorkerPool::cancel`] stops it
+//! within one step; it reports what the task has found so far as it goes ([`Report`] with
+//! `last: false`), and its busy time with each report.
+//!
 //! `navigator.hardwareConcurrency − 1` workers (at least 1, at most [`MAX_WORKERS`]); `?workers=N`
 //! in the page's URL sets the number (0: no pool, every job on the UI thread in slices, as before).
 //! Until the workers are ready, and where they cannot start, [`WorkerPool::ready`] is 0 and the
 //! jobs run on the UI thread; [`WorkerPool::status`] says which. A worker that dies loses its task
 //! ([`JobError::Lost`], its job hands it out again) and is started again once.
 
-use crate::job::{JobError, Task, TaskOutput, reply_of_json};
+use crate::job::{JobError, JsonTaskRun, Progress, Report, Task, reply_of_json};
 use std::cell::RefCell;
 use std::collections::VecDeque;
 use std::rc::Rc;
@@ -19,14 +23,38 @@ use wasm_bindgen::prelude::*;
 /// The most workers a pool starts.
 pub const MAX_WORKERS: usize = 8;
 
-/// A finished task: its id and its result.
-pub type Finished = (u64, Result<TaskOutput, JobError>);
-
-/// A worker's whole work (called by `web/worker.js` in the worker): the task of a JSON message,
-/// run, its result as JSON. Never panics on a bad message: a typed error comes back.
+/// A worker's task (driven by `web/worker.js` in the worker): the task of a JSON message, stepped,
+/// its result so far as JSON. Never panics on a bad message: a typed error comes back in the reply.
 #[wasm_bindgen]
-pub fn shimmy_run_task(message: &str) -> String {
-    crate::job::run_json(message)
+pub struct ShimmyTaskRun(JsonTaskRun);
+
+#[wasm_bindgen]
+impl ShimmyTaskRun {
+    /// The run of the task in `message`.
+    #[wasm_bindgen(constructor)]
+    pub fn new(message: &str) -> ShimmyTaskRun {
+        ShimmyTaskRun(JsonTaskRun::new(message))
+    }
+
+    /// One bounded step; true while work remains.
+    pub fn step(&mut self) -> bool {
+        self.0.step()
+    }
+
+    /// Units done.
+    pub fn done_units(&self) -> usize {
+        self.0.progress().done
+    }
+
+    /// Units in all (an estimate for some tasks).
+    pub fn total_units(&self) -> usize {
+        self.0.progress().total
+    }
+
+    /// The result so far (the whole once finished), or why there is none, as JSON.
+    pub fn reply(&mut self) -> String {
+        self.0.reply()
+    }
 }
 
 /// A worker and what it is doing.
@@ -35,6 +63,8 @@ struct Slot {
     ready: bool,
     failed: Option<String>,
     running: Option<u64>,
+    /// The running task was cancelled (the worker says "cancelled" within one step).
+    cancelling: bool,
     restarts: u32,
 }
 
@@ -45,7 +75,7 @@ struct Slot {
 struct Shared {
     slots: Vec<Slot>,
     queue: VecDeque<(u64, String)>,
-    finished: Vec<Finished>,
+    reports: Vec<Report>,
 }
 
 /// Web Workers running tasks.
@@ -109,6 +139,17 @@ impl WorkerPool {
             .count()
     }
 
+    /// Whether tasks submitted now will run: a worker is ready, or one is still starting.
+    pub fn usable(&self) -> bool {
+        self.unavailable.is_none()
+            && self
+                .shared
+                .borrow()
+                .slots
+                .iter()
+                .any(|s| s.ready || s.failed.is_none() || s.restarts == 0)
+    }
+
     /// What the pool is, for `data-workers` and the status line.
     pub fn status(&self) -> String {
         if let Some(why) = &self.unavailable {
@@ -135,20 +176,44 @@ impl WorkerPool {
         id
     }
 
-    /// Drops the waiting tasks whose ids `keep` refuses (a stale job's); a running one finishes
-    /// and its result is ignored by its job.
-    pub fn retain_queued(&mut self, keep: impl Fn(u64) -> bool) {
-        self.shared.borrow_mut().queue.retain(|(id, _)| keep(*id));
+    /// Drops the waiting tasks whose ids `keep` refuses (a stale job's) and cancels the running
+    /// ones (their workers stop within one step; nothing more is heard of them).
+    pub fn retain(&mut self, keep: impl Fn(u64) -> bool) {
+        let mut sh = self.shared.borrow_mut();
+        sh.queue.retain(|(id, _)| keep(*id));
+        for slot in sh.slots.iter_mut() {
+            if let Some(id) = slot.running
+                && !slot.cancelling
+                && !keep(id)
+            {
+                slot.cancelling = true;
+                let _ = post_simple(&slot.worker, "cancel", id);
+            }
+        }
     }
 
-    /// Tasks handed out and not yet back, plus those waiting.
+    /// Cancels task `id` (waiting or running).
+    pub fn cancel(&mut self, id: u64) {
+        self.retain(|i| i != id);
+    }
+
+    /// Tasks handed out and not yet back (cancelled ones until their worker is free), plus those
+    /// waiting.
     pub fn pending(&self) -> usize {
         let sh = self.shared.borrow();
         sh.slots.iter().filter(|s| s.running.is_some()).count() + sh.queue.len()
     }
 
-    /// The tasks finished since the last call; a worker that died is started again once.
-    pub fn poll(&mut self) -> Vec<Finished> {
+    /// Asks worker `k` to throw (the e2e's test of a worker that dies mid-task).
+    pub fn kill_worker(&mut self, k: usize) {
+        if let Some(slot) = self.shared.borrow().slots.get(k) {
+            let _ = post_simple(&slot.worker, "die", 0);
+        }
+    }
+
+    /// What the workers said since the last call (partial and last reports); a worker that
+    /// died is started again once.
+    pub fn poll(&mut self) -> Vec<Report> {
         let dead: Vec<usize> = {
             let sh = self.shared.borrow();
             sh.slots
@@ -161,9 +226,17 @@ impl WorkerPool {
         for k in dead {
             self.restart(k);
         }
+        let usable = self.usable();
         let mut sh = self.shared.borrow_mut();
+        if !usable {
+            // no worker will take them: their jobs run them on the UI thread
+            let queued: Vec<u64> = sh.queue.drain(..).map(|(id, _)| id).collect();
+            for id in queued {
+                sh.reports.push(lost(id, "no Web Worker is left".into()));
+            }
+        }
         dispatch(&mut sh);
-        std::mem::take(&mut sh.finished)
+        std::mem::take(&mut sh.reports)
     }
 
     /// Replaces worker `k` (it died) by a fresh one, once.
@@ -192,17 +265,42 @@ fn dispatch(sh: &mut Shared) {
     let Shared {
         slots,
         queue,
-        finished,
+        reports,
     } = sh;
     for slot in slots.iter_mut().filter(|s| s.ready && s.running.is_none()) {
         let Some((id, json)) = queue.pop_front() else {
             break;
         };
         match post_task(&slot.worker, id, &json) {
-            Ok(()) => slot.running = Some(id),
-            Err(e) => finished.push((id, Err(JobError::Lost(format!("posting the task: {e}"))))),
+            Ok(()) => {
+                slot.running = Some(id);
+                slot.cancelling = false;
+            }
+            Err(e) => reports.push(lost(id, format!("posting the task: {e}"))),
         }
     }
+}
+
+/// The last report of a task that was lost.
+fn lost(id: u64, why: String) -> Report {
+    Report {
+        id,
+        result: Err(JobError::Lost(why)),
+        last: true,
+        busy_s: 0.0,
+        max_step_s: 0.0,
+        progress: Progress { done: 0, total: 1 },
+    }
+}
+
+/// `{type, id}` to a worker.
+fn post_simple(worker: &web_sys::Worker, kind: &str, id: u64) -> Result<(), String> {
+    let msg = js_sys::Object::new();
+    let set = |k: &str, v: &JsValue| js_sys::Reflect::set(&msg, &JsValue::from_str(k), v);
+    set("type", &JsValue::from_str(kind))
+        .and_then(|_| set("id", &JsValue::from_f64(id as f64)))
+        .and_then(|_| worker.post_message(&msg))
+        .map_err(|e| format!("{e:?}"))
 }
 
 fn post_task(worker: &web_sys::Worker, id: u64, json: &str) -> Result<(), String> {
@@ -215,23 +313,48 @@ fn post_task(worker: &web_sys::Worker, id: u64, json: &str) -> Result<(), String
         .map_err(|e| format!("{e:?}"))
 }
 
-/// What worker `k` said: ready, failed to start, a task done (then it takes the next at once),
-/// or it died (its task is lost; [`WorkerPool::poll`] starts it again once).
+/// What worker `k` said: ready, failed to start, a task's progress, a task done (then it takes
+/// the next at once), a task cancelled, or it died (its task is lost; [`WorkerPool::poll`] starts
+/// it again once).
 fn heard(sh: &mut Shared, k: usize, data: &JsValue) {
     let get = |key: &str| js_sys::Reflect::get(data, &JsValue::from_str(key)).ok();
     let kind = get("type").and_then(|v| v.as_string()).unwrap_or_default();
+    let id = get("id").and_then(|v| v.as_f64()).unwrap_or(0.0) as u64;
+    let ms = |key: &str| get(key).and_then(|v| v.as_f64()).unwrap_or(0.0) / 1e3;
+    let count = |key: &str| get(key).and_then(|v| v.as_f64()).unwrap_or(0.0).max(0.0) as usize;
     let Some(slot) = sh.slots.get_mut(k) else {
         return;
     };
     match kind.as_str() {
         "ready" => slot.ready = true,
-        "done" => {
-            let id = get("id").and_then(|v| v.as_f64()).unwrap_or(0.0) as u64;
-            let reply = get("reply").and_then(|v| v.as_string()).unwrap_or_default();
+        "progress" | "done" => {
+            let last = kind == "done";
+            // a cancelled task's reports are not wanted any more
+            let unwanted = slot.cancelling && slot.running == Some(id);
+            if last && slot.running == Some(id) {
+                slot.running = None;
+                slot.cancelling = false;
+            }
+            if !unwanted {
+                let reply = get("reply").and_then(|v| v.as_string()).unwrap_or_default();
+                sh.reports.push(Report {
+                    id,
+                    result: reply_of_json(&reply),
+                    last,
+                    busy_s: ms("busyMs"),
+                    max_step_s: ms("maxStepMs"),
+                    progress: Progress {
+                        done: count("done"),
+                        total: count("total").max(1),
+                    },
+                });
+            }
+        }
+        "cancelled" => {
             if slot.running == Some(id) {
                 slot.running = None;
             }
-            sh.finished.push((id, reply_of_json(&reply)));
+            slot.cancelling = false;
         }
         "failed" => {
             slot.ready = false;
@@ -250,8 +373,10 @@ fn died(sh: &mut Shared, k: usize, why: String) {
         return;
     };
     slot.ready = false;
-    if let Some(id) = slot.running.take() {
-        sh.finished.push((id, Err(JobError::Lost(why.clone()))));
+    if let Some(id) = slot.running.take()
+        && !std::mem::take(&mut slot.cancelling)
+    {
+        sh.reports.push(lost(id, why.clone()));
     }
     slot.failed = Some(why);
 }
@@ -326,6 +451,7 @@ fn spawn(
             ready: false,
             failed: None,
             running: None,
+            cancelling: false,
             restarts: 0,
         },
         (on_message, on_error),

@@ -1,25 +1,31 @@
 //! The trolley's (v, l) chart of Fig 3.8 (Hopf boundary with its sense, fold curves of cycles,
-//! bistable region) at one b_l, advanced a slice at a time under the frame budget and restarted
-//! when b_l changes.
+//! bistable region) at one b_l: a task of the worker pool (issue 20; the core's
+//! [`FoldChartJob`](crate::orbit::fold_chart::FoldChartJob) stepped), stepped here under the
+//! frame budget where the page has no workers; the chart so far streams in; restarted when b_l
+//! changes.
 
-use crate::orbit::fold_chart::{FoldChart, FoldChartJob, FoldChartSpec};
-use web_time::{Duration, Instant};
+use crate::app::pool::WorkerPool;
+use crate::app::tasks::TaskGroup;
+use crate::job::{Report, Task, TaskOutput};
+use crate::orbit::fold_chart::{FoldChart, FoldChartSpec};
+use web_time::Duration;
 
 /// Progressive computation of the fold chart for one b_l.
 pub struct FoldJob {
     bl_ns_per_m: f64,
-    job: Option<FoldChartJob>,
-    /// The chart so far, fold curves being traced included (refreshed after each advance).
+    group: Option<TaskGroup>,
+    /// The chart so far, fold curves being traced included.
     pub chart: FoldChart,
     /// Why the chart cannot be computed, for a notice.
     pub error: Option<String>,
     /// Bumped on every restart (the page's tests watch it).
     pub restarts: u64,
-    /// Time spent in this job's steps so far [s].
+    /// Time spent in this job's steps so far, by a worker or here [s].
     pub busy_s: f64,
-    started: Instant,
     /// Wall time from the (re)start to the finished chart [s].
     pub finished_after_s: Option<f64>,
+    /// (units done, units left) at the last report.
+    progress: (usize, usize),
 }
 
 impl FoldJob {
@@ -27,13 +33,13 @@ impl FoldJob {
     pub fn new(bl_ns_per_m: f64) -> Self {
         let mut j = FoldJob {
             bl_ns_per_m: f64::NAN,
-            job: None,
+            group: None,
             chart: FoldChart::default(),
             error: None,
             restarts: 0,
             busy_s: 0.0,
-            started: Instant::now(),
             finished_after_s: None,
+            progress: (0, 1),
         };
         j.restart(bl_ns_per_m);
         j
@@ -55,16 +61,17 @@ impl FoldJob {
         self.bl_ns_per_m = bl_ns_per_m;
         self.chart = FoldChart::default();
         self.busy_s = 0.0;
-        self.started = Instant::now();
         self.finished_after_s = None;
+        self.progress = (0, 1);
         self.restarts += 1;
-        match FoldChartJob::new(FoldChartSpec::fig_3_8(bl_ns_per_m)) {
-            Ok(j) => {
-                self.job = Some(j);
+        let spec = FoldChartSpec::fig_3_8(bl_ns_per_m);
+        match spec.validate() {
+            Ok(_) => {
+                self.group = Some(TaskGroup::new(vec![Task::FoldChart(spec)]));
                 self.error = None;
             }
             Err(e) => {
-                self.job = None;
+                self.group = None;
                 self.error = Some(format!("Fold chart: {e}"));
             }
         }
@@ -72,39 +79,56 @@ impl FoldJob {
 
     /// Whether work remains.
     pub fn pending(&self) -> bool {
-        self.job.as_ref().is_some_and(|j| !j.done())
+        self.group.as_ref().is_some_and(|g| !g.over())
     }
 
-    /// Steps the job while `budget` is not spent (a step once begun runs to its end); true while
-    /// work remains.
-    pub fn advance(&mut self, budget: Duration) -> bool {
-        let Some(job) = self.job.as_mut() else {
+    /// Whether the pool's task `id` is this job's.
+    pub fn owns(&self, id: u64) -> bool {
+        self.group.as_ref().is_some_and(|g| g.owns(id))
+    }
+
+    /// Hands the task to the pool where it has workers, else steps it here while `budget` is not
+    /// spent (a step once begun runs to its end); true while work remains.
+    pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
+        let Some(g) = self.group.as_mut() else {
             return false;
         };
-        if job.done() {
-            return false;
+        let mut out = Vec::new();
+        let going = g.advance(budget, pool, &mut out);
+        self.take(out);
+        going
+    }
+
+    /// Takes the task's reports among the pool's.
+    pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
+        let Some(g) = self.group.as_mut() else {
+            return;
+        };
+        let mut out = Vec::new();
+        g.receive(reports, pool, &mut out);
+        self.take(out);
+    }
+
+    fn take(&mut self, out: Vec<(usize, TaskOutput)>) {
+        let Some(g) = self.group.as_ref() else {
+            return;
+        };
+        self.busy_s = g.busy_s();
+        self.finished_after_s = g.finished_after_s;
+        let (done, total) = g.progress();
+        self.progress = (done, total.saturating_sub(done));
+        if let Some(e) = g.errors().next() {
+            self.error = Some(format!("Fold chart: {e}"));
         }
-        let start = Instant::now();
-        let mut stepped = false;
-        while start.elapsed() < budget && job.step() {
-            stepped = true;
+        for (_, o) in out {
+            if let TaskOutput::FoldChart(c) = o {
+                self.chart = c;
+            }
         }
-        if !stepped {
-            return !job.done();
-        }
-        self.busy_s += start.elapsed().as_secs_f64();
-        self.chart = job.chart_with_running();
-        if job.done() {
-            self.finished_after_s = Some(self.started.elapsed().as_secs_f64());
-        }
-        !job.done()
     }
 
     /// (done units, units left) for a progress bar; `None` when finished or failed.
     pub fn progress(&self) -> Option<(usize, usize)> {
-        self.job
-            .as_ref()
-            .filter(|j| !j.done())
-            .map(FoldChartJob::progress)
+        self.pending().then_some(self.progress)
     }
 }

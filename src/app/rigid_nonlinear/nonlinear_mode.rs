@@ -1,11 +1,13 @@
 //! The rigid wheel's nonlinear mode: its three jobs (fold chart, bifurcation diagram, phase space),
 //! kept in step with the settings and advanced under one shared per-frame budget, and its panel.
 
+use crate::app::pool::WorkerPool;
 use crate::app::rigid_nonlinear::diagram_job::DiagramJob;
 use crate::app::rigid_nonlinear::fold_job::FoldJob;
 use crate::app::rigid_nonlinear::nonlinear_view::{diagram_ui, fold_chart_ui, phase_ui};
 use crate::app::rigid_nonlinear::phase_job::PhaseJob;
 use crate::app::state::nonlinear_state::NonlinearSettings;
+use crate::job::Report;
 use crate::render::OrbitCamera;
 use web_time::{Duration, Instant};
 
@@ -60,16 +62,17 @@ impl NonlinearMode {
         budget: Duration,
         wall_dt_s: f64,
         sim_budget: Duration,
+        pool: &mut WorkerPool,
     ) -> bool {
         let start = Instant::now();
         self.frames += 1;
         let left = |start: Instant| budget.saturating_sub(start.elapsed());
         let (fold, diagram) = if self.frames.is_multiple_of(2) {
-            let f = self.fold.advance(left(start));
+            let f = self.fold.advance(left(start), pool);
             (f, self.diagram.advance(left(start)))
         } else {
             let d = self.diagram.advance(left(start));
-            (self.fold.advance(left(start)), d)
+            (self.fold.advance(left(start), pool), d)
         };
         if self.diagram.cycles_ready {
             self.phase
@@ -79,6 +82,16 @@ impl NonlinearMode {
         self.max_frame_s = self.max_frame_s.max(self.last_frame_s);
         let running = self.phase.frame(wall_dt_s, sim_budget);
         fold || diagram || running
+    }
+
+    /// Takes the jobs' reports among the pool's.
+    pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
+        self.fold.receive(reports, pool);
+    }
+
+    /// Whether the pool's task `id` is one of the jobs'.
+    pub fn owns(&self, id: u64) -> bool {
+        self.fold.owns(id)
     }
 
     /// Every error of the jobs, for notices.

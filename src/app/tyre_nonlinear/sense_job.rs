@@ -11,8 +11,9 @@
 //! beyond the fold of a supercritical branch too, as at the rig's l = 0.3 m), one continuation
 //! point per step ([`BranchScan`]: its start costs about a sense point, each point ≈ 0.1 s natively).
 
-use crate::app::pool::{Finished, WorkerPool};
+use crate::app::pool::WorkerPool;
 use crate::app::state::explorer_state::{ChartKey, ExplorerState};
+use crate::job::Report;
 pub use crate::job::SenseTarget;
 use crate::job::{SenseMark, SensePointTask, Task, TaskOutput};
 use crate::orbit::bautin::{BautinPoint, BautinSearch};
@@ -226,9 +227,9 @@ impl SenseJob {
     }
 
     /// Takes this job's points among the pool's finished tasks; a lost one is computed again.
-    pub fn receive(&mut self, finished: &[Finished]) {
+    pub fn receive(&mut self, reports: &[Report]) {
         let mut got = false;
-        for (id, result) in finished {
+        for Report { id, result, .. } in reports.iter().filter(|r| r.last) {
             let Some(k) = self.in_flight.iter().position(|(i, _)| i == id) else {
                 continue;
             };

@@ -17,8 +17,8 @@
 
 use crate::app::state::explorer_state::{ExplorerState, RigChart};
 use crate::app::state::tyre_sweep_state::TyreSweepSettings;
-use crate::orbit::Branch;
-use crate::orbit::tyre::{TyreFamily, param};
+use crate::orbit::branch_curve::BranchCurve;
+use crate::orbit::tyre::param;
 use crate::sim::sweep::{Direction, SweepResult};
 
 /// Factor on the largest kick that decayed: the start just inside the unstable cycle.
@@ -108,7 +108,7 @@ pub enum Played {
 /// The points of `branches` (the pure-rolling orbits, at `mesh`) are candidates too.
 pub fn pick_at(
     r: &SweepResult,
-    branches: &[Branch<TyreFamily>],
+    branches: &[BranchCurve],
     mesh: usize,
     v: f64,
     a: f64,

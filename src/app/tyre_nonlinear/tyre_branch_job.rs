@@ -1,22 +1,28 @@
 //! The pure-rolling orbit branches of the sweep's row (issue 10, seed sec. 5.3.5, Fig 5.23c): the
 //! periodic orbits of the rig's semi-discretised contact line (Table 5.4 tyre at the sweep's l and
 //! J_A+ (5.1), no sliding) born at each Hopf point in v over the sweep's speed range, continued
-//! with their Floquet stability and folds ([`HopfBranches`], the core's one stepped job), one
-//! shooting residual per step under the frame budget; restarted when the row changes.
+//! with their Floquet stability and folds (the core's [`TyreBranchesTask`]: [`HopfBranches`]
+//! stepped, one shooting residual per step). A task of the worker pool (issue 20), stepped here
+//! under the frame budget where the page has no workers; its points stream in as they are found
+//! ([`BranchCurves`]); restarted when the row changes.
 //!
 //! Measured natively at l = 0.300 m, J_A+ = 3.17 kg m², 0.2–0.9 m/s (the Fig 5.23 preset): one
 //! branch joins the two Hopf points (0.437 and 0.756 m/s) through five folds; mesh 20: 188 points
 //! in 611 steps, 4.3 s, longest step 15 ms (the Hopf search; before a continuation point was split
 //! into its corrector's residuals, 0.23 s); mesh 40: 253 points in 808 steps, 17 s, longest step
-//! 53 ms (0.85 s before).
+//! 53 ms (0.85 s before). One branch through both Hopf points is one task: a second worker
+//! cannot share it.
+//!
+//! [`HopfBranches`]: crate::orbit::hopf_branches::HopfBranches
 
+use crate::app::pool::WorkerPool;
 use crate::app::state::tyre_sweep_state::{TyreBranchSettings, TyreSweepSettings};
-use crate::orbit::Branch;
-use crate::orbit::hopf_branches::HopfBranches;
-use crate::orbit::tyre::{TyreFamily, long_branch_settings, param};
-use crate::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling};
+use crate::app::tasks::TaskGroup;
+use crate::job::{Report, Task, TaskOutput, TyreBranchesTask};
+use crate::orbit::branch_curve::{BranchCurve, BranchCurves};
+use crate::orbit::tyre_cycles::rig_pure_rolling;
 use crate::sim::tyre::TyreSimConfig;
-use web_time::{Duration, Instant};
+use web_time::Duration;
 
 /// What the branches depend on: the sweep's row (l, J_A+, speed range) and the mesh.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -32,20 +38,29 @@ pub fn row_config(s: &TyreSweepSettings, mesh: usize) -> TyreSimConfig {
     rig_pure_rolling(s.from_m_per_s, s.caster_m, s.extra_inertia_kgm2, mesh)
 }
 
+/// The branches' task for the row at `mesh`.
+pub fn row_task(s: &TyreSweepSettings, mesh: usize) -> TyreBranchesTask {
+    TyreBranchesTask {
+        config: row_config(s, mesh),
+        range_m_per_s: (s.from_m_per_s, s.to_m_per_s),
+        max_points: TyreBranchSettings::MAX_POINTS,
+    }
+}
+
 /// Progressive branches for one row.
 #[derive(Default)]
 pub struct TyreBranchJob {
     key: Option<Key>,
-    job: Option<HopfBranches<TyreFamily>>,
+    group: Option<TaskGroup>,
+    curves: BranchCurves,
     /// Why there are no branches, for a notice.
     pub error: Option<String>,
     /// Bumped on every restart.
     pub restarts: u64,
-    /// Time spent in the steps [s].
+    /// Time spent in the steps, by a worker or here [s].
     pub busy_s: f64,
     /// Longest step [s].
     pub max_step_s: f64,
-    started: Option<Instant>,
     /// Wall time from the restart to the end [s].
     pub finished_after_s: Option<f64>,
     /// The user stopped it (what it found stays).
@@ -72,30 +87,20 @@ impl TyreBranchJob {
         if self.key == Some(key) {
             return;
         }
-        self.key = Some(key);
-        self.restarts += 1;
-        self.busy_s = 0.0;
-        self.max_step_s = 0.0;
-        self.started = Some(Instant::now());
-        self.finished_after_s = None;
-        self.stopped = false;
+        *self = TyreBranchJob {
+            key: Some(key),
+            restarts: self.restarts + 1,
+            ..TyreBranchJob::default()
+        };
         let made = s.check().and_then(|()| b.check()).and_then(|()| {
-            let bs = long_branch_settings(
-                param::V,
-                (s.from_m_per_s, s.to_m_per_s),
-                TyreBranchSettings::MAX_POINTS,
-            );
-            hopf_branches(&row_config(s, b.mesh), bs).map_err(|e| e.to_string())
+            let task = row_task(s, b.mesh);
+            // checked here too, so that a bad row says why at once
+            task.start().map_err(|e| e.to_string())?;
+            Ok(task)
         });
         match made {
-            Ok(j) => {
-                self.job = Some(j);
-                self.error = None;
-            }
-            Err(e) => {
-                self.job = None;
-                self.error = Some(format!("Orbit branches: {e}"));
-            }
+            Ok(task) => self.group = Some(TaskGroup::new(vec![Task::TyreBranches(task)])),
+            Err(e) => self.error = Some(format!("Orbit branches: {e}")),
         }
     }
 
@@ -105,60 +110,77 @@ impl TyreBranchJob {
     }
 
     /// The branches so far.
-    pub fn branches(&self) -> &[Branch<TyreFamily>] {
-        self.job.as_ref().map_or(&[], |j| j.branches())
+    pub fn branches(&self) -> &[BranchCurve] {
+        &self.curves.curves
     }
 
     /// The Hopf speeds found [m/s].
-    pub fn hopf_speeds(&self) -> Vec<f64> {
-        self.job.as_ref().map_or(Vec::new(), |j| {
-            j.hopf_points().iter().map(|h| h.value).collect()
-        })
+    pub fn hopf_speeds(&self) -> &[f64] {
+        &self.curves.hopf_values
     }
 
     /// What failed on the way (the rest was kept).
     pub fn notes(&self) -> &[String] {
-        self.job.as_ref().map_or(&[], |j| j.notes())
+        &self.curves.notes
     }
 
     /// Whether work remains (and the user has not stopped it).
     pub fn pending(&self) -> bool {
-        !self.stopped && self.job.as_ref().is_some_and(|j| !j.done())
+        !self.stopped && self.group.as_ref().is_some_and(|g| !g.over())
     }
 
     /// Stops where it is; the branches so far stay drawn (a change of the row starts again).
     pub fn stop(&mut self) {
         self.stopped = true;
+        self.group = None;
+    }
+
+    /// Whether the pool's task `id` is this job's.
+    pub fn owns(&self, id: u64) -> bool {
+        self.group.as_ref().is_some_and(|g| g.owns(id))
     }
 
     /// Continuation points computed so far, over all branches.
     pub fn points(&self) -> usize {
-        self.branches().iter().map(|b| b.points.len()).sum()
+        self.curves.points()
     }
 
-    /// Steps while `budget` is not spent (a step, one shooting residual, once begun runs to its
-    /// end); true while work remains.
-    pub fn advance(&mut self, budget: Duration) -> bool {
-        if self.stopped {
-            return false;
-        }
-        let Some(job) = self.job.as_mut() else {
+    /// Hands the task to the pool where it has workers, else steps it here while `budget` is not
+    /// spent (a step, one shooting residual, once begun runs to its end); true while work remains.
+    pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
+        let Some(g) = self.group.as_mut() else {
             return false;
         };
-        let start = Instant::now();
-        let mut stepped = false;
-        while !job.done() && start.elapsed() < budget {
-            let s = Instant::now();
-            job.step();
-            self.max_step_s = self.max_step_s.max(s.elapsed().as_secs_f64());
-            stepped = true;
+        let mut out = Vec::new();
+        let going = g.advance(budget, pool, &mut out);
+        self.take(out);
+        going
+    }
+
+    /// Takes the task's reports among the pool's.
+    pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
+        let Some(g) = self.group.as_mut() else {
+            return;
+        };
+        let mut out = Vec::new();
+        g.receive(reports, pool, &mut out);
+        self.take(out);
+    }
+
+    fn take(&mut self, out: Vec<(usize, TaskOutput)>) {
+        let Some(g) = self.group.as_ref() else {
+            return;
+        };
+        self.busy_s = g.busy_s();
+        self.max_step_s = g.max_step_s();
+        self.finished_after_s = g.finished_after_s;
+        if let Some(e) = g.errors().next() {
+            self.error = Some(format!("Orbit branches: {e}"));
         }
-        if stepped {
-            self.busy_s += start.elapsed().as_secs_f64();
-            if job.done() {
-                self.finished_after_s = self.started.map(|s| s.elapsed().as_secs_f64());
+        for (_, o) in out {
+            if let TaskOutput::TyreBranches(u) = o {
+                self.curves.apply(u);
             }
         }
-        !job.done()
     }
 }

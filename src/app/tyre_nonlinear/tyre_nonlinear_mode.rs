@@ -2,13 +2,14 @@
 //! stability chart, with the live simulation below it, and the picked point of the diagram. Its
 //! jobs are kept in step with the settings and advanced under the frame budget the chart leaves.
 
-use crate::app::pool::{Finished, WorkerPool};
+use crate::app::pool::WorkerPool;
 use crate::app::state::explorer_state::ExplorerState;
 use crate::app::tyre_nonlinear::sense_job::SenseJob;
 use crate::app::tyre_nonlinear::sweep_pick::{Played, SweepPick, apply_pick};
 use crate::app::tyre_nonlinear::tyre_branch_job::TyreBranchJob;
 use crate::app::tyre_nonlinear::tyre_sweep_job::TyreSweepJob;
 use crate::app::tyre_nonlinear::tyre_sweep_view::{SweepAction, tyre_sweep_panel_ui};
+use crate::job::Report;
 use web_time::{Duration, Instant};
 
 /// The jobs and view state of the tyre's nonlinear picture.
@@ -57,8 +58,8 @@ impl TyreNonlinearMode {
     }
 
     /// One frame of work: the sweep, the orbit branches and the senses share `budget`, taking
-    /// turns to go first (the senses go to the pool's workers where it has them); true while
-    /// anything is left to do.
+    /// turns to go first (all of them go to the pool's workers where it has them, and only
+    /// start here); true while anything is left to do.
     pub fn frame(
         &mut self,
         state: &ExplorerState,
@@ -72,8 +73,8 @@ impl TyreNonlinearMode {
         for k in 0..3 {
             let left = budget.saturating_sub(start.elapsed());
             going |= match (self.frames + k) % 3 {
-                0 => sweep_on && self.sweep.advance(left),
-                1 => sweep_on && self.branches.advance(left),
+                0 => sweep_on && self.sweep.advance(left, pool),
+                1 => sweep_on && self.branches.advance(left, pool),
                 _ => self.senses.advance(left, pool),
             };
         }
@@ -82,14 +83,16 @@ impl TyreNonlinearMode {
         going
     }
 
-    /// Takes the jobs' results among the pool's finished tasks.
-    pub fn receive(&mut self, finished: &[Finished]) {
-        self.senses.receive(finished);
+    /// Takes the jobs' reports among the pool's.
+    pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
+        self.senses.receive(reports);
+        self.sweep.receive(reports, pool);
+        self.branches.receive(reports, pool);
     }
 
     /// Whether the pool's task `id` is one of the jobs'.
     pub fn owns(&self, id: u64) -> bool {
-        self.senses.owns(id)
+        self.senses.owns(id) || self.sweep.owns(id) || self.branches.owns(id)
     }
 
     /// Every error of the jobs, for notices.

@@ -1,58 +1,46 @@
-//! The speed sweep of Fig 5.23c–d for the page: [`SweepJob`] (up sweep, down sweep, the basin-edge
-//! bisections) stepped a slice at a time under the frame budget, its result refreshed after each
-//! advance, restarted when the settings change, and cancellable. The linear Hopf speeds of the
-//! row (the linearly unstable interval of Fig 5.23b) come from the exact crossings of the rig's
-//! row at l ([`DimensionalPlane::row_crossings`]).
+//! The speed sweep of Fig 5.23c–d for the page: its independent parts (up sweep, down sweep, the
+//! basin-edge bisections: [`SweepPart`]) are tasks of the worker pool (issue 20), stepped here
+//! under the frame budget where the page has no workers; the result is put together from their
+//! pieces as they report ([`SweepResult::assemble`], the same as the single-thread sweep's),
+//! restarted when the settings change, and cancellable. The linear Hopf speeds of the row (the
+//! linearly unstable interval of Fig 5.23b) come from the exact crossings of the rig's row at l
+//! ([`DimensionalPlane::row_crossings`]).
 
+use crate::app::pool::WorkerPool;
 use crate::app::state::tyre_sweep_state::TyreSweepSettings;
-use crate::sim::sweep::{SweepJob, SweepResult};
+use crate::app::tasks::TaskGroup;
+use crate::job::{Report, SweepPartTask, Task, TaskOutput};
+use crate::sim::sweep::{SweepJob, SweepPart, SweepPiece, SweepResult};
 use crate::stability::boundary::BoundaryKind;
 use crate::stability::plane::DimensionalPlane;
-use web_time::{Duration, Instant};
+use web_time::Duration;
 
 /// Progressive sweep for one setting.
+#[derive(Default)]
 pub struct TyreSweepJob {
     settings: Option<TyreSweepSettings>,
-    job: Option<SweepJob>,
+    group: Option<TaskGroup>,
+    linear: Vec<(f64, Option<bool>)>,
+    pieces: Vec<SweepPiece>,
     /// What has been found so far.
     pub result: SweepResult,
     /// The speed intervals where straight rolling is linearly unstable [m/s] (between the row's
     /// Hopf crossings), ascending.
     pub unstable_intervals: Vec<(f64, f64)>,
-    /// Why the sweep cannot run, for a notice.
+    /// Why the sweep cannot run (or a part failed), for a notice.
     pub error: Option<String>,
     /// The user cancelled it.
     pub cancelled: bool,
     /// Bumped on every (re)start.
     pub restarts: u64,
-    /// Time spent in the job's steps [s].
+    /// Time spent in the parts' steps, by the pool's workers or here [s].
     pub busy_s: f64,
-    /// Steps taken.
+    /// Steps taken on the UI thread (none where the pool runs the parts).
     pub steps: u64,
     /// Longest single step [s].
     pub max_step_s: f64,
-    started: Instant,
     /// Wall time from the (re)start to the end of the sweep [s].
     pub finished_after_s: Option<f64>,
-}
-
-impl Default for TyreSweepJob {
-    fn default() -> Self {
-        TyreSweepJob {
-            settings: None,
-            job: None,
-            result: SweepResult::default(),
-            unstable_intervals: Vec::new(),
-            error: None,
-            cancelled: false,
-            restarts: 0,
-            busy_s: 0.0,
-            steps: 0,
-            max_step_s: 0.0,
-            started: Instant::now(),
-            finished_after_s: None,
-        }
-    }
 }
 
 /// The intervals of v in `range` where the rig's straight rolling at (l, J_A+) is linearly
@@ -102,18 +90,14 @@ impl TyreSweepJob {
         }
     }
 
-    /// Starts the sweep for `s` afresh (also after a cancel).
+    /// Starts the sweep for `s` afresh (also after a cancel); the old parts' pool tasks are
+    /// cancelled by the shell (they are no longer this job's).
     pub fn restart(&mut self, s: &TyreSweepSettings) {
-        self.settings = Some(*s);
-        self.result = SweepResult::default();
-        self.unstable_intervals.clear();
-        self.cancelled = false;
-        self.busy_s = 0.0;
-        self.steps = 0;
-        self.max_step_s = 0.0;
-        self.started = Instant::now();
-        self.finished_after_s = None;
-        self.restarts += 1;
+        *self = TyreSweepJob {
+            settings: Some(*s),
+            restarts: self.restarts + 1,
+            ..TyreSweepJob::default()
+        };
         let started = s.spec().and_then(|spec| {
             let job = SweepJob::new(&spec).map_err(|e| e.to_string())?;
             let margin = 0.05 * (s.to_m_per_s - s.from_m_per_s);
@@ -121,26 +105,45 @@ impl TyreSweepJob {
                 s,
                 ((s.from_m_per_s - margin).max(0.01), s.to_m_per_s + margin),
             )?;
-            Ok((job, intervals))
+            Ok((spec, job, intervals))
         });
         match started {
-            Ok((job, intervals)) => {
-                self.result = job.result();
-                self.job = Some(job);
+            Ok((spec, job, intervals)) => {
+                self.linear = job.linear().to_vec();
+                self.pieces = job
+                    .parts()
+                    .iter()
+                    .map(|p| match p {
+                        SweepPart::Up | SweepPart::Down => SweepPiece::Leg(Vec::new()),
+                        SweepPart::Edge(_) => SweepPiece::Edge(None),
+                    })
+                    .collect();
+                let tasks = job
+                    .parts()
+                    .iter()
+                    .map(|&part| {
+                        Task::SweepPart(SweepPartTask {
+                            spec: spec.clone(),
+                            part,
+                        })
+                    })
+                    .collect();
+                self.group = Some(TaskGroup::new(tasks));
                 self.unstable_intervals = intervals;
-                self.error = None;
+                self.assemble();
             }
-            Err(e) => {
-                self.job = None;
-                self.error = Some(format!("Sweep: {e}"));
-            }
+            Err(e) => self.error = Some(format!("Sweep: {e}")),
         }
+    }
+
+    fn assemble(&mut self) {
+        self.result = SweepResult::assemble(self.linear.clone(), &self.pieces);
     }
 
     /// Stops the sweep where it is (what was found is kept).
     pub fn cancel(&mut self) {
         if self.pending() {
-            self.job = None;
+            self.group = None;
             self.cancelled = true;
         }
     }
@@ -152,44 +155,57 @@ impl TyreSweepJob {
 
     /// Whether work remains.
     pub fn pending(&self) -> bool {
-        self.job.is_some() && self.finished_after_s.is_none()
+        self.group.as_ref().is_some_and(|g| !g.over())
     }
 
-    /// Steps the sweep while `budget` is not spent (a step, ≈ 1 s of simulated time, once begun
-    /// runs to its end); true while work remains.
-    pub fn advance(&mut self, budget: Duration) -> bool {
-        if !self.pending() {
-            return false;
-        }
-        let Some(job) = self.job.as_mut() else {
+    /// Whether the pool's task `id` is one of this sweep's.
+    pub fn owns(&self, id: u64) -> bool {
+        self.group.as_ref().is_some_and(|g| g.owns(id))
+    }
+
+    /// Advances the parts: hands them to the pool where it has workers, else steps them here
+    /// while `budget` is not spent (a step, ≈ 1 s of simulated time, once begun runs to its
+    /// end); true while work remains.
+    pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
+        let Some(g) = self.group.as_mut() else {
             return false;
         };
-        let start = Instant::now();
-        let mut going = true;
-        // the work bound: a budget of at most a second holds at most this many 1 s slices
-        for _ in 0..10_000 {
-            if start.elapsed() >= budget {
-                break;
-            }
-            let t = Instant::now();
-            going = job.step();
-            self.steps += 1;
-            self.max_step_s = self.max_step_s.max(t.elapsed().as_secs_f64());
-            if !going {
-                break;
-            }
-        }
-        self.busy_s += start.elapsed().as_secs_f64();
-        self.result = job.result();
-        if !going {
-            self.finished_after_s = Some(self.started.elapsed().as_secs_f64());
-        }
+        let mut out = Vec::new();
+        let going = g.advance(budget, pool, &mut out);
+        self.take(out);
         going
     }
 
-    /// Runs the rest of the sweep now (tests without a window), a slice at a time.
-    pub fn run_to_end(&mut self) {
-        while self.advance(Duration::from_secs(1)) {}
+    /// Takes the parts' reports among the pool's.
+    pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
+        let Some(g) = self.group.as_mut() else {
+            return;
+        };
+        let mut out = Vec::new();
+        g.receive(reports, pool, &mut out);
+        self.take(out);
+    }
+
+    fn take(&mut self, out: Vec<(usize, TaskOutput)>) {
+        let Some(g) = self.group.as_ref() else {
+            return;
+        };
+        self.busy_s = g.busy_s();
+        self.max_step_s = g.max_step_s();
+        self.steps = g.steps_here();
+        self.finished_after_s = g.finished_after_s;
+        if let Some(e) = g.errors().next() {
+            self.error = Some(format!("Sweep: {e}"));
+        }
+        if out.is_empty() {
+            return;
+        }
+        for (k, o) in out {
+            if let (TaskOutput::SweepPiece(p), Some(slot)) = (o, self.pieces.get_mut(k)) {
+                *slot = p;
+            }
+        }
+        self.assemble();
     }
 
     /// (units done, units in all): the speeds of both sweep directions and the bisections.

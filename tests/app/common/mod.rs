@@ -2,5 +2,6 @@
 
 pub mod chart;
 pub mod locus;
+pub mod pool;
 pub mod tyre_branches;
 pub mod tyre_nonlinear;

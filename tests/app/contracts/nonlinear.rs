@@ -1,6 +1,7 @@
 //! The rigid wheel's nonlinear mode without a window: its link keys, its jobs advancing under the
 //! frame budget, restarting when b_l changes, and bad input shown, not applied.
 
+use crate::common::pool::here;
 use shimmy::app::ExplorerApp;
 use shimmy::app::rigid_nonlinear::fold_job::FoldJob;
 use shimmy::app::state::explorer_state::ExplorerState;
@@ -44,7 +45,7 @@ fn the_fold_chart_advances_under_the_budget_and_restarts_when_bl_changes() {
     let mut job = FoldJob::new(0.5);
     let budget = Duration::from_millis(6);
     let mut frames = 0;
-    while job.advance(budget) {
+    while job.advance(budget, &mut here()) {
         frames += 1;
         assert!(frames < 100_000);
         if frames == 3 {
@@ -78,7 +79,14 @@ fn one_frame_of_the_mode_stays_near_its_budget() {
     let settings = app.state.nonlinear;
     let m = app.nonlinear.as_mut().expect("the mode's jobs");
     let mut frames = 0;
-    while m.frame(&settings, budget, 0.016, Duration::from_millis(4)) && frames < 400 {
+    while m.frame(
+        &settings,
+        budget,
+        0.016,
+        Duration::from_millis(4),
+        &mut here(),
+    ) && frames < 400
+    {
         frames += 1;
     }
     assert!(m.phase.t_s() > 1.0, "the trajectory advanced");

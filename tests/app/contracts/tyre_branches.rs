@@ -1,6 +1,7 @@
 //! The tyre's senses and orbit branches in the app: the senses job, picking on the drawn
 //! diagram, the sense runs, the branches stepped and restarted.
 
+use crate::common::pool::here;
 use shimmy::app::pool::WorkerPool;
 use shimmy::app::state::explorer_state::ExplorerState;
 use shimmy::app::state::presets::apply_fig_5_23;
@@ -274,11 +275,11 @@ fn orbit_branches_stop_keep_their_points_and_restart_when_asked() {
     let mut job = TyreBranchJob::default();
     job.sync(&s, &on);
     while job.points() < 10 {
-        assert!(job.advance(Duration::from_millis(6)));
+        assert!(job.advance(Duration::from_millis(6), &mut here()));
     }
     job.stop();
     let n = job.points();
-    assert!(!job.pending() && !job.advance(Duration::from_millis(50)));
+    assert!(!job.pending() && !job.advance(Duration::from_millis(50), &mut here()));
     assert_eq!(job.points(), n);
     job.sync(&s, &on); // the same row: still stopped
     assert!(!job.pending() && job.points() == n);

@@ -4,6 +4,7 @@
 //! decays from inside the unstable cycle and grows from outside it; the "Fig 5.23" preset; the
 //! link keys.
 
+use crate::common::pool::here;
 use crate::common::tyre_nonlinear::*;
 use shimmy::app::ExplorerApp;
 use shimmy::app::state::explorer_state::{ExplorerState, RigChart};
@@ -20,13 +21,13 @@ fn cancel_stops_the_sweep_and_keeps_what_it_found() {
     let mut job = TyreSweepJob::default();
     job.sync(&s);
     while job.result.points.is_empty() {
-        assert!(job.advance(Duration::from_millis(20)));
+        assert!(job.advance(Duration::from_millis(20), &mut here()));
     }
     job.cancel();
     let (points, steps, progress) = (job.result.points.len(), job.steps, job.progress());
     assert!(job.cancelled && !job.pending());
     for _ in 0..10 {
-        assert!(!job.advance(Duration::from_millis(50)));
+        assert!(!job.advance(Duration::from_millis(50), &mut here()));
     }
     assert_eq!((job.result.points.len(), job.steps), (points, steps));
     assert_eq!(job.progress(), progress);
@@ -139,5 +140,5 @@ fn bad_sweep_settings_give_a_message_not_a_panic() {
             .as_deref()
             .is_some_and(|e| e.starts_with("Sweep:"))
     );
-    assert!(!job.advance(Duration::from_millis(10)));
+    assert!(!job.advance(Duration::from_millis(10), &mut here()));
 }

@@ -1,6 +1,7 @@
 //! The page's orbit branches of the Fig 5.23 row against the live simulation started on a
 //! picked orbit.
 
+use crate::common::pool::here;
 use crate::common::tyre_branches::*;
 use shimmy::app::ExplorerApp;
 use shimmy::app::state::explorer_state::ExplorerState;
@@ -34,7 +35,7 @@ fn orbit_branches_are_stepped_and_a_picked_orbit_starts_the_simulation_on_it() {
     let m = app.tyre_nl.as_mut().expect("the tyre's picture is on");
     m.sweep.cancel();
     let mut frames = 0u64;
-    while m.branches.advance(Duration::from_millis(6)) {
+    while m.branches.advance(Duration::from_millis(6), &mut here()) {
         frames += 1;
         assert!(frames < 100_000);
     }

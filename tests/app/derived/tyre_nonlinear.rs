@@ -1,8 +1,10 @@
 //! A pick on the sweep's unstable branch against the live simulation: started just inside the
 //! cycle the motion decays, just outside it grows (the branch is the basin's edge).
 
+use crate::common::pool::frames_until_done;
 use crate::common::tyre_nonlinear::*;
 use shimmy::app::ExplorerApp;
+use shimmy::app::pool::WorkerPool;
 use shimmy::app::state::explorer_state::{ExplorerState, RigChart};
 use shimmy::app::tyre_nonlinear::sweep_pick::{PickBranch, pick_at};
 use shimmy::app::tyre_nonlinear::tyre_sweep_view::SweepAction;
@@ -20,7 +22,13 @@ fn a_pick_sets_the_point_and_the_start_and_the_motion_parts_at_the_edge() {
     };
     let mut app = ExplorerApp::with_state(state, false);
     let m = app.tyre_nl.as_mut().expect("the tyre's picture is on");
-    m.sweep.run_to_end();
+    // in the native pool's threads, as the window runs it
+    let mut pool = WorkerPool::with_workers(2);
+    frames_until_done(&mut pool, |pool| {
+        let reports = pool.poll();
+        m.sweep.receive(&reports, pool);
+        m.sweep.advance(Duration::from_millis(6), pool)
+    });
     let r = m.sweep.result.clone();
     let edge = r
         .unstable

@@ -1,6 +1,7 @@
 //! The rigid wheel's nonlinear mode at Fig 3.8's point B: the seed's stable 3.40 Hz orbit and the
 //! unstable one inside it.
 
+use crate::common::pool::here;
 use shimmy::app::ExplorerApp;
 use shimmy::app::state::explorer_state::ExplorerState;
 use web_time::Duration;
@@ -19,7 +20,7 @@ fn point_b_diagram_finds_the_stable_3_40_hz_orbit_and_an_unstable_one_inside() {
         m.diagram.advance(Duration::from_millis(6));
         frames += 1;
     }
-    m.frame(&settings, Duration::ZERO, 0.0, Duration::ZERO);
+    m.frame(&settings, Duration::ZERO, 0.0, Duration::ZERO, &mut here());
     assert!(m.diagram.error.is_none(), "{:?}", m.diagram.error);
     let stable = m.phase.orbits.iter().filter(|o| o.stable).count();
     let unstable = m.phase.orbits.len() - stable;

@@ -1,6 +1,7 @@
 //! Fig 5.23 from the page's sweep job: the seed's linearly unstable range ≈ 0.44–0.75 m/s, the
 //! stable branch ≲ 0.02 rad, the heating inside 0.25–0.6 m/s.
 
+use crate::common::pool::here;
 use crate::common::tyre_nonlinear::*;
 use shimmy::app::tyre_nonlinear::tyre_sweep_job::TyreSweepJob;
 use shimmy::sim::sweep::Direction;
@@ -26,7 +27,7 @@ fn the_sweep_job_gives_fig_5_23_in_slices() {
     eprintln!("linearly unstable {lo:.4}–{hi:.4} m/s");
     assert!((lo - 0.44).abs() <= 0.02 && (hi - 0.75).abs() <= 0.02);
     let (mut frames, mut last_done) = (0u64, 0usize);
-    while job.advance(Duration::from_millis(6)) {
+    while job.advance(Duration::from_millis(6), &mut here()) {
         frames += 1;
         assert!(frames < 1_000_000);
         let (done, all) = job.progress();

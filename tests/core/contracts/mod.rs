@@ -5,6 +5,7 @@
 //!
 //! Run: `cargo test -p shimmy-core --test core contracts::`.
 
+mod analysis_tasks;
 mod charts;
 mod sense_errors;
 mod sim_rigid;

@@ -5,7 +5,7 @@ use std::fmt;
 
 /// Why one direction of a branch ([`super::Leg`]) ended. `S` is the problem's own reason for an
 /// event that stops the branch ([`super::Hook::stop`], [`super::Located::Stopped`]).
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum End<S> {
     /// The curve left the window; `at` holds the window coordinates of the first point outside
     /// (the crossing point, where the problem found one, is the direction's last point).

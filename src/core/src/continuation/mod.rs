@@ -27,7 +27,7 @@ use std::fmt;
 
 /// A point where the equations cannot be evaluated (outside the model's domain, non-finite
 /// numbers, an integrator that gave up), with the reason in words and numbers.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct EvalError(pub String);
 
 impl fmt::Display for EvalError {
@@ -39,7 +39,7 @@ impl fmt::Display for EvalError {
 impl std::error::Error for EvalError {}
 
 /// Why a Newton solve or a continuation step failed.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum SolveError {
     /// Newton used its `iterations` without meeting the tolerance.
     NoConvergence {

@@ -6,7 +6,7 @@ use super::{End, Leg, LegSettings, TwoWay};
 use std::fmt;
 
 /// How far one direction of a [`Tracer`] has got.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum LegState<S> {
     /// Not started yet.
     Pending,
@@ -27,7 +27,7 @@ impl<S: fmt::Display> fmt::Display for LegState<S> {
 }
 
 /// How the two directions of a [`Tracer`] stand.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Ends<S> {
     /// The first way (sense 1).
     pub first: LegState<S>,

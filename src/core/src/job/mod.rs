@@ -4,18 +4,24 @@
 //! dropping it between steps; [`Job::output`] is its result so far (partial until the last step).
 //!
 //! What runs elsewhere (a Web Worker of the page, a thread of the native window or the CLI) is a
-//! [`Task`]: the serialisable input of a job, worked on to its end by [`Task::run`], whose
-//! [`TaskOutput`] comes back as data. The same code computes it wherever it runs, so a pooled
+//! [`Task`]: the serialisable input of a job, stepped by a [`TaskRun`] (or worked on to its end
+//! by [`Task::run`]), whose [`TaskOutput`] comes back as data, partial while it runs. The same code computes it wherever it runs, so a pooled
 //! result equals the single-thread one bit for bit.
 
+mod analyses;
 mod chart_band;
 mod sense_point;
 mod task;
+mod task_run;
 mod threads;
 
+pub use analyses::{
+    MAX_BRANCH_MESH, MAX_BRANCH_POINTS, SweepPartTask, TyreBranchesRun, TyreBranchesTask,
+};
 pub use chart_band::{ChartBand, ChartBandJob, ChartBandOutput};
 pub use sense_point::{SenseMark, SensePointTask, SenseResult, SenseTarget};
-pub use task::{Task, TaskOutput, reply_of_json, run_json};
+pub use task::{JsonTaskRun, Report, Task, TaskOutput, reply_of_json, run_json};
+pub use task_run::{MAX_TASK_STEPS, TaskRun};
 pub use threads::run_on_threads;
 
 use serde::{Deserialize, Serialize};

@@ -80,8 +80,8 @@ impl SenseMark {
     }
 }
 
-/// What [`SenseTarget::sense`] filled in at a point (its error in words).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// What [`SenseTarget::sense`] filled in at a point (its error in words); all `None` before.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct SenseResult {
     /// The meshed field's Hopf point.
     pub hopf_value: Option<f64>,

@@ -1,15 +1,14 @@
 //! The work a pool runs: a [`Task`] is a job's serialisable input, [`Task::run`] works it to its
 //! end wherever it is (a Web Worker, a thread), and its [`TaskOutput`] comes back as data. In the
-//! page the two cross the worker boundary as JSON ([`run_json`]; serde_json with exact float
+//! page the two cross the worker boundary as JSON ([`JsonTaskRun`]; serde_json with exact float
 //! round trips, so a pooled result equals the single-thread one bit for bit).
 
-use super::{
-    ChartBand, ChartBandJob, ChartBandOutput, JobError, SensePointTask, SenseResult, run_to_end,
-};
+use super::analyses::{SweepPartTask, TyreBranchesTask};
+use super::{ChartBand, ChartBandOutput, JobError, Progress, SensePointTask, SenseResult, TaskRun};
+use crate::orbit::branch_curve::BranchesUpdate;
+use crate::orbit::fold_chart::{FoldChart, FoldChartSpec};
+use crate::sim::sweep::SweepPiece;
 use serde::{Deserialize, Serialize};
-
-/// Steps a task may take before it is stopped ([`JobError::WorkBound`]).
-const MAX_TASK_STEPS: usize = 100_000;
 
 /// A job's input, to be run elsewhere.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -18,15 +17,27 @@ pub enum Task {
     ChartBand(ChartBand),
     /// The sense of one point of a tyre chart's Hopf boundaries.
     Sense(SensePointTask),
+    /// One part of a speed sweep (Fig 5.23c): a direction, or a bisection.
+    SweepPart(SweepPartTask),
+    /// The tyre's pure-rolling orbit branches over a speed range (Fig 5.23c's curves).
+    TyreBranches(TyreBranchesTask),
+    /// The rigid wheel's fold chart (Fig 3.8).
+    FoldChart(FoldChartSpec),
 }
 
-/// A task's result.
+/// A task's result (so far, in a partial report).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum TaskOutput {
     /// The rows' counts.
     ChartBand(ChartBandOutput),
     /// The point's sense.
     Sense(SenseResult),
+    /// The sweep part's points or edge.
+    SweepPiece(SweepPiece),
+    /// What is new on the branches since the last report.
+    TyreBranches(BranchesUpdate),
+    /// The fold chart.
+    FoldChart(FoldChart),
 }
 
 impl TaskOutput {
@@ -34,7 +45,7 @@ impl TaskOutput {
     pub fn chart_band(self) -> Option<ChartBandOutput> {
         match self {
             TaskOutput::ChartBand(o) => Some(o),
-            TaskOutput::Sense(_) => None,
+            _ => None,
         }
     }
 }
@@ -42,41 +53,97 @@ impl TaskOutput {
 impl Task {
     /// Works the task to its end (bounded).
     pub fn run(self) -> Result<TaskOutput, JobError> {
-        match self {
-            Task::ChartBand(band) => {
-                let mut job = ChartBandJob::new(band)?;
-                run_to_end(&mut job, MAX_TASK_STEPS)?;
-                Ok(TaskOutput::ChartBand(job.into_output()))
-            }
-            // one point: a single bounded step of the sense study (its Newton solves and
-            // branch are bounded there)
-            Task::Sense(t) => {
-                t.validate()?;
-                Ok(TaskOutput::Sense(SenseResult::compute(&t.target, &t.mark)))
-            }
-        }
+        TaskRun::new(self)?.run_to_end()
     }
 
     /// The task as a worker message.
     pub fn to_json(&self) -> String {
-        // a Task holds numbers and enums only: serialising it cannot fail
+        // a Task holds numbers, strings and enums only: serialising it cannot fail
         serde_json::to_string(self).unwrap_or_default()
     }
 }
 
-/// A worker's whole work: the task of a JSON message, run, its result (or why not) as JSON
-/// (`{"Ok": …}` / `{"Err": …}`). A message that is not a task is a [`JobError::BadInput`], never a
-/// panic.
-pub fn run_json(message: &str) -> String {
-    let result = serde_json::from_str::<Task>(message)
-        .map_err(|e| JobError::BadInput(format!("not a task: {e}")))
-        .and_then(Task::run);
-    serde_json::to_string(&result).unwrap_or_else(|e| {
+/// What a pool says of a task it runs: its result so far (`last`: the whole, or why there is
+/// none), with the time its worker has spent on it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Report {
+    /// The task's id (from the pool's `submit`).
+    pub id: u64,
+    /// Its result so far, or why there is none.
+    pub result: Result<TaskOutput, JobError>,
+    /// Whether this is the task's last report (finished or failed).
+    pub last: bool,
+    /// Time its worker has spent in its steps so far [s].
+    pub busy_s: f64,
+    /// Its longest step so far [s].
+    pub max_step_s: f64,
+    /// How far it is.
+    pub progress: Progress,
+}
+
+/// A task from a JSON message, stepped by a worker: what the page's `web/worker.js` drives
+/// (through the app's wasm export). A message that is not a task, or a task whose inputs do
+/// not check out, is a [`JobError::BadInput`] in its [`Self::reply`], never a panic.
+pub struct JsonTaskRun {
+    run: Result<TaskRun, JobError>,
+}
+
+impl JsonTaskRun {
+    /// The run of the task in `message`.
+    pub fn new(message: &str) -> Self {
+        let run = serde_json::from_str::<Task>(message)
+            .map_err(|e| JobError::BadInput(format!("not a task: {e}")))
+            .and_then(TaskRun::new);
+        JsonTaskRun { run }
+    }
+
+    /// One step; true while work remains (false once finished or failed).
+    pub fn step(&mut self) -> bool {
+        let Ok(run) = &mut self.run else {
+            return false;
+        };
+        match run.step() {
+            Ok(p) => !p.finished(),
+            Err(e) => {
+                self.run = Err(e);
+                false
+            }
+        }
+    }
+
+    /// How far it is (0 of 1 when it failed).
+    pub fn progress(&self) -> Progress {
+        self.run
+            .as_ref()
+            .map_or(Progress { done: 0, total: 1 }, TaskRun::progress)
+    }
+
+    /// The result so far, or why there is none, as JSON (`{"Ok": …}` / `{"Err": …}`): the
+    /// partial result while it runs, the whole once finished.
+    pub fn reply(&mut self) -> String {
+        let result = match &mut self.run {
+            Ok(run) => Ok(run.report()),
+            Err(e) => Err(e.clone()),
+        };
+        write_reply(&result)
+    }
+}
+
+fn write_reply(result: &Result<TaskOutput, JobError>) -> String {
+    serde_json::to_string(result).unwrap_or_else(|e| {
         format!("{{\"Err\":{{\"Lost\":\"the result could not be written: {e}\"}}}}")
     })
 }
 
-/// The result of a worker's JSON reply ([`run_json`]).
+/// A worker's whole work at once: the task of a JSON message, run to its end, its result (or
+/// why not) as JSON.
+pub fn run_json(message: &str) -> String {
+    let mut run = JsonTaskRun::new(message);
+    while run.step() {}
+    run.reply()
+}
+
+/// The result of a worker's JSON reply ([`JsonTaskRun::reply`]).
 pub fn reply_of_json(reply: &str) -> Result<TaskOutput, JobError> {
     serde_json::from_str::<Result<TaskOutput, JobError>>(reply)
         .unwrap_or_else(|e| Err(JobError::Lost(format!("an unreadable reply: {e}"))))

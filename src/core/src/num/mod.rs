@@ -6,6 +6,7 @@
 pub mod dual;
 pub mod jet;
 pub mod real;
+pub mod wire;
 
 pub use dual::Dual;
 pub use jet::Jet3;

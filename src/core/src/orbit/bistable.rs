@@ -17,7 +17,7 @@ use serde::Serialize;
 
 /// A polygon in the (p1, p2) plane, counter-clockwise-ish: the lower edge left to right, then the
 /// upper edge right to left.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, serde::Deserialize)]
 pub struct Polygon(pub Vec<[f64; 2]>);
 
 impl Polygon {

@@ -8,7 +8,7 @@ use crate::stability::C64;
 use serde::Serialize;
 
 /// One computed orbit of a branch.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, serde::Deserialize)]
 pub struct BranchPoint {
     /// All the family's parameters here.
     pub params: Vec<f64>,
@@ -24,13 +24,13 @@ pub struct BranchPoint {
     pub unstable_multipliers: usize,
     /// Orbitally stable.
     pub stable: bool,
-    /// The nontrivial multipliers.
-    #[serde(skip)]
+    /// The nontrivial multipliers (as `[re, im]` pairs in JSON).
+    #[serde(with = "crate::num::wire::complex_vec")]
     pub multipliers: Vec<C64>,
 }
 
 /// Something met between two consecutive points.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, serde::Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum BranchEvent {
     /// A limit point of cycles: the branch turns back in the parameter.
@@ -57,11 +57,12 @@ pub enum BranchEvent {
 }
 
 /// Why a branch ended.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum BranchEnd {
     /// The parameter left the window.
     Window {
         /// The parameter's value outside.
+        #[serde(with = "crate::num::wire::f64_any")]
         value: f64,
     },
     /// The point bound was reached.

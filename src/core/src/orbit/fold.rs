@@ -18,7 +18,7 @@ use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
 /// A fold of cycles.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, serde::Deserialize)]
 pub struct FoldPoint {
     /// All the family's parameters there.
     pub params: Vec<f64>,
@@ -290,7 +290,7 @@ pub fn refine_fold<F: Family>(
 }
 
 /// A traced fold curve: its points in order and why each end ended.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FoldCurve {
     /// The points in order.
     pub points: Vec<FoldPoint>,
@@ -301,7 +301,7 @@ pub struct FoldCurve {
 }
 
 /// The event that stops a fold curve.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum FoldStop {
     /// The orbits shrink to the equilibrium: the fold curve meets the Hopf boundary at a
     /// generalized Hopf (Bautin) point, where the Hopf bifurcation changes sense. Detected when

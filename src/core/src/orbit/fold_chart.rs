@@ -21,7 +21,7 @@ use serde::Serialize;
 use std::collections::VecDeque;
 
 /// A point of the Hopf boundary in (v, l).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, serde::Deserialize)]
 pub struct HopfMark {
     /// v [m/s].
     pub v_m_per_s: f64,
@@ -34,7 +34,7 @@ pub struct HopfMark {
 }
 
 /// The (v, l) chart of Fig 3.8 at one b_l.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FoldChart {
     /// The Hopf boundary, column by column.
     pub hopf: Vec<HopfMark>,
@@ -47,7 +47,7 @@ pub struct FoldChart {
 }
 
 /// The window and resolution of a [`FoldChartJob`].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FoldChartSpec {
     /// b_l [N s/m].
     pub bl_ns_per_m: f64,
@@ -77,7 +77,9 @@ impl FoldChartSpec {
     }
 
     /// The window and resolution checked, then the rigid wheel at the window's corner.
-    fn validate(&self) -> Result<RigidFamily, EvalError> {
+    /// Checks the window and the trolley's b_l, k_l (the accepted ranges in the error), and gives
+    /// the trolley's family.
+    pub fn validate(&self) -> Result<RigidFamily, EvalError> {
         let (v0, v1) = self.v_m_per_s;
         let (l0, l1) = self.l_m;
         let ok = [v0, v1, l0, l1, self.bl_ns_per_m, self.kl_n_per_m]

@@ -7,6 +7,7 @@
 pub mod bautin;
 pub mod bistable;
 pub mod branch;
+pub mod branch_curve;
 pub mod branch_point;
 pub mod branches_job;
 pub mod census;

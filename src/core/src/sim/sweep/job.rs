@@ -1,27 +1,84 @@
 //! [`SweepJob`]: the up sweep, the down sweep and the bisections of one speed range. They are
-//! independent of each other: [`SweepJob::step`] does a slice of simulated time of one of them
-//! (the page runs it across frames), [`SweepJob::run`] runs them on threads natively and one at
-//! a time in wasm.
+//! independent of each other ([`SweepPart`]): [`SweepJob::step`] does a slice of simulated time
+//! of one of them (the page runs it across frames), [`SweepJob::run`] runs them on threads
+//! natively and one at a time in wasm, and the page's worker pool runs each part as a task of its
+//! own ([`SweepPartRun`], whose [`SweepPiece`]s [`SweepResult::assemble`] puts together in the
+//! same order, so the pooled sweep equals the single-thread one).
 
 use super::branch::SweepBranch;
 use super::edge::BasinEdge;
-use super::{Direction, SweepError, SweepResult, SweepSpec};
+use super::{Direction, EdgePoint, SweepError, SweepPoint, SweepResult, SweepSpec};
 use crate::stability::chart::count_at;
+use serde::{Deserialize, Serialize};
 
 /// Simulated time per slice of a sweep direction [s].
 const SLICE_S: f64 = 1.0;
 
+/// One independent piece of a sweep.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum SweepPart {
+    /// The sweep up the speeds.
+    Up,
+    /// The sweep down the speeds.
+    Down,
+    /// The basin-edge bisection at one linearly stable speed [m/s].
+    Edge(f64),
+}
+
+/// What a part found (so far, while it runs).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum SweepPiece {
+    /// A sweep direction's points, in sweep order.
+    Leg(Vec<SweepPoint>),
+    /// The bisection's edge point, or why there is none (`None` while it runs).
+    Edge(Option<Result<EdgePoint, String>>),
+}
+
+/// One part of a sweep, stepped in slices of simulated time.
 #[derive(Clone, Debug)]
-enum Task {
-    Branch(Box<SweepBranch>),
+pub enum SweepPartRun {
+    /// A sweep direction.
+    Leg(Box<SweepBranch>),
+    /// A bisection.
     Edge(Box<BasinEdge>),
 }
 
-impl Task {
-    fn step(&mut self) -> bool {
+impl SweepPartRun {
+    /// Part `part` of the validated `spec`.
+    pub fn new(spec: &SweepSpec, part: SweepPart) -> Self {
+        match part {
+            SweepPart::Up => SweepPartRun::Leg(Box::new(SweepBranch::new(spec, Direction::Up))),
+            SweepPart::Down => SweepPartRun::Leg(Box::new(SweepBranch::new(spec, Direction::Down))),
+            SweepPart::Edge(v) => SweepPartRun::Edge(Box::new(BasinEdge::new(
+                spec.at(v),
+                spec.settle,
+                spec.small_kick_rad_per_s,
+                spec.bisect_rel_tol,
+            ))),
+        }
+    }
+
+    /// One slice; true while work is left.
+    pub fn step(&mut self) -> bool {
         match self {
-            Task::Branch(b) => b.step(SLICE_S),
-            Task::Edge(e) => e.step(),
+            SweepPartRun::Leg(b) => b.step(SLICE_S),
+            SweepPartRun::Edge(e) => e.step(),
+        }
+    }
+
+    /// (units done, units in all): a direction's speeds, or the bisection as one unit.
+    pub fn progress(&self) -> (usize, usize) {
+        match self {
+            SweepPartRun::Leg(b) => b.progress(),
+            SweepPartRun::Edge(e) => (usize::from(e.result().is_some()), 1),
+        }
+    }
+
+    /// What it found so far.
+    pub fn piece(&self) -> SweepPiece {
+        match self {
+            SweepPartRun::Leg(b) => SweepPiece::Leg(b.points().to_vec()),
+            SweepPartRun::Edge(e) => SweepPiece::Edge(e.result().cloned()),
         }
     }
 }
@@ -30,7 +87,8 @@ impl Task {
 #[derive(Clone, Debug)]
 pub struct SweepJob {
     linear: Vec<(f64, Option<bool>)>,
-    tasks: Vec<Task>,
+    parts: Vec<SweepPart>,
+    runs: Vec<SweepPartRun>,
     current: usize,
 }
 
@@ -53,35 +111,38 @@ impl SweepJob {
                 (v, stable)
             })
             .collect();
-        let mut tasks = vec![
-            Task::Branch(Box::new(SweepBranch::new(spec, Direction::Up))),
-            Task::Branch(Box::new(SweepBranch::new(spec, Direction::Down))),
-        ];
+        let mut parts = vec![SweepPart::Up, SweepPart::Down];
         if spec.bisect {
-            tasks.extend(
+            parts.extend(
                 linear
                     .iter()
                     .filter(|(_, s)| *s == Some(true))
-                    .map(|&(v, _)| {
-                        Task::Edge(Box::new(BasinEdge::new(
-                            spec.at(v),
-                            spec.settle,
-                            spec.small_kick_rad_per_s,
-                            spec.bisect_rel_tol,
-                        )))
-                    }),
+                    .map(|&(v, _)| SweepPart::Edge(v)),
             );
         }
+        let runs = parts.iter().map(|&p| SweepPartRun::new(spec, p)).collect();
         Ok(SweepJob {
             linear,
-            tasks,
+            parts,
+            runs,
             current: 0,
         })
     }
 
-    /// One slice of the current task; true while work is left.
+    /// The independent parts, in the order [`SweepResult::assemble`] takes their pieces (the
+    /// two sweeps, the longest, first).
+    pub fn parts(&self) -> &[SweepPart] {
+        &self.parts
+    }
+
+    /// Linear stability of straight rolling per speed (ascending): `Some(true)` stable.
+    pub fn linear(&self) -> &[(f64, Option<bool>)] {
+        &self.linear
+    }
+
+    /// One slice of the current part; true while work is left.
     pub fn step(&mut self) -> bool {
-        while let Some(t) = self.tasks.get_mut(self.current) {
+        while let Some(t) = self.runs.get_mut(self.current) {
             if t.step() {
                 return true;
             }
@@ -90,41 +151,42 @@ impl SweepJob {
         false
     }
 
-    /// Tasks finished out of all (the two sweep directions and the bisections).
+    /// Parts finished out of all (the two sweep directions and the bisections).
     pub fn progress(&self) -> (usize, usize) {
-        (self.current.min(self.tasks.len()), self.tasks.len())
+        (self.current.min(self.runs.len()), self.runs.len())
     }
 
-    /// Runs everything to the end: natively the tasks on `std::thread::scope` workers (one per
+    /// Runs everything to the end: natively the parts on `std::thread::scope` workers (one per
     /// core), in wasm one after the other.
     pub fn run(mut self) -> SweepResult {
-        run_tasks(&mut self.tasks);
-        self.current = self.tasks.len();
+        crate::parallel::for_each_mut(&mut self.runs, |t| while t.step() {});
+        self.current = self.runs.len();
         self.result()
     }
 
     /// What has been found so far (the points of finished speeds, finished bisections).
     pub fn result(&self) -> SweepResult {
+        let pieces: Vec<SweepPiece> = self.runs.iter().map(SweepPartRun::piece).collect();
+        SweepResult::assemble(self.linear.clone(), &pieces)
+    }
+}
+
+impl SweepResult {
+    /// The result of a sweep's pieces, in its parts' order ([`SweepJob::parts`]): the legs'
+    /// points one after the other, the edges' points and notes.
+    pub fn assemble(linear: Vec<(f64, Option<bool>)>, pieces: &[SweepPiece]) -> SweepResult {
         let mut r = SweepResult {
-            linear: self.linear.clone(),
+            linear,
             ..SweepResult::default()
         };
-        for t in &self.tasks {
-            match t {
-                Task::Branch(b) => r.points.extend_from_slice(b.points()),
-                Task::Edge(e) => match e.result() {
-                    Some(Ok(p)) => r.unstable.push(p.clone()),
-                    Some(Err(why)) => r.notes.push(why.clone()),
-                    None => {}
-                },
+        for p in pieces {
+            match p {
+                SweepPiece::Leg(points) => r.points.extend_from_slice(points),
+                SweepPiece::Edge(Some(Ok(e))) => r.unstable.push(e.clone()),
+                SweepPiece::Edge(Some(Err(why))) => r.notes.push(why.clone()),
+                SweepPiece::Edge(None) => {}
             }
         }
         r
     }
-}
-
-/// The tasks on all cores natively, in order in wasm ([`crate::parallel`]); the longest (the two
-/// sweeps) are first in the queue.
-fn run_tasks(tasks: &mut [Task]) {
-    crate::parallel::for_each_mut(tasks, |t| while t.step() {});
 }

@@ -17,7 +17,7 @@ pub mod settle;
 
 pub use branch::SweepBranch;
 pub use edge::BasinEdge;
-pub use job::SweepJob;
+pub use job::{SweepJob, SweepPart, SweepPartRun, SweepPiece};
 pub use settle::{Outcome, SettleSettings, SpeedRun};
 
 use crate::model::ModelKind;
@@ -28,7 +28,7 @@ use std::fmt;
 pub const MAX_SPEEDS: usize = 400;
 
 /// What a sweep is asked to do.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SweepSpec {
     /// The simulation at the first speed (its ψ(0), ψ̇(0) are the sweeps' first start and the
     /// bisection's direction of perturbation; its friction decides sliding or pure rolling).
@@ -176,7 +176,7 @@ impl fmt::Display for SweepError {
 impl std::error::Error for SweepError {}
 
 /// Which way a sweep went.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Direction {
     /// Increasing speed.
     Up,
@@ -195,31 +195,47 @@ impl Direction {
 }
 
 /// One speed of a sweep.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SweepPoint {
     /// Towing speed [m/s].
     pub v_m_per_s: f64,
     /// Which sweep.
     pub direction: Direction,
     /// Largest |ψ| over the settled window (the last window when not settled; the last cycle's
-    /// when decayed) [rad].
+    /// when decayed) [rad]; NaN where the run diverged.
+    #[serde(with = "crate::num::wire::f64_any")]
     pub amplitude_psi_rad: f64,
     /// From the mean period between ψ's upward zero crossings over the window [Hz].
     pub frequency_hz: Option<f64>,
     /// Sliding heat ∫∫ p_d |v_Py| dx dt over the window / its duration [W].
+    #[serde(with = "crate::num::wire::f64_any")]
     pub mean_sliding_power_w: f64,
     /// True when the window repeated (or the motion decayed) within the time bound.
     pub settled: bool,
     /// "cycle" | "decayed" | "unsettled" | "diverged".
-    pub outcome: &'static str,
+    #[serde(deserialize_with = "outcome_name")]
+    pub outcome: OutcomeName,
     /// Why a diverged speed stopped, or why a start was fresh.
     pub note: Option<String>,
     /// Simulated time spent at this speed [s].
     pub simulated_s: f64,
 }
 
+/// A [`SweepPoint`]'s outcome, one of a few fixed names. (An alias, so that serde's derive does
+/// not take the field for a string borrowed from the message: it is read by [`outcome_name`].)
+pub type OutcomeName = &'static str;
+
+/// The outcome's name as [`SweepPoint::outcome`] holds it (read back from a worker's message).
+fn outcome_name<'de, D: serde::Deserializer<'de>>(d: D) -> Result<OutcomeName, D::Error> {
+    let s = <String as serde::Deserialize>::deserialize(d)?;
+    ["cycle", "decayed", "unsettled", "diverged", "running"]
+        .into_iter()
+        .find(|n| *n == s)
+        .ok_or_else(|| serde::de::Error::custom(format!("not a sweep outcome: {s:?}")))
+}
+
 /// One point of the unstable branch: the edge of straight rolling's basin at one speed.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct EdgePoint {
     /// Towing speed [m/s].
     pub v_m_per_s: f64,

@@ -10,7 +10,7 @@ use crate::sim::Status;
 use crate::sim::tyre::TyreSim;
 
 /// When a run counts as settled, and how long it may take.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SettleSettings {
     /// Cycles compared (the settled window) [-].
     pub window_cycles: usize,

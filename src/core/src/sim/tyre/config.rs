@@ -5,7 +5,7 @@ use crate::model::TyreDimensional;
 use crate::sim::SimError;
 
 /// Which tyre model holds the contact line.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum ContactModel {
     /// Brush tyre: `q(a, t) = 0` and no deformation outside the patch (4.26).
     Brush,
@@ -15,7 +15,7 @@ pub enum ContactModel {
 
 /// The longitudinal speed ẋ of the string points in the tails, used in the tail damping terms of
 /// (4.57). Linearised all give ẋ = −v; the seed only states ẋ for the stationary solution.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum TailTransport {
     /// (a) the rim speed `ẋ = −v cos ψ`, as in (4.6).
     Rim,
@@ -32,7 +32,7 @@ pub enum TailTransport {
 
 /// What to do when the transport speed `C = v cos ψ − q ψ̇` of (4.5) changes sign (large-amplitude
 /// shimmy: |q ψ̇| > v cos ψ), which makes (4.30) an inflow condition on an outflow edge.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Reversal {
     /// (a) upwind in the local direction of C: the no-kink condition (string) or q = 0 (brush) at
     /// whichever edge is inflow, nothing at an outflow edge. The default: it keeps (4.5).
@@ -42,7 +42,7 @@ pub enum Reversal {
 }
 
 /// How partially sliding points are integrated (sec. 4.9).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum SlidingMethod {
     /// The seed's fast/slow split: ψ, ψ̇ frozen, the sliding zone relaxes instantly to the shape
     /// where its required force (4.92) equals the sliding force (4.95) and v_Py = 0.
@@ -53,7 +53,7 @@ pub enum SlidingMethod {
 }
 
 /// Coulomb friction with a parabolic normal pressure (4.90).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Friction {
     /// Normal load F_z [N].
     pub normal_load_n: f64,
@@ -88,7 +88,7 @@ impl Friction {
 }
 
 /// Everything a [`super::TyreSim`] is built from.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TyreSimConfig {
     /// Physical parameters (SI).
     pub tyre: TyreDimensional,

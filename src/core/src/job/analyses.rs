@@ -1,0 +1,115 @@
+//! The nonlinear analyses as tasks (issue 20): a speed sweep's parts (Fig 5.23c), the tyre's
+//! pure-rolling orbit branches of a rig row (Fig 5.23c's curves), the rigid wheel's fold chart
+//! (Fig 3.8). Each is checked first, since a worker's message may carry anything.
+
+use super::JobError;
+use crate::orbit::branch_curve::{BranchesUpdate, UpdateCursor};
+use crate::orbit::fold_chart::{FoldChartJob, FoldChartSpec};
+use crate::orbit::hopf_branches::HopfBranches;
+use crate::orbit::tyre::{TyreFamily, long_branch_settings, param};
+use crate::orbit::tyre_cycles::hopf_branches;
+use crate::sim::sweep::{SweepPart, SweepPartRun, SweepSpec};
+use crate::sim::tyre::TyreSimConfig;
+use serde::{Deserialize, Serialize};
+
+/// One part of a speed sweep.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SweepPartTask {
+    /// The whole sweep.
+    pub spec: SweepSpec,
+    /// Which part.
+    pub part: SweepPart,
+}
+
+impl SweepPartTask {
+    /// The part's run, once the spec and the part check out.
+    pub fn start(&self) -> Result<SweepPartRun, JobError> {
+        self.spec
+            .validate()
+            .map_err(|e| JobError::BadInput(e.to_string()))?;
+        if let SweepPart::Edge(v) = self.part {
+            let (a, b) = (self.spec.from_m_per_s, self.spec.to_m_per_s);
+            if !(v.is_finite() && v >= a && v <= b) {
+                return Err(JobError::BadInput(format!(
+                    "a bisection at v = {v} m/s outside the sweep's {a} .. {b} m/s"
+                )));
+            }
+        }
+        Ok(SweepPartRun::new(&self.spec, self.part))
+    }
+}
+
+/// The pure-rolling orbit branches born at the Hopf points of a tyre configuration's speed
+/// over a range ([`hopf_branches`] with [`long_branch_settings`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TyreBranchesTask {
+    /// The configuration (at any speed; pure rolling).
+    pub config: TyreSimConfig,
+    /// The speed range [m/s].
+    pub range_m_per_s: (f64, f64),
+    /// Most points per branch.
+    pub max_points: usize,
+}
+
+/// Most points per branch a task may ask for.
+pub const MAX_BRANCH_POINTS: usize = 5000;
+/// The finest mesh a branch task may ask for (each shooting step builds the dense monodromy
+/// matrix: its cost grows with the square of the mesh).
+pub const MAX_BRANCH_MESH: usize = 400;
+
+impl TyreBranchesTask {
+    /// The job, once the task checks out.
+    pub fn start(&self) -> Result<TyreBranchesRun, JobError> {
+        let (a, b) = self.range_m_per_s;
+        if !(a.is_finite() && b.is_finite() && 0.0 < a && a < b && b <= 100.0) {
+            return Err(JobError::BadInput(format!(
+                "a branch range {a} .. {b} m/s (0 < from < to ≤ 100)"
+            )));
+        }
+        if !(1..=MAX_BRANCH_POINTS).contains(&self.max_points) {
+            return Err(JobError::BadInput(format!(
+                "{} points per branch (1–{MAX_BRANCH_POINTS})",
+                self.max_points
+            )));
+        }
+        if !(4..=MAX_BRANCH_MESH).contains(&self.config.mesh) {
+            return Err(JobError::BadInput(format!(
+                "orbit branches at mesh {} (4–{MAX_BRANCH_MESH})",
+                self.config.mesh
+            )));
+        }
+        if self.config.friction.is_some() {
+            return Err(JobError::BadInput(
+                "orbit branches of a sliding tyre (pure rolling only)".into(),
+            ));
+        }
+        self.config
+            .validate()
+            .map_err(|e| JobError::BadInput(e.0))?;
+        let settings = long_branch_settings(param::V, self.range_m_per_s, self.max_points);
+        let job = hopf_branches(&self.config, settings).map_err(|e| JobError::BadInput(e.0))?;
+        Ok(TyreBranchesRun {
+            job,
+            cursor: UpdateCursor::default(),
+        })
+    }
+}
+
+/// The branches stepped, with what of them has been reported.
+pub struct TyreBranchesRun {
+    /// The job.
+    pub job: HopfBranches<TyreFamily>,
+    cursor: UpdateCursor,
+}
+
+impl TyreBranchesRun {
+    /// What is new since the last report.
+    pub fn update(&mut self) -> BranchesUpdate {
+        self.cursor.update(&self.job)
+    }
+}
+
+/// Checks a fold chart's spec and starts it.
+pub fn start_fold_chart(spec: FoldChartSpec) -> Result<FoldChartJob, JobError> {
+    FoldChartJob::new(spec).map_err(|e| JobError::BadInput(e.0))
+}

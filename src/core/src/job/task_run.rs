@@ -1,0 +1,124 @@
+//! A [`Task`] being worked on, one bounded step at a time, wherever it runs: a page worker steps
+//! it between the messages it listens to (so a cancel gets in within one step) and posts its
+//! [`TaskRun::report`] as the task's partial result; a native thread does the same; the UI
+//! thread, where there is no pool, steps it under its frame budget. Whatever runs it, the same
+//! code computes the same numbers.
+
+use super::analyses::{SweepPartTask, TyreBranchesRun, start_fold_chart};
+use super::{ChartBandJob, Job, JobError, Progress, SensePointTask, SenseResult, Task, TaskOutput};
+use crate::orbit::fold_chart::FoldChartJob;
+use crate::sim::sweep::SweepPartRun;
+
+/// Steps a task may take before it is stopped ([`JobError::WorkBound`]); each step is itself
+/// bounded (a chart row, one shooting residual, a second of simulated time).
+pub const MAX_TASK_STEPS: usize = 1_000_000;
+
+enum Run {
+    ChartBand(ChartBandJob),
+    Sense(Box<SensePointTask>, Option<SenseResult>),
+    SweepPart(Box<SweepPartRun>),
+    TyreBranches(Box<TyreBranchesRun>),
+    FoldChart(Box<FoldChartJob>),
+}
+
+/// A task under way.
+pub struct TaskRun {
+    run: Run,
+    steps: usize,
+    progress: Progress,
+}
+
+impl TaskRun {
+    /// The run of a task, once its inputs check out.
+    pub fn new(task: Task) -> Result<Self, JobError> {
+        let run = match task {
+            Task::ChartBand(band) => Run::ChartBand(ChartBandJob::new(band)?),
+            Task::Sense(t) => {
+                t.validate()?;
+                Run::Sense(Box::new(t), None)
+            }
+            Task::SweepPart(t) => Run::SweepPart(Box::new(SweepPartTask::start(&t)?)),
+            Task::TyreBranches(t) => Run::TyreBranches(Box::new(t.start()?)),
+            Task::FoldChart(spec) => Run::FoldChart(Box::new(start_fold_chart(spec)?)),
+        };
+        Ok(TaskRun {
+            run,
+            steps: 0,
+            progress: Progress { done: 0, total: 1 },
+        })
+    }
+
+    /// One bounded step; its progress (finished once every unit is done).
+    pub fn step(&mut self) -> Result<Progress, JobError> {
+        if self.progress.finished() {
+            return Ok(self.progress);
+        }
+        if self.steps >= MAX_TASK_STEPS {
+            return Err(JobError::WorkBound { steps: self.steps });
+        }
+        self.steps += 1;
+        let (going, (done, total)) = match &mut self.run {
+            Run::ChartBand(job) => {
+                let p = job.step()?;
+                (!p.finished(), (p.done, p.total))
+            }
+            Run::Sense(t, out) => {
+                // one point: a single bounded step (its Newton solves and branch are bounded)
+                *out = Some(SenseResult::compute(&t.target, &t.mark));
+                (false, (1, 1))
+            }
+            Run::SweepPart(r) => (r.step(), r.progress()),
+            Run::TyreBranches(r) => {
+                let going = r.job.step();
+                let (done, left) = r.job.progress();
+                (going, (done, done + left))
+            }
+            Run::FoldChart(job) => {
+                let going = job.step();
+                let (done, left) = job.progress();
+                (going, (done, done + left))
+            }
+        };
+        self.progress = if going {
+            Progress {
+                done: done.min(total.saturating_sub(1)),
+                total: total.max(1),
+            }
+        } else {
+            Progress {
+                done: total.max(1),
+                total: total.max(1),
+            }
+        };
+        Ok(self.progress)
+    }
+
+    /// How far it is.
+    pub fn progress(&self) -> Progress {
+        self.progress
+    }
+
+    /// Steps taken.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// Its result so far (the whole result once finished). The branches report what is new
+    /// since their last report ([`crate::orbit::branch_curve::BranchesUpdate`]), the others
+    /// all they have.
+    pub fn report(&mut self) -> TaskOutput {
+        match &mut self.run {
+            Run::ChartBand(job) => TaskOutput::ChartBand(job.output().clone()),
+            Run::Sense(_, out) => TaskOutput::Sense(out.clone().unwrap_or_default()),
+            Run::SweepPart(r) => TaskOutput::SweepPiece(r.piece()),
+            Run::TyreBranches(r) => TaskOutput::TyreBranches(r.update()),
+            Run::FoldChart(job) => TaskOutput::FoldChart(job.chart_with_running()),
+        }
+    }
+
+    /// Works the task to its end (bounded) and gives its whole result.
+    pub fn run_to_end(mut self) -> Result<TaskOutput, JobError> {
+        while !self.step()?.finished() {}
+        Ok(self.report())
+    }
+}

@@ -1,0 +1,153 @@
+//! The nonlinear analyses as worker tasks (issue 20): the tyre's orbit branches streamed as
+//! JSON updates while they run add up to the branches one thread computes, bit for bit (the
+//! Floquet multipliers too); the fold chart of Fig 3.8 through a message equals the chart
+//! computed here; a sweep point of a diverged speed (NaN amplitude) crosses a message as NaN;
+//! bad inputs get a typed error back.
+
+use shimmy_core::job::{JobError, JsonTaskRun, SweepPartTask, Task, TaskOutput, TyreBranchesTask};
+use shimmy_core::job::{reply_of_json, run_json};
+use shimmy_core::orbit::branch_curve::{BranchCurve, BranchCurves};
+use shimmy_core::orbit::fold_chart::{FoldChartJob, FoldChartSpec};
+use shimmy_core::orbit::tyre::{long_branch_settings, param};
+use shimmy_core::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling};
+use shimmy_core::sim::sweep::{Direction, SweepPart, SweepPoint};
+
+/// The Fig 5.23 row (l = 0.3 m, J_A+ = 3.17 kg m²) at a coarse mesh, 40 points per branch.
+fn row_task() -> TyreBranchesTask {
+    TyreBranchesTask {
+        config: rig_pure_rolling(0.2, 0.3, 3.17, 8),
+        range_m_per_s: (0.2, 0.9),
+        max_points: 40,
+    }
+}
+
+#[test]
+fn branches_streamed_as_updates_add_up_to_the_branches_computed_here() {
+    let t = row_task();
+    let settings = long_branch_settings(param::V, t.range_m_per_s, t.max_points);
+    let (direct, _) = hopf_branches(&t.config, settings).expect("a job").run();
+    let direct: Vec<BranchCurve> = direct.iter().map(BranchCurve::from).collect();
+    assert!(!direct.is_empty() && direct[0].points.len() > 10);
+    assert!(direct[0].points.iter().all(|p| !p.multipliers.is_empty()));
+    // stepped as a worker steps it, an update read back from JSON every few steps
+    let mut run = JsonTaskRun::new(&Task::TyreBranches(t).to_json());
+    let mut curves = BranchCurves::default();
+    let (mut steps, mut updates) = (0usize, 0usize);
+    loop {
+        let going = run.step();
+        steps += 1;
+        if steps.is_multiple_of(7) || !going {
+            match reply_of_json(&run.reply()) {
+                Ok(TaskOutput::TyreBranches(u)) => curves.apply(u),
+                other => panic!("not branches: {other:?}"),
+            }
+            updates += 1;
+        }
+        if !going {
+            break;
+        }
+        assert!(steps < 1_000_000);
+    }
+    eprintln!(
+        "{steps} steps, {updates} updates, {} points",
+        curves.points()
+    );
+    assert!(updates > 5);
+    assert_eq!(curves.curves.len(), direct.len());
+    for (k, (a, b)) in curves.curves.iter().zip(&direct).enumerate() {
+        assert_eq!(a.points.len(), b.points.len(), "branch {k}'s points");
+        for (i, (p, q)) in a.points.iter().zip(&b.points).enumerate() {
+            assert!(
+                p == q,
+                "branch {k}, point {i}: {:?} vs {:?}; {} vs {} multipliers",
+                p.params,
+                q.params,
+                p.multipliers.len(),
+                q.multipliers.len()
+            );
+        }
+        assert_eq!((&a.events, &a.end), (&b.events, &b.end), "branch {k}");
+    }
+    assert_eq!(curves.hopf_values.len(), 2, "{:?}", curves.hopf_values);
+}
+
+#[test]
+fn the_fold_chart_through_a_message_equals_the_chart_computed_here() {
+    let spec = FoldChartSpec {
+        columns: 12,
+        seed_columns: 4,
+        ..FoldChartSpec::fig_3_8(0.5)
+    };
+    let here = FoldChartJob::new(spec).expect("a job").run();
+    assert!(!here.hopf.is_empty() && !here.folds.is_empty());
+    match reply_of_json(&run_json(&Task::FoldChart(spec).to_json())) {
+        Ok(TaskOutput::FoldChart(c)) => assert_eq!(c, here),
+        other => panic!("not a fold chart: {other:?}"),
+    }
+}
+
+#[test]
+fn a_diverged_sweep_speed_crosses_a_message_as_nan() {
+    let p = SweepPoint {
+        v_m_per_s: 0.5,
+        direction: Direction::Down,
+        amplitude_psi_rad: f64::NAN,
+        frequency_hz: None,
+        mean_sliding_power_w: f64::INFINITY,
+        settled: false,
+        outcome: "diverged",
+        note: Some("|ψ| reached π/2".into()),
+        simulated_s: 3.25,
+    };
+    let json = serde_json::to_string(&p).expect("written");
+    let back: SweepPoint = serde_json::from_str(&json).expect("read back");
+    assert!(back.amplitude_psi_rad.is_nan() && back.mean_sliding_power_w == f64::INFINITY);
+    assert_eq!((back.outcome, back.simulated_s), ("diverged", 3.25));
+    assert!(serde_json::from_str::<SweepPoint>(&json.replace("diverged", "exploded")).is_err());
+}
+
+#[test]
+fn bad_analysis_inputs_get_a_typed_error() {
+    let bad = |t: Task| match reply_of_json(&run_json(&t.to_json())) {
+        Err(JobError::BadInput(why)) => why,
+        other => panic!("{t:?} gave {other:?}"),
+    };
+    let mut t = row_task();
+    t.config.mesh = 5000;
+    assert!(bad(Task::TyreBranches(t)).contains("mesh"));
+    let mut t = row_task();
+    t.range_m_per_s = (0.9, 0.2);
+    assert!(bad(Task::TyreBranches(t)).contains("range"));
+    // NaN has no JSON form: the message carries null, which is not a task
+    let mut t = row_task();
+    t.range_m_per_s = (f64::NAN, 0.9);
+    assert!(bad(Task::TyreBranches(t)).starts_with("not a task"));
+    let mut t = row_task();
+    t.max_points = 0;
+    assert!(bad(Task::TyreBranches(t)).contains("points"));
+    let mut t = row_task();
+    t.config.friction = Some(shimmy_core::sim::tyre::Friction::rig());
+    assert!(bad(Task::TyreBranches(t)).contains("pure rolling"));
+    let spec = shimmy_core::sim::sweep::SweepSpec::new(
+        rig_pure_rolling(0.3, 0.3, 3.17, 20),
+        shimmy_core::model::ModelKind::Steer,
+        (0.3, 0.8),
+        6,
+    );
+    let why = bad(Task::SweepPart(SweepPartTask {
+        spec: spec.clone(),
+        part: SweepPart::Edge(2.0),
+    }));
+    assert!(why.contains("outside"), "{why}");
+    let mut s = spec;
+    s.n = 10_000;
+    assert!(
+        bad(Task::SweepPart(SweepPartTask {
+            spec: s,
+            part: SweepPart::Up
+        }))
+        .contains("speeds")
+    );
+    let why = bad(Task::FoldChart(FoldChartSpec::fig_3_8(f64::NAN)));
+    assert!(!why.is_empty());
+}
