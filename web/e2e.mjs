@@ -415,11 +415,20 @@ try {
       // the pure-rolling orbit branches of the row (mesh 20): one branch joining the two Hopf
       // speeds; a click on its large stable orbit (v = 0.5 m/s, A_ψ ≈ 0.6 rad) starts the simulation
       // on that orbit in pure rolling
+      // a worker killed while the branches run (the pool's restart): the lost task goes to the
+      // fresh worker, the branches finish, and the pool says that a worker died and was restarted
+      let killed = false;
+      if (/^1 Web Worker$/.test(d4.workers || '')) {
+        await pa.waitForFunction(() => /branchPoints=([2-9]\d|\d{3})/.test(document.body.dataset.tyre || '') && /branchesPending=true/.test(document.body.dataset.tyre || ''), null, { timeout: 240000 }).catch(() => {});
+        killed = await pa.evaluate(() => { if (!/branchesPending=true/.test(document.body.dataset.tyre || '')) return false; document.body.dataset.killWorker = '0'; return true; });
+      }
       let branched = true;
       await pa.waitForFunction(() => /branchesPending=false/.test(document.body.dataset.tyre || ''), null, { timeout: 300000 }).catch(() => { branched = false; });
       const d5 = await data(pa);
-      check('the orbit branches of the row are computed in slices (one branch, over 100 points)', branched && tfield(d5, 'branches') === 1 && tfield(d5, 'branchPoints') > 100,
+      check('the orbit branches of the row are computed in the pool (one branch, over 100 points)', branched && tfield(d5, 'branches') === 1 && tfield(d5, 'branchPoints') > 100,
         `${d5.tyre}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the preset`);
+      check('a worker killed mid-task is restarted once and its task finishes there', !/^1 Web Worker$/.test(d4.workers || '') || (killed && /1 died and 1 restarted/.test(d5.workers || '') && !/Orbit branches:/.test(d5.notice || '')),
+        `before: ${d4.workers}; killed during the branches: ${killed}; after: ${d5.workers}; notice: ${d5.notice || 'none'}`);
       const orbitAt = await plotPoint(pa, 'sweep.branches', 0.5, 0.597);
       await pa.mouse.click(orbitAt.x, orbitAt.y);
       await pa.waitForFunction(() => /pick=stable-pure-rolling-orbit/.test(document.body.dataset.tyre || '') && /playing=true/.test(document.body.dataset.sim || ''), null, { timeout: 10000 }).catch(() => {});

@@ -43,7 +43,9 @@ function pump() {
     return;
   }
   if (!going) {
+    const t = performance.now();
     const reply = c.run.reply();
+    c.busyMs += performance.now() - t;
     const done = c.run.done_units();
     const total = c.run.total_units();
     c.run.free();
@@ -56,7 +58,10 @@ function pump() {
   if (done !== c.lastDone && now - c.lastPost >= PARTIAL_MS) {
     c.lastDone = done;
     c.lastPost = now;
-    post('progress', c, { reply: c.run.reply(), done, total: c.run.total_units() });
+    // writing the partial result is the worker's time on the task too
+    const reply = c.run.reply();
+    c.busyMs += performance.now() - now;
+    post('progress', c, { reply, done, total: c.run.total_units() });
   }
   tick.port2.postMessage(0);
 }

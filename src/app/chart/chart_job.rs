@@ -14,8 +14,23 @@ use crate::stability::chart::{ChartSpec, StabilityChart};
 use crate::stability::plane::PlaneCrossing;
 use web_time::{Duration, Instant};
 
-/// Grid sides of the successive refinements.
-pub const LEVELS: [usize; 3] = [40, 120, 300];
+/// Hands every band of `chart` not yet out to the pool.
+fn hand_out(
+    chart: &mut StabilityChart,
+    ahead: bool,
+    pool: &mut WorkerPool,
+    in_flight: &mut Vec<(u64, usize, bool)>,
+) {
+    let rows = chart.l_axis.len().div_ceil(BANDS_PER_LEVEL).max(1);
+    while let Some(band) = chart.next_band(rows) {
+        let first = band.first_row;
+        let id = pool.submit(Task::ChartBand(band));
+        in_flight.push((id, first, ahead));
+    }
+}
+
+/// Grid sides of the successive refinements before the finest (the state's `chart_cells`).
+pub const COARSE_LEVELS: [usize; 2] = [40, 120];
 
 /// Bands a refinement is split into for the pool (each a task of a few milliseconds).
 const BANDS_PER_LEVEL: usize = 16;
@@ -26,10 +41,15 @@ pub const CROSSING_ROWS: usize = 150;
 /// Progressive computation of the chart for one key.
 pub struct ChartJob {
     key: ChartKey,
+    /// Grid sides of its refinements, coarse to finest.
+    levels: [usize; 3],
     level: usize,
     /// Newest complete chart (shown), if any.
     pub shown: Option<StabilityChart>,
     working: Option<StabilityChart>,
+    /// The next refinement, handed to the pool as soon as the current one is all out (so that
+    /// the workers do not wait for the frame that shows the current one).
+    ahead: Option<StabilityChart>,
     /// Bumped whenever `shown` changes (the view re-uploads its texture then, not every frame).
     pub generation: u64,
     /// Why the chart cannot be computed (bad parameters), for the UI to show.
@@ -39,18 +59,20 @@ pub struct ChartJob {
     /// Boundary crossings of the rig chart's rows, filled row by row after the coarse chart.
     pub crossings: Vec<PlaneCrossing>,
     crossing_rows_done: usize,
-    /// Bands of the refinement in progress out in the pool: task id and first row.
-    in_flight: Vec<(u64, usize)>,
+    /// Bands out in the pool: task id, first row, and whether of the refinement ahead.
+    in_flight: Vec<(u64, usize, bool)>,
 }
 
 impl ChartJob {
-    /// Starts a job for the chart key.
-    pub fn new(key: ChartKey) -> Self {
+    /// Starts a job for the chart key, refined up to `finest` cells a side.
+    pub fn new(key: ChartKey, finest: usize) -> Self {
         let mut job = ChartJob {
             key,
+            levels: [COARSE_LEVELS[0], COARSE_LEVELS[1], finest],
             level: 0,
             shown: None,
             working: None,
+            ahead: None,
             generation: 0,
             error: None,
             boundaries: None,
@@ -78,7 +100,7 @@ impl ChartJob {
     }
 
     fn start_level(&mut self) {
-        match self.chart(LEVELS[self.level]) {
+        match self.chart(self.levels[self.level]) {
             Ok(c) => self.working = Some(c),
             Err(e) => {
                 self.error = Some(e.to_string());
@@ -90,6 +112,11 @@ impl ChartJob {
     /// The key this job computes.
     pub fn key(&self) -> &ChartKey {
         &self.key
+    }
+
+    /// Cells a side of its finest refinement.
+    pub fn finest(&self) -> usize {
+        self.levels[2]
     }
 
     /// Scans one more row of the rig chart for crossings; false when there is nothing left.
@@ -111,7 +138,10 @@ impl ChartJob {
 
     /// Advances the work: with workers ready in `pool`, hands the refinement's rows to them in
     /// bands (and does only the rig's crossing rows here); else counts rows here for at most
-    /// `budget`. Returns true while work remains.
+    /// `budget`. True while it needs frames here (work to do on this thread, or a refinement
+    /// not yet handed out); bands out in the pool come back through [`Self::receive`], their
+    /// reports waking the frame ([`WorkerPool::set_waker`]). [`Self::pending`] says whether
+    /// any work remains.
     pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
         let start = Instant::now();
         if pool.ready() > 0 {
@@ -135,6 +165,18 @@ impl ChartJob {
                 break;
             }
         }
+        let all_out =
+            |c: &Option<StabilityChart>| c.as_ref().is_none_or(StabilityChart::all_handed_out);
+        let waiting_on_pool = pool.ready() > 0
+            && !self.in_flight.is_empty()
+            && all_out(&self.working)
+            && (self.level + 1 >= self.levels.len()
+                || (self.ahead.is_some() && all_out(&self.ahead)));
+        (self.working.is_some() && !waiting_on_pool) || self.crossings_pending()
+    }
+
+    /// Whether any work remains (here or in the pool).
+    pub fn pending(&self) -> bool {
         self.working.is_some() || self.crossings_pending()
     }
 
@@ -156,11 +198,15 @@ impl ChartJob {
         let Some(chart) = self.working.as_mut() else {
             return;
         };
-        let rows = chart.l_axis.len().div_ceil(BANDS_PER_LEVEL).max(1);
-        while let Some(band) = chart.next_band(rows) {
-            let first = band.first_row;
-            let id = pool.submit(Task::ChartBand(band));
-            self.in_flight.push((id, first));
+        hand_out(chart, false, pool, &mut self.in_flight);
+        if !chart.all_handed_out() || self.level + 1 >= self.levels.len() {
+            return;
+        }
+        if self.ahead.is_none() {
+            self.ahead = self.chart(self.levels[self.level + 1]).ok();
+        }
+        if let Some(next) = self.ahead.as_mut() {
+            hand_out(next, true, pool, &mut self.in_flight);
         }
     }
 
@@ -168,11 +214,16 @@ impl ChartJob {
     /// lost band is handed out again.
     pub fn receive(&mut self, reports: &[Report]) {
         for Report { id, result, .. } in reports.iter().filter(|r| r.last) {
-            let Some(k) = self.in_flight.iter().position(|(i, _)| i == id) else {
+            let Some(k) = self.in_flight.iter().position(|(i, _, _)| i == id) else {
                 continue;
             };
-            let (_, first) = self.in_flight.swap_remove(k);
-            let Some(chart) = self.working.as_mut() else {
+            let (_, first, ahead) = self.in_flight.swap_remove(k);
+            let chart = if ahead {
+                self.ahead.as_mut()
+            } else {
+                self.working.as_mut()
+            };
+            let Some(chart) = chart else {
                 continue;
             };
             match result {
@@ -186,23 +237,30 @@ impl ChartJob {
 
     /// Whether the pool's task `id` is one of this job's.
     pub fn owns(&self, id: u64) -> bool {
-        self.in_flight.iter().any(|(i, _)| *i == id)
+        self.in_flight.iter().any(|(i, _, _)| *i == id)
     }
 
-    /// Shows the refinement once complete and starts the next.
+    /// Shows the refinement once complete and starts the next (the one ahead, if the pool has
+    /// it already).
     fn promote_if_complete(&mut self) {
-        if !self.working.as_ref().is_some_and(|c| c.is_complete()) {
-            return;
-        }
-        self.shown = self.working.take();
-        self.in_flight.clear();
-        self.generation += 1;
-        if let (None, ChartKey::Dimensionless(base, w)) = (&self.boundaries, self.key) {
-            self.boundaries = boundaries(&BoundarySpec::new(base, w.v, w.l)).ok();
-        }
-        if self.level + 1 < LEVELS.len() {
-            self.level += 1;
-            self.start_level();
+        while self.working.as_ref().is_some_and(|c| c.is_complete()) {
+            self.shown = self.working.take();
+            // the bands ahead are now the current refinement's
+            self.in_flight.retain(|(_, _, ahead)| *ahead);
+            for b in &mut self.in_flight {
+                b.2 = false;
+            }
+            self.generation += 1;
+            if let (None, ChartKey::Dimensionless(base, w)) = (&self.boundaries, self.key) {
+                self.boundaries = boundaries(&BoundarySpec::new(base, w.v, w.l)).ok();
+            }
+            if self.level + 1 < self.levels.len() {
+                self.level += 1;
+                match self.ahead.take() {
+                    Some(next) => self.working = Some(next),
+                    None => self.start_level(),
+                }
+            }
         }
     }
 
@@ -217,6 +275,6 @@ impl ChartJob {
     pub fn progress(&self) -> Option<(usize, f32)> {
         self.working
             .as_ref()
-            .map(|c| (LEVELS[self.level], c.progress()))
+            .map(|c| (self.levels[self.level], c.progress()))
     }
 }

@@ -41,6 +41,21 @@ impl ExplorerApp {
             if let Some(n) = &self.export_notice {
                 ui.label(n);
             }
+            let cells = self.state.chart_cells;
+            let grid = egui::ComboBox::from_id_salt("chart.cells")
+                .selected_text(format!("{cells}²"))
+                .width(64.0)
+                .show_ui(ui, |ui| {
+                    for n in crate::app::state::explorer_state::CHART_CELLS {
+                        ui.selectable_value(&mut self.state.chart_cells, n, format!("{n}²"));
+                    }
+                })
+                .response
+                .on_hover_text("Cells a side of the chart's finest grid");
+            crate::app::widgets::handles::mark(ui, "chart.cells", grid.rect);
+            if self.state.chart_cells != cells {
+                self.on_params_changed();
+            }
             if let Some((n, f)) = self.chart.progress() {
                 ui.add(
                     egui::ProgressBar::new(f)

@@ -153,7 +153,7 @@ impl ExplorerApp {
 
     /// An app over a given state (also used by tests without a window).
     pub fn with_state(state: ExplorerState, gpu: bool) -> Self {
-        let chart = ChartJob::new(state.chart_key());
+        let chart = ChartJob::new(state.chart_key(), state.chart_cells);
         let state_for_locus = state.clone();
         let mut app = ExplorerApp {
             state,
@@ -236,8 +236,10 @@ impl ExplorerApp {
 
     /// Restarts the chart if its key changed and refreshes the operating-point summary.
     pub fn on_params_changed(&mut self) {
-        if *self.chart.key() != self.state.chart_key() {
-            self.chart = ChartJob::new(self.state.chart_key());
+        if *self.chart.key() != self.state.chart_key()
+            || self.chart.finest() != self.state.chart_cells
+        {
+            self.chart = ChartJob::new(self.state.chart_key(), self.state.chart_cells);
         }
         match self.state.params.check_ranges() {
             Err(e) => {
@@ -285,6 +287,9 @@ impl eframe::App for ExplorerApp {
         if let Some(f) = platform::edited_fragment() {
             self.apply_link(&f);
         }
+        if let Some(k) = platform::kill_worker_request() {
+            self.pool.kill_worker(k);
+        }
         let ctx = ui.ctx().clone();
         let want = if self.state.dark {
             egui::Theme::Dark
@@ -298,6 +303,7 @@ impl eframe::App for ExplorerApp {
         if (ctx.zoom_factor() - zoom).abs() > 1e-3 {
             ctx.set_zoom_factor(zoom);
         }
+        self.pool.set_waker(&ctx);
         let wall_dt = f64::from(ctx.input(|i| i.stable_dt));
         let budget = chart_budget(wall_dt);
         // the pool's reports go to their jobs; a stale job's tasks are dropped or cancelled

@@ -30,6 +30,11 @@ pub fn edited_fragment() -> Option<String> {
     None
 }
 
+/// No page to ask natively.
+pub fn kill_worker_request() -> Option<usize> {
+    None
+}
+
 /// No URL natively.
 pub fn watch_fragment(_ctx: &egui::Context) {}
 

@@ -18,6 +18,9 @@ use std::time::{Duration, Instant};
 /// The most workers a pool starts.
 pub const MAX_WORKERS: usize = 8;
 
+/// While the threads work, their reports wake the window's frame at most this often.
+pub const REPORT_FRAME_INTERVAL: Duration = Duration::from_millis(200);
+
 /// Least time between two partial reports of a task.
 pub const PARTIAL_EVERY: Duration = Duration::from_millis(150);
 
@@ -34,7 +37,12 @@ pub struct WorkerPool {
     /// Tasks waiting (kept here so that a stale one can be dropped before it starts).
     queue: VecDeque<(u64, Task)>,
     next_id: u64,
+    /// The app's context, woken when a thread reports (shared with the threads).
+    waker: Waker,
 }
+
+/// The context the threads wake after each report, once the app has given it.
+type Waker = Arc<Mutex<Option<egui::Context>>>;
 
 impl WorkerPool {
     /// The pool of the platform's size (or `SHIMMY_WORKERS`).
@@ -54,13 +62,15 @@ impl WorkerPool {
         let (to_workers, tasks) = channel::<Handed>();
         let (reports, from_workers) = channel::<Report>();
         let tasks = Arc::new(Mutex::new(tasks));
+        let waker: Waker = Arc::new(Mutex::new(None));
         let mut size = 0;
         for k in 0..n {
             let tasks = Arc::clone(&tasks);
             let reports = reports.clone();
+            let wake = Arc::clone(&waker);
             let spawned = std::thread::Builder::new()
                 .name(format!("shimmy-worker-{k}"))
-                .spawn(move || worker_loop(&tasks, &reports));
+                .spawn(move || worker_loop(&tasks, &reports, &wake));
             if spawned.is_ok() {
                 size += 1;
             }
@@ -72,11 +82,26 @@ impl WorkerPool {
             running: Vec::new(),
             queue: VecDeque::new(),
             next_id: 1,
+            waker,
+        }
+    }
+
+    /// Wakes `ctx` (a repaint) whenever a thread reports, from now on.
+    pub fn set_waker(&mut self, ctx: &egui::Context) {
+        if let Ok(mut w) = self.waker.lock()
+            && w.is_none()
+        {
+            *w = Some(ctx.clone());
         }
     }
 
     /// Workers able to take tasks (0: run everything here).
     pub fn ready(&self) -> usize {
+        self.size
+    }
+
+    /// Threads it has.
+    pub fn workers(&self) -> usize {
         self.size
     }
 
@@ -125,6 +150,10 @@ impl WorkerPool {
         self.running.len() + self.queue.len()
     }
 
+    /// Threads cannot be killed (the page's e2e kills a Web Worker this way); a task that
+    /// panics is caught in its thread and reported lost instead.
+    pub fn kill_worker(&mut self, _k: usize) {}
+
     /// What the threads said since the last call (partial and last reports).
     pub fn poll(&mut self) -> Vec<Report> {
         let heard: Vec<Report> = self.from_workers.try_iter().collect();
@@ -157,7 +186,22 @@ impl WorkerPool {
     }
 }
 
-fn worker_loop(tasks: &Mutex<Receiver<Handed>>, reports: &Sender<Report>) {
+fn worker_loop(tasks: &Mutex<Receiver<Handed>>, to_pool: &Sender<Report>, waker: &Waker) {
+    // every report wakes the app's frame (once it has given its context)
+    let send = |r: Report| {
+        let last = r.last;
+        let sent = to_pool.send(r).is_ok();
+        if let Ok(w) = waker.lock()
+            && let Some(ctx) = w.as_ref()
+        {
+            if last {
+                ctx.request_repaint();
+            } else {
+                ctx.request_repaint_after(REPORT_FRAME_INTERVAL);
+            }
+        }
+        sent
+    };
     loop {
         let next = match tasks.lock() {
             Ok(rx) => rx.recv(),
@@ -165,19 +209,17 @@ fn worker_loop(tasks: &Mutex<Receiver<Handed>>, reports: &Sender<Report>) {
         };
         let Ok((id, task, cancel)) = next else { return };
         let sent = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            work(id, task, &cancel, reports)
+            work(id, task, &cancel, &send)
         }));
         let ok = sent.unwrap_or_else(|_| {
-            reports
-                .send(Report {
-                    id,
-                    result: Err(JobError::Lost("the task panicked".into())),
-                    last: true,
-                    busy_s: 0.0,
-                    max_step_s: 0.0,
-                    progress: Progress { done: 0, total: 1 },
-                })
-                .is_ok()
+            send(Report {
+                id,
+                result: Err(JobError::Lost("the task panicked".into())),
+                last: true,
+                busy_s: 0.0,
+                max_step_s: 0.0,
+                progress: Progress { done: 0, total: 1 },
+            })
         });
         if !ok {
             return;
@@ -186,7 +228,7 @@ fn worker_loop(tasks: &Mutex<Receiver<Handed>>, reports: &Sender<Report>) {
 }
 
 /// Steps one task to its end (or its cancel), reporting as it goes; false once nobody listens.
-fn work(id: u64, task: Task, cancel: &AtomicBool, reports: &Sender<Report>) -> bool {
+fn work(id: u64, task: Task, cancel: &AtomicBool, send: &dyn Fn(Report) -> bool) -> bool {
     let report = |result, last, busy: Duration, longest: Duration, progress| Report {
         id,
         result,
@@ -199,15 +241,13 @@ fn work(id: u64, task: Task, cancel: &AtomicBool, reports: &Sender<Report>) -> b
     let mut run = match TaskRun::new(task) {
         Ok(run) => run,
         Err(e) => {
-            return reports
-                .send(report(
-                    Err(e),
-                    true,
-                    Duration::ZERO,
-                    Duration::ZERO,
-                    nothing,
-                ))
-                .is_ok();
+            return send(report(
+                Err(e),
+                true,
+                Duration::ZERO,
+                Duration::ZERO,
+                nothing,
+            ));
         }
     };
     let (mut busy, mut longest) = (Duration::ZERO, Duration::ZERO);
@@ -216,15 +256,13 @@ fn work(id: u64, task: Task, cancel: &AtomicBool, reports: &Sender<Report>) -> b
     loop {
         if cancel.load(Ordering::Relaxed) {
             // the pool drops anything a cancelled task says: its last word frees its place
-            return reports
-                .send(report(
-                    Err(JobError::Lost("cancelled".into())),
-                    true,
-                    busy,
-                    longest,
-                    run.progress(),
-                ))
-                .is_ok();
+            return send(report(
+                Err(JobError::Lost("cancelled".into())),
+                true,
+                busy,
+                longest,
+                run.progress(),
+            ));
         }
         let t = Instant::now();
         let step = run.step();
@@ -233,23 +271,16 @@ fn work(id: u64, task: Task, cancel: &AtomicBool, reports: &Sender<Report>) -> b
         longest = longest.max(dt);
         match step {
             Err(e) => {
-                return reports
-                    .send(report(Err(e), true, busy, longest, nothing))
-                    .is_ok();
+                return send(report(Err(e), true, busy, longest, nothing));
             }
             Ok(p) if p.finished() => {
-                return reports
-                    .send(report(Ok(run.report()), true, busy, longest, p))
-                    .is_ok();
+                return send(report(Ok(run.report()), true, busy, longest, p));
             }
             Ok(p) => {
                 if p.done != last_done && last_post.elapsed() >= PARTIAL_EVERY {
                     last_done = p.done;
                     last_post = Instant::now();
-                    if reports
-                        .send(report(Ok(run.report()), false, busy, longest, p))
-                        .is_err()
-                    {
+                    if !send(report(Ok(run.report()), false, busy, longest, p)) {
                         return false;
                     }
                 }

@@ -113,6 +113,16 @@ pub fn edited_fragment() -> Option<String> {
     (edited && hash.len() > 1).then_some(hash)
 }
 
+/// A worker the e2e asks the pool to kill (`document.body.dataset.killWorker = "k"`, testing
+/// the pool's restart of a worker that dies mid-task); the request is taken once.
+pub fn kill_worker_request() -> Option<usize> {
+    let body = web_sys::window()?.document()?.body()?;
+    let ds = body.dataset();
+    let k = ds.get("killWorker")?;
+    ds.delete("killWorker");
+    k.trim().parse().ok()
+}
+
 /// The URL fragment at start-up, if any.
 pub fn initial_fragment() -> Option<String> {
     let hash = web_sys::window()?.location().hash().ok()?;
@@ -242,7 +252,7 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
             let (done, all) = m.sweep.progress();
             let (sup, sub, none) = m.senses.counts();
             format!(
-                "sweep={}/{}:pending={}:cancelled={}:points={}:unstable={}:sweepS={:.2}:sweepBusyS={:.2}:maxStepMs={:.1}:restarts={}:senses={}/{}:super={}:sub={}:none={}:bautin={}:zones={}:senseMaxS={:.2}:sensesS={:.2}:maxJobMs={:.1}:branches={}:branchPoints={}:branchesPending={}:branchBusyS={:.2}:branchMaxStepMs={:.1}:pick={}",
+                "sweep={}/{}:pending={}:cancelled={}:points={}:unstable={}:sweepS={:.2}:sweepBusyS={:.2}:maxStepMs={:.1}:restarts={}:senses={}/{}:super={}:sub={}:none={}:bautin={}:zones={}:senseMaxS={:.2}:sensesS={:.2}:maxJobMs={:.1}:branches={}:branchPoints={}:branchesPending={}:branchBusyS={:.2}:branchS={:.2}:branchMaxStepMs={:.1}:pick={}",
                 done,
                 all,
                 m.sweep.pending(),
@@ -267,6 +277,7 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
                 m.branches.points(),
                 m.branches.pending(),
                 m.branches.busy_s,
+                m.branches.finished_after_s.unwrap_or(-1.0),
                 1e3 * m.branches.max_step_s,
                 m.pick
                     .as_ref()

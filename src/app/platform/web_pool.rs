@@ -23,6 +23,10 @@ use wasm_bindgen::prelude::*;
 /// The most workers a pool starts.
 pub const MAX_WORKERS: usize = 8;
 
+/// While the workers work, their reports wake the page's frame at most this often (each frame
+/// costs the UI thread a core's time under software rendering); the last one at once.
+pub const REPORT_FRAME_INTERVAL: web_time::Duration = web_time::Duration::from_millis(200);
+
 /// A worker's task (driven by `web/worker.js` in the worker): the task of a JSON message, stepped,
 /// its result so far as JSON. Never panics on a bad message: a typed error comes back in the reply.
 #[wasm_bindgen]
@@ -76,6 +80,11 @@ struct Shared {
     slots: Vec<Slot>,
     queue: VecDeque<(u64, String)>,
     reports: Vec<Report>,
+    /// Workers that died and why (the status says so).
+    deaths: Vec<String>,
+    /// The app's context, woken when a worker reports (so that the UI thread draws no frames
+    /// while it only waits for its workers).
+    waker: Option<egui::Context>,
 }
 
 /// Web Workers running tasks.
@@ -139,6 +148,27 @@ impl WorkerPool {
             .count()
     }
 
+    /// Wakes `ctx` (a repaint) whenever a worker reports, from now on.
+    pub fn set_waker(&mut self, ctx: &egui::Context) {
+        let mut sh = self.shared.borrow_mut();
+        if sh.waker.is_none() {
+            sh.waker = Some(ctx.clone());
+        }
+    }
+
+    /// Workers it has or is starting (not those that failed).
+    pub fn workers(&self) -> usize {
+        if self.unavailable.is_some() {
+            return 0;
+        }
+        self.shared
+            .borrow()
+            .slots
+            .iter()
+            .filter(|s| s.ready || s.failed.is_none())
+            .count()
+    }
+
     /// Whether tasks submitted now will run: a worker is ready, or one is still starting.
     pub fn usable(&self) -> bool {
         self.unavailable.is_none()
@@ -158,11 +188,21 @@ impl WorkerPool {
         let sh = self.shared.borrow();
         let ready = sh.slots.iter().filter(|s| s.ready).count();
         let failed = sh.slots.iter().find_map(|s| s.failed.clone());
-        match (ready, failed) {
-            (0, Some(why)) => format!("no workers ({why}): the jobs run in slices of the frame"),
+        let pool = match (ready, failed) {
+            (0, Some(why)) => {
+                return format!("no workers ({why}): the jobs run in slices of the frame");
+            }
             (0, None) => format!("{} Web Workers starting", sh.slots.len()),
             (1, _) => "1 Web Worker".into(),
             (n, _) => format!("{n} Web Workers"),
+        };
+        match sh.deaths.last() {
+            Some(why) => format!(
+                "{pool} ({} died and {} restarted: {why})",
+                sh.deaths.len(),
+                sh.slots.iter().filter(|s| s.restarts > 0).count()
+            ),
+            None => pool,
         }
     }
 
@@ -266,6 +306,7 @@ fn dispatch(sh: &mut Shared) {
         slots,
         queue,
         reports,
+        ..
     } = sh;
     for slot in slots.iter_mut().filter(|s| s.ready && s.running.is_none()) {
         let Some((id, json)) = queue.pop_front() else {
@@ -358,7 +399,9 @@ fn heard(sh: &mut Shared, k: usize, data: &JsValue) {
         }
         "failed" => {
             slot.ready = false;
-            slot.failed = Some(get("error").and_then(|v| v.as_string()).unwrap_or_default());
+            let why = get("error").and_then(|v| v.as_string()).unwrap_or_default();
+            slot.failed = Some(why.clone());
+            sh.deaths.push(why);
         }
         other => {
             slot.ready = false;
@@ -366,6 +409,19 @@ fn heard(sh: &mut Shared, k: usize, data: &JsValue) {
         }
     }
     dispatch(sh);
+}
+
+/// Wakes the app's frame after a report: at once when no task is left, else within
+/// [`REPORT_FRAME_INTERVAL`].
+fn wake(sh: &Shared) {
+    let Some(ctx) = &sh.waker else {
+        return;
+    };
+    if sh.queue.is_empty() && sh.slots.iter().all(|s| s.running.is_none()) {
+        ctx.request_repaint();
+    } else {
+        ctx.request_repaint_after(REPORT_FRAME_INTERVAL);
+    }
 }
 
 fn died(sh: &mut Shared, k: usize, why: String) {
@@ -378,7 +434,8 @@ fn died(sh: &mut Shared, k: usize, why: String) {
     {
         sh.reports.push(lost(id, why.clone()));
     }
-    slot.failed = Some(why);
+    slot.failed = Some(why.clone());
+    sh.deaths.push(why);
 }
 
 /// `?workers=N`, else `navigator.hardwareConcurrency − 1`, within 1…[`MAX_WORKERS`] (N may be 0).
@@ -434,12 +491,14 @@ fn spawn(
         Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |e: web_sys::MessageEvent| {
             if let Ok(mut s) = sh.try_borrow_mut() {
                 heard(&mut s, k, &e.data());
+                wake(&s);
             }
         });
     let sh = Rc::clone(shared);
     let on_error = Closure::<dyn FnMut(web_sys::ErrorEvent)>::new(move |e: web_sys::ErrorEvent| {
         if let Ok(mut s) = sh.try_borrow_mut() {
             died(&mut s, k, format!("the worker failed: {}", e.message()));
+            wake(&s);
         }
     });
     worker.set_onmessage(Some(on_message.as_ref().unchecked_ref()));

@@ -1,13 +1,18 @@
-//! The bifurcation diagram A_ψ against one parameter along a line through the operating point,
-//! advanced a slice at a time under the frame budget and restarted when anything it depends on
-//! changes; when finished, the orbits at the operating point (for the phase-space view).
+//! The bifurcation diagram A_ψ against one parameter along a line through the operating point: a
+//! task of the worker pool (issue 20; the core's
+//! [`BranchesJob`](crate::orbit::branches_job::BranchesJob) stepped), stepped here under the
+//! frame budget where the page has no workers; its branches stream in, and when finished the
+//! orbits at the operating point come with the last report (for the phase-space view);
+//! restarted when anything it depends on changes.
 
+use crate::app::pool::WorkerPool;
 use crate::app::state::nonlinear_state::NonlinearSettings;
-use crate::orbit::branches_job::BranchesJob;
-use crate::orbit::rigid::RigidFamily;
+use crate::app::tasks::TaskGroup;
+use crate::job::{Report, RigidBranchesTask, Task, TaskOutput};
+use crate::orbit::branch_curve::{BranchCurve, BranchCurves};
 use crate::orbit::shooting::Orbit;
 use crate::orbit::trolley::CycleReport;
-use web_time::{Duration, Instant};
+use web_time::Duration;
 
 /// Most points per branch.
 pub const MAX_POINTS: usize = 300;
@@ -16,7 +21,8 @@ pub const MAX_POINTS: usize = 300;
 #[derive(Default)]
 pub struct DiagramJob {
     key: Option<NonlinearSettings>,
-    job: Option<BranchesJob>,
+    group: Option<TaskGroup>,
+    curves: BranchCurves,
     /// The orbits at the operating point, once the branches are done.
     pub cycles: Vec<(Orbit, CycleReport)>,
     /// Whether `cycles` is final for the key.
@@ -27,6 +33,7 @@ pub struct DiagramJob {
     pub restarts: u64,
     /// Bumped whenever `cycles` changes.
     pub cycles_generation: u64,
+    progress: (usize, usize),
 }
 
 /// What the diagram depends on (ψ0 does not restart it).
@@ -44,66 +51,100 @@ impl DiagramJob {
         if self.key == Some(key) {
             return;
         }
-        self.key = Some(key);
-        self.restarts += 1;
-        self.cycles.clear();
-        self.cycles_ready = false;
-        self.cycles_generation += 1;
-        let (from, to) = s.diagram.range();
+        *self = DiagramJob {
+            key: Some(key),
+            restarts: self.restarts + 1,
+            cycles_generation: self.cycles_generation + 1,
+            ..DiagramJob::default()
+        };
         let made = s.check().and_then(|()| {
-            BranchesJob::new(s.trolley(), s.diagram.index(), from, to, MAX_POINTS)
-                .map_err(|e| e.to_string())
+            let task = RigidBranchesTask {
+                trolley: s.trolley(),
+                param: s.diagram.index(),
+                range: s.diagram.range(),
+                max_points: MAX_POINTS,
+            };
+            // checked here too, so that a bad point says why at once
+            task.start().map_err(|e| e.to_string())?;
+            Ok(task)
         });
         match made {
-            Ok(j) => {
-                self.job = Some(j);
-                self.error = None;
-            }
-            Err(e) => {
-                self.job = None;
-                self.error = Some(format!("Bifurcation diagram: {e}"));
-            }
+            Ok(task) => self.group = Some(TaskGroup::new(vec![Task::RigidBranches(task)])),
+            Err(e) => self.error = Some(format!("Bifurcation diagram: {e}")),
         }
     }
 
-    /// The parameter index and line of the diagram, and its branches so far.
-    pub fn branches(&self) -> &[crate::orbit::branch::Branch<RigidFamily>] {
-        self.job.as_ref().map_or(&[], |j| j.branches())
+    /// The branches so far.
+    pub fn branches(&self) -> &[BranchCurve] {
+        &self.curves.curves
     }
 
     /// What failed on the way (the rest was kept).
     pub fn notes(&self) -> &[String] {
-        self.job.as_ref().map_or(&[], |j| j.notes())
+        &self.curves.notes
     }
 
     /// Whether work remains.
     pub fn pending(&self) -> bool {
-        self.job.as_ref().is_some_and(|j| !j.done()) || (self.job.is_some() && !self.cycles_ready)
+        self.group.as_ref().is_some_and(|g| !g.over())
     }
 
-    /// Steps the job until `budget` is spent; when the branches are complete, finds the orbits at
-    /// the operating point (once). True while work remains.
-    pub fn advance(&mut self, budget: Duration) -> bool {
-        let Some(job) = self.job.as_mut() else {
+    /// Whether the pool's task `id` is this job's.
+    pub fn owns(&self, id: u64) -> bool {
+        self.group.as_ref().is_some_and(|g| g.owns(id))
+    }
+
+    /// Hands the task to the pool where it has workers, else steps it here while `budget` is not
+    /// spent; true while it needs frames here (its pooled task's reports wake the frame;
+    /// [`Self::pending`] says whether work remains).
+    pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
+        let Some(g) = self.group.as_mut() else {
             return false;
         };
-        let start = Instant::now();
-        while !job.done() && start.elapsed() < budget {
-            job.step();
+        let mut out = Vec::new();
+        let going = g.advance(budget, pool, &mut out);
+        self.take(out);
+        going
+    }
+
+    /// Takes the task's reports among the pool's.
+    pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
+        let Some(g) = self.group.as_mut() else {
+            return;
+        };
+        let mut out = Vec::new();
+        g.receive(reports, pool, &mut out);
+        self.take(out);
+    }
+
+    fn take(&mut self, out: Vec<(usize, TaskOutput)>) {
+        let Some(g) = self.group.as_ref() else {
+            return;
+        };
+        let (done, total) = g.progress();
+        self.progress = (done, total.saturating_sub(done));
+        if let Some(e) = g.errors().next() {
+            self.error = Some(format!("Bifurcation diagram: {e}"));
         }
-        if job.done() && !self.cycles_ready && start.elapsed() < budget {
-            self.cycles = job.cycles_here();
+        for (_, o) in out {
+            if let TaskOutput::RigidBranches(u) = o {
+                self.curves.apply(u.branches);
+                if let Some(cycles) = u.cycles {
+                    self.cycles = cycles;
+                    self.cycles_ready = true;
+                    self.cycles_generation += 1;
+                }
+            }
+        }
+        // a job that ended without its orbits (it failed) has none at the point
+        if g.over() && !self.cycles_ready {
             self.cycles_ready = true;
             self.cycles_generation += 1;
         }
-        self.pending()
     }
 
     /// (done units, units left) for a progress bar; `None` when finished or failed.
     pub fn progress(&self) -> Option<(usize, usize)> {
-        self.job
-            .as_ref()
-            .filter(|j| !j.done())
-            .map(BranchesJob::progress)
+        self.pending().then_some(self.progress)
     }
 }

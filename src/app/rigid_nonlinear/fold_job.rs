@@ -88,7 +88,8 @@ impl FoldJob {
     }
 
     /// Hands the task to the pool where it has workers, else steps it here while `budget` is not
-    /// spent (a step once begun runs to its end); true while work remains.
+    /// spent (a step once begun runs to its end); true while it needs frames here
+    /// (its pooled tasks' reports wake the frame; [`Self::pending`] says whether work remains).
     pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
         let Some(g) = self.group.as_mut() else {
             return false;

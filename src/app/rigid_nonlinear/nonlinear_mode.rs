@@ -67,11 +67,12 @@ impl NonlinearMode {
         let start = Instant::now();
         self.frames += 1;
         let left = |start: Instant| budget.saturating_sub(start.elapsed());
-        let (fold, diagram) = if self.frames.is_multiple_of(2) {
+        // in the pool, the chart of Fig 3.8 first (first come, first served); here, by turns
+        let (fold, diagram) = if pool.usable() || self.frames.is_multiple_of(2) {
             let f = self.fold.advance(left(start), pool);
-            (f, self.diagram.advance(left(start)))
+            (f, self.diagram.advance(left(start), pool))
         } else {
-            let d = self.diagram.advance(left(start));
+            let d = self.diagram.advance(left(start), pool);
             (self.fold.advance(left(start), pool), d)
         };
         if self.diagram.cycles_ready {
@@ -87,11 +88,12 @@ impl NonlinearMode {
     /// Takes the jobs' reports among the pool's.
     pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
         self.fold.receive(reports, pool);
+        self.diagram.receive(reports, pool);
     }
 
     /// Whether the pool's task `id` is one of the jobs'.
     pub fn owns(&self, id: u64) -> bool {
-        self.fold.owns(id)
+        self.fold.owns(id) || self.diagram.owns(id)
     }
 
     /// Every error of the jobs, for notices.

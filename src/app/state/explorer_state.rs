@@ -93,6 +93,17 @@ pub struct ExplorerState {
     /// The pure-rolling orbit branches drawn in the sweep's amplitude diagram.
     #[serde(default)]
     pub tyre_branches: crate::app::state::tyre_sweep_state::TyreBranchSettings,
+    /// Cells a side of the chart's finest refinement (one of [`CHART_CELLS`]).
+    #[serde(default = "default_chart_cells")]
+    pub chart_cells: usize,
+}
+
+/// The chart's finest refinements offered (cells a side): the default, and finer ones for a
+/// close look or a print (the pool's workers count them).
+pub const CHART_CELLS: [usize; 4] = [300, 400, 600, 800];
+
+fn default_chart_cells() -> usize {
+    CHART_CELLS[0]
 }
 
 /// Settings of the live simulation (persisted with the state).
@@ -199,6 +210,7 @@ impl ExplorerState {
             senses_on: false,
             zones_on: false,
             tyre_branches: Default::default(),
+            chart_cells: default_chart_cells(),
         }
     }
 
@@ -219,6 +231,7 @@ impl ExplorerState {
                 senses_on: self.senses_on,
                 zones_on: self.zones_on,
                 tyre_branches: self.tyre_branches,
+                chart_cells: self.chart_cells,
                 ..ExplorerState::for_model(kind)
             };
             self.params.zeta = zeta;

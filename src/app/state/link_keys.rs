@@ -274,4 +274,7 @@ pub const LINK_KEYS: &[LinkKey] = &[
     // the Hopf boundaries' senses on the chart, and the bistable zones
     switch!("senses", |s| s.senses_on),
     switch!("zones", |s| s.zones_on),
+    number!("cells", false, |s| s.chart_cells as f64, |s, x| s
+        .chart_cells =
+        x as usize),
 ];

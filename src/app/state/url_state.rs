@@ -146,6 +146,15 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
         ));
         state.tyre_branches = defaults.tyre_branches;
     }
+    if !crate::app::state::explorer_state::CHART_CELLS.contains(&state.chart_cells) {
+        notices.push(format!(
+            "cells = {} is not a chart resolution offered ({:?}): kept {}",
+            state.chart_cells,
+            crate::app::state::explorer_state::CHART_CELLS,
+            defaults.chart_cells
+        ));
+        state.chart_cells = defaults.chart_cells;
+    }
     if let Some(rig) = state.rig_chart
         && !rig.is_usable()
     {

@@ -25,7 +25,9 @@ impl TaskGroup {
     }
 
     /// Advances the tasks in order under `budget` (the pooled ones only start; the others step
-    /// here); their reports go to `out` as (task index, output). True while work remains.
+    /// here); their reports go to `out` as (task index, output). True while it needs frames
+    /// here (a task stepped here, or not started); the pooled tasks' reports come back through
+    /// [`Self::receive`], waking the frame ([`WorkerPool::set_waker`]).
     pub fn advance(
         &mut self,
         budget: Duration,
@@ -43,7 +45,7 @@ impl TaskGroup {
             out.extend(got.drain(..).map(|o| (k, o)));
         }
         self.note_end();
-        !self.over()
+        self.slots.iter().any(|s| !s.over() && !s.pooled())
     }
 
     /// Takes the group's reports among the pool's.

@@ -208,7 +208,9 @@ impl SenseJob {
             self.busy_s += start.elapsed().as_secs_f64();
             self.after_progress();
         }
-        self.pending()
+        // the points out in the pool come back through `receive`, their reports waking the frame
+        let waiting_on_pool = pool.ready() > 0 && self.done < self.points.len();
+        self.pending() && !waiting_on_pool
     }
 
     /// Hands every point not yet sensed nor out to the pool.

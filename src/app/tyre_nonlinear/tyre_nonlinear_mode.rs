@@ -58,8 +58,11 @@ impl TyreNonlinearMode {
     }
 
     /// One frame of work: the sweep, the orbit branches and the senses share `budget`, taking
-    /// turns to go first (all of them go to the pool's workers where it has them, and only
-    /// start here); true while anything is left to do.
+    /// turns to go first where they run here. Where the pool has workers they only start here,
+    /// in an order for the pool's first come, first served: with one worker the sweep (Fig
+    /// 5.23c's main curve) first, then the chart's senses, then the branches; with more, the
+    /// branches first (one long task: the longest first keeps the last one short), then the
+    /// sweep's parts and the senses. True while it needs frames here.
     pub fn frame(
         &mut self,
         state: &ExplorerState,
@@ -70,12 +73,17 @@ impl TyreNonlinearMode {
         self.frames += 1;
         let sweep_on = state.tyre_sweep_on;
         let mut going = false;
-        for k in 0..3 {
+        let order = match (pool.usable(), pool.workers()) {
+            (false, _) => [0, 1, 2].map(|k| (self.frames as usize + k) % 3),
+            (true, 0 | 1) => [0, 1, 2],
+            (true, _) => [2, 0, 1],
+        };
+        for job in order {
             let left = budget.saturating_sub(start.elapsed());
-            going |= match (self.frames + k) % 3 {
+            going |= match job {
                 0 => sweep_on && self.sweep.advance(left, pool),
-                1 => sweep_on && self.branches.advance(left, pool),
-                _ => self.senses.advance(left, pool),
+                1 => self.senses.advance(left, pool),
+                _ => sweep_on && self.branches.advance(left, pool),
             };
         }
         self.last_frame_s = start.elapsed().as_secs_f64();

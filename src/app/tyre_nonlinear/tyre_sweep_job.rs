@@ -165,7 +165,8 @@ impl TyreSweepJob {
 
     /// Advances the parts: hands them to the pool where it has workers, else steps them here
     /// while `budget` is not spent (a step, ≈ 1 s of simulated time, once begun runs to its
-    /// end); true while work remains.
+    /// end); true while it needs frames here
+    /// (its pooled tasks' reports wake the frame; [`Self::pending`] says whether work remains).
     pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
         let Some(g) = self.group.as_mut() else {
             return false;

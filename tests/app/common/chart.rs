@@ -11,7 +11,8 @@ pub fn finish(job: &mut ChartJob, pool: &mut WorkerPool) -> usize {
     loop {
         let done = pool.poll();
         job.receive(&done);
-        if !job.advance(Duration::from_millis(50), pool) {
+        job.advance(Duration::from_millis(50), pool);
+        if !job.pending() {
             return frames;
         }
         frames += 1;

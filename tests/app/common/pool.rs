@@ -8,8 +8,8 @@ pub fn here() -> WorkerPool {
     WorkerPool::with_workers(0)
 }
 
-/// Frames of `frame` (poll the pool, hand its reports over, advance) until it says no work is
-/// left (bounded: a job that never ends fails the test). Sleeps a little while the pool works.
+/// Frames of `frame` (poll the pool, hand its reports over, advance, say whether work is
+/// pending) until no work is left (bounded: a job that never ends fails the test). Sleeps a little while the pool works.
 pub fn frames_until_done(
     pool: &mut WorkerPool,
     mut frame: impl FnMut(&mut WorkerPool) -> bool,

@@ -156,7 +156,8 @@ fn a_sweep_in_the_pool_equals_the_sweep_stepped_here() {
         frames_until_done(pool, |pool| {
             let reports = pool.poll();
             job.receive(&reports, pool);
-            job.advance(Duration::from_millis(6), pool)
+            job.advance(Duration::from_millis(6), pool);
+            job.pending()
         });
         job
     };

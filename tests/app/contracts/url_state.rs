@@ -121,3 +121,32 @@ fn the_lessons_parameters_come_from_the_link_key_table() {
     );
     assert_eq!(Param::parse("rig").and_then(|p| p.value(&s)), None);
 }
+
+/// The chart's finest grid from a link (`cells`): one of the offered sides, kept with its
+/// notice otherwise; a 400² chart refined by the pool's threads has 400 cells a side.
+#[test]
+fn a_link_sets_the_charts_finest_grid() {
+    use shimmy::app::chart::chart_job::ChartJob;
+    use shimmy::app::pool::WorkerPool;
+    use shimmy::app::state::explorer_state::CHART_CELLS;
+    let base = ExplorerState::default();
+    assert_eq!(base.chart_cells, 300);
+    let frag = to_fragment(&ExplorerState {
+        chart_cells: 400,
+        ..base.clone()
+    });
+    assert!(frag.contains("cells=400"), "{frag}");
+    let (s, notices) = from_fragment(&frag, &base);
+    assert_eq!((s.chart_cells, notices.len()), (400, 0));
+    let (s, notices) = from_fragment(&frag.replace("cells=400", "cells=123"), &base);
+    assert_eq!(s.chart_cells, 300);
+    assert!(
+        notices.iter().any(|n| n.contains("cells = 123")),
+        "{notices:?}"
+    );
+    assert!(CHART_CELLS.contains(&400));
+    let mut job = ChartJob::new(s.chart_key(), 400);
+    crate::common::chart::finish(&mut job, &mut WorkerPool::with_workers(2));
+    let chart = job.shown.as_ref().expect("a chart");
+    assert_eq!((chart.v_axis.len(), chart.l_axis.len()), (400, 400));
+}

@@ -2,7 +2,7 @@
 //! the rig plane's counts (the (v, l) chart).
 
 use crate::common::chart::finish;
-use shimmy::app::chart::chart_job::{ChartJob, LEVELS};
+use shimmy::app::chart::chart_job::{COARSE_LEVELS, ChartJob};
 use shimmy::app::pool::WorkerPool;
 use shimmy::app::{ExplorerApp, ExplorerState};
 use shimmy::model::ModelKind;
@@ -11,11 +11,11 @@ use shimmy::stability::chart::{ChartSpec, StabilityChart, count_at};
 #[test]
 fn a_chart_job_refines_to_the_finest_level_with_exact_counts() {
     let state = ExplorerState::default();
-    let mut job = ChartJob::new(state.chart_key());
+    let mut job = ChartJob::new(state.chart_key(), state.chart_cells);
     finish(&mut job, &mut WorkerPool::with_workers(0));
     let chart = job.shown.as_ref().expect("a chart");
-    assert_eq!(chart.v_axis.len(), LEVELS[LEVELS.len() - 1]);
-    assert_eq!(job.generation, LEVELS.len() as u64);
+    assert_eq!(chart.v_axis.len(), 300);
+    assert_eq!(job.generation, (COARSE_LEVELS.len() + 1) as u64);
     assert!(
         job.boundaries
             .as_ref()
@@ -37,15 +37,15 @@ fn a_pooled_chart_equals_the_single_thread_chart() {
     let mut rig_state = ExplorerState::for_model(ModelKind::Steer);
     rig_state.rig_chart = Some(RigChart::fig_5_10(3.17));
     for key in [state.chart_key(), rig_state.chart_key()] {
-        let mut here = ChartJob::new(key);
+        let mut here = ChartJob::new(key, 300);
         finish(&mut here, &mut WorkerPool::with_workers(0));
         let single = here.shown.clone().expect("a chart");
         for workers in [1, 3] {
             let mut pool = WorkerPool::with_workers(workers);
             assert_eq!(pool.ready(), workers);
-            let mut pooled = ChartJob::new(key);
+            let mut pooled = ChartJob::new(key, 300);
             finish(&mut pooled, &mut pool);
-            assert_eq!(pooled.generation, LEVELS.len() as u64);
+            assert_eq!(pooled.generation, (COARSE_LEVELS.len() + 1) as u64);
             assert_eq!(pooled.shown.as_ref(), Some(&single), "{workers} workers");
         }
     }
@@ -55,12 +55,12 @@ fn a_pooled_chart_equals_the_single_thread_chart() {
         base: state.params.at(1.0, 1.0),
         v_range: w.v,
         l_range: w.l,
-        n_v: LEVELS[LEVELS.len() - 1],
-        n_l: LEVELS[LEVELS.len() - 1],
+        n_v: 300,
+        n_l: 300,
     })
     .unwrap()
     .compute_all();
-    let mut pooled = ChartJob::new(state.chart_key());
+    let mut pooled = ChartJob::new(state.chart_key(), state.chart_cells);
     finish(&mut pooled, &mut WorkerPool::with_workers(2));
     assert_eq!(pooled.shown.map(|c| c.unstable), Some(alone.unstable));
 }

@@ -27,7 +27,8 @@ fn a_pick_sets_the_point_and_the_start_and_the_motion_parts_at_the_edge() {
     frames_until_done(&mut pool, |pool| {
         let reports = pool.poll();
         m.sweep.receive(&reports, pool);
-        m.sweep.advance(Duration::from_millis(6), pool)
+        m.sweep.advance(Duration::from_millis(6), pool);
+        m.sweep.pending()
     });
     let r = m.sweep.result.clone();
     let edge = r

@@ -17,7 +17,7 @@ fn point_b_diagram_finds_the_stable_3_40_hz_orbit_and_an_unstable_one_inside() {
     let m = app.nonlinear.as_mut().expect("jobs");
     let mut frames = 0;
     while (m.diagram.pending() || !m.diagram.cycles_ready) && frames < 20_000 {
-        m.diagram.advance(Duration::from_millis(6));
+        m.diagram.advance(Duration::from_millis(6), &mut here());
         frames += 1;
     }
     m.frame(&settings, Duration::ZERO, 0.0, Duration::ZERO, &mut here());

@@ -151,3 +151,49 @@ fn bad_analysis_inputs_get_a_typed_error() {
     let why = bad(Task::FoldChart(FoldChartSpec::fig_3_8(f64::NAN)));
     assert!(!why.is_empty());
 }
+
+/// The rigid wheel's diagram at Fig 3.8's point B (v = 3 m/s, l = 0.1 m, b_l = 0.5 N s/m, in v
+/// over 0.05–8 m/s) streamed as JSON updates adds up to the branches and orbits computed here.
+#[test]
+fn the_rigid_diagram_streamed_adds_up_to_the_one_computed_here() {
+    use shimmy_core::job::RigidBranchesTask;
+    use shimmy_core::orbit::branches_job::BranchesJob;
+    use shimmy_core::orbit::rigid::param;
+    use shimmy_core::orbit::trolley::trolley;
+    let t = trolley(3.0, 0.1, 0.5, 100.0);
+    let mut direct = BranchesJob::new(t, param::V, 0.05, 8.0, 120).expect("a job");
+    while direct.step() {}
+    let want: Vec<BranchCurve> = direct.branches().iter().map(BranchCurve::from).collect();
+    let task = Task::RigidBranches(RigidBranchesTask {
+        trolley: t,
+        param: param::V,
+        range: (0.05, 8.0),
+        max_points: 120,
+    });
+    let mut run = JsonTaskRun::new(&task.to_json());
+    let mut curves = BranchCurves::default();
+    let mut cycles = None;
+    let mut steps = 0usize;
+    loop {
+        let going = run.step();
+        steps += 1;
+        if steps.is_multiple_of(5) || !going {
+            match reply_of_json(&run.reply()) {
+                Ok(TaskOutput::RigidBranches(u)) => {
+                    curves.apply(u.branches);
+                    cycles = cycles.or(u.cycles);
+                }
+                other => panic!("not the diagram: {other:?}"),
+            }
+        }
+        if !going {
+            break;
+        }
+        assert!(steps < 1_000_000);
+    }
+    assert!(!want.is_empty());
+    assert_eq!(curves.curves, want);
+    let cycles = cycles.expect("the orbits at the point, with the last report");
+    assert_eq!(cycles, direct.cycles_here());
+    assert!(cycles.iter().any(|(_, r)| r.stable), "{cycles:?}");
+}

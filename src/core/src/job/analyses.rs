@@ -1,11 +1,16 @@
 //! The nonlinear analyses as tasks (issue 20): a speed sweep's parts (Fig 5.23c), the tyre's
 //! pure-rolling orbit branches of a rig row (Fig 5.23c's curves), the rigid wheel's fold chart
-//! (Fig 3.8). Each is checked first, since a worker's message may carry anything.
+//! (Fig 3.8) and its bifurcation diagram (the branches through a point, sec. 3.4). Each is
+//! checked first, since a worker's message may carry anything.
 
 use super::JobError;
+use crate::model::TrolleyDimensional;
 use crate::orbit::branch_curve::{BranchesUpdate, UpdateCursor};
+use crate::orbit::branches_job::BranchesJob;
 use crate::orbit::fold_chart::{FoldChartJob, FoldChartSpec};
 use crate::orbit::hopf_branches::HopfBranches;
+use crate::orbit::shooting::Orbit;
+use crate::orbit::trolley::CycleReport;
 use crate::orbit::tyre::{TyreFamily, long_branch_settings, param};
 use crate::orbit::tyre_cycles::hopf_branches;
 use crate::sim::sweep::{SweepPart, SweepPartRun, SweepSpec};
@@ -112,4 +117,65 @@ impl TyreBranchesRun {
 /// Checks a fold chart's spec and starts it.
 pub fn start_fold_chart(spec: FoldChartSpec) -> Result<FoldChartJob, JobError> {
     FoldChartJob::new(spec).map_err(|e| JobError::BadInput(e.0))
+}
+
+/// The rigid wheel's orbit branches through a point in one parameter (the nonlinear mode's
+/// bifurcation diagram): [`BranchesJob`] of the trolley.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RigidBranchesTask {
+    /// The trolley at the point.
+    pub trolley: TrolleyDimensional,
+    /// The parameter ([`crate::orbit::rigid::param`]).
+    pub param: usize,
+    /// Its range.
+    pub range: (f64, f64),
+    /// Most points per branch.
+    pub max_points: usize,
+}
+
+impl RigidBranchesTask {
+    /// The job, once the task checks out.
+    pub fn start(&self) -> Result<RigidBranchesRun, JobError> {
+        if !(1..=MAX_BRANCH_POINTS).contains(&self.max_points) {
+            return Err(JobError::BadInput(format!(
+                "{} points per branch (1–{MAX_BRANCH_POINTS})",
+                self.max_points
+            )));
+        }
+        let (a, b) = self.range;
+        let job = BranchesJob::new(self.trolley, self.param, a, b, self.max_points)
+            .map_err(|e| JobError::BadInput(e.0))?;
+        Ok(RigidBranchesRun {
+            job,
+            cursor: UpdateCursor::default(),
+        })
+    }
+}
+
+/// What is new on the diagram's branches; once the job is done, the orbits at the point.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RigidBranchesUpdate {
+    /// The branches' news.
+    pub branches: BranchesUpdate,
+    /// The orbits at the point's own parameter value, smallest first (`None` until done).
+    pub cycles: Option<Vec<(Orbit, CycleReport)>>,
+}
+
+/// The diagram's branches stepped, with what of them has been reported.
+pub struct RigidBranchesRun {
+    /// The job.
+    pub job: BranchesJob,
+    cursor: UpdateCursor,
+}
+
+impl RigidBranchesRun {
+    /// What is new since the last report.
+    pub fn update(&mut self) -> RigidBranchesUpdate {
+        RigidBranchesUpdate {
+            branches: self
+                .cursor
+                .update_from(self.job.branches(), Vec::new(), self.job.notes()),
+            cycles: self.job.done().then(|| self.job.cycles_here()),
+        }
+    }
 }

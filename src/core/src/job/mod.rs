@@ -16,7 +16,8 @@ mod task_run;
 mod threads;
 
 pub use analyses::{
-    MAX_BRANCH_MESH, MAX_BRANCH_POINTS, SweepPartTask, TyreBranchesRun, TyreBranchesTask,
+    MAX_BRANCH_MESH, MAX_BRANCH_POINTS, RigidBranchesRun, RigidBranchesTask, RigidBranchesUpdate,
+    SweepPartTask, TyreBranchesRun, TyreBranchesTask,
 };
 pub use chart_band::{ChartBand, ChartBandJob, ChartBandOutput};
 pub use sense_point::{SenseMark, SensePointTask, SenseResult, SenseTarget};

@@ -3,7 +3,7 @@
 //! page the two cross the worker boundary as JSON ([`JsonTaskRun`]; serde_json with exact float
 //! round trips, so a pooled result equals the single-thread one bit for bit).
 
-use super::analyses::{SweepPartTask, TyreBranchesTask};
+use super::analyses::{RigidBranchesTask, RigidBranchesUpdate, SweepPartTask, TyreBranchesTask};
 use super::{ChartBand, ChartBandOutput, JobError, Progress, SensePointTask, SenseResult, TaskRun};
 use crate::orbit::branch_curve::BranchesUpdate;
 use crate::orbit::fold_chart::{FoldChart, FoldChartSpec};
@@ -23,6 +23,8 @@ pub enum Task {
     TyreBranches(TyreBranchesTask),
     /// The rigid wheel's fold chart (Fig 3.8).
     FoldChart(FoldChartSpec),
+    /// The rigid wheel's orbit branches through a point (its bifurcation diagram).
+    RigidBranches(RigidBranchesTask),
 }
 
 /// A task's result (so far, in a partial report).
@@ -38,6 +40,8 @@ pub enum TaskOutput {
     TyreBranches(BranchesUpdate),
     /// The fold chart.
     FoldChart(FoldChart),
+    /// What is new on the diagram's branches (and, at the end, the orbits at the point).
+    RigidBranches(Box<RigidBranchesUpdate>),
 }
 
 impl TaskOutput {

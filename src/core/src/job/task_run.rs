@@ -4,7 +4,7 @@
 //! thread, where there is no pool, steps it under its frame budget. Whatever runs it, the same
 //! code computes the same numbers.
 
-use super::analyses::{SweepPartTask, TyreBranchesRun, start_fold_chart};
+use super::analyses::{RigidBranchesRun, SweepPartTask, TyreBranchesRun, start_fold_chart};
 use super::{ChartBandJob, Job, JobError, Progress, SensePointTask, SenseResult, Task, TaskOutput};
 use crate::orbit::fold_chart::FoldChartJob;
 use crate::sim::sweep::SweepPartRun;
@@ -19,6 +19,7 @@ enum Run {
     SweepPart(Box<SweepPartRun>),
     TyreBranches(Box<TyreBranchesRun>),
     FoldChart(Box<FoldChartJob>),
+    RigidBranches(Box<RigidBranchesRun>),
 }
 
 /// A task under way.
@@ -40,6 +41,7 @@ impl TaskRun {
             Task::SweepPart(t) => Run::SweepPart(Box::new(SweepPartTask::start(&t)?)),
             Task::TyreBranches(t) => Run::TyreBranches(Box::new(t.start()?)),
             Task::FoldChart(spec) => Run::FoldChart(Box::new(start_fold_chart(spec)?)),
+            Task::RigidBranches(t) => Run::RigidBranches(Box::new(t.start()?)),
         };
         Ok(TaskRun {
             run,
@@ -78,6 +80,11 @@ impl TaskRun {
                 let (done, left) = job.progress();
                 (going, (done, done + left))
             }
+            Run::RigidBranches(r) => {
+                let going = r.job.step();
+                let (done, left) = r.job.progress();
+                (going, (done, done + left))
+            }
         };
         self.progress = if going {
             Progress {
@@ -113,6 +120,7 @@ impl TaskRun {
             Run::SweepPart(r) => TaskOutput::SweepPiece(r.piece()),
             Run::TyreBranches(r) => TaskOutput::TyreBranches(r.update()),
             Run::FoldChart(job) => TaskOutput::FoldChart(job.chart_with_running()),
+            Run::RigidBranches(r) => TaskOutput::RigidBranches(Box::new(r.update())),
         }
     }
 

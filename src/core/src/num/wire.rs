@@ -77,3 +77,41 @@ pub mod complex_vec {
             .collect())
     }
 }
+
+/// A dense matrix as `{"rows": r, "cols": c, "data": [column-major]}`. Use as
+/// `#[serde(with = "crate::num::wire::matrix")]`.
+pub mod matrix {
+    use nalgebra::DMatrix;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer, de::Error};
+
+    #[derive(Serialize, Deserialize)]
+    struct Wire {
+        rows: usize,
+        cols: usize,
+        data: Vec<f64>,
+    }
+
+    /// Writes the matrix.
+    pub fn serialize<S: Serializer>(m: &DMatrix<f64>, s: S) -> Result<S::Ok, S::Error> {
+        Wire {
+            rows: m.nrows(),
+            cols: m.ncols(),
+            data: m.as_slice().to_vec(),
+        }
+        .serialize(s)
+    }
+
+    /// Reads it back (its size checked against its data).
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<DMatrix<f64>, D::Error> {
+        let w = Wire::deserialize(d)?;
+        if w.rows.checked_mul(w.cols) != Some(w.data.len()) {
+            return Err(D::Error::custom(format!(
+                "a {} × {} matrix with {} numbers",
+                w.rows,
+                w.cols,
+                w.data.len()
+            )));
+        }
+        Ok(DMatrix::from_vec(w.rows, w.cols, w.data))
+    }
+}

@@ -89,24 +89,58 @@ impl<F: Family> From<&Branch<F>> for BranchCurve {
     }
 }
 
-/// How much of each branch has been sent.
+/// How much of each branch has been sent: its points and events, its end, and its first point's
+/// period (a branch list whose branch at an index was replaced is sent again from its start).
 #[derive(Clone, Debug, Default)]
 pub struct UpdateCursor {
-    sent: Vec<(usize, usize, Option<BranchEnd>)>,
+    sent: Vec<Sent>,
+}
+
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Sent {
+    points: usize,
+    events: usize,
+    end: Option<BranchEnd>,
+    first_period_s: Option<f64>,
 }
 
 impl UpdateCursor {
     /// What is new on `job`'s branches since the last call (everything the first time).
     pub fn update<F: Family>(&mut self, job: &HopfBranches<F>) -> BranchesUpdate {
-        let branches = job.branches();
-        self.sent.resize(branches.len(), (0, 0, None));
+        let hopf = job.hopf_points().iter().map(|h| h.value).collect();
+        self.update_from(job.branches(), hopf, job.notes())
+    }
+
+    /// What is new on `branches` since the last call, with the Hopf values and notes as they
+    /// now are.
+    pub fn update_from<F: Family>(
+        &mut self,
+        branches: &[Branch<F>],
+        hopf_values: Vec<f64>,
+        notes: &[String],
+    ) -> BranchesUpdate {
+        self.sent.resize(branches.len(), Sent::default());
         let mut curves = Vec::new();
         for (index, (b, sent)) in branches.iter().zip(self.sent.iter_mut()).enumerate() {
-            if b.points.len() == sent.0 && b.events.len() == sent.1 && b.end == sent.2 {
+            let now = Sent {
+                points: b.points.len(),
+                events: b.events.len(),
+                end: b.end.clone(),
+                first_period_s: b.points.first().map(|p| p.period_s),
+            };
+            if now == *sent {
                 continue;
             }
-            let from = sent.0.min(b.points.len());
-            *sent = (b.points.len(), b.events.len(), b.end.clone());
+            let same_start = sent.first_period_s.is_none_or(|t| {
+                now.first_period_s
+                    .is_some_and(|u| u.to_bits() == t.to_bits())
+            });
+            let from = if same_start {
+                sent.points.min(b.points.len())
+            } else {
+                0
+            };
+            *sent = now;
             curves.push(CurveUpdate {
                 index,
                 from,
@@ -116,9 +150,9 @@ impl UpdateCursor {
             });
         }
         BranchesUpdate {
-            hopf_values: job.hopf_points().iter().map(|h| h.value).collect(),
+            hopf_values,
             curves,
-            notes: job.notes().to_vec(),
+            notes: notes.to_vec(),
         }
     }
 }

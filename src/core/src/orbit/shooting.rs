@@ -23,7 +23,7 @@ pub const ORBIT_NEWTON: NewtonSettings = NewtonSettings {
 /// How a shot closes an orbit: after the whole period, x(T) = x0, or, for an orbit symmetric
 /// under the field's involution S ([`super::field::VectorField::symmetry`]), after half of it,
 /// x(T/2) = S x0. The half shot integrates half as far for the same orbit.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Closure {
     /// G = Φ(T; ·).
     Full,
@@ -181,15 +181,17 @@ pub fn shoot<F: Family>(
 }
 
 /// A periodic orbit.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Orbit {
     /// A point on it (on the phase condition's plane).
     pub x0: Vec<f64>,
     /// Its period [s].
     pub period_s: f64,
     /// The monodromy matrix at x0 (over the whole period).
+    #[serde(with = "crate::num::wire::matrix")]
     pub monodromy: DMatrix<f64>,
     /// All n Floquet multipliers, the trivial one (= 1) included.
+    #[serde(with = "crate::num::wire::complex_vec")]
     pub multipliers: Vec<C64>,
     /// How the shots closed it (a symmetric orbit: over half the period).
     pub closure: Closure,

@@ -65,7 +65,7 @@ impl StudyFamily for RigidFamily {
 }
 
 /// One orbit, as the CLI and the page report it.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, serde::Deserialize)]
 #[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct CycleReport {
     /// 1/T [Hz].
