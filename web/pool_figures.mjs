@@ -80,6 +80,17 @@ const jiggle = (page) => {
   return async () => { on = false; await run; };
 };
 
+// pauses the live simulation (Space on the canvas) if it plays: the windows compared are then the
+// page's jobs alone (a playing simulation costs the UI thread its own time in every frame)
+const pause = async (page) => {
+  for (let k = 0; k < 3; k++) {
+    if (!/playing=true/.test(await page.evaluate(() => document.body.dataset.sim || ''))) return;
+    await page.focus('canvas').catch(() => {});
+    await page.keyboard.press('Space');
+    await page.waitForFunction(() => !/playing=true/.test(document.body.dataset.sim || ''), null, { timeout: 10000, polling: 'raf' }).catch(() => {});
+  }
+};
+
 const { server, base } = await serveDist();
 const browser = await launchChromium(process.env.SHIMMY_BUILD || 'webgpu');
 const rows = [];
@@ -97,6 +108,7 @@ try {
       const first = link.figures(await page.evaluate(() => ({ ...document.body.dataset })));
       // the page idle (its jobs done), then the same jobs again from an edited link: the UI
       // thread's frames compared in the same run, without the page's start-up in either window
+      await pause(page);
       await page.waitForTimeout(1000);
       let stop = jiggle(page);
       const idle0 = await page.evaluate(() => performance.now());
@@ -110,6 +122,7 @@ try {
         location.hash = re.test(h) ? h.replace(re, `$1${k}=${v}`) : `${h}&${k}=${v}`;
       }, link.edit);
       await page.waitForFunction((r) => `${document.body.dataset.tyre}|${document.body.dataset.nonlinear}` !== r, restarts, { timeout: 20000 });
+      await pause(page);
       const busy0 = await page.evaluate(() => performance.now());
       stop = jiggle(page);
       // an input while the jobs run: Space (play/pause the simulation, on the canvas's focus),
@@ -125,6 +138,7 @@ try {
         const after = await page.evaluate(() => ({ f: Number(document.body.dataset.frame), t: performance.now(), sim: document.body.dataset.sim || '' }));
         click = { frames: after.f - before.f, ms: Math.round(after.t - before.t), toggled: /playing=true/.test(after.sim) !== wasPlaying };
         await page.keyboard.press('Space');
+        await pause(page);
       }
       await page.waitForFunction(link.done, null, { timeout: 30 * 60000, polling: 200 });
       const busy1 = await page.evaluate(() => performance.now());
@@ -147,17 +161,20 @@ try {
       await page.close();
     }
   }
-  // the chart refined to 400² (from the default page's 300², a `cells` edit of its link): with
-  // one worker and with two, twice each, in turn
+  // the chart refined to 400² (CELLS=N for another side; from the default page's 300², a `cells`
+  // edit of its link), the simulation paused: with one worker and with two, three times each
   if (!only || only.includes('cells')) {
+    const cells = Number(process.env.CELLS || 400);
     const chart = {};
-    for (const rep of [0, 1]) {
+    for (const rep of [0, 1, 2]) {
       for (const workers of workerCounts.filter((w) => w > 0)) {
         const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
         await page.goto(`${base}?workers=${workers}`);
         await page.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 120000 });
         await page.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 300000 });
-        const t0 = await page.evaluate(() => { location.hash = `${location.hash}&cells=400`; return performance.now(); });
+        await pause(page);
+        await page.waitForTimeout(1000);
+        const t0 = await page.evaluate((n) => { location.hash = `${location.hash}&cells=${n}`; return performance.now(); }, cells);
         await page.waitForFunction(() => document.body.dataset.chartDone !== 'true', null, { timeout: 20000 }).catch(() => {});
         await page.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 300000, polling: 50 });
         const t1 = await page.evaluate(() => performance.now());
@@ -165,7 +182,7 @@ try {
         await page.close();
       }
     }
-    console.log(JSON.stringify({ chart400Ms: chart }));
+    console.log(JSON.stringify({ cells, chartMs: chart }));
   }
 } finally {
   await browser.close();

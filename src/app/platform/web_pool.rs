@@ -23,9 +23,10 @@ use wasm_bindgen::prelude::*;
 /// The most workers a pool starts.
 pub const MAX_WORKERS: usize = 8;
 
-/// While the workers work, their reports wake the page's frame at most this often (each frame
-/// costs the UI thread a core's time under software rendering); the last one at once.
-pub const REPORT_FRAME_INTERVAL: web_time::Duration = web_time::Duration::from_millis(200);
+/// While the workers work, their reports wake the page's frame at most this often (a frame under
+/// software rendering takes hundreds of milliseconds of a core the workers would otherwise
+/// have: at 2 frames a second the UI thread leaves them most of it); the last report at once.
+pub const REPORT_FRAME_INTERVAL: web_time::Duration = web_time::Duration::from_millis(500);
 
 /// A worker's task (driven by `web/worker.js` in the worker): the task of a JSON message, stepped,
 /// its result so far as JSON. Never panics on a bad message: a typed error comes back in the reply.

@@ -123,11 +123,10 @@ pub fn run_linear(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
 }
 
 /// The 15-speed sweep of Fig 5.23c's setting with sliding (rig, l = 0.3 m, J_A+ = 3.17 kg m²,
-/// v = 0.2–0.9 m/s, up and down, mesh 100, no bisection), stepped on one thread as the page
-/// does; once (it takes seconds). The rate is the simulated seconds.
-pub fn sweep_figure(now_ms: &dyn Fn() -> f64) -> Figure {
+/// v = 0.2–0.9 m/s, up and down, mesh 100, no bisection).
+fn bench_sweep_spec() -> crate::sim::sweep::SweepSpec {
     use crate::model::ModelKind;
-    use crate::sim::sweep::{SweepJob, SweepSpec};
+    use crate::sim::sweep::SweepSpec;
     use crate::sim::tyre::{Friction, TyreSimConfig};
     let t = crate::model::presets::Presets::get()
         .rig
@@ -139,6 +138,14 @@ pub fn sweep_figure(now_ms: &dyn Fn() -> f64) -> Figure {
     };
     let mut spec = SweepSpec::new(base, ModelKind::Steer, (0.2, 0.9), 15);
     spec.bisect = false;
+    spec
+}
+
+/// The sweep of [`bench_sweep_spec`] stepped on one thread as the page without workers does;
+/// once (it takes seconds). The rate is the simulated seconds.
+pub fn sweep_figure(now_ms: &dyn Fn() -> f64) -> Figure {
+    use crate::sim::sweep::SweepJob;
+    let spec = bench_sweep_spec();
     let (ms, simulated) = best_of(1, now_ms, || match SweepJob::new(&spec) {
         Ok(mut job) => {
             while job.step() {}
@@ -155,6 +162,43 @@ pub fn sweep_figure(now_ms: &dyn Fn() -> f64) -> Figure {
         ms,
         rate: Some((simulated as f64, "s simulated")),
     }
+}
+
+/// The same sweep's two parts (up, down) as the worker pool's tasks on two threads (issue 20);
+/// none where there is one core (as in the page, whose pool the end-to-end run measures).
+pub fn pooled_sweep_figure(now_ms: &dyn Fn() -> f64) -> Option<Figure> {
+    use crate::job::{SweepPartTask, Task, TaskOutput, run_on_threads};
+    use crate::sim::sweep::{SweepPart, SweepPiece};
+    if std::thread::available_parallelism().map_or(1, |n| n.get()) < 2 {
+        return None;
+    }
+    let spec = bench_sweep_spec();
+    let (ms, simulated) = best_of(1, now_ms, || {
+        let tasks = [SweepPart::Up, SweepPart::Down]
+            .map(|part| {
+                Task::SweepPart(SweepPartTask {
+                    spec: spec.clone(),
+                    part,
+                })
+            })
+            .to_vec();
+        run_on_threads(tasks, 2)
+            .into_iter()
+            .flatten()
+            .map(|o| match o {
+                TaskOutput::SweepPiece(SweepPiece::Leg(points)) => {
+                    points.iter().map(|p| p.simulated_s).sum::<f64>()
+                }
+                _ => 0.0,
+            })
+            .sum::<f64>() as usize
+    });
+    Some(Figure {
+        name: "sweep 15 speeds up + down with sliding, its two parts as pool tasks, 2 threads"
+            .into(),
+        ms,
+        rate: Some((simulated as f64, "s simulated")),
+    })
 }
 
 /// The 400² chart counted in 16-row bands as the worker pool counts them (issue 20), on 1, 2
@@ -208,6 +252,7 @@ pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
     figs.extend(pooled_figures(now_ms, if quick { 1 } else { 3 }));
     figs.extend(orbit_figures(now_ms, if quick { 1 } else { 3 }));
     figs.push(sweep_figure(now_ms));
+    figs.extend(pooled_sweep_figure(now_ms));
     figs
 }
 
