@@ -9,6 +9,9 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 logs="$root/target/test-logs"
 mkdir -p "$logs"
+# every build here is from scratch on a clean clone: incremental compilation's bookkeeping only
+# costs time then (set CARGO_INCREMENTAL=1 to keep it for repeated local runs)
+export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 passed=0
 failed=0
 status=0

@@ -28,6 +28,7 @@ function pump() {
   const start = performance.now();
   let going = true;
   try {
+    if (c.die) throw new Error('asked to die');
     while (going && performance.now() - start < SLICE_MS) {
       const t = performance.now();
       going = c.run.step();
@@ -93,7 +94,9 @@ self.onmessage = async (event) => {
     return;
   }
   if (m.type === 'die') {
-    // the e2e's way to kill a worker mid-task (testing the pool's restart)
-    throw new Error('asked to die');
+    // the e2e's way to kill a worker mid-task (testing the pool's restart): its task fails as a
+    // trap would fail it, and the worker says it is unusable
+    if (current) current.die = true;
+    else self.postMessage({ type: 'failed', error: 'asked to die' });
   }
 };

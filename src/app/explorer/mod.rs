@@ -93,6 +93,10 @@ pub struct ExplorerApp {
     point: PointAnalysis,
     /// The operating point changed and its roots are not recomputed yet; when they were last.
     point_stale: bool,
+    /// The chart's key, its grid and the parameters the chart and the point's summary were last
+    /// brought in step with, as text (so that a NaN compares equal to itself and does not
+    /// restart the chart every frame).
+    synced: Option<String>,
     point_at: Option<web_time::Instant>,
     /// The live simulation at the operating point.
     pub sim: SimJob,
@@ -165,6 +169,7 @@ impl ExplorerApp {
             export_notice: None,
             point: PointAnalysis::default(),
             point_stale: false,
+            synced: None,
             point_at: None,
             sim: SimJob::default(),
             frame_cpu_s: 0.0,
@@ -181,13 +186,53 @@ impl ExplorerApp {
             tab: Tab::default(),
             hero: Hero::Off,
         };
-        app.on_params_changed();
-        app.on_nonlinear_changed();
+        app.sync_jobs();
         app
+    }
+
+    /// The one scheduler (issue 20): once per frame, before the jobs advance (and at once after
+    /// an edit that calls an `on_*_changed`), every job is brought in step with the state. Each
+    /// compares what it depends on and restarts only when that changed, its stale pool tasks
+    /// then cancelled by the frame. A view that edits the state needs no call of its own.
+    pub fn sync_jobs(&mut self) {
+        let key = format!(
+            "{:?}",
+            (
+                self.state.chart_key(),
+                self.state.chart_cells,
+                self.state.params
+            )
+        );
+        if self.synced.as_deref() != Some(key.as_str()) {
+            self.synced = Some(key);
+            if *self.chart.key() != self.state.chart_key()
+                || self.chart.finest() != self.state.chart_cells
+            {
+                self.chart = ChartJob::new(self.state.chart_key(), self.state.chart_cells);
+            }
+            match self.state.params.check_ranges() {
+                Err(e) => {
+                    self.notice = Some(format!("Parameters rejected: {e}"));
+                    self.point = PointAnalysis::default();
+                }
+                Ok(()) => {
+                    self.notice = None;
+                    self.point_stale = true;
+                }
+            }
+        }
+        self.sim.sync(&self.state);
+        self.sync_tyre_nonlinear();
+        self.locus.sync(&self.state);
+        self.sync_nonlinear();
     }
 
     /// Starts, restarts or cancels the nonlinear mode's jobs after its settings changed.
     pub fn on_nonlinear_changed(&mut self) {
+        self.sync_jobs();
+    }
+
+    fn sync_nonlinear(&mut self) {
         if !self.state.nonlinear_mode {
             self.nonlinear = None;
             return;
@@ -202,6 +247,10 @@ impl ExplorerApp {
     /// Starts, restarts or ends the tyre's nonlinear picture after its settings or the model
     /// changed.
     pub fn on_tyre_nonlinear_changed(&mut self) {
+        self.sync_jobs();
+    }
+
+    fn sync_tyre_nonlinear(&mut self) {
         if !self.state.tyre_nonlinear() {
             self.tyre_nl = None;
             return;
@@ -234,26 +283,11 @@ impl ExplorerApp {
         self.sim.playing = true;
     }
 
-    /// Restarts the chart if its key changed and refreshes the operating-point summary.
+    /// Restarts the chart if its key changed and refreshes the operating-point summary (its
+    /// notice too, even for the same parameters).
     pub fn on_params_changed(&mut self) {
-        if *self.chart.key() != self.state.chart_key()
-            || self.chart.finest() != self.state.chart_cells
-        {
-            self.chart = ChartJob::new(self.state.chart_key(), self.state.chart_cells);
-        }
-        match self.state.params.check_ranges() {
-            Err(e) => {
-                self.notice = Some(format!("Parameters rejected: {e}"));
-                self.point = PointAnalysis::default();
-            }
-            Ok(()) => {
-                self.notice = None;
-                self.point_stale = true;
-            }
-        }
-        self.sim.sync(&self.state);
-        self.on_tyre_nonlinear_changed();
-        self.locus.sync(&self.state);
+        self.synced = None;
+        self.sync_jobs();
     }
 
     /// Moves the tyre view (the hero buttons): the browser's full screen follows [`Hero::Full`].
@@ -290,6 +324,8 @@ impl eframe::App for ExplorerApp {
         if let Some(k) = platform::kill_worker_request() {
             self.pool.kill_worker(k);
         }
+        // the state as the last frame's views and inputs left it: every job in step with it
+        self.sync_jobs();
         let ctx = ui.ctx().clone();
         let want = if self.state.dark {
             egui::Theme::Dark
