@@ -8,6 +8,7 @@
 use crate::app::pool::WorkerPool;
 use crate::app::state::nonlinear_state::NonlinearSettings;
 use crate::app::tasks::TaskGroup;
+use crate::app::tasks::task_group::JobGroup;
 use crate::job::{Report, RigidBranchesTask, Task, TaskOutput};
 use crate::orbit::branch_curve::{BranchCurve, BranchCurves};
 use crate::orbit::shooting::Orbit;
@@ -86,34 +87,26 @@ impl DiagramJob {
 
     /// Whether work remains.
     pub fn pending(&self) -> bool {
-        self.group.as_ref().is_some_and(|g| !g.over())
+        self.group.tasks_pending()
     }
 
     /// Whether the pool's task `id` is this job's.
     pub fn owns(&self, id: u64) -> bool {
-        self.group.as_ref().is_some_and(|g| g.owns(id))
+        self.group.owns_task(id)
     }
 
     /// Hands the task to the pool where it has workers, else steps it here while `budget` is not
     /// spent; true while it needs frames here (its pooled task's reports wake the frame;
     /// [`Self::pending`] says whether work remains).
     pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
-        let Some(g) = self.group.as_mut() else {
-            return false;
-        };
-        let mut out = Vec::new();
-        let going = g.advance(budget, pool, &mut out);
+        let (going, out) = self.group.advance_tasks(budget, pool);
         self.take(out);
         going
     }
 
     /// Takes the task's reports among the pool's.
     pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
-        let Some(g) = self.group.as_mut() else {
-            return;
-        };
-        let mut out = Vec::new();
-        g.receive(reports, pool, &mut out);
+        let out = self.group.receive_tasks(reports, pool);
         self.take(out);
     }
 

@@ -6,6 +6,7 @@
 
 use crate::app::pool::WorkerPool;
 use crate::app::tasks::TaskGroup;
+use crate::app::tasks::task_group::JobGroup;
 use crate::job::{Report, Task, TaskOutput};
 use crate::orbit::fold_chart::{FoldChart, FoldChartSpec};
 use web_time::Duration;
@@ -79,34 +80,26 @@ impl FoldJob {
 
     /// Whether work remains.
     pub fn pending(&self) -> bool {
-        self.group.as_ref().is_some_and(|g| !g.over())
+        self.group.tasks_pending()
     }
 
     /// Whether the pool's task `id` is this job's.
     pub fn owns(&self, id: u64) -> bool {
-        self.group.as_ref().is_some_and(|g| g.owns(id))
+        self.group.owns_task(id)
     }
 
     /// Hands the task to the pool where it has workers, else steps it here while `budget` is not
     /// spent (a step once begun runs to its end); true while it needs frames here
     /// (its pooled tasks' reports wake the frame; [`Self::pending`] says whether work remains).
     pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
-        let Some(g) = self.group.as_mut() else {
-            return false;
-        };
-        let mut out = Vec::new();
-        let going = g.advance(budget, pool, &mut out);
+        let (going, out) = self.group.advance_tasks(budget, pool);
         self.take(out);
         going
     }
 
     /// Takes the task's reports among the pool's.
     pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
-        let Some(g) = self.group.as_mut() else {
-            return;
-        };
-        let mut out = Vec::new();
-        g.receive(reports, pool, &mut out);
+        let out = self.group.receive_tasks(reports, pool);
         self.take(out);
     }
 

@@ -119,3 +119,58 @@ impl TaskGroup {
         self.slots.iter().filter_map(|s| s.error.as_ref())
     }
 }
+
+/// A job's task group, if it has one (none before its first start, after a cancel or an error):
+/// what each job that runs one does with it, in one place.
+pub trait JobGroup {
+    /// [`TaskGroup::advance`]: whether it needs frames here, and the reports to apply.
+    fn advance_tasks(
+        &mut self,
+        budget: Duration,
+        pool: &mut WorkerPool,
+    ) -> (bool, Vec<(usize, TaskOutput)>);
+    /// [`TaskGroup::receive`]: the reports to apply.
+    fn receive_tasks(
+        &mut self,
+        reports: &[Report],
+        pool: &mut WorkerPool,
+    ) -> Vec<(usize, TaskOutput)>;
+    /// Whether a task of the group remains.
+    fn tasks_pending(&self) -> bool;
+    /// Whether the pool's task `id` is one of the group's.
+    fn owns_task(&self, id: u64) -> bool;
+}
+
+impl JobGroup for Option<TaskGroup> {
+    fn advance_tasks(
+        &mut self,
+        budget: Duration,
+        pool: &mut WorkerPool,
+    ) -> (bool, Vec<(usize, TaskOutput)>) {
+        let mut out = Vec::new();
+        let going = self
+            .as_mut()
+            .is_some_and(|g| g.advance(budget, pool, &mut out));
+        (going, out)
+    }
+
+    fn receive_tasks(
+        &mut self,
+        reports: &[Report],
+        pool: &mut WorkerPool,
+    ) -> Vec<(usize, TaskOutput)> {
+        let mut out = Vec::new();
+        if let Some(g) = self.as_mut() {
+            g.receive(reports, pool, &mut out);
+        }
+        out
+    }
+
+    fn tasks_pending(&self) -> bool {
+        self.as_ref().is_some_and(|g| !g.over())
+    }
+
+    fn owns_task(&self, id: u64) -> bool {
+        self.as_ref().is_some_and(|g| g.owns(id))
+    }
+}

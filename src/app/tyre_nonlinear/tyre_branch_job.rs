@@ -18,6 +18,7 @@
 use crate::app::pool::WorkerPool;
 use crate::app::state::tyre_sweep_state::{TyreBranchSettings, TyreSweepSettings};
 use crate::app::tasks::TaskGroup;
+use crate::app::tasks::task_group::JobGroup;
 use crate::job::{Report, Task, TaskOutput, TyreBranchesTask};
 use crate::orbit::branch_curve::{BranchCurve, BranchCurves};
 use crate::orbit::tyre_cycles::rig_pure_rolling;
@@ -126,7 +127,7 @@ impl TyreBranchJob {
 
     /// Whether work remains (and the user has not stopped it).
     pub fn pending(&self) -> bool {
-        !self.stopped && self.group.as_ref().is_some_and(|g| !g.over())
+        !self.stopped && self.group.tasks_pending()
     }
 
     /// Stops where it is; the branches so far stay drawn (a change of the row starts again).
@@ -137,7 +138,7 @@ impl TyreBranchJob {
 
     /// Whether the pool's task `id` is this job's.
     pub fn owns(&self, id: u64) -> bool {
-        self.group.as_ref().is_some_and(|g| g.owns(id))
+        self.group.owns_task(id)
     }
 
     /// Continuation points computed so far, over all branches.
@@ -149,22 +150,14 @@ impl TyreBranchJob {
     /// spent (a step, one shooting residual, once begun runs to its end); true while it needs frames here
     /// (its pooled tasks' reports wake the frame; [`Self::pending`] says whether work remains).
     pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
-        let Some(g) = self.group.as_mut() else {
-            return false;
-        };
-        let mut out = Vec::new();
-        let going = g.advance(budget, pool, &mut out);
+        let (going, out) = self.group.advance_tasks(budget, pool);
         self.take(out);
         going
     }
 
     /// Takes the task's reports among the pool's.
     pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
-        let Some(g) = self.group.as_mut() else {
-            return;
-        };
-        let mut out = Vec::new();
-        g.receive(reports, pool, &mut out);
+        let out = self.group.receive_tasks(reports, pool);
         self.take(out);
     }
 

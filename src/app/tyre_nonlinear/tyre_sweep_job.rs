@@ -9,6 +9,7 @@
 use crate::app::pool::WorkerPool;
 use crate::app::state::tyre_sweep_state::TyreSweepSettings;
 use crate::app::tasks::TaskGroup;
+use crate::app::tasks::task_group::JobGroup;
 use crate::job::{Report, SweepPartTask, Task, TaskOutput};
 use crate::sim::sweep::{SweepJob, SweepPart, SweepPiece, SweepResult};
 use crate::stability::boundary::BoundaryKind;
@@ -155,12 +156,12 @@ impl TyreSweepJob {
 
     /// Whether work remains.
     pub fn pending(&self) -> bool {
-        self.group.as_ref().is_some_and(|g| !g.over())
+        self.group.tasks_pending()
     }
 
     /// Whether the pool's task `id` is one of this sweep's.
     pub fn owns(&self, id: u64) -> bool {
-        self.group.as_ref().is_some_and(|g| g.owns(id))
+        self.group.owns_task(id)
     }
 
     /// Advances the parts: hands them to the pool where it has workers, else steps them here
@@ -168,22 +169,14 @@ impl TyreSweepJob {
     /// end); true while it needs frames here
     /// (its pooled tasks' reports wake the frame; [`Self::pending`] says whether work remains).
     pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
-        let Some(g) = self.group.as_mut() else {
-            return false;
-        };
-        let mut out = Vec::new();
-        let going = g.advance(budget, pool, &mut out);
+        let (going, out) = self.group.advance_tasks(budget, pool);
         self.take(out);
         going
     }
 
     /// Takes the parts' reports among the pool's.
     pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
-        let Some(g) = self.group.as_mut() else {
-            return;
-        };
-        let mut out = Vec::new();
-        g.receive(reports, pool, &mut out);
+        let out = self.group.receive_tasks(reports, pool);
         self.take(out);
     }
 
