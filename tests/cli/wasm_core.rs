@@ -83,6 +83,26 @@ async fn wasm_orbit_bench_prints_figures() {
     );
 }
 
+/// Issue 21's shooting figures (one tyre orbit at mesh 100 and 400, the Fig 5.23 row's branch at
+/// mesh 20 and 100), a test of their own (the mesh-100 branch blocks the page for seconds).
+#[wasm_bindgen_test]
+async fn wasm_shooting_bench_prints_figures() {
+    breathe().await;
+    let perf = web_sys::window()
+        .and_then(|w| w.performance())
+        .expect("window.performance in the browser test page");
+    let now = move || perf.now();
+    let figs = shimmy_cli::bench::shooting_figures(&now, 1);
+    let text = shimmy_cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread, shooting");
+    web_sys::console::log_1(&text.clone().into());
+    wasm_bindgen_test::console_log!("{}", text);
+    assert!(
+        figs.iter()
+            .all(|f| f.ms.is_finite() && f.rate.is_some_and(|r| r.0 > 0.0)),
+        "{text}"
+    );
+}
+
 /// The 15-speed sweep with sliding of Fig 5.23c's setting (issue 10's target: < 30 s in wasm), a
 /// test of its own (it blocks the page for seconds).
 #[wasm_bindgen_test]

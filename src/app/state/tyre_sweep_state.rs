@@ -134,13 +134,20 @@ pub struct TyreBranchSettings {
 
 impl Default for TyreBranchSettings {
     fn default() -> Self {
-        TyreBranchSettings { on: true, mesh: 20 }
+        TyreBranchSettings {
+            on: true,
+            mesh: Self::DEFAULT_MESH,
+        }
     }
 }
 
 impl TyreBranchSettings {
-    /// The meshes offered: 20 (seconds) and 40 (the senses' mesh, four times the work).
-    pub const MESHES: [usize; 2] = [20, 40];
+    /// The meshes offered: 20 and 40 (quick previews) and 100, where the row's folds are
+    /// converged to ~1e-3 m/s (Newton–Picard shooting, issue 21: the Fig 5.23 row natively in
+    /// ≈ 1, 3 and 9 s on one thread).
+    pub const MESHES: [usize; 3] = [20, 40, 100];
+    /// The mesh by default.
+    pub const DEFAULT_MESH: usize = 100;
     /// Most points per branch (followed to A_ψ = 1 rad by [`long_branch_settings`]).
     pub const MAX_POINTS: usize = 400;
 
@@ -149,7 +156,7 @@ impl TyreBranchSettings {
         if Self::MESHES.contains(&self.mesh) {
             Ok(())
         } else {
-            Err(format!("orbit mesh {} (20 or 40)", self.mesh))
+            Err(format!("orbit mesh {} (20, 40 or 100)", self.mesh))
         }
     }
 }

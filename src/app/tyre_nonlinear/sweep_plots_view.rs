@@ -80,15 +80,19 @@ pub fn stability_runs(points: &[BranchPoint]) -> Vec<(bool, Vec<[f64; 2]>)> {
     runs
 }
 
-/// The pure-rolling orbit branches: solid stable, dashed unstable, folds as diamonds.
+/// The pure-rolling orbit branches: solid stable, dashed unstable, folds as diamonds; the mesh
+/// they were computed at in their legend entries.
 pub fn orbit_branches(plot: &mut egui_plot::PlotUi<'_>, b: &TyreBranchJob) {
     let mut folds = Vec::new();
+    let mesh = b.mesh().unwrap_or(0);
+    let stable_name = format!("stable orbits (pure rolling, mesh {mesh})");
+    let unstable_name = format!("unstable orbits (pure rolling, mesh {mesh})");
     for br in b.branches() {
         for (stable, pts) in stability_runs(&br.points) {
             let (name, style) = if stable {
-                ("stable orbits (pure rolling)", LineStyle::Solid)
+                (stable_name.as_str(), LineStyle::Solid)
             } else {
-                ("unstable orbits (pure rolling)", LineStyle::dashed_dense())
+                (unstable_name.as_str(), LineStyle::dashed_dense())
             };
             plot.line(Line::new(name, pts).color(ORBIT).width(2.0).style(style));
         }

@@ -85,8 +85,8 @@ pub fn tyre_sweep_controls_ui(
             .on_hover_text(
                 "the periodic orbits of the rig's contact line without sliding, continued in v \
                  from each Hopf point: solid where stable, dashed where unstable, folds marked \
-                 (at l = 0.3 m: mesh 20 about 7 s, mesh 40 about 30 s natively, several times \
-                 that in the browser)",
+                 (at l = 0.3 m natively on one thread: mesh 20 about 1 s, 40 about 3 s, 100 \
+                 about 9 s; a few times that in the browser, in a worker where there is one)",
             );
         crate::app::widgets::handles::mark(ui, "toggle.branches", r.rect);
         for m in TyreBranchSettings::MESHES {

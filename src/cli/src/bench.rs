@@ -13,9 +13,13 @@ pub struct BenchArgs {
     /// One repetition per figure instead of the best of 3.
     #[arg(long)]
     pub quick: bool,
-    /// Only the periodic orbits' figures (chapter 3 and the tyre's orbit).
+    /// Only the periodic orbits' figures (chapter 3 and the tyre's orbits and branches).
     #[arg(long)]
     pub orbits: bool,
+    /// Only the tyre's shooting figures (one orbit at mesh 100 and 400, the Fig 5.23 row's
+    /// branch at mesh 20 and 100).
+    #[arg(long)]
+    pub shooting: bool,
 }
 
 /// One measured figure.
@@ -251,6 +255,7 @@ pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
     let mut figs = run_linear(now_ms, quick);
     figs.extend(pooled_figures(now_ms, if quick { 1 } else { 3 }));
     figs.extend(orbit_figures(now_ms, if quick { 1 } else { 3 }));
+    figs.extend(shooting_figures(now_ms, if quick { 1 } else { 3 }));
     figs.push(sweep_figure(now_ms));
     figs.extend(pooled_sweep_figure(now_ms));
     figs
@@ -327,8 +332,6 @@ pub fn orbit_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
         ms,
         rate: Some((FoldChartSpec::fig_3_8(0.5).columns as f64, "region columns")),
     });
-    figs.push(tyre_orbit_figure(now_ms, reps));
-    figs.push(tyre_row_figure(now_ms));
     figs.push(sense_figure(now_ms, false));
     figs.push(sense_figure(now_ms, true));
     figs
@@ -376,15 +379,16 @@ fn sense_figure(now_ms: &dyn Fn() -> f64, check_orbit: bool) -> Figure {
     }
 }
 
-/// The page's orbit branches of the Fig 5.23 row (issue 10): the rig's contact line at mesh 20,
+/// The orbit branches of the Fig 5.23 row (issues 10, 21): the rig's contact line at `mesh`,
 /// l = 0.3 m, J_A+ = 3.17 kg m², pure rolling, v over 0.2–0.9 m/s, [`HopfBranches`] run to its end
-/// (one branch through five folds from the lower Hopf speed to the upper); once (≈ 5 s natively).
+/// (one branch through five folds from the lower Hopf speed to the upper); once. Newton–Picard
+/// shooting on frozen steps (`orbit::dominant`): ≈ 1 s at mesh 20, 9 s at mesh 100 natively.
 ///
 /// [`HopfBranches`]: crate::orbit::hopf_branches::HopfBranches
-fn tyre_row_figure(now_ms: &dyn Fn() -> f64) -> Figure {
+fn tyre_row_figure(now_ms: &dyn Fn() -> f64, mesh: usize) -> Figure {
     use crate::orbit::tyre::{long_branch_settings, param};
     use crate::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling};
-    let cfg = rig_pure_rolling(0.2, 0.3, 3.17, 20);
+    let cfg = rig_pure_rolling(0.2, 0.3, 3.17, mesh);
     let (ms, n) = best_of(1, now_ms, || {
         match hopf_branches(&cfg, long_branch_settings(param::V, (0.2, 0.9), 400)) {
             Ok(job) => job.run().0.iter().map(|b| b.points.len()).sum(),
@@ -392,24 +396,28 @@ fn tyre_row_figure(now_ms: &dyn Fn() -> f64) -> Figure {
         }
     });
     Figure {
-        name: "tyre orbit branches of the Fig 5.23 row, pure rolling, mesh 20 (the page's)".into(),
+        name: format!("tyre orbit branches of the Fig 5.23 row, pure rolling, mesh {mesh}"),
         ms,
         rate: Some((n as f64, "points")),
     }
 }
 
-/// One tyre orbit at mesh 100 (issue 10): shooting with Newton (monodromy by the variational
-/// equations on the sparse Jacobian) at Table 4.2 point A from the simulation's state after 24 s
-/// (the simulation is not timed); the rate is the Newton iterations' shots.
-fn tyre_orbit_figure(now_ms: &dyn Fn() -> f64, reps: usize) -> Figure {
+/// One tyre orbit at `mesh` (issues 10, 21): Newton–Picard shooting on frozen steps at Table 4.2
+/// point A from the simulation's state after 24 s (the simulation is not timed); the rate is the
+/// orbits solved (1 or 0).
+fn tyre_orbit_figure(now_ms: &dyn Fn() -> f64, reps: usize, mesh: usize) -> Figure {
     use crate::orbit::tyre::TyreFamily;
     use crate::orbit::tyre_cycles::{SETTLED_ORBIT_NEWTON, simulated_start};
     use crate::orbit::{FlowSettings, solve_orbit};
     let name =
-        "one tyre orbit at mesh 100 (point A, shooting from the simulated state)".to_string();
-    let cfg = crate::model::presets::Presets::get()
-        .tyre("A")
-        .map(|p| crate::sim::tyre::TyreSimConfig::new(p.tyre));
+        format!("one tyre orbit at mesh {mesh} (point A, shooting from the simulated state)");
+    let cfg =
+        crate::model::presets::Presets::get()
+            .tyre("A")
+            .map(|p| crate::sim::tyre::TyreSimConfig {
+                mesh,
+                ..crate::sim::tyre::TyreSimConfig::new(p.tyre)
+            });
     let start = cfg
         .as_ref()
         .and_then(|c| Some((TyreFamily::new(c).ok()?, simulated_start(c, 24.0).ok()??)));
@@ -437,6 +445,17 @@ fn tyre_orbit_figure(now_ms: &dyn Fn() -> f64, reps: usize) -> Figure {
         ms,
         rate: Some((ok as f64, "orbits")),
     }
+}
+
+/// Issue 21's figures: one tyre orbit at mesh 100 and 400, the Fig 5.23 row's branch at mesh 20
+/// and 100 (the page's meshes).
+pub fn shooting_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
+    vec![
+        tyre_orbit_figure(now_ms, reps, 100),
+        tyre_orbit_figure(now_ms, reps, 400),
+        tyre_row_figure(now_ms, 20),
+        tyre_row_figure(now_ms, 100),
+    ]
 }
 
 /// Simulated seconds per wall second of the string model at Table 4.2 point A from the seed's kick

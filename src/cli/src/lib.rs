@@ -102,8 +102,13 @@ impl Command {
             Command::Sweep(a) => sweep::sweep(a),
             Command::Validate(a) => validate::validate(a, false, now_ms),
             Command::Bench(a) => {
-                let figs = if a.orbits {
-                    bench::orbit_figures(now_ms, if a.quick { 1 } else { 3 })
+                let reps = if a.quick { 1 } else { 3 };
+                let figs = if a.shooting {
+                    bench::shooting_figures(now_ms, reps)
+                } else if a.orbits {
+                    let mut f = bench::orbit_figures(now_ms, reps);
+                    f.extend(bench::shooting_figures(now_ms, reps));
+                    f
                 } else {
                     bench::run(now_ms, a.quick)
                 };

@@ -22,15 +22,20 @@ use web_time::Duration;
 /// part: the inside one decays, the outside one grows to the large stable cycle.
 #[test]
 fn orbit_branches_are_stepped_and_a_picked_orbit_starts_the_simulation_on_it() {
+    // the page's default is mesh 100 (issue 21); the quick preview's mesh 20 here
+    assert_eq!(
+        ExplorerState::default().tyre_branches,
+        TyreBranchSettings {
+            on: true,
+            mesh: 100
+        }
+    );
     let state = ExplorerState {
         params: shimmy::model::ModelParams::new(shimmy::model::ModelKind::Steer),
         tyre_sweep_on: true,
+        tyre_branches: TyreBranchSettings { on: true, mesh: 20 },
         ..ExplorerState::default()
     };
-    assert_eq!(
-        state.tyre_branches,
-        TyreBranchSettings { on: true, mesh: 20 }
-    );
     let mut app = ExplorerApp::with_state(state, false);
     let m = app.tyre_nl.as_mut().expect("the tyre's picture is on");
     m.sweep.cancel();

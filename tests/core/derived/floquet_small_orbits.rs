@@ -35,11 +35,25 @@ fn check_point<F: Family>(f: &F, eq: &[f64], p: usize, pt: &BranchPoint, what: &
     let one = C64::new(1.0, 0.0);
     // the trivial multiplier is already removed: the nontrivial one nearest 1 is the critical one
     let mut mu = pt.multipliers.clone();
-    assert_eq!(
+    // all n − 1 (dense shooting), or the dominant subspace's (Newton–Picard): then every
+    // exp(T λ_k) that matters (|·| ≥ 0.05) must be among them
+    assert!(
+        mu.len() == f.dim() - 1 || mu.len() + 1 < f.dim(),
+        "{what}: {} nontrivial multipliers for n = {}",
         mu.len(),
-        f.dim() - 1,
-        "{what}: n − 1 nontrivial multipliers"
+        f.dim()
     );
+    for e in expected.iter().filter(|e| e.norm() >= 0.05) {
+        let d = mu
+            .iter()
+            .map(|m| (m - e).norm())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            d <= TOL,
+            "{what}: exp(T λ) = {e} is {d:.3e} from every multiplier {mu:?} (A_ψ = {:.3e})",
+            pt.amplitude[0]
+        );
+    }
     let ic = (0..mu.len())
         .min_by(|&a, &b| (mu[a] - one).norm().total_cmp(&(mu[b] - one).norm()))
         .unwrap();

@@ -16,6 +16,7 @@ mod continuation;
 mod driver;
 mod floquet_small_orbits;
 mod linear;
+mod newton_picard;
 mod normal_form;
 mod orbit_layer;
 mod orbit_tyre_row;

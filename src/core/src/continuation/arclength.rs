@@ -160,6 +160,12 @@ impl<C: Curve> Arclength<C> {
         self.attempt = None;
     }
 
+    /// Turns the direction of travel round (the tangent's sign); a step under way is dropped.
+    pub fn reverse(&mut self) {
+        self.t = -&self.t;
+        self.attempt = None;
+    }
+
     /// The curve.
     pub fn curve(&self) -> &C {
         &self.curve

@@ -5,10 +5,11 @@
 //! pair. One point per [`Branch::step`], so the page can spread a branch over frames.
 
 pub use super::branch_point::{Advance, BranchEnd, BranchEvent, BranchPoint, BranchSettings};
+use super::dominant::MapJacobian;
 use super::field::Family;
 use super::flow::FlowSettings;
 use super::shooting::{
-    Closure, Orbit, Shot, align_to_section, orbit_samples, shooting_system, solve_orbit_on,
+    Closure, Orbit, Shooter, Shot, align_to_section, orbit_samples, shooting_system, solve_orbit_on,
 };
 use crate::continuation::{
     Arclength, BranchProblem, ClosureTest, Curve, End, EvalError, Hook, Leg, LegSettings, Located,
@@ -27,8 +28,14 @@ pub struct OrbitCurve<F: Family> {
     f_ref: Vec<f64>,
     closure: Closure,
     flow: FlowSettings,
+    /// The shots' memory: the tangents' basis (all unit vectors, or the dominant subspace carried
+    /// along the branch: Newton–Picard, [`super::dominant`]) and the frozen steps of the current
+    /// corrector (recorded anew at each accepted point).
+    shooter: Shooter,
     last: Option<(DVector<f64>, Shot)>,
-    accepted_map_jacobian: Option<DMatrix<f64>>,
+    accepted_map: Option<MapJacobian>,
+    /// The last accepted point (its secant to the next is the shooter's hint).
+    accepted: Option<DVector<f64>>,
     /// Shots integrated so far (work counter for benchmarks).
     pub shots: usize,
     /// Integrator steps taken so far.
@@ -45,9 +52,11 @@ impl<F: Family> OrbitCurve<F> {
             x_ref: vec![0.0; n],
             f_ref: vec![0.0; n],
             closure: Closure::Full,
+            shooter: Shooter::new(flow.variational, n),
             flow,
             last: None,
-            accepted_map_jacobian: None,
+            accepted_map: None,
+            accepted: None,
             shots: 0,
             flow_steps: 0,
         }
@@ -62,6 +71,14 @@ impl<F: Family> OrbitCurve<F> {
     pub fn closure(&self) -> &Closure {
         &self.closure
     }
+
+    /// The phase condition: the plane ⟨normal, x0 − point⟩ = 0.
+    pub fn phase_plane(&self) -> PhasePlane {
+        PhasePlane {
+            normal: self.f_ref.clone(),
+            point: self.x_ref.clone(),
+        }
+    }
 }
 
 impl<F: Family> Curve for OrbitCurve<F> {
@@ -73,6 +90,7 @@ impl<F: Family> Curve for OrbitCurve<F> {
             &self.x_ref,
             &self.f_ref,
             &self.closure,
+            &mut self.shooter,
             &self.flow,
         )?;
         self.shots += 1;
@@ -83,11 +101,18 @@ impl<F: Family> Curve for OrbitCurve<F> {
 
     fn accept(&mut self, u: &DVector<f64>) {
         let n = self.f.dim();
+        self.shooter.forget_steps();
+        if let Some(prev) = self.accepted.replace(u.clone()) {
+            let d: Vec<f64> = (0..n).map(|i| u[i] - prev[i]).collect();
+            if d.iter().any(|x| *x != 0.0) {
+                self.shooter.basis.set_hint(d);
+            }
+        }
         if self.f.set_param(self.free, u[n + 1]).is_err() {
             return;
         }
-        self.accepted_map_jacobian = match &self.last {
-            Some((lu, shot)) if lu == u => shot.map_jacobian.clone(),
+        self.accepted_map = match &self.last {
+            Some((lu, shot)) if lu == u => shot.map.clone(),
             _ => None,
         };
     }
@@ -155,13 +180,15 @@ struct OrbitTrace<F: Family> {
     s: BranchSettings,
     equilibrium: Vec<f64>,
     last_tangent_p: f64,
+    /// The point before the last fold marked, if any.
+    last_fold_after: Option<usize>,
     _family: std::marker::PhantomData<F>,
 }
 
 /// Scales of the unknowns (x0, T, p): the field's state scale, the period, and for the parameter
 /// the larger of its own scale and a tenth of the window (so wide windows take long steps).
 fn unknown_scale<F: Family>(f: &F, period_s: f64, param: usize, range: (f64, f64)) -> Vec<f64> {
-    let mut s = f.state_scale();
+    let mut s = f.arclength_scale();
     s.push(period_s.abs().max(1e-6));
     let w = (range.1 - range.0).abs();
     s.push(
@@ -269,12 +296,17 @@ impl<F: Family> Branch<F> {
         let mut f0 = f;
         f0.set_param(s.param, u[n + 1])?;
         let mut curve = OrbitCurve::new(f0, s.param, s.flow);
+        curve
+            .shooter
+            .basis
+            .set_hint(direction.rows(0, n).iter().copied().collect());
         curve.x_ref = phase.point;
         curve.f_ref = phase.normal;
         curve.closure = closure;
         let stepper = Arclength::new(curve, u.clone(), &direction, s.arclength.clone())?;
         let trace = OrbitTrace {
             last_tangent_p: stepper.tangent_scaled()[n + 1],
+            last_fold_after: None,
             s,
             equilibrium,
             _family: std::marker::PhantomData,
@@ -381,20 +413,30 @@ impl<F: Family> OrbitTrace<F> {
         }
     }
 
-    /// The branch point at u (its monodromy matrix `m` if the corrector kept it, else from one
-    /// more evaluation).
+    /// The branch point at u (its return map's Jacobian `m` if the corrector kept it, else from
+    /// one more evaluation).
     fn point_here(
         &self,
         st: &mut Arclength<OrbitCurve<F>>,
         u: &DVector<f64>,
-        m: Option<DMatrix<f64>>,
+        m: Option<MapJacobian>,
     ) -> Result<BranchPoint, SolveError> {
         let n = st.curve().field().dim();
         let m = match m {
             Some(m) => m,
             None => {
                 let (_, j) = st.curve_mut().eval(u)?;
-                j.view((0, 0), (n, n)).into_owned() + DMatrix::identity(n, n)
+                match st
+                    .curve()
+                    .last
+                    .as_ref()
+                    .and_then(|(_, shot)| shot.map.clone())
+                {
+                    Some(m) => m,
+                    None => MapJacobian::Dense(
+                        j.view((0, 0), (n, n)).into_owned() + DMatrix::identity(n, n),
+                    ),
+                }
             }
         };
         let x0: Vec<f64> = u.rows(0, n).iter().copied().collect();
@@ -408,7 +450,7 @@ impl<F: Family> OrbitTrace<F> {
         } else {
             u[n]
         };
-        let orbit = Orbit::from_map_jacobian(x0.clone(), u[n], &m, closure)?;
+        let orbit = Orbit::from_map(x0.clone(), u[n], &m, closure)?;
         let mut g = st.curve().field().clone();
         g.set_param(self.s.param, u[n + 1])?;
         let samples = orbit_samples(&g, &x0, span, 4, &self.s.flow)?;
@@ -446,6 +488,52 @@ impl<F: Family> OrbitTrace<F> {
     }
 }
 
+/// The fold between the stepper's previous point A and its current one B (scaled distance `h`,
+/// the tangent's parameter components `ta` at A and `tb` at B, of opposite signs): the extreme
+/// value of the parameter p along the curve there. Near a fold p(s) is a parabola in the
+/// arclength s, so three corrector solves of a copy of the stepper turned round, at s* (where
+/// the tangent's component, linear between A and B, vanishes) and s* ± δ back from B, give its
+/// vertex; the values are as accurate as the corrector, while the tangent's component itself
+/// carries the Jacobian's error (≈ 1e-4 with Newton–Picard), so its zero is not sought. `None`
+/// if a solve fails (then the caller keeps the quadratic estimate from A and B). On the tyre's
+/// row this moves the folds by ~1e-4 m/s from that estimate at the branch's usual steps.
+fn refine_fold<C: crate::continuation::Curve + Clone>(
+    st: &Arclength<C>,
+    h: f64,
+    ta: f64,
+    tb: f64,
+    p: usize,
+) -> Option<f64> {
+    if !(h > 0.0 && ta != tb) {
+        return None;
+    }
+    let s_star = (h * tb / (tb - ta)).clamp(0.1 * h, 0.9 * h);
+    let delta = 0.5 * s_star.min(h - s_star).min(0.1 * h);
+    let at = |s: f64| -> Option<f64> {
+        let mut back = st.clone();
+        back.reverse();
+        back.set_step_length(s);
+        let info = back.step().ok()?;
+        // a halved step is not where it was asked
+        ((info.h - s).abs() <= 1e-12 * s.max(1.0)).then(|| back.point()[p])
+    };
+    let (vm, v0, vp) = (at(s_star - delta)?, at(s_star)?, at(s_star + delta)?);
+    let curv = vp - 2.0 * v0 + vm;
+    let offset = if curv != 0.0 {
+        0.5 * (vm - vp) / curv
+    } else {
+        f64::INFINITY
+    };
+    let value = if offset.abs() <= 2.0 {
+        v0 - 0.125 * (vp - vm) * (vp - vm) / curv
+    } else {
+        // not parabolic over the three: the most extreme of them
+        let ext = if ta > 0.0 { f64::max } else { f64::min };
+        ext(ext(vm, v0), vp)
+    };
+    value.is_finite().then_some(value)
+}
+
 impl<F: Family> BranchProblem for OrbitTrace<F> {
     type Curve = OrbitCurve<F>;
     type Point = BranchPoint;
@@ -464,7 +552,7 @@ impl<F: Family> BranchProblem for OrbitTrace<F> {
         let u = st.point();
         let p = u[n + 1];
         if p < self.s.range.0 || p > self.s.range.1 {
-            let m = st.curve_mut().accepted_map_jacobian.take();
+            let m = st.curve_mut().accepted_map.take();
             return Ok(Located::Outside {
                 crossing: self.point_here(st, &u, m).ok(),
                 at: vec![p],
@@ -480,7 +568,7 @@ impl<F: Family> BranchProblem for OrbitTrace<F> {
         if let Some(amplitude) = too_large {
             return Ok(Located::Stopped(BranchEnd::AmplitudeBound { amplitude }));
         }
-        let m = st.curve_mut().accepted_map_jacobian.take();
+        let m = st.curve_mut().accepted_map.take();
         let pt = self.point_here(st, &u, m)?;
         let scale = &self.s.arclength.scale;
         let sc = st.curve().field().state_scale();
@@ -530,9 +618,17 @@ impl<F: Family> BranchProblem for OrbitTrace<F> {
                 .norm();
                 let (ta, tb) = (self.last_tangent_p, tp);
                 let ds = h * ta / (ta - tb);
-                let value = pa + 0.5 * ta * ds * scale[n + 1];
+                let estimate = pa + 0.5 * ta * ds * scale[n + 1];
+                let value = refine_fold(st, h, ta, tb, n + 1).unwrap_or(estimate);
                 mark = Some(BranchEvent::Fold { after, value });
-            } else if prev.unstable_multipliers != pt.unstable_multipliers {
+                self.last_fold_after = Some(after);
+            } else if prev.unstable_multipliers != pt.unstable_multipliers
+                // at a fold a real multiplier crosses 1 beside the trivial one; where the tangent's
+                // sign change falls a point or two from the stability change (the tangent carries
+                // Newton–Picard's Jacobian error there), the two multipliers near 1 can read as a
+                // complex pair: that is the fold's crossing, not a torus
+                && self.last_fold_after.is_none_or(|a| after > a + 2)
+            {
                 let value = 0.5 * (pa + p);
                 let near = pt
                     .multipliers

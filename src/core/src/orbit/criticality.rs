@@ -270,9 +270,9 @@ fn check_orbit_at<F: Family>(
     let closure = hopf_closure(f, eq);
     let shot = shoot(&g, &x0, u[n], &closure, true, &[], &settings.flow)?;
     let m = shot
-        .map_jacobian
+        .map
         .ok_or_else(|| EvalError("no return-map Jacobian".into()))?;
-    let orbit = Orbit::from_map_jacobian(x0.clone(), u[n], &m, closure)?;
+    let orbit = Orbit::from_map(x0.clone(), u[n], &m, closure)?;
     let mut amplitude = vec![0.0f64; n];
     for (_, x) in orbit_samples(&g, &x0, u[n], 4, &settings.flow)? {
         for i in 0..n {

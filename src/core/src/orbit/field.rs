@@ -77,6 +77,20 @@ pub trait VectorField {
         Ok(false)
     }
 
+    /// f(x) into `out_f` and the sparse Jacobian into `out_j` in one evaluation (then `Ok(true)`,
+    /// as [`Self::sparse_jacobian`]; `out_f` is filled either way). The default calls
+    /// [`Self::rhs`] and [`Self::sparse_jacobian`]; a field whose Jacobian needs f's parts
+    /// computes them once.
+    fn rhs_and_sparse_jacobian(
+        &self,
+        x: &[f64],
+        out_f: &mut [f64],
+        out_j: &mut SparseJacobian,
+    ) -> Result<bool, EvalError> {
+        self.rhs(x, out_f)?;
+        self.sparse_jacobian(x, out_j)
+    }
+
     /// The exact second and third directional derivatives D²f(x)[u, u] into `d2` and
     /// D³f(x)[u, u, u] into `d3`, where the field is written over [`crate::num::Real`] and can be
     /// evaluated in Taylor jets ([`crate::num::Jet3`]; then `Ok(true)`). The Hopf normal form
@@ -94,6 +108,14 @@ pub trait VectorField {
     /// Typical size of each state component, for scaling continuation steps (default 1).
     fn state_scale(&self) -> Vec<f64> {
         vec![1.0; self.dim()]
+    }
+
+    /// The scale of each state component in a branch's arclength (default: [`Self::state_scale`]).
+    /// A field that discretises a function on a mesh weights the nodes so that the norm
+    /// approximates the function's mean square and does not grow with the mesh: then a branch
+    /// takes the same steps at every mesh.
+    fn arclength_scale(&self) -> Vec<f64> {
+        self.state_scale()
     }
 }
 
@@ -161,6 +183,26 @@ impl SparseJacobian {
     /// Rows completed.
     pub fn rows(&self) -> usize {
         self.row_start.len().saturating_sub(1)
+    }
+
+    /// out_i = J v_i for each block v_i of `n` entries of `vs` (and of `out`), in one pass over the
+    /// matrix: the same sums, in the same order, as [`Self::mul`] of each block (columns beyond
+    /// `n` count as 0).
+    pub fn mul_blocks(&self, vs: &[f64], out: &mut [f64], n: usize) {
+        if n == 0 {
+            return;
+        }
+        let rows = self.rows().min(n);
+        for (v, o) in vs.chunks_exact(n).zip(out.chunks_exact_mut(n)) {
+            for (r, or) in o.iter_mut().enumerate().take(rows) {
+                let (a, e) = (self.row_start[r], self.row_start[r + 1]);
+                *or = self.col[a..e]
+                    .iter()
+                    .zip(&self.val[a..e])
+                    .map(|(&c, w)| if c < n { w * v[c] } else { 0.0 })
+                    .sum();
+            }
+        }
     }
 
     /// out = J v (out has `rows()` entries; columns beyond v's length count as 0).

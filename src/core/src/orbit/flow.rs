@@ -27,6 +27,10 @@ pub struct FlowSettings {
     pub tangent_rtol: f64,
     /// Step bound.
     pub max_steps: usize,
+    /// Which tangents a shot's variational equations carry when it needs ∂G/∂x0: all n, or the
+    /// dominant subspace's ([`super::dominant`], Newton–Picard); by default the dominant
+    /// subspace for large fields.
+    pub variational: super::dominant::Variational,
 }
 
 /// The default [`FlowSettings::tangent_rtol`].
@@ -39,6 +43,7 @@ impl Default for FlowSettings {
             atol: 1e-9,
             tangent_rtol: TANGENT_RTOL,
             max_steps: 200_000,
+            variational: super::dominant::Variational::Auto,
         }
     }
 }
@@ -51,6 +56,40 @@ pub struct Forcing<'a, F: VectorField> {
     pub plus: &'a F,
     /// h.
     pub h: f64,
+}
+
+/// The step sizes of an integration, as fractions of its length: recorded by an adaptive
+/// integration, replayed by a frozen one ([`integrate_on`]).
+///
+/// Why freeze them: an adaptive integrator's result is not a smooth function of its start.
+/// Its step sizes follow the error estimates, which move with x0, so the global error
+/// (≈ 1e-6 in ψ̇ on the tyre's large orbits at rtol 1e-9: 200 steps of 1e-9 · 14 rad/s) jitters
+/// by its own size from one x0 to the next. A Newton solve on the shots then stalls at that
+/// floor (the residual's second differences along a line in x0 are ≈ 2e-6 however short the
+/// line), and the branch's corrector with it: the stall of the mesh-100 row branch at
+/// A_ψ ≈ 0.6 rad (issue 21). On frozen steps the shot is a fixed composition of Runge–Kutta
+/// stages, smooth in x0 and T, and its tangents are that map's exact derivative (internal
+/// differentiation), so Newton converges to rounding; the frozen steps came from a nearby
+/// point, so the result is as accurate as the adaptive one.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct StepSchedule {
+    /// Each step's length / the integration's length, in order (they sum to 1).
+    pub fractions: Vec<f64>,
+}
+
+/// A frozen step whose error estimate exceeds this many tolerances stops the integration:
+/// the schedule belongs to a point too far away, and the caller records a new one.
+pub const FROZEN_ERROR_LIMIT: f64 = 100.0;
+
+/// How [`integrate_on`] chooses its steps.
+#[derive(Debug)]
+pub enum Steps<'a> {
+    /// Adaptively (error control), the steps not kept.
+    Adaptive,
+    /// Adaptively, the accepted steps recorded into the schedule (cleared first).
+    Record(&'a mut StepSchedule),
+    /// The schedule's steps scaled to this integration's length, none refused.
+    Frozen(&'a StepSchedule),
 }
 
 /// The end of an integration.
@@ -122,8 +161,33 @@ pub fn integrate<F: VectorField>(
     tangents: &[Vec<f64>],
     forced: &[Forcing<'_, F>],
     s: &FlowSettings,
+    on_step: impl FnMut(f64, &[f64]) -> bool,
+) -> Result<FlowEnd, EvalError> {
+    integrate_on(f, x0, t_end, tangents, forced, s, Steps::Adaptive, on_step)
+}
+
+/// [`integrate`] with its steps chosen by `steps`: adaptive, adaptive and recorded, or frozen
+/// ([`StepSchedule`]: every step taken as given, an error if one's estimate exceeds
+/// [`FROZEN_ERROR_LIMIT`] tolerances).
+#[allow(clippy::too_many_arguments)]
+pub fn integrate_on<F: VectorField>(
+    f: &F,
+    x0: &[f64],
+    t_end: f64,
+    tangents: &[Vec<f64>],
+    forced: &[Forcing<'_, F>],
+    s: &FlowSettings,
+    mut steps_how: Steps<'_>,
     mut on_step: impl FnMut(f64, &[f64]) -> bool,
 ) -> Result<FlowEnd, EvalError> {
+    if let Steps::Record(sched) = &mut steps_how {
+        sched.fractions.clear();
+    }
+    if let Steps::Frozen(sched) = &steps_how
+        && sched.fractions.is_empty()
+    {
+        return Err(EvalError("an empty step schedule".into()));
+    }
     let n = f.dim();
     if x0.len() != n || tangents.iter().any(|v| v.len() != n) {
         return Err(EvalError(format!(
@@ -165,7 +229,9 @@ pub fn integrate<F: VectorField>(
     let mut eval = |yv: &[f64], out: &mut [f64], tmp: &mut [f64]| {
         let (x, vs) = yv.split_at(n);
         let (fx, fv) = out.split_at_mut(n);
-        let sparse = k > 0 && f.sparse_jacobian(x, &mut sparse_jac)? && sparse_jac.rows() == n;
+        // f and its sparse Jacobian in one evaluation where the field has one
+        let sparse =
+            k > 0 && f.rhs_and_sparse_jacobian(x, fx, &mut sparse_jac)? && sparse_jac.rows() == n;
         if k > 0 && !sparse && jac.len() != n * n {
             jac = vec![0.0; n * n];
         }
@@ -173,14 +239,19 @@ pub fn integrate<F: VectorField>(
         let dense = if k > 0 && !sparse {
             f.rhs_and_jacobian(x, fx, &mut jac)?
         } else {
-            f.rhs(x, fx)?;
+            if k == 0 {
+                f.rhs(x, fx)?;
+            }
             false
         };
+        if sparse {
+            sparse_jac.mul_blocks(vs, fv, n);
+        }
         for i in 0..k {
             let v = &vs[n * i..n * (i + 1)];
             let o = &mut fv[n * i..n * (i + 1)];
             if sparse {
-                sparse_jac.mul(v, o);
+                // done above, all tangents in one pass over the matrix
             } else if dense {
                 for (r, oo) in o.iter_mut().enumerate() {
                     let row = &jac[n * r..n * (r + 1)];
@@ -222,8 +293,26 @@ pub fn integrate<F: VectorField>(
                 s.max_steps
             )));
         }
-        let last = t + h >= t_end * (1.0 - 1e-12);
-        let hs = if last { t_end - t } else { h };
+        let (last, hs) = match &steps_how {
+            Steps::Frozen(sched) => {
+                let last = steps + 1 >= sched.fractions.len();
+                let hs = if last {
+                    t_end - t
+                } else {
+                    sched.fractions[steps] * t_end
+                };
+                if hs.is_nan() || hs <= 0.0 {
+                    return Err(EvalError(format!(
+                        "the frozen steps end at t = {t:.6} of {t_end:.6} s"
+                    )));
+                }
+                (last, hs)
+            }
+            _ => {
+                let last = t + h >= t_end * (1.0 - 1e-12);
+                (last, if last { t_end - t } else { h })
+            }
+        };
         let mut ok = true;
         for st in 1..7 {
             // stage = y + hs Σ_m a_m k_m, summed in the same order per component as a scalar loop
@@ -282,7 +371,20 @@ pub fn integrate<F: VectorField>(
                 err = f64::INFINITY;
             }
         }
-        if err <= 1.0 {
+        if let Steps::Frozen(_) = steps_how
+            && (err.is_nan() || err > FROZEN_ERROR_LIMIT)
+        {
+            let why = last_err
+                .map(|e| e.0)
+                .unwrap_or_else(|| format!("error estimate {err:.3e} tolerances"));
+            return Err(EvalError(format!(
+                "a frozen step at t = {t:.6} s lost accuracy: {why}"
+            )));
+        }
+        if err <= 1.0 || matches!(steps_how, Steps::Frozen(_)) {
+            if let Steps::Record(sched) = &mut steps_how {
+                sched.fractions.push(hs / t_end);
+            }
             t = if last { t_end } else { t + hs };
             y.copy_from_slice(&ynew);
             ks.swap(0, 6);

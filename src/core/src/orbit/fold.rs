@@ -7,9 +7,10 @@
 //! shared pseudo-arclength stepper continues it in two.
 
 use super::branch::{Branch, BranchEvent};
+use super::dominant::Variational;
 use super::field::Family;
 use super::flow::{FlowSettings, integrate};
-use super::shooting::{Closure, align_to_section, shooting_system};
+use super::shooting::{Closure, Shooter, align_to_section, shooting_system};
 use crate::continuation::{
     Arclength, ArclengthSettings, BranchProblem, Curve, Ends, EvalError, Hook, LegSettings,
     Located, NewtonSettings, SolveError, Traced, Tracer, TwoWay, newton,
@@ -69,7 +70,8 @@ impl<F: Family> FoldSystem<F> {
         u.rows_mut(0, n).copy_from_slice(&xs);
         u[n] = period_s;
         let closure = Closure::for_guess(&f, &xs, period_s, &flow)?;
-        let (_, j, _, _) = shooting_system(&f, &u, &[], &xr, &fr, &closure, &flow)?;
+        let mut full = Shooter::new(Variational::Full, n);
+        let (_, j, _, _) = shooting_system(&f, &u, &[], &xr, &fr, &closure, &mut full, &flow)?;
         let svd = nalgebra::linalg::SVD::try_new(j, true, true, 1e-15, 10_000)
             .ok_or(SolveError::Singular)?;
         let k = (0..svd.singular_values.len())
@@ -111,6 +113,7 @@ impl<F: Family> FoldSystem<F> {
             &self.x_ref,
             &self.f_ref,
             &self.closure,
+            &mut Shooter::new(Variational::Full, n),
             &self.flow,
         )?;
         let a = j.view((0, 0), (n + 1, n + 1)).into_owned();

@@ -6,7 +6,7 @@
 
 use super::branch::{Branch, BranchSettings, PhasePlane};
 use super::field::Family;
-use super::shooting::{Closure, shoot};
+use super::shooting::{Closure, Shooter};
 use crate::continuation::{EvalError, NewtonSettings, SolveError, newton};
 use crate::stability::C64;
 use nalgebra::{DMatrix, DVector};
@@ -275,15 +275,16 @@ pub fn small_orbit_on<F: Family>(
     // iterations only; the shots between integrate the state alone, which for the tyre's
     // contact line (n ≈ 100) is about n times cheaper
     let mut chord: Option<(DMatrix<f64>, usize)> = None;
+    let mut shooter = Shooter::new(flow.variational, n);
     let sol = newton(
         |u: &DVector<f64>| {
             let gf = f.with_param(h.param, u[n + 1])?;
             let x0: Vec<f64> = u.rows(0, n).iter().copied().collect();
             let refresh = chord.as_ref().is_none_or(|(_, age)| *age >= CHORD_REFRESH);
             let shot = if refresh {
-                shoot(&gf, &x0, u[n], &closure, true, &[h.param], &flow)?
+                shooter.shoot(&gf, &x0, u[n], &closure, true, &[h.param], &flow)?
             } else {
-                shoot(&gf, &x0, u[n], &closure, false, &[], &flow)?
+                shooter.shoot(&gf, &x0, u[n], &closure, false, &[], &flow)?
             };
             let mut r = DVector::zeros(n + 2);
             for a in 0..n {
@@ -293,15 +294,12 @@ pub fn small_orbit_on<F: Family>(
             }
             r[n + 1] -= eps;
             if refresh {
-                let m = shot
-                    .map_jacobian
-                    .as_ref()
-                    .ok_or_else(|| EvalError("no return-map Jacobian".into()))?;
                 let mut jm = DMatrix::zeros(n + 2, n + 2);
+                shot.map
+                    .as_ref()
+                    .ok_or_else(|| EvalError("no return-map Jacobian".into()))?
+                    .write_minus_identity(&mut jm);
                 for a in 0..n {
-                    for b in 0..n {
-                        jm[(a, b)] = m[(a, b)] - if a == b { 1.0 } else { 0.0 };
-                    }
                     jm[(a, n)] = shot.f_end[a];
                     jm[(a, n + 1)] = shot.sensitivities[0][a];
                     jm[(n, a)] = im_w[a];

@@ -13,6 +13,7 @@ pub mod branches_job;
 pub mod census;
 pub mod chart_sense;
 pub mod criticality;
+pub mod dominant;
 pub mod field;
 pub mod flow;
 pub mod fold;

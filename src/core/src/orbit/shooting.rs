@@ -4,10 +4,13 @@
 //! S x(t)) the mirrored flow over half of it, G = S Φ(T/2; ·), which halves the work
 //! ([`Closure`]). The Jacobian comes from the variational equations: ∂G/∂x0 (at a solution the
 //! monodromy matrix M, or for the half map its square root, M = (∂G/∂x0)²), ∂G/∂T from f at the
-//! end, and ∂G/∂p by a forced tangent. Floquet multipliers are M's eigenvalues.
+//! end, and ∂G/∂p by a forced tangent. Floquet multipliers are M's eigenvalues. A large field
+//! (the tyre's contact line) carries only the dominant subspace's tangents ([`super::dominant`]:
+//! Newton–Picard), and its multipliers are the dominant ones.
 
+use super::dominant::{MapJacobian, Monodromy, ShotBasis, Variational};
 use super::field::Family;
-use super::flow::{FlowSettings, Forcing, integrate};
+use super::flow::{FlowSettings, Forcing, StepSchedule, Steps, integrate, integrate_on};
 use crate::continuation::{EvalError, NewtonSettings, SolveError, newton};
 use crate::stability::C64;
 use nalgebra::{DMatrix, DVector};
@@ -89,18 +92,26 @@ impl Closure {
 
     /// The monodromy matrix over the whole period from the return map's Jacobian ∂G/∂x0 at a
     /// solution: itself, or its square for the half map (M = S M_h S M_h = (S M_h)², as
-    /// DΦ(S x) = S DΦ(x) S).
-    pub fn monodromy(&self, map_jacobian: &DMatrix<f64>) -> DMatrix<f64> {
-        match self {
-            Closure::Full => map_jacobian.clone(),
-            Closure::Half(_) => map_jacobian * map_jacobian,
+    /// DΦ(S x) = S DΦ(x) S); on the dominant subspace, its restriction Vᵀ W (squared likewise).
+    pub fn monodromy(&self, map: &MapJacobian) -> Monodromy {
+        let square = |m: DMatrix<f64>| match self {
+            Closure::Full => m,
+            Closure::Half(_) => &m * &m,
+        };
+        match map {
+            MapJacobian::Dense(m) => Monodromy::Full(square(m.clone())),
+            MapJacobian::Dominant { .. } => Monodromy::Dominant {
+                basis: map.dominant_basis().unwrap_or_default(),
+                restricted: square(map.spectral_matrix()),
+            },
         }
     }
 
-    /// The Floquet multipliers from ∂G/∂x0: its eigenvalues, squared for the half map (more
-    /// accurate than the eigenvalues of the squared matrix when some are tiny).
-    pub fn multipliers(&self, map_jacobian: &DMatrix<f64>) -> Option<Vec<C64>> {
-        let nu = floquet_multipliers(map_jacobian)?;
+    /// The Floquet multipliers from ∂G/∂x0: its eigenvalues (on the dominant subspace, the Ritz
+    /// values), squared for the half map (more accurate than the eigenvalues of the squared
+    /// matrix when some are tiny).
+    pub fn multipliers(&self, map: &MapJacobian) -> Option<Vec<C64>> {
+        let nu = floquet_multipliers(&map.spectral_matrix())?;
         Some(match self {
             Closure::Full => nu,
             Closure::Half(_) => nu.iter().map(|v| v * v).collect(),
@@ -115,17 +126,164 @@ pub struct Shot {
     pub x_end: Vec<f64>,
     /// ∂G/∂T: f(Φ(T; x0)), or ½ S f(Φ(T/2; x0)).
     pub f_end: Vec<f64>,
-    /// ∂G/∂x0 (n × n), if asked for: the monodromy matrix, or S M_h for the half map.
-    pub map_jacobian: Option<DMatrix<f64>>,
+    /// ∂G/∂x0, if asked for (the monodromy matrix, or S M_h for the half map): whole, or on the
+    /// dominant subspace.
+    pub map: Option<MapJacobian>,
     /// ∂G/∂p_i for each parameter asked for.
     pub sensitivities: Vec<Vec<f64>>,
     /// Integrator steps.
     pub steps: usize,
 }
 
-/// Integrates one shot of the return map `closure` from `x0` for the period `period_s`, with
-/// ∂G/∂x0 if `jacobian` and the sensitivities to the parameters `params` (forward differences
-/// of the field at p + 1e-7·scale, [`Forcing`]).
+/// What the shots of one solve, or of one branch, carry from one to the next: the tangents'
+/// basis (all unit vectors, or the dominant subspace: [`ShotBasis`]) and the frozen step
+/// schedule ([`StepSchedule`]: the first shot records its steps, the next ones replay them, so
+/// the return map Newton solves is smooth in (x0, T) and its Jacobian exact).
+#[derive(Clone, Debug)]
+pub struct Shooter {
+    /// The tangents' basis.
+    pub basis: ShotBasis,
+    schedule: Option<StepSchedule>,
+}
+
+impl Shooter {
+    /// A shooter for a field of dimension `n` whose Jacobians come from `variational`.
+    pub fn new(variational: Variational, n: usize) -> Self {
+        Shooter {
+            basis: ShotBasis::new(variational, n),
+            schedule: None,
+        }
+    }
+
+    /// Drops the frozen steps: the next shot records new ones (a branch does this at each
+    /// accepted point, so the schedule follows the orbits).
+    pub fn forget_steps(&mut self) {
+        self.schedule = None;
+    }
+
+    /// The frozen steps, once a shot has recorded them.
+    pub fn frozen_steps(&self) -> Option<&StepSchedule> {
+        self.schedule.as_ref()
+    }
+
+    /// Freezes these steps for the next shots (two shooters on one schedule solve the same
+    /// discrete return map).
+    pub fn freeze_steps(&mut self, steps: StepSchedule) {
+        self.schedule = Some(steps);
+    }
+
+    /// Integrates one shot of the return map `closure` from `x0` for the period `period_s` on
+    /// the frozen steps (recorded by this shot if there are none, or if they no longer fit:
+    /// [`super::flow::FROZEN_ERROR_LIMIT`]), with ∂G/∂x0 if `jacobian` (all n unit tangents, or the dominant
+    /// subspace's, which then moves on one step of subspace iteration; a fresh dominant basis is
+    /// first iterated at x0) and the sensitivities to the parameters `params` (forward
+    /// differences of the field at p + 1e-7·scale, [`Forcing`]).
+    #[allow(clippy::too_many_arguments)]
+    pub fn shoot<F: Family>(
+        &mut self,
+        f: &F,
+        x0: &[f64],
+        period_s: f64,
+        closure: &Closure,
+        jacobian: bool,
+        params: &[usize],
+        s: &FlowSettings,
+    ) -> Result<Shot, EvalError> {
+        let n = f.dim();
+        let t_shot = closure.shot_time(period_s);
+        let mut f0 = vec![0.0; n];
+        if jacobian {
+            f.rhs(x0, &mut f0)?;
+        }
+        let mut pm = Vec::with_capacity(params.len());
+        for &i in params {
+            let h = 1e-7 * f.param_scale(i);
+            pm.push((f.with_param(i, f.param(i) + h)?, h));
+        }
+        let forced: Vec<Forcing<'_, F>> =
+            pm.iter().map(|(plus, h)| Forcing { plus, h: *h }).collect();
+        // a fresh dominant basis is iterated here first: the same shot, its Jacobian dropped
+        let passes = 1 + if jacobian {
+            self.basis.warm_up_left()
+        } else {
+            0
+        };
+        for pass in 1..=passes {
+            let tangents: Vec<Vec<f64>> = if jacobian {
+                self.basis.seeds(&f0)
+            } else {
+                Vec::new()
+            };
+            let mut end = self.integrate(f, x0, t_shot, &tangents, &forced, s)?;
+            let mut f_end = vec![0.0; n];
+            f.rhs(&end.x, &mut f_end)?;
+            closure.mirror(&mut end.x);
+            closure.mirror(&mut f_end);
+            f_end.iter_mut().for_each(|v| *v *= closure.time_factor());
+            for t in end.tangents.iter_mut() {
+                closure.mirror(t);
+            }
+            let k = tangents.len();
+            let map = jacobian.then(|| {
+                let mut extra = Vec::with_capacity(1 + end.tangents.len() - k);
+                extra.extend_from_slice(&end.tangents[k..]);
+                self.basis.absorb(&end.tangents[..k], &extra)
+            });
+            if pass == passes {
+                return Ok(Shot {
+                    x_end: end.x,
+                    f_end,
+                    map,
+                    sensitivities: end.tangents[k..].to_vec(),
+                    steps: end.steps,
+                });
+            }
+        }
+        Err(EvalError("no shot was integrated".into()))
+    }
+
+    /// One integration on the frozen steps, or recording them.
+    fn integrate<F: Family>(
+        &mut self,
+        f: &F,
+        x0: &[f64],
+        t_shot: f64,
+        tangents: &[Vec<f64>],
+        forced: &[Forcing<'_, F>],
+        s: &FlowSettings,
+    ) -> Result<super::flow::FlowEnd, EvalError> {
+        if let Some(sched) = &self.schedule
+            && let Ok(end) = integrate_on(
+                f,
+                x0,
+                t_shot,
+                tangents,
+                forced,
+                s,
+                Steps::Frozen(sched),
+                |_, _| true,
+            )
+        {
+            return Ok(end);
+        }
+        let mut sched = StepSchedule::default();
+        let end = integrate_on(
+            f,
+            x0,
+            t_shot,
+            tangents,
+            forced,
+            s,
+            Steps::Record(&mut sched),
+            |_, _| true,
+        )?;
+        self.schedule = Some(sched);
+        Ok(end)
+    }
+}
+
+/// One adaptive shot without memory: [`Shooter::shoot`] from a fresh shooter.
+#[allow(clippy::too_many_arguments)]
 pub fn shoot<F: Family>(
     f: &F,
     x0: &[f64],
@@ -135,49 +293,7 @@ pub fn shoot<F: Family>(
     params: &[usize],
     s: &FlowSettings,
 ) -> Result<Shot, EvalError> {
-    let n = f.dim();
-    let tangents: Vec<Vec<f64>> = if jacobian {
-        (0..n)
-            .map(|i| {
-                let mut e = vec![0.0; n];
-                e[i] = 1.0;
-                e
-            })
-            .collect()
-    } else {
-        Vec::new()
-    };
-    let mut pm = Vec::with_capacity(params.len());
-    for &i in params {
-        let h = 1e-7 * f.param_scale(i);
-        pm.push((f.with_param(i, f.param(i) + h)?, h));
-    }
-    let forced: Vec<Forcing<'_, F>> = pm.iter().map(|(plus, h)| Forcing { plus, h: *h }).collect();
-    let mut end = integrate(
-        f,
-        x0,
-        closure.shot_time(period_s),
-        &tangents,
-        &forced,
-        s,
-        |_, _| true,
-    )?;
-    let mut f_end = vec![0.0; n];
-    f.rhs(&end.x, &mut f_end)?;
-    closure.mirror(&mut end.x);
-    closure.mirror(&mut f_end);
-    f_end.iter_mut().for_each(|v| *v *= closure.time_factor());
-    for t in end.tangents.iter_mut() {
-        closure.mirror(t);
-    }
-    let map_jacobian = jacobian.then(|| DMatrix::from_fn(n, n, |r, c| end.tangents[c][r]));
-    Ok(Shot {
-        x_end: end.x,
-        f_end,
-        map_jacobian,
-        sensitivities: end.tangents[if tangents.is_empty() { 0 } else { n }..].to_vec(),
-        steps: end.steps,
-    })
+    Shooter::new(s.variational, f.dim()).shoot(f, x0, period_s, closure, jacobian, params, s)
 }
 
 /// A periodic orbit.
@@ -187,10 +303,10 @@ pub struct Orbit {
     pub x0: Vec<f64>,
     /// Its period [s].
     pub period_s: f64,
-    /// The monodromy matrix at x0 (over the whole period).
-    #[serde(with = "crate::num::wire::matrix")]
-    pub monodromy: DMatrix<f64>,
-    /// All n Floquet multipliers, the trivial one (= 1) included.
+    /// The monodromy matrix at x0 (over the whole period), whole or on the dominant subspace.
+    pub monodromy: Monodromy,
+    /// The Floquet multipliers, the trivial one (= 1) included: all n, or the dominant subspace's
+    /// (every other one is smaller than the least of these, [`super::dominant`]).
     #[serde(with = "crate::num::wire::complex_vec")]
     pub multipliers: Vec<C64>,
     /// How the shots closed it (a symmetric orbit: over half the period).
@@ -247,13 +363,13 @@ impl Orbit {
     }
 
     /// Builds the orbit from a converged shot's return-map Jacobian ∂G/∂x0.
-    pub fn from_map_jacobian(
+    pub fn from_map(
         x0: Vec<f64>,
         period_s: f64,
-        map_jacobian: &DMatrix<f64>,
+        map: &MapJacobian,
         closure: Closure,
     ) -> Result<Self, SolveError> {
-        let multipliers = closure.multipliers(map_jacobian).ok_or_else(|| {
+        let multipliers = closure.multipliers(map).ok_or_else(|| {
             SolveError::Eval(EvalError(
                 "the Floquet multipliers could not be computed (Schur iteration bound)".into(),
             ))
@@ -261,7 +377,7 @@ impl Orbit {
         Ok(Orbit {
             x0,
             period_s,
-            monodromy: closure.monodromy(map_jacobian),
+            monodromy: closure.monodromy(map),
             multipliers,
             closure,
         })
@@ -269,8 +385,11 @@ impl Orbit {
 }
 
 /// Residual and Jacobian of the shooting system in unknowns u = (x0, T, p_free...), equations
-/// [G(x0; T) − x0; ⟨f_ref, x0 − x_ref⟩] with the return map of `closure`. Returns the shot as
-/// well.
+/// [G(x0; T) − x0; ⟨f_ref, x0 − x_ref⟩] with the return map of `closure`, shot by `shooter`
+/// (∂G/∂x0 whole, or on the dominant subspace: then the Jacobian is Newton–Picard's,
+/// [`super::dominant`]; on its frozen steps).
+/// Returns the shot as well.
+#[allow(clippy::too_many_arguments)]
 pub fn shooting_system<F: Family>(
     f: &F,
     u: &DVector<f64>,
@@ -278,6 +397,7 @@ pub fn shooting_system<F: Family>(
     x_ref: &[f64],
     f_ref: &[f64],
     closure: &Closure,
+    shooter: &mut Shooter,
     s: &FlowSettings,
 ) -> Result<(DVector<f64>, DMatrix<f64>, Shot, F), EvalError> {
     let n = f.dim();
@@ -290,19 +410,16 @@ pub fn shooting_system<F: Family>(
     if !(period.is_finite() && period > 0.0) {
         return Err(EvalError(format!("period {period} s is not positive")));
     }
-    let shot = shoot(&g, &x0, period, closure, true, free, s)?;
+    let shot = shooter.shoot(&g, &x0, period, closure, true, free, s)?;
     let mut r = DVector::zeros(n + 1);
     let mut j = DMatrix::zeros(n + 1, n + 1 + free.len());
-    let m = shot
-        .map_jacobian
+    shot.map
         .as_ref()
-        .ok_or_else(|| EvalError("no return-map Jacobian".into()))?;
+        .ok_or_else(|| EvalError("no return-map Jacobian".into()))?
+        .write_minus_identity(&mut j);
     for a in 0..n {
         r[a] = shot.x_end[a] - x0[a];
         r[n] += f_ref[a] * (x0[a] - x_ref[a]);
-        for b in 0..n {
-            j[(a, b)] = m[(a, b)] - if a == b { 1.0 } else { 0.0 };
-        }
         j[(a, n)] = shot.f_end[a];
         for (k, w) in shot.sensitivities.iter().enumerate() {
             j[(a, n + 1 + k)] = w[a];
@@ -342,14 +459,26 @@ fn solve_with_phase<F: Family>(
     let mut u = DVector::zeros(n + 1);
     u.rows_mut(0, n).copy_from_slice(x0);
     u[n] = period_s;
+    let mut shooter = Shooter::new(flow.variational, n);
+    let mut last: Option<(DVector<f64>, MapJacobian)> = None;
     let sol = newton(
-        |u| shooting_system(f, u, &[], point, normal, &closure, flow).map(|(r, j, _, _)| (r, j)),
+        |u| {
+            let (r, j, shot, _) =
+                shooting_system(f, u, &[], point, normal, &closure, &mut shooter, flow)?;
+            last = shot.map.map(|m| (u.clone(), m));
+            Ok((r, j))
+        },
         u,
         ns,
     )?;
     let x: Vec<f64> = sol.x.rows(0, n).iter().copied().collect();
-    let g = sol.jacobian.view((0, 0), (n, n)).into_owned() + DMatrix::identity(n, n);
-    Orbit::from_map_jacobian(x, sol.x[n], &g, closure)
+    let map = match last {
+        Some((lu, m)) if lu == sol.x => m,
+        _ => MapJacobian::Dense(
+            sol.jacobian.view((0, 0), (n, n)).into_owned() + DMatrix::identity(n, n),
+        ),
+    };
+    Orbit::from_map(x, sol.x[n], &map, closure)
 }
 
 /// A Poincaré section x_k = value, the phase condition of branches: through the equilibrium,

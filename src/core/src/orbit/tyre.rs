@@ -17,6 +17,10 @@ use crate::sim::tyre::TyreSimConfig;
 use crate::sim::tyre::contact::ContactLine;
 use crate::sim::tyre::sim::SLOPE_LIMIT;
 
+/// The mesh whose node weights a branch's arclength uses at every mesh
+/// ([`VectorField::arclength_scale`]).
+pub const ARCLENGTH_REFERENCE_MESH: usize = 20;
+
 /// Parameter indices of [`TyreFamily`].
 pub mod param {
     /// Towing speed v [m/s].
@@ -42,8 +46,42 @@ pub fn equilibrium(mesh: usize) -> Vec<f64> {
     vec![0.0; mesh + 3]
 }
 
-/// One q row of the Jacobian: ∂/∂ψ, ∂/∂ψ̇ and the (node, ∂/∂q_node) entries.
-type Row = (f64, f64, Vec<(usize, f64)>);
+/// One q row of the Jacobian: ∂/∂ψ, ∂/∂ψ̇, the transport speed C, q′ ∂C/∂q_i (the diagonal's
+/// extra), and the slope's stencil (node, weight).
+type QRow<'a> = (f64, f64, f64, f64, &'a [(usize, f64)]);
+
+/// The upwind slope's stencil at each node, (node, weight) with q′_i = Σ w_j q_j (the slope is
+/// linear in q), for each sign of the transport speed: index 0 for C ≥ 0, 1 for C < 0.
+type Stencils = [Vec<Vec<(usize, f64)>>; 2];
+
+/// [`Stencils`] of a contact line, read off its slope at unit vectors: the nodes within two of
+/// i and the edges' (the tails (4.28) reach back to them).
+fn stencils(line: &ContactLine) -> Stencils {
+    let n = line.n;
+    let mut unit = vec![0.0; n + 1];
+    let mut of_sign = |speed: f64| {
+        (0..=n)
+            .map(|i| {
+                let mut cand: Vec<usize> = (i.saturating_sub(2)..=(i + 2).min(n)).collect();
+                for e in [0, 1, n - 1, n] {
+                    if !cand.contains(&e) {
+                        cand.push(e);
+                    }
+                }
+                cand.sort_unstable();
+                cand.into_iter()
+                    .filter_map(|j| {
+                        unit[j] = 1.0;
+                        let w = line.slope(&unit, i, speed);
+                        unit[j] = 0.0;
+                        (w != 0.0).then_some((j, w))
+                    })
+                    .collect()
+            })
+            .collect()
+    };
+    [of_sign(1.0), of_sign(-1.0)]
+}
 
 /// The tyre's pure-rolling field at one parameter point.
 #[derive(Clone, Debug)]
@@ -53,6 +91,8 @@ pub struct TyreFamily {
     /// ∂M/∂q_j of (4.57) at interior nodes: the stiffness integral k ∫(l − x) q dx, independent
     /// of the state (measured once from the moment itself).
     stiff: Vec<f64>,
+    /// The slope's stencils ([`stencils`]), for the sparse Jacobian.
+    stencils: Stencils,
 }
 
 impl TyreFamily {
@@ -72,7 +112,13 @@ impl TyreFamily {
             stiff[j] = line.moment(0.0, 1.0, 0.0, &q, &qd) - m0;
             q[j] = 0.0;
         }
-        Ok(TyreFamily { cfg, line, stiff })
+        let stencils = stencils(&line);
+        Ok(TyreFamily {
+            cfg,
+            line,
+            stiff,
+            stencils,
+        })
     }
 
     /// The configuration (with the current parameters).
@@ -148,23 +194,36 @@ impl VectorField for TyreFamily {
     }
 
     fn sparse_jacobian(&self, x: &[f64], out: &mut SparseJacobian) -> Result<bool, EvalError> {
+        let mut fx = vec![0.0; self.dim()];
+        self.rhs_and_sparse_jacobian(x, &mut fx, out)
+    }
+
+    /// f(x) as [`Self::rhs`] (the same bits) and the Jacobian from its q̇: exact in the q rows
+    /// (the slope's stencils), the moment's partials in ψ, ψ̇ and the edges by central
+    /// differences of its O(1) part ([`ContactLine::moment_from_stiff`]), the interior q from the
+    /// stiffness integral.
+    fn rhs_and_sparse_jacobian(
+        &self,
+        x: &[f64],
+        out_f: &mut [f64],
+        out: &mut SparseJacobian,
+    ) -> Result<bool, EvalError> {
         self.domain(x)?;
         let ln = &self.line;
         let n = ln.n;
         let (psi, pd) = (x[0], x[1]);
         let q = &x[2..];
         let (s, c) = (libm::sin(psi), libm::cos(psi));
-        let mut qd = vec![0.0; n + 1];
-        ln.rhs(psi, pd, q, &mut qd, 0.0);
-        // the q rows: (∂/∂ψ, ∂/∂ψ̇, [(j, ∂/∂q_j)])
-        let mut unit = vec![0.0; n + 1];
-        let mut rows: Vec<Row> = Vec::with_capacity(n + 1);
+        let m = ln.rhs(psi, pd, q, &mut out_f[2..], 0.0);
+        out_f[0] = x[1];
+        out_f[1] = m.psi_ddot;
+        let qd = &out_f[2..];
         let h = 1e-7;
-        for i in 0..=n {
+        // q row i: (∂/∂ψ, ∂/∂ψ̇) and its stencil's entries ∂q̇_i/∂q_j = w_j C (+ q′ ∂C/∂q_i at j = i)
+        let row = |i: usize| -> Option<QRow<'_>> {
             let speed = ln.transport(c, q[i], pd);
             if ln.pinned(i, speed) {
-                rows.push((0.0, 0.0, Vec::new()));
-                continue;
+                return None;
             }
             // C = v cos ψ − q ψ̇ (or v cos ψ): its partials by a difference (exact: it is linear)
             let ds_dpsid =
@@ -172,61 +231,57 @@ impl VectorField for TyreFamily {
             let ds_dqi =
                 (ln.transport(c, q[i] + h, pd) - ln.transport(c, q[i] - h, pd)) / (2.0 * h);
             let ds_dpsi = -ln.v * s;
-            let slope = ln.slope(q, i, speed);
-            let mut cols: Vec<(usize, f64)> = Vec::with_capacity(8);
-            let lo = i.saturating_sub(2);
-            let hi = (i + 2).min(n);
-            let mut cand: Vec<usize> = (lo..=hi).collect();
-            for e in [0, 1, n - 1, n] {
-                if !cand.contains(&e) {
-                    cand.push(e);
-                }
-            }
-            for j in cand {
-                unit[j] = 1.0;
-                let mut d = ln.slope(&unit, i, speed) * speed;
-                unit[j] = 0.0;
-                if j == i {
-                    d += slope * ds_dqi;
-                }
-                if d != 0.0 {
-                    cols.push((j, d));
-                }
-            }
-            cols.sort_by_key(|e| e.0);
-            rows.push((
+            let w = &self.stencils[usize::from(speed < 0.0)][i];
+            let slope: f64 = w.iter().map(|&(j, wj)| wj * q[j]).sum();
+            Some((
                 ln.v * c + slope * ds_dpsi,
                 (ln.l - ln.x[i]) + slope * ds_dpsid,
-                cols,
-            ));
+                speed,
+                slope * ds_dqi,
+                w,
+            ))
+        };
+        fn entries(
+            i: usize,
+            (_, _, speed, diag, w): QRow<'_>,
+        ) -> impl Iterator<Item = (usize, f64)> + '_ {
+            w.iter().filter_map(move |&(j, wj)| {
+                let mut d = wj * speed;
+                if j == i {
+                    d += diag;
+                }
+                (d != 0.0).then_some((j, d))
+            })
         }
-        // the moment M(ψ, ψ̇, q, q̇) of (4.57): direct partials by central differences (it is
-        // linear in q and q̇, smooth in ψ, ψ̇), interior q_j from the stiffness integral
-        let mom = |ps: f64, pdv: f64, qq: &[f64], qdd: &[f64]| {
-            ln.moment(libm::sin(ps), libm::cos(ps), pdv, qq, qdd)
+        // the moment M(ψ, ψ̇, q, q̇) of (4.57): direct partials by central differences of its
+        // part beyond the stiffness integral (linear in q and q̇, smooth in ψ, ψ̇), interior q_j
+        // from the stiffness integral
+        let stiff: f64 = (0..=n).map(|i| ln.stiffness_weight(i) * q[i]).sum();
+        let (qe, qde) = ([q[0], q[n]], [qd[0], qd[n]]);
+        let mom = |st: f64, ps: f64, pdv: f64, qe: [f64; 2], qde: [f64; 2]| {
+            ln.moment_from_stiff(st, libm::sin(ps), libm::cos(ps), pdv, qe, qde)
         };
         let hp = 1e-6;
-        let dm_dpsi = (mom(psi + hp, pd, q, &qd) - mom(psi - hp, pd, q, &qd)) / (2.0 * hp);
+        let dm_dpsi =
+            (mom(stiff, psi + hp, pd, qe, qde) - mom(stiff, psi - hp, pd, qe, qde)) / (2.0 * hp);
         let hv = 1e-6 * (1.0 + pd.abs());
-        let dm_dpd = (mom(psi, pd + hv, q, &qd) - mom(psi, pd - hv, q, &qd)) / (2.0 * hv);
-        let mut qq = q.to_vec();
-        let mut qdd = qd.clone();
+        let dm_dpd =
+            (mom(stiff, psi, pd + hv, qe, qde) - mom(stiff, psi, pd - hv, qe, qde)) / (2.0 * hv);
         let hq = 1e-6;
         let mut edge = [0.0; 2];
         let mut edge_dot = [0.0; 2];
         for (k, j) in [0, n].into_iter().enumerate() {
-            qq[j] = q[j] + hq;
-            let a = mom(psi, pd, &qq, &qd);
-            qq[j] = q[j] - hq;
-            let b = mom(psi, pd, &qq, &qd);
-            qq[j] = q[j];
-            edge[k] = (a - b) / (2.0 * hq);
-            qdd[j] = qd[j] + hq;
-            let a = mom(psi, pd, q, &qdd);
-            qdd[j] = qd[j] - hq;
-            let b = mom(psi, pd, q, &qdd);
-            qdd[j] = qd[j];
-            edge_dot[k] = (a - b) / (2.0 * hq);
+            let dst = ln.stiffness_weight(j) * hq;
+            let (mut up, mut down) = (qe, qe);
+            up[k] += hq;
+            down[k] -= hq;
+            edge[k] = (mom(stiff + dst, psi, pd, up, qde) - mom(stiff - dst, psi, pd, down, qde))
+                / (2.0 * hq);
+            let (mut up, mut down) = (qde, qde);
+            up[k] += hq;
+            down[k] -= hq;
+            edge_dot[k] =
+                (mom(stiff, psi, pd, qe, up) - mom(stiff, psi, pd, qe, down)) / (2.0 * hq);
         }
         // ∂M/∂(ψ, ψ̇, q_0..q_n) including the edges' q̇ (chain rule through the q rows 0 and n)
         let mut g = vec![0.0; n + 3];
@@ -236,11 +291,12 @@ impl VectorField for TyreFamily {
         g[2] += edge[0];
         g[2 + n] += edge[1];
         for (k, r) in [0, n].into_iter().enumerate() {
-            let (a, b, cols) = &rows[r];
-            g[0] += edge_dot[k] * a;
-            g[1] += edge_dot[k] * b;
-            for &(j, d) in cols {
-                g[2 + j] += edge_dot[k] * d;
+            if let Some(rw) = row(r) {
+                g[0] += edge_dot[k] * rw.0;
+                g[1] += edge_dot[k] * rw.1;
+                for (j, d) in entries(r, rw) {
+                    g[2 + j] += edge_dot[k] * d;
+                }
             }
         }
         let t = &self.cfg.tyre;
@@ -254,11 +310,13 @@ impl VectorField for TyreFamily {
             out.push(j, -gj / ja);
         }
         out.end_row();
-        for (a, b, cols) in rows {
-            out.push(0, a);
-            out.push(1, b);
-            for (j, d) in cols {
-                out.push(2 + j, d);
+        for i in 0..=n {
+            if let Some(rw) = row(i) {
+                out.push(0, rw.0);
+                out.push(1, rw.1);
+                for (j, d) in entries(i, rw) {
+                    out.push(2 + j, d);
+                }
             }
             out.end_row();
         }
@@ -299,6 +357,19 @@ impl VectorField for TyreFamily {
     /// and the inflow condition are even, the slopes, q̇ and the moment (4.57) odd; so S = −I.
     fn symmetry(&self) -> Option<Vec<f64>> {
         Some(vec![-1.0; self.dim()])
+    }
+
+    /// [`Self::state_scale`] with the n + 1 nodes' q each scaled by √((n + 1)/21): their part of
+    /// a branch's arclength is then the mean square of q(x) over the patch, weighted as the
+    /// nodes of mesh 20 weigh it, at every mesh (with the plain node scale it grew as √n, and
+    /// the Fig 5.23 row's branch took 185, 250 and 383 points at mesh 20, 40 and 100; now
+    /// about 185 at each).
+    fn arclength_scale(&self) -> Vec<f64> {
+        let nodes = (self.line.n + 1) as f64;
+        let mut s = self.state_scale();
+        let w = (nodes / (ARCLENGTH_REFERENCE_MESH + 1) as f64).sqrt();
+        s.iter_mut().skip(2).for_each(|v| *v *= w);
+        s
     }
 
     /// ψ ~ 0.1 rad, ψ̇ ~ 2π·2 Hz·0.1 rad, q ~ a/2 (the cycles of Fig 4.15).
@@ -353,21 +424,24 @@ impl Family for TyreFamily {
     }
 }
 
-/// Branch settings for the tyre in parameter `param` over `range`: a tighter integrator (shots of
-/// n ≈ 100 components carry more integration noise than the rigid wheel's three) and start and
-/// corrector tolerances above that noise.
+/// Branch settings for the tyre in parameter `param` over `range`: a tighter integrator than the
+/// rigid wheel's (rtol 1e-8: the folds of the Fig 5.23 row move by ≤ 2e-5 m/s from rtol 1e-9's,
+/// against 1e-3 between meshes 40 and 100) and start and corrector tolerances of the shots'
+/// accuracy. The shots run on the dominant subspace (Newton–Picard, [`super::dominant`]) on
+/// frozen steps ([`super::flow::StepSchedule`]), so Newton converges to rounding and the branch
+/// never stalls on the integrator's jitter (it did at mesh 100 near A_ψ ≈ 0.6 rad before).
 pub fn branch_settings(param: usize, range: (f64, f64)) -> super::BranchSettings {
     let mut s = super::BranchSettings::new(param, range);
     s.flow = super::FlowSettings {
-        rtol: 1e-9,
-        atol: 1e-12,
+        rtol: 1e-8,
+        atol: 1e-11,
         tangent_rtol: super::flow::TANGENT_RTOL,
         max_steps: 200_000,
+        variational: super::dominant::Variational::Auto,
     };
     s.start_tol = 1e-5;
-    // the corrector's tolerance above that noise as well: at 1e-6 the rig's branches (mesh 40,
-    // l = 0.3 m) stall past their first fold, where the residual floor of a shot is ~1e-6 and the
-    // step falls to 1e-5 after seconds of retries; at 1e-5 they pass it (the fold moves by 4e-6 m/s)
+    // the corrector's tolerance (scaled): the parameter to ~1e-6 m/s. (Before the steps were
+    // frozen, a shot's residual had a floor of ~1e-6 and at 1e-6 the rig's branches stalled.)
     s.arclength.newton.tol = 1e-5;
     s.max_points = 100;
     s

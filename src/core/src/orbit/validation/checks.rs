@@ -291,7 +291,7 @@ fn floquet_row<F: Simulated>(
     let n = n.clamp(8, 400) + 2;
     let real = mu.im.abs() <= 1e-9;
     let along = if real {
-        real_eigenvector(&o.monodromy, mu.re)
+        real_eigenvector(&o.monodromy.matrix(), mu.re)
     } else {
         None
     };

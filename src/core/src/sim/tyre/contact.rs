@@ -255,13 +255,53 @@ impl ContactLine {
 
     /// [`Self::moment`] over any [`Real`].
     fn moment_of<T: Real>(&self, s: T, c: T, psi_dot: T, q: &[T], q_dot: &[T]) -> T {
-        let (a, l, v, k, b) = (self.a, self.l, self.v, self.k, self.b);
         let r = T::cst;
         // summed from −0.0 as `Iterator::sum` of f64 does, so the f64 bits are unchanged
         let mut stiff = r(-0.0);
         for i in 0..=self.n {
-            stiff = stiff + r(self.w[i] * (l - self.x[i])) * q[i];
+            stiff = stiff + r(self.w[i] * (self.l - self.x[i])) * q[i];
         }
+        self.moment_from_stiff_of(
+            stiff,
+            s,
+            c,
+            psi_dot,
+            [q[0], q[self.n]],
+            [q_dot[0], q_dot[self.n]],
+        )
+    }
+
+    /// The weight of q_i in the stiffness integral ∫(l − x) q dx of (4.57) (quadrature).
+    pub fn stiffness_weight(&self, i: usize) -> f64 {
+        self.w[i] * (self.l - self.x[i])
+    }
+
+    /// [`Self::moment`] given its stiffness integral Σ w_i (l − x_i) q_i: the rest of (4.57)
+    /// depends only on ψ, ψ̇ and the edges' q (rear, front) and q̇ (so the moment's partials in
+    /// ψ, ψ̇ and the edges cost O(1) each, not a pass over the mesh).
+    pub fn moment_from_stiff(
+        &self,
+        stiff: f64,
+        s: f64,
+        c: f64,
+        psi_dot: f64,
+        q_edges: [f64; 2],
+        q_dot_edges: [f64; 2],
+    ) -> f64 {
+        self.moment_from_stiff_of(stiff, s, c, psi_dot, q_edges, q_dot_edges)
+    }
+
+    fn moment_from_stiff_of<T: Real>(
+        &self,
+        stiff: T,
+        s: T,
+        c: T,
+        psi_dot: T,
+        [q_r, q_l]: [T; 2],
+        [qd_r, qd_l]: [T; 2],
+    ) -> T {
+        let (a, l, v, k, b) = (self.a, self.l, self.v, self.k, self.b);
+        let r = T::cst;
         let m_p = r(k) * stiff
             + r(b)
                 * (r(2.0 * a * l * v) * s + r(2.0 * a * l * l + 2.0 * a.powi(3) / 3.0) * psi_dot);
@@ -269,16 +309,13 @@ impl ContactLine {
             return m_p;
         }
         let sg = self.sigma;
-        let (q_r, q_l) = (q[0], q[self.n]);
         let (xdot_r, xdot_l) = match self.tails {
             TailTransport::Rim | TailTransport::TailLocal => (r(-v) * c, r(-v) * c),
             TailTransport::Edge => (r(-v) * c + q_r * psi_dot, r(-v) * c + q_l * psi_dot),
             TailTransport::Straight => (r(-v), r(-v)),
         };
-        let mut m_r =
-            r(sg * (l + a + sg)) * (r(k) * q_r + r(b) * (q_dot[0] + q_r * xdot_r / r(sg)));
-        let mut m_l =
-            r(sg * (l - a - sg)) * (r(k) * q_l + r(b) * (q_dot[self.n] - q_l * xdot_l / r(sg)));
+        let mut m_r = r(sg * (l + a + sg)) * (r(k) * q_r + r(b) * (qd_r + q_r * xdot_r / r(sg)));
+        let mut m_l = r(sg * (l - a - sg)) * (r(k) * q_l + r(b) * (qd_l - q_l * xdot_l / r(sg)));
         if self.tails == TailTransport::TailLocal {
             m_l = m_l - r(b) * q_l * q_l * psi_dot * r(l - a - sg / 2.0) / r(2.0);
             m_r = m_r + r(b) * q_r * q_r * psi_dot * r(l + a + sg / 2.0) / r(2.0);
