@@ -6,16 +6,15 @@
 //! Fig 5.23 the branch's Hopf speeds must be the linear theory's row crossings (a third method,
 //! the characteristic roots), its folds those of the dense branch.
 
+use crate::common::rig_plane::{fold_values, row_hopf_speeds};
 use nalgebra::DVector;
+use shimmy_core::orbit::FlowSettings;
 use shimmy_core::orbit::dominant::{DominantSettings, MapJacobian, Variational};
 use shimmy_core::orbit::field::VectorField;
 use shimmy_core::orbit::shooting::{Closure, Shooter, shooting_system};
 use shimmy_core::orbit::tyre::{TyreFamily, long_branch_settings, param};
 use shimmy_core::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling, simulated_start};
-use shimmy_core::orbit::{BranchEvent, FlowSettings};
 use shimmy_core::stability::C64;
-use shimmy_core::stability::boundary::BoundaryKind;
-use shimmy_core::stability::plane::DimensionalPlane;
 
 const NP: Variational = Variational::Dominant(DominantSettings {
     min_basis: 6,
@@ -159,14 +158,7 @@ fn newton_picard_row_branch_has_the_dense_branchs_folds_mesh_20() {
         assert!(notes.is_empty(), "{notes:?}");
         assert_eq!(branches.len(), 1, "one branch joins the two Hopf points");
         let b = &branches[0];
-        let folds: Vec<f64> = b
-            .events
-            .iter()
-            .filter_map(|e| match e {
-                BranchEvent::Fold { value, .. } => Some(*value),
-                _ => None,
-            })
-            .collect();
+        let folds = fold_values(&b.events);
         let ends = (
             b.points[0].params[param::V],
             match &b.end {
@@ -184,13 +176,7 @@ fn newton_picard_row_branch_has_the_dense_branchs_folds_mesh_20() {
     for (a, b) in fd.iter().zip(&fnp) {
         assert!((a - b).abs() < 2e-5, "fold {a} vs {b}");
     }
-    let linear: Vec<f64> = DimensionalPlane::rig(3.17)
-        .row_crossings(0.3, (0.2, 0.9))
-        .expect("row")
-        .iter()
-        .filter(|c| c.kind == BoundaryKind::Hopf)
-        .map(|c| c.speed_m_per_s)
-        .collect();
+    let linear = row_hopf_speeds(3.17, 0.3, (0.2, 0.9));
     assert_eq!(linear.len(), 2, "{linear:?}");
     for (mesh, lin) in [(v_lo, linear[0]), (v_hi, linear[1])] {
         assert!(
@@ -198,4 +184,34 @@ fn newton_picard_row_branch_has_the_dense_branchs_folds_mesh_20() {
             "Hopf {mesh} vs linear {lin}"
         );
     }
+}
+
+/// The stall of issue 21: at mesh 100 the row's branch used to stop on the large stable orbit
+/// (A_ψ ≈ 0.6 rad, step down to 8e-6) from both ends. Now it runs from the lower Hopf speed
+/// through its five folds to the upper one, both within 1e-4 of the linear theory's row
+/// crossings (the mesh error at 100 intervals: 5e-5).
+#[test]
+fn row_branch_at_mesh_100_joins_the_hopf_points_without_stalling() {
+    let s = long_branch_settings(param::V, (0.2, 0.9), 400);
+    let job = hopf_branches(&rig_pure_rolling(0.2, 0.3, 3.17, 100), s).expect("job");
+    let (branches, notes) = job.run();
+    assert!(notes.is_empty(), "{notes:?}");
+    assert_eq!(branches.len(), 1, "one branch");
+    let b = &branches[0];
+    assert_eq!(fold_values(&b.events).len(), 5, "{:?}", b.events);
+    let hi = match &b.end {
+        Some(shimmy_core::orbit::BranchEnd::Equilibrium { value }) => *value,
+        e => panic!("the branch ends at the upper Hopf point, not {e:?}"),
+    };
+    let lo = b.points[0].params[param::V];
+    let top = b.points.iter().fold(0.0f64, |m, p| m.max(p.amplitude[0]));
+    assert!(top > 0.59, "the large orbits are reached: A_ψ up to {top}");
+    let linear = row_hopf_speeds(3.17, 0.3, (0.2, 0.9));
+    for (mesh, lin) in [(lo, linear[0]), (hi, linear[1])] {
+        assert!(
+            (mesh - lin).abs() < 1e-4 * lin,
+            "Hopf {mesh} vs linear {lin}"
+        );
+    }
+    assert!(b.points.len() < 300, "{} points", b.points.len());
 }

@@ -10,11 +10,9 @@
 use shimmy_core::orbit::hopf_branches::HopfBranches;
 use shimmy_core::orbit::tyre::{TyreFamily, long_branch_settings, param};
 use shimmy_core::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling};
-use shimmy_core::orbit::{BranchEnd, BranchEvent, BranchPoint};
+use shimmy_core::orbit::{BranchEnd, BranchPoint};
 use shimmy_core::sim::Status;
 use shimmy_core::sim::tyre::{TyreSim, TyreSimConfig};
-use shimmy_core::stability::boundary::BoundaryKind;
-use shimmy_core::stability::plane::DimensionalPlane;
 
 const MESH: usize = 20;
 const L_M: f64 = 0.3;
@@ -74,14 +72,7 @@ fn one_branch_joins_the_rows_hopf_points_and_its_bistable_orbits_hold_in_simulat
     let job = row_job();
     // the Hopf speeds of the meshed field on the linear theory's row (the seed: unstable for
     // about 0.44–0.75 m/s), within the mesh error at 20 intervals (0.5 %)
-    let plane = DimensionalPlane::rig(JA_PLUS);
-    let linear: Vec<f64> = plane
-        .row_crossings(L_M, (0.2, 0.9))
-        .expect("row")
-        .iter()
-        .filter(|c| c.kind == BoundaryKind::Hopf)
-        .map(|c| c.speed_m_per_s)
-        .collect();
+    let linear = crate::common::rig_plane::row_hopf_speeds(JA_PLUS, L_M, (0.2, 0.9));
     let hopf: Vec<f64> = job.hopf_points().iter().map(|h| h.value).collect();
     eprintln!("Hopf speeds: meshed {hopf:?}, linear {linear:?}");
     assert_eq!(hopf.len(), 2);
@@ -95,14 +86,7 @@ fn one_branch_joins_the_rows_hopf_points_and_its_bistable_orbits_hold_in_simulat
     assert_eq!(job.joined(), &hopf[1..]);
     let b = &job.branches()[0];
     assert_eq!(b.end, Some(BranchEnd::Equilibrium { value: hopf[1] }));
-    let folds: Vec<f64> = b
-        .events
-        .iter()
-        .filter_map(|e| match e {
-            BranchEvent::Fold { value, .. } => Some(*value),
-            _ => None,
-        })
-        .collect();
+    let folds = crate::common::rig_plane::fold_values(&b.events);
     eprintln!("{} points, folds at v = {folds:?}", b.points.len());
     // supercritical at the lower Hopf speed (the first orbits stable, on the unstable side), a
     // fold above it, then the turn back below it: the lowest fold is where the large cycle ends
