@@ -83,22 +83,67 @@ async fn wasm_orbit_bench_prints_figures() {
     );
 }
 
-/// Issue 21's shooting figures (one tyre orbit at mesh 100 and 400, the Fig 5.23 row's branch at
-/// mesh 20 and 100), a test of their own (the mesh-100 branch blocks the page for seconds).
+/// Issue 21's shooting figures, part one: one tyre orbit at mesh 100 and 400 (a test of its own).
 #[wasm_bindgen_test]
-async fn wasm_shooting_bench_prints_figures() {
+async fn wasm_shooting_orbit_bench_prints_figures() {
     breathe().await;
     let perf = web_sys::window()
         .and_then(|w| w.performance())
         .expect("window.performance in the browser test page");
     let now = move || perf.now();
-    let figs = shimmy_cli::bench::shooting_figures(&now, 1);
-    let text = shimmy_cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread, shooting");
+    let mut figs = Vec::new();
+    for mesh in [100, 400] {
+        figs.push(shimmy_cli::bench::tyre_orbit_figure(&now, 1, mesh));
+        breathe().await;
+    }
+    let text = shimmy_cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread, orbits");
     web_sys::console::log_1(&text.clone().into());
     wasm_bindgen_test::console_log!("{}", text);
     assert!(
         figs.iter()
             .all(|f| f.ms.is_finite() && f.rate.is_some_and(|r| r.0 > 0.0)),
+        "{text}"
+    );
+}
+
+/// Issue 21's shooting figures, part two: the Fig 5.23 row's branch at mesh 20 and 100, the job
+/// stepped with the page let breathe every 200 ms of work (the mesh-100 branch in one go blocks the
+/// page for longer than the runner waits); the figure is the work, the steps' time summed.
+#[wasm_bindgen_test]
+async fn wasm_shooting_row_bench_prints_figures() {
+    breathe().await;
+    let perf = web_sys::window()
+        .and_then(|w| w.performance())
+        .expect("window.performance in the browser test page");
+    let mut figs = Vec::new();
+    for mesh in [20, 100] {
+        let mut job = shimmy_cli::bench::tyre_row_job(mesh).expect("the row's job");
+        let (mut work_ms, mut since_breath) = (0.0, 0.0);
+        loop {
+            let t0 = perf.now();
+            let more = job.step();
+            let dt = perf.now() - t0;
+            work_ms += dt;
+            since_breath += dt;
+            if !more {
+                break;
+            }
+            if since_breath > 200.0 {
+                since_breath = 0.0;
+                breathe().await;
+            }
+        }
+        let points = job.branches().iter().map(|b| b.points.len()).sum();
+        figs.push(shimmy_cli::bench::tyre_row_result(mesh, work_ms, points));
+        breathe().await;
+    }
+    let text =
+        shimmy_cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread, row branches");
+    web_sys::console::log_1(&text.clone().into());
+    wasm_bindgen_test::console_log!("{}", text);
+    assert!(
+        figs.iter()
+            .all(|f| f.ms.is_finite() && f.rate.is_some_and(|r| r.0 > 100.0)),
         "{text}"
     );
 }

@@ -386,26 +386,38 @@ fn sense_figure(now_ms: &dyn Fn() -> f64, check_orbit: bool) -> Figure {
 ///
 /// [`HopfBranches`]: crate::orbit::hopf_branches::HopfBranches
 fn tyre_row_figure(now_ms: &dyn Fn() -> f64, mesh: usize) -> Figure {
+    let (ms, n) = best_of(1, now_ms, || match tyre_row_job(mesh) {
+        Ok(job) => job.run().0.iter().map(|b| b.points.len()).sum(),
+        Err(_) => 0,
+    });
+    tyre_row_result(mesh, ms, n)
+}
+
+/// The stepped job of [`tyre_row_figure`] (the browser's bench steps it and lets the page
+/// breathe between steps: the whole branch at mesh 100 blocks it for longer than its test
+/// runner waits).
+pub fn tyre_row_job(
+    mesh: usize,
+) -> Result<crate::orbit::hopf_branches::HopfBranches<crate::orbit::tyre::TyreFamily>, String> {
     use crate::orbit::tyre::{long_branch_settings, param};
     use crate::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling};
     let cfg = rig_pure_rolling(0.2, 0.3, 3.17, mesh);
-    let (ms, n) = best_of(1, now_ms, || {
-        match hopf_branches(&cfg, long_branch_settings(param::V, (0.2, 0.9), 400)) {
-            Ok(job) => job.run().0.iter().map(|b| b.points.len()).sum(),
-            Err(_) => 0,
-        }
-    });
+    hopf_branches(&cfg, long_branch_settings(param::V, (0.2, 0.9), 400)).map_err(|e| e.0)
+}
+
+/// The figure of [`tyre_row_figure`] from its time and its points.
+pub fn tyre_row_result(mesh: usize, ms: f64, points: usize) -> Figure {
     Figure {
         name: format!("tyre orbit branches of the Fig 5.23 row, pure rolling, mesh {mesh}"),
         ms,
-        rate: Some((n as f64, "points")),
+        rate: Some((points as f64, "points")),
     }
 }
 
 /// One tyre orbit at `mesh` (issues 10, 21): Newton–Picard shooting on frozen steps at Table 4.2
 /// point A from the simulation's state after 24 s (the simulation is not timed); the rate is the
 /// orbits solved (1 or 0).
-fn tyre_orbit_figure(now_ms: &dyn Fn() -> f64, reps: usize, mesh: usize) -> Figure {
+pub fn tyre_orbit_figure(now_ms: &dyn Fn() -> f64, reps: usize, mesh: usize) -> Figure {
     use crate::orbit::tyre::TyreFamily;
     use crate::orbit::tyre_cycles::{SETTLED_ORBIT_NEWTON, simulated_start};
     use crate::orbit::{FlowSettings, solve_orbit};

@@ -72,7 +72,7 @@ pub enum Command {
     Hopf(orbits::HopfArgs),
     /// Hopf points of the tyre (string|steer) along v or l with their sense, decided by the computed branch.
     Criticality(tyre_orbits::CriticalityArgs),
-    /// Speed sweeps of the tyre simulation up and down, with the basin edge (Fig 5.23c).
+    /// Speed or caster-length sweeps of the tyre simulation up and down, with the basin edge (Fig 5.23c).
     Sweep(sweep::SweepArgs),
     /// The validation table: every nonlinear number by two independent methods (fails on a disagreement).
     Validate(validate::ValidateArgs),

@@ -11,7 +11,7 @@ use crate::output::sweep::{
     EdgePointOut, LinearPoint, SlidingOut, SweepOutput, SweepPointOut, SweepSetting,
 };
 use crate::output::to_json;
-use crate::sim::sweep::{SweepJob, SweepPoint, SweepResult, SweepSpec};
+use crate::sim::sweep::{SweepJob, SweepPoint, SweepResult, SweepSpec, Swept};
 use crate::sim::tyre::{Friction, TyreSimConfig};
 use clap::Args;
 
@@ -31,16 +31,20 @@ pub struct SweepArgs {
     pub tyre: TyreFlags,
     #[command(flatten)]
     pub friction: FrictionFlags,
-    /// The swept parameter (the towing speed v).
+    /// The swept parameter: the towing speed v, or the caster length l at the speed `--v` (on the
+    /// rig J_A follows l by (5.1)).
     #[arg(long, value_enum, default_value = "v")]
     pub vary: VaryArg,
-    /// Lowest speed [m/s].
+    /// The speed held while l is swept [m/s] (required with --vary l).
+    #[arg(long, value_parser = finite, allow_hyphen_values = true)]
+    pub v: Option<f64>,
+    /// Lowest value of the swept parameter (m/s, or m with --vary l).
     #[arg(long, value_parser = finite, allow_hyphen_values = true)]
     pub from: f64,
-    /// Highest speed [m/s].
+    /// Highest value of the swept parameter.
     #[arg(long, value_parser = finite, allow_hyphen_values = true)]
     pub to: f64,
-    /// Speeds, equally spaced including both ends (≤ 400).
+    /// Values, equally spaced including both ends (≤ 400).
     #[arg(long, value_parser = positive, default_value_t = 15)]
     pub n: usize,
     /// Most simulated time per speed and per bisection run [s].
@@ -54,10 +58,15 @@ pub struct SweepArgs {
     pub no_unstable: bool,
 }
 
-/// The first speed's configuration and the linear model, from the preset and flags.
-fn sweep_config(a: &SweepArgs) -> Result<(TyreSimConfig, ModelKind), CliError> {
+/// The first point's configuration and the linear model, from the preset and flags: speed
+/// `v_m_per_s`, caster `l_m` (none: the preset's).
+fn sweep_config(
+    a: &SweepArgs,
+    v_m_per_s: f64,
+    l_m: Option<f64>,
+) -> Result<(TyreSimConfig, ModelKind, bool), CliError> {
     let name = a.preset.as_str();
-    let rig = rig_config(name, a.from, a.l, a.ja_plus, &a.tyre)?;
+    let rig = rig_config(name, v_m_per_s, l_m, a.ja_plus, &a.tyre)?;
     let is_rig = rig.is_some();
     let (mut cfg, kind) = match rig {
         Some(mut cfg) => {
@@ -69,8 +78,8 @@ fn sweep_config(a: &SweepArgs) -> Result<(TyreSimConfig, ModelKind), CliError> {
             let cfg = tyre_point(
                 super::args::ModelArg::String,
                 Some(name),
-                Some(a.from),
-                a.l,
+                Some(v_m_per_s),
+                l_m,
                 &a.tyre,
             )?;
             (cfg, ModelKind::String)
@@ -82,18 +91,40 @@ fn sweep_config(a: &SweepArgs) -> Result<(TyreSimConfig, ModelKind), CliError> {
         Friction::fig_4_17()
     });
     cfg.validate().map_err(|e| CliError(e.0))?;
-    Ok((cfg, kind))
+    Ok((cfg, kind, is_rig))
 }
 
 /// The spec a command line describes.
 pub fn sweep_spec(a: &SweepArgs) -> Result<SweepSpec, CliError> {
-    if a.vary != VaryArg::V {
-        return Err(CliError(
-            "--vary l is not swept yet: the sweep varies the towing speed (--vary v)".into(),
-        ));
-    }
-    let (cfg, kind) = sweep_config(a)?;
-    let mut spec = SweepSpec::new(cfg, kind, (a.from, a.to), a.n);
+    let mut spec = match a.vary {
+        VaryArg::V => {
+            if a.v.is_some() {
+                return Err(CliError(
+                    "--v holds the speed while l is swept (--vary l); a speed sweep takes --from/--to"
+                        .into(),
+                ));
+            }
+            let (cfg, kind, _) = sweep_config(a, a.from, a.l)?;
+            SweepSpec::new(cfg, kind, (a.from, a.to), a.n)
+        }
+        VaryArg::L => {
+            let v =
+                a.v.ok_or_else(|| CliError("--vary l needs the speed held, --v V [m/s]".into()))?;
+            if a.l.is_some() {
+                return Err(CliError(
+                    "--vary l sweeps l over --from/--to: drop --l".into(),
+                ));
+            }
+            let (cfg, kind, is_rig) = sweep_config(a, v, Some(a.from))?;
+            // on the rig J_A follows l by (5.1) with the point's J_A+, unless --JA fixed it
+            let extra = (is_rig && a.tyre.set.ja.is_none()).then(|| {
+                crate::model::presets::Presets::get()
+                    .rig
+                    .extra_inertia_kgm2(&cfg.tyre)
+            });
+            SweepSpec::caster(cfg, kind, (a.from, a.to), a.n, extra)
+        }
+    };
     spec.settle.max_time_s = a.max_time;
     spec.bisect_rel_tol = a.bisect_tol;
     spec.bisect = !a.no_unstable;
@@ -104,6 +135,7 @@ pub fn sweep_spec(a: &SweepArgs) -> Result<SweepSpec, CliError> {
 fn point_out(p: &SweepPoint) -> SweepPointOut {
     SweepPointOut {
         v_m_per_s: p.v_m_per_s,
+        l_m: p.l_m,
         sweep: p.direction.name(),
         amplitude_psi_rad: finite_or_null(p.amplitude_psi_rad),
         frequency_hz: p.frequency_hz.and_then(finite_or_null),
@@ -120,6 +152,11 @@ pub fn result_output(spec: &SweepSpec, r: &SweepResult) -> SweepOutput {
     let t = &spec.base.tyre;
     SweepOutput {
         setting: SweepSetting {
+            vary: match spec.swept {
+                Swept::Speed => "v",
+                Swept::Caster { .. } => "l",
+            },
+            v_m_per_s: t.speed_m_per_s,
             l_m: t.caster_m,
             j_a_kgm2: t.inertia_kgm2,
             mesh: spec.base.mesh,
@@ -137,6 +174,7 @@ pub fn result_output(spec: &SweepSpec, r: &SweepResult) -> SweepOutput {
             .iter()
             .map(|e| EdgePointOut {
                 v_m_per_s: e.v_m_per_s,
+                l_m: e.l_m,
                 amplitude_psi_rad: finite_or_null(e.amplitude_psi_rad),
                 kick_decays_rad_per_s: e.kick_decays_rad_per_s,
                 kick_grows_rad_per_s: e.kick_grows_rad_per_s,
@@ -146,9 +184,13 @@ pub fn result_output(spec: &SweepSpec, r: &SweepResult) -> SweepOutput {
         linear: r
             .linear
             .iter()
-            .map(|&(v, s)| LinearPoint {
-                v_m_per_s: v,
-                straight_rolling_stable: s,
+            .map(|&(x, s)| {
+                let c = spec.at(x);
+                LinearPoint {
+                    v_m_per_s: c.tyre.speed_m_per_s,
+                    l_m: c.tyre.caster_m,
+                    straight_rolling_stable: s,
+                }
             })
             .collect(),
         notes: r.notes.clone(),

@@ -132,6 +132,7 @@ fn a_click_on_the_drawn_diagram_picks_the_nearest_point() {
     let mut m = TyreNonlinearMode::new(&state);
     let point = |v: f64, d: Direction, a: f64| SweepPoint {
         v_m_per_s: v,
+        l_m: 0.3,
         direction: d,
         amplitude_psi_rad: a,
         frequency_hz: Some(3.6),
@@ -149,6 +150,7 @@ fn a_click_on_the_drawn_diagram_picks_the_nearest_point() {
     ];
     m.sweep.result.unstable = vec![EdgePoint {
         v_m_per_s: 0.4,
+        l_m: 0.3,
         amplitude_psi_rad: 0.0031,
         kick_decays_rad_per_s: 0.0723,
         kick_grows_rad_per_s: 0.0730,

@@ -228,6 +228,18 @@ fn sweep_rejects_bad_input_in_one_line() {
             "--vary",
         ),
         (
+            "sweep --preset rig --l 0.3 --v 0.6 --from 0.2 --to 0.4 --vary l",
+            "--l",
+        ),
+        (
+            "sweep --preset rig --l 0.3 --v 0.6 --from 0.2 --to 0.9",
+            "--v",
+        ),
+        (
+            "sweep --preset rig --v 0.6 --from 0.4 --to 0.2 --vary l",
+            "caster range",
+        ),
+        (
             "sweep --preset rig --l 0.3 --from 0.2 --to 0.9 --Fz 100",
             "--sliding",
         ),

@@ -93,3 +93,55 @@ fn rig_locus_crosses_at_the_rig_charts_hopf_boundary() {
     );
     assert!((top["f_hz"].as_f64().unwrap() - ratio * fn_hz).abs() < 1e-9);
 }
+
+/// `sweep --vary l` (issue 21): the caster length swept on the rig at a held belt speed, J_A
+/// following l by (5.1). Two independent checks per length: the sweep's linear verdict equals the
+/// rig plane's exact root count at (v, l) (`DimensionalPlane::rig`, its own J_A(l) conversion),
+/// and where straight rolling is linearly unstable the simulation grows (to a cycle, or in pure
+/// rolling out of the domain).
+#[test]
+fn sweep_in_l_holds_the_speed_and_agrees_with_the_rig_plane() {
+    let (v, ja_plus) = (0.6, 3.17);
+    let out = run(&format!(
+        "sweep --preset rig --JA-plus {ja_plus} --vary l --v {v} --from 0.1 --to 0.5 --n 5 \
+         --mesh 20 --max-time 30 --no-unstable --json"
+    ))
+    .unwrap();
+    assert_eq!(out["setting"]["vary"], "l", "{}", out["setting"]);
+    let pts = out["points"].as_array().unwrap();
+    let ls: Vec<f64> = pts.iter().map(|p| p["l_m"].as_f64().unwrap()).collect();
+    let want = [0.1, 0.2, 0.3, 0.4, 0.5, 0.5, 0.4, 0.3, 0.2, 0.1];
+    assert_eq!(ls.len(), want.len());
+    for (a, b) in ls.iter().zip(want) {
+        assert!((a - b).abs() < 1e-12, "{ls:?}");
+    }
+    assert!(pts.iter().all(|p| p["v_m_per_s"] == v), "the speed is held");
+    let plane = shimmy_core::stability::plane::DimensionalPlane::rig(ja_plus);
+    let linear = out["linear"].as_array().unwrap();
+    assert_eq!(linear.len(), 5);
+    let mut unstable = 0;
+    for r in linear {
+        let l = r["l_m"].as_f64().unwrap();
+        assert_eq!(r["v_m_per_s"], v);
+        let exact = plane.count_at(v, l).map(|n| n == 0);
+        assert_eq!(r["straight_rolling_stable"].as_bool(), exact, "at l = {l}");
+        if exact == Some(false) {
+            unstable += 1;
+            let up = pts
+                .iter()
+                .find(|p| p["sweep"] == "up" && (p["l_m"].as_f64().unwrap() - l).abs() < 1e-12)
+                .unwrap();
+            // it grows: to a cycle (or still growing after 30 s), or in pure rolling out of the
+            // domain (|ψ| → π/2)
+            // (the start's kick ψ̇ = −0.1 rad/s is ≈ 0.004 rad of ψ)
+            let grew = up["outcome"] == "diverged"
+                || (up["outcome"] != "decayed"
+                    && up["amplitude_psi_rad"].as_f64().is_some_and(|a| a > 1e-2));
+            assert!(grew, "linearly unstable at l = {l}: {up}");
+        }
+    }
+    assert!(
+        unstable >= 1,
+        "the row at v = {v} crosses the unstable region: {linear:?}"
+    );
+}

@@ -90,6 +90,7 @@ fn the_fold_chart_through_a_message_equals_the_chart_computed_here() {
 fn a_diverged_sweep_speed_crosses_a_message_as_nan() {
     let p = SweepPoint {
         v_m_per_s: 0.5,
+        l_m: 0.3,
         direction: Direction::Down,
         amplitude_psi_rad: f64::NAN,
         frequency_hz: None,

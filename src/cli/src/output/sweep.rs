@@ -21,9 +21,14 @@ pub struct SweepOutput {
 /// The configuration of a sweep.
 #[derive(Debug, Serialize, JsonSchema)]
 pub struct SweepSetting {
-    /// Caster length l [m].
+    /// The parameter swept: "v" (the towing speed) or "l" (the caster length, the speed held).
+    pub vary: &'static str,
+    /// Towing speed v [m/s] (a speed sweep: its first speed).
+    pub v_m_per_s: f64,
+    /// Caster length l [m] (a caster sweep: its first length).
     pub l_m: f64,
-    /// Caster inertia J_A [kg m²].
+    /// Caster inertia J_A [kg m²] (a caster sweep on the rig: at the first length; it follows
+    /// l by (5.1)).
     #[serde(rename = "J_A_kgm2")]
     pub j_a_kgm2: f64,
     /// Mesh intervals of the contact patch.
@@ -53,6 +58,8 @@ pub struct SlidingOut {
 pub struct SweepPointOut {
     /// Towing speed v [m/s].
     pub v_m_per_s: f64,
+    /// Caster length l [m].
+    pub l_m: f64,
     /// "up" or "down".
     pub sweep: &'static str,
     /// The settled ψ amplitude [rad] (null: not finite).
@@ -76,6 +83,8 @@ pub struct SweepPointOut {
 pub struct EdgePointOut {
     /// Towing speed v [m/s].
     pub v_m_per_s: f64,
+    /// Caster length l [m].
+    pub l_m: f64,
     /// The unstable cycle's ψ amplitude estimate [rad] (null: not finite).
     pub amplitude_psi_rad: Option<f64>,
     /// The largest initial kick that decays [rad/s].
@@ -86,11 +95,13 @@ pub struct EdgePointOut {
     pub cycle_amplitude_psi_rad: Option<f64>,
 }
 
-/// The linear theory at one speed.
+/// The linear theory at one swept value.
 #[derive(Debug, Serialize, JsonSchema)]
 pub struct LinearPoint {
     /// Towing speed v [m/s].
     pub v_m_per_s: f64,
+    /// Caster length l [m].
+    pub l_m: f64,
     /// Whether straight rolling is linearly stable (null: not decided).
     pub straight_rolling_stable: Option<bool>,
 }

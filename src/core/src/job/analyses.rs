@@ -33,10 +33,11 @@ impl SweepPartTask {
             .validate()
             .map_err(|e| JobError::BadInput(e.to_string()))?;
         if let SweepPart::Edge(v) = self.part {
-            let (a, b) = (self.spec.from_m_per_s, self.spec.to_m_per_s);
+            let (a, b) = (self.spec.from, self.spec.to);
             if !(v.is_finite() && v >= a && v <= b) {
+                let what = self.spec.swept.label();
                 return Err(JobError::BadInput(format!(
-                    "a bisection at v = {v} m/s outside the sweep's {a} .. {b} m/s"
+                    "a bisection at {what} = {v} outside the sweep's {a} .. {b}"
                 )));
             }
         }

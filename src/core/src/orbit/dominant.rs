@@ -316,7 +316,7 @@ impl ShotBasis {
             });
             next = append_column(next, &u);
         }
-        let smallest = super::shooting::floquet_multipliers(&map.spectral_matrix())
+        let smallest = super::floquet::floquet_multipliers(&map.spectral_matrix())
             .map(|nu| nu.iter().fold(f64::INFINITY, |m, z| m.min(z.norm())))
             .unwrap_or(f64::INFINITY);
         if smallest > s.grow_above {
@@ -454,7 +454,7 @@ mod tests {
             map = Some(b.absorb(&images, &[]));
         }
         let map = map.expect("shots");
-        let mut nu: Vec<f64> = super::super::shooting::floquet_multipliers(&map.spectral_matrix())
+        let mut nu: Vec<f64> = super::super::floquet::floquet_multipliers(&map.spectral_matrix())
             .expect("Ritz values")
             .iter()
             .map(|z| z.re)

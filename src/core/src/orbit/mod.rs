@@ -15,6 +15,7 @@ pub mod chart_sense;
 pub mod criticality;
 pub mod dominant;
 pub mod field;
+pub mod floquet;
 pub mod flow;
 pub mod fold;
 pub mod fold_chart;

@@ -10,6 +10,7 @@
 
 use super::dominant::{MapJacobian, Monodromy, ShotBasis, Variational};
 use super::field::Family;
+pub use super::floquet::floquet_multipliers;
 use super::flow::{FlowSettings, Forcing, StepSchedule, Steps, integrate, integrate_on};
 use crate::continuation::{EvalError, NewtonSettings, SolveError, newton};
 use crate::stability::C64;
@@ -311,21 +312,6 @@ pub struct Orbit {
     pub multipliers: Vec<C64>,
     /// How the shots closed it (a symmetric orbit: over half the period).
     pub closure: Closure,
-}
-
-/// Floquet multipliers of a monodromy matrix (bounded Schur iteration); `None` if it fails.
-pub fn floquet_multipliers(m: &DMatrix<f64>) -> Option<Vec<C64>> {
-    if m.iter().any(|v| !v.is_finite()) {
-        return None;
-    }
-    let schur = nalgebra::Schur::try_new(m.clone(), 1e-14, 20_000)?;
-    Some(
-        schur
-            .complex_eigenvalues()
-            .iter()
-            .map(|c| C64::new(c.re, c.im))
-            .collect(),
-    )
 }
 
 impl Orbit {

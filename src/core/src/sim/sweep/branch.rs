@@ -23,7 +23,7 @@ pub struct SweepBranch {
 impl SweepBranch {
     /// The sweep of a validated spec in `direction`.
     pub fn new(spec: &SweepSpec, direction: Direction) -> Self {
-        let mut speeds = spec.speeds();
+        let mut speeds = spec.values();
         if direction == Direction::Down {
             speeds.reverse();
         }
@@ -164,6 +164,7 @@ pub(super) fn point(
     };
     SweepPoint {
         v_m_per_s: cfg.tyre.speed_m_per_s,
+        l_m: cfg.tyre.caster_m,
         direction,
         amplitude_psi_rad: amp,
         frequency_hz: freq,

@@ -258,6 +258,7 @@ impl BasinEdge {
         self.result = Some(if amp.is_finite() {
             Ok(EdgePoint {
                 v_m_per_s: self.speed_m_per_s(),
+                l_m: self.cfg.tyre.caster_m,
                 amplitude_psi_rad: amp,
                 kick_decays_rad_per_s: self.lo.0,
                 kick_grows_rad_per_s: self.hi.0,
@@ -271,7 +272,11 @@ impl BasinEdge {
     fn fail(&mut self, why: String) -> bool {
         self.phase = Phase::Done;
         self.run = None;
-        self.result = Some(Err(format!("v = {:.4} m/s: {why}", self.speed_m_per_s())));
+        self.result = Some(Err(format!(
+            "v = {:.4} m/s, l = {:.4} m: {why}",
+            self.speed_m_per_s(),
+            self.cfg.tyre.caster_m
+        )));
         false
     }
 }

@@ -21,7 +21,7 @@ pub enum SweepPart {
     Up,
     /// The sweep down the speeds.
     Down,
-    /// The basin-edge bisection at one linearly stable speed [m/s].
+    /// The basin-edge bisection at one linearly stable value of the swept parameter.
     Edge(f64),
 }
 
@@ -97,7 +97,7 @@ impl SweepJob {
     /// the linearised model, ch. 4–5); a bisection is queued at each linearly stable speed.
     pub fn new(spec: &SweepSpec) -> Result<Self, SweepError> {
         spec.validate()?;
-        let speeds = spec.speeds();
+        let speeds = spec.values();
         let linear: Vec<(f64, Option<bool>)> = speeds
             .iter()
             .map(|&v| {

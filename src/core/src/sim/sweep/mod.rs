@@ -27,6 +27,39 @@ use std::fmt;
 /// Most speeds of a sweep.
 pub const MAX_SPEEDS: usize = 400;
 
+/// The parameter a sweep varies.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum Swept {
+    /// The towing (belt) speed v [m/s] (Fig 5.23c).
+    #[default]
+    Speed,
+    /// The caster length l [m], the speed held at the base's; with `rig_extra_inertia_kgm2`
+    /// the rig's J_A follows l by (5.1) with that added inertia J_A+ (as the rig's charts do),
+    /// else J_A stays the base's.
+    Caster {
+        /// J_A+ of the rig's law (5.1) [kg m²], or none: J_A fixed.
+        rig_extra_inertia_kgm2: Option<f64>,
+    },
+}
+
+impl Swept {
+    /// The swept value at a point: its speed or its caster length.
+    pub fn value_at(&self, v_m_per_s: f64, l_m: f64) -> f64 {
+        match self {
+            Swept::Speed => v_m_per_s,
+            Swept::Caster { .. } => l_m,
+        }
+    }
+
+    /// The parameter's name and unit, for messages: "v [m/s]" or "l [m]".
+    pub fn label(&self) -> &'static str {
+        match self {
+            Swept::Speed => "v [m/s]",
+            Swept::Caster { .. } => "l [m]",
+        }
+    }
+}
+
 /// What a sweep is asked to do.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SweepSpec {
@@ -35,11 +68,14 @@ pub struct SweepSpec {
     pub base: TyreSimConfig,
     /// The linear model used to tell where straight rolling is linearly stable (the rig: steer).
     pub linear_kind: ModelKind,
-    /// Lowest speed [m/s].
-    pub from_m_per_s: f64,
-    /// Highest speed [m/s].
-    pub to_m_per_s: f64,
-    /// Speeds, equally spaced including both ends.
+    /// The parameter swept (by default the speed).
+    #[serde(default)]
+    pub swept: Swept,
+    /// Lowest value of the swept parameter (m/s for the speed, m for the caster).
+    pub from: f64,
+    /// Highest value of the swept parameter.
+    pub to: f64,
+    /// Values, equally spaced including both ends.
     pub n: usize,
     /// Settling tests and the time bound of every run.
     pub settle: SettleSettings,
@@ -53,13 +89,15 @@ pub struct SweepSpec {
 }
 
 impl SweepSpec {
-    /// The defaults: settling as [`SettleSettings::default`], small kick 1e-3 rad/s, bisection to 1 %.
+    /// A speed sweep over `range` [m/s] with the defaults: settling as
+    /// [`SettleSettings::default`], small kick 1e-3 rad/s, bisection to 1 %.
     pub fn new(base: TyreSimConfig, linear_kind: ModelKind, range: (f64, f64), n: usize) -> Self {
         SweepSpec {
             base,
             linear_kind,
-            from_m_per_s: range.0,
-            to_m_per_s: range.1,
+            swept: Swept::Speed,
+            from: range.0,
+            to: range.1,
             n,
             settle: SettleSettings::default(),
             small_kick_rad_per_s: 1e-3,
@@ -68,29 +106,63 @@ impl SweepSpec {
         }
     }
 
-    /// The speeds, ascending.
-    pub fn speeds(&self) -> Vec<f64> {
-        if self.n == 1 {
-            return vec![self.from_m_per_s];
+    /// A caster-length sweep over `range` [m] at the base's speed (`swept` says how J_A moves).
+    pub fn caster(
+        base: TyreSimConfig,
+        linear_kind: ModelKind,
+        range: (f64, f64),
+        n: usize,
+        rig_extra_inertia_kgm2: Option<f64>,
+    ) -> Self {
+        SweepSpec {
+            swept: Swept::Caster {
+                rig_extra_inertia_kgm2,
+            },
+            ..SweepSpec::new(base, linear_kind, range, n)
         }
-        let h = (self.to_m_per_s - self.from_m_per_s) / (self.n - 1) as f64;
-        (0..self.n)
-            .map(|k| self.from_m_per_s + k as f64 * h)
-            .collect()
     }
 
-    /// The configuration at speed v.
-    pub fn at(&self, v: f64) -> TyreSimConfig {
+    /// The swept values, ascending.
+    pub fn values(&self) -> Vec<f64> {
+        if self.n == 1 {
+            return vec![self.from];
+        }
+        let h = (self.to - self.from) / (self.n - 1) as f64;
+        (0..self.n).map(|k| self.from + k as f64 * h).collect()
+    }
+
+    /// The configuration at the swept value `x`: speed x, or caster x (with the rig's J_A(x)).
+    pub fn at(&self, x: f64) -> TyreSimConfig {
         let mut c = self.base;
-        c.tyre.speed_m_per_s = v;
+        match self.swept {
+            Swept::Speed => c.tyre.speed_m_per_s = x,
+            Swept::Caster {
+                rig_extra_inertia_kgm2,
+            } => {
+                c.tyre.caster_m = x;
+                if let Some(extra) = rig_extra_inertia_kgm2 {
+                    c.tyre.inertia_kgm2 = crate::model::presets::Presets::get()
+                        .rig
+                        .inertia_kgm2(x, extra);
+                }
+            }
+        }
         c
     }
 
     /// Rejects a range, count or setting the sweep cannot run, naming the values.
     pub fn validate(&self) -> Result<(), SweepError> {
-        let (a, b) = (self.from_m_per_s, self.to_m_per_s);
-        if !(a.is_finite() && b.is_finite() && a > 0.0 && a <= b && b <= 100.0) {
-            return Err(SweepError::Range { from: a, to: b });
+        let (a, b) = (self.from, self.to);
+        let in_range = match self.swept {
+            Swept::Speed => a > 0.0 && b <= 100.0,
+            Swept::Caster { .. } => a >= -10.0 && b <= 10.0,
+        };
+        if !(a.is_finite() && b.is_finite() && a <= b && in_range) {
+            return Err(SweepError::Range {
+                swept: self.swept,
+                from: a,
+                to: b,
+            });
         }
         if self.n == 0 || self.n > MAX_SPEEDS || (self.n == 1 && a != b) || (self.n > 1 && a == b) {
             return Err(SweepError::Count { n: self.n });
@@ -122,9 +194,11 @@ impl SweepSpec {
             )));
         }
         for v in [a, b] {
-            self.at(v)
-                .validate()
-                .map_err(|e| SweepError::Config { v, reason: e.0 })?;
+            self.at(v).validate().map_err(|e| SweepError::Config {
+                swept: self.swept,
+                value: v,
+                reason: e.0,
+            })?;
         }
         Ok(())
     }
@@ -133,11 +207,13 @@ impl SweepSpec {
 /// A sweep that cannot start.
 #[derive(Clone, Debug, PartialEq)]
 pub enum SweepError {
-    /// The speed range.
+    /// The swept range.
     Range {
-        /// Lowest speed [m/s].
+        /// The parameter swept.
+        swept: Swept,
+        /// Lowest value.
         from: f64,
-        /// Highest speed [m/s].
+        /// Highest value.
         to: f64,
     },
     /// The number of speeds.
@@ -147,10 +223,12 @@ pub enum SweepError {
     },
     /// Settling or bisection settings.
     Settings(String),
-    /// The simulation's parameters at a speed.
+    /// The simulation's parameters at a swept value.
     Config {
-        /// The speed [m/s].
-        v: f64,
+        /// The parameter swept.
+        swept: Swept,
+        /// Its value.
+        value: f64,
         /// The simulation's reason.
         reason: String,
     },
@@ -159,16 +237,28 @@ pub enum SweepError {
 impl fmt::Display for SweepError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            SweepError::Range { from, to } => write!(
+            SweepError::Range {
+                swept: Swept::Speed,
+                from,
+                to,
+            } => write!(
                 f,
                 "speed range {from} .. {to} m/s: need 0 < from ≤ to ≤ 100 m/s"
+            ),
+            SweepError::Range { from, to, .. } => write!(
+                f,
+                "caster range {from} .. {to} m: need −10 ≤ from ≤ to ≤ 10 m"
             ),
             SweepError::Count { n } => write!(
                 f,
                 "{n} speeds: need 1..{MAX_SPEEDS}, and 1 exactly when from = to"
             ),
             SweepError::Settings(s) => write!(f, "sweep settings out of range: {s}"),
-            SweepError::Config { v, reason } => write!(f, "at v = {v} m/s: {reason}"),
+            SweepError::Config {
+                swept,
+                value,
+                reason,
+            } => write!(f, "at {} = {value}: {reason}", swept.label()),
         }
     }
 }
@@ -194,11 +284,13 @@ impl Direction {
     }
 }
 
-/// One speed of a sweep.
+/// One speed (or caster length) of a sweep.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SweepPoint {
     /// Towing speed [m/s].
     pub v_m_per_s: f64,
+    /// Caster length [m].
+    pub l_m: f64,
     /// Which sweep.
     pub direction: Direction,
     /// Largest |ψ| over the settled window (the last window when not settled; the last cycle's
@@ -239,6 +331,8 @@ fn outcome_name<'de, D: serde::Deserializer<'de>>(d: D) -> Result<OutcomeName, D
 pub struct EdgePoint {
     /// Towing speed [m/s].
     pub v_m_per_s: f64,
+    /// Caster length [m].
+    pub l_m: f64,
     /// The edge motion's amplitude (see [`edge::BasinEdge`]) [rad].
     pub amplitude_psi_rad: f64,
     /// Largest kick found to decay [rad/s].
@@ -256,7 +350,7 @@ pub struct SweepResult {
     pub points: Vec<SweepPoint>,
     /// The unstable branch, ascending v.
     pub unstable: Vec<EdgePoint>,
-    /// Linear stability of straight rolling per speed (ascending): `Some(true)` stable.
+    /// Linear stability of straight rolling per swept value (ascending): `Some(true)` stable.
     pub linear: Vec<(f64, Option<bool>)>,
     /// Speeds where the bisection could not run or failed, and why.
     pub notes: Vec<String>,
