@@ -47,19 +47,38 @@ async fn seed_statements_hold_in_the_browser() {
     cases::seed_statements();
 }
 
+/// The page's clock (`performance.now()`, ms). The test runs in a browser page
+/// (run_in_browser): no window.performance is a failure of the set-up, not a reason to pass
+/// without measuring.
+fn performance() -> web_sys::Performance {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .expect("window.performance in the browser test page")
+}
+
+/// Prints the figures under `label` (the console and the runner's output) and returns the text.
+fn print_figures(figs: &[shimmy_cli::bench::Figure], label: &str) -> String {
+    let text = shimmy_cli::bench::format(
+        figs,
+        &format!("wasm32 in headless Chromium, 1 thread{label}"),
+    );
+    web_sys::console::log_1(&text.clone().into());
+    wasm_bindgen_test::console_log!("{}", text);
+    text
+}
+
+/// Every figure measured, with a rate above `min_rate`.
+fn all_measured(figs: &[shimmy_cli::bench::Figure], min_rate: f64) -> bool {
+    figs.iter()
+        .all(|f| f.ms.is_finite() && f.rate.is_some_and(|r| r.0 > min_rate))
+}
+
 #[wasm_bindgen_test]
 async fn wasm_bench_prints_figures() {
     breathe().await;
-    // the test runs in a browser page (run_in_browser): no window.performance is a failure of
-    // the set-up, not a reason to pass without measuring
-    let perf = web_sys::window()
-        .and_then(|w| w.performance())
-        .expect("window.performance in the browser test page");
-    let now = move || perf.now();
-    let figs = shimmy_cli::bench::run_linear(&now, false);
-    let text = shimmy_cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread");
-    web_sys::console::log_1(&text.clone().into());
-    wasm_bindgen_test::console_log!("{}", text);
+    let perf = performance();
+    let figs = shimmy_cli::bench::run_linear(&move || perf.now(), false);
+    print_figures(&figs, "");
     assert_eq!(figs.len(), 12);
 }
 
@@ -68,42 +87,25 @@ async fn wasm_bench_prints_figures() {
 #[wasm_bindgen_test]
 async fn wasm_orbit_bench_prints_figures() {
     breathe().await;
-    let perf = web_sys::window()
-        .and_then(|w| w.performance())
-        .expect("window.performance in the browser test page");
-    let now = move || perf.now();
-    let figs = shimmy_cli::bench::orbit_figures(&now, 1);
-    let text = shimmy_cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread, orbits");
-    web_sys::console::log_1(&text.clone().into());
-    wasm_bindgen_test::console_log!("{}", text);
-    assert!(
-        figs.iter()
-            .all(|f| f.ms.is_finite() && f.rate.is_some_and(|r| r.0 > 0.0)),
-        "{text}"
-    );
+    let perf = performance();
+    let figs = shimmy_cli::bench::orbit_figures(&move || perf.now(), 1);
+    let text = print_figures(&figs, ", orbits");
+    assert!(all_measured(&figs, 0.0), "{text}");
 }
 
 /// Issue 21's shooting figures, part one: one tyre orbit at mesh 100 and 400 (a test of its own).
 #[wasm_bindgen_test]
 async fn wasm_shooting_orbit_bench_prints_figures() {
     breathe().await;
-    let perf = web_sys::window()
-        .and_then(|w| w.performance())
-        .expect("window.performance in the browser test page");
+    let perf = performance();
     let now = move || perf.now();
     let mut figs = Vec::new();
     for mesh in [100, 400] {
         figs.push(shimmy_cli::bench::tyre_orbit_figure(&now, 1, mesh));
         breathe().await;
     }
-    let text = shimmy_cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread, orbits");
-    web_sys::console::log_1(&text.clone().into());
-    wasm_bindgen_test::console_log!("{}", text);
-    assert!(
-        figs.iter()
-            .all(|f| f.ms.is_finite() && f.rate.is_some_and(|r| r.0 > 0.0)),
-        "{text}"
-    );
+    let text = print_figures(&figs, ", tyre orbits");
+    assert!(all_measured(&figs, 0.0), "{text}");
 }
 
 /// Issue 21's shooting figures, part two: the Fig 5.23 row's branch at mesh 20 and 100, the job
@@ -112,9 +114,7 @@ async fn wasm_shooting_orbit_bench_prints_figures() {
 #[wasm_bindgen_test]
 async fn wasm_shooting_row_bench_prints_figures() {
     breathe().await;
-    let perf = web_sys::window()
-        .and_then(|w| w.performance())
-        .expect("window.performance in the browser test page");
+    let perf = performance();
     let mut figs = Vec::new();
     for mesh in [20, 100] {
         let mut job = shimmy_cli::bench::tyre_row_job(mesh).expect("the row's job");
@@ -137,15 +137,8 @@ async fn wasm_shooting_row_bench_prints_figures() {
         figs.push(shimmy_cli::bench::tyre_row_result(mesh, work_ms, points));
         breathe().await;
     }
-    let text =
-        shimmy_cli::bench::format(&figs, "wasm32 in headless Chromium, 1 thread, row branches");
-    web_sys::console::log_1(&text.clone().into());
-    wasm_bindgen_test::console_log!("{}", text);
-    assert!(
-        figs.iter()
-            .all(|f| f.ms.is_finite() && f.rate.is_some_and(|r| r.0 > 100.0)),
-        "{text}"
-    );
+    let text = print_figures(&figs, ", row branches");
+    assert!(all_measured(&figs, 100.0), "{text}");
 }
 
 /// The 15-speed sweep with sliding of Fig 5.23c's setting (issue 10's target: < 30 s in wasm), a
@@ -153,19 +146,9 @@ async fn wasm_shooting_row_bench_prints_figures() {
 #[wasm_bindgen_test]
 async fn wasm_sweep_bench_prints_its_figure() {
     breathe().await;
-    let perf = web_sys::window()
-        .and_then(|w| w.performance())
-        .expect("window.performance in the browser test page");
-    let now = move || perf.now();
-    let fig = shimmy_cli::bench::sweep_figure(&now);
-    let text = shimmy_cli::bench::format(
-        std::slice::from_ref(&fig),
-        "wasm32 in headless Chromium, 1 thread, sweep",
-    );
-    web_sys::console::log_1(&text.clone().into());
-    wasm_bindgen_test::console_log!("{}", text);
-    assert!(
-        fig.ms.is_finite() && fig.rate.is_some_and(|r| r.0 > 0.0),
-        "{text}"
-    );
+    let perf = performance();
+    let fig = shimmy_cli::bench::sweep_figure(&move || perf.now());
+    let figs = [fig];
+    let text = print_figures(&figs, ", sweep");
+    assert!(all_measured(&figs, 0.0), "{text}");
 }

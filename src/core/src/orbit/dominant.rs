@@ -96,7 +96,7 @@ impl MapJacobian {
     pub fn matrix(&self) -> DMatrix<f64> {
         match self {
             MapJacobian::Dense(m) => m.clone(),
-            MapJacobian::Dominant { basis, image, .. } => image * basis.transpose(),
+            MapJacobian::Dominant { basis, image, .. } => product(image, &basis.transpose()),
         }
     }
 
@@ -122,7 +122,10 @@ impl MapJacobian {
                 basis,
                 image,
                 dominant,
-            } => basis.columns(0, *dominant).transpose() * image.columns(0, *dominant),
+            } => product(
+                &basis.columns(0, *dominant).transpose(),
+                &image.columns(0, *dominant).into_owned(),
+            ),
         }
     }
 
@@ -146,8 +149,9 @@ impl MapJacobian {
                 image,
                 dominant,
             } => {
-                let (v, w) = (basis.columns(0, *dominant), image.columns(0, *dominant));
-                let r = w - v * (v.transpose() * w);
+                let v = basis.columns(0, *dominant).into_owned();
+                let w = image.columns(0, *dominant).into_owned();
+                let r = &w - product(&v, &product(&v.transpose(), &w));
                 r.amax() / w.amax().max(f64::MIN_POSITIVE)
             }
         }
@@ -176,7 +180,9 @@ impl Monodromy {
     pub fn matrix(&self) -> DMatrix<f64> {
         match self {
             Monodromy::Full(m) => m.clone(),
-            Monodromy::Dominant { basis, restricted } => basis * restricted * basis.transpose(),
+            Monodromy::Dominant { basis, restricted } => {
+                product(&product(basis, restricted), &basis.transpose())
+            }
         }
     }
 }
@@ -355,6 +361,27 @@ impl ShotBasis {
             })
             .collect()
     }
+}
+
+/// The matrix product a b by plain loops in a fixed order: the same bits on every platform
+/// (nalgebra's products of dynamic matrices go through a gemm whose native kernels fuse
+/// multiply–adds and whose wasm ones do not, and the golden tests ask native = wasm bit for bit).
+pub fn product(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
+    let (n, m, p) = (a.nrows(), a.ncols(), b.ncols());
+    let mut out = DMatrix::zeros(n, p);
+    if b.nrows() != m {
+        return out;
+    }
+    for j in 0..p {
+        for i in 0..n {
+            let mut s = 0.0;
+            for k in 0..m {
+                s += a[(i, k)] * b[(k, j)];
+            }
+            out[(i, j)] = s;
+        }
+    }
+    out
 }
 
 /// `c` orthogonalised against the orthonormal columns of `v` (Gram–Schmidt, twice) and

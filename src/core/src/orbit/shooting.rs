@@ -97,7 +97,7 @@ impl Closure {
     pub fn monodromy(&self, map: &MapJacobian) -> Monodromy {
         let square = |m: DMatrix<f64>| match self {
             Closure::Full => m,
-            Closure::Half(_) => &m * &m,
+            Closure::Half(_) => super::dominant::product(&m, &m),
         };
         match map {
             MapJacobian::Dense(m) => Monodromy::Full(square(m.clone())),
