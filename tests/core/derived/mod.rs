@@ -23,4 +23,5 @@ mod orbit_tyre_row;
 mod rig_plane;
 mod sim_rigid;
 mod sim_tyre;
+mod sliding_branch;
 mod validation;

@@ -298,6 +298,55 @@ impl TyreSim {
         self.status.clone()
     }
 
+    /// The fewest equal sub-steps over `duration_s` that keep the Courant number of
+    /// [`Self::step`] at the current state (the fastest transport speed of the nodes, or v);
+    /// `None` if that is not finite or beyond the sub-step bound.
+    pub fn substeps_for(&self, duration_s: f64) -> Option<usize> {
+        let c = libm::cos(self.psi);
+        let fastest = self
+            .q
+            .iter()
+            .map(|&q| self.line.transport(c, q, self.psi_dot).abs())
+            .fold(self.line.v, f64::max);
+        let sub = (duration_s * fastest / (COURANT * self.line.dx))
+            .ceil()
+            .max(1.0);
+        (sub.is_finite() && sub <= (MAX_SUBSTEPS * 100) as f64).then_some(sub as usize)
+    }
+
+    /// Advances by `duration_s` in exactly `substeps` equal RK3 sub-steps (each with its stick/slip
+    /// update), whatever the state: a fixed map of the start state, smooth where the stick/slip
+    /// pattern does not change, for shooting through the simulation ([`crate::orbit`]'s sliding
+    /// orbits, which freeze the count per corrector). The caller keeps the Courant number (see
+    /// [`Self::substeps_for`]). Time advances by `duration_s`; the macro-step count and the work
+    /// accounts do not. Returns the status (divergence checked once, at the end).
+    pub fn advance_in(&mut self, duration_s: f64, substeps: usize) -> Status {
+        if matches!(self.status, Status::Diverged { .. }) {
+            return self.status.clone();
+        }
+        if !(duration_s.is_finite() && duration_s > 0.0) || substeps == 0 {
+            return self.diverge(Divergence::NonFinite { after: None });
+        }
+        let h = duration_s / substeps as f64;
+        for _ in 0..substeps {
+            self.rk3(h);
+            if let Some(slip) = self.slip.as_mut() {
+                slip.update(&self.line, &mut self.q, self.psi, self.psi_dot, h);
+                self.heat_j += slip.heat_w * h;
+            }
+            self.refresh();
+            self.substeps += 1;
+        }
+        self.t += duration_s;
+        self.status = self.check();
+        self.status.clone()
+    }
+
+    /// The state's time derivative: (ψ̇, ψ̈, q̇ on the nodes), as the last sub-step left it.
+    pub fn state_rate(&self) -> (f64, f64, &[f64]) {
+        (self.psi_dot, self.psi_ddot, &self.q_dot)
+    }
+
     /// Steps until t ≥ `t_end` or `keep_going()` says stop (checked after every step); returns the
     /// last status. The app passes a wall-clock budget, the CLI `|| true`.
     pub fn advance(&mut self, t_end: f64, mut keep_going: impl FnMut() -> bool) -> Status {
