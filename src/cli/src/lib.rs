@@ -18,6 +18,7 @@ pub mod orbits;
 pub mod output;
 pub mod schema;
 pub mod simulate;
+pub mod sliding_orbits;
 pub mod sweep;
 pub mod tyre_args;
 pub mod tyre_orbits;

@@ -113,6 +113,10 @@ pub struct CyclesArgs {
     /// The tyre's flags (with --model string|steer).
     #[command(flatten)]
     pub tyre: super::tyre_args::TyreFlags,
+    /// Tyres: partial sliding (with --continue v: the sliding orbits' branch, shot through the
+    /// simulation, from the cycle it settles on at --v or the window's middle).
+    #[command(flatten)]
+    pub friction: super::simulate::FrictionFlags,
     /// Tyres: the rig's added inertia J_A+ [kg m²] of (5.1) (with --preset rig, M1–M4, S1–S4, Q;
     /// default: the point's, 0 for `rig`).
     #[arg(long = "JA-plus", value_parser = finite, allow_hyphen_values = true)]

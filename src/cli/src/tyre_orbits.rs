@@ -29,7 +29,7 @@ use crate::sim::tyre::TyreSimConfig;
 use crate::stability::plane::DimensionalPlane;
 use clap::{Args, ValueEnum};
 
-fn point_out(c: &TyreSimConfig) -> TyrePointOut {
+pub(crate) fn point_out(c: &TyreSimConfig) -> TyrePointOut {
     let t = &c.tyre;
     TyrePointOut {
         v_m_per_s: t.speed_m_per_s,
@@ -57,6 +57,9 @@ pub fn cycles(a: &CyclesArgs) -> Result<String, CliError> {
     };
     if a.n > 5000 {
         return Err(CliError(format!("--n {} is above the bound 5000", a.n)));
+    }
+    if a.friction.sliding {
+        return super::sliding_orbits::cycles(a, cfg, rig.is_some());
     }
     let Some(which) = a.continue_in else {
         if a.from.is_some() || a.to.is_some() {

@@ -48,6 +48,22 @@ fn bad_input_gives_one_line_errors() {
             "cannot be used multiple times",
         ),
         ("simulate --preset A --t-end 1 --coupled", "--sliding"),
+        (
+            "cycles --model steer --preset rig --JA-plus 3.17 --l 0.3 --continue l --from 0.1 --to 0.3 --sliding",
+            "--continue v",
+        ),
+        (
+            "cycles --model steer --preset rig --JA-plus 3.17 --l 0.3 --continue v --from 0.9 --to 0.2 --sliding",
+            "speed range",
+        ),
+        (
+            "cycles --model steer --preset rig --JA-plus 3.17 --l 0.3 --continue v --from 0.2 --to 0.9 --sliding --v 1.5",
+            "outside the range",
+        ),
+        (
+            "cycles --model steer --preset rig --JA-plus 3.17 --l 0.3 --continue v --from 0.2 --to 0.9 --sliding --coupled",
+            "split",
+        ),
     ] {
         let e = run(args).expect_err(args);
         assert!(e.contains(needle) && !e.contains('\n'), "{args}: {e}");

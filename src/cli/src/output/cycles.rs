@@ -17,6 +17,25 @@ pub enum CyclesOutput {
     TyrePoint(TyreCycles),
     /// `--model string|steer --continue v|l`.
     TyreBranches(TyreBranches),
+    /// `--model string|steer --continue v --sliding`.
+    SlidingBranch(SlidingCycles),
+}
+
+/// The sliding tyre's orbit branch in v (Fig 5.23c's micro-shimmy).
+#[derive(Debug, Serialize, JsonSchema)]
+pub struct SlidingCycles {
+    /// The point (its v: the start's).
+    pub point: TyrePointOut,
+    /// The friction.
+    pub sliding: super::sweep::SlidingOut,
+    /// The speed whose settled cycle started the branch [m/s].
+    pub start_m_per_s: f64,
+    /// The branch: its orbits in order along the curve, folds, how each side ended.
+    pub branch: crate::orbit::sliding_branch::SlidingBranchResult,
+    /// How it was computed.
+    pub method: &'static str,
+    /// What was not computed, and why.
+    pub notes: Vec<String>,
 }
 
 /// The rigid wheel's point.
