@@ -141,6 +141,30 @@ async fn wasm_shooting_row_bench_prints_figures() {
     assert!(all_measured(&figs, 100.0), "{text}");
 }
 
+/// The Fig 5.23 row's sliding branch (issue 21), stepped a point at a time with the page let
+/// breathe between steps.
+#[wasm_bindgen_test]
+async fn wasm_sliding_row_bench_prints_its_figure() {
+    breathe().await;
+    let perf = performance();
+    let mut branch = shimmy_cli::bench::sliding_row_branch().expect("the row's sliding branch");
+    let mut work_ms = 0.0;
+    loop {
+        let t0 = perf.now();
+        let more = branch.step().expect("a step of the branch");
+        work_ms += perf.now() - t0;
+        if !more {
+            break;
+        }
+        breathe().await;
+    }
+    let r = branch.result();
+    web_sys::console::log_1(&format!("sliding row: folds {:?}, ends {:?}", r.folds, r.ends).into());
+    let figs = [shimmy_cli::bench::sliding_row_result(work_ms, branch.len())];
+    let text = print_figures(&figs, ", sliding row branch");
+    assert!(all_measured(&figs, 20.0), "{text}");
+}
+
 /// The 15-speed sweep with sliding of Fig 5.23c's setting (issue 10's target: < 30 s in wasm), a
 /// test of its own (it blocks the page for seconds).
 #[wasm_bindgen_test]

@@ -3,6 +3,7 @@
 
 pub mod sense_job;
 pub mod sense_view;
+pub mod sliding_branch_job;
 pub mod sweep_pick;
 pub mod sweep_plots_view;
 pub mod tyre_branch_job;

@@ -2,9 +2,11 @@
 //! speed, both sweep directions, the unstable points and the linearly unstable band; the
 //! pure-rolling orbit branches with their stability; (d) the sliding power.
 
+use crate::app::tyre_nonlinear::sliding_branch_job::SlidingBranchJob;
 use crate::app::tyre_nonlinear::sweep_pick::{PickBranch, SweepPick, pick_at};
 use crate::app::tyre_nonlinear::tyre_branch_job::TyreBranchJob;
 use crate::app::tyre_nonlinear::tyre_sweep_job::TyreSweepJob;
+use crate::orbit::sliding_branch::SlidingBranchResult;
 use crate::orbit::tyre::param;
 use crate::orbit::{BranchEvent, BranchPoint};
 use crate::sim::sweep::{Direction, SweepPoint};
@@ -20,6 +22,8 @@ pub const UNSTABLE: Color32 = Color32::from_rgb(200, 40, 40);
 pub const LINEAR: Color32 = Color32::from_rgba_premultiplied(120, 30, 30, 40);
 
 pub const ORBIT: Color32 = Color32::from_rgb(130, 40, 170);
+
+pub const SLIDING: Color32 = Color32::from_rgb(30, 30, 30);
 
 /// Points of one sweep direction as (v, y).
 pub fn series(
@@ -115,12 +119,59 @@ pub fn orbit_branches(plot: &mut egui_plot::PlotUi<'_>, b: &TyreBranchJob) {
     }
 }
 
+/// The sliding orbits' branch (computed by shooting): solid stable, dashed unstable, the fold a
+/// diamond.
+pub fn sliding_branch(plot: &mut egui_plot::PlotUi<'_>, r: &SlidingBranchResult) {
+    let mut runs: Vec<(bool, Vec<[f64; 2]>)> = Vec::new();
+    for p in &r.points {
+        let xy = [p.v_m_per_s, p.amplitude_psi_rad];
+        if !(xy[0].is_finite() && xy[1].is_finite()) {
+            continue;
+        }
+        match runs.last_mut() {
+            Some((st, pts)) if *st == p.stable => pts.push(xy),
+            Some((_, pts)) => {
+                pts.push(xy);
+                runs.push((p.stable, vec![xy]));
+            }
+            None => runs.push((p.stable, vec![xy])),
+        }
+    }
+    for (stable, pts) in runs {
+        let (name, style) = if stable {
+            ("stable orbits (sliding, computed)", LineStyle::Solid)
+        } else {
+            (
+                "unstable orbits (sliding, computed)",
+                LineStyle::dashed_dense(),
+            )
+        };
+        plot.line(Line::new(name, pts).color(SLIDING).width(2.0).style(style));
+    }
+    let folds: Vec<[f64; 2]> = r
+        .folds
+        .iter()
+        .map(|f| [f.v_m_per_s, f.amplitude_psi_rad])
+        .collect();
+    if !folds.is_empty() {
+        plot.points(
+            Points::new("fold (sliding)", folds)
+                .shape(MarkerShape::Diamond)
+                .filled(true)
+                .radius(5.0)
+                .color(SLIDING),
+        );
+    }
+}
+
 /// Fig 5.23c: A_ψ against v (with the orbit branches where they are the same model: pure
 /// rolling); a click picks the nearest point.
+#[allow(clippy::too_many_arguments)]
 pub fn amplitude_plot_ui(
     ui: &mut egui::Ui,
     job: &TyreSweepJob,
     branches: Option<&TyreBranchJob>,
+    sliding: Option<&SlidingBranchJob>,
     pick: Option<&SweepPick>,
     range: (f64, f64),
     size: egui::Vec2,
@@ -143,6 +194,9 @@ pub fn amplitude_plot_ui(
         linear_spans(plot, job);
         if let Some(b) = branches {
             orbit_branches(plot, b);
+        }
+        if let Some(b) = sliding {
+            sliding_branch(plot, &b.result);
         }
         let amp = |p: &SweepPoint| p.amplitude_psi_rad;
         for (d, name, colour, shape) in [

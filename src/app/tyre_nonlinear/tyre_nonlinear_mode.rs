@@ -5,6 +5,7 @@
 use crate::app::pool::WorkerPool;
 use crate::app::state::explorer_state::ExplorerState;
 use crate::app::tyre_nonlinear::sense_job::SenseJob;
+use crate::app::tyre_nonlinear::sliding_branch_job::SlidingBranchJob;
 use crate::app::tyre_nonlinear::sweep_pick::{Played, SweepPick, apply_pick};
 use crate::app::tyre_nonlinear::tyre_branch_job::TyreBranchJob;
 use crate::app::tyre_nonlinear::tyre_sweep_job::TyreSweepJob;
@@ -21,6 +22,8 @@ pub struct TyreNonlinearMode {
     pub senses: SenseJob,
     /// The pure-rolling orbit branches of the sweep's row.
     pub branches: TyreBranchJob,
+    /// The sliding orbit branch of the sweep's row (with a sliding sweep).
+    pub sliding: SlidingBranchJob,
     /// The point picked on the diagram.
     pub pick: Option<SweepPick>,
     frames: u64,
@@ -51,18 +54,19 @@ impl TyreNonlinearMode {
             self.sweep.sync(&state.tyre_sweep);
             let before_branches = self.branches.restarts;
             self.branches.sync(&state.tyre_sweep, &state.tyre_branches);
+            self.sliding.sync(&state.tyre_sweep, &state.tyre_branches);
             if self.sweep.restarts != before || self.branches.restarts != before_branches {
                 self.pick = None;
             }
         }
     }
 
-    /// One frame of work: the sweep, the orbit branches and the senses share `budget`, taking
-    /// turns to go first where they run here. Where the pool has workers they only start here,
-    /// in an order for the pool's first come, first served: with one worker the sweep (Fig
-    /// 5.23c's main curve) first, then the chart's senses, then the branches; with more, the
-    /// branches first (one long task: the longest first keeps the last one short), then the
-    /// sweep's parts and the senses. True while it needs frames here.
+    /// One frame of work: the sweep, the orbit branches, the sliding branch and the senses share
+    /// `budget`, taking turns to go first where they run here. Where the pool has workers they
+    /// only start here, in an order for the pool's first come, first served: with one worker the
+    /// sweep (Fig 5.23c's main curve) first, then the chart's senses, then the branches, then the
+    /// sliding branch; with more, the two branches first (long tasks: the longest first keeps the
+    /// last one short), then the sweep's parts and the senses. True while it needs frames here.
     pub fn frame(
         &mut self,
         state: &ExplorerState,
@@ -74,16 +78,17 @@ impl TyreNonlinearMode {
         let sweep_on = state.tyre_sweep_on;
         let mut going = false;
         let order = match (pool.usable(), pool.workers()) {
-            (false, _) => [0, 1, 2].map(|k| (self.frames as usize + k) % 3),
-            (true, 0 | 1) => [0, 1, 2],
-            (true, _) => [2, 0, 1],
+            (false, _) => [0, 1, 2, 3].map(|k| (self.frames as usize + k) % 4),
+            (true, 0 | 1) => [0, 1, 2, 3],
+            (true, _) => [2, 3, 0, 1],
         };
         for job in order {
             let left = budget.saturating_sub(start.elapsed());
             going |= match job {
                 0 => sweep_on && self.sweep.advance(left, pool),
                 1 => self.senses.advance(left, pool),
-                _ => sweep_on && self.branches.advance(left, pool),
+                2 => sweep_on && self.branches.advance(left, pool),
+                _ => sweep_on && self.sliding.advance(left, pool),
             };
         }
         self.last_frame_s = start.elapsed().as_secs_f64();
@@ -96,20 +101,29 @@ impl TyreNonlinearMode {
         self.senses.receive(reports);
         self.sweep.receive(reports, pool);
         self.branches.receive(reports, pool);
+        self.sliding.receive(reports, pool);
     }
 
     /// Whether the pool's task `id` is one of the jobs'.
     pub fn owns(&self, id: u64) -> bool {
-        self.senses.owns(id) || self.sweep.owns(id) || self.branches.owns(id)
+        self.senses.owns(id)
+            || self.sweep.owns(id)
+            || self.branches.owns(id)
+            || self.sliding.owns(id)
     }
 
     /// Every error of the jobs, for notices.
     pub fn notices(&self) -> Vec<String> {
-        let mut out: Vec<String> = [&self.sweep.error, &self.senses.error, &self.branches.error]
-            .into_iter()
-            .flatten()
-            .cloned()
-            .collect();
+        let mut out: Vec<String> = [
+            &self.sweep.error,
+            &self.senses.error,
+            &self.branches.error,
+            &self.sliding.error,
+        ]
+        .into_iter()
+        .flatten()
+        .cloned()
+        .collect();
         out.extend(
             self.sweep
                 .result
@@ -124,6 +138,13 @@ impl TyreNonlinearMode {
                 .iter()
                 .take(2)
                 .map(|n| format!("Orbit branches: {n}")),
+        );
+        out.extend(
+            self.sliding
+                .failures()
+                .into_iter()
+                .take(2)
+                .map(|n| format!("Sliding orbits: {n}")),
         );
         out
     }
@@ -161,6 +182,12 @@ impl TyreNonlinearMode {
     /// The sweep panel (right of the chart); what the user asked of it.
     pub fn panel_ui(&self, ui: &mut egui::Ui) -> Option<SweepAction> {
         crate::app::widgets::handles::mark(ui, "panel.sweep", ui.max_rect());
-        tyre_sweep_panel_ui(ui, &self.sweep, &self.branches, self.pick.as_ref())
+        tyre_sweep_panel_ui(
+            ui,
+            &self.sweep,
+            &self.branches,
+            &self.sliding,
+            self.pick.as_ref(),
+        )
     }
 }

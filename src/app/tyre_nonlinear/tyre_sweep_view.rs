@@ -7,6 +7,7 @@
 
 use crate::app::state::tyre_sweep_state::TyreBranchSettings;
 use crate::app::state::tyre_sweep_state::TyreSweepSettings;
+use crate::app::tyre_nonlinear::sliding_branch_job::SlidingBranchJob;
 use crate::app::tyre_nonlinear::sweep_pick::SweepPick;
 use crate::app::tyre_nonlinear::sweep_plots_view::{
     amplitude_plot_ui, branch_plot_ui, power_plot_ui,
@@ -101,6 +102,7 @@ pub fn tyre_sweep_panel_ui(
     ui: &mut egui::Ui,
     job: &TyreSweepJob,
     branches: &TyreBranchJob,
+    sliding: &SlidingBranchJob,
     pick: Option<&SweepPick>,
 ) -> Option<SweepAction> {
     let mut action = None;
@@ -151,6 +153,7 @@ pub fn tyre_sweep_panel_ui(
     if branches_status_ui(ui, branches) {
         action = Some(SweepAction::StopBranches);
     }
+    sliding_status_ui(ui, sliding);
     let w = ui.available_width();
     // room below the plots for the pick's line and its two start buttons
     let h_all = ui.available_height() - 120.0;
@@ -161,7 +164,8 @@ pub fn tyre_sweep_panel_ui(
         // ≈ 0.6 rad) get a diagram of their own below the sweep's two
         let h = (h_all * if drawn { 0.36 } else { 0.58 }).max(100.0);
         let hp = (h_all * if drawn { 0.2 } else { 0.42 }).max(70.0);
-        if let Some(p) = amplitude_plot_ui(ui, job, None, pick, range, egui::vec2(w, h)) {
+        let computed = sliding.active().then_some(sliding);
+        if let Some(p) = amplitude_plot_ui(ui, job, None, computed, pick, range, egui::vec2(w, h)) {
             action = Some(SweepAction::Picked(p));
         }
         ui.label(egui::RichText::new("Mean sliding power P against v (Fig 5.23d)").small());
@@ -182,7 +186,9 @@ pub fn tyre_sweep_panel_ui(
         // pure rolling: the sweep's settled cycles lie on the stable orbits, drawn together; no
         // sliding power
         let h = h_all.max(160.0);
-        if let Some(p) = amplitude_plot_ui(ui, job, Some(branches), pick, range, egui::vec2(w, h)) {
+        if let Some(p) =
+            amplitude_plot_ui(ui, job, Some(branches), None, pick, range, egui::vec2(w, h))
+        {
             action = Some(SweepAction::Picked(p));
         }
     }
@@ -218,6 +224,37 @@ pub fn tyre_sweep_panel_ui(
         }
     }
     action
+}
+
+/// The sliding branch's line: points, folds, ends, the time.
+fn sliding_status_ui(ui: &mut egui::Ui, b: &SlidingBranchJob) {
+    if !b.active() {
+        return;
+    }
+    if let Some(e) = &b.error {
+        ui.colored_label(Color32::from_rgb(220, 60, 40), e);
+        return;
+    }
+    let r = &b.result;
+    let folds: Vec<String> = r
+        .folds
+        .iter()
+        .map(|f| format!("{:.3}", f.v_m_per_s))
+        .collect();
+    let state = if b.pending() {
+        format!("computing, {:.1} s of work", b.busy_s)
+    } else {
+        b.finished_after_s.map_or(String::new(), |t| {
+            format!("done in {:.1} s of work ({t:.0} s)", b.busy_s)
+        })
+    };
+    let l = ui.label(format!(
+        "Sliding orbits (shot through the simulation, mesh {}): {} points, fold at v = {} m/s; {state}",
+        crate::app::state::tyre_sweep_state::TyreSweepSettings::MESH,
+        r.points.len(),
+        if folds.is_empty() { "–".to_string() } else { folds.join(", ") },
+    ));
+    crate::app::widgets::handles::mark(ui, "sliding.status", l.rect);
 }
 
 /// The orbit branches' progress line: points, folds, the time, the mesh, and Stop while they

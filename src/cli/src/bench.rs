@@ -17,7 +17,7 @@ pub struct BenchArgs {
     #[arg(long)]
     pub orbits: bool,
     /// Only the tyre's shooting figures (one orbit at mesh 100 and 400, the Fig 5.23 row's
-    /// branch at mesh 20 and 100).
+    /// branch at mesh 20 and 100, pure rolling, and at mesh 100 with sliding).
     #[arg(long)]
     pub shooting: bool,
 }
@@ -460,14 +460,55 @@ pub fn tyre_orbit_figure(now_ms: &dyn Fn() -> f64, reps: usize, mesh: usize) -> 
 }
 
 /// Issue 21's figures: one tyre orbit at mesh 100 and 400, the Fig 5.23 row's branch at mesh 20
-/// and 100 (the page's meshes).
+/// and 100 (the page's meshes), and the row's sliding branch at mesh 100.
 pub fn shooting_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
     vec![
         tyre_orbit_figure(now_ms, reps, 100),
         tyre_orbit_figure(now_ms, reps, 400),
         tyre_row_figure(now_ms, 20),
         tyre_row_figure(now_ms, 100),
+        sliding_row_figure(now_ms),
     ]
+}
+
+/// The sliding branch of the Fig 5.23 row (issue 21): the rig at l = 0.3 m, J_A+ = 3.17 kg m²,
+/// the rig's friction (split), mesh 100, from the cycle settled at 0.5 m/s over 0.2–0.9 m/s
+/// (`orbit::sliding_branch`; the 40 s settling run included); once.
+fn sliding_row_figure(now_ms: &dyn Fn() -> f64) -> Figure {
+    let (ms, n) = best_of(1, now_ms, || match sliding_row_branch() {
+        Ok(mut b) => b.run().map_or(0, |r| r.points.len()),
+        Err(_) => 0,
+    });
+    sliding_row_result(ms, n)
+}
+
+/// The stepped branch of [`sliding_row_figure`] (the browser's bench steps it).
+pub fn sliding_row_branch() -> Result<crate::orbit::sliding_branch::SlidingBranch, String> {
+    use crate::orbit::sliding_branch::{SlidingBranch, SlidingBranchSpec};
+    use crate::sim::tyre::{Friction, TyreSimConfig};
+    let t = crate::model::presets::Presets::get()
+        .rig
+        .tyre(0.5, 0.3, 3.17);
+    SlidingBranch::new(SlidingBranchSpec {
+        base: TyreSimConfig {
+            friction: Some(Friction::rig()),
+            ..TyreSimConfig::new(t)
+        },
+        from_m_per_s: 0.2,
+        to_m_per_s: 0.9,
+        start_m_per_s: 0.5,
+        max_points: 200,
+    })
+    .map_err(|e| e.0)
+}
+
+/// The figure of [`sliding_row_figure`] from its time and its points.
+pub fn sliding_row_result(ms: f64, points: usize) -> Figure {
+    Figure {
+        name: "tyre orbit branch of the Fig 5.23 row, sliding, mesh 100".into(),
+        ms,
+        rate: Some((points as f64, "points")),
+    }
 }
 
 /// Simulated seconds per wall second of the string model at Table 4.2 point A from the seed's kick

@@ -25,6 +25,8 @@ pub enum Task {
     FoldChart(FoldChartSpec),
     /// The rigid wheel's orbit branches through a point (its bifurcation diagram).
     RigidBranches(RigidBranchesTask),
+    /// The sliding tyre's orbit branch in v (Fig 5.23c's micro-shimmy).
+    SlidingBranch(crate::orbit::sliding_branch::SlidingBranchSpec),
 }
 
 /// A task's result (so far, in a partial report).
@@ -42,6 +44,8 @@ pub enum TaskOutput {
     FoldChart(FoldChart),
     /// What is new on the diagram's branches (and, at the end, the orbits at the point).
     RigidBranches(Box<RigidBranchesUpdate>),
+    /// The sliding branch so far (all of it: a few dozen points).
+    SlidingBranch(crate::orbit::sliding_branch::SlidingBranchResult),
 }
 
 impl TaskOutput {

@@ -20,6 +20,7 @@ enum Run {
     TyreBranches(Box<TyreBranchesRun>),
     FoldChart(Box<FoldChartJob>),
     RigidBranches(Box<RigidBranchesRun>),
+    SlidingBranch(Box<super::SlidingBranchRun>),
 }
 
 /// A task under way.
@@ -42,6 +43,9 @@ impl TaskRun {
             Task::TyreBranches(t) => Run::TyreBranches(Box::new(t.start()?)),
             Task::FoldChart(spec) => Run::FoldChart(Box::new(start_fold_chart(spec)?)),
             Task::RigidBranches(t) => Run::RigidBranches(Box::new(t.start()?)),
+            Task::SlidingBranch(spec) => {
+                Run::SlidingBranch(Box::new(super::SlidingBranchRun::start(spec)?))
+            }
         };
         Ok(TaskRun {
             run,
@@ -85,6 +89,7 @@ impl TaskRun {
                 let (done, left) = r.job.progress();
                 (going, (done, done + left))
             }
+            Run::SlidingBranch(r) => (r.step(), r.progress()),
         };
         self.progress = if going {
             Progress {
@@ -121,6 +126,7 @@ impl TaskRun {
             Run::TyreBranches(r) => TaskOutput::TyreBranches(r.update()),
             Run::FoldChart(job) => TaskOutput::FoldChart(job.chart_with_running()),
             Run::RigidBranches(r) => TaskOutput::RigidBranches(Box::new(r.update())),
+            Run::SlidingBranch(r) => TaskOutput::SlidingBranch(r.report()),
         }
     }
 

@@ -611,3 +611,47 @@ pub fn settled_start(cfg: &TyreSimConfig) -> Result<Vec<f64>, EvalError> {
     z.push(v);
     Ok(z)
 }
+
+/// The sliding branch of a rig row (Table 5.4's rig with J_A(l) of (5.1), the rig's friction,
+/// split sliding, `mesh` intervals) over `range` [m/s], started from the cycle the simulation
+/// settles on in the middle of the row's first linearly unstable interval (the linear theory's
+/// Hopf crossings), where a small kick grows to it.
+pub fn rig_row_spec(
+    caster_m: f64,
+    extra_inertia_kgm2: f64,
+    range: (f64, f64),
+    mesh: usize,
+    max_points: usize,
+) -> Result<SlidingBranchSpec, EvalError> {
+    let crossings = crate::stability::plane::DimensionalPlane::rig(extra_inertia_kgm2)
+        .row_crossings(caster_m, range)
+        .map_err(|e| EvalError(e.to_string()))?;
+    let start = crossings
+        .iter()
+        .position(|c| c.delta_unstable > 0)
+        .map(|i| {
+            let a = crossings[i].speed_m_per_s;
+            let b = crossings.get(i + 1).map_or(range.1, |c| c.speed_m_per_s);
+            0.5 * (a + b)
+        })
+        .ok_or_else(|| {
+            EvalError(format!(
+                "straight rolling is linearly stable over {} .. {} m/s at l = {caster_m} m: no growing motion to start the sliding branch from",
+                range.0, range.1
+            ))
+        })?;
+    let t = crate::model::presets::Presets::get()
+        .rig
+        .tyre(start, caster_m, extra_inertia_kgm2);
+    Ok(SlidingBranchSpec {
+        base: TyreSimConfig {
+            friction: Some(crate::sim::tyre::Friction::rig()),
+            mesh,
+            ..TyreSimConfig::new(t)
+        },
+        from_m_per_s: range.0,
+        to_m_per_s: range.1,
+        start_m_per_s: start,
+        max_points,
+    })
+}
