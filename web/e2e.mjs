@@ -437,6 +437,14 @@ try {
       check('a click on the branch picks the stable orbit and plays the simulation from it', /pick=stable-pure-rolling-orbit/.test(d6.tyre || '') && /playing=true/.test(d6.sim || '') && Number((/psimax=([\d.]+)/.exec(d6.sim || '') || [])[1]) > 0.3,
         `${d6.tyre}; ${d6.sim}`);
       await shot(pa, '16-fig-5-23-branches.png');
+      // the sliding orbits' branch (issue 21): shot through the simulation in the pool, drawn
+      // over the sliding sweep with its fold between the sweeps' hysteresis ends (0.36–0.38 m/s)
+      let slid = true;
+      await pa.waitForFunction(() => /slidingPending=false/.test(document.body.dataset.tyre || ''), null, { timeout: 300000 }).catch(() => { slid = false; });
+      const d7 = await data(pa);
+      check('the sliding orbits\' branch is computed in the pool (over 20 points, one fold)', slid && /sliding=true/.test(d7.tyre || '') && tfield(d7, 'slidingPoints') > 20 && tfield(d7, 'slidingFolds') === 1,
+        `${d7.tyre}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the preset`);
+      await shot(pa, '17-fig-5-23-sliding-branch.png');
       await pa.close();
     }
     // a lesson from a link (#lesson=1&step=1, 1-based): the panel shows the step, the task (lower L

@@ -252,7 +252,7 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
             let (done, all) = m.sweep.progress();
             let (sup, sub, none) = m.senses.counts();
             format!(
-                "sweep={}/{}:pending={}:cancelled={}:points={}:unstable={}:sweepS={:.2}:sweepBusyS={:.2}:maxStepMs={:.1}:restarts={}:senses={}/{}:super={}:sub={}:none={}:bautin={}:zones={}:senseMaxS={:.2}:sensesS={:.2}:maxJobMs={:.1}:branches={}:branchPoints={}:branchesPending={}:branchBusyS={:.2}:branchS={:.2}:branchMaxStepMs={:.1}:pick={}",
+                "sweep={}/{}:pending={}:cancelled={}:points={}:unstable={}:sweepS={:.2}:sweepBusyS={:.2}:maxStepMs={:.1}:restarts={}:senses={}/{}:super={}:sub={}:none={}:bautin={}:zones={}:senseMaxS={:.2}:sensesS={:.2}:maxJobMs={:.1}:branches={}:branchPoints={}:branchesPending={}:branchBusyS={:.2}:branchS={:.2}:branchMaxStepMs={:.1}:sliding={}:slidingPoints={}:slidingFolds={}:slidingPending={}:slidingBusyS={:.2}:slidingS={:.2}:pick={}",
                 done,
                 all,
                 m.sweep.pending(),
@@ -279,6 +279,12 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
                 m.branches.busy_s,
                 m.branches.finished_after_s.unwrap_or(-1.0),
                 1e3 * m.branches.max_step_s,
+                m.sliding.active(),
+                m.sliding.result.points.len(),
+                m.sliding.result.folds.len(),
+                m.sliding.pending(),
+                m.sliding.busy_s,
+                m.sliding.finished_after_s.unwrap_or(-1.0),
                 m.pick
                     .as_ref()
                     .map_or("none".to_string(), |p| p.branch.label().replace(' ', "-")),

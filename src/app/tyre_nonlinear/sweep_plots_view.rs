@@ -189,7 +189,13 @@ pub fn amplitude_plot_ui(
     .include_x(range.1)
     .include_y(0.0)
     .include_y(0.005)
-    .legend(Legend::default().position(egui_plot::Corner::LeftTop))
+    .include_y(if sliding.is_some() { 0.03 } else { 0.0 })
+    .legend(
+        Legend::default()
+            .position(egui_plot::Corner::RightTop)
+            .text_style(egui::TextStyle::Small)
+            .background_alpha(0.5),
+    )
     .show(ui, |plot| {
         linear_spans(plot, job);
         if let Some(b) = branches {

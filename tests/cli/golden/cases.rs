@@ -43,6 +43,34 @@ pub struct Golden {
     /// wasm.
     #[serde(default)]
     pub tyre_branch: Vec<u64>,
+    /// Bits of the sliding branch on the same row (mesh 100, the rig's friction): the start at
+    /// 0.5 m/s and three points each way, v and A_ψ. Shooting through the simulation is noisy (the
+    /// map's jumps), so a last-bit difference (std's `hypot`, once) moves the whole path: native
+    /// and wasm must agree exactly.
+    #[serde(default)]
+    pub sliding_branch: Vec<u64>,
+}
+
+/// The start and three points each way of the Fig 5.23 row's sliding branch.
+fn sliding_branch() -> Vec<u64> {
+    use shimmy_core::orbit::sliding_branch::{SlidingBranch, SlidingBranchSpec};
+    let t = Presets::get().rig.tyre(0.5, 0.3, 3.17);
+    let mut b = SlidingBranch::new(SlidingBranchSpec {
+        base: TyreSimConfig {
+            friction: Some(Friction::rig()),
+            ..TyreSimConfig::new(t)
+        },
+        from_m_per_s: 0.2,
+        to_m_per_s: 0.9,
+        start_m_per_s: 0.5,
+        max_points: 3,
+    })
+    .expect("the row");
+    let r = b.run().expect("the branch");
+    r.points
+        .iter()
+        .flat_map(|p| [p.v_m_per_s.to_bits(), p.amplitude_psi_rad.to_bits()])
+        .collect()
 }
 
 /// The first 70 points of the Fig 5.23 row's branch in pure rolling (mesh 20): past its first
@@ -260,6 +288,7 @@ pub fn compute() -> Golden {
         sims: sims(),
         orbit_b: orbit_b(),
         tyre_branch: tyre_branch(),
+        sliding_branch: sliding_branch(),
     }
 }
 
@@ -298,6 +327,10 @@ pub fn assert_same(a: &Golden, b: &Golden) {
     assert_eq!(
         a.tyre_branch, b.tyre_branch,
         "the tyre row's branch differs in its bits"
+    );
+    assert_eq!(
+        a.sliding_branch, b.sliding_branch,
+        "the tyre row's sliding branch differs in its bits"
     );
 }
 

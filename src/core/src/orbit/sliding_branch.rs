@@ -395,7 +395,9 @@ impl SlidingBranch {
                     let (a, b) = (&side.zs[k - 2], &side.zs[k - 1]);
                     let d: Vec<f64> = b.iter().zip(a).map(|(x, y)| x - y).collect();
                     let (dp, dv) = (d[0] / s_psi, d[n] / SPEED_SCALE);
-                    let len = dp.hypot(dv);
+                    // sqrt, not hypot: std's hypot is the platform's (glibc natively), and a last
+                    // bit here moves the whole path of a noisy branch (native = wasm, the golden test)
+                    let len = (dp * dp + dv * dv).sqrt();
                     if !(len.is_finite() && len > 0.0) {
                         return Some(SlidingEnd::Failed {
                             reason: "two points of the branch coincide".into(),
@@ -417,7 +419,8 @@ impl SlidingBranch {
             let basis = side.last.lin.next_basis();
             let pred = z_pred.clone();
             let far = |z: &[f64]| {
-                let moved = ((z[0] - pred[0]) / s_psi).hypot((z[n] - pred[n]) / SPEED_SCALE);
+                let (a, b) = ((z[0] - pred[0]) / s_psi, (z[n] - pred[n]) / SPEED_SCALE);
+                let moved = (a * a + b * b).sqrt();
                 moved > side.step
             };
             let mut corrected = self
@@ -515,8 +518,9 @@ fn collapse_speed(last: &Solved, collapsed: &Solved) -> f64 {
 /// The point of a converged z.
 fn solved(z: Vec<f64>, lin: Linearization, residual: f64) -> Solved {
     let rho = lin.multipliers().unwrap_or_default();
-    let max_abs = rho.iter().map(|c| c.norm()).fold(0.0, f64::max);
-    let unstable = rho.iter().filter(|c| c.norm() > 1.0).count();
+    let abs = |c: &crate::stability::C64| (c.re * c.re + c.im * c.im).sqrt();
+    let max_abs = rho.iter().map(abs).fold(0.0, f64::max);
+    let unstable = rho.iter().filter(|c| abs(c) > 1.0).count();
     let n = z.len() - 1;
     let point = SlidingOrbitPoint {
         v_m_per_s: z[n],
