@@ -5,7 +5,7 @@
 use super::args::CliError;
 use super::orbit_args::{ContinueArg, CyclesArgs};
 use crate::orbit::sliding_branch::{SlidingBranch, SlidingBranchSpec, SlidingEnd};
-use crate::output::cycles::{CyclesOutput, SlidingCycles};
+use crate::output::cycles::{CyclesOutput, SlidingCycles, TyrePointOut};
 use crate::output::sweep::SlidingOut;
 use crate::output::to_json;
 use crate::sim::tyre::{Friction, TyreSimConfig};
@@ -50,7 +50,7 @@ pub fn cycles(a: &CyclesArgs, mut cfg: TyreSimConfig, is_rig: bool) -> Result<St
     }
     let f = cfg.friction.unwrap_or_else(Friction::rig);
     Ok(to_json(&CyclesOutput::SlidingBranch(SlidingCycles {
-        point: super::tyre_orbits::point_out(&cfg),
+        point: TyrePointOut::of(&cfg),
         sliding: SlidingOut {
             f_z_n: f.normal_load_n,
             mu_s: f.mu_static,

@@ -29,14 +29,8 @@ use crate::sim::tyre::TyreSimConfig;
 use crate::stability::plane::DimensionalPlane;
 use clap::{Args, ValueEnum};
 
-pub(crate) fn point_out(c: &TyreSimConfig) -> TyrePointOut {
-    let t = &c.tyre;
-    TyrePointOut {
-        v_m_per_s: t.speed_m_per_s,
-        l_m: t.caster_m,
-        mesh: c.mesh,
-        tails: format!("{:?}", c.tails),
-    }
+fn point_out(c: &TyreSimConfig) -> TyrePointOut {
+    TyrePointOut::of(c)
 }
 
 /// `shimmy cycles --model string|steer`.

@@ -64,6 +64,19 @@ pub struct TyrePointOut {
     pub tails: String,
 }
 
+impl TyrePointOut {
+    /// The point of a tyre configuration.
+    pub fn of(c: &crate::sim::tyre::TyreSimConfig) -> Self {
+        let t = &c.tyre;
+        TyrePointOut {
+            v_m_per_s: t.speed_m_per_s,
+            l_m: t.caster_m,
+            mesh: c.mesh,
+            tails: format!("{:?}", c.tails),
+        }
+    }
+}
+
 /// Every periodic orbit of the rigid wheel at the point.
 #[derive(Debug, Serialize, JsonSchema)]
 pub struct RigidCycles {
