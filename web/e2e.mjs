@@ -66,6 +66,36 @@ async function frames(page, n = 2, timeout = 5000) {
   const now = await page.evaluate(() => Number(document.body.dataset.frame || 0));
   await page.waitForFunction((f) => Number(document.body.dataset.frame || 0) >= f, now + n, { timeout }).catch(() => {});
 }
+// The readability of plots (issue 23): each named plot shows at least two tick numbers on each
+// axis (`<name>.ticks`, counted by the page with egui_plot's own label-spacing rule) and its key
+// (`<name>.key`, a line above the plot) does not overlap its frame; the problems found.
+async function plotsReadable(page, names) {
+  let all = {};
+  try { all = JSON.parse((await data(page)).widgets || '{}'); } catch (e) { all = {}; }
+  const bad = [];
+  for (const n of names) {
+    const f = all[n], t = all[`${n}.ticks`], k = all[`${n}.key`];
+    if (!Array.isArray(f) || !Array.isArray(t)) { bad.push(`${n}: not drawn`); continue; }
+    if (t[0] < 2 || t[1] < 2) bad.push(`${n}: ${t[0]} x and ${t[1]} y tick numbers`);
+    if (Array.isArray(k)) {
+      const apart = k[1] + k[3] <= f[1] + 0.5 || k[1] >= f[1] + f[3] - 0.5 || k[0] >= f[0] + f[2] - 0.5 || k[0] + k[2] <= f[0] + 0.5;
+      if (!apart) bad.push(`${n}: its key [${k.map(Math.round)}] overlaps the plot [${f.map(Math.round)}]`);
+    }
+  }
+  return bad;
+}
+// The readability check at the page's size and at a projector's (1920x1080), then back.
+async function checkReadable(page, names, what, file) {
+  const size = page.viewportSize();
+  for (const [w, h, label] of [[size.width, size.height, 'laptop'], [1920, 1080, 'projector']]) {
+    if (w !== size.width || h !== size.height) { await page.setViewportSize({ width: w, height: h }); await frames(page, 4, 30000); }
+    const bad = await plotsReadable(page, names);
+    check(`${what} carry tick numbers on both axes and keys off the data (${label}, ${w}x${h})`, bad.length === 0, bad.length ? bad.join('; ') : names.join(', '));
+    if (file) await shot(page, `${file}-${label}.png`);
+  }
+  await page.setViewportSize(size);
+  await frames(page, 4, 30000);
+}
 // Waits (at most `timeout` ms) until `data-<key>` differs from `old`.
 async function changed(page, key, old, timeout = 10000) {
   await page.waitForFunction(([k, o]) => document.body.dataset[k] !== o, [key, old], { timeout }).catch(() => {});
@@ -229,12 +259,13 @@ try {
         requestAnimationFrame(f);
       }));
       const cpu = [];
-      for (let i = 0; i < 10; i++) { cpu.push(Number((await data(p4)).frameMs)); await p4.waitForTimeout(150); }
+      for (let i = 0; i < 10; i++) { cpu.push(Number((await data(p4)).frameMs)); await frames(p4, 1); }
       cpu.sort((x, y) => x - y);
       const s1 = await sim();
       console.log(`measure: ${fps.toFixed(1)} frames/s in headless Chromium (SwiftShader, software GL) while the simulation plays and the chart refines (chart done: ${s1.done}); app CPU per frame median ${cpu[5]} ms (min ${cpu[0]}, max ${cpu[9]})`);
       check('preset A sets the operating point and Space starts the simulation', /^string:V=0\.2999\d+:L=5\.0+:zeta=0\.010/.test(s1.params || '') && s1.playing === 'true', `${s1.params} | ${s1.raw}`);
-      await p4.waitForTimeout(4000);
+      // the simulation's own clock, not the wall's: 2.5 s simulated (however slow the frames)
+      await p4.waitForFunction((t0) => Number((/t=([\d.]+)/.exec(document.body.dataset.sim || '') || [])[1]) > t0 + 2.5, s1.t, { timeout: 120000 }).catch(() => {});
       const s2 = await sim();
       check('playing makes ψ(t) grow at point A', s2.t > s1.t + 2 && s2.recent > 1.15 * s1.recent && s2.status === 'running', `t ${s1.t} → ${s2.t} s, max|ψ| over the last second ${s1.recent} → ${s2.recent} rad`);
       await shot(p4, '06-simulation-A.png');
@@ -362,6 +393,7 @@ try {
       await p8.waitForFunction(() => /diagramDone=true/.test(document.body.dataset.nonlinear || ''), null, { timeout: 120000 }).catch(() => {});
       await frames(p8, 2);
       const dd = await data(p8);
+      await checkReadable(p8, ['chart.fold', 'diagram'], 'the fold chart and the bifurcation diagram', '12-fold-chart-readable');
       check('the bifurcation diagram and the orbits at point B', field(dd, 'branches') >= 1 && field(dd, 'cycles') >= 1, dd.nonlinear);
       const img8 = await shot(p8, '10-nonlinear.png');
       check('the nonlinear view draws (chart, diagram, phase space)', regionStats(img8, ...(await widget(p8, 'panel.central')).box).colors > 8);
@@ -399,7 +431,8 @@ try {
       await pa.waitForFunction(() => /cancelled=true/.test(document.body.dataset.tyre || ''), null, { timeout: 10000 }).catch(() => {});
       await frames(pa, 2);
       const d2 = await data(pa);
-      await pa.waitForTimeout(3000);
+      // ten frames of the page after Cancel (at any frame rate): nothing more may come
+      await frames(pa, 10, 60000);
       const d3 = await data(pa);
       check('Cancel stops the sweep', /cancelled=true/.test(d2.tyre || '') && tfield(d3, 'points') === tfield(d2, 'points') && tfield(d3, 'sweepBusyS') === tfield(d2, 'sweepBusyS'),
         `${d2.tyre} → ${d3.tyre}`);
@@ -445,6 +478,7 @@ try {
       check('the sliding orbits\' branch is computed in the pool (over 20 points, one fold)', slid && /sliding=true/.test(d7.tyre || '') && tfield(d7, 'slidingPoints') > 20 && tfield(d7, 'slidingFolds') === 1,
         `${d7.tyre}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the preset`);
       await shot(pa, '17-fig-5-23-sliding-branch.png');
+      await checkReadable(pa, ['sweep.diagram', 'sweep.power', 'sweep.branches'], 'the sweep\'s three plots', '18-fig-5-23-readable');
       await pa.close();
     }
     // a lesson from a link (#lesson=1&step=1, 1-based): the panel shows the step, the task (lower L
@@ -505,12 +539,12 @@ try {
         const press = async (r) => { if (sc.touch) await pg.touchscreen.tap(r.cx, r.cy); else await pg.mouse.click(r.cx, r.cy); };
         if (sc.projector) {
           await press(await widget(pg, 'check.projector'));
-          await pg.waitForTimeout(800);
+          await frames(pg, 4, 30000);
         }
         await pg.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 120000 });
         let locusOk = true;
         await pg.waitForFunction(() => /done=true/.test(document.body.dataset.locus || ''), null, { timeout: 120000 }).catch(() => { locusOk = false; });
-        await pg.waitForTimeout(500);
+        await frames(pg, 3, 30000);
         const d = await data(pg);
         const views = sc.layout === 'wide'
           ? [['view.chart', 300, 200], ['view.tyre', 200, 120], ['view.locus', 200, 150], ['plot.psi', 80, 50], ['plot.contact', 80, 50], ['plot.phase', 80, 50], ['plot.spectrum', 80, 50]]
@@ -540,7 +574,7 @@ try {
         } else {
           // the Tyre tab: the tyre view across the screen
           await press(await widget(pg, 'tab.tyre'));
-          await pg.waitForTimeout(800);
+          await frames(pg, 4, 30000);
           const m2 = await measure([['view.tyre', 0.9 * sc.width, 0.3 * sc.height]]);
           bad = bad.concat(m2.bad);
           found = { ...found, ...m2.out };
@@ -566,12 +600,12 @@ try {
       const small = await widget(ph, 'view.tyre');
       await clickWidget(ph, 'button.hero');
       await ph.waitForFunction(() => /hero=Central/.test(document.body.dataset.layout || ''), null, { timeout: 10000 }).catch(() => {});
-      await ph.waitForTimeout(500);
+      await frames(ph, 3, 30000);
       const big = await widget(ph, 'view.tyre');
       await shot(ph, '22-tyre-hero.png');
       await clickWidget(ph, 'button.fullscreen');
       await ph.waitForFunction(() => /hero=Full/.test(document.body.dataset.layout || ''), null, { timeout: 10000 }).catch(() => {});
-      await ph.waitForTimeout(800);
+      await frames(ph, 4, 30000);
       const full = await widget(ph, 'view.tyre');
       const imgFull = await shot(ph, '23-tyre-full.png');
       const drawn = regionStats(imgFull, ...full.box);

@@ -124,7 +124,7 @@ impl ChartView {
                 "L (dimensionless caster length)",
             ),
         };
-        let response = Plot::new("stability_chart")
+        let response = crate::app::widgets::ticks::nice_ticks(Plot::new("stability_chart"))
             .x_axis_label(x_label)
             .y_axis_label(y_label)
             .x_axis_formatter(move |m, _| {
@@ -333,7 +333,7 @@ pub fn frequency_panel_ui(ui: &mut egui::Ui, job: &ChartJob, state: &ExplorerSta
         ChartKey::Dimensionless(base, _) => (None, Some(*base)),
     };
     let x_range = rig.map_or(state.window.v, |r| r.v_m_per_s);
-    Plot::new("frequency_panel")
+    crate::app::widgets::ticks::nice_ticks(Plot::new("frequency_panel"))
         .height(height)
         .x_axis_label(if rig.is_some() { "v [m/s]" } else { "V" })
         .y_axis_label(if rig.is_some() { "f/f_n" } else { "ω/ω_n" })

@@ -72,7 +72,7 @@ pub fn root_view_ui(ui: &mut egui::Ui, a: &PointAnalysis, height: f32) {
             dst.push([r.re, -r.im]);
         }
     }
-    Plot::new("root_view")
+    crate::app::widgets::ticks::nice_ticks(Plot::new("root_view"))
         .height(height)
         .x_axis_label("Re λ")
         .y_axis_label("Im λ")

@@ -7,6 +7,7 @@ use crate::app::rigid_nonlinear::diagram_job::DiagramJob;
 use crate::app::rigid_nonlinear::fold_job::FoldJob;
 use crate::app::rigid_nonlinear::phase_job::PhaseJob;
 use crate::app::state::nonlinear_state::{DiagramParam, NonlinearSettings};
+use crate::app::widgets::plot_key::{Glyph, KeyEntry, plot_key_ui};
 use crate::orbit::branch::BranchEvent;
 use crate::orbit::fold_chart::HopfMark;
 use crate::render::{OrbitCamera, PhaseCurve, phase_view_ui};
@@ -15,7 +16,10 @@ use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoints, Points, Polygon,
 
 const HOPF: Color32 = Color32::from_rgb(150, 20, 30);
 const FOLD: Color32 = Color32::from_rgb(20, 130, 60);
-const BISTABLE: Color32 = Color32::from_rgba_premultiplied(120, 70, 0, 90);
+/// The bistable region: opaque, so that the convex pieces it is filled with (egui fills convex
+/// shapes only; one non-convex polygon came out as stripes) meet without seams.
+const BISTABLE_FILL: Color32 = Color32::from_rgb(240, 205, 150);
+const BISTABLE_EDGE: Color32 = Color32::from_rgb(200, 120, 0);
 const STABLE: Color32 = Color32::from_rgb(20, 90, 200);
 const UNSTABLE: Color32 = Color32::from_rgb(200, 40, 40);
 
@@ -77,6 +81,37 @@ fn hopf_segments(marks: &[HopfMark], l_span_m: f64) -> Vec<([f64; 2], [f64; 2], 
     out
 }
 
+/// A region stacked from columns ([`crate::orbit::bistable::stack_columns`]: its lower edge, then
+/// its upper edge reversed) as a filled region with a clean outline: each pair of neighbouring
+/// columns a convex quadrilateral filled (and stroked in its own colour, closing the seams), the
+/// outline drawn once.
+fn region(plot: &mut egui_plot::PlotUi<'_>, pts: &[[f64; 2]]) {
+    let n = pts.len();
+    if n < 3 {
+        return;
+    }
+    let m = n / 2;
+    if n.is_multiple_of(2) && m >= 2 {
+        for k in 0..m - 1 {
+            let quad = vec![pts[k], pts[k + 1], pts[n - 2 - k], pts[n - 1 - k]];
+            plot.polygon(
+                Polygon::new("", PlotPoints::from(quad))
+                    .fill_color(BISTABLE_FILL)
+                    .stroke(egui::Stroke::new(1.0, BISTABLE_FILL)),
+            );
+        }
+    } else {
+        plot.polygon(
+            Polygon::new("", PlotPoints::from(pts.to_vec()))
+                .fill_color(BISTABLE_FILL)
+                .stroke(egui::Stroke::new(1.0, BISTABLE_FILL)),
+        );
+    }
+    let mut outline = pts.to_vec();
+    outline.push(pts[0]);
+    plot.line(Line::new("", outline).color(BISTABLE_EDGE).width(1.5));
+}
+
 /// The (v, l) chart of Fig 3.8; a click or drag moves the operating point (true then).
 pub fn fold_chart_ui(
     ui: &mut egui::Ui,
@@ -90,20 +125,29 @@ pub fn fold_chart_ui(
     let mut moved = None;
     let point = [s.v_m_per_s, s.l_m];
     let diagram = s.diagram;
+    let key = [
+        KeyEntry::new("bistable", BISTABLE_FILL, Glyph::Region),
+        KeyEntry::new("Hopf, supercritical", HOPF, Glyph::Line),
+        KeyEntry::new("subcritical", HOPF, Glyph::Dashed),
+        KeyEntry::new("fold of cycles", FOLD, Glyph::Line),
+        KeyEntry::new("Bautin point", Color32::BLACK, Glyph::Marker('◆')),
+        KeyEntry::new(
+            "operating point",
+            Color32::from_rgb(20, 20, 20),
+            Glyph::Marker('●'),
+        ),
+    ];
+    let key_h = plot_key_ui(ui, "chart.fold", &key);
+    let size = egui::vec2(size.x, (size.y - key_h).max(80.0));
     let response =
         crate::app::widgets::fixed_plot::fixed_plot("fold_chart", size, "v [m/s]", "l [m]")
             .include_x(0.0)
             .include_x(v1)
             .include_y(0.0)
             .include_y(l1)
-            .legend(egui_plot::Legend::default())
             .show(ui, |plot| {
                 for p in &chart.bistable {
-                    plot.polygon(
-                        Polygon::new("bistable", PlotPoints::from(p.0.clone()))
-                            .fill_color(BISTABLE)
-                            .stroke(egui::Stroke::new(1.0, Color32::from_rgb(200, 120, 0))),
-                    );
+                    region(plot, &p.0);
                 }
                 for (a, b, sub) in hopf_segments(&chart.hopf, l1 - l0) {
                     let (name, style) = if sub {
@@ -177,9 +221,17 @@ pub fn fold_chart_ui(
 /// The bifurcation diagram A_ψ = max |ψ| against the chosen parameter: stable orbits solid,
 /// unstable dashed, folds marked, the operating point's value as a vertical line.
 pub fn diagram_ui(ui: &mut egui::Ui, job: &DiagramJob, s: &NonlinearSettings, size: egui::Vec2) {
+    let key = [
+        KeyEntry::new("stable orbits", STABLE, Glyph::Line),
+        KeyEntry::new("unstable orbits", UNSTABLE, Glyph::Dashed),
+        KeyEntry::new("fold", FOLD, Glyph::Marker('■')),
+        KeyEntry::new("operating point", Color32::GRAY, Glyph::Dotted),
+    ];
+    let key_h = plot_key_ui(ui, "diagram", &key);
+    let size = egui::vec2(size.x, (size.y - key_h).max(80.0));
     let i = s.diagram.index();
     let (lo, hi) = s.diagram.range();
-    Plot::new("bifurcation_diagram")
+    let response = crate::app::widgets::ticks::nice_ticks(Plot::new("bifurcation_diagram"))
         .width(size.x)
         .height(size.y)
         .x_axis_label(s.diagram.label())
@@ -187,7 +239,6 @@ pub fn diagram_ui(ui: &mut egui::Ui, job: &DiagramJob, s: &NonlinearSettings, si
         .include_x(lo)
         .include_x(hi)
         .include_y(0.0)
-        .legend(egui_plot::Legend::default())
         .show(ui, |plot| {
             let mut folds = Vec::new();
             for b in job.branches() {
@@ -239,6 +290,7 @@ pub fn diagram_ui(ui: &mut egui::Ui, job: &DiagramJob, s: &NonlinearSettings, si
                     .style(LineStyle::dotted_dense()),
             );
         });
+    crate::app::widgets::handles::mark_plot(ui, "diagram", &response.transform);
 }
 
 /// The phase-space view with the orbit list and the trajectory's state below it.

@@ -3,6 +3,7 @@
 
 pub mod plots_view;
 pub mod rigid_live;
+pub mod rigid_top_view;
 pub mod sim_job;
 pub mod sim_view;
 pub mod tyre_panel_view;

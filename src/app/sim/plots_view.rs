@@ -3,7 +3,7 @@
 
 use crate::app::sim::sim_job::SimJob;
 use crate::app::sim::waterfall_view::WaterfallView;
-use egui_plot::{Line, Plot, PlotPoint, PlotPoints, Points, Text};
+use egui_plot::{Line, Plot, PlotPoints, Points};
 
 /// Most points drawn per plotted line.
 const MAX_DRAWN: usize = 1000;
@@ -39,7 +39,7 @@ pub fn sim_plots_ui(
                     .step_by(k)
                     .map(|(t, p)| [*t, *p])
                     .collect();
-                Plot::new("psi_t")
+                crate::app::widgets::ticks::nice_ticks(Plot::new("psi_t"))
                     .width(w)
                     .height(height)
                     .x_axis_label("t [s]")
@@ -57,7 +57,7 @@ pub fn sim_plots_ui(
                     .step_by(k)
                     .map(|(a, b)| [*a, *b])
                     .collect();
-                Plot::new("phase")
+                crate::app::widgets::ticks::nice_ticks(Plot::new("phase"))
                     .width(w)
                     .height(height)
                     .x_axis_label("ψ [rad]")
@@ -80,7 +80,7 @@ pub fn sim_plots_ui(
                         .take_while(|(f, _)| **f <= 20.0)
                         .map(|(f, a)| [*f, *a])
                         .collect();
-                    Plot::new("spectrum")
+                    crate::app::widgets::ticks::nice_ticks(Plot::new("spectrum"))
                         .width(w)
                         .height(height)
                         .x_axis_label("f [Hz]")
@@ -118,20 +118,31 @@ fn contact_plot_ui(
     height: f32,
 ) -> egui::Rect {
     let lw = crate::app::widgets::layout::plot_line_width(ui);
-    Plot::new("contact_line")
+    if job.rigid().is_some() {
+        // the rigid wheel: its contact point's track behind the king pin, not a contact line
+        let track: PlotPoints = job
+            .rigid_track_m()
+            .iter()
+            .map(|q| [q[0], 1e3 * q[1]])
+            .collect();
+        return crate::app::widgets::ticks::nice_ticks(Plot::new("contact_line"))
+            .width(w)
+            .height(height)
+            .x_axis_label("x behind the king pin [m]")
+            .y_axis_label("y_C [mm]")
+            .show(ui, |p| {
+                p.line(Line::new("contact point's track", track).width(lw));
+            })
+            .response
+            .rect;
+    }
+    crate::app::widgets::ticks::nice_ticks(Plot::new("contact_line"))
         .width(w)
         .height(height)
         .x_axis_label("x [mm]")
         .y_axis_label(if force { "p [N/m]" } else { "q* [mm]" })
         .show(ui, |p| {
             let Some(sim) = job.sim() else {
-                if job.rigid().is_some() {
-                    p.text(Text::new(
-                        "note",
-                        PlotPoint::new(0.0, 0.0),
-                        "rigid wheel: a single contact point",
-                    ));
-                }
                 return;
             };
             let line = sim.line();

@@ -22,6 +22,10 @@ pub struct RigidLive {
     pub length_m: f64,
     /// Steps taken.
     pub steps: u64,
+    /// Towing speed v = V ω_n l_c [m/s] (3.20).
+    pub speed_m_per_s: f64,
+    /// Caster length l = L l_c [m].
+    pub caster_m: f64,
 }
 
 impl RigidLive {
@@ -37,6 +41,8 @@ impl RigidLive {
             omega_n_rad_per_s: wn,
             length_m: t.caster_cg_m,
             steps: 0,
+            speed_m_per_s: p.v * wn * t.caster_cg_m,
+            caster_m: p.l * t.caster_cg_m,
         })
     }
 

@@ -278,6 +278,27 @@ impl SimJob {
             .collect()
     }
 
+    /// The rigid wheel's contact point's track on the ground in the frame towed with the king
+    /// pin's mean path (world coordinates [m], x forward): a point laid at t_i, where the king pin
+    /// was displaced by q_i and the caster turned by ψ_i, lies at (−l cos ψ_i − v(now − t_i),
+    /// q_i − l sin ψ_i) — the wheel does not slip sideways (3.19). Empty for the tyre.
+    pub fn rigid_track_m(&self) -> Vec<[f64; 2]> {
+        let Some(r) = self.rigid.as_ref() else {
+            return Vec::new();
+        };
+        let now = r.t_s();
+        self.track
+            .iter()
+            .map(|&[t, psi, q]| {
+                let (s, c) = (libm::sin(psi), libm::cos(psi));
+                [
+                    -r.caster_m * c - r.speed_m_per_s * (now - t),
+                    q - r.caster_m * s,
+                ]
+            })
+            .collect()
+    }
+
     /// The amplitude spectrum of a_t = l_p ψ̈ over the last 10 s (recomputed only when new samples
     /// arrived).
     pub fn spectrum(&self) -> crate::sim::spectrum::Spectrum {
@@ -353,7 +374,8 @@ impl Engine for RigidLive {
     fn step(&mut self) -> Status {
         RigidLive::step(self)
     }
-    fn sample(&self, trace: &mut Trace, _track: &mut std::collections::VecDeque<[f64; 3]>) {
+    fn sample(&self, trace: &mut Trace, track: &mut std::collections::VecDeque<[f64; 3]>) {
+        track.push_back([self.t_s(), self.psi_rad(), self.q_m()]);
         trace.push_caster(
             self.t_s(),
             [

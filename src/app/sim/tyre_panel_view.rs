@@ -92,7 +92,13 @@ pub fn tyre_hero_ui(
         });
         let h = ui.available_height().max(40.0);
         let view_size = egui::vec2(size.x, h);
-        if gpu {
+        if let Some(r) = job.rigid() {
+            // the rigid wheel has its own view: the caster from above and the contact point's track
+            let track = job.rigid_track_m();
+            let rect = crate::app::sim::rigid_top_view::rigid_top_view_ui(ui, r, &track, view_size);
+            crate::app::widgets::handles::mark_view(ui, "view.tyre", rect);
+            crate::app::widgets::handles::mark(ui, "view.rigid", rect);
+        } else if gpu {
             let scene = tyre_scene(job, state);
             let view = tyre_view_ui(ui, &scene, view_size);
             crate::app::widgets::handles::mark_view(ui, "view.tyre", view.rect);

@@ -64,7 +64,7 @@ impl WaterfallView {
             }
         }
         let [t0, t1, f0, f1] = self.extent;
-        Plot::new("waterfall")
+        crate::app::widgets::ticks::nice_ticks(Plot::new("waterfall"))
             .width(width)
             .height(height)
             .x_axis_label("t [s]")

@@ -6,12 +6,13 @@ use crate::app::tyre_nonlinear::sliding_branch_job::SlidingBranchJob;
 use crate::app::tyre_nonlinear::sweep_pick::{PickBranch, SweepPick, pick_at};
 use crate::app::tyre_nonlinear::tyre_branch_job::TyreBranchJob;
 use crate::app::tyre_nonlinear::tyre_sweep_job::TyreSweepJob;
+use crate::app::widgets::plot_key::{Glyph, KeyEntry, plot_key_ui};
 use crate::orbit::sliding_branch::SlidingBranchResult;
 use crate::orbit::tyre::param;
 use crate::orbit::{BranchEvent, BranchPoint};
 use crate::sim::sweep::{Direction, SweepPoint};
 use egui::Color32;
-use egui_plot::{Legend, Line, LineStyle, MarkerShape, Points, Span};
+use egui_plot::{Line, LineStyle, MarkerShape, Points, Span};
 
 pub const UP: Color32 = Color32::from_rgb(20, 90, 200);
 
@@ -20,6 +21,9 @@ pub const DOWN: Color32 = Color32::from_rgb(20, 140, 60);
 pub const UNSTABLE: Color32 = Color32::from_rgb(200, 40, 40);
 
 pub const LINEAR: Color32 = Color32::from_rgba_premultiplied(120, 30, 30, 40);
+
+/// The linear band's colour as the key shows it (over the panel, not the plot's grid).
+const LINEAR_KEY: Color32 = Color32::from_rgb(240, 200, 200);
 
 pub const ORBIT: Color32 = Color32::from_rgb(130, 40, 170);
 
@@ -40,11 +44,10 @@ pub fn series(
 
 /// The linearly unstable interval(s), shaded across the plot.
 pub fn linear_spans(plot: &mut egui_plot::PlotUi<'_>, job: &TyreSweepJob) {
-    for (k, &(a, b)) in job.unstable_intervals.iter().enumerate() {
-        // one legend entry for all of them (a span's name is its legend entry)
-        let name = if k == 0 { "linearly unstable" } else { "" };
+    for &(a, b) in &job.unstable_intervals {
+        // named in the plot's key above it, not inside the band (where the label ran over curves)
         plot.span(
-            Span::new(name, a..=b)
+            Span::new("", a..=b)
                 .fill(LINEAR)
                 .border_color(Color32::from_rgb(150, 20, 30))
                 .border_style(LineStyle::dashed_loose()),
@@ -164,6 +167,47 @@ pub fn sliding_branch(plot: &mut egui_plot::PlotUi<'_>, r: &SlidingBranchResult)
     }
 }
 
+/// The amplitude diagram's key: what it draws.
+fn amplitude_key(job: &TyreSweepJob, branches: bool, sliding: bool) -> Vec<KeyEntry> {
+    let mut k = Vec::new();
+    if !job.unstable_intervals.is_empty() {
+        k.push(KeyEntry::new(
+            "linearly unstable",
+            LINEAR_KEY,
+            Glyph::Region,
+        ));
+    }
+    k.push(KeyEntry::new("up sweep", UP, Glyph::Marker('▲')));
+    k.push(KeyEntry::new("down sweep", DOWN, Glyph::Marker('▼')));
+    k.push(KeyEntry::new("basin edge", UNSTABLE, Glyph::Dashed));
+    if sliding {
+        k.push(KeyEntry::new(
+            "stable (sliding, shot)",
+            SLIDING,
+            Glyph::Line,
+        ));
+        k.push(KeyEntry::new(
+            "unstable (sliding, shot)",
+            SLIDING,
+            Glyph::Dashed,
+        ));
+        k.push(KeyEntry::new("fold", SLIDING, Glyph::Marker('◆')));
+    }
+    if branches {
+        k.extend(orbit_key());
+    }
+    k
+}
+
+/// The pure-rolling branches' key entries.
+fn orbit_key() -> Vec<KeyEntry> {
+    vec![
+        KeyEntry::new("stable orbits (pure rolling)", ORBIT, Glyph::Line),
+        KeyEntry::new("unstable", ORBIT, Glyph::Dashed),
+        KeyEntry::new("fold", ORBIT, Glyph::Marker('◆')),
+    ]
+}
+
 /// Fig 5.23c: A_ψ against v (with the orbit branches where they are the same model: pure
 /// rolling); a click picks the nearest point.
 #[allow(clippy::too_many_arguments)]
@@ -179,6 +223,9 @@ pub fn amplitude_plot_ui(
     let r = &job.result;
     let mut clicked = None;
     let mut span = (range.1 - range.0, 0.02);
+    let key = amplitude_key(job, branches.is_some(), sliding.is_some());
+    let key_h = plot_key_ui(ui, "sweep.diagram", &key);
+    let size = egui::vec2(size.x, (size.y - key_h).max(60.0));
     let response = crate::app::widgets::fixed_plot::fixed_plot(
         "sweep_amplitude",
         size,
@@ -189,13 +236,7 @@ pub fn amplitude_plot_ui(
     .include_x(range.1)
     .include_y(0.0)
     .include_y(0.005)
-    .include_y(if sliding.is_some() { 0.03 } else { 0.0 })
-    .legend(
-        Legend::default()
-            .position(egui_plot::Corner::RightTop)
-            .text_style(egui::TextStyle::Small)
-            .background_alpha(0.5),
-    )
+    .include_y(if sliding.is_some() { 0.022 } else { 0.0 })
     .show(ui, |plot| {
         linear_spans(plot, job);
         if let Some(b) = branches {
@@ -277,6 +318,8 @@ pub fn branch_plot_ui(
         .map(|p| p.amplitude[0])
         .filter(|a| a.is_finite())
         .fold(0.05, f64::max);
+    let key_h = plot_key_ui(ui, "sweep.branches", &orbit_key());
+    let size = egui::vec2(size.x, (size.y - key_h).max(60.0));
     let response =
         crate::app::widgets::fixed_plot::fixed_plot("sweep_branches", size, "v [m/s]", "A_ψ [rad]")
             .include_x(range.0)

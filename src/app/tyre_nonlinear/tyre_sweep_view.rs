@@ -171,12 +171,7 @@ pub fn tyre_sweep_panel_ui(
         ui.label(egui::RichText::new("Mean sliding power P against v (Fig 5.23d)").small());
         power_plot_ui(ui, job, range, egui::vec2(w, hp));
         if drawn {
-            ui.label(
-                egui::RichText::new(
-                    "Pure-rolling orbits (purple): solid stable, dashed unstable, diamonds at the folds",
-                )
-                .small(),
-            );
+            ui.label(egui::RichText::new("Pure-rolling orbits A_ψ against v").small());
             let hb = (h_all - h - hp - 36.0).max(100.0);
             if let Some(p) = branch_plot_ui(ui, branches, pick, range, egui::vec2(w, hb)) {
                 action = Some(SweepAction::Picked(p));

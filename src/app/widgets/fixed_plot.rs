@@ -6,7 +6,7 @@ use egui_plot::Plot;
 
 /// A plot of `size` with axis labels and no navigation of its own.
 pub fn fixed_plot<'a>(id: &str, size: egui::Vec2, x_label: &'a str, y_label: &'a str) -> Plot<'a> {
-    Plot::new(id)
+    crate::app::widgets::ticks::nice_ticks(Plot::new(id))
         .width(size.x)
         .height(size.y)
         .x_axis_label(x_label)

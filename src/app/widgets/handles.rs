@@ -114,7 +114,8 @@ pub fn mark_slider(ui: &egui::Ui, name: &str, response: &egui::Response) {
     mark(ui, name, rail);
 }
 
-/// Marks a plot: its frame as `name` and its data window as `name.data`.
+/// Marks a plot: its frame as `name`, its data window as `name.data` and the number of tick
+/// numbers on its x and y axes as `name.ticks` (for the e2e test: every plot has numbers).
 pub fn mark_plot(ui: &egui::Ui, name: &str, transform: &egui_plot::PlotTransform) {
     let frame = *transform.frame();
     mark(ui, name, frame);
@@ -128,8 +129,13 @@ pub fn mark_plot(ui: &egui::Ui, name: &str, transform: &egui_plot::PlotTransform
             (max[1] - min[1]) as f32,
         ];
         let data = format!("{name}.data");
-        ui.ctx()
-            .data_mut(|d| d.get_temp_mut_or_default::<Handles>(id()).put(&data, value));
+        let ticks = format!("{name}.ticks");
+        let (nx, ny) = crate::app::widgets::ticks::labelled_ticks(transform);
+        ui.ctx().data_mut(|d| {
+            let h = d.get_temp_mut_or_default::<Handles>(id());
+            h.put(&data, value);
+            h.put(&ticks, [nx as f32, ny as f32, 0.0, 0.0]);
+        });
     }
 }
 

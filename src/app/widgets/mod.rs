@@ -6,5 +6,7 @@ pub mod fonts;
 pub mod handles;
 pub mod layout;
 pub mod params_ui;
+pub mod plot_key;
 pub mod png_export;
 pub mod presets_ui;
+pub mod ticks;

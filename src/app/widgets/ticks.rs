@@ -1,0 +1,108 @@
+//! Tick numbers on every plot (issue 23). egui_plot's default grid steps are powers of ten, and
+//! it paints an x tick label only where labels are at least 60 points apart (fading in up to 80):
+//! on a 340-point axis over 0.2–0.9 m/s the steps are 0.1 (48 points: too close) or 1 (no
+//! multiple inside the range), so the axis had no numbers at all. These steps are 1–2–5 numbers
+//! chosen so that the labelled step is at least 80 points wide: every axis at least about 80
+//! points long carries numbers.
+
+use egui_plot::{GridInput, GridMark, Plot};
+
+/// The plot with 1–2–5 grid steps on both axes.
+pub fn nice_ticks(plot: Plot<'_>) -> Plot<'_> {
+    plot.x_grid_spacer(nice_marks).y_grid_spacer(nice_marks)
+}
+
+/// The smallest 1, 2 or 5 × 10^k at or above `x` (> 0).
+pub fn nice_step(x: f64) -> f64 {
+    if !(x.is_finite() && x > 0.0) {
+        return 1.0;
+    }
+    let p = 10f64.powi(libm::floor(libm::log10(x)) as i32);
+    [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * p)
+        .find(|s| *s >= x * (1.0 - 1e-12))
+        .unwrap_or(10.0 * p)
+}
+
+/// egui_plot's smallest grid line spacing [points] (its `grid_spacing` default, 8–300).
+const MIN_LINE_SPACING: f64 = 8.0;
+/// The spacing below which egui_plot paints no x and no y tick label [points].
+const LABEL_SPACING_MIN: (f64, f64) = (60.0, 20.0);
+
+/// How many tick numbers a plot drawn with [`nice_ticks`] shows on its x and y axes: the marks of
+/// the finest of its three steps that egui_plot labels (spaced beyond its label spacing) inside
+/// the bounds. The rule is egui_plot's (`AxisWidget::add_tick_labels`), counted from the plot's
+/// transform.
+pub fn labelled_ticks(t: &egui_plot::PlotTransform) -> (usize, usize) {
+    let frame = t.frame();
+    let b = t.bounds();
+    let count = |lo: f64, hi: f64, px: f64, min_label: f64| -> usize {
+        if !(px > 0.0 && hi > lo) {
+            return 0;
+        }
+        let per_px = (hi - lo) / px;
+        let base = per_px * MIN_LINE_SPACING;
+        let steps = [
+            nice_step(base),
+            nice_step(3.0 * base),
+            nice_step(10.0 * base),
+        ];
+        let Some(step) = steps.iter().find(|s| **s / per_px > min_label) else {
+            return 0;
+        };
+        let (a, z) = (libm::ceil(lo / step), libm::floor(hi / step));
+        if z >= a { (z - a) as usize + 1 } else { 0 }
+    };
+    (
+        count(
+            b.min()[0],
+            b.max()[0],
+            frame.width() as f64,
+            LABEL_SPACING_MIN.0,
+        ),
+        count(
+            b.min()[1],
+            b.max()[1],
+            frame.height() as f64,
+            LABEL_SPACING_MIN.1,
+        ),
+    )
+}
+
+/// The grid marks: minor lines at the finest sensible 1–2–5 step (egui_plot's base step, its
+/// minimum line spacing), medium at ≥ 3× it, labelled at ≥ 10× it (≥ 80 points apart, where
+/// egui_plot paints x labels at full strength).
+pub fn nice_marks(input: GridInput) -> Vec<GridMark> {
+    let base = input.base_step_size;
+    let (lo, hi) = input.bounds;
+    if !(base.is_finite() && base > 0.0 && lo.is_finite() && hi.is_finite() && hi > lo) {
+        return Vec::new();
+    }
+    let steps = [
+        nice_step(base),
+        nice_step(3.0 * base),
+        nice_step(10.0 * base),
+    ];
+    let mut marks = Vec::new();
+    // the finest step's multiples inside the bounds, each with the largest step it is a multiple of
+    let first = libm::ceil(lo / steps[0]) as i64;
+    let last = libm::floor(hi / steps[0]) as i64;
+    if last - first > 10_000 {
+        return Vec::new();
+    }
+    for i in first..=last {
+        let value = i as f64 * steps[0];
+        let step_size = steps
+            .iter()
+            .rev()
+            .find(|s| {
+                let k = value / **s;
+                (k - libm::round(k)).abs() < 1e-6
+            })
+            .copied()
+            .unwrap_or(steps[0]);
+        marks.push(GridMark { value, step_size });
+    }
+    marks
+}
