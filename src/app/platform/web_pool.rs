@@ -402,6 +402,18 @@ fn heard(sh: &mut Shared, k: usize, data: &JsValue) {
             slot.ready = false;
             let why = get("error").and_then(|v| v.as_string()).unwrap_or_default();
             slot.failed = Some(why.clone());
+            // a worker that threw says "done" (its task lost) and then "failed"; between the two
+            // the pool may have handed it the next task, which it will never run: lost too
+            // (else its job waits for it for ever: the e2e's killed worker left the sliding
+            // branch pending)
+            let handed = slot.running.take();
+            let cancelled = std::mem::take(&mut slot.cancelling);
+            if let Some(id) = handed
+                && !cancelled
+            {
+                sh.reports
+                    .push(lost(id, format!("its worker failed: {why}")));
+            }
             sh.deaths.push(why);
         }
         other => {

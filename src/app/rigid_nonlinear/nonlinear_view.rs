@@ -107,9 +107,13 @@ fn region(plot: &mut egui_plot::PlotUi<'_>, pts: &[[f64; 2]]) {
                 .stroke(egui::Stroke::new(1.0, BISTABLE_FILL)),
         );
     }
-    let mut outline = pts.to_vec();
-    outline.push(pts[0]);
-    plot.line(Line::new("", outline).color(BISTABLE_EDGE).width(1.5));
+    // the outline: the lower and the upper edge (the closing sides are where a column's chain
+    // starts or ends, or where pieces meet at a fork: inside the region, left undrawn)
+    if n.is_multiple_of(2) && m >= 2 {
+        for edge in [pts[..m].to_vec(), pts[m..].to_vec()] {
+            plot.line(Line::new("", edge).color(BISTABLE_EDGE).width(1.5));
+        }
+    }
 }
 
 /// The (v, l) chart of Fig 3.8; a click or drag moves the operating point (true then).
@@ -119,12 +123,6 @@ pub fn fold_chart_ui(
     s: &mut NonlinearSettings,
     size: egui::Vec2,
 ) -> bool {
-    let (v0, v1) = NonlinearSettings::V_RANGE_M_PER_S;
-    let (l0, l1) = NonlinearSettings::L_RANGE_M;
-    let chart = &job.chart;
-    let mut moved = None;
-    let point = [s.v_m_per_s, s.l_m];
-    let diagram = s.diagram;
     let key = [
         KeyEntry::new("bistable", BISTABLE_FILL, Glyph::Region),
         KeyEntry::new("Hopf, supercritical", HOPF, Glyph::Line),
@@ -137,7 +135,28 @@ pub fn fold_chart_ui(
             Glyph::Marker('●'),
         ),
     ];
-    let key_h = plot_key_ui(ui, "chart.fold", &key);
+    let mut moved_out = false;
+    ui.allocate_ui_with_layout(size, egui::Layout::top_down(egui::Align::Min), |ui| {
+        moved_out = fold_chart_plot_ui(ui, job, s, size, &key);
+    });
+    moved_out
+}
+
+/// [`fold_chart_ui`]'s key and plot, stacked.
+fn fold_chart_plot_ui(
+    ui: &mut egui::Ui,
+    job: &FoldJob,
+    s: &mut NonlinearSettings,
+    size: egui::Vec2,
+    key: &[KeyEntry],
+) -> bool {
+    let (v0, v1) = NonlinearSettings::V_RANGE_M_PER_S;
+    let (l0, l1) = NonlinearSettings::L_RANGE_M;
+    let chart = &job.chart;
+    let mut moved = None;
+    let point = [s.v_m_per_s, s.l_m];
+    let diagram = s.diagram;
+    let key_h = plot_key_ui(ui, "chart.fold", key);
     let size = egui::vec2(size.x, (size.y - key_h).max(80.0));
     let response =
         crate::app::widgets::fixed_plot::fixed_plot("fold_chart", size, "v [m/s]", "l [m]")
@@ -227,7 +246,20 @@ pub fn diagram_ui(ui: &mut egui::Ui, job: &DiagramJob, s: &NonlinearSettings, si
         KeyEntry::new("fold", FOLD, Glyph::Marker('■')),
         KeyEntry::new("operating point", Color32::GRAY, Glyph::Dotted),
     ];
-    let key_h = plot_key_ui(ui, "diagram", &key);
+    ui.allocate_ui_with_layout(size, egui::Layout::top_down(egui::Align::Min), |ui| {
+        diagram_plot_ui(ui, job, s, size, &key);
+    });
+}
+
+/// [`diagram_ui`]'s key and plot, stacked.
+fn diagram_plot_ui(
+    ui: &mut egui::Ui,
+    job: &DiagramJob,
+    s: &NonlinearSettings,
+    size: egui::Vec2,
+    key: &[KeyEntry],
+) {
+    let key_h = plot_key_ui(ui, "diagram", key);
     let size = egui::vec2(size.x, (size.y - key_h).max(80.0));
     let i = s.diagram.index();
     let (lo, hi) = s.diagram.range();

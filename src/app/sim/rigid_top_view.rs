@@ -86,7 +86,7 @@ pub fn rigid_top_view_ui(
         rect.left_top() + egui::vec2(8.0, 6.0),
         egui::Align2::LEFT_TOP,
         format!(
-            "rigid wheel from above: ψ = {:+.3} rad, q = {:+.1} mm, v = {:.2} m/s, l = {:.0} mm\nblue: the contact point's track (no side slip, (3.19))",
+            "from above: ψ = {:+.3} rad, q = {:+.1} mm\nv = {:.2} m/s, l = {:.0} mm\nblue: the contact point's track",
             r.psi_rad(),
             1e3 * q,
             r.speed_m_per_s,

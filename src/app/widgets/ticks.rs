@@ -7,9 +7,25 @@
 
 use egui_plot::{GridInput, GridMark, Plot};
 
-/// The plot with 1–2–5 grid steps on both axes.
+/// The plot with 1–2–5 grid steps and their numbers on both axes.
 pub fn nice_ticks(plot: Plot<'_>) -> Plot<'_> {
-    plot.x_grid_spacer(nice_marks).y_grid_spacer(nice_marks)
+    plot.x_grid_spacer(nice_marks)
+        .y_grid_spacer(nice_marks)
+        .x_axis_formatter(|m, _| tick_label(m.value, m.step_size))
+        .y_axis_formatter(|m, _| tick_label(m.value, m.step_size))
+}
+
+/// A tick's number with the decimals its step needs: egui_plot's own formatter rounds
+/// −log10(step), which gives 0.05 one decimal (the ψ axis read 0.1, 0.1, 0.0, −0.1, −0.1).
+pub fn tick_label(value: f64, step: f64) -> String {
+    let decimals = if step.is_finite() && step > 0.0 {
+        libm::ceil(-libm::log10(step) - 1e-9).clamp(0.0, 12.0) as usize
+    } else {
+        0
+    };
+    // −0.0 reads as 0
+    let v = if value.abs() < 0.5 * step { 0.0 } else { value };
+    format!("{v:.decimals$}")
 }
 
 /// The smallest 1, 2 or 5 × 10^k at or above `x` (> 0).

@@ -1,7 +1,7 @@
 //! Tick numbers on every plot (issue 23): the 1–2–5 grid steps and the labelled step's spacing.
 
 use egui_plot::GridInput;
-use shimmy::app::widgets::ticks::{nice_marks, nice_step};
+use shimmy::app::widgets::ticks::{nice_marks, nice_step, tick_label};
 
 #[test]
 fn steps_are_one_two_five() {
@@ -35,4 +35,14 @@ fn a_short_speed_axis_gets_labelled_marks_80_points_apart() {
         "{labelled:?}: {spacing_px} points apart"
     );
     assert!(marks.iter().all(|m| m.value >= lo && m.value <= hi));
+}
+
+/// Each tick's number shows the digits its step needs (0.05 steps: two decimals).
+#[test]
+fn tick_numbers_carry_their_steps_decimals() {
+    assert_eq!(tick_label(0.05, 0.05), "0.05");
+    assert_eq!(tick_label(-0.1, 0.05), "-0.10");
+    assert_eq!(tick_label(0.4, 0.2), "0.4");
+    assert_eq!(tick_label(15.0, 5.0), "15");
+    assert_eq!(tick_label(-1e-17, 0.1), "0.0");
 }
