@@ -69,27 +69,44 @@ async function frames(page, n = 2, timeout = 5000) {
 // The readability of plots (issue 23): each named plot shows at least two tick numbers on each
 // axis (`<name>.ticks`, counted by the page with egui_plot's own label-spacing rule) and its key
 // (`<name>.key`, a line above the plot) does not overlap its frame; the problems found.
-async function plotsReadable(page, names) {
+async function plotsReadable(page, names, optional = false) {
   let all = {};
   try { all = JSON.parse((await data(page)).widgets || '{}'); } catch (e) { all = {}; }
   const bad = [];
+  let drawn = 0;
   for (const n of names) {
     const f = all[n], t = all[`${n}.ticks`], k = all[`${n}.key`];
-    if (!Array.isArray(f) || !Array.isArray(t)) { bad.push(`${n}: not drawn`); continue; }
+    if (!Array.isArray(f) || !Array.isArray(t)) { if (!optional) bad.push(`${n}: not drawn`); continue; }
+    drawn += 1;
     if (t[0] < 2 || t[1] < 2) bad.push(`${n}: ${t[0]} x and ${t[1]} y tick numbers`);
     if (Array.isArray(k)) {
       const apart = k[1] + k[3] <= f[1] + 0.5 || k[1] >= f[1] + f[3] - 0.5 || k[0] >= f[0] + f[2] - 0.5 || k[0] + k[2] <= f[0] + 0.5;
       if (!apart) bad.push(`${n}: its key [${k.map(Math.round)}] overlaps the plot [${f.map(Math.round)}]`);
     }
   }
+  if (drawn === 0) bad.push(`none of ${names.join(', ')} drawn`);
   return bad;
 }
 // The readability check at the page's size and at a projector's (1920x1080), then back.
-async function checkReadable(page, names, what, file) {
+// (`tabs`: where the panel is too low for the plots one above the other it shows one at a time,
+// its tabs `<tabs>0`, `<tabs>1`, …: each is clicked and checked.)
+async function checkReadable(page, names, what, file, tabs) {
   const size = page.viewportSize();
   for (const [w, h, label] of [[size.width, size.height, 'laptop'], [1920, 1080, 'projector']]) {
     if (w !== size.width || h !== size.height) { await page.setViewportSize({ width: w, height: h }); await frames(page, 4, 30000); }
-    const bad = await plotsReadable(page, names);
+    let bad = [];
+    const all = JSON.parse((await data(page)).widgets || '{}');
+    if (tabs && Array.isArray(all[`${tabs}0`])) {
+      for (let k = 0; Array.isArray(all[`${tabs}${k}`]); k++) {
+        await clickWidget(page, `${tabs}${k}`);
+        await frames(page, 3, 30000);
+        bad = bad.concat(await plotsReadable(page, names, true));
+      }
+      await clickWidget(page, `${tabs}0`);
+      await frames(page, 3, 30000);
+    } else {
+      bad = await plotsReadable(page, names);
+    }
     check(`${what} carry tick numbers on both axes and keys off the data (${label}, ${w}x${h})`, bad.length === 0, bad.length ? bad.join('; ') : names.join(', '));
     if (file) await shot(page, `${file}-${label}.png`);
   }
@@ -478,7 +495,7 @@ try {
       check('the sliding orbits\' branch is computed in the pool (over 20 points, one fold)', slid && /sliding=true/.test(d7.tyre || '') && tfield(d7, 'slidingPoints') > 20 && tfield(d7, 'slidingFolds') === 1,
         `${d7.tyre}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the preset`);
       await shot(pa, '17-fig-5-23-sliding-branch.png');
-      await checkReadable(pa, ['sweep.diagram', 'sweep.power', 'sweep.branches'], 'the sweep\'s three plots', '18-fig-5-23-readable');
+      await checkReadable(pa, ['sweep.diagram', 'sweep.power', 'sweep.branches'], 'the sweep\'s three plots', '18-fig-5-23-readable', 'sweep.tab');
       await pa.close();
     }
     // a lesson from a link (#lesson=1&step=1, 1-based): the panel shows the step, the task (lower L

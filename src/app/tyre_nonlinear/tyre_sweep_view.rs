@@ -97,6 +97,9 @@ pub fn tyre_sweep_controls_ui(
     (*s, *b) != before
 }
 
+/// The least height of one of the sweep's plots with its key and tick numbers [points].
+const MIN_PLOT_H: f32 = 170.0;
+
 /// The sweep panel: heading, progress, the two diagrams and the pick; the user's action, if any.
 pub fn tyre_sweep_panel_ui(
     ui: &mut egui::Ui,
@@ -159,7 +162,38 @@ pub fn tyre_sweep_panel_ui(
     let h_all = ui.available_height() - 120.0;
     let range = (s.from_m_per_s, s.to_m_per_s);
     let drawn = branches.mesh().is_some();
-    if s.sliding {
+    let plots = if drawn { 3.0 } else { 2.0 };
+    if s.sliding && h_all < plots * MIN_PLOT_H {
+        // too little height for the plots one above the other (each needs room for its key and
+        // its tick numbers): one at a time, chosen by tabs
+        let id = egui::Id::unique("shimmy_sweep_plot_tab");
+        let mut tab: usize = ui.data(|d| d.get_temp(id)).unwrap_or(0);
+        let names = ["A_ψ (Fig 5.23c)", "P (Fig 5.23d)", "pure-rolling orbits"];
+        ui.horizontal(|ui| {
+            for (k, name) in names.iter().enumerate().take(plots as usize) {
+                let r = ui.selectable_label(tab == k, *name);
+                crate::app::widgets::handles::mark(ui, &format!("sweep.tab{k}"), r.rect);
+                if r.clicked() {
+                    tab = k;
+                }
+            }
+        });
+        tab = tab.min(plots as usize - 1);
+        ui.data_mut(|d| d.insert_temp(id, tab));
+        let size = egui::vec2(w, (h_all - 28.0).max(MIN_PLOT_H));
+        let computed = sliding.active().then_some(sliding);
+        let picked = match tab {
+            0 => amplitude_plot_ui(ui, job, None, computed, pick, range, size),
+            1 => {
+                power_plot_ui(ui, job, range, size);
+                None
+            }
+            _ => branch_plot_ui(ui, branches, pick, range, size),
+        };
+        if let Some(p) = picked {
+            action = Some(SweepAction::Picked(p));
+        }
+    } else if s.sliding {
         // the sliding sweep's cycles are small (≲ 0.02 rad): the pure-rolling orbits (up to
         // ≈ 0.6 rad) get a diagram of their own below the sweep's two
         let h = (h_all * if drawn { 0.36 } else { 0.58 }).max(100.0);

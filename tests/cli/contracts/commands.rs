@@ -256,6 +256,10 @@ fn sweep_rejects_bad_input_in_one_line() {
             "caster range",
         ),
         (
+            "sweep --preset rig --v 0.6 --from 0.2 --to 0.3 --n 1 --vary l",
+            "1 caster lengths",
+        ),
+        (
             "sweep --preset rig --l 0.3 --from 0.2 --to 0.9 --Fz 100",
             "--sliding",
         ),

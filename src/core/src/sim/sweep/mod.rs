@@ -165,7 +165,10 @@ impl SweepSpec {
             });
         }
         if self.n == 0 || self.n > MAX_SPEEDS || (self.n == 1 && a != b) || (self.n > 1 && a == b) {
-            return Err(SweepError::Count { n: self.n });
+            return Err(SweepError::Count {
+                swept: self.swept,
+                n: self.n,
+            });
         }
         let s = &self.settle;
         let ok = s.window_cycles >= 2
@@ -216,9 +219,11 @@ pub enum SweepError {
         /// Highest value.
         to: f64,
     },
-    /// The number of speeds.
+    /// The number of values (speeds or caster lengths).
     Count {
-        /// Speeds asked for.
+        /// The parameter swept.
+        swept: Swept,
+        /// Values asked for.
         n: usize,
     },
     /// Settling or bisection settings.
@@ -249,9 +254,13 @@ impl fmt::Display for SweepError {
                 f,
                 "caster range {from} .. {to} m: need −10 ≤ from ≤ to ≤ 10 m"
             ),
-            SweepError::Count { n } => write!(
+            SweepError::Count { swept, n } => write!(
                 f,
-                "{n} speeds: need 1..{MAX_SPEEDS}, and 1 exactly when from = to"
+                "{n} {}: need 1..{MAX_SPEEDS}, and 1 exactly when from = to",
+                match swept {
+                    Swept::Speed => "speeds",
+                    Swept::Caster { .. } => "caster lengths",
+                }
             ),
             SweepError::Settings(s) => write!(f, "sweep settings out of range: {s}"),
             SweepError::Config {
