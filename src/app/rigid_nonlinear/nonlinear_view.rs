@@ -7,7 +7,7 @@ use crate::app::rigid_nonlinear::diagram_job::DiagramJob;
 use crate::app::rigid_nonlinear::fold_job::FoldJob;
 use crate::app::rigid_nonlinear::phase_job::PhaseJob;
 use crate::app::state::nonlinear_state::{DiagramParam, NonlinearSettings};
-use crate::app::widgets::plot_key::{Glyph, KeyEntry, plot_key_ui};
+use crate::app::widgets::plot_key::{Glyph, KeyEntry, Mark, plot_key_ui};
 use crate::orbit::branch::BranchEvent;
 use crate::orbit::fold_chart::HopfMark;
 use crate::render::{OrbitCamera, PhaseCurve, phase_view_ui};
@@ -128,11 +128,11 @@ pub fn fold_chart_ui(
         KeyEntry::new("Hopf, supercritical", HOPF, Glyph::Line),
         KeyEntry::new("subcritical", HOPF, Glyph::Dashed),
         KeyEntry::new("fold of cycles", FOLD, Glyph::Line),
-        KeyEntry::new("Bautin point", Color32::BLACK, Glyph::Marker('◆')),
+        KeyEntry::new("Bautin point", Color32::BLACK, Glyph::Marker(Mark::Diamond)),
         KeyEntry::new(
             "operating point",
             Color32::from_rgb(20, 20, 20),
-            Glyph::Marker('●'),
+            Glyph::Marker(Mark::Circle),
         ),
     ];
     let mut moved_out = false;
@@ -243,7 +243,7 @@ pub fn diagram_ui(ui: &mut egui::Ui, job: &DiagramJob, s: &NonlinearSettings, si
     let key = [
         KeyEntry::new("stable orbits", STABLE, Glyph::Line),
         KeyEntry::new("unstable orbits", UNSTABLE, Glyph::Dashed),
-        KeyEntry::new("fold", FOLD, Glyph::Marker('■')),
+        KeyEntry::new("fold", FOLD, Glyph::Marker(Mark::Square)),
         KeyEntry::new("operating point", Color32::GRAY, Glyph::Dotted),
     ];
     ui.allocate_ui_with_layout(size, egui::Layout::top_down(egui::Align::Min), |ui| {

@@ -6,7 +6,7 @@ use crate::app::tyre_nonlinear::sliding_branch_job::SlidingBranchJob;
 use crate::app::tyre_nonlinear::sweep_pick::{PickBranch, SweepPick, pick_at};
 use crate::app::tyre_nonlinear::tyre_branch_job::TyreBranchJob;
 use crate::app::tyre_nonlinear::tyre_sweep_job::TyreSweepJob;
-use crate::app::widgets::plot_key::{Glyph, KeyEntry, plot_key_ui};
+use crate::app::widgets::plot_key::{Glyph, KeyEntry, Mark, plot_key_ui};
 use crate::orbit::sliding_branch::SlidingBranchResult;
 use crate::orbit::tyre::param;
 use crate::orbit::{BranchEvent, BranchPoint};
@@ -177,8 +177,8 @@ fn amplitude_key(job: &TyreSweepJob, branches: bool, sliding: bool) -> Vec<KeyEn
             Glyph::Region,
         ));
     }
-    k.push(KeyEntry::new("up sweep", UP, Glyph::Marker('▲')));
-    k.push(KeyEntry::new("down sweep", DOWN, Glyph::Marker('▼')));
+    k.push(KeyEntry::new("up sweep", UP, Glyph::Marker(Mark::Up)));
+    k.push(KeyEntry::new("down sweep", DOWN, Glyph::Marker(Mark::Down)));
     k.push(KeyEntry::new("basin edge", UNSTABLE, Glyph::Dashed));
     if sliding {
         k.push(KeyEntry::new(
@@ -191,7 +191,7 @@ fn amplitude_key(job: &TyreSweepJob, branches: bool, sliding: bool) -> Vec<KeyEn
             SLIDING,
             Glyph::Dashed,
         ));
-        k.push(KeyEntry::new("fold", SLIDING, Glyph::Marker('◆')));
+        k.push(KeyEntry::new("fold", SLIDING, Glyph::Marker(Mark::Diamond)));
     }
     if branches {
         k.extend(orbit_key());
@@ -204,7 +204,7 @@ fn orbit_key() -> Vec<KeyEntry> {
     vec![
         KeyEntry::new("stable orbits (pure rolling)", ORBIT, Glyph::Line),
         KeyEntry::new("unstable", ORBIT, Glyph::Dashed),
-        KeyEntry::new("fold", ORBIT, Glyph::Marker('◆')),
+        KeyEntry::new("fold", ORBIT, Glyph::Marker(Mark::Diamond)),
     ]
 }
 

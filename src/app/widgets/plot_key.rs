@@ -13,10 +13,26 @@ pub enum Glyph {
     Dashed,
     /// A dotted line.
     Dotted,
-    /// A marker: ▲ ▼ ● ◆ ■.
-    Marker(char),
+    /// A marker (painted as a shape: the page's fonts are subsets, and a glyph they lack is
+    /// drawn by the browser's canvas, which warns in the console).
+    Marker(Mark),
     /// A shaded region.
     Region,
+}
+
+/// A marker's shape.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mark {
+    /// A triangle pointing up.
+    Up,
+    /// A triangle pointing down.
+    Down,
+    /// A diamond.
+    Diamond,
+    /// A disc.
+    Circle,
+    /// A square.
+    Square,
 }
 
 /// One entry of a key.
@@ -69,14 +85,27 @@ pub fn plot_key_ui(ui: &mut egui::Ui, id: &str, entries: &[KeyEntry]) -> f32 {
                         );
                     }
                 }
-                Glyph::Marker(c) => {
-                    p.text(
-                        rect.center(),
-                        egui::Align2::CENTER_CENTER,
-                        c,
-                        egui::FontId::proportional(11.0),
-                        e.color,
-                    );
+                Glyph::Marker(m) => {
+                    let c = rect.center();
+                    let r = 4.5;
+                    let pts = |v: &[(f32, f32)]| -> Vec<egui::Pos2> {
+                        v.iter().map(|(x, y)| c + egui::vec2(*x, *y)).collect()
+                    };
+                    let shape = match m {
+                        Mark::Up => Some(pts(&[(0.0, -r), (r, r), (-r, r)])),
+                        Mark::Down => Some(pts(&[(-r, -r), (r, -r), (0.0, r)])),
+                        Mark::Diamond => Some(pts(&[(0.0, -r), (r, 0.0), (0.0, r), (-r, 0.0)])),
+                        Mark::Square => Some(pts(&[(-r, -r), (r, -r), (r, r), (-r, r)])),
+                        Mark::Circle => None,
+                    };
+                    match shape {
+                        Some(v) => {
+                            p.add(egui::Shape::convex_polygon(v, e.color, Stroke::NONE));
+                        }
+                        None => {
+                            p.circle_filled(c, r, e.color);
+                        }
+                    }
                 }
                 Glyph::Region => {
                     p.rect_filled(rect.shrink(1.0), 1.0, e.color);
