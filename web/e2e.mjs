@@ -479,6 +479,9 @@ try {
         `${d5.tyre}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the preset`);
       check('a worker killed mid-task is restarted once and its task finishes there', !/^1 Web Worker$/.test(d4.workers || '') || (killed && /1 died and 1 restarted/.test(d5.workers || '') && !/Orbit branches:/.test(d5.notice || '')),
         `before: ${d4.workers}; killed during the branches: ${killed}; after: ${d5.workers}; notice: ${d5.notice || 'none'}`);
+      // where the panel shows its plots behind tabs (a laptop's height), the orbits' tab first
+      const shown = JSON.parse((await data(pa)).widgets || '{}');
+      if (Array.isArray(shown['sweep.tab2'])) { await clickWidget(pa, 'sweep.tab2'); await frames(pa, 3, 30000); }
       const orbitAt = await plotPoint(pa, 'sweep.branches', 0.5, 0.597);
       await pa.mouse.click(orbitAt.x, orbitAt.y);
       await pa.waitForFunction(() => /pick=stable-pure-rolling-orbit/.test(document.body.dataset.tyre || '') && /playing=true/.test(document.body.dataset.sim || ''), null, { timeout: 10000 }).catch(() => {});
