@@ -69,19 +69,28 @@ pub fn picked_ring(plot: &mut egui_plot::PlotUi<'_>, p: &SweepPick) {
 /// The branch's points as runs of equal stability, each run with the next run's first point so
 /// that the drawn curve has no gaps.
 pub fn stability_runs(points: &[BranchPoint]) -> Vec<(bool, Vec<[f64; 2]>)> {
+    runs_of(
+        points
+            .iter()
+            .map(|p| (p.stable, [p.params[param::V], p.amplitude[0]])),
+    )
+}
+
+/// Points (stable, (x, y)) in order as runs of equal stability, each run with the next run's
+/// first point; non-finite points left out.
+pub fn runs_of(points: impl IntoIterator<Item = (bool, [f64; 2])>) -> Vec<(bool, Vec<[f64; 2]>)> {
     let mut runs: Vec<(bool, Vec<[f64; 2]>)> = Vec::new();
-    for p in points {
-        let xy = [p.params[param::V], p.amplitude[0]];
+    for (stable, xy) in points {
         if !(xy[0].is_finite() && xy[1].is_finite()) {
             continue;
         }
         match runs.last_mut() {
-            Some((st, pts)) if *st == p.stable => pts.push(xy),
+            Some((st, pts)) if *st == stable => pts.push(xy),
             Some((_, pts)) => {
                 pts.push(xy);
-                runs.push((p.stable, vec![xy]));
+                runs.push((stable, vec![xy]));
             }
-            None => runs.push((p.stable, vec![xy])),
+            None => runs.push((stable, vec![xy])),
         }
     }
     runs
@@ -125,21 +134,11 @@ pub fn orbit_branches(plot: &mut egui_plot::PlotUi<'_>, b: &TyreBranchJob) {
 /// The sliding orbits' branch (computed by shooting): solid stable, dashed unstable, the fold a
 /// diamond.
 pub fn sliding_branch(plot: &mut egui_plot::PlotUi<'_>, r: &SlidingBranchResult) {
-    let mut runs: Vec<(bool, Vec<[f64; 2]>)> = Vec::new();
-    for p in &r.points {
-        let xy = [p.v_m_per_s, p.amplitude_psi_rad];
-        if !(xy[0].is_finite() && xy[1].is_finite()) {
-            continue;
-        }
-        match runs.last_mut() {
-            Some((st, pts)) if *st == p.stable => pts.push(xy),
-            Some((_, pts)) => {
-                pts.push(xy);
-                runs.push((p.stable, vec![xy]));
-            }
-            None => runs.push((p.stable, vec![xy])),
-        }
-    }
+    let runs = runs_of(
+        r.points
+            .iter()
+            .map(|p| (p.stable, [p.v_m_per_s, p.amplitude_psi_rad])),
+    );
     for (stable, pts) in runs {
         let (name, style) = if stable {
             ("stable orbits (sliding, computed)", LineStyle::Solid)

@@ -281,13 +281,7 @@ impl TyreSim {
         let w0 = self.psi_dot;
         let m0 = self.tyre_moment_nm;
         for _ in 0..n_sub {
-            self.rk3(h);
-            if let Some(slip) = self.slip.as_mut() {
-                slip.update(&self.line, &mut self.q, self.psi, self.psi_dot, h);
-                self.heat_j += slip.heat_w * h;
-            }
-            self.refresh();
-            self.substeps += 1;
+            self.substep(h);
         }
         self.steps += 1;
         self.t = self.steps as f64 * dt;
@@ -329,17 +323,22 @@ impl TyreSim {
         }
         let h = duration_s / substeps as f64;
         for _ in 0..substeps {
-            self.rk3(h);
-            if let Some(slip) = self.slip.as_mut() {
-                slip.update(&self.line, &mut self.q, self.psi, self.psi_dot, h);
-                self.heat_j += slip.heat_w * h;
-            }
-            self.refresh();
-            self.substeps += 1;
+            self.substep(h);
         }
         self.t += duration_s;
         self.status = self.check();
         self.status.clone()
+    }
+
+    /// One RK3 sub-step of length h with its stick/slip update (sec. 4.9) and the rates after it.
+    fn substep(&mut self, h: f64) {
+        self.rk3(h);
+        if let Some(slip) = self.slip.as_mut() {
+            slip.update(&self.line, &mut self.q, self.psi, self.psi_dot, h);
+            self.heat_j += slip.heat_w * h;
+        }
+        self.refresh();
+        self.substeps += 1;
     }
 
     /// The state's time derivative: (ψ̇, ψ̈, q̇ on the nodes), as the last sub-step left it.
