@@ -484,22 +484,8 @@ fn sliding_row_figure(now_ms: &dyn Fn() -> f64) -> Figure {
 
 /// The stepped branch of [`sliding_row_figure`] (the browser's bench steps it).
 pub fn sliding_row_branch() -> Result<crate::orbit::sliding_branch::SlidingBranch, String> {
-    use crate::orbit::sliding_branch::{SlidingBranch, SlidingBranchSpec};
-    use crate::sim::tyre::{Friction, TyreSimConfig};
-    let t = crate::model::presets::Presets::get()
-        .rig
-        .tyre(0.5, 0.3, 3.17);
-    SlidingBranch::new(SlidingBranchSpec {
-        base: TyreSimConfig {
-            friction: Some(Friction::rig()),
-            ..TyreSimConfig::new(t)
-        },
-        from_m_per_s: 0.2,
-        to_m_per_s: 0.9,
-        start_m_per_s: 0.5,
-        max_points: 200,
-    })
-    .map_err(|e| e.0)
+    use crate::orbit::sliding_branch::{SlidingBranch, fig_5_23_spec};
+    SlidingBranch::new(fig_5_23_spec(200)).map_err(|e| e.0)
 }
 
 /// The figure of [`sliding_row_figure`] from its time and its points.

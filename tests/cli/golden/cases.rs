@@ -53,19 +53,8 @@ pub struct Golden {
 
 /// The start and three points each way of the Fig 5.23 row's sliding branch.
 fn sliding_branch() -> Vec<u64> {
-    use shimmy_core::orbit::sliding_branch::{SlidingBranch, SlidingBranchSpec};
-    let t = Presets::get().rig.tyre(0.5, 0.3, 3.17);
-    let mut b = SlidingBranch::new(SlidingBranchSpec {
-        base: TyreSimConfig {
-            friction: Some(Friction::rig()),
-            ..TyreSimConfig::new(t)
-        },
-        from_m_per_s: 0.2,
-        to_m_per_s: 0.9,
-        start_m_per_s: 0.5,
-        max_points: 3,
-    })
-    .expect("the row");
+    use shimmy_core::orbit::sliding_branch::{SlidingBranch, fig_5_23_spec};
+    let mut b = SlidingBranch::new(fig_5_23_spec(3)).expect("the row");
     let r = b.run().expect("the branch");
     r.points
         .iter()

@@ -58,12 +58,12 @@ impl SlidingBranchSpec {
         let (a, b, s) = (self.from_m_per_s, self.to_m_per_s, self.start_m_per_s);
         if !(a.is_finite() && b.is_finite() && 0.0 < a && a < b && b <= 100.0) {
             return Err(EvalError(format!(
-                "a speed range {a} .. {b} m/s (0 < from < to ≤ 100)"
+                "a speed range {a:?} .. {b:?} m/s (0 < from < to ≤ 100)"
             )));
         }
         if !(s.is_finite() && a <= s && s <= b) {
             return Err(EvalError(format!(
-                "a start speed {s} m/s outside the range {a} .. {b} m/s"
+                "a start speed {s:?} m/s outside the range {a:?} .. {b:?} m/s"
             )));
         }
         if !(1..=MAX_SLIDING_POINTS).contains(&self.max_points) {
@@ -614,6 +614,24 @@ pub fn settled_start(cfg: &TyreSimConfig) -> Result<Vec<f64>, EvalError> {
     z.push(t1 - t0);
     z.push(v);
     Ok(z)
+}
+
+/// Fig 5.23's row (l = 0.3 m, J_A+ = 3.17 kg m², the rig's friction, split, mesh 100, 0.2–0.9
+/// m/s) from the cycle settled at 0.5 m/s: the bench's and the golden test's branch.
+pub fn fig_5_23_spec(max_points: usize) -> SlidingBranchSpec {
+    let t = crate::model::presets::Presets::get()
+        .rig
+        .tyre(0.5, 0.3, 3.17);
+    SlidingBranchSpec {
+        base: TyreSimConfig {
+            friction: Some(crate::sim::tyre::Friction::rig()),
+            ..TyreSimConfig::new(t)
+        },
+        from_m_per_s: 0.2,
+        to_m_per_s: 0.9,
+        start_m_per_s: 0.5,
+        max_points,
+    }
 }
 
 /// The sliding branch of a rig row (Table 5.4's rig with J_A(l) of (5.1), the rig's friction,
