@@ -113,6 +113,37 @@ async function checkReadable(page, names, what, file, tabs) {
   await page.setViewportSize(size);
   await frames(page, 4, 30000);
 }
+// A plot's exports (issue 23), each downloaded once: its CSV (`<plot>.csv`, the button beside its
+// key) checked by `expect(header, rows)` (problems found, against what the page publishes), and its
+// PNG (`<plot>.png`: the plot cropped from a screenshot) at least the plot's frame in size.
+async function checkExports(page, plot, header, expect, frameName = plot) {
+  const bad = [];
+  let detail = '';
+  try {
+    const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), clickWidget(page, `${plot}.csv`)]);
+    const lines = fs.readFileSync(await dl.path(), 'utf8').trim().split('\n');
+    const rows = lines.slice(1).map((l) => l.split(','));
+    if (lines[0] !== header) bad.push(`header "${lines[0]}"`);
+    bad.push(...(await expect(rows)));
+    detail = `${dl.suggestedFilename()}: ${rows.length} rows`;
+  } catch (e) { bad.push(String(e)); }
+  try {
+    const frame = await widget(page, frameName);
+    const dpr = await page.evaluate(() => window.devicePixelRatio || 1);
+    let dl = null;
+    for (let tries = 0; !dl && tries < 2; tries++) {
+      [dl] = await Promise.all([page.waitForEvent('download', { timeout: 15000 }).catch(() => null), clickWidget(page, `${plot}.png`)]);
+    }
+    if (!dl) throw new Error('no PNG download after two clicks');
+    const png = decodePng(fs.readFileSync(await dl.path()));
+    if (png.width < 0.95 * frame.w * dpr || png.height < 0.95 * frame.h * dpr) bad.push(`PNG ${png.width}×${png.height} smaller than the plot's ${Math.round(frame.w)}×${Math.round(frame.h)}`);
+    detail += `; ${dl.suggestedFilename()}: ${png.width}×${png.height}`;
+  } catch (e) { bad.push(String(e)); }
+  check(`the ${plot} plot exports its data (CSV) and its picture (PNG)`, bad.length === 0, bad.length ? `${bad.join('; ')} (${detail})` : detail);
+}
+// Rows of a CSV whose column `col` equals `value`, and the distinct values of a column.
+const rowsWith = (rows, col, value) => rows.filter((r) => r[col] === value);
+const distinct = (rows, col) => new Set(rows.map((r) => r[col])).size;
 // Waits (at most `timeout` ms) until `data-<key>` differs from `old`.
 async function changed(page, key, old, timeout = 10000) {
   await page.waitForFunction(([k, o]) => document.body.dataset[k] !== o, [key, old], { timeout }).catch(() => {});
@@ -205,6 +236,14 @@ try {
     check('the chart exports as CSV', false, String(e));
   }
 
+  // the root locus exports its roots (one row per root kept at each speed) and its picture
+  {
+    await page.waitForFunction(() => /done=true/.test(document.body.dataset.locus || ''), null, { timeout: 120000 }).catch(() => {});
+    const dl = await data(page);
+    const points = Number((/points=(\d+)/.exec(dl.locus || '') || [])[1]);
+    await checkExports(page, 'locus', 'x,rank,re_lambda,im_lambda,f_over_fn,unstable', (rows) =>
+      (distinct(rows, 0) === points && rows.length >= points ? [] : [`${distinct(rows, 0)} speeds in ${rows.length} rows, the page has ${points} points`]), 'view.locus');
+  }
   // the view exports as a PNG image (egui's screenshot, encoded in the page)
   try {
     // the file is written a few frames after the click; on SwiftShader (≈ 5 frames/s) Chromium has
@@ -412,6 +451,16 @@ try {
       const dd = await data(p8);
       await checkReadable(p8, ['chart.fold', 'diagram'], 'the fold chart and the bifurcation diagram', '12-fold-chart-readable');
       check('the bifurcation diagram and the orbits at point B', field(dd, 'branches') >= 1 && field(dd, 'cycles') >= 1, dd.nonlinear);
+      await checkExports(p8, 'chart.fold', 'series,part,v_m_per_s,l_m,frequency_hz,subcritical', (rows) => {
+        const b = rowsWith(rows, 0, 'bistable'), h = rowsWith(rows, 0, 'hopf'), f = rowsWith(rows, 0, 'fold');
+        const bad = [];
+        if (h.length !== field(dd, 'hopf')) bad.push(`${h.length} Hopf rows, the page has ${field(dd, 'hopf')}`);
+        if (distinct(f, 1) !== field(dd, 'folds')) bad.push(`${distinct(f, 1)} fold curves, the page has ${field(dd, 'folds')}`);
+        if (distinct(b, 1) !== field(dd, 'bistable') || b.length < 3 * field(dd, 'bistable')) bad.push(`${b.length} bistable vertices in ${distinct(b, 1)} polygons, the page has ${field(dd, 'bistable')}`);
+        return bad;
+      });
+      await checkExports(p8, 'diagram', 'branch,parameter,amplitude_psi_rad,frequency_hz,stable,fold', (rows) =>
+        (distinct(rows, 0) === field(dd, 'branches') && rows.length > 10 ? [] : [`${distinct(rows, 0)} branches in ${rows.length} rows, the page has ${field(dd, 'branches')}`]));
       const img8 = await shot(p8, '10-nonlinear.png');
       check('the nonlinear view draws (chart, diagram, phase space)', regionStats(img8, ...(await widget(p8, 'panel.central')).box).colors > 8);
       // the b_l slider (0…2 N s/m): a click at 22 % of its rail sets b_l ≈ 0.44 N s/m
@@ -498,6 +547,35 @@ try {
       check('the sliding orbits\' branch is computed in the pool (over 20 points, one fold)', slid && /sliding=true/.test(d7.tyre || '') && tfield(d7, 'slidingPoints') > 20 && tfield(d7, 'slidingFolds') === 1,
         `${d7.tyre}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the preset`);
       await shot(pa, '17-fig-5-23-sliding-branch.png');
+      // the exports of the sweep's plots and of the senses (the sweep diagram holds the sweep,
+      // the basin edge and the sliding branch; the pure-rolling branches have their own plot)
+      await pa.waitForFunction(() => { const m = /senses=(\d+)\/(\d+)/.exec(document.body.dataset.tyre || ''); return m && m[1] === m[2]; }, null, { timeout: 120000 }).catch(() => {});
+      const d8 = await data(pa);
+      const tabs = JSON.parse(d8.widgets || '{}');
+      if (Array.isArray(tabs['sweep.tab0'])) { await clickWidget(pa, 'sweep.tab0'); await frames(pa, 3, 30000); }
+      const sweepHeader = 'series,v_m_per_s,amplitude_psi_rad,frequency_hz,mean_sliding_power_w,stable,fold,mesh';
+      await checkExports(pa, 'sweep.diagram', sweepHeader, (rows) => {
+        const n = (k) => rowsWith(rows, 0, k).length;
+        const bad = [];
+        if (n('sweep_up') + n('sweep_down') !== tfield(d8, 'points')) bad.push(`${n('sweep_up')} + ${n('sweep_down')} sweep rows, the page has ${tfield(d8, 'points')} points`);
+        if (n('basin_edge') !== tfield(d8, 'unstable')) bad.push(`${n('basin_edge')} basin-edge rows, the page has ${tfield(d8, 'unstable')}`);
+        if (n('sliding') !== tfield(d8, 'slidingPoints') || n('sliding_fold') !== tfield(d8, 'slidingFolds')) bad.push(`${n('sliding')} sliding rows and ${n('sliding_fold')} folds, the page has ${tfield(d8, 'slidingPoints')} and ${tfield(d8, 'slidingFolds')}`);
+        return bad;
+      });
+      if (Array.isArray(tabs['sweep.tab2'])) { await clickWidget(pa, 'sweep.tab2'); await frames(pa, 3, 30000); }
+      await checkExports(pa, 'sweep.branches', sweepHeader, (rows) =>
+        (rows.length === tfield(d8, 'branchPoints') && rows.every((r) => /^pure_rolling_/.test(r[0])) ? [] : [`${rows.length} rows, the page has ${tfield(d8, 'branchPoints')} branch points`]));
+      if (Array.isArray(tabs['sweep.tab0'])) { await clickWidget(pa, 'sweep.tab0'); await frames(pa, 3, 30000); }
+      await checkExports(pa, 'senses', 'series,part,x,y,omega,sense,l1,l1_error,amplitude_psi_rad', (rows) => {
+        const h = rowsWith(rows, 0, 'hopf');
+        const sensed = tfield(d8, 'super') + tfield(d8, 'sub') + tfield(d8, 'none');
+        const bad = [];
+        if (h.length !== sensed) bad.push(`${h.length} sensed rows, the page counts ${sensed}`);
+        if (rowsWith(h, 5, 'supercritical').length !== tfield(d8, 'super') || rowsWith(h, 5, 'subcritical').length !== tfield(d8, 'sub')) bad.push('the senses differ from the page\'s counts');
+        if (rowsWith(rows, 0, 'bautin').length !== tfield(d8, 'bautin')) bad.push(`${rowsWith(rows, 0, 'bautin').length} Bautin rows, the page has ${tfield(d8, 'bautin')}`);
+        if (distinct(rowsWith(rows, 0, 'bistable'), 1) !== tfield(d8, 'zones')) bad.push(`${distinct(rowsWith(rows, 0, 'bistable'), 1)} bistable zones, the page has ${tfield(d8, 'zones')}`);
+        return bad;
+      });
       await checkReadable(pa, ['sweep.diagram', 'sweep.power', 'sweep.branches'], 'the sweep\'s three plots', '18-fig-5-23-readable', 'sweep.tab');
       await pa.close();
     }

@@ -13,12 +13,14 @@
 //! - `tyre_nonlinear/`: the tyre's speed sweep, orbit branches and Hopf senses
 //! - `tasks/`: how a job's core tasks run (in the pool, or stepped here where it has no workers)
 //! - `lessons/`: the guided lessons
+//! - `export/`: every plot's data as CSV and its picture as PNG
 //! - `widgets/`: shared widgets (parameters, presets, plots, export, fonts, widget names)
 //! - `platform/`: what the app tells its host (the page or nothing), and the worker pool that
 //!   runs the heavy jobs off the UI thread (Web Workers in the page, threads natively)
 
 pub mod chart;
 pub mod explorer;
+pub mod export;
 pub mod lessons;
 /// What the app tells its host: the page (`platform/web_hooks.rs`: URL fragment, `data-*` attributes).
 #[cfg(target_arch = "wasm32")]

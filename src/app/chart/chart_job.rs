@@ -11,6 +11,7 @@ use crate::job::{Task, TaskOutput};
 use crate::model::ParamError;
 use crate::stability::boundary::{Boundaries, BoundarySpec, boundaries};
 use crate::stability::chart::{ChartSpec, StabilityChart};
+use crate::stability::crossing_lines::{CrossingLine, crossing_lines};
 use crate::stability::plane::PlaneCrossing;
 use web_time::{Duration, Instant};
 
@@ -58,6 +59,8 @@ pub struct ChartJob {
     pub boundaries: Option<Boundaries>,
     /// Boundary crossings of the rig chart's rows, filled row by row after the coarse chart.
     pub crossings: Vec<PlaneCrossing>,
+    /// The crossings joined row to row into the boundaries' lines (rebuilt as rows arrive).
+    pub crossing_lines: Vec<CrossingLine>,
     crossing_rows_done: usize,
     /// Bands out in the pool: task id, first row, and whether of the refinement ahead.
     in_flight: Vec<(u64, usize, bool)>,
@@ -77,6 +80,7 @@ impl ChartJob {
             error: None,
             boundaries: None,
             crossings: Vec::new(),
+            crossing_lines: Vec::new(),
             crossing_rows_done: 0,
             in_flight: Vec::new(),
         };
@@ -131,6 +135,7 @@ impl ChartJob {
         let l = r.l_m.0 + (self.crossing_rows_done as f64 + 0.5) * h;
         if let Ok(xs) = r.plane().row_crossings(l, r.v_m_per_s) {
             self.crossings.extend(xs);
+            self.crossing_lines = crossing_lines(&self.crossings, r.v_m_per_s.1 - r.v_m_per_s.0);
         }
         self.crossing_rows_done += 1;
         true

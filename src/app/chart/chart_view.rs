@@ -211,23 +211,19 @@ impl ChartView {
 /// (dashed, as in Fig 5.9) and the seed's points of Fig 5.10 at this J_A+ (M measured, S simulated,
 /// Q quasi-periodic).
 fn rig_overlay(plot: &mut egui_plot::PlotUi<'_>, job: &ChartJob, r: &RigChart) {
-    let pick = |kind: BoundaryKind| -> Vec<[f64; 2]> {
-        job.crossings
-            .iter()
-            .filter(|c| c.kind == kind)
-            .map(|c| [c.speed_m_per_s, c.caster_m])
-            .collect()
-    };
-    plot.points(
-        Points::new("Hopf boundary", pick(BoundaryKind::Hopf))
-            .radius(1.6)
-            .color(Color32::from_rgb(150, 20, 20)),
-    );
-    plot.points(
-        Points::new("saddle-node boundary", pick(BoundaryKind::SaddleNode))
-            .radius(1.6)
-            .color(Color32::from_rgb(20, 120, 40)),
-    );
+    // the row crossings joined into lines: a thin tongue shows as its two edges, not a band of dots
+    for c in &job.crossing_lines {
+        let pts: PlotPoints = c.points.iter().map(|p| [p[0], p[1]]).collect();
+        plot.line(match c.kind {
+            BoundaryKind::Hopf => Line::new("Hopf boundary", pts)
+                .color(Color32::from_rgb(150, 20, 20))
+                .width(1.5),
+            BoundaryKind::SaddleNode => Line::new("saddle-node boundary", pts)
+                .color(Color32::from_rgb(20, 120, 40))
+                .width(2.0)
+                .style(egui_plot::LineStyle::dashed_dense()),
+        });
+    }
     if Rig::BELT_MIN_M_PER_S > r.v_m_per_s.0 {
         plot.vline(
             VLine::new("belt minimum 0.5 km/h", Rig::BELT_MIN_M_PER_S)
@@ -360,17 +356,18 @@ pub fn frequency_panel_ui(ui: &mut egui::Ui, job: &ChartJob, state: &ExplorerSta
                 }
             }
             if rig.is_some() {
-                let pts: Vec<[f64; 2]> = job
-                    .crossings
+                for c in job
+                    .crossing_lines
                     .iter()
                     .filter(|c| c.kind == BoundaryKind::Hopf)
-                    .map(|c| [c.speed_m_per_s, c.frequency_ratio])
-                    .collect();
-                plot.points(
-                    Points::new("f/f_n", pts)
-                        .radius(1.6)
-                        .color(Color32::from_rgb(150, 20, 20)),
-                );
+                {
+                    let pts: PlotPoints = c.points.iter().map(|p| [p[0], p[2]]).collect();
+                    plot.line(
+                        Line::new("f/f_n", pts)
+                            .color(Color32::from_rgb(150, 20, 20))
+                            .width(1.2),
+                    );
+                }
             }
         });
 }

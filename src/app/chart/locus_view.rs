@@ -49,8 +49,10 @@ pub fn locus_view_ui(
     let outer = ui
         .allocate_ui_with_layout(size, egui::Layout::top_down(egui::Align::Min), |ui| {
             ui.set_max_width(size.x);
-            ui.horizontal(|ui| {
+            let mut export = None;
+            ui.horizontal_wrapped(|ui| {
                 ui.label(egui::RichText::new(title).strong());
+                export = crate::app::export::request::export_buttons_ui(ui, "locus");
                 if !locus.is_complete() {
                     ui.add(
                         egui::ProgressBar::new(locus.progress())
@@ -109,6 +111,13 @@ pub fn locus_view_ui(
                 });
                 mark_plot(ui, name, &resp.transform);
             }
+            crate::app::export::request::on_export(
+                ui.ctx(),
+                export,
+                "locus",
+                ui.min_rect(),
+                || crate::app::export::linear_csv::locus_table(locus),
+            );
         })
         .response;
     mark_view(ui, "view.locus", outer.rect);

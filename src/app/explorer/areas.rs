@@ -3,6 +3,24 @@
 use super::*;
 
 impl ExplorerApp {
+    /// Carries out the plots' export clicks of this frame: a CSV is saved at once, a PNG from the
+    /// next screenshot, cropped to the plot.
+    pub(super) fn plot_exports(&mut self, ctx: &egui::Context) {
+        use crate::app::export::request::{ExportRequest, take_requests};
+        for r in take_requests(ctx) {
+            match r {
+                ExportRequest::Csv { name, text } => {
+                    self.export_notice =
+                        Some(platform::save_text(&name, &text).unwrap_or_else(|e| e));
+                }
+                ExportRequest::Png { name, rect } => {
+                    self.shot_region = Some((name, rect));
+                    self.shot.request(ctx);
+                }
+            }
+        }
+    }
+
     /// The chart's heading row: title, exports, the refinement's progress.
     pub(super) fn chart_header_ui(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
@@ -36,6 +54,7 @@ impl ExplorerApp {
                 .on_hover_text("The whole view as an image");
             crate::app::widgets::handles::mark(ui, "button.png", png.rect);
             if png.clicked() {
+                self.shot_region = None;
                 self.shot.request(ui.ctx());
             }
             if let Some(n) = &self.export_notice {

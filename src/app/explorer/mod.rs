@@ -104,6 +104,8 @@ pub struct ExplorerApp {
     pub frame_cpu_s: f32,
     /// A PNG export waiting for its screenshot.
     shot: crate::app::widgets::png_export::PendingShot,
+    /// A plot's PNG export waiting for that screenshot: its file name and rect [points].
+    shot_region: Option<(String, egui::Rect)>,
     waterfall: crate::app::sim::waterfall_view::WaterfallView,
     gpu: bool,
     /// The rigid wheel's nonlinear mode's jobs, while it is on.
@@ -174,6 +176,7 @@ impl ExplorerApp {
             sim: SimJob::default(),
             frame_cpu_s: 0.0,
             shot: Default::default(),
+            shot_region: None,
             waterfall: Default::default(),
             gpu,
             nonlinear: None,
@@ -398,14 +401,23 @@ impl eframe::App for ExplorerApp {
             self.refresh_point(&ctx);
         }
         if let Some(image) = self.shot.take() {
-            let name = format!("shimmy-{}.png", self.state.params.kind.name());
+            use crate::app::widgets::png_export::{crop, encode_png};
+            let (name, image) = match self.shot_region.take() {
+                Some((name, rect)) => (name, crop(&image, rect, ctx.pixels_per_point())),
+                None => (
+                    format!("shimmy-{}.png", self.state.params.kind.name()),
+                    Ok((*image).clone()),
+                ),
+            };
             self.export_notice = Some(
-                crate::app::widgets::png_export::encode_png(&image)
+                image
+                    .and_then(|i| encode_png(&i))
                     .and_then(|bytes| platform::save_bytes(&name, "image/png", &bytes))
                     .unwrap_or_else(|e| e),
             );
         }
         self.panels_ui(ui);
+        self.plot_exports(&ctx);
         let handles = crate::app::widgets::handles::take(&ctx);
         platform::publish(self, &ctx, &handles);
     }

@@ -3,6 +3,8 @@
 //! diagram A_ψ along a line through the operating point, and the (ψ, ψ̇, q) phase space with the
 //! orbits there and a live trajectory (Fig 3.7b). Drawing only: the jobs advance in the update step.
 
+use crate::app::export::request::on_export;
+use crate::app::export::rigid_csv::{diagram_table, fold_chart_table};
 use crate::app::rigid_nonlinear::diagram_job::DiagramJob;
 use crate::app::rigid_nonlinear::fold_job::FoldJob;
 use crate::app::rigid_nonlinear::phase_job::PhaseJob;
@@ -156,8 +158,9 @@ fn fold_chart_plot_ui(
     let mut moved = None;
     let point = [s.v_m_per_s, s.l_m];
     let diagram = s.diagram;
-    let key_h = plot_key_ui(ui, "chart.fold", key);
-    let size = egui::vec2(size.x, (size.y - key_h).max(80.0));
+    let corner = ui.cursor().min;
+    let key = plot_key_ui(ui, "chart.fold", key);
+    let size = egui::vec2(size.x, (size.y - key.height).max(80.0));
     let response =
         crate::app::widgets::fixed_plot::fixed_plot("fold_chart", size, "v [m/s]", "l [m]")
             .include_x(0.0)
@@ -229,6 +232,10 @@ fn fold_chart_plot_ui(
                 }
             });
     crate::app::widgets::handles::mark_plot(ui, "chart.fold", &response.transform);
+    let whole = egui::Rect::from_min_size(corner, egui::vec2(size.x, key.height + size.y));
+    on_export(ui.ctx(), key.export, "fold-chart", whole, || {
+        fold_chart_table(chart)
+    });
     if let Some(p) = moved {
         s.v_m_per_s = p.x.clamp(v0, v1);
         s.l_m = p.y.clamp(l0, l1);
@@ -259,8 +266,9 @@ fn diagram_plot_ui(
     size: egui::Vec2,
     key: &[KeyEntry],
 ) {
-    let key_h = plot_key_ui(ui, "diagram", key);
-    let size = egui::vec2(size.x, (size.y - key_h).max(80.0));
+    let corner = ui.cursor().min;
+    let key = plot_key_ui(ui, "diagram", key);
+    let size = egui::vec2(size.x, (size.y - key.height).max(80.0));
     let i = s.diagram.index();
     let (lo, hi) = s.diagram.range();
     let response = crate::app::widgets::ticks::nice_ticks(Plot::new("bifurcation_diagram"))
@@ -323,6 +331,10 @@ fn diagram_plot_ui(
             );
         });
     crate::app::widgets::handles::mark_plot(ui, "diagram", &response.transform);
+    let whole = egui::Rect::from_min_size(corner, egui::vec2(size.x, key.height + size.y));
+    on_export(ui.ctx(), key.export, "diagram", whole, || {
+        diagram_table(job.branches(), i)
+    });
 }
 
 /// The phase-space view with the orbit list and the trajectory's state below it.

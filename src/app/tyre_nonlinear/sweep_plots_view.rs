@@ -2,6 +2,8 @@
 //! speed, both sweep directions, the unstable points and the linearly unstable band; the
 //! pure-rolling orbit branches with their stability; (d) the sliding power.
 
+use crate::app::export::request::on_export;
+use crate::app::export::sweep_csv::{branches_table, sweep_table};
 use crate::app::tyre_nonlinear::sliding_branch_job::SlidingBranchJob;
 use crate::app::tyre_nonlinear::sweep_pick::{PickBranch, SweepPick, pick_at};
 use crate::app::tyre_nonlinear::tyre_branch_job::TyreBranchJob;
@@ -223,8 +225,9 @@ pub fn amplitude_plot_ui(
     let mut clicked = None;
     let mut span = (range.1 - range.0, 0.02);
     let key = amplitude_key(job, branches.is_some(), sliding.is_some());
-    let key_h = plot_key_ui(ui, "sweep.diagram", &key);
-    let size = egui::vec2(size.x, (size.y - key_h).max(60.0));
+    let corner = ui.cursor().min;
+    let key = plot_key_ui(ui, "sweep.diagram", &key);
+    let size = egui::vec2(size.x, (size.y - key.height).max(60.0));
     let response = crate::app::widgets::fixed_plot::fixed_plot(
         "sweep_amplitude",
         size,
@@ -294,6 +297,14 @@ pub fn amplitude_plot_ui(
         }
     });
     crate::app::widgets::handles::mark_plot(ui, "sweep.diagram", &response.transform);
+    let whole = egui::Rect::from_min_size(corner, egui::vec2(size.x, key.height + size.y));
+    on_export(ui.ctx(), key.export, "sweep", whole, || {
+        sweep_table(
+            r,
+            branches.map(|b| (b.branches(), b.mesh().unwrap_or(0))),
+            sliding.map(|s| &s.result),
+        )
+    });
     let c = clicked?;
     let (bs, mesh) = branches.map_or((&[][..], 0), |b| (b.branches(), b.mesh().unwrap_or(0)));
     pick_at(r, bs, mesh, c.x, c.y, span)
@@ -317,8 +328,9 @@ pub fn branch_plot_ui(
         .map(|p| p.amplitude[0])
         .filter(|a| a.is_finite())
         .fold(0.05, f64::max);
-    let key_h = plot_key_ui(ui, "sweep.branches", &orbit_key());
-    let size = egui::vec2(size.x, (size.y - key_h).max(60.0));
+    let corner = ui.cursor().min;
+    let key = plot_key_ui(ui, "sweep.branches", &orbit_key());
+    let size = egui::vec2(size.x, (size.y - key.height).max(60.0));
     let response =
         crate::app::widgets::fixed_plot::fixed_plot("sweep_branches", size, "v [m/s]", "A_ψ [rad]")
             .include_x(range.0)
@@ -337,6 +349,10 @@ pub fn branch_plot_ui(
                 }
             });
     crate::app::widgets::handles::mark_plot(ui, "sweep.branches", &response.transform);
+    let whole = egui::Rect::from_min_size(corner, egui::vec2(size.x, key.height + size.y));
+    on_export(ui.ctx(), key.export, "branches", whole, || {
+        branches_table(branches.branches(), branches.mesh().unwrap_or(0))
+    });
     let c = clicked?;
     pick_at(
         &crate::sim::sweep::SweepResult::default(),

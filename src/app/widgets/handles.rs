@@ -144,3 +144,12 @@ pub fn take(ctx: &egui::Context) -> Handles {
     ctx.data_mut(|d| d.remove_temp::<Handles>(id()))
         .unwrap_or_default()
 }
+
+/// Where `name` was marked so far this frame (screen, in points), or [`egui::Rect::NOTHING`].
+pub fn rect_of(ctx: &egui::Context, name: &str) -> egui::Rect {
+    ctx.data(|d| d.get_temp::<Handles>(id()))
+        .and_then(|h| h.get(name))
+        .map_or(egui::Rect::NOTHING, |[x, y, w, h]| {
+            egui::Rect::from_min_size(egui::pos2(x, y), egui::vec2(w, h))
+        })
+}

@@ -2,6 +2,7 @@
 //! the plot and covers its data on the small panels (the sweep diagram's six entries covered half
 //! of it), so the plots with several series draw this instead.
 
+use crate::app::export::request::{ExportFormat, export_buttons_ui};
 use egui::{Color32, Stroke};
 
 /// How an entry's sample is drawn.
@@ -57,8 +58,18 @@ impl KeyEntry {
     }
 }
 
-/// The key: the entries side by side, wrapped, in small text; its height.
-pub fn plot_key_ui(ui: &mut egui::Ui, id: &str, entries: &[KeyEntry]) -> f32 {
+/// What the key line gives back.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KeyLine {
+    /// Its height [points].
+    pub height: f32,
+    /// The export button clicked at its end, if any.
+    pub export: Option<ExportFormat>,
+}
+
+/// The key: the entries side by side, wrapped, in small text, then the plot's export buttons.
+pub fn plot_key_ui(ui: &mut egui::Ui, id: &str, entries: &[KeyEntry]) -> KeyLine {
+    let mut export = None;
     let top = ui.cursor().top();
     let r = ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.x = 4.0;
@@ -114,7 +125,11 @@ pub fn plot_key_ui(ui: &mut egui::Ui, id: &str, entries: &[KeyEntry]) -> f32 {
             ui.label(egui::RichText::new(&e.label).small());
             ui.add_space(6.0);
         }
+        export = export_buttons_ui(ui, id);
     });
     crate::app::widgets::handles::mark(ui, &format!("{id}.key"), r.response.rect);
-    ui.cursor().top() - top
+    KeyLine {
+        height: ui.cursor().top() - top,
+        export,
+    }
 }

@@ -45,3 +45,24 @@ pub fn encode_png(image: &egui::ColorImage) -> Result<Vec<u8>, String> {
     writer.finish().map_err(|e| format!("PNG: {e}"))?;
     Ok(out)
 }
+
+/// The pixels of `image` (the viewport, `pixels_per_point` pixels a point) inside `rect` (points),
+/// clipped to the image; an error where nothing of it is on screen.
+pub fn crop(
+    image: &egui::ColorImage,
+    rect: egui::Rect,
+    pixels_per_point: f32,
+) -> Result<egui::ColorImage, String> {
+    let [w, h] = image.size;
+    let px = |x: f32, n: usize| ((x * pixels_per_point).round().max(0.0) as usize).min(n);
+    let (x0, x1) = (px(rect.min.x, w), px(rect.max.x, w));
+    let (y0, y1) = (px(rect.min.y, h), px(rect.max.y, h));
+    if !(rect.is_finite() && x1 > x0 && y1 > y0) {
+        return Err("PNG: the plot is not on screen".into());
+    }
+    let mut pixels = Vec::with_capacity((x1 - x0) * (y1 - y0));
+    for row in y0..y1 {
+        pixels.extend_from_slice(&image.pixels[row * w + x0..row * w + x1]);
+    }
+    Ok(egui::ColorImage::new([x1 - x0, y1 - y0], pixels))
+}

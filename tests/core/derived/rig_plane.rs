@@ -60,3 +60,60 @@ fn a_dimensional_chart_refines_row_by_row() {
         "an empty speed range is rejected"
     );
 }
+
+/// The rig chart's boundary lines (J_A+ = 3.17, Fig 5.10, 150 rows over 0–0.3 m) by a second route:
+/// midway between two joined rows a fresh row's crossing of the same kind lies where the line's
+/// segment puts it (within half the segment's step in v, and 5 mm/s), and the thin tongue at
+/// v ≈ 0.07–0.15 m/s is closed by caps at both its tips (the dots of this tongue were the issue's
+/// "thick jagged band").
+#[test]
+fn the_rig_charts_crossing_lines_follow_unscanned_rows() {
+    use shimmy_core::stability::crossing_lines::crossing_lines;
+    let plane = DimensionalPlane::rig(3.17);
+    let (v, l) = ((0.0, 4.0), (0.0, 0.3));
+    let xs = plane.crossings(v, l, 150);
+    let lines = crossing_lines(&xs, v.1 - v.0);
+    let joined: usize = lines.iter().map(|c| c.points.len()).sum();
+    let caps: Vec<_> = lines
+        .iter()
+        .filter(|c| c.points.len() == 2 && c.points[0][1] == c.points[1][1])
+        .collect();
+    assert_eq!(
+        joined,
+        xs.len() + 2 * caps.len(),
+        "every crossing on one line"
+    );
+    let in_tongue = |c: &&&shimmy_core::stability::crossing_lines::CrossingLine| {
+        c.points.iter().all(|p| p[0] > 0.06 && p[0] < 0.16)
+    };
+    let tips: Vec<f64> = caps
+        .iter()
+        .filter(in_tongue)
+        .map(|c| c.points[0][1])
+        .collect();
+    assert!(
+        tips.iter().any(|&l| l < 0.02) && tips.iter().any(|&l| l > 0.12),
+        "the tongue's tips: caps at l = {tips:?}"
+    );
+    let mut checked = 0;
+    for line in lines.iter().filter(|c| c.points.len() > 2) {
+        for w in line.points.windows(2).step_by(7) {
+            let (a, b) = (w[0], w[1]);
+            let lm = 0.5 * (a[1] + b[1]);
+            let want = 0.5 * (a[0] + b[0]);
+            let fresh = plane.row_crossings(lm, v).unwrap();
+            let best = fresh
+                .iter()
+                .filter(|c| c.kind == line.kind)
+                .map(|c| (c.speed_m_per_s - want).abs())
+                .fold(f64::INFINITY, f64::min);
+            let tol = 0.5 * (a[0] - b[0]).abs() + 5e-3;
+            assert!(
+                best <= tol,
+                "at l = {lm}: line's v {want}, nearest crossing off by {best} (tol {tol})"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 30, "{checked} segments checked");
+}

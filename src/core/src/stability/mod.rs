@@ -7,6 +7,7 @@ pub mod charfn;
 pub mod chart;
 pub mod chart_band;
 pub mod count;
+pub mod crossing_lines;
 pub mod crossings;
 pub mod dde;
 pub mod locus;

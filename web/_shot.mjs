@@ -1,0 +1,14 @@
+import { launchChromium } from './chromium.mjs';
+import { serveDist } from './static_server.mjs';
+const [hash, out, w, h] = [process.argv[2], process.argv[3], Number(process.argv[4]||1400), Number(process.argv[5]||900)];
+const { server, base } = await serveDist();
+const browser = await launchChromium('webgpu');
+const page = await browser.newPage({ viewport: { width: w, height: h } });
+page.on('console', (m) => { if (m.type() === 'error') console.log('console:', m.text()); });
+await page.goto(base + hash);
+await page.waitForFunction(() => Number(document.body.dataset.frame || 0) > 5, null, { timeout: 120000 });
+const wait = Number(process.env.WAIT || 20000);
+await page.waitForTimeout(wait);
+await page.screenshot({ path: out });
+console.log(Object.keys(await page.evaluate(() => ({...document.body.dataset}))).join(' '));
+await browser.close(); server.close();
