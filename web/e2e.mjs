@@ -139,7 +139,15 @@ async function checkExports(page, plot, header, expect, frameName = plot) {
     if (png.width < 0.95 * frame.w * dpr || png.height < 0.95 * frame.h * dpr) bad.push(`PNG ${png.width}×${png.height} smaller than the plot's ${Math.round(frame.w)}×${Math.round(frame.h)}`);
     detail += `; ${dl.suggestedFilename()}: ${png.width}×${png.height}`;
   } catch (e) { bad.push(String(e)); }
-  check(`the ${plot} plot exports its data (CSV) and its picture (PNG)`, bad.length === 0, bad.length ? `${bad.join('; ')} (${detail})` : detail);
+  try {
+    const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), clickWidget(page, `${plot}.svg`)]);
+    const svg = fs.readFileSync(await dl.path(), 'utf8');
+    const count = (re) => (svg.match(re) || []).length;
+    const marks = count(/<(polyline|line|polygon|circle) /g), texts = count(/<text /g);
+    if (!/^<svg [^>]*xmlns=/.test(svg) || !/<\/svg>\s*$/.test(svg) || marks < 10 || texts < 4) bad.push(`SVG with ${marks} marks and ${texts} texts`);
+    detail += `; ${dl.suggestedFilename()}: ${marks} marks, ${texts} texts, ${svg.length} bytes`;
+  } catch (e) { bad.push(String(e)); }
+  check(`the ${plot} plot exports its data (CSV), its picture (PNG) and its drawing (SVG)`, bad.length === 0, bad.length ? `${bad.join('; ')} (${detail})` : detail);
 }
 // Rows of a CSV whose column `col` equals `value`, and the distinct values of a column.
 const rowsWith = (rows, col, value) => rows.filter((r) => r[col] === value);

@@ -111,13 +111,9 @@ pub fn locus_view_ui(
                 });
                 mark_plot(ui, name, &resp.transform);
             }
-            crate::app::export::request::on_export(
-                ui.ctx(),
-                export,
-                "locus",
-                ui.min_rect(),
-                || crate::app::export::linear_csv::locus_table(locus),
-            );
+            crate::app::export::request::on_export(ui, export, "locus", ui.min_rect(), || {
+                crate::app::export::linear_csv::locus_table(locus)
+            });
         })
         .response;
     mark_view(ui, "view.locus", outer.rect);

@@ -9,9 +9,10 @@ impl ExplorerApp {
         use crate::app::export::request::{ExportRequest, take_requests};
         for r in take_requests(ctx) {
             match r {
-                ExportRequest::Csv { name, text } => {
-                    self.export_notice =
-                        Some(platform::save_text(&name, &text).unwrap_or_else(|e| e));
+                ExportRequest::Text { name, mime, text } => {
+                    self.export_notice = Some(
+                        platform::save_bytes(&name, mime, text.as_bytes()).unwrap_or_else(|e| e),
+                    );
                 }
                 ExportRequest::Png { name, rect } => {
                     self.shot_region = Some((name, rect));

@@ -11,16 +11,20 @@ pub enum ExportFormat {
     Csv,
     /// The plot's picture.
     Png,
+    /// The plot's shapes as a vector drawing.
+    Svg,
 }
 
 /// An export the shell carries out.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ExportRequest {
-    /// Save this text.
-    Csv {
+    /// Save this text (a CSV table, an SVG drawing).
+    Text {
         /// File name.
         name: String,
-        /// The CSV text.
+        /// Its media type.
+        mime: &'static str,
+        /// The text.
         text: String,
     },
     /// Save the screen's pixels in this rect (points) as a PNG.
@@ -36,19 +40,21 @@ fn queue_id() -> egui::Id {
     egui::Id::unique("shimmy_export_requests")
 }
 
-/// The two small buttons, named `<id>.csv` and `<id>.png` for the page's scripts; the one clicked.
+/// The small buttons, named `<id>.csv`, `<id>.png` and `<id>.svg` for the page's scripts; the one
+/// clicked.
 pub fn export_buttons_ui(ui: &mut egui::Ui, id: &str) -> Option<ExportFormat> {
     let mut clicked = None;
-    for (label, format, hover) in [
-        ("CSV", ExportFormat::Csv, "This plot's data as CSV"),
-        ("PNG", ExportFormat::Png, "This plot as a PNG image"),
+    for (label, format, suffix, hover) in [
+        ("CSV", ExportFormat::Csv, "csv", "This plot's data as CSV"),
+        ("PNG", ExportFormat::Png, "png", "This plot as a PNG image"),
+        (
+            "SVG",
+            ExportFormat::Svg,
+            "svg",
+            "This plot as an SVG drawing (its lines, markers and text)",
+        ),
     ] {
         let b = ui.small_button(label).on_hover_text(hover);
-        let suffix = if format == ExportFormat::Csv {
-            "csv"
-        } else {
-            "png"
-        };
         crate::app::widgets::handles::mark(ui, &format!("{id}.{suffix}"), b.rect);
         if b.clicked() {
             clicked = Some(format);
@@ -57,10 +63,11 @@ pub fn export_buttons_ui(ui: &mut egui::Ui, id: &str) -> Option<ExportFormat> {
     clicked
 }
 
-/// Carries out a click on a plot's buttons: the table (built only now) or the plot's picture,
-/// saved as `shimmy-<file>.csv` / `.png`.
+/// Carries out a click on a plot's buttons, after the plot was drawn into `ui` within `rect`: the
+/// table (built only now), the plot's picture or its drawing, saved as `shimmy-<file>.csv` / `.png`
+/// / `.svg`.
 pub fn on_export(
-    ctx: &egui::Context,
+    ui: &egui::Ui,
     click: Option<ExportFormat>,
     file: &str,
     rect: egui::Rect,
@@ -68,16 +75,22 @@ pub fn on_export(
 ) {
     let request = match click {
         None => return,
-        Some(ExportFormat::Csv) => ExportRequest::Csv {
+        Some(ExportFormat::Csv) => ExportRequest::Text {
             name: format!("shimmy-{file}.csv"),
+            mime: "text/csv",
             text: table().to_csv(),
         },
         Some(ExportFormat::Png) => ExportRequest::Png {
             name: format!("shimmy-{file}.png"),
             rect,
         },
+        Some(ExportFormat::Svg) => ExportRequest::Text {
+            name: format!("shimmy-{file}.svg"),
+            mime: "image/svg+xml",
+            text: super::svg::plot_svg(ui.ctx(), ui.layer_id(), rect),
+        },
     };
-    ctx.data_mut(|d| {
+    ui.ctx().data_mut(|d| {
         d.get_temp_mut_or_default::<Vec<ExportRequest>>(queue_id())
             .push(request)
     });

@@ -233,7 +233,7 @@ fn fold_chart_plot_ui(
             });
     crate::app::widgets::handles::mark_plot(ui, "chart.fold", &response.transform);
     let whole = egui::Rect::from_min_size(corner, egui::vec2(size.x, key.height + size.y));
-    on_export(ui.ctx(), key.export, "fold-chart", whole, || {
+    on_export(ui, key.export, "fold-chart", whole, || {
         fold_chart_table(chart)
     });
     if let Some(p) = moved {
@@ -332,7 +332,7 @@ fn diagram_plot_ui(
         });
     crate::app::widgets::handles::mark_plot(ui, "diagram", &response.transform);
     let whole = egui::Rect::from_min_size(corner, egui::vec2(size.x, key.height + size.y));
-    on_export(ui.ctx(), key.export, "diagram", whole, || {
+    on_export(ui, key.export, "diagram", whole, || {
         diagram_table(job.branches(), i)
     });
 }

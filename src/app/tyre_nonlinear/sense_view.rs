@@ -88,7 +88,7 @@ pub fn senses_status_ui(ui: &mut egui::Ui, job: &SenseJob) {
         // the senses are drawn over the chart: the PNG is the chart's, with them
         let export = crate::app::export::request::export_buttons_ui(ui, "senses");
         let chart = crate::app::widgets::handles::rect_of(ui.ctx(), "view.chart");
-        crate::app::export::request::on_export(ui.ctx(), export, "senses", chart, || {
+        crate::app::export::request::on_export(ui, export, "senses", chart, || {
             crate::app::export::linear_csv::senses_table(
                 &job.sensed_in_order,
                 &job.bautin_points,

@@ -298,7 +298,7 @@ pub fn amplitude_plot_ui(
     });
     crate::app::widgets::handles::mark_plot(ui, "sweep.diagram", &response.transform);
     let whole = egui::Rect::from_min_size(corner, egui::vec2(size.x, key.height + size.y));
-    on_export(ui.ctx(), key.export, "sweep", whole, || {
+    on_export(ui, key.export, "sweep", whole, || {
         sweep_table(
             r,
             branches.map(|b| (b.branches(), b.mesh().unwrap_or(0))),
@@ -350,7 +350,7 @@ pub fn branch_plot_ui(
             });
     crate::app::widgets::handles::mark_plot(ui, "sweep.branches", &response.transform);
     let whole = egui::Rect::from_min_size(corner, egui::vec2(size.x, key.height + size.y));
-    on_export(ui.ctx(), key.export, "branches", whole, || {
+    on_export(ui, key.export, "branches", whole, || {
         branches_table(branches.branches(), branches.mesh().unwrap_or(0))
     });
     let c = clicked?;

@@ -54,3 +54,64 @@ fn csv_cells_read_back_exactly() {
     assert_eq!(back.to_bits(), x.to_bits());
     assert_eq!(t.len(), 2);
 }
+
+/// A plot's SVG is drawn from its shapes in the rect's coordinates, each run of shapes in its clip
+/// rect (clipped to the plot), colours as hex with their opacity.
+#[test]
+fn a_plots_svg_holds_its_shapes_in_the_plots_coordinates() {
+    use egui::epaint::{ClippedShape, PathShape, Shape};
+    use egui::{Color32, Rect, Stroke, pos2};
+    use shimmy::app::export::svg::shapes_svg;
+    let plot = Rect::from_min_max(pos2(100.0, 50.0), pos2(300.0, 150.0));
+    let frame = Rect::from_min_max(pos2(120.0, 60.0), pos2(290.0, 140.0));
+    let shapes = vec![
+        ClippedShape {
+            clip_rect: frame,
+            transform_after_tessellation: Default::default(),
+            shape: Shape::line_segment(
+                [pos2(120.0, 60.0), pos2(290.0, 140.0)],
+                Stroke::new(2.0, Color32::from_rgb(150, 20, 20)),
+            ),
+        },
+        ClippedShape {
+            clip_rect: frame,
+            transform_after_tessellation: Default::default(),
+            shape: Shape::circle_filled(
+                pos2(200.0, 100.0),
+                3.0,
+                Color32::from_rgba_unmultiplied(0, 0, 255, 128),
+            ),
+        },
+        ClippedShape {
+            clip_rect: Rect::EVERYTHING,
+            transform_after_tessellation: Default::default(),
+            shape: Shape::Path(PathShape::line(
+                vec![pos2(100.0, 150.0), pos2(300.0, 150.0)],
+                Stroke::new(1.0, Color32::BLACK),
+            )),
+        },
+    ];
+    let svg = shapes_svg(&shapes, plot);
+    assert!(
+        svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
+        "{svg}"
+    );
+    assert!(svg.contains(r#"width="200.0" height="100.0""#), "{svg}");
+    assert!(svg.contains(r##"<line x1="20.00" y1="10.00" x2="190.00" y2="90.00" stroke-width="2.00" stroke="#961414"/>"##), "{svg}");
+    assert!(
+        svg.contains(r#"<circle cx="100.00" cy="50.00" r="3.00""#)
+            && svg.contains(r#"fill-opacity="0.502""#),
+        "{svg}"
+    );
+    assert!(
+        svg.contains(r#"<polyline points="0.00,100.00 200.00,100.00 ""#),
+        "{svg}"
+    );
+    // two clip rects: the frame's, and the whole plot's (the clip of everything cut to the plot)
+    assert_eq!(svg.matches("<clipPath").count(), 2, "{svg}");
+    assert!(
+        svg.contains(r#"<rect x="20.00" y="10.00" width="170.00" height="80.00"/>"#),
+        "{svg}"
+    );
+    assert_eq!(svg.matches("<g ").count(), svg.matches("</g>").count());
+}
