@@ -583,7 +583,7 @@ try {
         if (rowsWith(rows, 0, 'bautin').length !== tfield(d8, 'bautin')) bad.push(`${rowsWith(rows, 0, 'bautin').length} Bautin rows, the page has ${tfield(d8, 'bautin')}`);
         if (distinct(rowsWith(rows, 0, 'bistable'), 1) !== tfield(d8, 'zones')) bad.push(`${distinct(rowsWith(rows, 0, 'bistable'), 1)} bistable zones, the page has ${tfield(d8, 'zones')}`);
         return bad;
-      });
+      }, 'view.chart');
       await checkReadable(pa, ['sweep.diagram', 'sweep.power', 'sweep.branches'], 'the sweep\'s three plots', '18-fig-5-23-readable', 'sweep.tab');
       await pa.close();
     }
@@ -635,17 +635,28 @@ try {
         { name: 'projector', width: 1920, height: 1080, touch: false, layout: 'wide', projector: true },
       ];
       const sizes = [];
+      // one page for the touch screens and one for the others, resized from screen to screen (a
+      // page per screen cost a minute each here: the .wasm compiled, the chart and locus anew).
+      // An idle page draws only the frames an input or a resize asks for: two, not four, are waited for.
+      let ctx = null, pg = null;
       for (const sc of screens) {
-        const ctx = await browser.newContext({ viewport: { width: sc.width, height: sc.height }, hasTouch: sc.touch });
-        const pg = await ctx.newPage();
-        pg.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
-        pg.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
-        await pg.goto(base + '#model=string&V=0.3&L=5&zeta=0.01&Sigma=2');
-        await pg.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
+        if (!ctx || ctx.touch !== sc.touch) {
+          if (ctx) await ctx.close();
+          ctx = await browser.newContext({ viewport: { width: sc.width, height: sc.height }, hasTouch: sc.touch });
+          ctx.touch = sc.touch;
+          pg = await ctx.newPage();
+          pg.on('console', (m) => console_.push({ type: m.type(), text: m.text() }));
+          pg.on('pageerror', (e) => console_.push({ type: 'pageerror', text: String(e) }));
+          await pg.goto(base + '#model=string&V=0.3&L=5&zeta=0.01&Sigma=2');
+          await pg.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
+        } else {
+          await pg.setViewportSize({ width: sc.width, height: sc.height });
+          await frames(pg, 2, 8000);
+        }
         const press = async (r) => { if (sc.touch) await pg.touchscreen.tap(r.cx, r.cy); else await pg.mouse.click(r.cx, r.cy); };
         if (sc.projector) {
           await press(await widget(pg, 'check.projector'));
-          await frames(pg, 4, 30000);
+          await frames(pg, 2, 8000);
         }
         await pg.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 120000 });
         let locusOk = true;
@@ -671,7 +682,9 @@ try {
         };
         const m1 = await measure(views);
         await pg.screenshot({ path: path.join(shots, `20-${sc.name}.png`) });
-        let bad = m1.bad;
+        // every plot on screen carries tick numbers on both axes (issue 23)
+        const plots = ['chart', 'chart.freq', 'locus.freq', 'locus.re', 'roots', 'sim.psi', 'sim.contact', 'sim.phase', 'sim.spectrum'];
+        let bad = m1.bad.concat(await plotsReadable(pg, plots, true));
         let found = { ...m1.out };
         if (sc.layout === 'wide') {
           const area = (n) => { const r = m1.all[n]; return r ? r[2] * r[3] : 0; };
@@ -680,19 +693,21 @@ try {
         } else {
           // the Tyre tab: the tyre view across the screen
           await press(await widget(pg, 'tab.tyre'));
-          await frames(pg, 4, 30000);
+          await frames(pg, 2, 8000);
           const m2 = await measure([['view.tyre', 0.9 * sc.width, 0.3 * sc.height]]);
-          bad = bad.concat(m2.bad);
+          bad = bad.concat(m2.bad, (await plotsReadable(pg, plots, true)).filter((b) => !/^none of/.test(b)));
           found = { ...found, ...m2.out };
           await pg.screenshot({ path: path.join(shots, `21-${sc.name}-tyre.png`) });
+          await press(await widget(pg, 'tab.chart'));
+          await frames(pg, 2, 8000);
         }
         const layoutOk = (d.layout || '').startsWith(sc.layout);
         sizes.push(`${sc.name} ${sc.width}x${sc.height}: ${Object.entries(found).map(([k, v]) => `${k} ${v}`).join(', ')}`);
         console.log(`measure: ${sc.name}: root locus ${d.locus}`);
         check(`at ${sc.name} size (${sc.width}x${sc.height}) the ${sc.layout} layout shows every main view inside the window`, layoutOk && locusOk && bad.length === 0,
           `layout ${d.layout}; ${Object.entries(found).map(([k, v]) => `${k} ${v}`).join(', ')}${bad.length ? '; ' + bad.join('; ') : ''}${locusOk ? '' : '; the root locus did not finish'}`);
-        await ctx.close();
       }
+      if (ctx) await ctx.close();
       fs.writeFileSync(path.join(shots, 'view-sizes.txt'), sizes.join('\n') + '\n');
     }
     // the tyre view as the hero: Enlarge puts it in the central area, Full screen over the whole

@@ -329,7 +329,7 @@ pub fn frequency_panel_ui(ui: &mut egui::Ui, job: &ChartJob, state: &ExplorerSta
         ChartKey::Dimensionless(base, _) => (None, Some(*base)),
     };
     let x_range = rig.map_or(state.window.v, |r| r.v_m_per_s);
-    crate::app::widgets::ticks::nice_ticks(Plot::new("frequency_panel"))
+    let response = crate::app::widgets::ticks::nice_ticks(Plot::new("frequency_panel"))
         .height(height)
         .x_axis_label(if rig.is_some() { "v [m/s]" } else { "V" })
         .y_axis_label(if rig.is_some() { "f/f_n" } else { "ω/ω_n" })
@@ -370,6 +370,7 @@ pub fn frequency_panel_ui(ui: &mut egui::Ui, job: &ChartJob, state: &ExplorerSta
                 }
             }
         });
+    crate::app::widgets::handles::mark_plot(ui, "chart.freq", &response.transform);
 }
 
 /// L_cr(V) of (3.25) with V_ext and V_max of (3.27).

@@ -72,7 +72,7 @@ pub fn root_view_ui(ui: &mut egui::Ui, a: &PointAnalysis, height: f32) {
             dst.push([r.re, -r.im]);
         }
     }
-    crate::app::widgets::ticks::nice_ticks(Plot::new("root_view"))
+    let response = crate::app::widgets::ticks::nice_ticks(Plot::new("root_view"))
         .height(height)
         .x_axis_label("Re λ")
         .y_axis_label("Im λ")
@@ -96,4 +96,5 @@ pub fn root_view_ui(ui: &mut egui::Ui, a: &PointAnalysis, height: f32) {
                     .color(Color32::from_rgb(210, 40, 30)),
             );
         });
+    crate::app::widgets::handles::mark_plot(ui, "roots", &response.transform);
 }

@@ -45,8 +45,7 @@ pub fn sim_plots_ui(
                     .x_axis_label("t [s]")
                     .y_axis_label("ψ [rad]")
                     .show(ui, |p| p.line(Line::new("ψ(t)", psi).width(lw)))
-                    .response
-                    .rect
+                    .marked_rect(ui, "sim.psi")
             }
             1 => contact_plot_ui(ui, job, force, w, height),
             2 => {
@@ -63,8 +62,7 @@ pub fn sim_plots_ui(
                     .x_axis_label("ψ [rad]")
                     .y_axis_label("dψ/dt [rad/s]")
                     .show(ui, |p| p.line(Line::new("(ψ, dψ/dt)", phase).width(lw)))
-                    .response
-                    .rect
+                    .marked_rect(ui, "sim.phase")
             }
             _ => {
                 if let Some(w_view) = waterfall.as_deref_mut() {
@@ -86,8 +84,7 @@ pub fn sim_plots_ui(
                         .x_axis_label("f [Hz]")
                         .y_axis_label("|a_t| [m/s²]")
                         .show(ui, |p| p.line(Line::new("spectrum of a_t", pts).width(lw)))
-                        .response
-                        .rect
+                        .marked_rect(ui, "sim.spectrum")
                 }
             }
         };
@@ -133,8 +130,7 @@ fn contact_plot_ui(
             .show(ui, |p| {
                 p.line(Line::new("contact point's track", track).width(lw));
             })
-            .response
-            .rect;
+            .marked_rect(ui, "sim.contact");
     }
     crate::app::widgets::ticks::nice_ticks(Plot::new("contact_line"))
         .width(w)
@@ -190,6 +186,18 @@ fn contact_plot_ui(
                 p.points(Points::new("sliding", sliding).radius(2.5).color(orange));
             }
         })
-        .response
-        .rect
+        .marked_rect(ui, "sim.contact")
+}
+
+/// A drawn plot's rect, its frame, data window and tick numbers marked as `name` (the e2e
+/// readability check).
+trait MarkedPlot {
+    fn marked_rect(self, ui: &egui::Ui, name: &str) -> egui::Rect;
+}
+
+impl<R> MarkedPlot for egui_plot::PlotResponse<R> {
+    fn marked_rect(self, ui: &egui::Ui, name: &str) -> egui::Rect {
+        crate::app::widgets::handles::mark_plot(ui, name, &self.transform);
+        self.response.rect
+    }
 }
