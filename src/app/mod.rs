@@ -11,6 +11,7 @@
 //! - `sim/`: the live simulation and its panels
 //! - `rigid_nonlinear/`: the rigid wheel's fold chart, bifurcation diagram and phase space
 //! - `tyre_nonlinear/`: the tyre's speed sweep, orbit branches and Hopf senses
+//! - `surface/`: the stability boundary surfaces in (V, L, p) and their 3-D view
 //! - `tasks/`: how a job's core tasks run (in the pool, or stepped here where it has no workers)
 //! - `lessons/`: the guided lessons
 //! - `export/`: every plot's data as CSV and its picture as PNG
@@ -41,6 +42,7 @@ pub mod pool;
 pub mod rigid_nonlinear;
 pub mod sim;
 pub mod state;
+pub mod surface;
 pub mod tasks;
 pub mod tyre_nonlinear;
 pub mod widgets;

@@ -1,9 +1,12 @@
-//! GPU drawing of the towed tyre and of the rigid wheel's phase space (wgpu, through `egui_wgpu`
+//! GPU drawing of the towed tyre, of the rigid wheel's phase space and of the stability boundary
+//! surfaces in (V, L, p) (wgpu, through `egui_wgpu`
 //! paint callbacks).
 
 pub mod phase_scene;
 pub mod phase_view;
 pub mod scene;
+pub mod surface_view;
+pub mod surface_scene;
 pub mod tyre_view;
 
 pub use phase_scene::{OrbitCamera, PhaseCurve};

@@ -32,6 +32,16 @@ pub(crate) fn vertex_pipeline(
     label: &str,
     topology: wgpu::PrimitiveTopology,
 ) -> (wgpu::RenderPipeline, wgpu::Buffer) {
+    vertex_pipeline_with(render_state, label, topology, MAX_VERTICES)
+}
+
+/// [`vertex_pipeline`] with a buffer of `capacity` vertices.
+pub(crate) fn vertex_pipeline_with(
+    render_state: &egui_wgpu::RenderState,
+    label: &str,
+    topology: wgpu::PrimitiveTopology,
+    capacity: usize,
+) -> (wgpu::RenderPipeline, wgpu::Buffer) {
     let device = &render_state.device;
     let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(label),
@@ -82,7 +92,7 @@ pub(crate) fn vertex_pipeline(
                 pos: [0.0; 2],
                 color: [0.0; 4]
             };
-            MAX_VERTICES
+            capacity
         ]),
         usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
     });

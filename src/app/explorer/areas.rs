@@ -149,7 +149,20 @@ impl ExplorerApp {
                 },
             );
             if !self.state.nonlinear_mode && (beside || below) {
-                locus_v = locus_view_ui(ui, &self.locus, &self.state, locus_size);
+                if self.state.surface.on {
+                    // the boundary surfaces take the root locus's place
+                    if self.surface_view.ui(
+                        ui,
+                        &self.surface,
+                        &mut self.state,
+                        locus_size,
+                        self.gpu,
+                    ) {
+                        self.on_params_changed();
+                    }
+                } else {
+                    locus_v = locus_view_ui(ui, &self.locus, &self.state, locus_size);
+                }
             }
         });
         if let Some(v) = locus_v {

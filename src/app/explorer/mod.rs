@@ -127,6 +127,10 @@ pub struct ExplorerApp {
     /// The simulation panel's height as a share of the window, once the user has dragged its
     /// top edge.
     pub sim_panel_frac: Option<f32>,
+    /// The boundary surfaces over (V, L, p), while their view is on (issue 22).
+    pub surface: crate::app::surface::surface_job::SurfaceJob,
+    /// Their 3-D view's camera and built scene.
+    pub surface_view: crate::app::surface::surface_view::SurfaceView,
 }
 
 impl ExplorerApp {
@@ -143,6 +147,7 @@ impl ExplorerApp {
             platform::publish_gpu_backend(&format!("{:?}", rs.adapter.get_info().backend));
             TyreRenderer::install(rs);
             PhaseRenderer::install(rs);
+            crate::render::surface_view::SurfaceRenderer::install(rs);
             true
         } else {
             false
@@ -188,6 +193,8 @@ impl ExplorerApp {
             layout: LayoutKind::Wide,
             tab: Tab::default(),
             hero: Hero::Off,
+            surface: Default::default(),
+            surface_view: Default::default(),
         };
         app.sync_jobs();
         app
@@ -228,6 +235,7 @@ impl ExplorerApp {
         self.sync_tyre_nonlinear();
         self.locus.sync(&self.state);
         self.sync_nonlinear();
+        self.surface.sync(&self.state);
     }
 
     /// Starts, restarts or cancels the nonlinear mode's jobs after its settings changed.
@@ -354,11 +362,14 @@ impl eframe::App for ExplorerApp {
         if let Some(m) = self.nonlinear.as_mut() {
             m.receive(&reports, &mut self.pool);
         }
-        let (chart, tyre, rigid) = (&self.chart, &self.tyre_nl, &self.nonlinear);
+        self.surface.receive(&reports, &mut self.pool);
+        let (chart, tyre, rigid, surface) =
+            (&self.chart, &self.tyre_nl, &self.nonlinear, &self.surface);
         self.pool.retain(|id| {
             chart.owns(id)
                 || tyre.as_ref().is_some_and(|m| m.owns(id))
                 || rigid.as_ref().is_some_and(|m| m.owns(id))
+                || surface.owns(id)
         });
         let analysis = analysis_budget(wall_dt);
         if let Some(m) = self.nonlinear.as_mut() {
@@ -387,6 +398,10 @@ impl eframe::App for ExplorerApp {
                     &mut self.pool,
                 )
             {
+                ui.ctx().request_repaint();
+            }
+            // the boundary surfaces: in the pool, or here with what is left of the budget
+            if self.surface.advance(analysis.saturating_sub(start.elapsed()), &mut self.pool) {
                 ui.ctx().request_repaint();
             }
             if ctx.input(|i| i.key_pressed(egui::Key::Space))

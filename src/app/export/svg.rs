@@ -196,13 +196,21 @@ impl Svg {
                 } else {
                     String::new()
                 };
-                let _ = write!(
-                    self.out,
-                    r#"<text x="{x:.2}" y="{:.2}" font-size="{size:.1}"{}{rotate}>{}</text>"#,
-                    y + 0.8 * size,
-                    paint("fill", colour),
-                    escape(&job.text)
-                );
+                // each laid-out row at its own place (a label in a wrapped row starts inside it)
+                for placed in &t.galley.rows {
+                    let Some(first) = placed.row.glyphs.first() else {
+                        continue;
+                    };
+                    let text: String = placed.row.glyphs.iter().map(|g| g.chr).collect();
+                    let _ = write!(
+                        self.out,
+                        r#"<text x="{:.2}" y="{:.2}" font-size="{size:.1}"{}{rotate}>{}</text>"#,
+                        x + placed.pos.x + first.pos.x,
+                        y + placed.pos.y + first.pos.y,
+                        paint("fill", colour),
+                        escape(&text)
+                    );
+                }
             }
             Shape::Mesh(m) if m.texture_id == egui::TextureId::default() => {
                 for tri in m.indices.chunks_exact(3) {

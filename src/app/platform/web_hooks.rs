@@ -292,6 +292,33 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
         }
         None => "off".to_string(),
     };
+    // the boundary surfaces: slices done, triangles drawn, the last scene build's CPU time, the
+    // camera (a drag turns it) and the slice plane's p
+    let surface = if app.state.surface.on {
+        let (done, all) = app.surface.progress();
+        let cam = app.surface_view.camera.unwrap_or_default();
+        format!(
+            "slices={done}/{all}:pending={}:triangles={}:buildMs={:.2}:builds={}:yaw={:.3}:pitch={:.3}:zoom={:.3}:slice={:.5}:busyS={:.2}:surfaceS={:.2}:intersections={}:error={}",
+            app.surface.pending(),
+            app.surface_view.triangles,
+            app.surface_view.build_ms,
+            app.surface_view.builds,
+            cam.yaw_rad,
+            cam.pitch_rad,
+            cam.zoom,
+            app.state.surface.third.get(&app.state.params),
+            app.surface.busy_s,
+            app.surface.finished_after_s.unwrap_or(-1.0),
+            app.surface.surfaces.as_ref().map_or(0, |s| s
+                .parameter_surfaces
+                .iter()
+                .map(|p| p.intersections.len())
+                .sum::<usize>()),
+            app.surface.error.is_some(),
+        )
+    } else {
+        "off".to_string()
+    };
     let locus = &app.locus;
     let locus = format!(
         "points={}/{}:done={}:busyMs={:.1}:longestSliceMs={:.1}",
@@ -313,6 +340,7 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
     for (key, value) in [
         ("tyre", tyre),
         ("locus", locus),
+        ("surface", surface),
         ("layout", layout),
         ("nonlinear", nonlinear),
         ("params", params),

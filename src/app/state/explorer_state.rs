@@ -96,6 +96,9 @@ pub struct ExplorerState {
     /// Cells a side of the chart's finest refinement (one of [`CHART_CELLS`]).
     #[serde(default = "default_chart_cells")]
     pub chart_cells: usize,
+    /// The boundary surfaces' 3-D view over (V, L, p) (Figs 4.5, 5.8) in the root locus's place.
+    #[serde(default)]
+    pub surface: crate::app::state::surface_state::SurfaceSettings,
 }
 
 /// The chart's finest refinements offered (cells a side): the default, and finer ones for a
@@ -211,6 +214,7 @@ impl ExplorerState {
             zones_on: false,
             tyre_branches: Default::default(),
             chart_cells: default_chart_cells(),
+            surface: Default::default(),
         }
     }
 
@@ -232,9 +236,19 @@ impl ExplorerState {
                 zones_on: self.zones_on,
                 tyre_branches: self.tyre_branches,
                 chart_cells: self.chart_cells,
+                surface: self.surface.clone(),
                 ..ExplorerState::for_model(kind)
             };
             self.params.zeta = zeta;
+            // the surfaces keep their axis where the new model reads it, else take ζ's
+            let s = &mut self.surface;
+            if !s.third.is_read_by(kind) {
+                *s = crate::app::state::surface_state::SurfaceSettings {
+                    on: s.on,
+                    ..Default::default()
+                };
+            }
+            s.rig &= kind == ModelKind::Steer;
         }
     }
 

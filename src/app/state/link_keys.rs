@@ -136,6 +136,20 @@ fn set_diagram(s: &mut ExplorerState, word: &str) -> Result<(), String> {
     }
 }
 
+fn set_surface_third(s: &mut ExplorerState, word: &str) -> Result<(), String> {
+    match crate::stability::surface::ThirdParam::parse(word) {
+        Some(t) => {
+            s.surface.third = t;
+            Ok(())
+        }
+        None => Err(format!(
+            "surfp = `{}` is not zeta, Sigma, K, B or kappa: kept {}",
+            truncate(word),
+            s.surface.third.name()
+        )),
+    }
+}
+
 /// Every key, in the order a link writes them.
 pub const LINK_KEYS: &[LinkKey] = &[
     LinkKey {
@@ -277,4 +291,22 @@ pub const LINK_KEYS: &[LinkKey] = &[
     number!("cells", false, |s| s.chart_cells as f64, |s, x| s
         .chart_cells =
         x as usize),
+    // the boundary surfaces' 3-D view (issue 22): on, third axis, its range and slices, the
+    // rig's parameter surfaces
+    switch!("surf", |s| s.surface.on),
+    LinkKey {
+        name: "surfp",
+        value: LinkValue::Word {
+            get: |s| s.surface.third.name().into(),
+            set: set_surface_third,
+        },
+        in_lessons: false,
+    },
+    number!("surffrom", false, |s| s.surface.from, |s, x| s.surface.from = x),
+    number!("surfto", false, |s| s.surface.to, |s, x| s.surface.to = x),
+    number!("surfn", false, |s| s.surface.slices as f64, |s, x| s
+        .surface
+        .slices =
+        whole_count(x)),
+    switch!("surfrig", |s| s.surface.rig),
 ];

@@ -7,5 +7,6 @@ pub mod link_keys;
 pub mod nonlinear_state;
 pub mod presets;
 pub mod rig_chart;
+pub mod surface_state;
 pub mod tyre_sweep_state;
 pub mod url_state;

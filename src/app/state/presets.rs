@@ -43,3 +43,56 @@ pub fn apply_point(state: &mut ExplorerState, p: ModelParams, window: ChartWindo
     state.rig_chart = None;
     state.sim.use_table_4_1_tyre();
 }
+
+/// The boundary surfaces' settings of a figure, on.
+fn surfaces_on(state: &mut ExplorerState, rig: bool) {
+    state.nonlinear_mode = false;
+    state.tyre_sweep_on = false;
+    state.senses_on = false;
+    state.surface = crate::app::state::surface_state::SurfaceSettings {
+        on: true,
+        rig,
+        ..Default::default()
+    };
+}
+
+/// Fig 4.5 (sec. 4.5): the brush tyre's Hopf surfaces over V 0–0.3, L 0–5, ζ 0–0.1 in 41 slices,
+/// the operating point at V = 0.1, L = 2, ζ = 0.05 (the slice plane; Fig 4.6's charts are such
+/// slices).
+pub fn apply_fig_4_5(state: &mut ExplorerState) {
+    let mut p = ModelParams::new(crate::model::ModelKind::Brush);
+    p.v = 0.1;
+    p.l = 2.0;
+    p.zeta = 0.05;
+    apply_point(
+        state,
+        p,
+        ChartWindow {
+            v: (0.0, 0.3),
+            l: (0.0, 5.0),
+        },
+    );
+    surfaces_on(state, false);
+}
+
+/// Fig 5.8 (sec. 5.3): the string with steering at the rig's Σ, K, B (Table 5.4) over V 0–8,
+/// L 0–8, ζ 0–0.1, with the rig's parameter surfaces for J_A+ = 0, 0.25, 1, 3 kg m² and their
+/// intersections (the boundaries of Fig 5.9's charts); the point at V = 2, L = 4, ζ = 0.02.
+pub fn apply_fig_5_8(state: &mut ExplorerState) {
+    let rig = crate::stability::surface::RigSurfaceSpec::fig_5_9(
+        &crate::app::state::surface_state::SurfaceSettings::RIG_EXTRA_INERTIAS_KGM2,
+    );
+    let mut p = rig.base();
+    p.v = 2.0;
+    p.l = 4.0;
+    p.zeta = 0.02;
+    apply_point(
+        state,
+        p,
+        ChartWindow {
+            v: (0.0, 8.0),
+            l: (0.0, 8.0),
+        },
+    );
+    surfaces_on(state, true);
+}

@@ -146,6 +146,17 @@ pub fn from_fragment(fragment: &str, base: &ExplorerState) -> (ExplorerState, Ve
         ));
         state.tyre_branches = defaults.tyre_branches;
     }
+    if let Err(e) = state.surface.check(state.params.kind) {
+        if state.surface.on {
+            notices.push(format!(
+                "boundary surfaces in the link rejected ({e}): kept the defaults"
+            ));
+        }
+        state.surface = crate::app::state::surface_state::SurfaceSettings {
+            on: state.surface.on,
+            ..defaults.surface.clone()
+        };
+    }
     if !crate::app::state::explorer_state::CHART_CELLS.contains(&state.chart_cells) {
         notices.push(format!(
             "cells = {} is not a chart resolution offered ({:?}): kept {}",

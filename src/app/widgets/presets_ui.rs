@@ -1,7 +1,7 @@
 //! One-click parameter sets of the seed.
 
 use crate::app::state::explorer_state::{ChartWindow, ExplorerState, RigChart};
-use crate::app::state::presets::{apply_fig_5_23, apply_point};
+use crate::app::state::presets::{apply_fig_4_5, apply_fig_5_8, apply_fig_5_23, apply_point};
 use crate::model::presets::{PresetKind, Presets};
 use crate::model::{ModelKind, ModelParams};
 
@@ -28,6 +28,27 @@ pub fn presets_ui(ui: &mut egui::Ui, state: &mut ExplorerState) -> bool {
         crate::app::widgets::handles::mark(ui, "preset.fig523", button.rect);
         if button.clicked() {
             changed |= apply_fig_5_23(state);
+        }
+    });
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Boundary surfaces:");
+        let b45 = ui.button("Fig 4.5").on_hover_text(
+            "sec. 4.5: the brush tyre's Hopf surfaces in (V, L, ζ), V 0–0.3, L 0–5, ζ 0–0.1 \
+             (41 slices); Fig 4.6's charts are its slices",
+        );
+        crate::app::widgets::handles::mark(ui, "preset.fig45", b45.rect);
+        if b45.clicked() {
+            apply_fig_4_5(state);
+            changed = true;
+        }
+        let b58 = ui.button("Fig 5.8").on_hover_text(
+            "sec. 5.3: the string with steering at the rig's Σ, K, B in (V, L, ζ), with the rig's \
+             parameter surfaces for J_A+ = 0, 0.25, 1, 3 kg m² and their intersections (Fig 5.9)",
+        );
+        crate::app::widgets::handles::mark(ui, "preset.fig58", b58.rect);
+        if b58.clicked() {
+            apply_fig_5_8(state);
+            changed = true;
         }
     });
     ui.horizontal_wrapped(|ui| {
