@@ -14,6 +14,7 @@ pub mod plane;
 pub mod quasi;
 pub mod rigid;
 pub mod spectrum;
+pub mod surface;
 
 pub use charfn::{CharFnInV, char_fn};
 pub use count::{CountError, unstable_count};

@@ -13,16 +13,19 @@ use crate::continuation::{
 };
 use crate::model::{ModelParams, ParamError};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector2, Vector3};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::convert::Infallible;
 use trace::{trace_hopf, trace_sn};
 
+mod correct;
 mod double_hopf;
 mod trace;
+pub use correct::correct_on_row;
+use correct::correct_seed;
 use double_hopf::double_hopf_points;
 
 /// Kind of a boundary.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum BoundaryKind {
@@ -33,7 +36,7 @@ pub enum BoundaryKind {
 }
 
 /// One point of a boundary curve.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BoundaryPoint {
     /// V.
     #[serde(rename = "V")]
@@ -46,7 +49,7 @@ pub struct BoundaryPoint {
 }
 
 /// A traced curve.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BoundaryCurve {
     /// Hopf or saddle-node.
     pub kind: BoundaryKind,
@@ -55,7 +58,7 @@ pub struct BoundaryCurve {
 }
 
 /// A double-Hopf point: two pairs ±iω1, ±iω2 at once.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DoubleHopf {
     /// V.
     #[serde(rename = "V")]
@@ -70,7 +73,7 @@ pub struct DoubleHopf {
 }
 
 /// Boundaries of one window.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Boundaries {
     /// The curves.
     pub curves: Vec<BoundaryCurve>,
@@ -182,6 +185,19 @@ impl Problem<'_> {
 
 /// Traces every Hopf and saddle-node boundary in the window and finds their double-Hopf points.
 pub fn boundaries(spec: &BoundarySpec) -> Result<Boundaries, ParamError> {
+    boundaries_from(spec, &[])
+}
+
+/// [`boundaries`] through given seeds first: approximate boundary points (a neighbouring slice's
+/// curves when a third parameter changes, `stability::surface`), each corrected onto the exact
+/// curve at `spec`'s parameters ([`correct_on_row`], or along a column of fixed V where the curve
+/// runs along the row) and traced unless it lies on a curve already traced; then the
+/// `spec.seed_rows` row scans (none with 0) for the curves the seeds missed. A seed that does not
+/// converge inside the window and 0 < ω ≤ ω_max is dropped.
+pub fn boundaries_from(
+    spec: &BoundarySpec,
+    seeds: &[BoundaryPoint],
+) -> Result<Boundaries, ParamError> {
     let (v0, v1) = spec.v_range;
     let (l0, l1) = spec.l_range;
     spec.base.at(v1, l1).validate()?;
@@ -191,6 +207,22 @@ pub fn boundaries(spec: &BoundarySpec) -> Result<Boundaries, ParamError> {
         dl: l1 - l0,
     };
     let mut curves: Vec<BoundaryCurve> = Vec::new();
+    for approx in seeds {
+        let Some(seed) = correct_seed(&pb, approx) else {
+            continue;
+        };
+        if curves.iter().any(|cv| near_curve(&pb, cv, &seed)) {
+            continue;
+        }
+        let curve = if seed.omega == 0.0 {
+            trace_sn(&pb, seed)
+        } else {
+            trace_hopf(&pb, seed)
+        };
+        if curve.points.len() >= 2 {
+            curves.push(curve);
+        }
+    }
     let v_start = v0 + 1e-3 * (v1 - v0);
     for r in 0..spec.seed_rows {
         let l = l0 + (r as f64 + 0.5) * (l1 - l0) / spec.seed_rows as f64;
