@@ -12,6 +12,7 @@ mod analyses;
 mod chart_band;
 mod sense_point;
 mod sliding_task;
+mod surface_task;
 mod task;
 mod task_run;
 mod threads;
@@ -23,6 +24,7 @@ pub use analyses::{
 pub use chart_band::{ChartBand, ChartBandJob, ChartBandOutput};
 pub use sense_point::{SenseMark, SensePointTask, SenseResult, SenseTarget};
 pub use sliding_task::SlidingBranchRun;
+pub use surface_task::SurfaceRun;
 pub use task::{JsonTaskRun, Report, Task, TaskOutput, reply_of_json, run_json};
 pub use task_run::{MAX_TASK_STEPS, TaskRun};
 pub use threads::run_on_threads;

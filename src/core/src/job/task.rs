@@ -27,6 +27,8 @@ pub enum Task {
     RigidBranches(RigidBranchesTask),
     /// The sliding tyre's orbit branch in v (Fig 5.23c's micro-shimmy).
     SlidingBranch(crate::orbit::sliding_branch::SlidingBranchSpec),
+    /// The boundary surfaces in (V, L, p) (Figs 4.5, 5.8), one slice per step.
+    Surface(Box<crate::stability::surface::SurfaceSpec>),
 }
 
 /// A task's result (so far, in a partial report).
@@ -46,6 +48,9 @@ pub enum TaskOutput {
     RigidBranches(Box<RigidBranchesUpdate>),
     /// The sliding branch so far (all of it: a few dozen points).
     SlidingBranch(crate::orbit::sliding_branch::SlidingBranchResult),
+    /// What is new on the surfaces since the last report (slices, mesh pieces, counts; at the
+    /// end the regions and the rig's surfaces).
+    Surface(Box<crate::stability::surface::SurfaceUpdate>),
 }
 
 impl TaskOutput {

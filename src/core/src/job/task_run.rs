@@ -21,6 +21,7 @@ enum Run {
     FoldChart(Box<FoldChartJob>),
     RigidBranches(Box<RigidBranchesRun>),
     SlidingBranch(Box<super::SlidingBranchRun>),
+    Surface(Box<super::SurfaceRun>),
 }
 
 /// A task under way.
@@ -46,6 +47,7 @@ impl TaskRun {
             Task::SlidingBranch(spec) => {
                 Run::SlidingBranch(Box::new(super::SlidingBranchRun::start(spec)?))
             }
+            Task::Surface(spec) => Run::Surface(Box::new(super::SurfaceRun::start(*spec)?)),
         };
         Ok(TaskRun {
             run,
@@ -90,6 +92,7 @@ impl TaskRun {
                 (going, (done, done + left))
             }
             Run::SlidingBranch(r) => (r.step(), r.progress()),
+            Run::Surface(r) => (r.step(), r.progress()),
         };
         self.progress = if going {
             Progress {
@@ -116,7 +119,8 @@ impl TaskRun {
     }
 
     /// Its result so far (the whole result once finished). The branches report what is new
-    /// since their last report ([`crate::orbit::branch_curve::BranchesUpdate`]), the others
+    /// since their last report ([`crate::orbit::branch_curve::BranchesUpdate`]), and so do the
+    /// surfaces ([`crate::stability::surface::SurfaceUpdate`]); the others
     /// all they have.
     pub fn report(&mut self) -> TaskOutput {
         match &mut self.run {
@@ -127,6 +131,7 @@ impl TaskRun {
             Run::FoldChart(job) => TaskOutput::FoldChart(job.chart_with_running()),
             Run::RigidBranches(r) => TaskOutput::RigidBranches(Box::new(r.update())),
             Run::SlidingBranch(r) => TaskOutput::SlidingBranch(r.report()),
+            Run::Surface(r) => TaskOutput::Surface(Box::new(r.report())),
         }
     }
 

@@ -46,22 +46,22 @@ fn correct(pb: &Problem<'_>, approx: &BoundaryPoint, fixed: Fixed) -> Option<Bou
     let f = |x: &DVector<f64>| -> Result<(DVector<f64>, DMatrix<f64>), EvalError> {
         let (v, l, w) = point(x);
         if !(v > 0.0 && v.is_finite() && l.is_finite()) {
-            return Err(EvalError(format!("outside the model at (V, L) = ({v}, {l})")));
+            return Err(EvalError(format!(
+                "outside the model at (V, L) = ({v}, {l})"
+            )));
         }
         let (d, dv, dl, dw, s) = pb.d(v, l, w);
         if !(d.re.is_finite() && d.im.is_finite()) {
-            return Err(EvalError(format!("D is not finite at (V, L, ω) = ({v}, {l}, {w})")));
+            return Err(EvalError(format!(
+                "D is not finite at (V, L, ω) = ({v}, {l}, {w})"
+            )));
         }
         let dfree = if fixed == Fixed::L { dv * sx } else { dl * sx };
         Ok(if hopf {
             let dw = dw * wm;
             (
                 DVector::from_vec(vec![d.re / s, d.im / s]),
-                DMatrix::from_row_slice(
-                    2,
-                    2,
-                    &[dfree.re / s, dw.re / s, dfree.im / s, dw.im / s],
-                ),
+                DMatrix::from_row_slice(2, 2, &[dfree.re / s, dw.re / s, dfree.im / s, dw.im / s]),
             )
         } else {
             (

@@ -105,6 +105,8 @@ struct HopfTrace<'a, 'b> {
     z0: Vector3<f64>,
     /// The last point kept (scaled).
     z: Vector3<f64>,
+    /// The direction the current leg started in (scaled).
+    dir0: Vector3<f64>,
 }
 
 impl<'a, 'b> HopfTrace<'a, 'b> {
@@ -118,6 +120,7 @@ impl<'a, 'b> HopfTrace<'a, 'b> {
             u0,
             z0,
             z: z0,
+            dir0: Vector3::zeros(),
         }
     }
 
@@ -171,12 +174,19 @@ impl<'a, 'b> BranchProblem for HopfTrace<'a, 'b> {
             });
         }
         let moved = (x - self.z).norm();
+        // back near the seed but going the other way: the other side of a narrow island
+        // passing by, not the curve closing on itself
+        let against = (x - self.z).dot(&self.dir0) < 0.0;
         self.z = x;
         Ok(Located::Inside {
             point: pt,
             progress: Some(Progress {
                 moved,
-                to_start: (self.z - self.z0).norm(),
+                to_start: if against {
+                    f64::INFINITY
+                } else {
+                    (self.z - self.z0).norm()
+                },
             }),
         })
     }
@@ -191,6 +201,7 @@ impl TwoWay for HopfTrace<'_, '_> {
         let r0 = Vector3::new(j0[(0, 0)], j0[(0, 1)], j0[(0, 2)]);
         let r1 = Vector3::new(j0[(1, 0)], j0[(1, 1)], j0[(1, 2)]);
         let t0 = r0.cross(&r1) * sense;
+        self.dir0 = t0;
         let direction =
             DVector::from_vec(vec![t0[0] * scale[0], t0[1] * scale[1], t0[2] * scale[2]]);
         self.z = self.z0;

@@ -246,9 +246,11 @@ impl SurfaceBuilder {
         let slice = match SurfaceSlice::trace(&self.spec, k, prev) {
             Ok(s) => s,
             Err(e) => {
-                self.whole
-                    .notes
-                    .push(format!("slice {k} ({} = {}): {e}", self.spec.third, self.spec.value(k)));
+                self.whole.notes.push(format!(
+                    "slice {k} ({} = {}): {e}",
+                    self.spec.third,
+                    self.spec.value(k)
+                ));
                 SurfaceSlice {
                     index: k,
                     p: self.spec.value(k),
@@ -336,7 +338,9 @@ impl SurfaceBuilder {
             .meshes
             .iter()
             .enumerate()
-            .filter(|(i, m)| m.vertices.len() > r.vertices[*i] || m.triangles.len() > r.triangles[*i])
+            .filter(|(i, m)| {
+                m.vertices.len() > r.vertices[*i] || m.triangles.len() > r.triangles[*i]
+            })
             .map(|(i, m)| MeshPiece {
                 kind: m.kind,
                 first_vertex: r.vertices[i],
@@ -358,7 +362,11 @@ impl SurfaceBuilder {
             new_slices: w.slices[r.slices..].to_vec(),
             pieces,
             counts,
-            regions: if w.done { w.regions.clone() } else { Vec::new() },
+            regions: if w.done {
+                w.regions.clone()
+            } else {
+                Vec::new()
+            },
             parameter_surfaces: if w.done {
                 w.parameter_surfaces.clone()
             } else {

@@ -65,7 +65,12 @@ impl SurfaceCounts {
         if cells.0 == 0 || cells.1 == 0 {
             return SurfaceCounts::default();
         }
-        let spec = chart_spec(ModelParams::new(crate::model::ModelKind::Brush), v_range, l_range, cells);
+        let spec = chart_spec(
+            ModelParams::new(crate::model::ModelKind::Brush),
+            v_range,
+            l_range,
+            cells,
+        );
         SurfaceCounts {
             v: spec.v_axis(),
             l: spec.l_axis(),

@@ -97,4 +97,3 @@ impl From<ParamError> for SurfaceError {
         SurfaceError::Param(e)
     }
 }
-

@@ -65,7 +65,9 @@ impl SurfaceMesh {
         let mut at_edge: BTreeMap<Edge, Vec<usize>> = BTreeMap::new();
         let n = self.vertices.len();
         for t in &self.triangles {
-            if t.iter().any(|&i| i as usize >= n || !gv[i as usize].is_finite()) {
+            if t.iter()
+                .any(|&i| i as usize >= n || !gv[i as usize].is_finite())
+            {
                 continue;
             }
             let mut crossing: Vec<Edge> = Vec::with_capacity(2);

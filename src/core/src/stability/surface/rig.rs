@@ -185,7 +185,12 @@ impl RigSurfaceSpec {
         let w = (cv + 1) as u32;
         for j in 0..cl as u32 {
             for i in 0..cv as u32 {
-                let (a, b, c, d) = (j * w + i, j * w + i + 1, (j + 1) * w + i, (j + 1) * w + i + 1);
+                let (a, b, c, d) = (
+                    j * w + i,
+                    j * w + i + 1,
+                    (j + 1) * w + i,
+                    (j + 1) * w + i + 1,
+                );
                 triangles.push([a, b, d]);
                 triangles.push([a, d, c]);
             }

@@ -6,9 +6,7 @@
 
 use super::spec::SurfaceSpec;
 use crate::model::ParamError;
-use crate::stability::boundary::{
-    BoundaryCurve, BoundaryPoint, DoubleHopf, boundaries_from,
-};
+use crate::stability::boundary::{BoundaryCurve, BoundaryPoint, DoubleHopf, boundaries_from};
 use serde::{Deserialize, Serialize};
 
 /// Points of a previous curve used as seeds: one every this many.
@@ -49,7 +47,9 @@ impl SurfaceSlice {
                         c.points
                             .iter()
                             .enumerate()
-                            .filter(move |(k, _)| k % SEED_SPACING == SEED_SPACING / 2 || *k + 1 == n)
+                            .filter(move |(k, _)| {
+                                k % SEED_SPACING == SEED_SPACING / 2 || *k + 1 == n
+                            })
                             .map(|(_, q)| *q)
                     })
                     .collect()

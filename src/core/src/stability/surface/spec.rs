@@ -132,7 +132,7 @@ impl SurfaceSpec {
 
     /// Whether slice k is scanned for new curves.
     pub fn is_reseeded(&self, k: usize) -> bool {
-        k == 0 || k + 1 == self.slices || k % self.reseed_every.max(1) == 0
+        k == 0 || k + 1 == self.slices || k.is_multiple_of(self.reseed_every.max(1))
     }
 
     /// Checks every input; the first problem as a typed error.
@@ -160,7 +160,11 @@ impl SurfaceSpec {
                 }
             }
             if b <= a {
-                return Err(SurfaceError::EmptyRange { name, from: a, to: b });
+                return Err(SurfaceError::EmptyRange {
+                    name,
+                    from: a,
+                    to: b,
+                });
             }
         }
         if self.v_range.0 < 0.0 {
@@ -198,7 +202,8 @@ impl SurfaceSpec {
             (
                 "count cells along L",
                 self.count_cells.1 as f64,
-                self.count_cells.1 <= MAX_COUNT_CELLS && (self.count_cells.1 == 0) == (self.count_cells.0 == 0),
+                self.count_cells.1 <= MAX_COUNT_CELLS
+                    && (self.count_cells.1 == 0) == (self.count_cells.0 == 0),
                 "0..=64 (0 with 0 along V)",
             ),
         ];

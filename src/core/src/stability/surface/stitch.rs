@@ -13,6 +13,7 @@
 //! surface's edge open there. Every vertex stays a point of a traced curve.
 
 use crate::stability::boundary::BoundaryKind;
+use std::collections::BTreeSet;
 
 /// Largest scaled distance between matched points of neighbouring slices.
 pub const MATCH: f64 = 0.06;
@@ -136,7 +137,8 @@ fn seg_nearest(p: &[f64; 3], q: &[f64; 3], x: &[f64; 3]) -> (f64, f64) {
     let d = [q[0] - p[0], q[1] - p[1], q[2] - p[2]];
     let len2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     let t = if len2 > 0.0 {
-        (((x[0] - p[0]) * d[0] + (x[1] - p[1]) * d[1] + (x[2] - p[2]) * d[2]) / len2).clamp(0.0, 1.0)
+        (((x[0] - p[0]) * d[0] + (x[1] - p[1]) * d[1] + (x[2] - p[2]) * d[2]) / len2)
+            .clamp(0.0, 1.0)
     } else {
         0.0
     };
@@ -167,7 +169,7 @@ fn ds(c: &SliceCurve, s0: f64, s1: f64) -> f64 {
 }
 
 /// Splits the later curve's matched points into runs (see the module docs).
-fn runs(earlier: &[SliceCurve], b: &SliceCurve, partners: &[Option<Partner>]) -> Vec<Run> {
+fn runs(earlier: &[SliceCurve], b: &SliceCurve, partners: &[Option<Partner>]) -> (Vec<Run>, usize) {
     let n = b.at.len();
     let linked = |j0: usize, j1: usize| match (partners[j0], partners[j1]) {
         (Some(p0), Some(p1)) => {
@@ -238,7 +240,7 @@ fn runs(earlier: &[SliceCurve], b: &SliceCurve, partners: &[Option<Partner>]) ->
             r.s.push(s_end);
         }
     }
-    out
+    (out, start)
 }
 
 /// An unwrapped position brought back onto a loop's range.
@@ -295,13 +297,103 @@ fn stretch(c: &SliceCurve, i0: i64, i1: i64) -> Vec<(u32, [f64; 3])> {
         .collect()
 }
 
+/// Largest share of a curve's points in a gap between two runs that is filled.
+const MAX_GAP_SHARE: f64 = 0.6;
+
+/// A run's sense along its partner: +1, −1, or 0 where it does not move.
+fn sense(r: &Run) -> i64 {
+    let d = r.s[r.s.len() - 1] - r.s[0];
+    if d > 1e-9 {
+        1
+    } else if d < -1e-9 {
+        -1
+    } else {
+        0
+    }
+}
+
+/// Joins the stretches between consecutive runs of a later curve: where its points found no
+/// partner within [`MATCH`] (the tip of an island that shrinks or grows faster than the slices
+/// step, its surface nearly parallel to the slices) or its partners jump, the later points
+/// between two runs are zipped to the earlier curve's points between the runs' ends: along one
+/// partner where both runs go the same way, or from the end of one open partner to the start of
+/// the next where their ends meet (two curves that merge).
+fn fill_gaps(
+    earlier: &[SliceCurve],
+    b: &SliceCurve,
+    rs: &[Run],
+    start: usize,
+    tris: &mut Vec<[u32; 3]>,
+) {
+    let n = b.at.len();
+    let m = rs.len();
+    let pos = |j: usize| (j + n - start) % n;
+    let mut gaps: Vec<(usize, usize)> = (1..m).map(|i| (i - 1, i)).collect();
+    if b.closed && m >= 1 {
+        gaps.push((m - 1, 0));
+    }
+    for (i1, i2) in gaps {
+        let (r1, r2) = (&rs[i1], &rs[i2]);
+        let k_e = pos(r1.points[r1.points.len() - 1]);
+        let mut k_s = pos(r2.points[0]);
+        if i2 <= i1 {
+            k_s += n;
+        }
+        if k_s <= k_e || (k_s - k_e - 1) as f64 > MAX_GAP_SHARE * n as f64 {
+            continue;
+        }
+        let q: Vec<(u32, [f64; 3])> = (k_e..=k_s)
+            .map(|k| {
+                let j = (start + k) % n;
+                (b.vertex[j], b.at[j])
+            })
+            .collect();
+        let (d1, d2) = (sense(r1), sense(r2));
+        let (a1, a2) = (&earlier[r1.partner], &earlier[r2.partner]);
+        let i_b = last_mod(a1, r1.s[r1.s.len() - 1]).round() as i64;
+        let i_c = last_mod(a2, r2.s[0]).round() as i64;
+        let p = if r1.partner == r2.partner {
+            let d = if d1 != 0 { d1 } else { d2 };
+            if d == 0 || d1 * d2 < 0 {
+                continue;
+            }
+            let na = a1.at.len() as i64;
+            let steps = if a1.closed {
+                (d * (i_c - i_b)).rem_euclid(na)
+            } else {
+                d * (i_c - i_b)
+            };
+            if steps < 0 || steps as f64 > MAX_GAP_SHARE * na as f64 {
+                continue;
+            }
+            stretch(a1, i_b, i_b + d * steps)
+        } else {
+            if a1.closed || a2.closed || d1 == 0 || d2 == 0 {
+                continue;
+            }
+            let end1 = if d1 > 0 { a1.at.len() as i64 - 1 } else { 0 };
+            let start2 = if d2 > 0 { 0 } else { a2.at.len() as i64 - 1 };
+            let meet = dist_xy(&a1.at[end1 as usize], &a2.at[start2 as usize]);
+            let share = ((end1 - i_b).abs() + (i_c - start2).abs()) as f64;
+            if meet > 3.0 * MATCH || share > MAX_GAP_SHARE * (a1.at.len() + a2.at.len()) as f64 {
+                continue;
+            }
+            let mut p = stretch(a1, i_b, end1);
+            p.extend(stretch(a2, start2, i_c));
+            p
+        };
+        zip(&p, &q, tris);
+    }
+}
+
 /// The triangles joining the curves of an earlier slice to those of the next, with the caps of
 /// the islands that die or are born between them (see the module docs).
 pub fn stitch(earlier: &[SliceCurve], later: &[SliceCurve]) -> Vec<(BoundaryKind, [u32; 3])> {
     let buckets = Buckets::new(earlier);
     let mut out = Vec::new();
     let mut touched = vec![false; earlier.len()];
-    for b in later {
+    let mut ends: Vec<RunEnds> = Vec::new();
+    for (bi, b) in later.iter().enumerate() {
         let partners: Vec<Option<Partner>> =
             b.at.iter().map(|x| buckets.nearest(b.kind, x)).collect();
         if partners.iter().all(Option::is_none) {
@@ -311,15 +403,20 @@ pub fn stitch(earlier: &[SliceCurve], later: &[SliceCurve]) -> Vec<(BoundaryKind
             continue;
         }
         let mut tris = Vec::new();
-        for r in runs(earlier, b, &partners) {
+        let (rs, start) = runs(earlier, b, &partners);
+        let mut whole = false;
+        for r in &rs {
             let a = &earlier[r.partner];
             touched[r.partner] = true;
-            let q: Vec<(u32, [f64; 3])> = r.points.iter().map(|&j| (b.vertex[j], b.at[j])).collect();
+            let q: Vec<(u32, [f64; 3])> =
+                r.points.iter().map(|&j| (b.vertex[j], b.at[j])).collect();
             let (s0, s1) = (r.s[0], r.s[r.s.len() - 1]);
             let n_a = a.at.len() as f64;
-            let whole_loop = b.closed && a.closed && r.points.len() == b.at.len() && (s1 - s0).abs() > 0.5 * n_a;
+            let whole_loop =
+                b.closed && a.closed && r.points.len() == b.at.len() && (s1 - s0).abs() > 0.5 * n_a;
             if whole_loop {
                 // around the whole loop: both sequences closed back to their starts
+                whole = true;
                 let dir = if s1 >= s0 { 1 } else { -1 };
                 let i0 = s0.round() as i64;
                 let p = stretch(a, i0, i0 + dir * a.at.len() as i64);
@@ -327,14 +424,31 @@ pub fn stitch(earlier: &[SliceCurve], later: &[SliceCurve]) -> Vec<(BoundaryKind
                 q.push(q[0]);
                 zip(&p, &q, &mut tris);
             } else {
-                let p = stretch(a, s0.round() as i64, s1.round() as i64);
-                zip(&p, &q, &mut tris);
+                let (i0, i1) = (s0.round() as i64, s1.round() as i64);
+                zip(&stretch(a, i0, i1), &q, &mut tris);
+                ends.push(RunEnds {
+                    later: bi,
+                    earlier: r.partner,
+                    j: (r.points[0], r.points[r.points.len() - 1]),
+                    i: (i0, i1),
+                });
             }
+        }
+        if !whole {
+            fill_gaps(earlier, b, &rs, start, &mut tris);
         }
         out.extend(tris.into_iter().map(|t| (b.kind, t)));
     }
+    let mut used: BTreeSet<u32> = out.iter().flat_map(|(_, t)| *t).collect();
+    for e in &ends {
+        fans(earlier, later, e, &mut used, &mut out);
+    }
     // the earlier slice's islands that no later point found: they die here
-    for (a, _) in earlier.iter().zip(&touched).filter(|(a, t)| !**t && a.closed) {
+    for (a, _) in earlier
+        .iter()
+        .zip(&touched)
+        .filter(|(a, t)| !**t && a.closed)
+    {
         let near_any = a.at.iter().any(|x| {
             later
                 .iter()
@@ -347,6 +461,90 @@ pub fn stitch(earlier: &[SliceCurve], later: &[SliceCurve]) -> Vec<(BoundaryKind
         }
     }
     out
+}
+
+/// Largest scaled distance of a fan's points from the point they fan to.
+const FAN: f64 = 4.0 * MATCH;
+
+/// A run's ends: the later curve and its first and last point, the earlier curve and the
+/// positions (unwrapped indices) the run's stretch of it starts and ends at.
+struct RunEnds {
+    later: usize,
+    earlier: usize,
+    j: (usize, usize),
+    i: (i64, i64),
+}
+
+/// The points of `c` from index `from` stepping `step` (wrapping on a loop), while unused and
+/// within [`FAN`] of `anchor`, with the start first.
+fn fan_points(
+    c: &SliceCurve,
+    from: i64,
+    step: i64,
+    anchor: &[f64; 3],
+    used: &BTreeSet<u32>,
+) -> Vec<(u32, [f64; 3])> {
+    let n = c.at.len() as i64;
+    let at = |i: i64| -> Option<usize> {
+        if c.closed {
+            Some(i.rem_euclid(n) as usize)
+        } else {
+            (0..n).contains(&i).then_some(i as usize)
+        }
+    };
+    let Some(i0) = at(from) else {
+        return Vec::new();
+    };
+    let mut out = vec![(c.vertex[i0], c.at[i0])];
+    for k in 1..n {
+        let Some(i) = at(from + k * step) else { break };
+        if used.contains(&c.vertex[i]) || dist_xy(&c.at[i], anchor) > FAN {
+            break;
+        }
+        out.push((c.vertex[i], c.at[i]));
+    }
+    out
+}
+
+/// Past a run's ends, the points of either curve that no triangle uses yet (the earlier curve
+/// reaching farther than the later, as where an island's end parts from the window's edge, or
+/// the later reaching farther) fanned to the other curve's end point of the run.
+fn fans(
+    earlier: &[SliceCurve],
+    later: &[SliceCurve],
+    e: &RunEnds,
+    used: &mut BTreeSet<u32>,
+    out: &mut Vec<(BoundaryKind, [u32; 3])>,
+) {
+    let (a, b) = (&earlier[e.earlier], &later[e.later]);
+    let d = (e.i.1 - e.i.0).signum();
+    let na = a.at.len() as i64;
+    let a_at = |i: i64| {
+        let k = if a.closed {
+            i.rem_euclid(na)
+        } else {
+            i.clamp(0, na - 1)
+        } as usize;
+        (a.vertex[k], a.at[k])
+    };
+    let b_at = |j: usize| (b.vertex[j], b.at[j]);
+    // at the run's start (away from it) and at its end
+    for (ia, step_a, jb, step_b) in [(e.i.0, -d, e.j.0, -1i64), (e.i.1, d, e.j.1, 1)] {
+        let anchor_b = b_at(jb);
+        let anchor_a = a_at(ia);
+        if step_a != 0 {
+            let p = fan_points(a, ia, step_a, &anchor_b.1, used);
+            for w in p.windows(2) {
+                out.push((b.kind, [w[0].0, w[1].0, anchor_b.0]));
+                used.insert(w[1].0);
+            }
+        }
+        let q = fan_points(b, jb as i64, step_b, &anchor_a.1, used);
+        for w in q.windows(2) {
+            out.push((b.kind, [w[0].0, w[1].0, anchor_a.0]));
+            used.insert(w[1].0);
+        }
+    }
 }
 
 /// A closed curve's polygon triangulated by ear clipping in the (V, L) window (bounded: each
@@ -381,7 +579,9 @@ pub fn cap(c: &SliceCurve) -> Vec<[u32; 3]> {
                     return true;
                 }
                 let x = &c.at[m];
-                !(sign * cross(a, b, x) > 0.0 && sign * cross(b, d, x) > 0.0 && sign * cross(d, a, x) > 0.0)
+                !(sign * cross(a, b, x) > 0.0
+                    && sign * cross(b, d, x) > 0.0
+                    && sign * cross(d, a, x) > 0.0)
             });
         if empty {
             out.push([c.vertex[ia], c.vertex[ib], c.vertex[ic]]);

@@ -90,4 +90,3 @@ impl fmt::Display for ThirdParam {
         f.write_str(self.name())
     }
 }
-
