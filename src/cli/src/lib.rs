@@ -19,6 +19,7 @@ pub mod output;
 pub mod schema;
 pub mod simulate;
 pub mod sliding_orbits;
+pub mod surface;
 pub mod sweep;
 pub mod tyre_args;
 pub mod tyre_orbits;
@@ -55,6 +56,8 @@ pub enum Command {
     Chart(commands::ChartArgs),
     /// Hopf and saddle-node curves and double-Hopf points of a (V, L) window.
     Boundary(commands::BoundaryArgs),
+    /// Hopf and saddle-node boundary surfaces in (V, L, p) over a third parameter (Figs 4.5, 5.8).
+    Surface(surface::SurfaceArgs),
     /// The rightmost roots along a line of one parameter, or the rig's roots against v (Figs 5.15–5.17).
     Locus(locus::LocusArgs),
     /// The large-L Hopf asymptote V_cr (Fig 4.9, eq 4.53).
@@ -91,6 +94,7 @@ impl Command {
             Command::Crossings(a) => commands::crossings(a),
             Command::Chart(a) => commands::chart(a),
             Command::Boundary(a) => commands::boundary(a),
+            Command::Surface(a) => surface::surface(a),
             Command::Locus(a) => locus::locus(a),
             Command::Asymptote(a) => commands::asymptote(a),
             Command::Stationary(a) => commands::stationary(a),

@@ -19,6 +19,7 @@ pub mod presets;
 pub mod roots;
 pub mod simulate;
 pub mod stationary;
+pub mod surface;
 pub mod sweep;
 pub mod validate;
 
@@ -60,6 +61,7 @@ pub const COMMANDS: &[(&str, SchemaFn)] = &[
     ("hopf", schema::<hopf::HopfOutput>),
     ("criticality", schema::<criticality::CriticalityOutput>),
     ("sweep", schema::<sweep::SweepOutput>),
+    ("surface", schema::<surface::SurfaceOutput>),
     ("validate", schema::<validate::ValidateOutput>),
 ];
 
