@@ -10,4 +10,5 @@ mod charts;
 mod sense_errors;
 mod sim_rigid;
 mod sim_tyre;
+mod surfaces;
 mod tasks;

@@ -24,4 +24,5 @@ mod rig_plane;
 mod sim_rigid;
 mod sim_tyre;
 mod sliding_branch;
+mod surfaces;
 mod validation;

@@ -17,4 +17,5 @@ mod orbit_trolley;
 mod rig_plane;
 mod sim_rigid;
 mod sim_tyre;
+mod surfaces;
 mod sweep_fig_5_23;

@@ -94,6 +94,10 @@ pub struct BoundarySpec {
     pub omega_max: f64,
     /// Rows of L scanned for seeds.
     pub seed_rows: usize,
+    /// Columns of V scanned for saddle-node seeds (D(0; V, L) changing sign along L): the lines
+    /// that run along the rows (L_SN = −1/3 of the undamped brush, (4.48)) no row meets. None by
+    /// default.
+    pub sn_columns: usize,
 }
 
 impl BoundarySpec {
@@ -105,6 +109,7 @@ impl BoundarySpec {
             l_range,
             omega_max: 8.0 * std::f64::consts::PI,
             seed_rows: 32,
+            sn_columns: 0,
         }
     }
 }
@@ -252,11 +257,55 @@ pub fn boundaries_from(
             }
         }
     }
+    for seed in sn_column_seeds(&pb) {
+        if curves.iter().any(|cv| near_curve(&pb, cv, &seed)) {
+            continue;
+        }
+        let curve = trace_sn(&pb, seed);
+        if curve.points.len() >= 2 {
+            curves.push(curve);
+        }
+    }
     let double_hopf = double_hopf_points(&pb, &curves);
     Ok(Boundaries {
         curves,
         double_hopf,
     })
+}
+
+/// Samples of D(0) along each scanned column.
+const COLUMN_SAMPLES: usize = 64;
+
+/// Saddle-node seeds from `spec.sn_columns` columns of fixed V: where D(0; V, L) changes sign
+/// between neighbouring samples of L, corrected onto D(0) = 0 ([`correct_seed`]).
+fn sn_column_seeds(pb: &Problem<'_>) -> Vec<BoundaryPoint> {
+    let spec = pb.spec;
+    let n = spec.sn_columns;
+    let (v0, l0) = (spec.v_range.0, spec.l_range.0);
+    let mut out = Vec::new();
+    for c in 0..n {
+        let v = v0 + (c as f64 + 0.5) * pb.dv / n as f64;
+        let d0 = |l: f64| pb.d(v, l, 0.0).0.re;
+        let mut prev: Option<(f64, f64)> = None;
+        for k in 0..=COLUMN_SAMPLES {
+            let l = l0 + pb.dl * k as f64 / COLUMN_SAMPLES as f64;
+            let d = d0(l);
+            if let Some((lp, dp)) = prev
+                && d.is_finite()
+                && dp.is_finite()
+                && (d > 0.0) != (dp > 0.0)
+            {
+                let approx = BoundaryPoint {
+                    v,
+                    l: lp + (l - lp) * dp / (dp - d),
+                    omega: 0.0,
+                };
+                out.extend(correct_seed(pb, &approx));
+            }
+            prev = Some((l, d));
+        }
+    }
+    out
 }
 
 fn near_curve(pb: &Problem<'_>, c: &BoundaryCurve, p: &BoundaryPoint) -> bool {

@@ -206,7 +206,8 @@ impl RigSurfaceSpec {
     /// The intersections of J_A+'s parameter surface with the boundary meshes: the contour
     /// ζ = ζ_rig(L) of each mesh, kept within the rig's (v, l) window, each point corrected onto
     /// the exact boundary along its row (`window`: the boundary surfaces' (V, L) window and
-    /// ω_max). A point whose correction fails splits its curve.
+    /// ω_max). A point whose correction fails, or that lies outside the rig's window or below the
+    /// accepted V ≥ 1e-4, splits its curve.
     pub fn intersections(
         &self,
         extra_inertia_kgm2: f64,
@@ -219,6 +220,7 @@ impl RigSurfaceSpec {
         let (l0, l1) = self.caster_range_m;
         let (v_range, l_range, omega_max) = window;
         let unit = |big_l: f64| plane.params_at(1.0, big_l * a).ok();
+        let v_floor = crate::model::params::range("V").map_or(0.0, |r| r.min);
         let mut out = Vec::new();
         for mesh in meshes {
             let g = |x: &[f64; 3]| unit(x[1]).map_or(f64::NAN, |u| x[2] - u.zeta);
@@ -242,7 +244,13 @@ impl RigSurfaceSpec {
                         let exact = correct_on_row(&spec, &approx)?;
                         let speed = exact.v / u.v;
                         let caster = q.l * a;
-                        let inside = speed >= v0 && speed <= v1 && caster >= l0 && caster <= l1;
+                        // within the rig's window and the model's accepted V (≥ 1e-4: the
+                        // crossings' frequencies grow like 1/V below it, (4.53))
+                        let inside = speed >= v0
+                            && speed <= v1
+                            && caster >= l0
+                            && caster <= l1
+                            && exact.v >= v_floor;
                         inside.then_some(RigCrossing {
                             v: exact.v,
                             l: exact.l,

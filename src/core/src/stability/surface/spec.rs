@@ -13,6 +13,10 @@ use serde::{Deserialize, Serialize};
 /// nothing a 3-D view shows).
 pub const MAX_SLICES: usize = 201;
 
+/// Columns scanned for saddle-node lines on a scanned slice (they may run along the rows: the
+/// undamped brush's L_SN = −1/3, (4.48)).
+pub const SN_COLUMNS: usize = 4;
+
 /// Most count cells per side of a slice.
 pub const MAX_COUNT_CELLS: usize = 64;
 
@@ -125,6 +129,7 @@ impl SurfaceSpec {
     pub fn boundary_spec(&self, p: f64, seed_rows: usize) -> BoundarySpec {
         BoundarySpec {
             seed_rows,
+            sn_columns: if seed_rows > 0 { SN_COLUMNS } else { 0 },
             omega_max: self.omega_max,
             ..BoundarySpec::new(self.params_at(p), self.v_range, self.l_range)
         }
