@@ -13,16 +13,19 @@ use crate::continuation::{
 };
 use crate::model::{ModelParams, ParamError};
 use nalgebra::{DMatrix, DVector, Matrix3, Vector2, Vector3};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::convert::Infallible;
 use trace::{trace_hopf, trace_sn};
 
+mod correct;
 mod double_hopf;
 mod trace;
+pub use correct::correct_on_row;
+use correct::correct_seed;
 use double_hopf::double_hopf_points;
 
 /// Kind of a boundary.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum BoundaryKind {
@@ -33,7 +36,7 @@ pub enum BoundaryKind {
 }
 
 /// One point of a boundary curve.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BoundaryPoint {
     /// V.
     #[serde(rename = "V")]
@@ -46,7 +49,7 @@ pub struct BoundaryPoint {
 }
 
 /// A traced curve.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BoundaryCurve {
     /// Hopf or saddle-node.
     pub kind: BoundaryKind,
@@ -55,7 +58,7 @@ pub struct BoundaryCurve {
 }
 
 /// A double-Hopf point: two pairs ±iω1, ±iω2 at once.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DoubleHopf {
     /// V.
     #[serde(rename = "V")]
@@ -70,7 +73,7 @@ pub struct DoubleHopf {
 }
 
 /// Boundaries of one window.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Boundaries {
     /// The curves.
     pub curves: Vec<BoundaryCurve>,
@@ -91,6 +94,10 @@ pub struct BoundarySpec {
     pub omega_max: f64,
     /// Rows of L scanned for seeds.
     pub seed_rows: usize,
+    /// Columns of V scanned for saddle-node seeds (D(0; V, L) changing sign along L): the lines
+    /// that run along the rows (L_SN = −1/3 of the undamped brush, (4.48)) no row meets. None by
+    /// default.
+    pub sn_columns: usize,
 }
 
 impl BoundarySpec {
@@ -102,6 +109,7 @@ impl BoundarySpec {
             l_range,
             omega_max: 8.0 * std::f64::consts::PI,
             seed_rows: 32,
+            sn_columns: 0,
         }
     }
 }
@@ -182,6 +190,19 @@ impl Problem<'_> {
 
 /// Traces every Hopf and saddle-node boundary in the window and finds their double-Hopf points.
 pub fn boundaries(spec: &BoundarySpec) -> Result<Boundaries, ParamError> {
+    boundaries_from(spec, &[])
+}
+
+/// [`boundaries`] through given seeds first: approximate boundary points (a neighbouring slice's
+/// curves when a third parameter changes, `stability::surface`), each corrected onto the exact
+/// curve at `spec`'s parameters ([`correct_on_row`], or along a column of fixed V where the curve
+/// runs along the row) and traced unless it lies on a curve already traced; then the
+/// `spec.seed_rows` row scans (none with 0) for the curves the seeds missed. A seed that does not
+/// converge inside the window and 0 < ω ≤ ω_max is dropped.
+pub fn boundaries_from(
+    spec: &BoundarySpec,
+    seeds: &[BoundaryPoint],
+) -> Result<Boundaries, ParamError> {
     let (v0, v1) = spec.v_range;
     let (l0, l1) = spec.l_range;
     spec.base.at(v1, l1).validate()?;
@@ -191,6 +212,22 @@ pub fn boundaries(spec: &BoundarySpec) -> Result<Boundaries, ParamError> {
         dl: l1 - l0,
     };
     let mut curves: Vec<BoundaryCurve> = Vec::new();
+    for approx in seeds {
+        let Some(seed) = correct_seed(&pb, approx) else {
+            continue;
+        };
+        if curves.iter().any(|cv| near_curve(&pb, cv, &seed)) {
+            continue;
+        }
+        let curve = if seed.omega == 0.0 {
+            trace_sn(&pb, seed)
+        } else {
+            trace_hopf(&pb, seed)
+        };
+        if curve.points.len() >= 2 {
+            curves.push(curve);
+        }
+    }
     let v_start = v0 + 1e-3 * (v1 - v0);
     for r in 0..spec.seed_rows {
         let l = l0 + (r as f64 + 0.5) * (l1 - l0) / spec.seed_rows as f64;
@@ -220,11 +257,55 @@ pub fn boundaries(spec: &BoundarySpec) -> Result<Boundaries, ParamError> {
             }
         }
     }
+    for seed in sn_column_seeds(&pb) {
+        if curves.iter().any(|cv| near_curve(&pb, cv, &seed)) {
+            continue;
+        }
+        let curve = trace_sn(&pb, seed);
+        if curve.points.len() >= 2 {
+            curves.push(curve);
+        }
+    }
     let double_hopf = double_hopf_points(&pb, &curves);
     Ok(Boundaries {
         curves,
         double_hopf,
     })
+}
+
+/// Samples of D(0) along each scanned column.
+const COLUMN_SAMPLES: usize = 64;
+
+/// Saddle-node seeds from `spec.sn_columns` columns of fixed V: where D(0; V, L) changes sign
+/// between neighbouring samples of L, corrected onto D(0) = 0 ([`correct_seed`]).
+fn sn_column_seeds(pb: &Problem<'_>) -> Vec<BoundaryPoint> {
+    let spec = pb.spec;
+    let n = spec.sn_columns;
+    let (v0, l0) = (spec.v_range.0, spec.l_range.0);
+    let mut out = Vec::new();
+    for c in 0..n {
+        let v = v0 + (c as f64 + 0.5) * pb.dv / n as f64;
+        let d0 = |l: f64| pb.d(v, l, 0.0).0.re;
+        let mut prev: Option<(f64, f64)> = None;
+        for k in 0..=COLUMN_SAMPLES {
+            let l = l0 + pb.dl * k as f64 / COLUMN_SAMPLES as f64;
+            let d = d0(l);
+            if let Some((lp, dp)) = prev
+                && d.is_finite()
+                && dp.is_finite()
+                && (d > 0.0) != (dp > 0.0)
+            {
+                let approx = BoundaryPoint {
+                    v,
+                    l: lp + (l - lp) * dp / (dp - d),
+                    omega: 0.0,
+                };
+                out.extend(correct_seed(pb, &approx));
+            }
+            prev = Some((l, d));
+        }
+    }
+    out
 }
 
 fn near_curve(pb: &Problem<'_>, c: &BoundaryCurve, p: &BoundaryPoint) -> bool {
