@@ -5,8 +5,8 @@
 pub mod phase_scene;
 pub mod phase_view;
 pub mod scene;
-pub mod surface_view;
 pub mod surface_scene;
+pub mod surface_view;
 pub mod tyre_view;
 
 pub use phase_scene::{OrbitCamera, PhaseCurve};

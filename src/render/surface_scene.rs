@@ -105,7 +105,11 @@ pub fn shade_color(t: f64) -> [f32; 3] {
         [0.40, 0.80, 0.20],
         [0.98, 0.90, 0.10],
     ];
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 };
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let x = t * (STOPS.len() - 1) as f64;
     let i = (x.floor() as usize).min(STOPS.len() - 2);
     let f = (x - i as f64) as f32;
@@ -146,7 +150,11 @@ impl<'a> Projection<'a> {
         let a = w / h;
         // the cube's diagonal (√3) fits the shorter side at zoom 1
         let fit = 0.95 / 3f64.sqrt() * cam.zoom;
-        let (fx, fy) = if a >= 1.0 { (fit / a, fit) } else { (fit, fit * a) };
+        let (fx, fy) = if a >= 1.0 {
+            (fit / a, fit)
+        } else {
+            (fit, fit * a)
+        };
         Projection {
             scene,
             cam,
@@ -216,7 +224,13 @@ impl<'a> Projection<'a> {
         self.box_edges(&mut out);
         if let Some(p) = self.scene.slice {
             let [(v0, v1), (l0, l1), _] = self.scene.window;
-            let c = [[v0, l0, p], [v1, l0, p], [v1, l1, p], [v0, l1, p], [v0, l0, p]];
+            let c = [
+                [v0, l0, p],
+                [v1, l0, p],
+                [v1, l1, p],
+                [v0, l1, p],
+                [v0, l0, p],
+            ];
             self.polyline(&c, PLANE_EDGE, 1.5, &mut out);
         }
         for c in &self.scene.curves {
@@ -279,7 +293,8 @@ impl<'a> Projection<'a> {
                 };
                 [rgb[0] * light, rgb[1] * light, rgb[2] * light, s.color[3]]
             };
-            let to_ndc = |v: [f64; 3]| [(v[0] * self.scale[0]) as f32, (v[1] * self.scale[1]) as f32];
+            let to_ndc =
+                |v: [f64; 3]| [(v[0] * self.scale[0]) as f32, (v[1] * self.scale[1]) as f32];
             out.push(Tri {
                 pos: [to_ndc(a), to_ndc(b), to_ndc(c)],
                 color: [colour(i), colour(j), colour(k)],
@@ -320,7 +335,10 @@ impl<'a> Projection<'a> {
             let (a, _) = self.ndc(w[0]);
             let (b, _) = self.ndc(w[1]);
             // the segment's normal in points, back to NDC
-            let (dx, dy) = ((b[0] - a[0]) / self.per_point[0], (b[1] - a[1]) / self.per_point[1]);
+            let (dx, dy) = (
+                (b[0] - a[0]) / self.per_point[0],
+                (b[1] - a[1]) / self.per_point[1],
+            );
             let len = (dx * dx + dy * dy).sqrt();
             if len <= 0.0 {
                 continue;

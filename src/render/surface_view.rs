@@ -113,7 +113,10 @@ pub fn paint_surfaces(
             );
         let c = v.color.map(|x| (x.clamp(0.0, 1.0) * 255.0) as u8);
         let i = mesh.vertices.len() as u32;
-        mesh.colored_vertex(at, egui::Color32::from_rgba_unmultiplied(c[0], c[1], c[2], c[3]));
+        mesh.colored_vertex(
+            at,
+            egui::Color32::from_rgba_unmultiplied(c[0], c[1], c[2], c[3]),
+        );
         mesh.indices.push(i);
     }
     ui.painter().add(egui::Shape::mesh(mesh));

@@ -140,12 +140,22 @@ impl ExplorerApp {
                         .as_ref()
                         .map(|m| &m.senses)
                         .filter(|s| s.target().is_some());
-                    if let Some(s) = senses {
-                        crate::app::tyre_nonlinear::sense_view::senses_status_ui(ui, s);
-                    }
+                    let export = senses.and_then(|s| {
+                        crate::app::tyre_nonlinear::sense_view::senses_status_ui(ui, s)
+                    });
                     moved = self
                         .chart_view
                         .chart_ui(ui, &self.chart, &mut self.state, senses);
+                    if let Some(s) = senses {
+                        let chart = crate::app::widgets::handles::rect_of(ui.ctx(), "view.chart");
+                        crate::app::export::request::on_export(ui, export, "senses", chart, || {
+                            crate::app::export::linear_csv::senses_table(
+                                &s.sensed_in_order,
+                                &s.bautin_points,
+                                &s.zones,
+                            )
+                        });
+                    }
                 },
             );
             if !self.state.nonlinear_mode && (beside || below) {

@@ -401,7 +401,10 @@ impl eframe::App for ExplorerApp {
                 ui.ctx().request_repaint();
             }
             // the boundary surfaces: in the pool, or here with what is left of the budget
-            if self.surface.advance(analysis.saturating_sub(start.elapsed()), &mut self.pool) {
+            if self
+                .surface
+                .advance(analysis.saturating_sub(start.elapsed()), &mut self.pool)
+            {
                 ui.ctx().request_repaint();
             }
             if ctx.input(|i| i.key_pressed(egui::Key::Space))

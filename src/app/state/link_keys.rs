@@ -302,7 +302,9 @@ pub const LINK_KEYS: &[LinkKey] = &[
         },
         in_lessons: false,
     },
-    number!("surffrom", false, |s| s.surface.from, |s, x| s.surface.from = x),
+    number!("surffrom", false, |s| s.surface.from, |s, x| s
+        .surface
+        .from = x),
     number!("surfto", false, |s| s.surface.to, |s, x| s.surface.to = x),
     number!("surfn", false, |s| s.surface.slices as f64, |s, x| s
         .surface

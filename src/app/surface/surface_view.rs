@@ -62,7 +62,10 @@ pub fn scene_of(surfaces: &Surfaces, state: &ExplorerState, by_omega: bool) -> S
     let kind = state.params.kind;
     let p_now = s.third.get(&state.params);
     // the colour bar's range: the Hopf vertices' frequencies
-    let hopf = surfaces.meshes.iter().find(|m| m.kind == BoundaryKind::Hopf);
+    let hopf = surfaces
+        .meshes
+        .iter()
+        .find(|m| m.kind == BoundaryKind::Hopf);
     let (f_lo, f_hi) = hopf.map_or((0.0, 1.0), |m| {
         m.vertices
             .iter()
@@ -331,7 +334,7 @@ impl SurfaceView {
         }
         // the largest regions' unstable-root counts (0: stable)
         let mut regions = surfaces.regions.clone();
-        regions.sort_by(|a, b| b.cells.cmp(&a.cells));
+        regions.sort_by_key(|r| std::cmp::Reverse(r.cells));
         for r in regions.iter().take(6) {
             let c = if r.unstable == 0 {
                 egui::Color32::from_rgb(120, 200, 255)

@@ -74,7 +74,11 @@ pub fn senses_overlay(plot: &mut PlotUi<'_>, job: &SenseJob) {
 
 /// The senses' status: progress and mesh on one row, the legend of the lines (coloured, with
 /// the counts) on the next.
-pub fn senses_status_ui(ui: &mut egui::Ui, job: &SenseJob) {
+pub fn senses_status_ui(
+    ui: &mut egui::Ui,
+    job: &SenseJob,
+) -> Option<crate::app::export::request::ExportFormat> {
+    let mut export = None;
     let (sup, sub, none) = job.counts();
     let all = job.points.len();
     ui.horizontal(|ui| {
@@ -85,16 +89,9 @@ pub fn senses_status_ui(ui: &mut egui::Ui, job: &SenseJob) {
                 .text(format!("senses {}/{all}", job.done)),
         );
         crate::app::widgets::handles::mark(ui, "senses.progress", bar.rect);
-        // the senses are drawn over the chart: the PNG is the chart's, with them
-        let export = crate::app::export::request::export_buttons_ui(ui, "senses");
-        let chart = crate::app::widgets::handles::rect_of(ui.ctx(), "view.chart");
-        crate::app::export::request::on_export(ui, export, "senses", chart, || {
-            crate::app::export::linear_csv::senses_table(
-                &job.sensed_in_order,
-                &job.bautin_points,
-                &job.zones,
-            )
-        });
+        // the senses are drawn over the chart: their PNG and SVG are the chart's, with them
+        // (carried out by the caller once the chart is drawn)
+        export = crate::app::export::request::export_buttons_ui(ui, "senses");
         if let Some((d, n)) = job.zone_progress() {
             ui.add(
                 egui::ProgressBar::new(d as f32 / n.max(1) as f32)
@@ -131,4 +128,5 @@ pub fn senses_status_ui(ui: &mut egui::Ui, job: &SenseJob) {
             );
         }
     });
+    export
 }

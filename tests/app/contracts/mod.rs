@@ -15,6 +15,7 @@ mod nonlinear;
 mod png_export;
 mod pool;
 mod render_scene;
+mod surface_scene;
 mod ticks;
 mod tyre_branches;
 mod tyre_nonlinear;
