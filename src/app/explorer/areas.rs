@@ -133,8 +133,11 @@ impl ExplorerApp {
                 egui::Layout::top_down(egui::Align::Min),
                 |ui| {
                     ui.set_min_size(chart_size);
-                    let h = (chart_size.y * 0.2).clamp(60.0, 160.0);
-                    frequency_panel_ui(ui, &self.chart, &self.state, h);
+                    // the frequency panel only where it has room for numbers on its axis (issue 23)
+                    if chart_size.y >= 320.0 {
+                        let h = (chart_size.y * 0.2).clamp(72.0, 160.0);
+                        frequency_panel_ui(ui, &self.chart, &self.state, h);
+                    }
                     let senses = self
                         .tyre_nl
                         .as_ref()

@@ -222,7 +222,9 @@ pub fn simulation_panel_ui(
             tyre_hero_ui(ui, job, state, gpu, hero, r.size())
         });
     }
-    let columns = if plots.width() / 4.0 >= 150.0 { 4 } else { 2 };
+    // four in a row only where each keeps room for two numbers on its time axis (≥ 80 points
+    // apart, issue 23): on a laptop two rows of two
+    let columns = if plots.width() / 4.0 >= 220.0 { 4 } else { 2 };
     let wf = state.sim.waterfall.then_some(waterfall);
     let force = state.sim.force_plot;
     fixed_rect_ui(ui, plots, |ui| {
