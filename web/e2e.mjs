@@ -295,6 +295,67 @@ try {
   check('clicking the chart moves the operating point', d3.params !== d2.params, `${d2.params} → ${d3.params}`);
   await shot(page, '03-point-moved.png');
   await page.close();
+  // the boundary surfaces' 3-D view (issue 22), in both builds: the Fig 4.5 preset puts it in the
+  // root locus's place and computes its 41 slices in the pool, drawn as they come; it renders
+  // (non-blank) at laptop and projector sizes; a drag turns it; the ζ slider moves its slice plane
+  {
+    const { page: ps } = await openPage();
+    const sfield = (d, k) => Number((new RegExp(`(?:^|:)${k}=([-\\d.]+)`).exec(d.surface || '') || [])[1]);
+    const t0 = Date.now();
+    await clickWidget(ps, 'preset.fig45');
+    let done = true;
+    await ps.waitForFunction(() => /slices=41\/41:pending=false/.test(document.body.dataset.surface || ''), null, { timeout: 180000 }).catch(() => { done = false; });
+    await frames(ps, 3, 30000);
+    const d0 = await data(ps);
+    check('the Fig 4.5 preset computes the brush tyre\'s boundary surfaces in (V, L, ζ) (41 slices)', done && /^brush:/.test(d0.params || '') && sfield(d0, 'triangles') > 500 && !/error=true/.test(d0.surface || ''),
+      `${d0.surface}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the click`);
+    for (const [w, h, label] of [[W, H, 'laptop'], [1920, 1080, 'projector']]) {
+      if (w !== W) { await ps.setViewportSize({ width: w, height: h }); await frames(ps, 3, 15000); }
+      const img = await shot(ps, `30-surfaces-${label}${smoke ? '-' + build : ''}.png`);
+      const box = (await widget(ps, 'view.surface')).box;
+      const st = regionStats(img, ...box);
+      check(`the 3-D view of the surfaces renders (${label}, ${w}x${h})`, st.colors > 12, `${st.colors} colours in ${box.join(',')}`);
+    }
+    await ps.setViewportSize({ width: W, height: H });
+    await frames(ps, 3, 15000);
+    const before = await data(ps);
+    const imgA = await shot(ps, '31-surfaces-before-drag.png');
+    const v = await widget(ps, 'view.surface');
+    await ps.mouse.move(v.cx, v.cy + 40);
+    await ps.mouse.down();
+    for (let k = 1; k <= 6; k++) await ps.mouse.move(v.cx + 20 * k, v.cy + 40 + 4 * k);
+    await ps.mouse.up();
+    await ps.waitForFunction((y) => !(document.body.dataset.surface || '').includes(`yaw=${y}:`), sfield(before, 'yaw').toFixed(3), { timeout: 15000 }).catch(() => {});
+    await frames(ps, 2, 15000);
+    const after = await data(ps);
+    const imgB = await shot(ps, '32-surfaces-dragged.png');
+    const moved = diffFraction(imgA, imgB, ...v.box);
+    check('a drag turns the 3-D view', sfield(after, 'yaw') !== sfield(before, 'yaw') && moved > 0.01,
+      `yaw ${sfield(before, 'yaw')} → ${sfield(after, 'yaw')}, ${(100 * moved).toFixed(1)} % of its pixels changed; scene built in ${sfield(after, 'buildMs')} ms (${sfield(after, 'triangles')} triangles)`);
+    const rail = (await widget(ps, 'slider.zeta')).at(0.08);
+    await ps.mouse.click(rail.x, rail.y);
+    await ps.waitForFunction((z) => !(document.body.dataset.surface || '').includes(`slice=${z}:`), sfield(after, 'slice').toFixed(5), { timeout: 15000 }).catch(() => {});
+    const moved2 = await data(ps);
+    check('the ζ slider moves the slice plane (the surfaces stay)', sfield(moved2, 'slice') !== sfield(after, 'slice') && /slices=41\/41/.test(moved2.surface || ''),
+      `slice ζ ${sfield(after, 'slice')} → ${sfield(moved2, 'slice')}; ${moved2.params}`);
+    await shot(ps, '33-surfaces-slice-moved.png');
+    if (!smoke) {
+      // Fig 5.8: the steer model with the rig's parameter surfaces and their intersection curves
+      const t1 = Date.now();
+      await clickWidget(ps, 'preset.fig58');
+      let done58 = true;
+      await ps.waitForFunction(() => /pending=false/.test(document.body.dataset.surface || '') && /intersections=[1-9]/.test(document.body.dataset.surface || ''), null, { timeout: 240000 }).catch(() => { done58 = false; });
+      await frames(ps, 3, 30000);
+      const d58 = await data(ps);
+      check('the Fig 5.8 preset computes the steer model\'s surfaces with the rig\'s parameter surfaces and their intersections', done58 && /^steer:/.test(d58.params || ''),
+        `${d58.surface}; ${((Date.now() - t1) / 1000).toFixed(1)} s after the click`);
+      await shot(ps, '34-fig-5-8.png');
+      await ps.setViewportSize({ width: 1920, height: 1080 });
+      await frames(ps, 3, 15000);
+      await shot(ps, '35-fig-5-8-projector.png');
+    }
+    await ps.close();
+  }
   // everything else: the full run only
   if (!smoke) {
 

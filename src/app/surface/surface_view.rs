@@ -21,7 +21,7 @@ use web_time::Instant;
 
 const HOPF: [f32; 4] = [0.80, 0.22, 0.18, 0.55];
 const SADDLE_NODE: [f32; 4] = [0.15, 0.65, 0.30, 0.55];
-const RIG: [f32; 4] = [0.55, 0.60, 0.75, 0.28];
+const RIG: [f32; 4] = [0.55, 0.75, 0.95, 0.38];
 const INTERSECTION: [f32; 4] = [0.05, 0.05, 0.08, 1.0];
 
 /// What a scene was built for: when any of it changes, the scene is built again.

@@ -1,0 +1,18 @@
+import { launchChromium } from './chromium.mjs';
+import { serveDist } from './static_server.mjs';
+const [preset, out, w, h] = [process.argv[2], process.argv[3], Number(process.argv[4] || 1400), Number(process.argv[5] || 900)];
+const { server, base } = await serveDist();
+const browser = await launchChromium('webgpu');
+const page = await browser.newPage({ viewport: { width: w, height: h } });
+page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') console.log('console:', m.text()); });
+await page.goto(base);
+await page.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
+const r = await page.evaluate((n) => { const c = document.querySelector('canvas').getBoundingClientRect(); const w = JSON.parse(document.body.dataset.widgets || '{}')[n]; return w ? [w[0] + c.left + w[2] / 2, w[1] + c.top + w[3] / 2] : null; }, preset);
+await page.mouse.click(r[0], r[1]);
+const t0 = Date.now();
+await page.waitForFunction(() => /pending=false/.test(document.body.dataset.surface || ''), null, { timeout: 300000 }).catch(() => console.log('timeout'));
+console.log('done after', (Date.now() - t0) / 1000, 's');
+await page.waitForTimeout(1500);
+console.log((await page.evaluate(() => document.body.dataset.surface)));
+await page.screenshot({ path: out });
+await browser.close(); server.close();
