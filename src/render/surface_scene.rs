@@ -210,10 +210,16 @@ impl<'a> Projection<'a> {
                 });
             }
         }
-        // back to front; ties in a stable order (the input's), so a frame is reproducible
-        tris.sort_by(|a, b| b.depth.total_cmp(&a.depth));
+        // back to front, ties in the input's order (a frame is reproducible); the small keys are
+        // sorted, not the triangles (a 22 000-triangle scene sorts in ≈ 2 ms natively)
+        let mut order: Vec<(f64, u32)> = tris
+            .iter()
+            .enumerate()
+            .map(|(i, t)| (t.depth, i as u32))
+            .collect();
+        order.sort_unstable_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
         let mut out = Vec::with_capacity(3 * tris.len() + 1024);
-        for t in &tris {
+        for t in order.iter().map(|&(_, i)| &tris[i as usize]) {
             for k in 0..3 {
                 out.push(Vertex {
                     pos: t.pos[k],
@@ -261,6 +267,13 @@ impl<'a> Projection<'a> {
         let n = s.vertices.len();
         let units: Vec<[f64; 3]> = s.vertices.iter().map(|p| self.unit(*p)).collect();
         let views: Vec<[f64; 3]> = units.iter().map(|u| self.cam.view(*u)).collect();
+        // each vertex's colour before the light: its shade's, or the surface's
+        let base: Vec<[f32; 3]> = (0..n)
+            .map(|v| match s.shade.get(v) {
+                Some(t) => shade_color(*t),
+                None => [s.color[0], s.color[1], s.color[2]],
+            })
+            .collect();
         for t in &s.triangles {
             let [i, j, k] = t.map(|x| x as usize);
             if i >= n || j >= n || k >= n {
@@ -287,10 +300,7 @@ impl<'a> Projection<'a> {
             };
             let light = (0.35 + 0.65 * facing) as f32;
             let colour = |v: usize| -> [f32; 4] {
-                let rgb = match s.shade.get(v) {
-                    Some(t) => shade_color(*t),
-                    None => [s.color[0], s.color[1], s.color[2]],
-                };
+                let rgb = base[v];
                 [rgb[0] * light, rgb[1] * light, rgb[2] * light, s.color[3]]
             };
             let to_ndc =

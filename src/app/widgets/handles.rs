@@ -40,7 +40,8 @@ impl Handles {
     }
 
     /// A JSON object `{"name":[x,y,w,h],...}`; screen values are multiplied by `scale` (CSS pixels
-    /// per egui point) and rounded to 0.1, data windows (`*.data`) are written as they are.
+    /// per egui point) and rounded to 0.1, data windows (`*.data`) and tick counts (`*.ticks`) are
+    /// written as they are.
     pub fn to_json(&self, scale: f32) -> String {
         let mut out = String::from("{");
         for (i, (name, v)) in self.entries.iter().enumerate() {
@@ -54,7 +55,8 @@ impl Handles {
                 if j > 0 {
                     out.push(',');
                 }
-                let x = if name.ends_with(".data") {
+                // data windows and tick counts are not screen values
+                let x = if name.ends_with(".data") || name.ends_with(".ticks") {
                     *x
                 } else {
                     (x * scale * 10.0).round() / 10.0

@@ -10,7 +10,7 @@ use egui_plot::{GridInput, GridMark, Plot};
 /// The plot with 1–2–5 grid steps and their numbers on both axes.
 pub fn nice_ticks(plot: Plot<'_>) -> Plot<'_> {
     plot.x_grid_spacer(nice_marks)
-        .y_grid_spacer(nice_marks)
+        .y_grid_spacer(nice_marks_y)
         .x_axis_formatter(|m, _| tick_label(m.value, m.step_size))
         .y_axis_formatter(|m, _| tick_label(m.value, m.step_size))
 }
@@ -53,17 +53,13 @@ const LABEL_SPACING_MIN: (f64, f64) = (60.0, 20.0);
 pub fn labelled_ticks(t: &egui_plot::PlotTransform) -> (usize, usize) {
     let frame = t.frame();
     let b = t.bounds();
-    let count = |lo: f64, hi: f64, px: f64, min_label: f64| -> usize {
+    let count = |lo: f64, hi: f64, px: f64, min_label: f64, factors: [f64; 3]| -> usize {
         if !(px > 0.0 && hi > lo) {
             return 0;
         }
         let per_px = (hi - lo) / px;
         let base = per_px * MIN_LINE_SPACING;
-        let steps = [
-            nice_step(base),
-            nice_step(3.0 * base),
-            nice_step(10.0 * base),
-        ];
+        let steps = steps_of(base, factors);
         let Some(step) = steps.iter().find(|s| **s / per_px > min_label) else {
             return 0;
         };
@@ -76,30 +72,48 @@ pub fn labelled_ticks(t: &egui_plot::PlotTransform) -> (usize, usize) {
             b.max()[0],
             frame.width() as f64,
             LABEL_SPACING_MIN.0,
+            X_FACTORS,
         ),
         count(
             b.min()[1],
             b.max()[1],
             frame.height() as f64,
             LABEL_SPACING_MIN.1,
+            Y_FACTORS,
         ),
     )
 }
 
-/// The grid marks: minor lines at the finest sensible 1–2–5 step (egui_plot's base step, its
+/// The x grid's steps over egui_plot's base step: minor, medium, labelled (≥ 80 points apart).
+const X_FACTORS: [f64; 3] = [1.0, 3.0, 10.0];
+/// The y grid's: y labels need only 20 points (one line of text), so a short plot (a projector's
+/// 69-point-high contact line over ±300 mm) keeps two or three numbers: steps 1–2–5 × base.
+const Y_FACTORS: [f64; 3] = [1.0, 2.0, 5.0];
+
+/// The 1–2–5 steps at or above `base` × each factor.
+fn steps_of(base: f64, factors: [f64; 3]) -> [f64; 3] {
+    factors.map(|f| nice_step(f * base))
+}
+
+/// The x grid marks: minor lines at the finest sensible 1–2–5 step (egui_plot's base step, its
 /// minimum line spacing), medium at ≥ 3× it, labelled at ≥ 10× it (≥ 80 points apart, where
 /// egui_plot paints x labels at full strength).
 pub fn nice_marks(input: GridInput) -> Vec<GridMark> {
+    marks_with(input, X_FACTORS)
+}
+
+/// The y grid marks: as [`nice_marks`] with steps of 1, 2 and 5 × the base.
+pub fn nice_marks_y(input: GridInput) -> Vec<GridMark> {
+    marks_with(input, Y_FACTORS)
+}
+
+fn marks_with(input: GridInput, factors: [f64; 3]) -> Vec<GridMark> {
     let base = input.base_step_size;
     let (lo, hi) = input.bounds;
     if !(base.is_finite() && base > 0.0 && lo.is_finite() && hi.is_finite() && hi > lo) {
         return Vec::new();
     }
-    let steps = [
-        nice_step(base),
-        nice_step(3.0 * base),
-        nice_step(10.0 * base),
-    ];
+    let steps = steps_of(base, factors);
     let mut marks = Vec::new();
     // the finest step's multiples inside the bounds, each with the largest step it is a multiple of
     let first = libm::ceil(lo / steps[0]) as i64;

@@ -116,7 +116,7 @@ fn every_link_and_example_applies_without_a_notice() {
 /// The change a task asks for, made on the app as a learner would make it.
 fn do_the_task(app: &mut ExplorerApp, done: Condition, example: Option<&str>) {
     let past = |x: f64, up: bool| {
-        let step = 0.05 * x.abs().max(0.5);
+        let step = 0.05 * x.abs().max(1e-3);
         if up { x + step } else { x - step }
     };
     match done {

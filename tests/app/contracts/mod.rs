@@ -16,6 +16,7 @@ mod png_export;
 mod pool;
 mod render_scene;
 mod surface_scene;
+mod surfaces;
 mod ticks;
 mod tyre_branches;
 mod tyre_nonlinear;
