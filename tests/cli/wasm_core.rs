@@ -176,3 +176,30 @@ async fn wasm_sweep_bench_prints_its_figure() {
     let text = print_figures(&figs, ", sweep");
     assert!(all_measured(&figs, 0.0), "{text}");
 }
+
+/// The boundary surfaces of Fig 4.5 and Fig 5.8 (issue 22's targets: ≤ 1 s and ≤ 2 s of work in
+/// wasm), stepped a slice at a time as the page's worker steps them, with the page let breathe
+/// between steps; the figure is the work, the steps' time summed.
+#[wasm_bindgen_test]
+async fn wasm_surface_bench_prints_its_figures() {
+    use shimmy_cli::bench::{SurfaceFigure, surface_job, surface_result, surface_vertices};
+    breathe().await;
+    let perf = performance();
+    let mut figs = Vec::new();
+    for f in [SurfaceFigure::Fig45, SurfaceFigure::Fig58] {
+        let mut job = surface_job(f).expect("the surfaces' spec");
+        let mut work_ms = 0.0;
+        loop {
+            let t0 = perf.now();
+            let more = job.step();
+            work_ms += perf.now() - t0;
+            if !more {
+                break;
+            }
+            breathe().await;
+        }
+        figs.push(surface_result(f, work_ms, surface_vertices(job.surfaces())));
+    }
+    let text = print_figures(&figs, ", boundary surfaces");
+    assert!(all_measured(&figs, 1000.0), "{text}");
+}

@@ -20,6 +20,9 @@ pub struct BenchArgs {
     /// branch at mesh 20 and 100, pure rolling, and at mesh 100 with sliding).
     #[arg(long)]
     pub shooting: bool,
+    /// Only the boundary surfaces' figures (Fig 4.5, and Fig 5.8 with four J_A+ surfaces).
+    #[arg(long)]
+    pub surfaces: bool,
 }
 
 /// One measured figure.
@@ -256,6 +259,7 @@ pub fn run(now_ms: &dyn Fn() -> f64, quick: bool) -> Vec<Figure> {
     figs.extend(pooled_figures(now_ms, if quick { 1 } else { 3 }));
     figs.extend(orbit_figures(now_ms, if quick { 1 } else { 3 }));
     figs.extend(shooting_figures(now_ms, if quick { 1 } else { 3 }));
+    figs.extend(surface_figures(now_ms, if quick { 1 } else { 3 }));
     figs.push(sweep_figure(now_ms));
     figs.extend(pooled_sweep_figure(now_ms));
     figs
@@ -494,6 +498,63 @@ pub fn sliding_row_result(ms: f64, points: usize) -> Figure {
         name: "tyre orbit branch of the Fig 5.23 row, sliding, mesh 100".into(),
         ms,
         rate: Some((points as f64, "points")),
+    }
+}
+
+/// The boundary surfaces of Fig 4.5 (the brush tyre, V 0–0.3, L 0–5, ζ 0–0.1, 41 slices) and of
+/// Fig 5.8 (the steer model at the rig's Σ, K, B, V 0–8, L 0–8, ζ 0–0.1, 41 slices, with the four
+/// J_A+ = 0, 0.25, 1, 3 kg m² parameter surfaces and their intersections), each with its slices'
+/// 20 × 20 count cells and regions; the rate is the vertices.
+pub fn surface_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
+    [SurfaceFigure::Fig45, SurfaceFigure::Fig58]
+        .into_iter()
+        .map(|f| {
+            let (ms, n) = best_of(reps, now_ms, || match surface_job(f) {
+                Ok(b) => surface_vertices(&b.run()),
+                Err(_) => 0,
+            });
+            surface_result(f, ms, n)
+        })
+        .collect()
+}
+
+/// The two surface figures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SurfaceFigure {
+    /// Fig 4.5.
+    Fig45,
+    /// Fig 5.8 with four J_A+.
+    Fig58,
+}
+
+/// The stepped computation of a surface figure (the browser's bench steps it).
+pub fn surface_job(f: SurfaceFigure) -> Result<crate::stability::surface::SurfaceBuilder, String> {
+    use crate::stability::surface::{SurfaceBuilder, SurfaceSpec};
+    let spec = match f {
+        SurfaceFigure::Fig45 => SurfaceSpec::fig_4_5(),
+        SurfaceFigure::Fig58 => SurfaceSpec::fig_5_8(&[0.0, 0.25, 1.0, 3.0]),
+    };
+    SurfaceBuilder::new(spec).map_err(|e| e.to_string())
+}
+
+/// The vertices of every mesh.
+pub fn surface_vertices(s: &crate::stability::surface::Surfaces) -> usize {
+    s.meshes.iter().map(|m| m.vertices.len()).sum()
+}
+
+/// The figure of a surface computation from its time and its vertices.
+pub fn surface_result(f: SurfaceFigure, ms: f64, vertices: usize) -> Figure {
+    Figure {
+        name: match f {
+            SurfaceFigure::Fig45 => {
+                "surfaces Fig 4.5: brush, V 0–0.3, L 0–5, ζ 0–0.1, 41 slices (+ counts)".into()
+            }
+            SurfaceFigure::Fig58 => {
+                "surfaces Fig 5.8: rig's steer model, ζ 0–0.1, 41 slices, 4 J_A+ surfaces".into()
+            }
+        },
+        ms,
+        rate: Some((vertices as f64, "vertices")),
     }
 }
 

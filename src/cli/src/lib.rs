@@ -108,7 +108,9 @@ impl Command {
             Command::Validate(a) => validate::validate(a, false, now_ms),
             Command::Bench(a) => {
                 let reps = if a.quick { 1 } else { 3 };
-                let figs = if a.shooting {
+                let figs = if a.surfaces {
+                    bench::surface_figures(now_ms, reps)
+                } else if a.shooting {
                     bench::shooting_figures(now_ms, reps)
                 } else if a.orbits {
                     let mut f = bench::orbit_figures(now_ms, reps);

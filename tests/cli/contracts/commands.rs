@@ -277,3 +277,107 @@ fn sweep_rejects_bad_input_in_one_line() {
         assert!(e.contains(needle) && !e.contains('\n'), "{args}: {e}");
     }
 }
+
+/// `shimmy surface`: the shape (`third`, `surfaces[]` with `kind`, `vertices`, `omega`,
+/// `triangles`, `slices`), and with `--preset rig --JA-plus` the parameter surfaces and their
+/// intersection curves.
+#[test]
+fn surface_has_the_requested_shape() {
+    let v = run("surface --model brush --from 0 --to 0.04 --n 3 --count-cells 4").unwrap();
+    assert_eq!(v["third"], "zeta");
+    assert_eq!(v["slices"], 3);
+    let s = &v["surfaces"][0];
+    assert_eq!(s["kind"], "hopf");
+    let n = s["vertices"].as_array().unwrap().len();
+    assert!(n > 100);
+    assert_eq!(s["omega"].as_array().unwrap().len(), n);
+    for t in s["triangles"].as_array().unwrap() {
+        let t = t.as_array().unwrap();
+        assert_eq!(t.len(), 3);
+        assert!(t.iter().all(|i| (i.as_u64().unwrap() as usize) < n));
+    }
+    let r = run("surface --preset rig --JA-plus 0,3 --n 3 --count-cells 4").unwrap();
+    assert_eq!(r["model"], "steer");
+    let ps = r["parameter_surfaces"].as_array().unwrap();
+    assert_eq!(ps.len(), 2);
+    assert_eq!(ps[1]["JA_plus"], 3.0);
+    let curves = r["intersections"].as_array().unwrap();
+    assert!(!curves.is_empty());
+    assert!(
+        curves
+            .iter()
+            .flat_map(|c| c.as_array().unwrap())
+            .all(|p| p.as_array().unwrap().len() == 3)
+    );
+}
+
+#[test]
+fn surface_rejects_bad_input_in_one_line() {
+    for (args, needle) in [
+        (
+            "surface --model brush --third K --from 0 --to 1",
+            "K is not a parameter of the brush model",
+        ),
+        (
+            "surface --model brush --third Sigma --from 0 --to 1",
+            "Sigma is not a parameter",
+        ),
+        (
+            "surface --model string --third kappa --from 0 --to 1",
+            "kappa is not a parameter",
+        ),
+        (
+            "surface --model steer --third kappa --from 0 --to 1",
+            "kappa is not a parameter",
+        ),
+        (
+            "surface --model brush --third chi --from 0 --to 1",
+            "not a third parameter",
+        ),
+        (
+            "surface --model brush --from 0 --to 0.1 --n 0",
+            "0 slices: the surfaces take 2 to 201",
+        ),
+        (
+            "surface --model brush --from 0 --to 0.1 --n 1000000",
+            "1000000 slices",
+        ),
+        (
+            "surface --model brush --from 0.1 --to 0.1",
+            "range [0.1, 0.1] is empty",
+        ),
+        ("surface --model brush --from 0.1 --to 0", "is empty"),
+        ("surface --model brush --from nan --to 0.1", "finite"),
+        (
+            "surface --model brush --from 0 --to 0.1 --L-max nan",
+            "finite",
+        ),
+        (
+            "surface --model brush --from 0 --to 0.1 --L-min 5 --L-max 1",
+            "L range",
+        ),
+        ("surface --model brush --from -1 --to 0.1", "zeta"),
+        ("surface --model brush --to 0.1", "missing --from"),
+        (
+            "surface --model brush --from 0 --to 0.1 --JA-plus 1",
+            "--preset rig",
+        ),
+        ("surface --preset rig --model string --JA-plus 1", "steer"),
+        (
+            "surface --preset rig --Sigma 2 --JA-plus 1",
+            "--Sigma is not read",
+        ),
+        (
+            "surface --model brush --zeta 0.1 --from 0 --to 0.1",
+            "--zeta is not read",
+        ),
+        (
+            "surface --model brush --V 0.1 --from 0 --to 0.1",
+            "--V is not read",
+        ),
+        ("surface --preset rig --JA-plus nan", "finite"),
+    ] {
+        let e = run(args).expect_err(args);
+        assert!(e.contains(needle) && !e.contains('\n'), "{args}: {e}");
+    }
+}

@@ -40,6 +40,14 @@ const INVOCATIONS: &[(&str, &str)] = &[
         "boundary --model string --zeta 0.01 --V-min 0 --V-max 0.5 --L-min 0 --L-max 6",
     ),
     (
+        "surface",
+        "surface --model brush --from 0 --to 0.04 --n 3 --count-cells 4",
+    ),
+    (
+        "surface",
+        "surface --preset rig --JA-plus 3 --n 3 --count-cells 4",
+    ),
+    (
         "locus",
         "locus --model string --V 0.3 --zeta 0.01 --Sigma 2 --vary L --from 1 --to 5 --n 4",
     ),

@@ -49,6 +49,57 @@ pub struct Golden {
     /// and wasm must agree exactly.
     #[serde(default)]
     pub sliding_branch: Vec<u64>,
+    /// Bits of a small stack of boundary surfaces (the brush, V 0.1–0.3, L 0–2, ζ 0–0.04 in 3
+    /// slices, 4 × 4 count cells): every vertex (V, L, ζ) and ω, every triangle's indices, the
+    /// regions' counts; then the rig's intersection curves at J_A+ = 3 (3 slices of Fig 5.8) and
+    /// its stack's vertex count.
+    /// Tracing, stitching and Newton give the same bits in wasm.
+    #[serde(default)]
+    pub surface: Vec<u64>,
+}
+
+/// The bits of [`Golden::surface`].
+fn surface() -> Vec<u64> {
+    use shimmy_core::stability::surface::{SurfaceSpec, ThirdParam, surfaces};
+    let mut spec = SurfaceSpec::new(
+        ModelParams::new(ModelKind::Brush),
+        ThirdParam::Zeta,
+        (0.0, 0.04),
+        3,
+        (0.1, 0.3),
+        (0.0, 2.0),
+    );
+    spec.count_cells = (4, 4);
+    let mut rig = SurfaceSpec::fig_5_8(&[3.0]);
+    rig.slices = 3;
+    rig.count_cells = (0, 0);
+    let mut bits = Vec::new();
+    for (k, spec) in [spec, rig].into_iter().enumerate() {
+        let s = surfaces(spec).expect("the surfaces");
+        // the rig's stack by its vertex count and its intersections (its mesh is large)
+        if k == 1 {
+            bits.push(s.meshes.iter().map(|m| m.vertices.len() as u64).sum());
+        }
+        for m in s.meshes.iter().filter(|_| k == 0) {
+            for (x, w) in m.vertices.iter().zip(&m.omega) {
+                bits.extend(x.iter().map(|c| c.to_bits()));
+                bits.push(w.to_bits());
+            }
+            bits.extend(m.triangles.iter().flatten().map(|&i| u64::from(i)));
+        }
+        bits.extend(s.regions.iter().map(|r| u64::from(r.unstable)));
+        for p in &s.parameter_surfaces {
+            for c in p.intersections.iter().flatten() {
+                bits.extend([
+                    c.v.to_bits(),
+                    c.l.to_bits(),
+                    c.zeta.to_bits(),
+                    c.omega.to_bits(),
+                ]);
+            }
+        }
+    }
+    bits
 }
 
 /// The start and three points each way of the Fig 5.23 row's sliding branch.
@@ -278,6 +329,7 @@ pub fn compute() -> Golden {
         orbit_b: orbit_b(),
         tyre_branch: tyre_branch(),
         sliding_branch: sliding_branch(),
+        surface: surface(),
     }
 }
 
@@ -320,6 +372,10 @@ pub fn assert_same(a: &Golden, b: &Golden) {
     assert_eq!(
         a.sliding_branch, b.sliding_branch,
         "the tyre row's sliding branch differs in its bits"
+    );
+    assert_eq!(
+        a.surface, b.surface,
+        "the boundary surfaces differ in their bits"
     );
 }
 
