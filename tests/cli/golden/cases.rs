@@ -49,17 +49,21 @@ pub struct Golden {
     /// and wasm must agree exactly.
     #[serde(default)]
     pub sliding_branch: Vec<u64>,
-    /// Bits of a small stack of boundary surfaces (the brush, V 0.1–0.3, L 0–2, ζ 0–0.04 in 3
-    /// slices, 4 × 4 count cells): every vertex (V, L, ζ) and ω, every triangle's indices, the
-    /// regions' counts; then the rig's intersection curves at J_A+ = 3 (3 slices of Fig 5.8) and
-    /// its stack's vertex count.
-    /// Tracing, stitching and Newton give the same bits in wasm.
+    /// A small stack of boundary surfaces (the brush, V 0.1–0.3, L 0–2, ζ 0–0.04 in 3 slices,
+    /// 4 × 4 count cells), then the rig's intersection curves at J_A+ = 3 (3 slices of Fig 5.8):
+    /// the structure (every triangle's indices, the regions' counts, the rig stack's vertex count)
+    /// identical in wasm, and the numbers (every vertex (V, L, ζ) and ω, the intersection points
+    /// (V, L, ζ, ω)) equal to 1e-10 like the crossings (D is evaluated with the platform's exp,
+    /// sin and cos, as for the charts: its last bits may differ).
     #[serde(default)]
     pub surface: Vec<u64>,
+    /// The numbers of the surface case.
+    #[serde(default)]
+    pub surface_values: Vec<f64>,
 }
 
-/// The bits of [`Golden::surface`].
-fn surface() -> Vec<u64> {
+/// [`Golden::surface`] and [`Golden::surface_values`].
+fn surface() -> (Vec<u64>, Vec<f64>) {
     use shimmy_core::stability::surface::{SurfaceSpec, ThirdParam, surfaces};
     let mut spec = SurfaceSpec::new(
         ModelParams::new(ModelKind::Brush),
@@ -73,33 +77,28 @@ fn surface() -> Vec<u64> {
     let mut rig = SurfaceSpec::fig_5_8(&[3.0]);
     rig.slices = 3;
     rig.count_cells = (0, 0);
-    let mut bits = Vec::new();
+    let (mut ints, mut values) = (Vec::new(), Vec::new());
     for (k, spec) in [spec, rig].into_iter().enumerate() {
         let s = surfaces(spec).expect("the surfaces");
         // the rig's stack by its vertex count and its intersections (its mesh is large)
         if k == 1 {
-            bits.push(s.meshes.iter().map(|m| m.vertices.len() as u64).sum());
+            ints.push(s.meshes.iter().map(|m| m.vertices.len() as u64).sum());
         }
         for m in s.meshes.iter().filter(|_| k == 0) {
             for (x, w) in m.vertices.iter().zip(&m.omega) {
-                bits.extend(x.iter().map(|c| c.to_bits()));
-                bits.push(w.to_bits());
+                values.extend(x);
+                values.push(*w);
             }
-            bits.extend(m.triangles.iter().flatten().map(|&i| u64::from(i)));
+            ints.extend(m.triangles.iter().flatten().map(|&i| u64::from(i)));
         }
-        bits.extend(s.regions.iter().map(|r| u64::from(r.unstable)));
+        ints.extend(s.regions.iter().map(|r| u64::from(r.unstable)));
         for p in &s.parameter_surfaces {
             for c in p.intersections.iter().flatten() {
-                bits.extend([
-                    c.v.to_bits(),
-                    c.l.to_bits(),
-                    c.zeta.to_bits(),
-                    c.omega.to_bits(),
-                ]);
+                values.extend([c.v, c.l, c.zeta, c.omega]);
             }
         }
     }
-    bits
+    (ints, values)
 }
 
 /// The start and three points each way of the Fig 5.23 row's sliding branch.
@@ -317,6 +316,7 @@ pub fn compute() -> Golden {
         .iter()
         .map(|c| (c.speed_m_per_s, c.frequency_ratio))
         .collect();
+    let (surface, surface_values) = surface();
     Golden {
         charts,
         roots,
@@ -329,7 +329,8 @@ pub fn compute() -> Golden {
         orbit_b: orbit_b(),
         tyre_branch: tyre_branch(),
         sliding_branch: sliding_branch(),
-        surface: surface(),
+        surface,
+        surface_values,
     }
 }
 
@@ -375,8 +376,12 @@ pub fn assert_same(a: &Golden, b: &Golden) {
     );
     assert_eq!(
         a.surface, b.surface,
-        "the boundary surfaces differ in their bits"
+        "the boundary surfaces' structure differs"
     );
+    assert_eq!(a.surface_values.len(), b.surface_values.len());
+    for (x, y) in a.surface_values.iter().zip(&b.surface_values) {
+        assert!(close(*x, *y), "a surface's number {x} vs {y}");
+    }
 }
 
 /// A few of the seed's statements (run natively as `seed::statements`; tests/core/seed_linear.rs
