@@ -93,6 +93,15 @@ fn slice_counts_ranges_and_numbers_are_checked() {
     };
     assert!(matches!(negative.validate(), Err(SurfaceError::Param(_))));
     assert!(base.validate().is_ok());
+    // the rigid wheel's window may end at L = 0 ((3.23) is singular there, the traced curves
+    // and the count cells never reach it)
+    let rigid = SurfaceSpec {
+        v_range: (0.0, 25.0),
+        l_range: (0.0, 5.0),
+        range: (0.0, 0.4),
+        ..spec(ModelKind::Rigid, ThirdParam::Kappa)
+    };
+    assert!(rigid.validate().is_ok(), "{:?}", rigid.validate());
 }
 
 #[test]

@@ -5,6 +5,7 @@
 use super::error::SurfaceError;
 use super::rig::RigSurfaceSpec;
 use super::third::ThirdParam;
+use crate::model::params::RIGID_L_MIN;
 use crate::model::{ModelKind, ModelParams};
 use crate::stability::boundary::BoundarySpec;
 use serde::{Deserialize, Serialize};
@@ -221,14 +222,24 @@ impl SurfaceSpec {
                 });
             }
         }
-        // every corner of the stack within the model's accepted ranges
+        // every corner of the stack within the model's accepted ranges (a rigid wheel's window
+        // may end at L = 0, where (3.23) is singular: its corner is checked just inside, as the
+        // tracer and the count cells never evaluate L = 0 itself)
         let v_lo = self.v_range.0.max(1e-3 * self.v_range.1);
+        let inside = |l: f64, into: f64| {
+            if self.base.kind == ModelKind::Rigid && l.abs() < RIGID_L_MIN {
+                into * RIGID_L_MIN
+            } else {
+                l
+            }
+        };
+        let (l_lo, l_hi) = (inside(self.l_range.0, 1.0), inside(self.l_range.1, -1.0));
         for p in [self.range.0, self.range.1] {
             for (v, l) in [
-                (v_lo, self.l_range.0),
-                (v_lo, self.l_range.1),
-                (self.v_range.1, self.l_range.0),
-                (self.v_range.1, self.l_range.1),
+                (v_lo, l_lo),
+                (v_lo, l_hi),
+                (self.v_range.1, l_lo),
+                (self.v_range.1, l_hi),
             ] {
                 self.params_at(p).at(v, l).check_ranges()?;
             }
