@@ -66,6 +66,13 @@ async function frames(page, n = 2, timeout = 5000) {
   const now = await page.evaluate(() => Number(document.body.dataset.frame || 0));
   await page.waitForFunction((f) => Number(document.body.dataset.frame || 0) >= f, now + n, { timeout }).catch(() => {});
 }
+// Waits for the frame an input or a resize asked for, and for a second one if egui asks for it
+// at once (a layout pass): an idle page draws no more, so waiting for a fixed number of frames on
+// it only runs into the time-out.
+async function settled(page) {
+  await frames(page, 1, 8000);
+  await frames(page, 1, 1500);
+}
 // The readability of plots (issue 23): each named plot shows at least two tick numbers on each
 // axis (`<name>.ticks`, counted by the page with egui_plot's own label-spacing rule) and its key
 // (`<name>.key`, a line above the plot) does not overlap its frame; the problems found.
@@ -305,19 +312,19 @@ try {
     await clickWidget(ps, 'preset.fig45');
     let done = true;
     await ps.waitForFunction(() => /slices=41\/41:pending=false/.test(document.body.dataset.surface || ''), null, { timeout: 180000 }).catch(() => { done = false; });
-    await frames(ps, 3, 30000);
+    await settled(ps);
     const d0 = await data(ps);
     check('the Fig 4.5 preset computes the brush tyre\'s boundary surfaces in (V, L, ζ) (41 slices)', done && /^brush:/.test(d0.params || '') && sfield(d0, 'triangles') > 500 && !/error=true/.test(d0.surface || ''),
       `${d0.surface}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the click`);
     for (const [w, h, label] of [[W, H, 'laptop'], [1920, 1080, 'projector']]) {
-      if (w !== W) { await ps.setViewportSize({ width: w, height: h }); await frames(ps, 3, 15000); }
+      if (w !== W) { await ps.setViewportSize({ width: w, height: h }); await settled(ps); }
       const img = await shot(ps, `30-surfaces-${label}${smoke ? '-' + build : ''}.png`);
       const box = (await widget(ps, 'view.surface')).box;
       const st = regionStats(img, ...box);
       check(`the 3-D view of the surfaces renders (${label}, ${w}x${h})`, st.colors > 12, `${st.colors} colours in ${box.join(',')}`);
     }
     await ps.setViewportSize({ width: W, height: H });
-    await frames(ps, 3, 15000);
+    await settled(ps);
     const before = await data(ps);
     const imgA = await shot(ps, '31-surfaces-before-drag.png');
     const v = await widget(ps, 'view.surface');
@@ -326,7 +333,7 @@ try {
     for (let k = 1; k <= 6; k++) await ps.mouse.move(v.cx + 20 * k, v.cy + 40 + 4 * k);
     await ps.mouse.up();
     await ps.waitForFunction((y) => !(document.body.dataset.surface || '').includes(`yaw=${y}:`), sfield(before, 'yaw').toFixed(3), { timeout: 15000 }).catch(() => {});
-    await frames(ps, 2, 15000);
+    await settled(ps);
     const after = await data(ps);
     const imgB = await shot(ps, '32-surfaces-dragged.png');
     const moved = diffFraction(imgA, imgB, ...v.box);
@@ -345,13 +352,13 @@ try {
       await clickWidget(ps, 'preset.fig58');
       let done58 = true;
       await ps.waitForFunction(() => /pending=false/.test(document.body.dataset.surface || '') && /intersections=[1-9]/.test(document.body.dataset.surface || ''), null, { timeout: 240000 }).catch(() => { done58 = false; });
-      await frames(ps, 3, 30000);
+      await settled(ps);
       const d58 = await data(ps);
       check('the Fig 5.8 preset computes the steer model\'s surfaces with the rig\'s parameter surfaces and their intersections', done58 && /^steer:/.test(d58.params || ''),
         `${d58.surface}; ${((Date.now() - t1) / 1000).toFixed(1)} s after the click`);
       await shot(ps, '34-fig-5-8.png');
       await ps.setViewportSize({ width: 1920, height: 1080 });
-      await frames(ps, 3, 15000);
+      await settled(ps);
       await shot(ps, '35-fig-5-8-projector.png');
     }
     await ps.close();
@@ -471,6 +478,16 @@ try {
       const crossings = Number((/crossings=(\d+)/.exec(d.chart || '') || [])[1]);
       check('a link opens the rig chart of Fig 5.10(b) with its boundary crossings', /:rig=3\.17:/.test(d.chart || '') && crossings > 100, d.chart);
       await shot(p6, '07-rig-chart.png');
+      // its boundaries are the row crossings joined into lines (issue 23: they were dots, a thick
+      // jagged band along the thin tongue at v ≈ 0.07–0.15 m/s), the tongue's tips capped
+      const lines = Number((/lines=(\d+)/.exec(d.chart || '') || [])[1]);
+      const caps = Number((/caps=(\d+)/.exec(d.chart || '') || [])[1]);
+      check('the rig chart draws its boundaries as lines through the row crossings, the thin tongue closed at its tips', lines > 0 && lines < crossings / 5 && caps >= 2, `${crossings} crossings on ${lines} lines, ${caps} tip caps`);
+      await p6.setViewportSize({ width: 1920, height: 1080 });
+      await settled(p6);
+      await shot(p6, '07-rig-chart-projector.png');
+      await p6.setViewportSize({ width: W, height: H });
+      await settled(p6);
       // v = 0.5 m/s, l = 0.27 m, placed by the chart's published frame and data window
       const at = await plotPoint(p6, 'chart', 0.5, 0.27);
       await p6.mouse.click(at.x, at.y);
@@ -712,12 +729,12 @@ try {
           await pg.waitForFunction(() => document.body.dataset.eframe === 'ready', null, { timeout: 60000 });
         } else {
           await pg.setViewportSize({ width: sc.width, height: sc.height });
-          await frames(pg, 2, 8000);
+          await settled(pg);
         }
         const press = async (r) => { if (sc.touch) await pg.touchscreen.tap(r.cx, r.cy); else await pg.mouse.click(r.cx, r.cy); };
         if (sc.projector) {
           await press(await widget(pg, 'check.projector'));
-          await frames(pg, 2, 8000);
+          await settled(pg);
         }
         await pg.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 120000 });
         let locusOk = true;
@@ -754,13 +771,13 @@ try {
         } else {
           // the Tyre tab: the tyre view across the screen
           await press(await widget(pg, 'tab.tyre'));
-          await frames(pg, 2, 8000);
+          await settled(pg);
           const m2 = await measure([['view.tyre', 0.9 * sc.width, 0.3 * sc.height]]);
           bad = bad.concat(m2.bad, (await plotsReadable(pg, plots, true)).filter((b) => !/^none of/.test(b)));
           found = { ...found, ...m2.out };
           await pg.screenshot({ path: path.join(shots, `21-${sc.name}-tyre.png`) });
           await press(await widget(pg, 'tab.chart'));
-          await frames(pg, 2, 8000);
+          await settled(pg);
         }
         const layoutOk = (d.layout || '').startsWith(sc.layout);
         sizes.push(`${sc.name} ${sc.width}x${sc.height}: ${Object.entries(found).map(([k, v]) => `${k} ${v}`).join(', ')}`);

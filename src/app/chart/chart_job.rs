@@ -11,7 +11,7 @@ use crate::job::{Task, TaskOutput};
 use crate::model::ParamError;
 use crate::stability::boundary::{Boundaries, BoundarySpec, boundaries};
 use crate::stability::chart::{ChartSpec, StabilityChart};
-use crate::stability::crossing_lines::{CrossingLine, crossing_lines};
+use crate::stability::crossing_lines::{CrossingLine, RowGrid, crossing_lines};
 use crate::stability::plane::PlaneCrossing;
 use web_time::{Duration, Instant};
 
@@ -135,7 +135,11 @@ impl ChartJob {
         let l = r.l_m.0 + (self.crossing_rows_done as f64 + 0.5) * h;
         if let Ok(xs) = r.plane().row_crossings(l, r.v_m_per_s) {
             self.crossings.extend(xs);
-            self.crossing_lines = crossing_lines(&self.crossings, r.v_m_per_s.1 - r.v_m_per_s.0);
+            self.crossing_lines = crossing_lines(
+                &self.crossings,
+                r.v_m_per_s.1 - r.v_m_per_s.0,
+                RowGrid::centred(r.l_m, CROSSING_ROWS),
+            );
         }
         self.crossing_rows_done += 1;
         true

@@ -134,8 +134,8 @@ impl ExplorerApp {
                 |ui| {
                     ui.set_min_size(chart_size);
                     // the frequency panel only where it has room for numbers on its axis (issue 23)
-                    if chart_size.y >= 320.0 {
-                        let h = (chart_size.y * 0.2).clamp(72.0, 160.0);
+                    if chart_size.y >= 360.0 {
+                        let h = (chart_size.y * 0.2).clamp(90.0, 160.0);
                         frequency_panel_ui(ui, &self.chart, &self.state, h);
                     }
                     let senses = self

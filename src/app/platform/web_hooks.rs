@@ -182,9 +182,15 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
                 .sum();
             let plane = match app.chart.key() {
                 ChartKey::Rig(r) => format!(
-                    ":rig={}:crossings={}",
+                    ":rig={}:crossings={}:lines={}:caps={}",
                     r.extra_inertia_kgm2,
-                    app.chart.crossings.len()
+                    app.chart.crossings.len(),
+                    app.chart.crossing_lines.len(),
+                    app.chart
+                        .crossing_lines
+                        .iter()
+                        .filter(|c| c.points.len() == 2 && c.points[0][1] == c.points[1][1])
+                        .count()
                 ),
                 ChartKey::Dimensionless(..) => String::new(),
             };

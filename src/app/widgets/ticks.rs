@@ -1,18 +1,27 @@
 //! Tick numbers on every plot (issue 23). egui_plot's default grid steps are powers of ten, and
 //! it paints an x tick label only where labels are at least 60 points apart (fading in up to 80):
 //! on a 340-point axis over 0.2–0.9 m/s the steps are 0.1 (48 points: too close) or 1 (no
-//! multiple inside the range), so the axis had no numbers at all. These steps are 1–2–5 numbers
-//! chosen so that the labelled step is at least 80 points wide: every axis at least about 80
-//! points long carries numbers.
+//! multiple inside the range), so the axis had no numbers at all. These steps are 1–2–5 numbers,
+//! the labelled x step at least 50 points wide and x labels painted from 40 points apart; the y
+//! steps 1–2–5 × the base (y labels need only a line's height, 20 points): every axis about
+//! 100 points long carries two numbers or more.
 
-use egui_plot::{GridInput, GridMark, Plot};
+use egui_plot::{AxisHints, GridInput, GridMark, Plot};
 
 /// The plot with 1–2–5 grid steps and their numbers on both axes.
 pub fn nice_ticks(plot: Plot<'_>) -> Plot<'_> {
+    // x labels from 40 points apart (egui_plot's default 60 leaves a 230-point axis over ±170 mm
+    // one number); the axis titles are set on these hints by the caller's `x_axis_label`
+    let x = AxisHints::new_x()
+        .label_spacing(LABEL_SPACING.0..=LABEL_SPACING.0 + 10.0)
+        .formatter(|m, _| tick_label(m.value, m.step_size));
+    let y = AxisHints::new_y()
+        .label_spacing(LABEL_SPACING.1..=LABEL_SPACING.1 + 10.0)
+        .formatter(|m, _| tick_label(m.value, m.step_size));
     plot.x_grid_spacer(nice_marks)
         .y_grid_spacer(nice_marks_y)
-        .x_axis_formatter(|m, _| tick_label(m.value, m.step_size))
-        .y_axis_formatter(|m, _| tick_label(m.value, m.step_size))
+        .custom_x_axes(vec![x])
+        .custom_y_axes(vec![y])
 }
 
 /// A tick's number with the decimals its step needs: egui_plot's own formatter rounds
@@ -43,8 +52,9 @@ pub fn nice_step(x: f64) -> f64 {
 
 /// egui_plot's smallest grid line spacing [points] (its `grid_spacing` default, 8–300).
 const MIN_LINE_SPACING: f64 = 8.0;
-/// The spacing below which egui_plot paints no x and no y tick label [points].
-const LABEL_SPACING_MIN: (f64, f64) = (60.0, 20.0);
+/// The spacing below which egui_plot paints no x and no y tick label [points] (fading in over the
+/// next 10 points), set on the axes by [`nice_ticks`].
+const LABEL_SPACING: (f32, f32) = (40.0, 20.0);
 
 /// How many tick numbers a plot drawn with [`nice_ticks`] shows on its x and y axes: the marks of
 /// the finest of its three steps that egui_plot labels (spaced beyond its label spacing) inside
@@ -71,21 +81,22 @@ pub fn labelled_ticks(t: &egui_plot::PlotTransform) -> (usize, usize) {
             b.min()[0],
             b.max()[0],
             frame.width() as f64,
-            LABEL_SPACING_MIN.0,
+            f64::from(LABEL_SPACING.0),
             X_FACTORS,
         ),
         count(
             b.min()[1],
             b.max()[1],
             frame.height() as f64,
-            LABEL_SPACING_MIN.1,
+            f64::from(LABEL_SPACING.1),
             Y_FACTORS,
         ),
     )
 }
 
-/// The x grid's steps over egui_plot's base step: minor, medium, labelled (≥ 80 points apart).
-const X_FACTORS: [f64; 3] = [1.0, 3.0, 10.0];
+/// The x grid's steps over egui_plot's base step (8 points): minor, medium, labelled (≥ 50 points
+/// apart, where the labels are at full strength).
+const X_FACTORS: [f64; 3] = [1.0, 3.0, 6.25];
 /// The y grid's: y labels need only 20 points (one line of text), so a short plot (a projector's
 /// 69-point-high contact line over ±300 mm) keeps two or three numbers: steps 1–2–5 × base.
 const Y_FACTORS: [f64; 3] = [1.0, 2.0, 5.0];
@@ -96,8 +107,8 @@ fn steps_of(base: f64, factors: [f64; 3]) -> [f64; 3] {
 }
 
 /// The x grid marks: minor lines at the finest sensible 1–2–5 step (egui_plot's base step, its
-/// minimum line spacing), medium at ≥ 3× it, labelled at ≥ 10× it (≥ 80 points apart, where
-/// egui_plot paints x labels at full strength).
+/// minimum line spacing), medium at ≥ 3× it, labelled at ≥ 6.25× it (≥ 50 points apart, where
+/// the x labels are at full strength).
 pub fn nice_marks(input: GridInput) -> Vec<GridMark> {
     marks_with(input, X_FACTORS)
 }

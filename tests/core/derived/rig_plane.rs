@@ -68,11 +68,24 @@ fn a_dimensional_chart_refines_row_by_row() {
 /// "thick jagged band").
 #[test]
 fn the_rig_charts_crossing_lines_follow_unscanned_rows() {
-    use shimmy_core::stability::crossing_lines::crossing_lines;
+    use shimmy_core::stability::crossing_lines::{RowGrid, crossing_lines};
     let plane = DimensionalPlane::rig(3.17);
     let (v, l) = ((0.0, 4.0), (0.0, 0.3));
     let xs = plane.crossings(v, l, 150);
-    let lines = crossing_lines(&xs, v.1 - v.0);
+    let lines = crossing_lines(&xs, v.1 - v.0, RowGrid::centred(l, 150));
+    // joints only between neighbouring rows (rows without crossings lie between the flat boundary
+    // at l ≈ 0.163 m and the upper island, whose tip was once joined across them)
+    let step = (l.1 - l.0) / 150.0;
+    for c in &lines {
+        for w in c.points.windows(2) {
+            assert!(
+                (w[1][1] - w[0][1]).abs() <= 1.01 * step,
+                "a joint from {:?} to {:?}",
+                w[0],
+                w[1]
+            );
+        }
+    }
     let joined: usize = lines.iter().map(|c| c.points.len()).sum();
     let caps: Vec<_> = lines
         .iter()
@@ -94,6 +107,20 @@ fn the_rig_charts_crossing_lines_follow_unscanned_rows() {
     assert!(
         tips.iter().any(|&l| l < 0.02) && tips.iter().any(|&l| l > 0.12),
         "the tongue's tips: caps at l = {tips:?}"
+    );
+    // the upper island's lower tip (l ≈ 0.2 m, v ≈ 0.4 m/s) is capped, its top (the window's
+    // edge) is not
+    assert!(
+        caps.iter().any(|c| c.points[0][1] > 0.19
+            && c.points[0][1] < 0.215
+            && c.points[0][0] > 0.3
+            && c.points[0][0] < 0.6),
+        "the upper island's tip: caps {:?}",
+        caps.iter().map(|c| c.points[0]).collect::<Vec<_>>()
+    );
+    assert!(
+        caps.iter().all(|c| c.points[0][1] < 0.299),
+        "no cap on the window's last row"
     );
     let mut checked = 0;
     for line in lines.iter().filter(|c| c.points.len() > 2) {

@@ -25,21 +25,68 @@ pub struct CrossingLine {
     pub points: Vec<[f64; 3]>,
 }
 
-/// Joins `crossings` (of rows of fixed caster length, any order) into lines; `v_span_m_per_s` is the
-/// chart window's width in v, the scale of a joint's cost.
-pub fn crossing_lines(crossings: &[PlaneCrossing], v_span_m_per_s: f64) -> Vec<CrossingLine> {
+/// The rows the crossings were scanned on: row k at caster length `first_m + k · step_m`, k < `count`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RowGrid {
+    /// Caster length of the first row [m].
+    pub first_m: f64,
+    /// Spacing of the rows [m].
+    pub step_m: f64,
+    /// Number of rows.
+    pub count: usize,
+}
+
+impl RowGrid {
+    /// The cell-centred rows of [`super::plane::DimensionalPlane::crossings`] over `l_range`.
+    pub fn centred(l_range: (f64, f64), count: usize) -> Self {
+        let step_m = (l_range.1 - l_range.0) / count.max(1) as f64;
+        RowGrid {
+            first_m: l_range.0 + 0.5 * step_m,
+            step_m,
+            count,
+        }
+    }
+
+    /// The index of the row at caster length `l`.
+    fn index(&self, l: f64) -> i64 {
+        if self.step_m > 0.0 && self.step_m.is_finite() {
+            ((l - self.first_m) / self.step_m).round() as i64
+        } else {
+            0
+        }
+    }
+}
+
+/// Joins `crossings` (of the rows of `grid`, any order) into lines; `v_span_m_per_s` is the chart
+/// window's width in v, the scale of a joint's cost. Only neighbouring rows are joined (a row
+/// without crossings between two with some ends the lines there); tips are capped inside the
+/// window, not on its first and last rows (where a curve leaves the window).
+pub fn crossing_lines(
+    crossings: &[PlaneCrossing],
+    v_span_m_per_s: f64,
+    grid: RowGrid,
+) -> Vec<CrossingLine> {
     let rows = rows_of(crossings);
     let span = if v_span_m_per_s > 0.0 && v_span_m_per_s.is_finite() {
         v_span_m_per_s
     } else {
         1.0
     };
+    let last = grid.count as i64 - 1;
     let mut lines: Vec<CrossingLine> = Vec::new();
     let mut caps: Vec<CrossingLine> = Vec::new();
     // for each crossing of the previous row, the line it ends
     let mut open: Vec<usize> = Vec::new();
     let mut prev: &[PlaneCrossing] = &[];
+    let mut prev_index = i64::MIN;
     for row in &rows {
+        let index = grid.index(row[0].caster_m);
+        if prev_index != i64::MIN && index != prev_index + 1 {
+            // a gap: the previous row's lines end there (capped where two edges meet)
+            caps.extend(tip_caps(prev, &vec![false; prev.len()], prev_index == last));
+            prev = &[];
+            open.clear();
+        }
         let mut next_line = vec![usize::MAX; row.len()];
         let mut taken = vec![false; prev.len()];
         let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
@@ -62,12 +109,12 @@ pub fn crossing_lines(crossings: &[PlaneCrossing], v_span_m_per_s: f64) -> Vec<C
                 lines[open[i]].points.push(point(&row[j]));
             }
         }
-        caps.extend(tip_caps(prev, &taken));
         if !prev.is_empty() {
-            // on the first row every crossing starts a line at the window's edge: no tips there
-            let linked: Vec<bool> = next_line.iter().map(|&k| k != usize::MAX).collect();
-            caps.extend(tip_caps(row, &linked));
+            caps.extend(tip_caps(prev, &taken, false));
         }
+        // crossings that start a line: the lower tip of a tongue, unless on the window's first row
+        let linked: Vec<bool> = next_line.iter().map(|&k| k != usize::MAX).collect();
+        caps.extend(tip_caps(row, &linked, index <= 0));
         for (j, k) in next_line.iter_mut().enumerate() {
             if *k == usize::MAX {
                 *k = lines.len();
@@ -79,7 +126,10 @@ pub fn crossing_lines(crossings: &[PlaneCrossing], v_span_m_per_s: f64) -> Vec<C
         }
         open = next_line;
         prev = row;
+        prev_index = index;
     }
+    // the last row's ends: tips, unless it is the window's last row
+    caps.extend(tip_caps(prev, &vec![false; prev.len()], prev_index >= last));
     lines.extend(caps);
     lines
 }
@@ -89,8 +139,12 @@ fn point(c: &PlaneCrossing) -> [f64; 3] {
 }
 
 /// Caps between neighbours of one row that both have no partner (`linked` false) across the
-/// neighbouring row, of one kind and opposite signs: the two edges of a tongue's tip.
-fn tip_caps(row: &[PlaneCrossing], linked: &[bool]) -> Vec<CrossingLine> {
+/// neighbouring row, of one kind and opposite signs: the two edges of a tongue's tip. None on the
+/// window's edge (`edge`), where the curves leave the window.
+fn tip_caps(row: &[PlaneCrossing], linked: &[bool], edge: bool) -> Vec<CrossingLine> {
+    if edge {
+        return Vec::new();
+    }
     row.windows(2)
         .enumerate()
         .filter(|(i, w)| {
