@@ -137,6 +137,9 @@ fn contact_plot_ui(
         .height(height)
         .x_axis_label("x [mm]")
         .y_axis_label(if force { "p [N/m]" } else { "q* [mm]" })
+        // at rest the line is flat: a ±1 mm (±1 N/m) window keeps numbers on the axis
+        .include_y(-1.0)
+        .include_y(1.0)
         .show(ui, |p| {
             let Some(sim) = job.sim() else {
                 return;

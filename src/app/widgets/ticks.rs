@@ -2,9 +2,9 @@
 //! it paints an x tick label only where labels are at least 60 points apart (fading in up to 80):
 //! on a 340-point axis over 0.2–0.9 m/s the steps are 0.1 (48 points: too close) or 1 (no
 //! multiple inside the range), so the axis had no numbers at all. These steps are 1–2–5 numbers,
-//! the labelled x step at least 50 points wide and x labels painted from 40 points apart; the y
-//! steps 1–2–5 × the base (y labels need only a line's height, 20 points): every axis about
-//! 100 points long carries two numbers or more.
+//! the labelled x step at least 40 points wide and x labels painted from 30 points apart; the
+//! labelled y step 20–50 points (y labels need only a line's height): every axis about 100
+//! points long carries two numbers or more.
 
 use egui_plot::{AxisHints, GridInput, GridMark, Plot};
 
@@ -54,7 +54,7 @@ pub fn nice_step(x: f64) -> f64 {
 const MIN_LINE_SPACING: f64 = 8.0;
 /// The spacing below which egui_plot paints no x and no y tick label [points] (fading in over the
 /// next 10 points), set on the axes by [`nice_ticks`].
-const LABEL_SPACING: (f32, f32) = (40.0, 20.0);
+const LABEL_SPACING: (f32, f32) = (30.0, 20.0);
 
 /// How many tick numbers a plot drawn with [`nice_ticks`] shows on its x and y axes: the marks of
 /// the finest of its three steps that egui_plot labels (spaced beyond its label spacing) inside
@@ -94,12 +94,13 @@ pub fn labelled_ticks(t: &egui_plot::PlotTransform) -> (usize, usize) {
     )
 }
 
-/// The x grid's steps over egui_plot's base step (8 points): minor, medium, labelled (≥ 50 points
+/// The x grid's steps over egui_plot's base step (8 points): minor, medium, labelled (≥ 40 points
 /// apart, where the labels are at full strength).
-const X_FACTORS: [f64; 3] = [1.0, 3.0, 6.25];
-/// The y grid's: y labels need only 20 points (one line of text), so a short plot (a projector's
-/// 69-point-high contact line over ±300 mm) keeps two or three numbers: steps 1–2–5 × base.
-const Y_FACTORS: [f64; 3] = [1.0, 2.0, 5.0];
+const X_FACTORS: [f64; 3] = [1.0, 2.5, 5.0];
+/// The y grid's: y labels need only 20 points (one line of text), so a short plot (a laptop's
+/// 90-point-high contact line over ±276 mm) keeps two or three numbers: the labelled step is the
+/// first 1–2–5 number ≥ 2.5 × base (20–50 points apart).
+const Y_FACTORS: [f64; 3] = [1.0, 1.5, 2.5];
 
 /// The 1–2–5 steps at or above `base` × each factor.
 fn steps_of(base: f64, factors: [f64; 3]) -> [f64; 3] {
@@ -107,13 +108,13 @@ fn steps_of(base: f64, factors: [f64; 3]) -> [f64; 3] {
 }
 
 /// The x grid marks: minor lines at the finest sensible 1–2–5 step (egui_plot's base step, its
-/// minimum line spacing), medium at ≥ 3× it, labelled at ≥ 6.25× it (≥ 50 points apart, where
+/// minimum line spacing), medium at ≥ 2.5× it, labelled at ≥ 5× it (≥ 40 points apart, where
 /// the x labels are at full strength).
 pub fn nice_marks(input: GridInput) -> Vec<GridMark> {
     marks_with(input, X_FACTORS)
 }
 
-/// The y grid marks: as [`nice_marks`] with steps of 1, 2 and 5 × the base.
+/// The y grid marks: as [`nice_marks`] with steps of 1, 1.5 and 2.5 × the base.
 pub fn nice_marks_y(input: GridInput) -> Vec<GridMark> {
     marks_with(input, Y_FACTORS)
 }

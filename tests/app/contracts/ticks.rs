@@ -15,8 +15,10 @@ fn steps_are_one_two_five() {
 
 /// The case of the sweep diagram at 1400×900: 0.2–0.9 m/s over 340 points had no x numbers with
 /// egui_plot's powers of ten (steps 0.1 at 48 points, under its 60-point label spacing, or 1).
+/// Now x labels are painted from 30 points apart (at full strength from 40) and the labelled step
+/// is at least 40 points wide; the medium step stays under 30 (no half-faded numbers between).
 #[test]
-fn a_short_speed_axis_gets_labelled_marks_80_points_apart() {
+fn a_short_speed_axis_gets_labelled_marks_40_points_apart() {
     let (lo, hi, px) = (0.2, 0.9, 340.0);
     let base = (hi - lo) / px * 8.0;
     let marks = nice_marks(GridInput {
@@ -25,13 +27,13 @@ fn a_short_speed_axis_gets_labelled_marks_80_points_apart() {
     });
     let labelled: Vec<f64> = marks
         .iter()
-        .filter(|m| m.step_size / (hi - lo) * px >= 60.0)
+        .filter(|m| m.step_size / (hi - lo) * px >= 30.0)
         .map(|m| m.value)
         .collect();
     assert!(labelled.len() >= 3, "{labelled:?}");
     let spacing_px = (labelled[1] - labelled[0]) / (hi - lo) * px;
     assert!(
-        spacing_px >= 80.0,
+        spacing_px >= 40.0,
         "{labelled:?}: {spacing_px} points apart"
     );
     assert!(marks.iter().all(|m| m.value >= lo && m.value <= hi));
