@@ -127,7 +127,7 @@ async function checkExports(page, plot, header, expect, frameName = plot) {
   const bad = [];
   let detail = '';
   try {
-    const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), clickWidget(page, `${plot}.csv`)]);
+    const [dl] = await Promise.all([page.waitForEvent('download', { predicate: (d) => d.suggestedFilename().endsWith('.csv'), timeout: 20000 }), clickWidget(page, `${plot}.csv`)]);
     const lines = fs.readFileSync(await dl.path(), 'utf8').trim().split('\n');
     const rows = lines.slice(1).map((l) => l.split(','));
     if (lines[0] !== header) bad.push(`header "${lines[0]}"`);
@@ -139,7 +139,7 @@ async function checkExports(page, plot, header, expect, frameName = plot) {
     const dpr = await page.evaluate(() => window.devicePixelRatio || 1);
     let dl = null;
     for (let tries = 0; !dl && tries < 2; tries++) {
-      [dl] = await Promise.all([page.waitForEvent('download', { timeout: 15000 }).catch(() => null), clickWidget(page, `${plot}.png`)]);
+      [dl] = await Promise.all([page.waitForEvent('download', { predicate: (d) => d.suggestedFilename().endsWith('.png'), timeout: 15000 }).catch(() => null), clickWidget(page, `${plot}.png`)]);
     }
     if (!dl) throw new Error('no PNG download after two clicks');
     const png = decodePng(fs.readFileSync(await dl.path()));
@@ -147,7 +147,7 @@ async function checkExports(page, plot, header, expect, frameName = plot) {
     detail += `; ${dl.suggestedFilename()}: ${png.width}×${png.height}`;
   } catch (e) { bad.push(String(e)); }
   try {
-    const [dl] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), clickWidget(page, `${plot}.svg`)]);
+    const [dl] = await Promise.all([page.waitForEvent('download', { predicate: (d) => d.suggestedFilename().endsWith('.svg'), timeout: 20000 }), clickWidget(page, `${plot}.svg`)]);
     const svg = fs.readFileSync(await dl.path(), 'utf8');
     const count = (re) => (svg.match(re) || []).length;
     const marks = count(/<(polyline|line|polygon|circle) /g), texts = count(/<text /g);
