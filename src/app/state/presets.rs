@@ -44,8 +44,10 @@ pub fn apply_point(state: &mut ExplorerState, p: ModelParams, window: ChartWindo
     state.sim.use_table_4_1_tyre();
 }
 
-/// The boundary surfaces' settings of a figure, on.
-fn surfaces_on(state: &mut ExplorerState, rig: bool) {
+/// A figure's boundary surfaces: the point `p` in the (V, L) window, the surfaces on (with the
+/// rig's parameter surfaces if `rig`), the other analyses off.
+fn apply_surfaces(state: &mut ExplorerState, p: ModelParams, window: ChartWindow, rig: bool) {
+    apply_point(state, p, window);
     state.nonlinear_mode = false;
     state.tyre_sweep_on = false;
     state.senses_on = false;
@@ -61,18 +63,12 @@ fn surfaces_on(state: &mut ExplorerState, rig: bool) {
 /// slices).
 pub fn apply_fig_4_5(state: &mut ExplorerState) {
     let mut p = ModelParams::new(crate::model::ModelKind::Brush);
-    p.v = 0.1;
-    p.l = 2.0;
-    p.zeta = 0.05;
-    apply_point(
-        state,
-        p,
-        ChartWindow {
-            v: (0.0, 0.3),
-            l: (0.0, 5.0),
-        },
-    );
-    surfaces_on(state, false);
+    (p.v, p.l, p.zeta) = (0.1, 2.0, 0.05);
+    let window = ChartWindow {
+        v: (0.0, 0.3),
+        l: (0.0, 5.0),
+    };
+    apply_surfaces(state, p, window, false);
 }
 
 /// Fig 5.8 (sec. 5.3): the string with steering at the rig's Σ, K, B (Table 5.4) over V 0–8,
@@ -83,16 +79,10 @@ pub fn apply_fig_5_8(state: &mut ExplorerState) {
         &crate::app::state::surface_state::SurfaceSettings::RIG_EXTRA_INERTIAS_KGM2,
     );
     let mut p = rig.base();
-    p.v = 2.0;
-    p.l = 4.0;
-    p.zeta = 0.02;
-    apply_point(
-        state,
-        p,
-        ChartWindow {
-            v: (0.0, 8.0),
-            l: (0.0, 8.0),
-        },
-    );
-    surfaces_on(state, true);
+    (p.v, p.l, p.zeta) = (2.0, 4.0, 0.02);
+    let window = ChartWindow {
+        v: (0.0, 8.0),
+        l: (0.0, 8.0),
+    };
+    apply_surfaces(state, p, window, true);
 }

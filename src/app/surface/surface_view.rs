@@ -50,16 +50,19 @@ pub struct SurfaceView {
     pub builds: u64,
 }
 
-/// The frequency a vertex's colour maps: f/f_n = ωV for the tyres (T = vt/(2a)), ω for the rigid
-/// wheel.
-fn frequency_ratio(kind: ModelKind, v: f64, omega: f64) -> f64 {
-    if kind.is_tyre() { omega * v } else { omega }
+/// The frequency a vertex's colour maps: the boundary's own f/f_n (ωV for the tyres, ω for the
+/// rigid wheel), as the charts' frequency panel computes it.
+fn frequency_ratio(base: &crate::model::ModelParams, v: f64, omega: f64) -> f64 {
+    crate::stability::boundary::frequency_ratio(
+        base,
+        &crate::stability::boundary::BoundaryPoint { v, l: 0.0, omega },
+    )
 }
 
 /// The scene of `surfaces` at the state's slice and operating point.
 pub fn scene_of(surfaces: &Surfaces, state: &ExplorerState, by_omega: bool) -> SurfaceScene {
     let s = &state.surface;
-    let kind = state.params.kind;
+    let base = &state.params;
     let p_now = s.third.get(&state.params);
     // the colour bar's range: the Hopf vertices' frequencies
     let hopf = surfaces
@@ -70,7 +73,7 @@ pub fn scene_of(surfaces: &Surfaces, state: &ExplorerState, by_omega: bool) -> S
         m.vertices
             .iter()
             .zip(&m.omega)
-            .map(|(x, w)| frequency_ratio(kind, x[0], *w))
+            .map(|(x, w)| frequency_ratio(base, x[0], *w))
             .filter(|f| f.is_finite())
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), f| {
                 (a.min(f), b.max(f))
@@ -91,7 +94,7 @@ pub fn scene_of(surfaces: &Surfaces, state: &ExplorerState, by_omega: bool) -> S
                 m.vertices
                     .iter()
                     .zip(&m.omega)
-                    .map(|(x, w)| (frequency_ratio(kind, x[0], *w) - f_lo) / span)
+                    .map(|(x, w)| (frequency_ratio(base, x[0], *w) - f_lo) / span)
                     .collect(),
             ),
             BoundaryKind::Hopf => (HOPF, Vec::new()),
