@@ -1,20 +1,30 @@
 //! The trolley's (v, l) chart of Fig 3.8 (Hopf boundary with its sense, fold curves of cycles,
-//! bistable region) at one b_l: a task of the worker pool (issue 20; the core's
-//! [`FoldChartJob`](crate::orbit::fold_chart::FoldChartJob) stepped), stepped here under the
-//! frame budget where the page has no workers; the chart so far streams in; restarted when b_l
-//! changes.
+//! bistable region) at one b_l: the core's [`FoldChartPlan`], each stage's parts tasks of the
+//! worker pool side by side (issue 20), stepped here under the frame budget where the page has no
+//! workers; the chart so far streams in; restarted when b_l changes. The stages are joined as
+//! [`crate::orbit::fold_chart::FoldChartJob`] joins them on one thread: the same chart.
 
 use crate::app::pool::WorkerPool;
 use crate::app::tasks::TaskGroup;
 use crate::app::tasks::task_group::JobGroup;
 use crate::job::{Report, Task, TaskOutput};
-use crate::orbit::fold_chart::{FoldChart, FoldChartSpec};
-use web_time::Duration;
+use crate::orbit::fold_chart::{
+    FoldChart, FoldChartPlan, FoldChartSpec, FoldPartOutput, FoldPartTask, FoldStage,
+};
+use crate::orbit::rigid::param;
+use web_time::{Duration, Instant};
 
 /// Progressive computation of the fold chart for one b_l.
 pub struct FoldJob {
     bl_ns_per_m: f64,
+    plan: Option<FoldChartPlan>,
+    /// The current stage's tasks.
     group: Option<TaskGroup>,
+    /// Their latest outputs, by task.
+    latest: Vec<Option<FoldPartOutput>>,
+    /// Busy time of the finished stages [s].
+    busy_before_s: f64,
+    started: Instant,
     /// The chart so far, fold curves being traced included.
     pub chart: FoldChart,
     /// Why the chart cannot be computed, for a notice.
@@ -34,7 +44,11 @@ impl FoldJob {
     pub fn new(bl_ns_per_m: f64) -> Self {
         let mut j = FoldJob {
             bl_ns_per_m: f64::NAN,
+            plan: None,
             group: None,
+            latest: Vec::new(),
+            busy_before_s: 0.0,
+            started: Instant::now(),
             chart: FoldChart::default(),
             error: None,
             restarts: 0,
@@ -65,22 +79,49 @@ impl FoldJob {
         self.finished_after_s = None;
         self.progress = (0, 1);
         self.restarts += 1;
+        self.busy_before_s = 0.0;
+        self.started = Instant::now();
         let spec = FoldChartSpec::fig_3_8(bl_ns_per_m);
         match spec.validate() {
             Ok(_) => {
-                self.group = Some(TaskGroup::new(vec![Task::FoldChart(spec)]));
+                self.plan = Some(FoldChartPlan::new(spec, (param::V, param::L)));
+                self.start_stage();
                 self.error = None;
             }
             Err(e) => {
+                self.plan = None;
                 self.group = None;
                 self.error = Some(format!("Fold chart: {e}"));
             }
         }
     }
 
+    /// The plan's current stage's parts as the group's tasks (none once done).
+    fn start_stage(&mut self) {
+        let Some(plan) = self.plan.as_ref() else {
+            return;
+        };
+        let spec = *plan.spec();
+        let tasks: Vec<Task> = plan
+            .parts()
+            .into_iter()
+            .map(|part| Task::FoldPart(FoldPartTask { spec, part }))
+            .collect();
+        self.latest = vec![None; tasks.len()];
+        self.group = (!tasks.is_empty()).then(|| TaskGroup::new(tasks));
+        if self.group.is_none() {
+            self.finished_after_s = Some(self.started.elapsed().as_secs_f64());
+        }
+    }
+
     /// Whether work remains.
     pub fn pending(&self) -> bool {
         self.group.tasks_pending()
+            || (self.error.is_none()
+                && self
+                    .plan
+                    .as_ref()
+                    .is_some_and(|p| p.stage() != FoldStage::Done))
     }
 
     /// Whether the pool's task `id` is this job's.
@@ -94,7 +135,8 @@ impl FoldJob {
     pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
         let (going, out) = self.group.advance_tasks(budget, pool);
         self.take(out);
-        going
+        // a stage that ended here hands out the next one's parts in the next frame
+        going || self.group.tasks_waiting()
     }
 
     /// Takes the task's reports among the pool's.
@@ -107,17 +149,36 @@ impl FoldJob {
         let Some(g) = self.group.as_ref() else {
             return;
         };
-        self.busy_s = g.busy_s();
-        self.finished_after_s = g.finished_after_s;
+        self.busy_s = self.busy_before_s + g.busy_s();
         let (done, total) = g.progress();
-        self.progress = (done, total.saturating_sub(done));
+        let after = self.plan.as_ref().map_or(0, FoldChartPlan::steps_after);
+        self.progress = (done, total.saturating_sub(done) + after);
         if let Some(e) = g.errors().next() {
             self.error = Some(format!("Fold chart: {e}"));
+            return;
         }
-        for (_, o) in out {
-            if let TaskOutput::FoldChart(c) = o {
-                self.chart = c;
+        for (k, o) in out {
+            if let (TaskOutput::FoldPart(p), Some(slot)) = (o, self.latest.get_mut(k)) {
+                *slot = Some(p);
             }
+        }
+        let over = g.over();
+        let Some(plan) = self.plan.as_mut() else {
+            return;
+        };
+        if over {
+            // the stage is in: joined in the parts' order, then the next stage's parts go out
+            self.busy_before_s = self.busy_s;
+            let outputs = self
+                .latest
+                .drain(..)
+                .map(Option::unwrap_or_default)
+                .collect();
+            plan.finish_stage(outputs);
+            self.chart = plan.chart().clone();
+            self.start_stage();
+        } else {
+            self.chart = plan.chart_with(self.latest.iter().flatten());
         }
     }
 

@@ -45,6 +45,11 @@ impl TaskGroup {
             out.extend(got.drain(..).map(|o| (k, o)));
         }
         self.note_end();
+        self.waiting()
+    }
+
+    /// Whether a task remains that is not out in the pool.
+    pub fn waiting(&self) -> bool {
         self.slots.iter().any(|s| !s.over() && !s.pooled())
     }
 
@@ -137,6 +142,8 @@ pub trait JobGroup {
     ) -> Vec<(usize, TaskOutput)>;
     /// Whether a task of the group remains.
     fn tasks_pending(&self) -> bool;
+    /// Whether a task of the group remains that is not out in the pool (it needs frames here).
+    fn tasks_waiting(&self) -> bool;
     /// Whether the pool's task `id` is one of the group's.
     fn owns_task(&self, id: u64) -> bool;
 }
@@ -168,6 +175,10 @@ impl JobGroup for Option<TaskGroup> {
 
     fn tasks_pending(&self) -> bool {
         self.as_ref().is_some_and(|g| !g.over())
+    }
+
+    fn tasks_waiting(&self) -> bool {
+        self.as_ref().is_some_and(TaskGroup::waiting)
     }
 
     fn owns_task(&self, id: u64) -> bool {

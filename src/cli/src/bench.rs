@@ -208,14 +208,12 @@ pub fn pooled_sweep_figure(now_ms: &dyn Fn() -> f64) -> Option<Figure> {
     })
 }
 
-/// The 400² chart counted in 16-row bands as the worker pool counts them (issue 20), on 1, 2
-/// and all threads (natively: in the page the bench has one thread; its pool is measured by the
+/// The 400² chart counted in 16-row bands as the worker pool counts them (issue 20), and Fig 3.8's
+/// fold chart in its stages' parts, on 1, 2 and all threads (natively: in the page the bench has one thread; its pool is measured by the
 /// end-to-end run).
 pub fn pooled_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
     use crate::job::{Task, run_on_threads};
-    let all = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let mut threads = vec![1, 2, all];
-    threads.dedup();
+    let threads = threads_list();
     let spec = ChartSpec {
         base: bench_params(),
         v_range: (0.0, 0.5),
@@ -249,7 +247,32 @@ pub fn pooled_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
             rate: Some((cells as f64 / ms * 1e3, "cells/s")),
         });
     }
+    for t in threads_list() {
+        let (ms, n) = best_of(reps, now_ms, || {
+            crate::job::fold_chart_on_threads(
+                crate::orbit::fold_chart::FoldChartSpec::fig_3_8(0.5),
+                t,
+            )
+            .map_or(0, |c| c.folds.iter().map(|f| f.points.len()).sum())
+        });
+        figs.push(Figure {
+            name: format!(
+                "Fig 3.8 whole chart, b_l = 0.5, its stages' parts on {t} thread{}",
+                if t == 1 { "" } else { "s" }
+            ),
+            ms,
+            rate: Some((n as f64, "fold points")),
+        });
+    }
     figs
+}
+
+/// 1, 2 and all threads (fewer where the machine has fewer).
+fn threads_list() -> Vec<usize> {
+    let all = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let mut threads = vec![1, 2, all];
+    threads.dedup();
+    threads
 }
 
 /// Everything: [`run_linear`], the pooled chart, the periodic orbits' figures and the sweep with

@@ -5,10 +5,11 @@
 
 use super::args::{CliError, ModelArg, finite, positive};
 use super::orbit_args::{ContinueArg, CyclesArgs, TrolleyPoint};
+use crate::job::fold_chart_on_threads;
 use crate::model::TrolleyDimensional;
 use crate::orbit::BranchEvent;
 use crate::orbit::branches_job::{self, BranchesJob};
-use crate::orbit::fold_chart::{FoldChartJob, FoldChartSpec};
+use crate::orbit::fold_chart::FoldChartSpec;
 use crate::orbit::rigid::param;
 use crate::orbit::trolley::hopf_report;
 use crate::output::cycles::{
@@ -182,7 +183,9 @@ pub fn folds(a: &FoldsArgs) -> Result<String, CliError> {
         columns: a.columns,
         ..FoldChartSpec::fig_3_8(a.bl)
     };
-    let chart = FoldChartJob::new(spec).map_err(|e| CliError(e.0))?.run();
+    // the chart's parts on every core: the same chart as one thread's, bit for bit
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let chart = fold_chart_on_threads(spec, threads).map_err(|e| CliError(e.to_string()))?;
     let folds = chart
         .folds
         .iter()

@@ -105,3 +105,34 @@ fn one_frame_of_the_mode_stays_near_its_budget() {
     app.on_nonlinear_changed();
     assert!(app.nonlinear.is_none(), "leaving the mode cancels its jobs");
 }
+
+/// Fig 3.8's chart (b_l = 0.5) with its stages' parts in a pool of two equals the chart stepped
+/// here and the core's one-thread job, bit for bit (compared as exact JSON); the pool's run goes
+/// through all three stages.
+#[test]
+fn the_fold_chart_in_a_pool_of_two_equals_the_stepped_one() {
+    use crate::common::pool::frames_until_done;
+    use shimmy::app::pool::WorkerPool;
+    use shimmy::orbit::fold_chart::{FoldChart, FoldChartJob, FoldChartSpec};
+    let run = |pool: &mut WorkerPool| {
+        let mut job = FoldJob::new(0.5);
+        frames_until_done(pool, |pool| {
+            let reports = pool.poll();
+            job.receive(&reports, pool);
+            job.advance(Duration::from_millis(8), pool);
+            job.pending()
+        });
+        assert!(job.error.is_none(), "{:?}", job.error);
+        assert!(job.finished_after_s.is_some());
+        job.chart
+    };
+    let here = run(&mut here());
+    let pooled = run(&mut WorkerPool::with_workers(2));
+    let core = FoldChartJob::new(FoldChartSpec::fig_3_8(0.5))
+        .expect("a job")
+        .run();
+    let json = |c: &FoldChart| serde_json::to_string(c).expect("a chart");
+    assert_eq!(json(&here), json(&core));
+    assert_eq!(json(&pooled), json(&core));
+    assert_eq!((core.folds.len(), core.bistable.is_empty()), (2, false));
+}

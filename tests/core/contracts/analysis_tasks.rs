@@ -1,13 +1,15 @@
 //! The nonlinear analyses as worker tasks (issue 20): the tyre's orbit branches streamed as
 //! JSON updates while they run add up to the branches one thread computes, bit for bit (the
-//! Floquet multipliers too); the fold chart of Fig 3.8 through a message equals the chart
-//! computed here; a sweep point of a diverged speed (NaN amplitude) crosses a message as NaN;
+//! Floquet multipliers too); the fold chart of Fig 3.8 with each stage's parts through messages,
+//! in reverse order (as a pool may finish them), equals the chart computed on one thread; a sweep point of a diverged speed (NaN amplitude) crosses a message as NaN;
 //! bad inputs get a typed error back.
 
 use shimmy_core::job::{JobError, JsonTaskRun, SweepPartTask, Task, TaskOutput, TyreBranchesTask};
 use shimmy_core::job::{reply_of_json, run_json};
 use shimmy_core::orbit::branch_curve::{BranchCurve, BranchCurves};
-use shimmy_core::orbit::fold_chart::{FoldChartJob, FoldChartSpec};
+use shimmy_core::orbit::fold_chart::{
+    FoldChartJob, FoldChartPlan, FoldChartSpec, FoldPart, FoldPartTask, FoldStage,
+};
 use shimmy_core::orbit::tyre::{long_branch_settings, param};
 use shimmy_core::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling};
 use shimmy_core::sim::sweep::{Direction, SweepPart, SweepPoint};
@@ -72,18 +74,41 @@ fn branches_streamed_as_updates_add_up_to_the_branches_computed_here() {
 }
 
 #[test]
-fn the_fold_chart_through_a_message_equals_the_chart_computed_here() {
+fn the_fold_chart_through_messages_equals_the_chart_computed_here() {
+    use shimmy_core::orbit::rigid::param;
     let spec = FoldChartSpec {
         columns: 12,
         seed_columns: 4,
         ..FoldChartSpec::fig_3_8(0.5)
     };
     let here = FoldChartJob::new(spec).expect("a job").run();
-    assert!(!here.hopf.is_empty() && !here.folds.is_empty());
-    match reply_of_json(&run_json(&Task::FoldChart(spec).to_json())) {
-        Ok(TaskOutput::FoldChart(c)) => assert_eq!(c, here),
-        other => panic!("not a fold chart: {other:?}"),
+    assert!(!here.hopf.is_empty() && !here.folds.is_empty() && !here.bistable.is_empty());
+    let mut plan = FoldChartPlan::new(spec, (param::V, param::L));
+    let mut stages = Vec::new();
+    while plan.stage() != FoldStage::Done {
+        stages.push(plan.stage());
+        let parts = plan.parts();
+        // the parts run last first, each through a message; joined in the parts' order
+        let mut outputs: Vec<_> = parts
+            .into_iter()
+            .enumerate()
+            .rev()
+            .map(|(k, part)| {
+                let task = Task::FoldPart(FoldPartTask { spec, part });
+                match reply_of_json(&run_json(&task.to_json())) {
+                    Ok(TaskOutput::FoldPart(o)) => (k, o),
+                    other => panic!("not a fold chart part: {other:?}"),
+                }
+            })
+            .collect();
+        outputs.sort_by_key(|(k, _)| *k);
+        plan.finish_stage(outputs.into_iter().map(|(_, o)| o).collect());
     }
+    assert_eq!(
+        stages,
+        [FoldStage::Seeds, FoldStage::Trace, FoldStage::Region]
+    );
+    assert_eq!(plan.chart(), &here);
 }
 
 #[test]
@@ -149,8 +174,33 @@ fn bad_analysis_inputs_get_a_typed_error() {
         }))
         .contains("speeds")
     );
-    let why = bad(Task::FoldChart(FoldChartSpec::fig_3_8(f64::NAN)));
-    assert!(!why.is_empty());
+    let fold = |spec: FoldChartSpec, part: FoldPart| Task::FoldPart(FoldPartTask { spec, part });
+    let fig = FoldChartSpec::fig_3_8(0.5);
+    let backwards = FoldChartSpec {
+        v_m_per_s: (8.0, 0.05),
+        ..fig
+    };
+    let why = bad(fold(backwards, FoldPart::Seed { column: 0 }));
+    assert!(why.contains("fold chart window"), "{why}");
+    for part in [
+        FoldPart::Seed { column: 4 },
+        FoldPart::Hopf { from: 3, to: 41 },
+        FoldPart::Region {
+            from: 0,
+            to: 5,
+            cuts: vec![Vec::new(); 4],
+        },
+        FoldPart::Trace {
+            points: vec![shimmy_core::orbit::fold::FoldPoint {
+                params: vec![1.0, 0.05],
+                period_s: 1.0,
+                x0: vec![0.0; 4],
+            }],
+        },
+    ] {
+        let why = bad(fold(fig, part.clone()));
+        assert!(why.contains("does not fit"), "{part:?}: {why}");
+    }
 }
 
 /// The rigid wheel's diagram at Fig 3.8's point B (v = 3 m/s, l = 0.1 m, b_l = 0.5 N s/m, in v

@@ -7,8 +7,9 @@ use super::JobError;
 use crate::model::TrolleyDimensional;
 use crate::orbit::branch_curve::{BranchesUpdate, UpdateCursor};
 use crate::orbit::branches_job::BranchesJob;
-use crate::orbit::fold_chart::{FoldChartJob, FoldChartSpec};
+use crate::orbit::fold_chart::{FoldPartJob, FoldPartTask};
 use crate::orbit::hopf_branches::HopfBranches;
+use crate::orbit::rigid::{self, RigidFamily};
 use crate::orbit::shooting::Orbit;
 use crate::orbit::trolley::CycleReport;
 use crate::orbit::tyre::{TyreFamily, long_branch_settings, param};
@@ -115,9 +116,17 @@ impl TyreBranchesRun {
     }
 }
 
-/// Checks a fold chart's spec and starts it.
-pub fn start_fold_chart(spec: FoldChartSpec) -> Result<FoldChartJob, JobError> {
-    FoldChartJob::new(spec).map_err(|e| JobError::BadInput(e.0))
+/// Checks a fold chart part (its window, then the part against it) and starts it.
+pub fn start_fold_part(task: FoldPartTask) -> Result<FoldPartJob<RigidFamily>, JobError> {
+    let bad = |e: crate::continuation::EvalError| JobError::BadInput(e.0);
+    let base = task.spec.validate().map_err(bad)?;
+    task.part.check(&task.spec, &base).map_err(bad)?;
+    Ok(FoldPartJob::new(
+        base,
+        (rigid::param::V, rigid::param::L),
+        task.spec,
+        task.part,
+    ))
 }
 
 /// The rigid wheel's orbit branches through a point in one parameter (the nonlinear mode's

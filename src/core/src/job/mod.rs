@@ -27,7 +27,7 @@ pub use sliding_task::SlidingBranchRun;
 pub use surface_task::SurfaceRun;
 pub use task::{JsonTaskRun, Report, Task, TaskOutput, reply_of_json, run_json};
 pub use task_run::{MAX_TASK_STEPS, TaskRun};
-pub use threads::run_on_threads;
+pub use threads::{fold_chart_on_threads, run_on_threads};
 
 use serde::{Deserialize, Serialize};
 use std::fmt;

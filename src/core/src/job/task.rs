@@ -6,7 +6,7 @@
 use super::analyses::{RigidBranchesTask, RigidBranchesUpdate, SweepPartTask, TyreBranchesTask};
 use super::{ChartBand, ChartBandOutput, JobError, Progress, SensePointTask, SenseResult, TaskRun};
 use crate::orbit::branch_curve::BranchesUpdate;
-use crate::orbit::fold_chart::{FoldChart, FoldChartSpec};
+use crate::orbit::fold_chart::{FoldPartOutput, FoldPartTask};
 use crate::sim::sweep::SweepPiece;
 use serde::{Deserialize, Serialize};
 
@@ -21,8 +21,8 @@ pub enum Task {
     SweepPart(SweepPartTask),
     /// The tyre's pure-rolling orbit branches over a speed range (Fig 5.23c's curves).
     TyreBranches(TyreBranchesTask),
-    /// The rigid wheel's fold chart (Fig 3.8).
-    FoldChart(FoldChartSpec),
+    /// A part of the rigid wheel's fold chart (Fig 3.8): one of a stage's independent parts.
+    FoldPart(FoldPartTask),
     /// The rigid wheel's orbit branches through a point (its bifurcation diagram).
     RigidBranches(RigidBranchesTask),
     /// The sliding tyre's orbit branch in v (Fig 5.23c's micro-shimmy).
@@ -42,8 +42,8 @@ pub enum TaskOutput {
     SweepPiece(SweepPiece),
     /// What is new on the branches since the last report.
     TyreBranches(BranchesUpdate),
-    /// The fold chart.
-    FoldChart(FoldChart),
+    /// The fold chart part's findings.
+    FoldPart(FoldPartOutput),
     /// What is new on the diagram's branches (and, at the end, the orbits at the point).
     RigidBranches(Box<RigidBranchesUpdate>),
     /// The sliding branch so far (all of it: a few dozen points).

@@ -4,9 +4,10 @@
 //! thread, where there is no pool, steps it under its frame budget. Whatever runs it, the same
 //! code computes the same numbers.
 
-use super::analyses::{RigidBranchesRun, SweepPartTask, TyreBranchesRun, start_fold_chart};
+use super::analyses::{RigidBranchesRun, SweepPartTask, TyreBranchesRun, start_fold_part};
 use super::{ChartBandJob, Job, JobError, Progress, SensePointTask, SenseResult, Task, TaskOutput};
-use crate::orbit::fold_chart::FoldChartJob;
+use crate::orbit::fold_chart::FoldPartJob;
+use crate::orbit::rigid::RigidFamily;
 use crate::sim::sweep::SweepPartRun;
 
 /// Steps a task may take before it is stopped ([`JobError::WorkBound`]); each step is itself
@@ -18,7 +19,7 @@ enum Run {
     Sense(Box<SensePointTask>, Option<SenseResult>),
     SweepPart(Box<SweepPartRun>),
     TyreBranches(Box<TyreBranchesRun>),
-    FoldChart(Box<FoldChartJob>),
+    FoldPart(Box<FoldPartJob<RigidFamily>>),
     RigidBranches(Box<RigidBranchesRun>),
     SlidingBranch(Box<super::SlidingBranchRun>),
     Surface(Box<super::SurfaceRun>),
@@ -42,7 +43,7 @@ impl TaskRun {
             }
             Task::SweepPart(t) => Run::SweepPart(Box::new(SweepPartTask::start(&t)?)),
             Task::TyreBranches(t) => Run::TyreBranches(Box::new(t.start()?)),
-            Task::FoldChart(spec) => Run::FoldChart(Box::new(start_fold_chart(spec)?)),
+            Task::FoldPart(t) => Run::FoldPart(Box::new(start_fold_part(t)?)),
             Task::RigidBranches(t) => Run::RigidBranches(Box::new(t.start()?)),
             Task::SlidingBranch(spec) => {
                 Run::SlidingBranch(Box::new(super::SlidingBranchRun::start(spec)?))
@@ -81,7 +82,7 @@ impl TaskRun {
                 let (done, left) = r.job.progress();
                 (going, (done, done + left))
             }
-            Run::FoldChart(job) => {
+            Run::FoldPart(job) => {
                 let going = job.step();
                 let (done, left) = job.progress();
                 (going, (done, done + left))
@@ -128,7 +129,7 @@ impl TaskRun {
             Run::Sense(_, out) => TaskOutput::Sense(out.clone().unwrap_or_default()),
             Run::SweepPart(r) => TaskOutput::SweepPiece(r.piece()),
             Run::TyreBranches(r) => TaskOutput::TyreBranches(r.update()),
-            Run::FoldChart(job) => TaskOutput::FoldChart(job.chart_with_running()),
+            Run::FoldPart(job) => TaskOutput::FoldPart(job.report()),
             Run::RigidBranches(r) => TaskOutput::RigidBranches(Box::new(r.update())),
             Run::SlidingBranch(r) => TaskOutput::SlidingBranch(r.report()),
             Run::Surface(r) => TaskOutput::Surface(Box::new(r.report())),

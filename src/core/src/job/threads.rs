@@ -38,3 +38,31 @@ pub fn run_on_threads(tasks: Vec<Task>, threads: usize) -> Vec<Result<TaskOutput
         .map(|r| r.unwrap_or_else(|| Err(JobError::Lost("a thread stopped".into()))))
         .collect()
 }
+
+/// The rigid wheel's fold chart (Fig 3.8) with each stage's parts on `threads` threads, joined as
+/// [`crate::orbit::fold_chart::FoldChartJob`] joins them on one: the same chart bit for bit.
+pub fn fold_chart_on_threads(
+    spec: crate::orbit::fold_chart::FoldChartSpec,
+    threads: usize,
+) -> Result<crate::orbit::fold_chart::FoldChart, JobError> {
+    use crate::orbit::fold_chart::{FoldChartPlan, FoldPartTask, FoldStage};
+    use crate::orbit::rigid::param;
+    spec.validate().map_err(|e| JobError::BadInput(e.0))?;
+    let mut plan = FoldChartPlan::new(spec, (param::V, param::L));
+    while plan.stage() != FoldStage::Done {
+        let tasks = plan
+            .parts()
+            .into_iter()
+            .map(|part| Task::FoldPart(FoldPartTask { spec, part }))
+            .collect();
+        let outputs = run_on_threads(tasks, threads)
+            .into_iter()
+            .map(|r| match r? {
+                TaskOutput::FoldPart(o) => Ok(o),
+                _ => Err(JobError::Lost("not a fold chart part".into())),
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        plan.finish_stage(outputs);
+    }
+    Ok(plan.chart().clone())
+}
