@@ -64,6 +64,12 @@ pub struct ChartJob {
     crossing_rows_done: usize,
     /// Bands out in the pool: task id, first row, and whether of the refinement ahead.
     in_flight: Vec<(u64, usize, bool)>,
+    started: Instant,
+    /// Wall time from the (re)start to the finest refinement complete [s] (the job's own: the
+    /// frame that shows it not included).
+    pub finished_after_s: Option<f64>,
+    /// Time the pool's workers spent on its bands [s] (the rows counted here not included).
+    pub pool_busy_s: f64,
 }
 
 impl ChartJob {
@@ -83,9 +89,26 @@ impl ChartJob {
             crossing_lines: Vec::new(),
             crossing_rows_done: 0,
             in_flight: Vec::new(),
+            started: Instant::now(),
+            finished_after_s: None,
+            pool_busy_s: 0.0,
         };
         job.start_level();
         job
+    }
+
+    /// Refines the same chart to `finest` cells a side: the chart shown, its boundaries and the
+    /// rig's crossings are kept (a new resolution does not start again from the coarse grids);
+    /// the bands out in the pool are no longer its own (the frame cancels them).
+    pub fn refine_to(&mut self, finest: usize) {
+        self.levels[2] = finest;
+        self.level = 2;
+        self.ahead = None;
+        self.in_flight.clear();
+        self.started = Instant::now();
+        self.finished_after_s = None;
+        self.pool_busy_s = 0.0;
+        self.start_level();
     }
 
     fn chart(&self, n: usize) -> Result<StabilityChart, ParamError> {
@@ -222,10 +245,14 @@ impl ChartJob {
     /// Takes this job's bands among the pool's finished tasks (the others' are not its own); a
     /// lost band is handed out again.
     pub fn receive(&mut self, reports: &[Report]) {
-        for Report { id, result, .. } in reports.iter().filter(|r| r.last) {
+        for Report {
+            id, result, busy_s, ..
+        } in reports.iter().filter(|r| r.last)
+        {
             let Some(k) = self.in_flight.iter().position(|(i, _, _)| i == id) else {
                 continue;
             };
+            self.pool_busy_s += busy_s;
             let (_, first, ahead) = self.in_flight.swap_remove(k);
             let chart = if ahead {
                 self.ahead.as_mut()
@@ -269,6 +296,8 @@ impl ChartJob {
                     Some(next) => self.working = Some(next),
                     None => self.start_level(),
                 }
+            } else {
+                self.finished_after_s = Some(self.started.elapsed().as_secs_f64());
             }
         }
     }

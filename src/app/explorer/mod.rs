@@ -215,10 +215,10 @@ impl ExplorerApp {
         );
         if self.synced.as_deref() != Some(key.as_str()) {
             self.synced = Some(key);
-            if *self.chart.key() != self.state.chart_key()
-                || self.chart.finest() != self.state.chart_cells
-            {
+            if *self.chart.key() != self.state.chart_key() {
                 self.chart = ChartJob::new(self.state.chart_key(), self.state.chart_cells);
+            } else if self.chart.finest() != self.state.chart_cells {
+                self.chart.refine_to(self.state.chart_cells);
             }
             match self.state.params.check_ranges() {
                 Err(e) => {

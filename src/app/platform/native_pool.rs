@@ -110,6 +110,12 @@ impl WorkerPool {
         self.size > 0
     }
 
+    /// The UI thread's time reading the workers' replies (none here: the threads hand over their
+    /// results as values), for the same figures as the page's.
+    pub fn heard_figures(&self) -> (f64, f64, usize) {
+        (0.0, 0.0, 0)
+    }
+
     /// What the pool is, for the page's `data-workers` and the status line.
     pub fn status(&self) -> String {
         match self.size {

@@ -210,6 +210,15 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
         .or_else(|| app.notice.clone())
         .unwrap_or_default();
     let done = (app.chart.progress().is_none() && !app.chart.crossings_pending()).to_string();
+    // the chart job's own wall time (its start to its finest grid in, the frame showing it not
+    // included) and its bands' time on the workers
+    let chart_job = format!(
+        "ms={}:poolBusyMs={:.0}",
+        app.chart
+            .finished_after_s
+            .map_or("-".to_string(), |s| format!("{:.0}", 1e3 * s)),
+        1e3 * app.chart.pool_busy_s
+    );
     // The live simulation: time, the largest |ψ| of the recent samples, playing, status.
     let sim = match app.sim.time_s() {
         Some(t) => format!(
@@ -352,6 +361,15 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
         ("params", params),
         ("chart", chart),
         ("chartDone", done),
+        ("chartJob", chart_job),
+        ("poolUi", {
+            let (sum, max, chars) = app.pool.heard_figures();
+            format!(
+                "heardMs={:.1}:maxHeardMs={:.1}:chars={chars}",
+                1e3 * sum,
+                1e3 * max
+            )
+        }),
         ("notice", notice),
         ("sim", sim),
         ("frameMs", format!("{:.2}", 1e3 * app.frame_cpu_s)),

@@ -86,6 +86,9 @@ struct Shared {
     /// The app's context, woken when a worker reports (so that the UI thread draws no frames
     /// while it only waits for its workers).
     waker: Option<egui::Context>,
+    /// The UI thread's time in the workers' message handlers (reading their replies) [s], the
+    /// longest one [s], and the replies' characters.
+    heard: (f64, f64, usize),
 }
 
 /// Web Workers running tasks.
@@ -179,6 +182,12 @@ impl WorkerPool {
                 .slots
                 .iter()
                 .any(|s| s.ready || s.failed.is_none() || s.restarts == 0)
+    }
+
+    /// The UI thread's time reading the workers' replies [s], the longest read [s], and the
+    /// replies' characters, since the page started (`data-pool-ui`).
+    pub fn heard_figures(&self) -> (f64, f64, usize) {
+        self.shared.borrow().heard
     }
 
     /// What the pool is, for `data-workers` and the status line.
@@ -357,15 +366,16 @@ fn post_task(worker: &web_sys::Worker, id: u64, json: &str) -> Result<(), String
 
 /// What worker `k` said: ready, failed to start, a task's progress, a task done (then it takes
 /// the next at once), a task cancelled, or it died (its task is lost; [`WorkerPool::poll`] starts
-/// it again once).
-fn heard(sh: &mut Shared, k: usize, data: &JsValue) {
+/// it again once). The characters of the reply it read.
+fn heard(sh: &mut Shared, k: usize, data: &JsValue) -> usize {
+    let mut chars = 0;
     let get = |key: &str| js_sys::Reflect::get(data, &JsValue::from_str(key)).ok();
     let kind = get("type").and_then(|v| v.as_string()).unwrap_or_default();
     let id = get("id").and_then(|v| v.as_f64()).unwrap_or(0.0) as u64;
     let ms = |key: &str| get(key).and_then(|v| v.as_f64()).unwrap_or(0.0) / 1e3;
     let count = |key: &str| get(key).and_then(|v| v.as_f64()).unwrap_or(0.0).max(0.0) as usize;
     let Some(slot) = sh.slots.get_mut(k) else {
-        return;
+        return 0;
     };
     match kind.as_str() {
         "ready" => slot.ready = true,
@@ -379,6 +389,7 @@ fn heard(sh: &mut Shared, k: usize, data: &JsValue) {
             }
             if !unwanted {
                 let reply = get("reply").and_then(|v| v.as_string()).unwrap_or_default();
+                chars = reply.len();
                 sh.reports.push(Report {
                     id,
                     result: reply_of_json(&reply),
@@ -422,6 +433,7 @@ fn heard(sh: &mut Shared, k: usize, data: &JsValue) {
         }
     }
     dispatch(sh);
+    chars
 }
 
 /// Wakes the app's frame after a report: at once when no task is left, else within
@@ -503,7 +515,11 @@ fn spawn(
     let on_message =
         Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |e: web_sys::MessageEvent| {
             if let Ok(mut s) = sh.try_borrow_mut() {
-                heard(&mut s, k, &e.data());
+                let t0 = web_time::Instant::now();
+                let chars = heard(&mut s, k, &e.data());
+                let dt = t0.elapsed().as_secs_f64();
+                let (sum, max, n) = s.heard;
+                s.heard = (sum + dt, max.max(dt), n + chars);
                 wake(&s);
             }
         });

@@ -28,6 +28,35 @@ fn a_chart_job_refines_to_the_finest_level_with_exact_counts() {
     );
 }
 
+/// A new resolution of the same chart refines the chart shown: its boundaries are kept (not
+/// traced again), it goes straight to the new grid (one generation more), and the grid equals a
+/// fresh job's at that resolution bit for bit, counted in a pool of two; the job's own wall time
+/// and its workers' busy time are kept for the page.
+#[test]
+fn a_new_resolution_refines_the_chart_shown() {
+    let state = ExplorerState::default();
+    let mut pool = WorkerPool::with_workers(2);
+    let mut job = ChartJob::new(state.chart_key(), 160);
+    finish(&mut job, &mut pool);
+    let curves = job.boundaries.clone().expect("boundaries");
+    let generation = job.generation;
+    job.refine_to(200);
+    assert!(job.finished_after_s.is_none() && job.pending());
+    assert_eq!(
+        job.shown.as_ref().map(|c| c.v_axis.len()),
+        Some(160),
+        "the old grid stays shown"
+    );
+    finish(&mut job, &mut pool);
+    assert_eq!(job.generation, generation + 1);
+    assert_eq!(job.boundaries.as_ref(), Some(&curves));
+    assert!(job.finished_after_s.is_some_and(|s| s > 0.0) && job.pool_busy_s > 0.0);
+    let mut fresh = ChartJob::new(state.chart_key(), 200);
+    finish(&mut fresh, &mut WorkerPool::with_workers(0));
+    assert_eq!(job.shown, fresh.shown);
+    assert_eq!(job.finest(), 200);
+}
+
 /// The chart's rows counted in bands by a pool of 1 and of 3 threads equal the chart counted on
 /// one thread, bit for bit (issue 20), for the (V, L) chart and the rig's (v, l) chart.
 #[test]
