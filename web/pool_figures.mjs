@@ -45,7 +45,8 @@ const recorder = () => {
   window.__samples = [];
   setInterval(() => {
     const d = document.body ? document.body.dataset : {};
-    window.__samples.push([performance.now(), Number(d.frame || 0), Number(d.frameMs || 0)]);
+    const heard = Number(((d.poolUi || '').match(/heardMs=([0-9.]+)/) || [])[1] || 0);
+    window.__samples.push([performance.now(), Number(d.frame || 0), Number(d.frameMs || 0), heard]);
   }, 50);
 };
 
@@ -59,6 +60,8 @@ const stats = (samples, long, t0, t1) => {
   const cpu = s.filter((x, i) => i > 0 && x[1] !== s[i - 1][1]).map((x) => x[2]);
   const tasks = (long || []).filter(([t]) => t >= t0 && t <= t1).map(([, d]) => d);
   return {
+    // the UI thread's time reading the workers' replies, per second of the window
+    heardMsPerS: (s[s.length - 1][3] - s[0][3]) / seconds,
     fps: frames / seconds,
     cpuMs: cpu.length ? cpu.reduce((a, b) => a + b, 0) / cpu.length : 0,
     maxCpuMs: cpu.length ? Math.max(...cpu) : 0,
@@ -166,6 +169,7 @@ try {
   if (!only || only.includes('cells')) {
     const cells = Number(process.env.CELLS || 400);
     const chart = {};
+    const job = {};
     for (const rep of [0, 1, 2]) {
       for (const workers of workerCounts.filter((w) => w > 0)) {
         const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
@@ -179,10 +183,13 @@ try {
         await page.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 300000, polling: 50 });
         const t1 = await page.evaluate(() => performance.now());
         (chart[workers] = chart[workers] || []).push(Math.round(t1 - t0));
+        // the job's own wall time (its restart to its last band in) and its bands' worker time
+        const cj = await page.evaluate(() => document.body.dataset.chartJob || '');
+        (job[workers] = job[workers] || []).push(cj);
         await page.close();
       }
     }
-    console.log(JSON.stringify({ cells, chartMs: chart }));
+    console.log(JSON.stringify({ cells, chartMs: chart, job }));
   }
 } finally {
   await browser.close();
