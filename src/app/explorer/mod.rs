@@ -23,6 +23,7 @@ use crate::app::sim::sim_view::{SimActions, sim_controls_ui, sim_status_ui, simu
 use crate::app::sim::tyre_panel_view::tyre_hero_ui;
 use crate::app::state::explorer_state::ExplorerState;
 use crate::app::state::url_state::from_fragment;
+use crate::app::tasks::PoolJob;
 use crate::app::tyre_nonlinear::tyre_nonlinear_mode::TyreNonlinearMode;
 use crate::app::tyre_nonlinear::tyre_sweep_view::tyre_sweep_controls_ui;
 use crate::app::widgets::layout::{Hero, LayoutKind, Tab, touch_style_ui};

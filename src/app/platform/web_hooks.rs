@@ -6,6 +6,7 @@
 use super::explorer::ExplorerApp;
 use crate::app::state::explorer_state::ChartKey;
 use crate::app::state::url_state::to_fragment;
+use crate::app::tasks::PoolJob;
 use crate::app::widgets::handles::Handles;
 
 /// Offers `text` as a download called `name` (a Blob URL clicked through a temporary `<a>`).
@@ -249,7 +250,7 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
             m.fold.chart.hopf.len(),
             m.fold.chart.folds.len(),
             m.fold.chart.bistable.len(),
-            !m.fold.pending() && m.fold.error.is_none(),
+            !m.fold.pending() && m.fold.tasks.error.is_none(),
             m.diagram.branches().len(),
             !m.diagram.pending(),
             m.phase.orbits.len(),
@@ -274,9 +275,9 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
                 m.sweep.cancelled,
                 m.sweep.result.points.len(),
                 m.sweep.result.unstable.len(),
-                m.sweep.finished_after_s.unwrap_or(-1.0),
-                m.sweep.busy_s,
-                1e3 * m.sweep.max_step_s,
+                m.sweep.tasks.finished_after_s.unwrap_or(-1.0),
+                m.sweep.tasks.busy_s,
+                1e3 * m.sweep.tasks.max_step_s,
                 m.sweep.restarts,
                 m.senses.done,
                 m.senses.points.len(),
@@ -291,15 +292,15 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
                 m.branches.branches().len(),
                 m.branches.points(),
                 m.branches.pending(),
-                m.branches.busy_s,
-                m.branches.finished_after_s.unwrap_or(-1.0),
-                1e3 * m.branches.max_step_s,
+                m.branches.tasks.busy_s,
+                m.branches.tasks.finished_after_s.unwrap_or(-1.0),
+                1e3 * m.branches.tasks.max_step_s,
                 m.sliding.active(),
                 m.sliding.result.points.len(),
                 m.sliding.result.folds.len(),
                 m.sliding.pending(),
-                m.sliding.busy_s,
-                m.sliding.finished_after_s.unwrap_or(-1.0),
+                m.sliding.tasks.busy_s,
+                m.sliding.tasks.finished_after_s.unwrap_or(-1.0),
                 m.pick
                     .as_ref()
                     .map_or("none".to_string(), |p| p.branch.label().replace(' ', "-")),
@@ -322,14 +323,14 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
             cam.pitch_rad,
             cam.zoom,
             app.state.surface.third.get(&app.state.params),
-            app.surface.busy_s,
-            app.surface.finished_after_s.unwrap_or(-1.0),
+            app.surface.tasks.busy_s,
+            app.surface.tasks.finished_after_s.unwrap_or(-1.0),
             app.surface.surfaces.as_ref().map_or(0, |s| s
                 .parameter_surfaces
                 .iter()
                 .map(|p| p.intersections.len())
                 .sum::<usize>()),
-            app.surface.error.is_some(),
+            app.surface.tasks.error.is_some(),
         )
     } else {
         "off".to_string()

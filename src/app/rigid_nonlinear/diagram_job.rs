@@ -5,15 +5,12 @@
 //! orbits at the operating point come with the last report (for the phase-space view);
 //! restarted when anything it depends on changes.
 
-use crate::app::pool::WorkerPool;
 use crate::app::state::nonlinear_state::NonlinearSettings;
-use crate::app::tasks::TaskGroup;
-use crate::app::tasks::task_group::JobGroup;
-use crate::job::{Report, RigidBranchesTask, Task, TaskOutput};
+use crate::app::tasks::{JobTasks, PoolJob};
+use crate::job::{RigidBranchesTask, Task, TaskOutput};
 use crate::orbit::branch_curve::{BranchCurve, BranchCurves};
 use crate::orbit::shooting::Orbit;
 use crate::orbit::trolley::CycleReport;
-use web_time::Duration;
 
 /// Most points per branch.
 pub const MAX_POINTS: usize = 300;
@@ -22,19 +19,17 @@ pub const MAX_POINTS: usize = 300;
 #[derive(Default)]
 pub struct DiagramJob {
     key: Option<NonlinearSettings>,
-    group: Option<TaskGroup>,
+    /// Its tasks, their figures (busy time, longest step, wall time) and its error.
+    pub tasks: JobTasks,
     curves: BranchCurves,
     /// The orbits at the operating point, once the branches are done.
     pub cycles: Vec<(Orbit, CycleReport)>,
     /// Whether `cycles` is final for the key.
     pub cycles_ready: bool,
-    /// Why the diagram cannot be computed, for a notice.
-    pub error: Option<String>,
     /// Bumped on every restart.
     pub restarts: u64,
     /// Bumped whenever `cycles` changes.
     pub cycles_generation: u64,
-    progress: (usize, usize),
 }
 
 /// What the diagram depends on (ψ0 does not restart it).
@@ -70,8 +65,10 @@ impl DiagramJob {
             Ok(task)
         });
         match made {
-            Ok(task) => self.group = Some(TaskGroup::new(vec![Task::RigidBranches(task)])),
-            Err(e) => self.error = Some(format!("Bifurcation diagram: {e}")),
+            Ok(task) => {
+                self.tasks = JobTasks::start("Bifurcation diagram", vec![Task::RigidBranches(task)])
+            }
+            Err(e) => self.tasks = JobTasks::failed("Bifurcation diagram", e),
         }
     }
 
@@ -85,40 +82,23 @@ impl DiagramJob {
         &self.curves.notes
     }
 
-    /// Whether work remains.
-    pub fn pending(&self) -> bool {
-        self.group.tasks_pending()
+    /// (done units, units left) for a progress bar; `None` when finished or failed.
+    pub fn progress(&self) -> Option<(usize, usize)> {
+        let (done, total) = self.tasks.progress;
+        self.pending().then_some((done, total.saturating_sub(done)))
+    }
+}
+
+impl PoolJob for DiagramJob {
+    fn tasks(&self) -> &JobTasks {
+        &self.tasks
     }
 
-    /// Whether the pool's task `id` is this job's.
-    pub fn owns(&self, id: u64) -> bool {
-        self.group.owns_task(id)
+    fn tasks_mut(&mut self) -> &mut JobTasks {
+        &mut self.tasks
     }
 
-    /// Hands the task to the pool where it has workers, else steps it here while `budget` is not
-    /// spent; true while it needs frames here (its pooled task's reports wake the frame;
-    /// [`Self::pending`] says whether work remains).
-    pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
-        let (going, out) = self.group.advance_tasks(budget, pool);
-        self.take(out);
-        going
-    }
-
-    /// Takes the task's reports among the pool's.
-    pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
-        let out = self.group.receive_tasks(reports, pool);
-        self.take(out);
-    }
-
-    fn take(&mut self, out: Vec<(usize, TaskOutput)>) {
-        let Some(g) = self.group.as_ref() else {
-            return;
-        };
-        let (done, total) = g.progress();
-        self.progress = (done, total.saturating_sub(done));
-        if let Some(e) = g.errors().next() {
-            self.error = Some(format!("Bifurcation diagram: {e}"));
-        }
+    fn apply(&mut self, out: Vec<(usize, TaskOutput)>) {
         for (_, o) in out {
             if let TaskOutput::RigidBranches(u) = o {
                 self.curves.apply(u.branches);
@@ -130,14 +110,9 @@ impl DiagramJob {
             }
         }
         // a job that ended without its orbits (it failed) has none at the point
-        if g.over() && !self.cycles_ready {
+        if self.tasks.group().is_some() && !self.tasks.pending() && !self.cycles_ready {
             self.cycles_ready = true;
             self.cycles_generation += 1;
         }
-    }
-
-    /// (done units, units left) for a progress bar; `None` when finished or failed.
-    pub fn progress(&self) -> Option<(usize, usize)> {
-        self.pending().then_some(self.progress)
     }
 }

@@ -5,21 +5,23 @@
 //! [`crate::orbit::fold_chart::FoldChartJob`] joins them on one thread: the same chart.
 
 use crate::app::pool::WorkerPool;
-use crate::app::tasks::TaskGroup;
-use crate::app::tasks::task_group::JobGroup;
-use crate::job::{Report, Task, TaskOutput};
+use crate::app::tasks::{JobTasks, PoolJob};
+use crate::job::{Task, TaskOutput};
 use crate::orbit::fold_chart::{
     FoldChart, FoldChartPlan, FoldChartSpec, FoldPartOutput, FoldPartTask, FoldStage,
 };
 use crate::orbit::rigid::param;
 use web_time::{Duration, Instant};
 
+/// The job's name in its errors.
+const NAME: &str = "Fold chart";
+
 /// Progressive computation of the fold chart for one b_l.
 pub struct FoldJob {
     bl_ns_per_m: f64,
     plan: Option<FoldChartPlan>,
-    /// The current stage's tasks.
-    group: Option<TaskGroup>,
+    /// The current stage's tasks, and the job's error.
+    pub tasks: JobTasks,
     /// Their latest outputs, by task.
     latest: Vec<Option<FoldPartOutput>>,
     /// Busy time of the finished stages [s].
@@ -27,11 +29,9 @@ pub struct FoldJob {
     started: Instant,
     /// The chart so far, fold curves being traced included.
     pub chart: FoldChart,
-    /// Why the chart cannot be computed, for a notice.
-    pub error: Option<String>,
     /// Bumped on every restart (the page's tests watch it).
     pub restarts: u64,
-    /// Time spent in this job's steps so far, by a worker or here [s].
+    /// Time spent in this job's steps so far, all stages, by the workers or here [s].
     pub busy_s: f64,
     /// Wall time from the (re)start to the finished chart [s].
     pub finished_after_s: Option<f64>,
@@ -45,12 +45,11 @@ impl FoldJob {
         let mut j = FoldJob {
             bl_ns_per_m: f64::NAN,
             plan: None,
-            group: None,
+            tasks: JobTasks::default(),
             latest: Vec::new(),
             busy_before_s: 0.0,
             started: Instant::now(),
             chart: FoldChart::default(),
-            error: None,
             restarts: 0,
             busy_s: 0.0,
             finished_after_s: None,
@@ -86,12 +85,10 @@ impl FoldJob {
             Ok(_) => {
                 self.plan = Some(FoldChartPlan::new(spec, (param::V, param::L)));
                 self.start_stage();
-                self.error = None;
             }
             Err(e) => {
                 self.plan = None;
-                self.group = None;
-                self.error = Some(format!("Fold chart: {e}"));
+                self.tasks = JobTasks::failed(NAME, e);
             }
         }
     }
@@ -108,61 +105,44 @@ impl FoldJob {
             .map(|part| Task::FoldPart(FoldPartTask { spec, part }))
             .collect();
         self.latest = vec![None; tasks.len()];
-        self.group = (!tasks.is_empty()).then(|| TaskGroup::new(tasks));
-        if self.group.is_none() {
+        if tasks.is_empty() {
+            self.tasks.stop();
             self.finished_after_s = Some(self.started.elapsed().as_secs_f64());
+        } else {
+            self.tasks = JobTasks::start(NAME, tasks);
         }
     }
 
-    /// Whether work remains.
-    pub fn pending(&self) -> bool {
-        self.group.tasks_pending()
-            || (self.error.is_none()
-                && self
-                    .plan
-                    .as_ref()
-                    .is_some_and(|p| p.stage() != FoldStage::Done))
+    /// (done units, units left) for a progress bar; `None` when finished or failed.
+    pub fn progress(&self) -> Option<(usize, usize)> {
+        self.pending().then_some(self.progress)
+    }
+}
+
+impl PoolJob for FoldJob {
+    fn tasks(&self) -> &JobTasks {
+        &self.tasks
     }
 
-    /// Whether the pool's task `id` is this job's.
-    pub fn owns(&self, id: u64) -> bool {
-        self.group.owns_task(id)
+    fn tasks_mut(&mut self) -> &mut JobTasks {
+        &mut self.tasks
     }
 
-    /// Hands the task to the pool where it has workers, else steps it here while `budget` is not
-    /// spent (a step once begun runs to its end); true while it needs frames here
-    /// (its pooled tasks' reports wake the frame; [`Self::pending`] says whether work remains).
-    pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
-        let (going, out) = self.group.advance_tasks(budget, pool);
-        self.take(out);
-        // a stage that ended here hands out the next one's parts in the next frame
-        going || self.group.tasks_waiting()
-    }
-
-    /// Takes the task's reports among the pool's.
-    pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
-        let out = self.group.receive_tasks(reports, pool);
-        self.take(out);
-    }
-
-    fn take(&mut self, out: Vec<(usize, TaskOutput)>) {
-        let Some(g) = self.group.as_ref() else {
+    /// Applies the stage's outputs; once all are in, joins them and starts the next stage.
+    fn apply(&mut self, out: Vec<(usize, TaskOutput)>) {
+        if self.tasks.group().is_none() || self.tasks.error.is_some() {
             return;
-        };
-        self.busy_s = self.busy_before_s + g.busy_s();
-        let (done, total) = g.progress();
+        }
+        self.busy_s = self.busy_before_s + self.tasks.busy_s;
+        let (done, total) = self.tasks.progress;
         let after = self.plan.as_ref().map_or(0, FoldChartPlan::steps_after);
         self.progress = (done, total.saturating_sub(done) + after);
-        if let Some(e) = g.errors().next() {
-            self.error = Some(format!("Fold chart: {e}"));
-            return;
-        }
         for (k, o) in out {
             if let (TaskOutput::FoldPart(p), Some(slot)) = (o, self.latest.get_mut(k)) {
                 *slot = Some(p);
             }
         }
-        let over = g.over();
+        let over = !self.tasks.pending();
         let Some(plan) = self.plan.as_mut() else {
             return;
         };
@@ -182,8 +162,23 @@ impl FoldJob {
         }
     }
 
-    /// (done units, units left) for a progress bar; `None` when finished or failed.
-    pub fn progress(&self) -> Option<(usize, usize)> {
-        self.pending().then_some(self.progress)
+    /// Whether work remains.
+    fn pending(&self) -> bool {
+        self.tasks.pending()
+            || (self.tasks.error.is_none()
+                && self
+                    .plan
+                    .as_ref()
+                    .is_some_and(|p| p.stage() != FoldStage::Done))
+    }
+
+    /// Hands the task to the pool where it has workers, else steps it here while `budget` is not
+    /// spent (a step once begun runs to its end); true while it needs frames here
+    /// (its pooled tasks' reports wake the frame; [`Self::pending`] says whether work remains).
+    fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
+        let (going, out) = self.tasks.advance(budget, pool);
+        self.apply(out);
+        // a stage that ended here hands out the next one's parts in the next frame
+        going || self.tasks.waiting()
     }
 }

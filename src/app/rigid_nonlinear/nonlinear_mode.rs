@@ -7,6 +7,7 @@ use crate::app::rigid_nonlinear::fold_job::FoldJob;
 use crate::app::rigid_nonlinear::nonlinear_view::{diagram_ui, fold_chart_ui, phase_ui};
 use crate::app::rigid_nonlinear::phase_job::PhaseJob;
 use crate::app::state::nonlinear_state::NonlinearSettings;
+use crate::app::tasks::PoolJob;
 use crate::job::Report;
 use crate::render::OrbitCamera;
 use web_time::{Duration, Instant};
@@ -98,7 +99,7 @@ impl NonlinearMode {
 
     /// Every error of the jobs, for notices.
     pub fn notices(&self) -> Vec<String> {
-        let mut out: Vec<String> = [&self.fold.error, &self.diagram.error]
+        let mut out: Vec<String> = [&self.fold.tasks.error, &self.diagram.tasks.error]
             .into_iter()
             .flatten()
             .cloned()

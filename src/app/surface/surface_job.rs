@@ -6,14 +6,11 @@
 //!
 //! [`SurfaceBuilder`]: crate::stability::surface::SurfaceBuilder
 
-use crate::app::pool::WorkerPool;
 use crate::app::state::explorer_state::ExplorerState;
 use crate::app::state::surface_state::SurfaceSettings;
-use crate::app::tasks::TaskGroup;
-use crate::app::tasks::task_group::JobGroup;
-use crate::job::{Report, Task, TaskOutput};
+use crate::app::tasks::{JobTasks, PoolJob};
+use crate::job::{Task, TaskOutput};
 use crate::stability::surface::{RigSurfaceSpec, SurfaceSpec, Surfaces};
-use web_time::Duration;
 
 /// What the surfaces depend on: the settings and the model's parameters other than V, L and p.
 #[derive(Clone, Debug, PartialEq)]
@@ -28,17 +25,12 @@ struct Key {
 #[derive(Default)]
 pub struct SurfaceJob {
     key: Option<Key>,
-    group: Option<TaskGroup>,
+    /// Its tasks, their figures (busy time, longest step, wall time) and its error.
+    pub tasks: JobTasks,
     /// The surfaces so far.
     pub surfaces: Option<Surfaces>,
     /// Bumped whenever `surfaces` changes (the view rebuilds its scene then, not every frame).
     pub generation: u64,
-    /// Why there are none, for a notice.
-    pub error: Option<String>,
-    /// Time spent in the steps, by a worker or here [s].
-    pub busy_s: f64,
-    /// Wall time from the restart to the end [s].
-    pub finished_after_s: Option<f64>,
     /// Bumped on every restart.
     pub restarts: u64,
 }
@@ -99,20 +91,11 @@ impl SurfaceJob {
         match page_spec(s, state) {
             Ok(spec) => {
                 self.surfaces = Some(Surfaces::empty(spec.third));
-                self.group = Some(TaskGroup::new(vec![Task::Surface(Box::new(spec))]));
+                self.tasks =
+                    JobTasks::start("Boundary surfaces", vec![Task::Surface(Box::new(spec))]);
             }
-            Err(e) => self.error = Some(format!("Boundary surfaces: {e}")),
+            Err(e) => self.tasks = JobTasks::failed("Boundary surfaces", e),
         }
-    }
-
-    /// Whether work remains.
-    pub fn pending(&self) -> bool {
-        self.group.tasks_pending()
-    }
-
-    /// Whether the pool's task `id` is this job's.
-    pub fn owns(&self, id: u64) -> bool {
-        self.group.owns_task(id)
     }
 
     /// Slices traced so far, of all.
@@ -121,30 +104,18 @@ impl SurfaceJob {
             .as_ref()
             .map_or((0, 0), |s| (s.slices.len(), s.values.len()))
     }
+}
 
-    /// Hands the task to the pool where it has workers, else steps it here while `budget` is not
-    /// spent; true while it needs frames here.
-    pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
-        let (going, out) = self.group.advance_tasks(budget, pool);
-        self.take(out);
-        going
+impl PoolJob for SurfaceJob {
+    fn tasks(&self) -> &JobTasks {
+        &self.tasks
     }
 
-    /// Takes the task's reports among the pool's.
-    pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
-        let out = self.group.receive_tasks(reports, pool);
-        self.take(out);
+    fn tasks_mut(&mut self) -> &mut JobTasks {
+        &mut self.tasks
     }
 
-    fn take(&mut self, out: Vec<(usize, TaskOutput)>) {
-        let Some(g) = self.group.as_ref() else {
-            return;
-        };
-        self.busy_s = g.busy_s();
-        self.finished_after_s = g.finished_after_s;
-        if let Some(e) = g.errors().next() {
-            self.error = Some(format!("Boundary surfaces: {e}"));
-        }
+    fn apply(&mut self, out: Vec<(usize, TaskOutput)>) {
         for (_, o) in out {
             if let (TaskOutput::Surface(u), Some(s)) = (o, self.surfaces.as_mut()) {
                 s.apply(*u);

@@ -8,6 +8,7 @@
 
 use crate::app::state::explorer_state::ExplorerState;
 use crate::app::surface::surface_job::SurfaceJob;
+use crate::app::tasks::PoolJob;
 use crate::model::ModelKind;
 use crate::render::Vertex;
 use crate::render::surface_scene::{
@@ -211,11 +212,11 @@ impl SurfaceView {
             } else if all > 0 {
                 ui.weak(format!(
                     "{all} slices, {:.2} s of work, {} triangles",
-                    job.busy_s, self.triangles
+                    job.tasks.busy_s, self.triangles
                 ));
             }
         });
-        if let Some(e) = &job.error {
+        if let Some(e) = &job.tasks.error {
             ui.colored_label(egui::Color32::from_rgb(220, 60, 40), e);
         }
     }

@@ -5,9 +5,12 @@
 //! - [`task_slot::TaskSlot`]: one task, wherever it runs, with its busy time and its reports.
 //! - [`task_group::TaskGroup`]: the tasks of one job (a sweep's parts), advanced and received
 //!   together.
+//! - [`job_tasks::JobTasks`]: a job's group with the figures the page publishes and its error.
 
+pub mod job_tasks;
 pub mod task_group;
 pub mod task_slot;
 
+pub use job_tasks::{JobTasks, PoolJob};
 pub use task_group::TaskGroup;
 pub use task_slot::TaskSlot;

@@ -10,13 +10,10 @@
 //!
 //! [`SlidingBranch`]: crate::orbit::sliding_branch::SlidingBranch
 
-use crate::app::pool::WorkerPool;
 use crate::app::state::tyre_sweep_state::{TyreBranchSettings, TyreSweepSettings};
-use crate::app::tasks::TaskGroup;
-use crate::app::tasks::task_group::JobGroup;
-use crate::job::{Report, Task, TaskOutput};
+use crate::app::tasks::{JobTasks, PoolJob};
+use crate::job::{Task, TaskOutput};
 use crate::orbit::sliding_branch::{SlidingBranchResult, SlidingEnd, rig_row_spec};
-use web_time::Duration;
 
 /// What the branch depends on: the sweep's row (l, J_A+, speed range).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -33,19 +30,12 @@ const MAX_POINTS: usize = 200;
 #[derive(Default)]
 pub struct SlidingBranchJob {
     key: Option<Key>,
-    group: Option<TaskGroup>,
+    /// Its tasks, their figures (busy time, longest step, wall time) and its error.
+    pub tasks: JobTasks,
     /// The branch so far.
     pub result: SlidingBranchResult,
-    /// Why there is no branch, for a notice.
-    pub error: Option<String>,
     /// Bumped on every restart.
     pub restarts: u64,
-    /// Time spent in the steps, by a worker or here [s].
-    pub busy_s: f64,
-    /// Longest step [s].
-    pub max_step_s: f64,
-    /// Wall time from the restart to the end [s].
-    pub finished_after_s: Option<f64>,
 }
 
 impl SlidingBranchJob {
@@ -85,24 +75,16 @@ impl SlidingBranchJob {
             .map_err(|e| e.0)
         });
         match made {
-            Ok(spec) => self.group = Some(TaskGroup::new(vec![Task::SlidingBranch(spec)])),
-            Err(e) => self.error = Some(format!("Sliding orbits: {e}")),
+            Ok(spec) => {
+                self.tasks = JobTasks::start("Sliding orbits", vec![Task::SlidingBranch(spec)])
+            }
+            Err(e) => self.tasks = JobTasks::failed("Sliding orbits", e),
         }
     }
 
     /// Whether it was asked for (the sweep slides and the branches are on).
     pub fn active(&self) -> bool {
         self.key.is_some()
-    }
-
-    /// Whether work remains.
-    pub fn pending(&self) -> bool {
-        self.group.tasks_pending()
-    }
-
-    /// Whether the pool's task `id` is this job's.
-    pub fn owns(&self, id: u64) -> bool {
-        self.group.owns_task(id)
     }
 
     /// Why a side ended early, if one did.
@@ -116,32 +98,18 @@ impl SlidingBranchJob {
             })
             .collect()
     }
+}
 
-    /// Hands the task to the pool where it has workers, else steps it here while `budget` is not
-    /// spent (a step, one orbit of the branch, once begun runs to its end); true while it needs
-    /// frames here.
-    pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
-        let (going, out) = self.group.advance_tasks(budget, pool);
-        self.take(out);
-        going
+impl PoolJob for SlidingBranchJob {
+    fn tasks(&self) -> &JobTasks {
+        &self.tasks
     }
 
-    /// Takes the task's reports among the pool's.
-    pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
-        let out = self.group.receive_tasks(reports, pool);
-        self.take(out);
+    fn tasks_mut(&mut self) -> &mut JobTasks {
+        &mut self.tasks
     }
 
-    fn take(&mut self, out: Vec<(usize, TaskOutput)>) {
-        let Some(g) = self.group.as_ref() else {
-            return;
-        };
-        self.busy_s = g.busy_s();
-        self.max_step_s = g.max_step_s();
-        self.finished_after_s = g.finished_after_s;
-        if let Some(e) = g.errors().next() {
-            self.error = Some(format!("Sliding orbits: {e}"));
-        }
+    fn apply(&mut self, out: Vec<(usize, TaskOutput)>) {
         for (_, o) in out {
             if let TaskOutput::SlidingBranch(r) = o {
                 self.result = r;

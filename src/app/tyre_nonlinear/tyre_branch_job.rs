@@ -15,15 +15,12 @@
 //!
 //! [`HopfBranches`]: crate::orbit::hopf_branches::HopfBranches
 
-use crate::app::pool::WorkerPool;
 use crate::app::state::tyre_sweep_state::{TyreBranchSettings, TyreSweepSettings};
-use crate::app::tasks::TaskGroup;
-use crate::app::tasks::task_group::JobGroup;
-use crate::job::{Report, Task, TaskOutput, TyreBranchesTask};
+use crate::app::tasks::{JobTasks, PoolJob};
+use crate::job::{Task, TaskOutput, TyreBranchesTask};
 use crate::orbit::branch_curve::{BranchCurve, BranchCurves};
 use crate::orbit::tyre_cycles::rig_pure_rolling;
 use crate::sim::tyre::TyreSimConfig;
-use web_time::Duration;
 
 /// What the branches depend on: the sweep's row (l, J_A+, speed range) and the mesh.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -52,18 +49,11 @@ pub fn row_task(s: &TyreSweepSettings, mesh: usize) -> TyreBranchesTask {
 #[derive(Default)]
 pub struct TyreBranchJob {
     key: Option<Key>,
-    group: Option<TaskGroup>,
+    /// Its tasks, their figures (busy time, longest step, wall time) and its error.
+    pub tasks: JobTasks,
     curves: BranchCurves,
-    /// Why there are no branches, for a notice.
-    pub error: Option<String>,
     /// Bumped on every restart.
     pub restarts: u64,
-    /// Time spent in the steps, by a worker or here [s].
-    pub busy_s: f64,
-    /// Longest step [s].
-    pub max_step_s: f64,
-    /// Wall time from the restart to the end [s].
-    pub finished_after_s: Option<f64>,
     /// The user stopped it (what it found stays).
     pub stopped: bool,
 }
@@ -100,8 +90,10 @@ impl TyreBranchJob {
             Ok(task)
         });
         match made {
-            Ok(task) => self.group = Some(TaskGroup::new(vec![Task::TyreBranches(task)])),
-            Err(e) => self.error = Some(format!("Orbit branches: {e}")),
+            Ok(task) => {
+                self.tasks = JobTasks::start("Orbit branches", vec![Task::TyreBranches(task)])
+            }
+            Err(e) => self.tasks = JobTasks::failed("Orbit branches", e),
         }
     }
 
@@ -125,56 +117,36 @@ impl TyreBranchJob {
         &self.curves.notes
     }
 
-    /// Whether work remains (and the user has not stopped it).
-    pub fn pending(&self) -> bool {
-        !self.stopped && self.group.tasks_pending()
-    }
-
     /// Stops where it is; the branches so far stay drawn (a change of the row starts again).
     pub fn stop(&mut self) {
         self.stopped = true;
-        self.group = None;
-    }
-
-    /// Whether the pool's task `id` is this job's.
-    pub fn owns(&self, id: u64) -> bool {
-        self.group.owns_task(id)
+        self.tasks.stop();
     }
 
     /// Continuation points computed so far, over all branches.
     pub fn points(&self) -> usize {
         self.curves.points()
     }
+}
 
-    /// Hands the task to the pool where it has workers, else steps it here while `budget` is not
-    /// spent (a step, one shooting residual, once begun runs to its end); true while it needs frames here
-    /// (its pooled tasks' reports wake the frame; [`Self::pending`] says whether work remains).
-    pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
-        let (going, out) = self.group.advance_tasks(budget, pool);
-        self.take(out);
-        going
+impl PoolJob for TyreBranchJob {
+    fn tasks(&self) -> &JobTasks {
+        &self.tasks
     }
 
-    /// Takes the task's reports among the pool's.
-    pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
-        let out = self.group.receive_tasks(reports, pool);
-        self.take(out);
+    fn tasks_mut(&mut self) -> &mut JobTasks {
+        &mut self.tasks
     }
 
-    fn take(&mut self, out: Vec<(usize, TaskOutput)>) {
-        let Some(g) = self.group.as_ref() else {
-            return;
-        };
-        self.busy_s = g.busy_s();
-        self.max_step_s = g.max_step_s();
-        self.finished_after_s = g.finished_after_s;
-        if let Some(e) = g.errors().next() {
-            self.error = Some(format!("Orbit branches: {e}"));
-        }
+    fn apply(&mut self, out: Vec<(usize, TaskOutput)>) {
         for (_, o) in out {
             if let TaskOutput::TyreBranches(u) = o {
                 self.curves.apply(u);
             }
         }
+    }
+
+    fn pending(&self) -> bool {
+        !self.stopped && self.tasks.pending()
     }
 }

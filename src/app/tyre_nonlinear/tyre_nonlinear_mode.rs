@@ -4,6 +4,7 @@
 
 use crate::app::pool::WorkerPool;
 use crate::app::state::explorer_state::ExplorerState;
+use crate::app::tasks::PoolJob;
 use crate::app::tyre_nonlinear::sense_job::SenseJob;
 use crate::app::tyre_nonlinear::sliding_branch_job::SlidingBranchJob;
 use crate::app::tyre_nonlinear::sweep_pick::{Played, SweepPick, apply_pick};
@@ -115,10 +116,10 @@ impl TyreNonlinearMode {
     /// Every error of the jobs, for notices.
     pub fn notices(&self) -> Vec<String> {
         let mut out: Vec<String> = [
-            &self.sweep.error,
+            &self.sweep.tasks.error,
             &self.senses.error,
-            &self.branches.error,
-            &self.sliding.error,
+            &self.branches.tasks.error,
+            &self.sliding.tasks.error,
         ]
         .into_iter()
         .flatten()

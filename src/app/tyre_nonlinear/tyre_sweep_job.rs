@@ -6,21 +6,19 @@
 //! linearly unstable interval of Fig 5.23b) come from the exact crossings of the rig's row at l
 //! ([`DimensionalPlane::row_crossings`]).
 
-use crate::app::pool::WorkerPool;
 use crate::app::state::tyre_sweep_state::TyreSweepSettings;
-use crate::app::tasks::TaskGroup;
-use crate::app::tasks::task_group::JobGroup;
-use crate::job::{Report, SweepPartTask, Task, TaskOutput};
+use crate::app::tasks::{JobTasks, PoolJob};
+use crate::job::{SweepPartTask, Task, TaskOutput};
 use crate::sim::sweep::{SweepJob, SweepPart, SweepPiece, SweepResult};
 use crate::stability::boundary::BoundaryKind;
 use crate::stability::plane::DimensionalPlane;
-use web_time::Duration;
 
 /// Progressive sweep for one setting.
 #[derive(Default)]
 pub struct TyreSweepJob {
     settings: Option<TyreSweepSettings>,
-    group: Option<TaskGroup>,
+    /// Its tasks, their figures (busy time, longest step, wall time) and its error.
+    pub tasks: JobTasks,
     linear: Vec<(f64, Option<bool>)>,
     pieces: Vec<SweepPiece>,
     /// What has been found so far.
@@ -28,20 +26,10 @@ pub struct TyreSweepJob {
     /// The speed intervals where straight rolling is linearly unstable [m/s] (between the row's
     /// Hopf crossings), ascending.
     pub unstable_intervals: Vec<(f64, f64)>,
-    /// Why the sweep cannot run (or a part failed), for a notice.
-    pub error: Option<String>,
     /// The user cancelled it.
     pub cancelled: bool,
     /// Bumped on every (re)start.
     pub restarts: u64,
-    /// Time spent in the parts' steps, by the pool's workers or here [s].
-    pub busy_s: f64,
-    /// Steps taken on the UI thread (none where the pool runs the parts).
-    pub steps: u64,
-    /// Longest single step [s].
-    pub max_step_s: f64,
-    /// Wall time from the (re)start to the end of the sweep [s].
-    pub finished_after_s: Option<f64>,
 }
 
 /// The intervals of v in `range` where the rig's straight rolling at (l, J_A+) is linearly
@@ -129,11 +117,11 @@ impl TyreSweepJob {
                         })
                     })
                     .collect();
-                self.group = Some(TaskGroup::new(tasks));
+                self.tasks = JobTasks::start("Sweep", tasks);
                 self.unstable_intervals = intervals;
                 self.assemble();
             }
-            Err(e) => self.error = Some(format!("Sweep: {e}")),
+            Err(e) => self.tasks = JobTasks::failed("Sweep", e),
         }
     }
 
@@ -144,7 +132,7 @@ impl TyreSweepJob {
     /// Stops the sweep where it is (what was found is kept).
     pub fn cancel(&mut self) {
         if self.pending() {
-            self.group = None;
+            self.tasks.stop();
             self.cancelled = true;
         }
     }
@@ -152,54 +140,6 @@ impl TyreSweepJob {
     /// The settings swept.
     pub fn settings(&self) -> Option<&TyreSweepSettings> {
         self.settings.as_ref()
-    }
-
-    /// Whether work remains.
-    pub fn pending(&self) -> bool {
-        self.group.tasks_pending()
-    }
-
-    /// Whether the pool's task `id` is one of this sweep's.
-    pub fn owns(&self, id: u64) -> bool {
-        self.group.owns_task(id)
-    }
-
-    /// Advances the parts: hands them to the pool where it has workers, else steps them here
-    /// while `budget` is not spent (a step, ≈ 1 s of simulated time, once begun runs to its
-    /// end); true while it needs frames here
-    /// (its pooled tasks' reports wake the frame; [`Self::pending`] says whether work remains).
-    pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
-        let (going, out) = self.group.advance_tasks(budget, pool);
-        self.take(out);
-        going
-    }
-
-    /// Takes the parts' reports among the pool's.
-    pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
-        let out = self.group.receive_tasks(reports, pool);
-        self.take(out);
-    }
-
-    fn take(&mut self, out: Vec<(usize, TaskOutput)>) {
-        let Some(g) = self.group.as_ref() else {
-            return;
-        };
-        self.busy_s = g.busy_s();
-        self.max_step_s = g.max_step_s();
-        self.steps = g.steps_here();
-        self.finished_after_s = g.finished_after_s;
-        if let Some(e) = g.errors().next() {
-            self.error = Some(format!("Sweep: {e}"));
-        }
-        if out.is_empty() {
-            return;
-        }
-        for (k, o) in out {
-            if let (TaskOutput::SweepPiece(p), Some(slot)) = (o, self.pieces.get_mut(k)) {
-                *slot = p;
-            }
-        }
-        self.assemble();
     }
 
     /// (units done, units in all): the speeds of both sweep directions and the bisections.
@@ -218,5 +158,27 @@ impl TyreSweepJob {
         };
         let done = self.result.points.len() + self.result.unstable.len() + self.result.notes.len();
         (done, 2 * s.speeds + edges)
+    }
+}
+
+impl PoolJob for TyreSweepJob {
+    fn tasks(&self) -> &JobTasks {
+        &self.tasks
+    }
+
+    fn tasks_mut(&mut self) -> &mut JobTasks {
+        &mut self.tasks
+    }
+
+    fn apply(&mut self, out: Vec<(usize, TaskOutput)>) {
+        if out.is_empty() {
+            return;
+        }
+        for (k, o) in out {
+            if let (TaskOutput::SweepPiece(p), Some(slot)) = (o, self.pieces.get_mut(k)) {
+                *slot = p;
+            }
+        }
+        self.assemble();
     }
 }

@@ -7,6 +7,7 @@
 
 use crate::app::state::tyre_sweep_state::TyreBranchSettings;
 use crate::app::state::tyre_sweep_state::TyreSweepSettings;
+use crate::app::tasks::PoolJob;
 use crate::app::tyre_nonlinear::sliding_branch_job::SlidingBranchJob;
 use crate::app::tyre_nonlinear::sweep_pick::SweepPick;
 use crate::app::tyre_nonlinear::sweep_plots_view::{
@@ -145,12 +146,13 @@ pub fn tyre_sweep_panel_ui(
         }
         ui.label(format!(
             "{:.1} s of work{}",
-            job.busy_s,
-            job.finished_after_s
+            job.tasks.busy_s,
+            job.tasks
+                .finished_after_s
                 .map_or(String::new(), |t| format!(", finished after {t:.0} s"))
         ));
     });
-    if let Some(e) = &job.error {
+    if let Some(e) = &job.tasks.error {
         ui.colored_label(Color32::from_rgb(220, 60, 40), e);
     }
     if branches_status_ui(ui, branches) {
@@ -260,7 +262,7 @@ fn sliding_status_ui(ui: &mut egui::Ui, b: &SlidingBranchJob) {
     if !b.active() {
         return;
     }
-    if let Some(e) = &b.error {
+    if let Some(e) = &b.tasks.error {
         ui.colored_label(Color32::from_rgb(220, 60, 40), e);
         return;
     }
@@ -271,10 +273,10 @@ fn sliding_status_ui(ui: &mut egui::Ui, b: &SlidingBranchJob) {
         .map(|f| format!("{:.3}", f.v_m_per_s))
         .collect();
     let state = if b.pending() {
-        format!("computing, {:.1} s of work", b.busy_s)
+        format!("computing, {:.1} s of work", b.tasks.busy_s)
     } else {
-        b.finished_after_s.map_or(String::new(), |t| {
-            format!("done in {:.1} s of work ({t:.0} s)", b.busy_s)
+        b.tasks.finished_after_s.map_or(String::new(), |t| {
+            format!("done in {:.1} s of work ({t:.0} s)", b.tasks.busy_s)
         })
     };
     let l = ui.label(format!(
@@ -292,7 +294,7 @@ fn branches_status_ui(ui: &mut egui::Ui, b: &TyreBranchJob) -> bool {
     let Some(mesh) = b.mesh() else {
         return false;
     };
-    if let Some(e) = &b.error {
+    if let Some(e) = &b.tasks.error {
         ui.colored_label(Color32::from_rgb(220, 60, 40), e);
         return false;
     }
@@ -304,12 +306,12 @@ fn branches_status_ui(ui: &mut egui::Ui, b: &TyreBranchJob) -> bool {
         .count();
     let hopf: Vec<String> = b.hopf_speeds().iter().map(|v| format!("{v:.4}")).collect();
     let state = if b.pending() {
-        format!("computing, {:.1} s of work", b.busy_s)
+        format!("computing, {:.1} s of work", b.tasks.busy_s)
     } else if b.stopped {
-        format!("stopped after {:.1} s of work", b.busy_s)
+        format!("stopped after {:.1} s of work", b.tasks.busy_s)
     } else {
-        b.finished_after_s.map_or(String::new(), |t| {
-            format!("done in {:.1} s of work ({t:.0} s)", b.busy_s)
+        b.tasks.finished_after_s.map_or(String::new(), |t| {
+            format!("done in {:.1} s of work ({t:.0} s)", b.tasks.busy_s)
         })
     };
     let mut stop = false;

@@ -7,6 +7,7 @@ use shimmy::app::rigid_nonlinear::fold_job::FoldJob;
 use shimmy::app::state::explorer_state::ExplorerState;
 use shimmy::app::state::nonlinear_state::{DiagramParam, NonlinearSettings};
 use shimmy::app::state::url_state::{from_fragment, to_fragment};
+use shimmy::app::tasks::PoolJob;
 use web_time::Duration;
 
 #[test]
@@ -53,7 +54,7 @@ fn the_fold_chart_advances_under_the_budget_and_restarts_when_bl_changes() {
         }
     }
     assert!(frames > 10, "sliced over frames: {frames}");
-    assert!(job.error.is_none(), "{:?}", job.error);
+    assert!(job.tasks.error.is_none(), "{:?}", job.tasks.error);
     assert!(!job.chart.hopf.is_empty() && !job.chart.folds.is_empty());
     assert!(
         !job.chart.bistable.is_empty(),
@@ -122,7 +123,7 @@ fn the_fold_chart_in_a_pool_of_two_equals_the_stepped_one() {
             job.advance(Duration::from_millis(8), pool);
             job.pending()
         });
-        assert!(job.error.is_none(), "{:?}", job.error);
+        assert!(job.tasks.error.is_none(), "{:?}", job.tasks.error);
         assert!(job.finished_after_s.is_some());
         job.chart
     };

@@ -7,6 +7,7 @@
 use crate::common::pool::{frames_until_done, here};
 use crate::common::tyre_nonlinear::settings;
 use shimmy::app::pool::WorkerPool;
+use shimmy::app::tasks::PoolJob;
 use shimmy::app::tyre_nonlinear::tyre_sweep_job::TyreSweepJob;
 use shimmy::job::{JobError, Report, SweepPartTask, Task, TaskOutput};
 use shimmy::model::{ModelKind, ModelParams};
@@ -163,12 +164,12 @@ fn a_sweep_in_the_pool_equals_the_sweep_stepped_here() {
     };
     let single = run(&mut here());
     let pooled = run(&mut WorkerPool::with_workers(2));
-    assert!(single.error.is_none() && pooled.error.is_none());
+    assert!(single.tasks.error.is_none() && pooled.tasks.error.is_none());
     assert!(
-        single.steps > 0 && pooled.steps == 0,
+        single.tasks.steps_here > 0 && pooled.tasks.steps_here == 0,
         "pooled: no step here"
     );
-    assert!(pooled.busy_s > 0.0 && pooled.finished_after_s.is_some());
+    assert!(pooled.tasks.busy_s > 0.0 && pooled.tasks.finished_after_s.is_some());
     assert_eq!(single.result.points.len(), 4);
     assert_eq!(single.result, pooled.result);
 }

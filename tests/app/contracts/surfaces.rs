@@ -6,6 +6,7 @@ use shimmy::app::pool::WorkerPool;
 use shimmy::app::state::explorer_state::ExplorerState;
 use shimmy::app::state::presets::{apply_fig_4_5, apply_fig_5_8};
 use shimmy::app::surface::surface_job::SurfaceJob;
+use shimmy::app::tasks::PoolJob;
 use web_time::Duration;
 
 fn run(state: &ExplorerState, pool: &mut WorkerPool) -> SurfaceJob {
@@ -33,7 +34,7 @@ fn fig_4_5_in_a_pool_equals_the_stepped_surfaces() {
     apply_fig_4_5(&mut state);
     let here = run(&state, &mut WorkerPool::with_workers(0));
     let pooled = run(&state, &mut WorkerPool::with_workers(2));
-    assert!(here.error.is_none(), "{:?}", here.error);
+    assert!(here.tasks.error.is_none(), "{:?}", here.tasks.error);
     let (a, b) = (here.surfaces.unwrap(), pooled.surfaces.unwrap());
     assert_eq!(a.slices.len(), 41);
     assert!(a.done && b.done);
@@ -64,7 +65,7 @@ fn the_point_moves_the_slice_not_the_surfaces() {
     let mut job = SurfaceJob::default();
     job.sync(&state);
     let r = job.restarts;
-    assert!(job.error.is_none(), "{:?}", job.error);
+    assert!(job.tasks.error.is_none(), "{:?}", job.tasks.error);
     state.params.v = 3.0;
     state.params.l = 2.5;
     state.params.zeta = 0.07;
@@ -98,6 +99,6 @@ fn absurd_surfaces_in_a_link_are_refused() {
         assert!(state.surface.check(state.params.kind).is_ok(), "{link}");
         let mut job = SurfaceJob::default();
         job.sync(&state);
-        assert!(job.error.is_none(), "{link}: {:?}", job.error);
+        assert!(job.tasks.error.is_none(), "{link}: {:?}", job.tasks.error);
     }
 }

@@ -7,6 +7,7 @@ use shimmy::app::state::explorer_state::ExplorerState;
 use shimmy::app::state::presets::apply_fig_5_23;
 use shimmy::app::state::tyre_sweep_state::TyreBranchSettings;
 use shimmy::app::state::tyre_sweep_state::TyreSweepSettings;
+use shimmy::app::tasks::PoolJob;
 use shimmy::app::tyre_nonlinear::sweep_pick::{PickBranch, SimStart};
 use shimmy::app::tyre_nonlinear::tyre_sweep_view::SweepAction;
 use shimmy::sim::sweep::Direction;
@@ -288,13 +289,16 @@ fn orbit_branches_stop_keep_their_points_and_restart_when_asked() {
     job.sync(&s, &TyreBranchSettings { on: false, ..on });
     assert_eq!((job.points(), job.pending()), (0, false));
     job.sync(&s, &on);
-    assert!(job.pending() && job.error.is_none());
+    assert!(job.pending() && job.tasks.error.is_none());
     let mut bad = TyreBranchJob::default();
     bad.sync(&s, &TyreBranchSettings { on: true, mesh: 30 });
     assert!(
-        bad.error.as_deref().is_some_and(|e| e.contains("mesh 30")),
+        bad.tasks
+            .error
+            .as_deref()
+            .is_some_and(|e| e.contains("mesh 30")),
         "{:?}",
-        bad.error
+        bad.tasks.error
     );
     assert!(!bad.pending());
 }

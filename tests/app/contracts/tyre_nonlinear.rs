@@ -12,6 +12,7 @@ use shimmy::app::state::presets::apply_fig_5_23;
 use shimmy::app::state::tyre_sweep_state::TyreBranchSettings;
 use shimmy::app::state::tyre_sweep_state::TyreSweepSettings;
 use shimmy::app::state::url_state::{from_fragment, to_fragment};
+use shimmy::app::tasks::PoolJob;
 use shimmy::app::tyre_nonlinear::tyre_sweep_job::TyreSweepJob;
 use web_time::Duration;
 
@@ -24,12 +25,19 @@ fn cancel_stops_the_sweep_and_keeps_what_it_found() {
         assert!(job.advance(Duration::from_millis(20), &mut here()));
     }
     job.cancel();
-    let (points, steps, progress) = (job.result.points.len(), job.steps, job.progress());
+    let (points, steps, progress) = (
+        job.result.points.len(),
+        job.tasks.steps_here,
+        job.progress(),
+    );
     assert!(job.cancelled && !job.pending());
     for _ in 0..10 {
         assert!(!job.advance(Duration::from_millis(50), &mut here()));
     }
-    assert_eq!((job.result.points.len(), job.steps), (points, steps));
+    assert_eq!(
+        (job.result.points.len(), job.tasks.steps_here),
+        (points, steps)
+    );
     assert_eq!(job.progress(), progress);
     // the same settings do not restart it; Restart does
     let restarts = job.restarts;
@@ -136,7 +144,8 @@ fn bad_sweep_settings_give_a_message_not_a_panic() {
     let mut job = TyreSweepJob::default();
     job.sync(&bad);
     assert!(
-        job.error
+        job.tasks
+            .error
             .as_deref()
             .is_some_and(|e| e.starts_with("Sweep:"))
     );

@@ -6,6 +6,7 @@ use crate::common::tyre_branches::*;
 use shimmy::app::ExplorerApp;
 use shimmy::app::state::explorer_state::ExplorerState;
 use shimmy::app::state::tyre_sweep_state::TyreBranchSettings;
+use shimmy::app::tasks::PoolJob;
 use shimmy::app::tyre_nonlinear::sweep_pick::{
     ORBIT_INSIDE, ORBIT_OUTSIDE, PickBranch, SimStart, pick_at,
 };
@@ -51,9 +52,9 @@ fn orbit_branches_are_stepped_and_a_picked_orbit_starts_the_simulation_on_it() {
         b.hopf_speeds()
     );
     assert!(
-        b.error.is_none() && b.notes().is_empty(),
+        b.tasks.error.is_none() && b.notes().is_empty(),
         "{:?} {:?}",
-        b.error,
+        b.tasks.error,
         b.notes()
     );
     assert_eq!(b.branches().len(), 1);

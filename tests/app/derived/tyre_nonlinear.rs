@@ -6,6 +6,7 @@ use crate::common::tyre_nonlinear::*;
 use shimmy::app::ExplorerApp;
 use shimmy::app::pool::WorkerPool;
 use shimmy::app::state::explorer_state::{ExplorerState, RigChart};
+use shimmy::app::tasks::PoolJob;
 use shimmy::app::tyre_nonlinear::sweep_pick::{PickBranch, pick_at};
 use shimmy::app::tyre_nonlinear::tyre_sweep_view::SweepAction;
 use web_time::Duration;

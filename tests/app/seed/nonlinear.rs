@@ -4,6 +4,7 @@
 use crate::common::pool::here;
 use shimmy::app::ExplorerApp;
 use shimmy::app::state::explorer_state::ExplorerState;
+use shimmy::app::tasks::PoolJob;
 use web_time::Duration;
 
 #[test]
@@ -21,7 +22,11 @@ fn point_b_diagram_finds_the_stable_3_40_hz_orbit_and_an_unstable_one_inside() {
         frames += 1;
     }
     m.frame(&settings, Duration::ZERO, 0.0, Duration::ZERO, &mut here());
-    assert!(m.diagram.error.is_none(), "{:?}", m.diagram.error);
+    assert!(
+        m.diagram.tasks.error.is_none(),
+        "{:?}",
+        m.diagram.tasks.error
+    );
     let stable = m.phase.orbits.iter().filter(|o| o.stable).count();
     let unstable = m.phase.orbits.len() - stable;
     assert!(

@@ -3,6 +3,7 @@
 
 use crate::common::pool::here;
 use crate::common::tyre_nonlinear::*;
+use shimmy::app::tasks::PoolJob;
 use shimmy::app::tyre_nonlinear::tyre_sweep_job::TyreSweepJob;
 use shimmy::sim::sweep::Direction;
 use web_time::Duration;
@@ -16,7 +17,7 @@ fn the_sweep_job_gives_fig_5_23_in_slices() {
     let s = settings(0.3, 0.8, 6);
     let mut job = TyreSweepJob::default();
     job.sync(&s);
-    assert!(job.error.is_none(), "{:?}", job.error);
+    assert!(job.tasks.error.is_none(), "{:?}", job.tasks.error);
     assert_eq!(
         job.unstable_intervals.len(),
         1,
@@ -37,7 +38,7 @@ fn the_sweep_job_gives_fig_5_23_in_slices() {
     let (done, all) = job.progress();
     eprintln!(
         "sweep: {frames} frames, {} steps; progress {done}/{all}",
-        job.steps
+        job.tasks.steps_here
     );
     assert_eq!(done, all);
     assert!(frames > 100, "sliced over frames: {frames}");
