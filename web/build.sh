@@ -32,7 +32,9 @@ cd "$root"
 out="${SHIMMY_DIST:-$root/dist}"
 profile="${SHIMMY_PROFILE:-web}"
 builds="${SHIMMY_BUILDS:-webgpu webgl}"
-log() { printf '[build] %s\n' "$*" >&2; }
+t0=$(date +%s)
+# each line with the seconds since the start (a CI log shows where the background builds' time goes)
+log() { printf '[build %d s] %s\n' "$(( $(date +%s) - t0 ))" "$*" >&2; }
 mkdir -p "$out"
 cp index.html "$out/index.html.tmp"
 for build in $builds; do

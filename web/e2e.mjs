@@ -62,9 +62,19 @@ const clickWidget = async (page, name) => { const r = await widget(page, name); 
 // Waits until the app has drawn `n` more frames (`data-frame`, egui's frame number), at most
 // `timeout` ms: an idle egui draws no frames, so a time-out is not an error (the input that
 // should have caused a frame is checked by what the caller reads next).
+// The time lost so is summed (`idleWaits`) and reported at the end: a wait for frames that an idle
+// page never draws costs its whole time-out.
+const idleWaits = { ms: 0, count: 0, where: new Map() };
 async function frames(page, n = 2, timeout = 5000) {
   const now = await page.evaluate(() => Number(document.body.dataset.frame || 0));
-  await page.waitForFunction((f) => Number(document.body.dataset.frame || 0) >= f, now + n, { timeout }).catch(() => {});
+  const t0 = Date.now();
+  await page.waitForFunction((f) => Number(document.body.dataset.frame || 0) >= f, now + n, { timeout }).catch(() => {
+    const lost = Date.now() - t0;
+    idleWaits.ms += lost;
+    idleWaits.count += 1;
+    const at = (new Error().stack || '').split('\n').slice(2, 4).map((l) => (/e2e\.mjs:(\d+)/.exec(l) || [])[1]).filter(Boolean).join('<');
+    idleWaits.where.set(at, (idleWaits.where.get(at) || 0) + lost);
+  });
 }
 // Waits for the frame an input or a resize asked for, and for a second one if egui asks for it
 // at once (a layout pass): an idle page draws no more, so waiting for a fixed number of frames on
@@ -739,7 +749,9 @@ try {
         await pg.waitForFunction(() => document.body.dataset.chartDone === 'true', null, { timeout: 120000 });
         let locusOk = true;
         await pg.waitForFunction(() => /done=true/.test(document.body.dataset.locus || ''), null, { timeout: 120000 }).catch(() => { locusOk = false; });
-        await frames(pg, 3, 30000);
+        // (the frame that published chartDone and the locus's done=true drew them: an idle page draws
+        // no more, so a wait for more frames here only ran into its time-out, 30 s a screen)
+        await settled(pg);
         const d = await data(pg);
         const views = sc.layout === 'wide'
           ? [['view.chart', 300, 200], ['view.tyre', 200, 120], ['view.locus', 200, 150], ['plot.psi', 80, 50], ['plot.contact', 80, 50], ['plot.phase', 80, 50], ['plot.spectrum', 80, 50]]
@@ -829,6 +841,7 @@ const harness = /GPU stall due to ReadPixels/;
 const probes = console_.filter((m) => m.type === 'warning' && BUILD_PROBE_WARNING.test(m.text)).length;
 const bad = console_.filter((m) => (m.type === 'error' || m.type === 'warning' || m.type === 'pageerror') && !harness.test(m.text) && !(build === 'webgl' && BUILD_PROBE_WARNING.test(m.text)));
 if (build === 'webgl') console.log(`measure: ${probes} "No available adapters." warning(s) from the build probe`);
+console.log(`measure: waits for frames that did not come: ${idleWaits.count}, ${(idleWaits.ms / 1000).toFixed(1)} s (by line: ${[...idleWaits.where].sort((a, b) => b[1] - a[1]).slice(0, 8).map(([k, v]) => `${k} ${(v / 1000).toFixed(1)} s`).join(', ')})`);
 check('no console errors or warnings', bad.length === 0, bad.map((m) => `${m.type}: ${m.text}`).join(' | ').slice(0, 800));
 fs.writeFileSync(path.join(shots, 'console.log'), console_.map((m) => `${m.type}: ${m.text}`).join('\n') + '\n');
 

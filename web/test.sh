@@ -107,11 +107,11 @@ step "every crate natively (core, cli, app): each test once"
 suite native-tests "${native_env[@]}" cargo test --workspace --tests --locked
 
 if [ "$need_browser" = 1 ]; then
-  # the page's builds first: the browser tests' benchmarks block the test page for seconds, and
-  # on a loaded machine chromedriver gives up on a renderer that has not answered for 30 s
+  # the page's builds first: on a loaded machine chromedriver gives up on a renderer that has not
+  # answered for 30 s (the benchmarks' rows in the browser are web/bench_wasm.sh, not run here)
   wait "$build_pid"
   step "the core in headless Chromium (wasm-bindgen-test)"
-  # the runner's limit covers the whole suite (its default, 20 s, is shorter than the benchmarks
+  # the runner's limit covers the whole suite (its default, 20 s, is shorter than the golden cases
   # take on a loaded 2-core machine) and every single wait on the blocked page
   export WASM_BINDGEN_TEST_TIMEOUT="${WASM_BINDGEN_TEST_TIMEOUT:-600}"
   # wasm-bindgen-cli's own test runner drives Debian's chromedriver (what `wasm-pack test --headless
@@ -120,7 +120,6 @@ if [ "$need_browser" = 1 ]; then
   suite wasm-tests "${lint_env[@]}" CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
     CHROMEDRIVER="$(command -v chromedriver)" WASM_BINDGEN_TEST_ONLY_WEB=1 \
     cargo test -p shimmy-cli -p shimmy-core --release --target wasm32-unknown-unknown --locked --test wasm_core -- --nocapture
-  grep -A8 'shimmy bench (wasm32' "$logs/wasm-tests.log" || true
 
   step "the page in headless Chromium (end to end)"
   if [ "$(cat "$logs/build-dist.rc" 2>/dev/null)" = 0 ]; then
@@ -128,7 +127,7 @@ if [ "$need_browser" = 1 ]; then
   else
     failed=$((failed + 1)); status=1; echo "FAIL build-dist (log: target/test-logs/build-dist.log)"; tail -30 "$logs/build-dist.log"
   fi
-  grep -E '^\[build\] .* build ready' "$logs/build-dist.log" || true
+  grep -E '^\[build [0-9]+ s\] (cargo build|wasm-opt|.* build ready)' "$logs/build-dist.log" || true
   # every check on the WebGPU build (Chromium with SwiftShader's WebGPU adapter), the first page's
   # on the WebGL2 one (Chromium without a WebGPU adapter)
   node_suite e2e web/e2e.mjs SHIMMY_E2E_BUILD=webgpu
