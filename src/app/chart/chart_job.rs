@@ -6,6 +6,7 @@
 
 use crate::app::pool::WorkerPool;
 use crate::app::state::explorer_state::ChartKey;
+use crate::app::tasks::task_queue::new_job_id;
 use crate::job::Report;
 use crate::job::{Task, TaskOutput};
 use crate::model::ParamError;
@@ -20,12 +21,13 @@ fn hand_out(
     chart: &mut StabilityChart,
     ahead: bool,
     pool: &mut WorkerPool,
+    job: u64,
     in_flight: &mut Vec<(u64, usize, bool)>,
 ) {
     let rows = chart.l_axis.len().div_ceil(BANDS_PER_LEVEL).max(1);
     while let Some(band) = chart.next_band(rows) {
         let first = band.first_row;
-        let id = pool.submit(Task::ChartBand(band));
+        let id = pool.submit(Task::ChartBand(band), job);
         in_flight.push((id, first, ahead));
     }
 }
@@ -64,6 +66,8 @@ pub struct ChartJob {
     crossing_rows_done: usize,
     /// Bands out in the pool: task id, first row, and whether of the refinement ahead.
     in_flight: Vec<(u64, usize, bool)>,
+    /// Its number in the pool's queue.
+    job_id: u64,
     started: Instant,
     /// Wall time from the (re)start to the finest refinement complete [s] (the job's own: the
     /// frame that shows it not included).
@@ -89,6 +93,7 @@ impl ChartJob {
             crossing_lines: Vec::new(),
             crossing_rows_done: 0,
             in_flight: Vec::new(),
+            job_id: new_job_id(),
             started: Instant::now(),
             finished_after_s: None,
             pool_busy_s: 0.0,
@@ -230,7 +235,7 @@ impl ChartJob {
         let Some(chart) = self.working.as_mut() else {
             return;
         };
-        hand_out(chart, false, pool, &mut self.in_flight);
+        hand_out(chart, false, pool, self.job_id, &mut self.in_flight);
         if !chart.all_handed_out() || self.level + 1 >= self.levels.len() {
             return;
         }
@@ -238,7 +243,7 @@ impl ChartJob {
             self.ahead = self.chart(self.levels[self.level + 1]).ok();
         }
         if let Some(next) = self.ahead.as_mut() {
-            hand_out(next, true, pool, &mut self.in_flight);
+            hand_out(next, true, pool, self.job_id, &mut self.in_flight);
         }
     }
 

@@ -8,8 +8,8 @@
 //! `available_parallelism − 1` threads (at least 1, at most [`MAX_WORKERS`]); `SHIMMY_WORKERS`
 //! sets the number (0: no pool, every job on the UI thread in slices, as before issue 20).
 
+use crate::app::tasks::task_queue::TaskQueue;
 use crate::job::{JobError, Progress, Report, Task, TaskRun};
-use std::collections::VecDeque;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::sync::{Arc, Mutex};
@@ -34,8 +34,9 @@ pub struct WorkerPool {
     size: usize,
     /// Tasks handed to the threads and not yet back, with their cancel flags.
     running: Vec<(u64, Arc<AtomicBool>)>,
-    /// Tasks waiting (kept here so that a stale one can be dropped before it starts).
-    queue: VecDeque<(u64, Task)>,
+    /// Tasks waiting (kept here so that a stale one can be dropped before it starts), handed
+    /// out in [`TaskQueue`]'s order.
+    queue: TaskQueue<Task>,
     next_id: u64,
     /// The app's context, woken when a thread reports (shared with the threads).
     waker: Waker,
@@ -80,7 +81,7 @@ impl WorkerPool {
             from_workers,
             size,
             running: Vec::new(),
-            queue: VecDeque::new(),
+            queue: TaskQueue::default(),
             next_id: 1,
             waker,
         }
@@ -125,11 +126,13 @@ impl WorkerPool {
         }
     }
 
-    /// Queues a task; its id comes back with its reports from [`Self::poll`].
-    pub fn submit(&mut self, task: Task) -> u64 {
+    /// Queues a task of job `job` (any number the job keeps for all its tasks: the queue's
+    /// order goes by the jobs' time so far); its id comes back with its reports from
+    /// [`Self::poll`].
+    pub fn submit(&mut self, task: Task, job: u64) -> u64 {
         let id = self.next_id;
         self.next_id += 1;
-        self.queue.push_back((id, task));
+        self.queue.push(id, job, task);
         self.dispatch();
         id
     }
@@ -137,7 +140,7 @@ impl WorkerPool {
     /// Drops the waiting tasks whose ids `keep` refuses (a stale job's) and cancels the running
     /// ones (their threads stop within one step; nothing more is heard of them).
     pub fn retain(&mut self, keep: impl Fn(u64) -> bool) {
-        self.queue.retain(|(id, _)| keep(*id));
+        self.queue.retain(&keep);
         for (id, flag) in &self.running {
             if !keep(*id) {
                 flag.store(true, Ordering::Relaxed);
@@ -169,6 +172,9 @@ impl WorkerPool {
                 .any(|(i, f)| *i == id && f.load(Ordering::Relaxed))
         };
         let wanted: Vec<Report> = heard.iter().filter(|r| !cancelled(r.id)).cloned().collect();
+        for r in &heard {
+            self.queue.reported(r.id, r.busy_s, r.last);
+        }
         self.running
             .retain(|(id, _)| heard.iter().all(|r| !(r.last && r.id == *id)));
         self.dispatch();
@@ -180,7 +186,7 @@ impl WorkerPool {
     fn dispatch(&mut self) {
         let Some(tx) = &self.to_workers else { return };
         while self.running.len() < 2 * self.size {
-            let Some((id, task)) = self.queue.pop_front() else {
+            let Some((id, task)) = self.queue.pop() else {
                 break;
             };
             let flag = Arc::new(AtomicBool::new(false));

@@ -13,9 +13,9 @@
 //! jobs run on the UI thread; [`WorkerPool::status`] says which. A worker that dies loses its task
 //! ([`JobError::Lost`], its job hands it out again) and is started again once.
 
+use crate::app::tasks::task_queue::TaskQueue;
 use crate::job::{JobError, JsonTaskRun, Progress, Report, Task, reply_of_json};
 use std::cell::RefCell;
-use std::collections::VecDeque;
 use std::rc::Rc;
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
@@ -79,7 +79,8 @@ struct Slot {
 #[derive(Default)]
 struct Shared {
     slots: Vec<Slot>,
-    queue: VecDeque<(u64, String)>,
+    /// The waiting tasks (as JSON), handed out in [`TaskQueue`]'s order.
+    queue: TaskQueue<String>,
     reports: Vec<Report>,
     /// Workers that died and why (the status says so).
     deaths: Vec<String>,
@@ -216,12 +217,14 @@ impl WorkerPool {
         }
     }
 
-    /// Queues a task; its id comes back with its result from [`Self::poll`].
-    pub fn submit(&mut self, task: Task) -> u64 {
+    /// Queues a task of job `job` (any number the job keeps for all its tasks: the queue's
+    /// order goes by the jobs' time so far); its id comes back with its result from
+    /// [`Self::poll`].
+    pub fn submit(&mut self, task: Task, job: u64) -> u64 {
         let id = self.next_id;
         self.next_id += 1;
         let mut sh = self.shared.borrow_mut();
-        sh.queue.push_back((id, task.to_json()));
+        sh.queue.push(id, job, task.to_json());
         dispatch(&mut sh);
         id
     }
@@ -230,7 +233,7 @@ impl WorkerPool {
     /// ones (their workers stop within one step; nothing more is heard of them).
     pub fn retain(&mut self, keep: impl Fn(u64) -> bool) {
         let mut sh = self.shared.borrow_mut();
-        sh.queue.retain(|(id, _)| keep(*id));
+        sh.queue.retain(&keep);
         for slot in sh.slots.iter_mut() {
             if let Some(id) = slot.running
                 && !slot.cancelling
@@ -280,13 +283,18 @@ impl WorkerPool {
         let mut sh = self.shared.borrow_mut();
         if !usable {
             // no worker will take them: their jobs run them on the UI thread
-            let queued: Vec<u64> = sh.queue.drain(..).map(|(id, _)| id).collect();
+            let queued: Vec<u64> = sh.queue.drain().into_iter().map(|(id, _)| id).collect();
             for id in queued {
                 sh.reports.push(lost(id, "no Web Worker is left".into()));
             }
         }
         dispatch(&mut sh);
-        std::mem::take(&mut sh.reports)
+        let reports = std::mem::take(&mut sh.reports);
+        // (a lost task's last report is made here, not heard: it leaves the queue's running ones)
+        for r in reports.iter().filter(|r| r.last) {
+            sh.queue.forget(r.id);
+        }
+        reports
     }
 
     /// Replaces worker `k` (it died) by a fresh one, once.
@@ -319,7 +327,7 @@ fn dispatch(sh: &mut Shared) {
         ..
     } = sh;
     for slot in slots.iter_mut().filter(|s| s.ready && s.running.is_none()) {
-        let Some((id, json)) = queue.pop_front() else {
+        let Some((id, json)) = queue.pop() else {
             break;
         };
         match post_task(&slot.worker, id, &json) {
@@ -387,6 +395,7 @@ fn heard(sh: &mut Shared, k: usize, data: &JsValue) -> usize {
                 slot.running = None;
                 slot.cancelling = false;
             }
+            sh.queue.reported(id, ms("busyMs"), last);
             if !unwanted {
                 let reply = get("reply").and_then(|v| v.as_string()).unwrap_or_default();
                 chars = reply.len();
@@ -404,6 +413,7 @@ fn heard(sh: &mut Shared, k: usize, data: &JsValue) -> usize {
             }
         }
         "cancelled" => {
+            sh.queue.forget(id);
             if slot.running == Some(id) {
                 slot.running = None;
             }

@@ -37,6 +37,16 @@ impl JobTasks {
         }
     }
 
+    /// The same, as a background job: its one long task waits in the pool's queue while any
+    /// other job's task does ([`super::task_queue::background`]).
+    pub fn start_background(name: &'static str, tasks: Vec<Task>) -> Self {
+        JobTasks {
+            name,
+            group: Some(TaskGroup::background(tasks)),
+            ..JobTasks::default()
+        }
+    }
+
     /// Job `name`, which cannot start: why, for its notice.
     pub fn failed(name: &'static str, why: impl std::fmt::Display) -> Self {
         JobTasks {
@@ -54,6 +64,14 @@ impl JobTasks {
     /// The task group, if there is one.
     pub fn group(&self) -> Option<&TaskGroup> {
         self.group.as_ref()
+    }
+
+    /// Adds a task to the group (one that needs what an earlier task found); its index, or
+    /// `None` when the job has no group (stopped).
+    pub fn push(&mut self, task: Task) -> Option<usize> {
+        let k = self.group.as_mut().map(|g| g.push(task));
+        self.note();
+        k
     }
 
     /// Whether a task remains.
@@ -142,7 +160,8 @@ pub trait PoolJob {
     fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
         let (going, out) = self.tasks_mut().advance(budget, pool);
         self.apply(out);
-        going
+        // (applying may have added a task: a sweep chunk's successor)
+        going || self.tasks().waiting()
     }
 
     /// Takes its tasks' reports among the pool's.

@@ -6,9 +6,11 @@
 //! - [`task_group::TaskGroup`]: the tasks of one job (a sweep's parts), advanced and received
 //!   together.
 //! - [`job_tasks::JobTasks`]: a job's group with the figures the page publishes and its error.
+//! - [`task_queue::TaskQueue`]: the pools' waiting tasks, the job with the least time so far first.
 
 pub mod job_tasks;
 pub mod task_group;
+pub mod task_queue;
 pub mod task_slot;
 
 pub use job_tasks::{JobTasks, PoolJob};

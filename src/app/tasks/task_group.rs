@@ -9,6 +9,8 @@ use web_time::{Duration, Instant};
 pub struct TaskGroup {
     /// The tasks, in the job's order.
     pub slots: Vec<TaskSlot>,
+    /// The job's number in the pool's queue ([`super::task_queue::new_job_id`]).
+    job: u64,
     started: Instant,
     /// Wall time from the start to the last task's end [s].
     pub finished_after_s: Option<f64>,
@@ -19,6 +21,7 @@ impl TaskGroup {
     pub fn new(tasks: Vec<Task>) -> Self {
         TaskGroup {
             slots: tasks.into_iter().map(TaskSlot::new).collect(),
+            job: super::task_queue::new_job_id(),
             started: Instant::now(),
             finished_after_s: None,
         }
@@ -41,11 +44,27 @@ impl TaskGroup {
                 continue;
             }
             let left = budget.saturating_sub(start.elapsed());
-            slot.advance(left, pool, &mut got);
+            slot.advance(left, pool, self.job, &mut got);
             out.extend(got.drain(..).map(|o| (k, o)));
         }
         self.note_end();
         self.waiting()
+    }
+
+    /// The same, as a background job ([`super::task_queue::background`]): its tasks wait in the
+    /// pool's queue while any other job's task does.
+    pub fn background(tasks: Vec<Task>) -> Self {
+        let mut g = Self::new(tasks);
+        g.job = super::task_queue::background(g.job);
+        g
+    }
+
+    /// Adds a task at the end (a task that needs what an earlier one found: a sweep leg's next
+    /// chunk); its index.
+    pub fn push(&mut self, task: Task) -> usize {
+        self.slots.push(TaskSlot::new(task));
+        self.finished_after_s = None;
+        self.slots.len() - 1
     }
 
     /// Whether a task remains that is not out in the pool.
@@ -62,7 +81,7 @@ impl TaskGroup {
     ) {
         let mut got = Vec::new();
         for (k, slot) in self.slots.iter_mut().enumerate() {
-            slot.receive(reports, pool, &mut got);
+            slot.receive(reports, pool, self.job, &mut got);
             out.extend(got.drain(..).map(|o| (k, o)));
         }
         self.note_end();

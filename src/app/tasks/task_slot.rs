@@ -66,17 +66,18 @@ impl TaskSlot {
         matches!(self.place, Place::Pool(i) if i == id)
     }
 
-    /// Starts it in the pool if the pool has or will have workers, else steps it here while
-    /// `budget` is not spent; what it reported goes to `out` (in order). True while work remains.
+    /// Starts it in the pool (as a task of job `job`) if the pool has or will have workers, else
+    /// steps it here while `budget` is not spent; what it reported goes to `out` (in order). True while work remains.
     pub fn advance(
         &mut self,
         budget: Duration,
         pool: &mut WorkerPool,
+        job: u64,
         out: &mut Vec<TaskOutput>,
     ) -> bool {
         if matches!(self.place, Place::Waiting) {
             self.place = if pool.usable() {
-                Place::Pool(pool.submit(self.task.clone()))
+                Place::Pool(pool.submit(self.task.clone(), job))
             } else {
                 match TaskRun::new(self.task.clone()) {
                     Ok(run) => Place::Here(Box::new(run)),
@@ -133,6 +134,7 @@ impl TaskSlot {
         &mut self,
         reports: &[Report],
         pool: &mut WorkerPool,
+        job: u64,
         out: &mut Vec<TaskOutput>,
     ) {
         for r in reports {
@@ -151,7 +153,7 @@ impl TaskSlot {
                 }
                 Err(JobError::Lost(_)) if self.retries < RETRIES => {
                     self.retries += 1;
-                    self.place = Place::Pool(pool.submit(self.task.clone()));
+                    self.place = Place::Pool(pool.submit(self.task.clone(), job));
                     continue;
                 }
                 Err(e) => self.error = Some(e.clone()),

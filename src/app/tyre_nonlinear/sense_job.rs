@@ -69,6 +69,8 @@ pub struct SenseJob {
     pub done: usize,
     /// Points out in the pool: task id and index.
     in_flight: Vec<(u64, usize)>,
+    /// Its number in the pool's queue (a new one on every restart).
+    job_id: u64,
     /// The sensed points in order along their curves (refreshed when one is added, for the
     /// zones and the view).
     pub sensed_in_order: Vec<SensePoint>,
@@ -114,6 +116,7 @@ impl SenseJob {
 
     fn restart(&mut self, target: Option<SenseTarget>) {
         self.target = target;
+        self.job_id = crate::app::tasks::task_queue::new_job_id();
         self.points.clear();
         self.sensed.clear();
         self.sensed_in_order.clear();
@@ -223,7 +226,7 @@ impl SenseJob {
                 target: *t,
                 mark: SenseMark::of(&self.points[i]),
             });
-            let id = pool.submit(task);
+            let id = pool.submit(task, self.job_id);
             self.in_flight.push((id, i));
         }
     }

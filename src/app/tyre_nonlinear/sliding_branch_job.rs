@@ -76,7 +76,8 @@ impl SlidingBranchJob {
         });
         match made {
             Ok(spec) => {
-                self.tasks = JobTasks::start("Sliding orbits", vec![Task::SlidingBranch(spec)])
+                self.tasks =
+                    JobTasks::start_background("Sliding orbits", vec![Task::SlidingBranch(spec)])
             }
             Err(e) => self.tasks = JobTasks::failed("Sliding orbits", e),
         }

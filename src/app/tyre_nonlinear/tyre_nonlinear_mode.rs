@@ -64,10 +64,13 @@ impl TyreNonlinearMode {
 
     /// One frame of work: the sweep, the orbit branches, the sliding branch and the senses share
     /// `budget`, taking turns to go first where they run here. Where the pool has workers they
-    /// only start here, in an order for the pool's first come, first served: with one worker the
-    /// sweep (Fig 5.23c's main curve) first, then the chart's senses, then the branches, then the
-    /// sliding branch; with more, the two branches first (long tasks: the longest first keeps the
-    /// last one short), then the sweep's parts and the senses. True while it needs frames here.
+    /// only start here; the pool's queue then gives a free worker to the job that has had the
+    /// least time ([`crate::app::tasks::task_queue::TaskQueue`]: the sweep's chunks, the senses
+    /// and the branches take turns, the sliding branch waits as a background job), and the order
+    /// here only breaks its ties: with one worker the sweep (Fig 5.23c's main curve) first, then
+    /// the chart's senses, then the branches, then the sliding branch; with more, the two branches
+    /// first (long tasks: the longest first keeps the last one short), then the sweep's parts and
+    /// the senses. True while it needs frames here.
     pub fn frame(
         &mut self,
         state: &ExplorerState,

@@ -1,15 +1,20 @@
 //! The speed sweep of Fig 5.23c–d for the page: its independent parts (up sweep, down sweep, the
 //! basin-edge bisections: [`SweepPart`]) are tasks of the worker pool (issue 20), stepped here
-//! under the frame budget where the page has no workers; the result is put together from their
-//! pieces as they report ([`SweepResult::assemble`], the same as the single-thread sweep's),
+//! under the frame budget where the page has no workers. Each direction runs as a chain of
+//! chunks of [`LEG_CHUNK_SPEEDS`] speeds ([`SweepLegTask`]), each started from the one before's
+//! end state when it is done, so that the pool's queue can give a shorter job (the orbit branches)
+//! a worker between two chunks instead of after the whole direction. The result is put together
+//! from the pieces as they report ([`SweepResult::assemble`], the same as the single-thread sweep's),
 //! restarted when the settings change, and cancellable. The linear Hopf speeds of the row (the
 //! linearly unstable interval of Fig 5.23b) come from the exact crossings of the rig's row at l
 //! ([`DimensionalPlane::row_crossings`]).
 
 use crate::app::state::tyre_sweep_state::TyreSweepSettings;
 use crate::app::tasks::{JobTasks, PoolJob};
-use crate::job::{SweepPartTask, Task, TaskOutput};
-use crate::sim::sweep::{SweepJob, SweepPart, SweepPiece, SweepResult};
+use crate::job::{SweepLegTask, SweepPartTask, Task, TaskOutput};
+use crate::sim::sweep::{
+    Direction, LegCarry, SweepJob, SweepPart, SweepPiece, SweepPoint, SweepResult, SweepSpec,
+};
 use crate::stability::boundary::BoundaryKind;
 use crate::stability::plane::DimensionalPlane;
 
@@ -20,7 +25,14 @@ pub struct TyreSweepJob {
     /// Its tasks, their figures (busy time, longest step, wall time) and its error.
     pub tasks: JobTasks,
     linear: Vec<(f64, Option<bool>)>,
+    /// The spec swept (the chunks' tasks carry it).
+    spec: Option<SweepSpec>,
+    /// Each part's piece so far, in the parts' order ([`SweepJob::parts`]).
     pieces: Vec<SweepPiece>,
+    /// What each task (by index) is.
+    task_of: Vec<PartTask>,
+    /// Each part's chunks' points (a direction's; one empty list for a bisection).
+    chunk_points: Vec<Vec<Vec<SweepPoint>>>,
     /// What has been found so far.
     pub result: SweepResult,
     /// The speed intervals where straight rolling is linearly unstable [m/s] (between the row's
@@ -30,6 +42,26 @@ pub struct TyreSweepJob {
     pub cancelled: bool,
     /// Bumped on every (re)start.
     pub restarts: u64,
+}
+
+/// Speeds per chunk of a sweep direction: a chunk is about half a second of work at mesh 100 in
+/// the page, short enough for the orbit branches to get the worker soon after the sweep starts.
+pub const LEG_CHUNK_SPEEDS: usize = 2;
+
+/// What one of the sweep's tasks is.
+#[derive(Clone, Copy)]
+enum PartTask {
+    /// Chunk `chunk` of part `part`, a direction, ending before speed `to`; `chained` once its
+    /// successor has been started.
+    Leg {
+        part: usize,
+        direction: Direction,
+        chunk: usize,
+        to: usize,
+        chained: bool,
+    },
+    /// Part `part`, a bisection.
+    Edge { part: usize },
 }
 
 /// The intervals of v in `range` where the rig's straight rolling at (l, J_A+) is linearly
@@ -99,29 +131,89 @@ impl TyreSweepJob {
         match started {
             Ok((spec, job, intervals)) => {
                 self.linear = job.linear().to_vec();
-                self.pieces = job
-                    .parts()
-                    .iter()
-                    .map(|p| match p {
-                        SweepPart::Up | SweepPart::Down => SweepPiece::Leg(Vec::new()),
-                        SweepPart::Edge(_) => SweepPiece::Edge(None),
-                    })
-                    .collect();
-                let tasks = job
-                    .parts()
-                    .iter()
-                    .map(|&part| {
-                        Task::SweepPart(SweepPartTask {
-                            spec: spec.clone(),
-                            part,
-                        })
-                    })
-                    .collect();
+                let mut tasks = Vec::new();
+                for (k, &part) in job.parts().iter().enumerate() {
+                    let direction = match part {
+                        SweepPart::Up => Direction::Up,
+                        SweepPart::Down => Direction::Down,
+                        SweepPart::Edge(_) => {
+                            self.pieces.push(SweepPiece::Edge(None));
+                            self.chunk_points.push(Vec::new());
+                            self.task_of.push(PartTask::Edge { part: k });
+                            tasks.push(Task::SweepPart(SweepPartTask {
+                                spec: spec.clone(),
+                                part,
+                            }));
+                            continue;
+                        }
+                    };
+                    self.pieces.push(SweepPiece::Leg(Vec::new()));
+                    self.chunk_points.push(vec![Vec::new()]);
+                    let to = LEG_CHUNK_SPEEDS.min(spec.n);
+                    self.task_of.push(PartTask::Leg {
+                        part: k,
+                        direction,
+                        chunk: 0,
+                        to,
+                        chained: false,
+                    });
+                    tasks.push(Task::SweepLeg(SweepLegTask {
+                        spec: spec.clone(),
+                        direction,
+                        from: 0,
+                        to,
+                        carry: None,
+                    }));
+                }
+                self.spec = Some(spec);
                 self.tasks = JobTasks::start("Sweep", tasks);
                 self.unstable_intervals = intervals;
                 self.assemble();
             }
             Err(e) => self.tasks = JobTasks::failed("Sweep", e),
+        }
+    }
+
+    /// Starts the chunk after task `k`'s (once), from its end state, unless it was the last.
+    fn chain(&mut self, k: usize, carry: Option<LegCarry>) {
+        let (
+            Some(spec),
+            Some(PartTask::Leg {
+                part,
+                direction,
+                chunk,
+                to,
+                chained: false,
+            }),
+        ) = (self.spec.as_ref(), self.task_of.get(k).copied())
+        else {
+            return;
+        };
+        if let Some(PartTask::Leg { chained, .. }) = self.task_of.get_mut(k) {
+            *chained = true;
+        }
+        if to >= spec.n {
+            return;
+        }
+        let next_to = (to + LEG_CHUNK_SPEEDS).min(spec.n);
+        let task = Task::SweepLeg(SweepLegTask {
+            spec: spec.clone(),
+            direction,
+            from: to,
+            to: next_to,
+            carry,
+        });
+        if self.tasks.push(task).is_some() {
+            self.task_of.push(PartTask::Leg {
+                part,
+                direction,
+                chunk: chunk + 1,
+                to: next_to,
+                chained: false,
+            });
+            if let Some(chunks) = self.chunk_points.get_mut(part) {
+                chunks.push(Vec::new());
+            }
         }
     }
 
@@ -175,8 +267,28 @@ impl PoolJob for TyreSweepJob {
             return;
         }
         for (k, o) in out {
-            if let (TaskOutput::SweepPiece(p), Some(slot)) = (o, self.pieces.get_mut(k)) {
-                *slot = p;
+            match (o, self.task_of.get(k).copied()) {
+                (TaskOutput::SweepPiece(p), Some(PartTask::Edge { part })) => {
+                    if let Some(slot) = self.pieces.get_mut(part) {
+                        *slot = p;
+                    }
+                }
+                (TaskOutput::SweepLeg(p), Some(PartTask::Leg { part, chunk, .. })) => {
+                    if let Some(c) = self
+                        .chunk_points
+                        .get_mut(part)
+                        .and_then(|chunks| chunks.get_mut(chunk))
+                    {
+                        *c = p.points;
+                    }
+                    if let Some(slot) = self.pieces.get_mut(part) {
+                        *slot = SweepPiece::Leg(self.chunk_points[part].concat());
+                    }
+                    if p.done {
+                        self.chain(k, p.carry);
+                    }
+                }
+                _ => {}
             }
         }
         self.assemble();

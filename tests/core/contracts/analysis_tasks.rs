@@ -1,10 +1,14 @@
 //! The nonlinear analyses as worker tasks (issue 20): the tyre's orbit branches streamed as
 //! JSON updates while they run add up to the branches one thread computes, bit for bit (the
 //! Floquet multipliers too); the fold chart of Fig 3.8 with each stage's parts through messages,
-//! in reverse order (as a pool may finish them), equals the chart computed on one thread; a sweep point of a diverged speed (NaN amplitude) crosses a message as NaN;
+//! in reverse order (as a pool may finish them), equals the chart computed on one thread; a sweep's
+//! directions run as chains of chunks through messages, each from the one before's end state, equal
+//! the sweep computed on one thread (for any chunk size); a sweep point of a diverged speed (NaN amplitude) crosses a message as NaN;
 //! bad inputs get a typed error back.
 
-use shimmy_core::job::{JobError, JsonTaskRun, SweepPartTask, Task, TaskOutput, TyreBranchesTask};
+use shimmy_core::job::{
+    JobError, JsonTaskRun, SweepLegTask, SweepPartTask, Task, TaskOutput, TyreBranchesTask,
+};
 use shimmy_core::job::{reply_of_json, run_json};
 use shimmy_core::orbit::branch_curve::{BranchCurve, BranchCurves};
 use shimmy_core::orbit::fold_chart::{
@@ -12,7 +16,9 @@ use shimmy_core::orbit::fold_chart::{
 };
 use shimmy_core::orbit::tyre::{long_branch_settings, param};
 use shimmy_core::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling};
-use shimmy_core::sim::sweep::{Direction, SweepPart, SweepPoint};
+use shimmy_core::sim::sweep::{
+    Direction, LegCarry, SweepJob, SweepPart, SweepPiece, SweepPoint, SweepResult, SweepSpec,
+};
 
 /// The Fig 5.23 row (l = 0.3 m, J_A+ = 3.17 kg m²) at a coarse mesh, 40 points per branch.
 fn row_task() -> TyreBranchesTask {
@@ -111,6 +117,80 @@ fn the_fold_chart_through_messages_equals_the_chart_computed_here() {
     assert_eq!(plan.chart(), &here);
 }
 
+/// A 6-speed sweep of the Fig 5.23 row (l = 0.3 m, J_A+ = 3.17 kg m²) at mesh 20, with its
+/// bisections: cycles, decays and the hand-overs between them.
+fn row_sweep() -> SweepSpec {
+    SweepSpec::new(
+        rig_pure_rolling(0.3, 0.3, 3.17, 20),
+        shimmy_core::model::ModelKind::Steer,
+        (0.3, 0.8),
+        6,
+    )
+}
+
+/// Runs `direction` of `spec` as a chain of chunks of `size` speeds, each a task through JSON
+/// messages started from the one before's hand-over; the direction's points.
+fn chained(spec: &SweepSpec, direction: Direction, size: usize) -> Vec<SweepPoint> {
+    let (mut points, mut carry, mut from) = (Vec::new(), None::<LegCarry>, 0);
+    while from < spec.n {
+        let to = (from + size).min(spec.n);
+        let task = Task::SweepLeg(SweepLegTask {
+            spec: spec.clone(),
+            direction,
+            from,
+            to,
+            carry: carry.take(),
+        });
+        match reply_of_json(&run_json(&task.to_json())) {
+            Ok(TaskOutput::SweepLeg(piece)) => {
+                assert!(piece.done && piece.points.len() == to - from, "{piece:?}");
+                points.extend(piece.points);
+                carry = piece.carry;
+            }
+            other => panic!("chunk {from}..{to}: {other:?}"),
+        }
+        from = to;
+    }
+    points
+}
+
+#[test]
+fn a_sweep_run_in_chained_chunks_through_messages_equals_the_sweep_computed_here() {
+    let spec = row_sweep();
+    let job = SweepJob::new(&spec).expect("a sweep");
+    let linear = job.linear().to_vec();
+    let parts = job.parts().to_vec();
+    // (compared as Debug text: floats printed exactly, NaN equal to NaN)
+    let here = format!("{:?}", job.run());
+    for size in [1, 2, 4] {
+        let pieces: Vec<SweepPiece> = parts
+            .iter()
+            .map(|&part| match part {
+                SweepPart::Up => SweepPiece::Leg(chained(&spec, Direction::Up, size)),
+                SweepPart::Down => SweepPiece::Leg(chained(&spec, Direction::Down, size)),
+                SweepPart::Edge(_) => {
+                    let t = Task::SweepPart(SweepPartTask {
+                        spec: spec.clone(),
+                        part,
+                    });
+                    match reply_of_json(&run_json(&t.to_json())) {
+                        Ok(TaskOutput::SweepPiece(p)) => p,
+                        other => panic!("{part:?}: {other:?}"),
+                    }
+                }
+            })
+            .collect();
+        let pooled = SweepResult::assemble(linear.clone(), &pieces);
+        assert!(
+            pooled.points.iter().any(|p| p.outcome == "cycle")
+                && pooled.points.iter().any(|p| p.outcome == "decayed"),
+            "the row has cycles and decays: {:?}",
+            pooled.points
+        );
+        assert_eq!(format!("{pooled:?}"), here, "chunks of {size}");
+    }
+}
+
 #[test]
 fn a_diverged_sweep_speed_crosses_a_message_as_nan() {
     let p = SweepPoint {
@@ -174,6 +254,27 @@ fn bad_analysis_inputs_get_a_typed_error() {
         }))
         .contains("speeds")
     );
+    let chunk = |from: usize, to: usize, carry: Option<LegCarry>| {
+        Task::SweepLeg(SweepLegTask {
+            spec: row_sweep(),
+            direction: Direction::Up,
+            from,
+            to,
+            carry,
+        })
+    };
+    for (from, to) in [(0, 7), (3, 3), (5, 2)] {
+        let why = bad(chunk(from, to, None));
+        assert!(why.contains("outside"), "{from}..{to}: {why}");
+    }
+    let short = LegCarry {
+        psi_rad: 0.1,
+        psi_dot_rad_per_s: 0.0,
+        q_m: vec![0.0; 5],
+        decayed: false,
+    };
+    let why = bad(chunk(1, 2, Some(short)));
+    assert!(why.contains("21 node values"), "{why}");
     let fold = |spec: FoldChartSpec, part: FoldPart| Task::FoldPart(FoldPartTask { spec, part });
     let fig = FoldChartSpec::fig_3_8(0.5);
     let backwards = FoldChartSpec {

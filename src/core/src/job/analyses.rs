@@ -14,7 +14,9 @@ use crate::orbit::shooting::Orbit;
 use crate::orbit::trolley::CycleReport;
 use crate::orbit::tyre::{TyreFamily, long_branch_settings, param};
 use crate::orbit::tyre_cycles::hopf_branches;
-use crate::sim::sweep::{SweepPart, SweepPartRun, SweepSpec};
+use crate::sim::sweep::{
+    Direction, LegCarry, SweepBranch, SweepPart, SweepPartRun, SweepPoint, SweepSpec,
+};
 use crate::sim::tyre::TyreSimConfig;
 use serde::{Deserialize, Serialize};
 
@@ -43,6 +45,70 @@ impl SweepPartTask {
             }
         }
         Ok(SweepPartRun::new(&self.spec, self.part))
+    }
+}
+
+/// Speeds `from .. to` of one sweep direction (in its order: 0 is the direction's first speed),
+/// from the hand-over of the speed before (`carry`; `None`: fresh, as a direction's first speed
+/// starts). The page runs a direction as a chain of such chunks, each started with the one before's
+/// [`SweepLegPiece::carry`], so that a worker is never held by one long direction (issue 20's
+/// queue lets a shorter job in between chunks); the chunks' points are the direction's, bit for
+/// bit ([`SweepPart::Up`] / [`SweepPart::Down`] as one task).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SweepLegTask {
+    /// The whole sweep.
+    pub spec: SweepSpec,
+    /// Which direction.
+    pub direction: Direction,
+    /// The first speed's index in the direction's order.
+    pub from: usize,
+    /// One past the last speed's index.
+    pub to: usize,
+    /// The speed before's end state (none for the direction's first chunk, or after a divergence).
+    pub carry: Option<LegCarry>,
+}
+
+/// What a chunk of a sweep direction found (so far, while it runs).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SweepLegPiece {
+    /// Its speeds' points, in sweep order.
+    pub points: Vec<SweepPoint>,
+    /// Whether every speed of the chunk is done.
+    pub done: bool,
+    /// Once done: what its last speed hands to the next chunk's first.
+    pub carry: Option<LegCarry>,
+}
+
+impl SweepLegTask {
+    /// The chunk's run, once the spec, the range and the hand-over check out.
+    pub fn start(&self) -> Result<SweepBranch, JobError> {
+        self.spec
+            .validate()
+            .map_err(|e| JobError::BadInput(e.to_string()))?;
+        if !(self.from < self.to && self.to <= self.spec.n) {
+            return Err(JobError::BadInput(format!(
+                "a sweep chunk of speeds {} .. {} outside the sweep's 0 .. {}",
+                self.from, self.to, self.spec.n
+            )));
+        }
+        if let Some(c) = &self.carry {
+            let nodes = self.spec.base.mesh + 1;
+            let finite = c.psi_rad.is_finite()
+                && c.psi_dot_rad_per_s.is_finite()
+                && c.q_m.iter().all(|x| x.is_finite());
+            if !finite || c.q_m.len() != nodes {
+                return Err(JobError::BadInput(format!(
+                    "a sweep chunk's start state needs finite ψ, dψ/dt and {nodes} node values of q, got {} values",
+                    c.q_m.len()
+                )));
+            }
+        }
+        Ok(SweepBranch::chunk(
+            &self.spec,
+            self.direction,
+            self.from..self.to,
+            self.carry.clone(),
+        ))
     }
 }
 

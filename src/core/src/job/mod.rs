@@ -19,7 +19,7 @@ mod threads;
 
 pub use analyses::{
     MAX_BRANCH_MESH, MAX_BRANCH_POINTS, RigidBranchesRun, RigidBranchesTask, RigidBranchesUpdate,
-    SweepPartTask, TyreBranchesRun, TyreBranchesTask,
+    SweepLegPiece, SweepLegTask, SweepPartTask, TyreBranchesRun, TyreBranchesTask,
 };
 pub use chart_band::{ChartBand, ChartBandJob, ChartBandOutput};
 pub use sense_point::{SenseMark, SensePointTask, SenseResult, SenseTarget};

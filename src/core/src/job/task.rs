@@ -3,7 +3,10 @@
 //! page the two cross the worker boundary as JSON ([`JsonTaskRun`]; serde_json with exact float
 //! round trips, so a pooled result equals the single-thread one bit for bit).
 
-use super::analyses::{RigidBranchesTask, RigidBranchesUpdate, SweepPartTask, TyreBranchesTask};
+use super::analyses::{
+    RigidBranchesTask, RigidBranchesUpdate, SweepLegPiece, SweepLegTask, SweepPartTask,
+    TyreBranchesTask,
+};
 use super::{ChartBand, ChartBandOutput, JobError, Progress, SensePointTask, SenseResult, TaskRun};
 use crate::orbit::branch_curve::BranchesUpdate;
 use crate::orbit::fold_chart::{FoldPartOutput, FoldPartTask};
@@ -19,6 +22,8 @@ pub enum Task {
     Sense(SensePointTask),
     /// One part of a speed sweep (Fig 5.23c): a direction, or a bisection.
     SweepPart(SweepPartTask),
+    /// A chunk of a sweep direction's speeds, from the speed before's end state.
+    SweepLeg(SweepLegTask),
     /// The tyre's pure-rolling orbit branches over a speed range (Fig 5.23c's curves).
     TyreBranches(TyreBranchesTask),
     /// A part of the rigid wheel's fold chart (Fig 3.8): one of a stage's independent parts.
@@ -40,6 +45,8 @@ pub enum TaskOutput {
     Sense(SenseResult),
     /// The sweep part's points or edge.
     SweepPiece(SweepPiece),
+    /// The sweep chunk's points, and at its end the hand-over to the next chunk.
+    SweepLeg(SweepLegPiece),
     /// What is new on the branches since the last report.
     TyreBranches(BranchesUpdate),
     /// The fold chart part's findings.

@@ -4,11 +4,13 @@
 //! thread, where there is no pool, steps it under its frame budget. Whatever runs it, the same
 //! code computes the same numbers.
 
-use super::analyses::{RigidBranchesRun, SweepPartTask, TyreBranchesRun, start_fold_part};
+use super::analyses::{
+    RigidBranchesRun, SweepLegPiece, SweepPartTask, TyreBranchesRun, start_fold_part,
+};
 use super::{ChartBandJob, Job, JobError, Progress, SensePointTask, SenseResult, Task, TaskOutput};
 use crate::orbit::fold_chart::FoldPartJob;
 use crate::orbit::rigid::RigidFamily;
-use crate::sim::sweep::SweepPartRun;
+use crate::sim::sweep::{SLICE_S, SweepBranch, SweepPartRun};
 
 /// Steps a task may take before it is stopped ([`JobError::WorkBound`]); each step is itself
 /// bounded (a chart row, one shooting residual, a second of simulated time).
@@ -18,6 +20,7 @@ enum Run {
     ChartBand(ChartBandJob),
     Sense(Box<SensePointTask>, Option<SenseResult>),
     SweepPart(Box<SweepPartRun>),
+    SweepLeg(Box<SweepBranch>),
     TyreBranches(Box<TyreBranchesRun>),
     FoldPart(Box<FoldPartJob<RigidFamily>>),
     RigidBranches(Box<RigidBranchesRun>),
@@ -42,6 +45,7 @@ impl TaskRun {
                 Run::Sense(Box::new(t), None)
             }
             Task::SweepPart(t) => Run::SweepPart(Box::new(SweepPartTask::start(&t)?)),
+            Task::SweepLeg(t) => Run::SweepLeg(Box::new(t.start()?)),
             Task::TyreBranches(t) => Run::TyreBranches(Box::new(t.start()?)),
             Task::FoldPart(t) => Run::FoldPart(Box::new(start_fold_part(t)?)),
             Task::RigidBranches(t) => Run::RigidBranches(Box::new(t.start()?)),
@@ -77,6 +81,7 @@ impl TaskRun {
                 (false, (1, 1))
             }
             Run::SweepPart(r) => (r.step(), r.progress()),
+            Run::SweepLeg(b) => (b.step(SLICE_S), b.progress()),
             Run::TyreBranches(r) => {
                 let going = r.job.step();
                 let (done, left) = r.job.progress();
@@ -128,6 +133,14 @@ impl TaskRun {
             Run::ChartBand(job) => TaskOutput::ChartBand(job.output().clone()),
             Run::Sense(_, out) => TaskOutput::Sense(out.clone().unwrap_or_default()),
             Run::SweepPart(r) => TaskOutput::SweepPiece(r.piece()),
+            Run::SweepLeg(b) => {
+                let done = self.progress.finished();
+                TaskOutput::SweepLeg(SweepLegPiece {
+                    points: b.points().to_vec(),
+                    done,
+                    carry: if done { b.carry().cloned() } else { None },
+                })
+            }
             Run::TyreBranches(r) => TaskOutput::TyreBranches(r.update()),
             Run::FoldPart(job) => TaskOutput::FoldPart(job.report()),
             Run::RigidBranches(r) => TaskOutput::RigidBranches(Box::new(r.update())),

@@ -5,6 +5,34 @@
 use super::settle::{Outcome, SettleSettings, SpeedRun};
 use super::{Direction, SweepPoint, SweepSpec};
 use crate::sim::tyre::{TyreSim, TyreSimConfig};
+use serde::{Deserialize, Serialize};
+
+/// What one speed of a sweep hands to the next: its end state (ψ, ψ̇ and the contact line's
+/// nodes q, all that [`TyreSim::restart_at`] takes) and whether it had decayed (then the next
+/// speed starts with the small kick). A leg run in chunks ([`SweepBranch::chunk`]) passes it from
+/// chunk to chunk, so the chunks' points are the whole leg's, bit for bit.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LegCarry {
+    /// ψ at the end [rad].
+    pub psi_rad: f64,
+    /// ψ̇ at the end [rad/s].
+    pub psi_dot_rad_per_s: f64,
+    /// q on the nodes at the end [m].
+    pub q_m: Vec<f64>,
+    /// The speed's motion had decayed.
+    pub decayed: bool,
+}
+
+impl LegCarry {
+    fn of(sim: &TyreSim, decayed: bool) -> Self {
+        LegCarry {
+            psi_rad: sim.psi_rad(),
+            psi_dot_rad_per_s: sim.psi_dot_rad_per_s(),
+            q_m: sim.deformation_m().to_vec(),
+            decayed,
+        }
+    }
+}
 
 /// One sweep direction, a slice of simulated time per [`Self::step`].
 #[derive(Clone, Debug)]
@@ -16,27 +44,46 @@ pub struct SweepBranch {
     next: usize,
     run: Option<SpeedRun>,
     /// The previous speed's end state and whether it had decayed; `None`: start fresh.
-    prev: Option<(TyreSim, bool)>,
+    prev: Option<LegCarry>,
     points: Vec<SweepPoint>,
 }
 
 impl SweepBranch {
     /// The sweep of a validated spec in `direction`.
     pub fn new(spec: &SweepSpec, direction: Direction) -> Self {
+        Self::chunk(spec, direction, 0..spec.n, None)
+    }
+
+    /// The speeds `range` of the sweep in `direction` (indices in sweep order: 0 is the first
+    /// speed of the direction), starting from `carry`, the speed before's hand-over (`None`: fresh,
+    /// as the leg's first speed does). Indices past the sweep's speeds are left out.
+    pub fn chunk(
+        spec: &SweepSpec,
+        direction: Direction,
+        range: std::ops::Range<usize>,
+        carry: Option<LegCarry>,
+    ) -> Self {
         let mut speeds = spec.values();
         if direction == Direction::Down {
             speeds.reverse();
         }
+        let end = range.end.min(speeds.len());
+        let start = range.start.min(end);
         SweepBranch {
-            configs: speeds.iter().map(|&v| spec.at(v)).collect(),
+            configs: speeds[start..end].iter().map(|&v| spec.at(v)).collect(),
             direction,
             settings: spec.settle,
             small_kick: spec.small_kick_rad_per_s,
             next: 0,
             run: None,
-            prev: None,
+            prev: carry,
             points: Vec::new(),
         }
+    }
+
+    /// What the last speed simulated hands to the next (`None` after a divergence or before any).
+    pub fn carry(&self) -> Option<&LegCarry> {
+        self.prev.as_ref()
     }
 
     /// Points so far, in sweep order.
@@ -81,8 +128,8 @@ impl SweepBranch {
             .push(point(cfg, self.direction, &outcome, run.sim().t()));
         self.prev = match outcome {
             Outcome::Diverged { .. } => None,
-            Outcome::Decayed { .. } => Some((run.sim().clone(), true)),
-            _ => Some((run.sim().clone(), false)),
+            Outcome::Decayed { .. } => Some(LegCarry::of(run.sim(), true)),
+            _ => Some(LegCarry::of(run.sim(), false)),
         };
         self.next < self.configs.len()
     }
@@ -91,9 +138,11 @@ impl SweepBranch {
     /// or fresh from the configuration's own start (the first speed, or after a divergence).
     fn start(&self, cfg: TyreSimConfig) -> Result<SpeedRun, String> {
         let sim = match &self.prev {
-            Some((end, decayed)) => {
-                let mut s = end.restart_at(cfg).map_err(|e| e.0)?;
-                if *decayed {
+            Some(end) => {
+                // (what `TyreSim::restart_at` does with the end state's ψ, ψ̇ and q)
+                let mut s = TyreSim::from_state(cfg, end.psi_rad, end.psi_dot_rad_per_s, &end.q_m)
+                    .map_err(|e| e.0)?;
+                if end.decayed {
                     s.kick(self.small_kick).map_err(|e| e.0)?;
                 }
                 s

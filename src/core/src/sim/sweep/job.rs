@@ -12,7 +12,7 @@ use crate::stability::chart::count_at;
 use serde::{Deserialize, Serialize};
 
 /// Simulated time per slice of a sweep direction [s].
-const SLICE_S: f64 = 1.0;
+pub const SLICE_S: f64 = 1.0;
 
 /// One independent piece of a sweep.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

@@ -15,9 +15,9 @@ pub mod edge;
 pub mod job;
 pub mod settle;
 
-pub use branch::SweepBranch;
+pub use branch::{LegCarry, SweepBranch};
 pub use edge::BasinEdge;
-pub use job::{SweepJob, SweepPart, SweepPartRun, SweepPiece};
+pub use job::{SLICE_S, SweepJob, SweepPart, SweepPartRun, SweepPiece};
 pub use settle::{Outcome, SettleSettings, SpeedRun};
 
 use crate::model::ModelKind;
