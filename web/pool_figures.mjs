@@ -51,8 +51,9 @@ const recorder = () => {
 };
 
 // frames per second, mean and longest egui frame CPU time, longest task, over [t0, t1] (page ms)
-const stats = (samples, long, t0, t1) => {
-  const s = samples.filter(([t]) => t >= t0 && t <= t1);
+// (`skip`: [from, to] page-ms intervals left out: the click's frames, which step the simulation)
+const stats = (samples, long, t0, t1, skip = []) => {
+  const s = samples.filter(([t]) => t >= t0 && t <= t1 && !skip.some(([a, b]) => t >= a && t <= b));
   if (s.length < 2) return null;
   const frames = s[s.length - 1][1] - s[0][1];
   const seconds = (s[s.length - 1][0] - s[0][0]) / 1000;
@@ -65,6 +66,8 @@ const stats = (samples, long, t0, t1) => {
     fps: frames / seconds,
     cpuMs: cpu.length ? cpu.reduce((a, b) => a + b, 0) / cpu.length : 0,
     maxCpuMs: cpu.length ? Math.max(...cpu) : 0,
+    medianCpuMs: cpu.length ? [...cpu].sort((a, b) => a - b)[Math.floor(cpu.length / 2)] : 0,
+    frameCpuMs: cpu.map((x) => Math.round(x * 10) / 10),
     longestTaskMs: tasks.length ? Math.max(...tasks) : 0,
     longTasks: tasks.length,
   };
@@ -131,6 +134,7 @@ try {
       // an input while the jobs run: Space (play/pause the simulation, on the canvas's focus),
       // answered how many frames later (where the view has a simulation)
       let click = null;
+      const skip = [];
       await page.waitForTimeout(500);
       const before = await page.evaluate(() => ({ f: Number(document.body.dataset.frame), sim: document.body.dataset.sim || '', t: performance.now() }));
       if (/playing=/.test(before.sim)) {
@@ -142,6 +146,8 @@ try {
         click = { frames: after.f - before.f, ms: Math.round(after.t - before.t), toggled: /playing=true/.test(after.sim) !== wasPlaying };
         await page.keyboard.press('Space');
         await pause(page);
+        // the frames from the click to the pause again played the simulation: not the jobs' cost
+        skip.push([before.t, await page.evaluate(() => performance.now() + 100)]);
       }
       await page.waitForFunction(link.done, null, { timeout: 30 * 60000, polling: 200 });
       const busy1 = await page.evaluate(() => performance.now());
@@ -154,7 +160,7 @@ try {
         pool: d.workers,
         first,
         rerun: link.figures(d),
-        busy: stats(samples, long, busy0, busy1),
+        busy: stats(samples, long, busy0, busy1, skip),
         idle: stats(samples, long, idle0, idle1),
         click,
         errors: errors.length,
