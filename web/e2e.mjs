@@ -66,13 +66,14 @@ const clickWidget = async (page, name) => { const r = await widget(page, name); 
 // page never draws costs its whole time-out.
 const idleWaits = { ms: 0, count: 0, where: new Map() };
 async function frames(page, n = 2, timeout = 5000) {
+  // (the callers' lines in this file, taken before the first await: innermost first)
+  const at = (new Error().stack || '').split('\n').slice(2).map((l) => (/e2e\.mjs:(\d+)/.exec(l) || [])[1]).filter(Boolean).slice(0, 2).join('<');
   const now = await page.evaluate(() => Number(document.body.dataset.frame || 0));
   const t0 = Date.now();
   await page.waitForFunction((f) => Number(document.body.dataset.frame || 0) >= f, now + n, { timeout }).catch(() => {
     const lost = Date.now() - t0;
     idleWaits.ms += lost;
     idleWaits.count += 1;
-    const at = (new Error().stack || '').split('\n').slice(2, 4).map((l) => (/e2e\.mjs:(\d+)/.exec(l) || [])[1]).filter(Boolean).join('<');
     idleWaits.where.set(at, (idleWaits.where.get(at) || 0) + lost);
   });
 }

@@ -22,6 +22,10 @@ use crate::orbit::branch_curve::{BranchCurve, BranchCurves};
 use crate::orbit::tyre_cycles::rig_pure_rolling;
 use crate::sim::tyre::TyreSimConfig;
 
+/// Above this mesh the branches' one task runs as a background job (after every other job's
+/// waiting tasks): the page's preview meshes 20 and 40 are at or below it, 100 above.
+pub const BACKGROUND_ABOVE_MESH: usize = 40;
+
 /// What the branches depend on: the sweep's row (l, J_A+, speed range) and the mesh.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Key {
@@ -91,7 +95,16 @@ impl TyreBranchJob {
         });
         match made {
             Ok(task) => {
-                self.tasks = JobTasks::start("Orbit branches", vec![Task::TyreBranches(task)])
+                let tasks = vec![Task::TyreBranches(task)];
+                // one task that cannot be split: at the fine mesh it is the page's longest (13–23 s
+                // of work in wasm at mesh 100 against 1.6–2 s at 20: shooting's cost grows with
+                // the mesh squared), so it waits in the pool's queue as a background job, as the
+                // shortest-first order would have it; at the preview meshes it takes its turn
+                self.tasks = if b.mesh > BACKGROUND_ABOVE_MESH {
+                    JobTasks::start_background("Orbit branches", tasks)
+                } else {
+                    JobTasks::start("Orbit branches", tasks)
+                };
             }
             Err(e) => self.tasks = JobTasks::failed("Orbit branches", e),
         }
