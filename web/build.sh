@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the static site into dist/ (relative paths only: any static file server works).
 #   web/build.sh                       both builds of the page (below), cargo profile `web` (Cargo.toml),
-#                                      wasm-opt -O2 (npm binaryen 132; never Debian's 108)
+#                                      wasm-opt -O1 (npm binaryen 132; never Debian's 108)
 #   SHIMMY_BUILDS=webgl web/build.sh   only one of them (a developer's quicker loop; index.html then
 #                                      falls back to the one that exists only if it is the WebGL2 one)
 #   SHIMMY_WASM_OPT=0 web/build.sh     skip wasm-opt (faster)
@@ -49,7 +49,10 @@ for build in $builds; do
   wasm="$out/${name}_bg.wasm"
   if [ "${SHIMMY_WASM_OPT:-1}" != 0 ]; then
     opt="$root/web/node_modules/.bin/wasm-opt"
-    level="${SHIMMY_WASM_OPT_LEVEL:--O2}"
+    # -O1, not -O2: the same size gzipped (2105 against 2108 KB, the WebGPU build at 3d0bdbb; raw
+    # 5.84 against 5.77 MB) in 42 s instead of 71 s (single-threaded, on each build); V8 compiles
+    # the code itself, and the core's wasm benchmark (no wasm-opt at all) runs at native speed
+    level="${SHIMMY_WASM_OPT_LEVEL:--O1}"
     if [ -x "$opt" ]; then
       log "wasm-opt $level ($("$opt" --version))"
       "$opt" "$level" --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals --enable-reference-types \

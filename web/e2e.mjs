@@ -344,7 +344,8 @@ try {
     for (let k = 1; k <= 6; k++) await ps.mouse.move(v.cx + 20 * k, v.cy + 40 + 4 * k);
     await ps.mouse.up();
     await ps.waitForFunction((y) => !(document.body.dataset.surface || '').includes(`yaw=${y}:`), sfield(before, 'yaw').toFixed(3), { timeout: 15000 }).catch(() => {});
-    await settled(ps);
+    // (the frame that published the new yaw drew it)
+    await frames(ps, 1, 1500);
     const after = await data(ps);
     const imgB = await shot(ps, '32-surfaces-dragged.png');
     const moved = diffFraction(imgA, imgB, ...v.box);
@@ -452,7 +453,8 @@ try {
       await p3.close();
     }
     // ≥ 100 random and extreme links typed into the address bar of one running page: each is applied
-    // (data-links counts them), shows a notice, and the page keeps drawing (a frame within 1 s)
+    // (data-links counts them) within 5 s and shows a notice, and the page keeps drawing (a frame
+    // within 1 s, timed on every 4th)
     {
       const { page: pl } = await openPage();
       const links = randomLinks(Number(process.env.SHIMMY_E2E_LINKS || 100));
@@ -467,14 +469,18 @@ try {
           failures.push(`${h}: not applied in 5 s`);
           continue;
         }
-        const frameMs = await pl.evaluate(() => new Promise((r) => {
-          const t = performance.now();
-          requestAnimationFrame(() => r(performance.now() - t));
-          setTimeout(() => r(Infinity), 1000);
-        }));
-        worst = Math.max(worst, frameMs);
+        // every link is applied within 5 s (above: a page that froze on one would not apply the
+        // next); on every 4th the next frame is timed too (each timing waits a frame: ~0.3 s here)
+        if (links.indexOf(h) % 4 === 0) {
+          const frameMs = await pl.evaluate(() => new Promise((r) => {
+            const t = performance.now();
+            requestAnimationFrame(() => r(performance.now() - t));
+            setTimeout(() => r(Infinity), 1000);
+          }));
+          worst = Math.max(worst, frameMs);
+          if (!(frameMs <= 1000)) failures.push(`${h}: no frame within 1 s`);
+        }
         const d = await data(pl);
-        if (!(frameMs <= 1000)) failures.push(`${h}: no frame within 1 s`);
         if (!d.notice) failures.push(`${h}: no notice (${d.params})`);
       }
       check(`${links.length} random and extreme links each show a notice and the page stays responsive`, failures.length === 0,
@@ -751,8 +757,9 @@ try {
         let locusOk = true;
         await pg.waitForFunction(() => /done=true/.test(document.body.dataset.locus || ''), null, { timeout: 120000 }).catch(() => { locusOk = false; });
         // (the frame that published chartDone and the locus's done=true drew them: an idle page draws
-        // no more, so a wait for more frames here only ran into its time-out, 30 s a screen)
-        await settled(pg);
+        // no more, so a wait for more frames here only runs into its time-out; a frame in flight
+        // gets half a second)
+        await frames(pg, 1, 500);
         const d = await data(pg);
         const views = sc.layout === 'wide'
           ? [['view.chart', 300, 200], ['view.tyre', 200, 120], ['view.locus', 200, 150], ['plot.psi', 80, 50], ['plot.contact', 80, 50], ['plot.phase', 80, 50], ['plot.spectrum', 80, 50]]
