@@ -84,6 +84,21 @@ async function settled(page) {
   await frames(page, 1, 8000);
   await frames(page, 1, 1500);
 }
+// Waits, after an input whose frames have begun (a resize, a layout change seen in the page's
+// data), until the page has drawn `n` more frames (a page that animates: a playing simulation) or
+// none for `ms` (a page that went idle: `frames` would run into its time-out), at most `timeout`.
+async function quiet(page, n = 4, ms = 1200, timeout = 30000) {
+  const frameNo = () => page.evaluate(() => Number(document.body.dataset.frame || 0));
+  const t0 = Date.now();
+  const first = await frameNo();
+  let last = first, since = Date.now();
+  while (Date.now() - t0 < timeout) {
+    await new Promise((r) => setTimeout(r, 100));
+    const f = await frameNo();
+    if (f >= first + n) return;
+    if (f !== last) { last = f; since = Date.now(); } else if (Date.now() - since >= ms) return;
+  }
+}
 // The readability of plots (issue 23): each named plot shows at least two tick numbers on each
 // axis (`<name>.ticks`, counted by the page with egui_plot's own label-spacing rule) and its key
 // (`<name>.key`, a line above the plot) does not overlap its frame; the problems found.
@@ -111,7 +126,7 @@ async function plotsReadable(page, names, optional = false) {
 async function checkReadable(page, names, what, file, tabs) {
   const size = page.viewportSize();
   for (const [w, h, label] of [[size.width, size.height, 'laptop'], [1920, 1080, 'projector']]) {
-    if (w !== size.width || h !== size.height) { await page.setViewportSize({ width: w, height: h }); await frames(page, 4, 30000); }
+    if (w !== size.width || h !== size.height) { await page.setViewportSize({ width: w, height: h }); await quiet(page); }
     let bad = [];
     const all = JSON.parse((await data(page)).widgets || '{}');
     if (tabs && Array.isArray(all[`${tabs}0`])) {
@@ -129,7 +144,7 @@ async function checkReadable(page, names, what, file, tabs) {
     if (file) await shot(page, `${file}-${label}.png`);
   }
   await page.setViewportSize(size);
-  await frames(page, 4, 30000);
+  await quiet(page);
 }
 // A plot's exports (issue 23), each downloaded once: its CSV (`<plot>.csv`, the button beside its
 // key) checked by `expect(header, rows)` (problems found, against what the page publishes), and its
@@ -819,12 +834,12 @@ try {
       const small = await widget(ph, 'view.tyre');
       await clickWidget(ph, 'button.hero');
       await ph.waitForFunction(() => /hero=Central/.test(document.body.dataset.layout || ''), null, { timeout: 10000 }).catch(() => {});
-      await frames(ph, 3, 30000);
+      await quiet(ph);
       const big = await widget(ph, 'view.tyre');
       await shot(ph, '22-tyre-hero.png');
       await clickWidget(ph, 'button.fullscreen');
       await ph.waitForFunction(() => /hero=Full/.test(document.body.dataset.layout || ''), null, { timeout: 10000 }).catch(() => {});
-      await frames(ph, 4, 30000);
+      await quiet(ph);
       const full = await widget(ph, 'view.tyre');
       const imgFull = await shot(ph, '23-tyre-full.png');
       const drawn = regionStats(imgFull, ...full.box);

@@ -28,6 +28,31 @@ fn performance() -> web_sys::Performance {
         .expect("window.performance in the browser test page")
 }
 
+/// Steps a job to its end (`step` says whether work is left), letting the page breathe whenever
+/// `breath_ms` of work has passed since the last breath (0: after every step); the work's time,
+/// the steps' summed [ms].
+async fn timed_steps(
+    perf: &web_sys::Performance,
+    breath_ms: f64,
+    mut step: impl FnMut() -> bool,
+) -> f64 {
+    let (mut work_ms, mut since_breath) = (0.0, 0.0);
+    loop {
+        let t0 = perf.now();
+        let more = step();
+        let dt = perf.now() - t0;
+        work_ms += dt;
+        since_breath += dt;
+        if !more {
+            return work_ms;
+        }
+        if since_breath >= breath_ms {
+            since_breath = 0.0;
+            breathe().await;
+        }
+    }
+}
+
 /// Prints the figures under `label` (the console and the runner's output) and returns the text.
 fn print_figures(figs: &[shimmy_cli::bench::Figure], label: &str) -> String {
     let text = shimmy_cli::bench::format(
@@ -90,21 +115,7 @@ async fn wasm_shooting_row_bench_prints_figures() {
     let mut figs = Vec::new();
     for mesh in [20, 100] {
         let mut job = shimmy_cli::bench::tyre_row_job(mesh).expect("the row's job");
-        let (mut work_ms, mut since_breath) = (0.0, 0.0);
-        loop {
-            let t0 = perf.now();
-            let more = job.step();
-            let dt = perf.now() - t0;
-            work_ms += dt;
-            since_breath += dt;
-            if !more {
-                break;
-            }
-            if since_breath > 200.0 {
-                since_breath = 0.0;
-                breathe().await;
-            }
-        }
+        let work_ms = timed_steps(&perf, 200.0, || job.step()).await;
         let points = job.branches().iter().map(|b| b.points.len()).sum();
         figs.push(shimmy_cli::bench::tyre_row_result(mesh, work_ms, points));
         breathe().await;
@@ -120,16 +131,7 @@ async fn wasm_sliding_row_bench_prints_its_figure() {
     breathe().await;
     let perf = performance();
     let mut branch = shimmy_cli::bench::sliding_row_branch().expect("the row's sliding branch");
-    let mut work_ms = 0.0;
-    loop {
-        let t0 = perf.now();
-        let more = branch.step().expect("a step of the branch");
-        work_ms += perf.now() - t0;
-        if !more {
-            break;
-        }
-        breathe().await;
-    }
+    let work_ms = timed_steps(&perf, 0.0, || branch.step().expect("a step of the branch")).await;
     let r = branch.result();
     web_sys::console::log_1(&format!("sliding row: folds {:?}, ends {:?}", r.folds, r.ends).into());
     let figs = [shimmy_cli::bench::sliding_row_result(work_ms, branch.len())];
@@ -160,16 +162,7 @@ async fn wasm_surface_bench_prints_its_figures() {
     let mut figs = Vec::new();
     for f in [SurfaceFigure::Fig45, SurfaceFigure::Fig58] {
         let mut job = surface_job(f).expect("the surfaces' spec");
-        let mut work_ms = 0.0;
-        loop {
-            let t0 = perf.now();
-            let more = job.step();
-            work_ms += perf.now() - t0;
-            if !more {
-                break;
-            }
-            breathe().await;
-        }
+        let work_ms = timed_steps(&perf, 0.0, || job.step()).await;
         figs.push(surface_result(f, work_ms, surface_vertices(job.surfaces())));
     }
     let text = print_figures(&figs, ", boundary surfaces");
