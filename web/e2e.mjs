@@ -87,6 +87,8 @@ async function settled(page) {
 // Waits, after an input whose frames have begun (a resize, a layout change seen in the page's
 // data), until the page has drawn `n` more frames (a page that animates: a playing simulation) or
 // none for `ms` (a page that went idle: `frames` would run into its time-out), at most `timeout`.
+// After a resize, whose own frame is not seen before the wait, `ms` is twice the slowest frame
+// here (a 1920x1080 frame under SwiftShader takes up to ~1 s on a loaded machine).
 async function quiet(page, n = 4, ms = 1200, timeout = 30000) {
   const frameNo = () => page.evaluate(() => Number(document.body.dataset.frame || 0));
   const t0 = Date.now();
@@ -126,7 +128,7 @@ async function plotsReadable(page, names, optional = false) {
 async function checkReadable(page, names, what, file, tabs) {
   const size = page.viewportSize();
   for (const [w, h, label] of [[size.width, size.height, 'laptop'], [1920, 1080, 'projector']]) {
-    if (w !== size.width || h !== size.height) { await page.setViewportSize({ width: w, height: h }); await quiet(page); }
+    if (w !== size.width || h !== size.height) { await page.setViewportSize({ width: w, height: h }); await quiet(page, 4, 2500); }
     let bad = [];
     const all = JSON.parse((await data(page)).widgets || '{}');
     if (tabs && Array.isArray(all[`${tabs}0`])) {
@@ -144,7 +146,7 @@ async function checkReadable(page, names, what, file, tabs) {
     if (file) await shot(page, `${file}-${label}.png`);
   }
   await page.setViewportSize(size);
-  await quiet(page);
+  await quiet(page, 4, 2500);
 }
 // A plot's exports (issue 23), each downloaded once: its CSV (`<plot>.csv`, the button beside its
 // key) checked by `expect(header, rows)` (problems found, against what the page publishes), and its
@@ -475,7 +477,7 @@ try {
       const links = randomLinks(Number(process.env.SHIMMY_E2E_LINKS || 100));
       const failures = [];
       let worst = 0;
-      for (const h of links) {
+      for (const [k, h] of links.entries()) {
         const before = Number((await data(pl)).links || 0);
         await pl.evaluate((x) => { location.hash = x; }, h);
         try {
@@ -486,7 +488,7 @@ try {
         }
         // every link is applied within 5 s (above: a page that froze on one would not apply the
         // next); on every 4th the next frame is timed too (each timing waits a frame: ~0.3 s here)
-        if (links.indexOf(h) % 4 === 0) {
+        if (k % 4 === 0) {
           const frameMs = await pl.evaluate(() => new Promise((r) => {
             const t = performance.now();
             requestAnimationFrame(() => r(performance.now() - t));

@@ -7,8 +7,7 @@
 //! had the same time, first come, first served. A background job ([`background`]: one long task
 //! that cannot be split, the sliding orbits' branch) waits until no other job's task does: it
 //! would otherwise hold the worker for its whole length as soon as it is the job with no time.
-//! Both pools (threads natively, Web Workers in the
-//! page) keep their waiting tasks here.
+//! Both pools (threads natively, Web Workers in the page) keep their waiting tasks here.
 
 use std::collections::{HashMap, VecDeque};
 
