@@ -1,7 +1,7 @@
 //! The worker pool in the page (issue 20): Web Workers that run the core's [`Task`]s, so the
 //! page's UI thread only draws. Each worker (`web/worker.js`) instantiates the page's own wasm
 //! module, posted to it already compiled (`globalThis.shimmyWasm`, set by index.html: nothing is
-//! downloaded twice), and answers one task at a time: JSON in, JSON out ([`crate::job::run_json`]).
+//! downloaded twice), and answers one task at a time: JSON in, JSON out ([`shimmy_wire::run_json`]).
 //!
 //! A worker steps its task and yields between slices of steps, so a [`WorkerPool::cancel`] stops it
 //! within one step; it reports what the task has found so far as it goes ([`Report`] with
@@ -14,7 +14,8 @@
 //! ([`JobError::Lost`], its job hands it out again) and is started again once.
 
 use crate::app::tasks::task_queue::TaskQueue;
-use crate::job::{JobError, JsonTaskRun, Progress, Report, Task, reply_of_json};
+use crate::job::{JobError, Progress, Report, Task};
+use shimmy_wire::{JsonTaskRun, reply_of_json, task_json};
 use std::cell::RefCell;
 use std::rc::Rc;
 use wasm_bindgen::JsCast as _;
@@ -224,7 +225,7 @@ impl WorkerPool {
         let id = self.next_id;
         self.next_id += 1;
         let mut sh = self.shared.borrow_mut();
-        sh.queue.push(id, job, task.to_json());
+        sh.queue.push(id, job, task_json(&task));
         dispatch(&mut sh);
         id
     }

@@ -94,10 +94,12 @@ impl TaskSlot {
         let start = Instant::now();
         let mut finished = false;
         let mut failed = None;
+        let mut stepped = false;
         // the work bound: the run's own step bound ends it
         while start.elapsed() < budget {
             let t = Instant::now();
             let step = run.step();
+            stepped = true;
             self.steps_here += 1;
             self.max_step_s = self.max_step_s.max(t.elapsed().as_secs_f64());
             if let Ok(p) = &step {
@@ -116,7 +118,8 @@ impl TaskSlot {
             }
         }
         self.busy_s += start.elapsed().as_secs_f64();
-        if failed.is_none() {
+        // (a report only after a step, as a worker's: nothing is new without one)
+        if failed.is_none() && stepped {
             out.push(run.report());
         }
         if let Some(e) = failed {

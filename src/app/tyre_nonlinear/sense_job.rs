@@ -1,29 +1,35 @@
-//! The senses of a tyre chart's Hopf boundaries for the page (issue 10): the points along the
-//! linear boundaries ([`sense_marks`] for a (V, L) chart, [`plane_sense_marks`] for the rig's
-//! (v, l) chart), then one point per step ([`sense_at`], [`plane_sense_at`]: the meshed contact
-//! line's Hopf point next to the linear one and the sense of its first orbit), under the frame
-//! budget. The page uses a coarse mesh ([`PAGE_MESH`]) so that one step stays short (0.04 s
-//! natively, measured on the string's and the rig's charts); restarted when the chart changes.
+//! The senses of a tyre chart's Hopf boundaries for the page (issue 10), all of it tasks of the
+//! worker pool (issue 20; stepped here under the frame budget where the page has no workers): the
+//! points along the linear boundaries ([`Task::SenseMarks`]: [`sense_marks`] for a (V, L) chart,
+//! [`plane_sense_marks`] for the rig's (v, l) chart), then one task per point ([`Task::Sense`]:
+//! the meshed contact line's Hopf point next to the linear one and the sense of its first orbit),
+//! then, once every sense is known, the Bautin search ([`Task::Bautin`]). The page uses a coarse
+//! mesh ([`PAGE_MESH`]) so that one point stays short (0.04 s natively, measured on the string's
+//! and the rig's charts); restarted when the chart changes.
 //!
 //! The bistable zones need each point's branch followed to its folds: 1–18 s per point at mesh 40
 //! natively (measured on the string's and the rig's charts), so the page does it only when asked
 //! ("bistable zones"), after every sense is known, for every point with a sense (a zone can lie
-//! beyond the fold of a supercritical branch too, as at the rig's l = 0.3 m), one continuation
-//! point per step ([`BranchScan`]: its start costs about a sense point, each point ≈ 0.1 s natively).
+//! beyond the fold of a supercritical branch too, as at the rig's l = 0.3 m), one task per point
+//! ([`Task::ZoneBranch`]: its start costs about a sense point, each continuation point ≈ 0.1 s
+//! natively), the workers taking one each.
+//!
+//! [`sense_marks`]: crate::orbit::chart_sense::sense_marks
+//! [`plane_sense_marks`]: crate::orbit::plane_sense::plane_sense_marks
 
-use crate::app::pool::WorkerPool;
 use crate::app::state::explorer_state::{ChartKey, ExplorerState};
-use crate::job::Report;
+use crate::app::tasks::{JobTasks, PoolJob};
 pub use crate::job::SenseTarget;
-use crate::job::{SenseMark, SensePointTask, Task, TaskOutput};
-use crate::orbit::bautin::{BautinPoint, BautinSearch};
+use crate::job::{
+    BautinTask, SenseMark, SensePointTask, SenseResult, SensedMark, Task, TaskOutput,
+    ZoneBranchTask,
+};
+use crate::orbit::bautin::BautinPoint;
 use crate::orbit::bistable::Polygon;
-use crate::orbit::chart_sense::{BranchScan, ChartSenseSpec, SensePoint, bistable_zones};
+use crate::orbit::chart_sense::{ChartSenseSpec, SensePoint, bistable_zones};
 use crate::orbit::criticality::Sense;
 use crate::orbit::plane_sense::PlaneSenseSpec;
 use crate::orbit::sense_error::SenseError;
-use web_time::{Duration, Instant};
-
 /// Mesh intervals of the contact line in the page's senses (the CLI's default is 100).
 pub const PAGE_MESH: usize = 40;
 /// Points along the Hopf boundaries.
@@ -61,88 +67,70 @@ pub fn target_of(state: &ExplorerState) -> Option<SenseTarget> {
 #[derive(Default)]
 pub struct SenseJob {
     target: Option<SenseTarget>,
+    /// Its tasks, their figures (busy time, longest step, wall time) and its error.
+    pub tasks: JobTasks,
+    /// What each task (by index) is.
+    task_of: Vec<SenseTask>,
     /// The boundary points, those [`Self::sensed`] with their sense (or error).
     pub points: Vec<SensePoint>,
-    /// Which points hold their sense (the pool's come back in any order).
-    pub sensed: Vec<bool>,
+    /// Each point's sense once known (the pool's come back in any order).
+    results: Vec<Option<SenseResult>>,
     /// Points computed.
     pub done: usize,
-    /// Points out in the pool: task id and index.
-    in_flight: Vec<(u64, usize)>,
-    /// Its number in the pool's queue (a new one on every restart).
-    job_id: u64,
     /// The sensed points in order along their curves (refreshed when one is added, for the
     /// zones and the view).
     pub sensed_in_order: Vec<SensePoint>,
     /// Whether the bistable zones are wanted (every sensed point's branch followed).
     pub zones_wanted: bool,
-    /// The points whose branches are followed (indices into `points`).
+    /// The points whose branches are followed (indices into `points`), once every sense is known.
     pub zone_queue: Vec<usize>,
+    /// Whether their tasks have been started.
+    zones_started: bool,
     /// Branches followed so far.
     pub zone_done: usize,
-    /// The branch being followed, one continuation point per step.
-    branch: Option<BranchScan>,
-    /// The search for Bautin points (a (V, L) chart's, after every sense is known).
-    bautin: Option<BautinSearch>,
-    /// Whether the Bautin search has ended (or does not apply).
-    bautin_done: bool,
     /// The Bautin points found (l₁ = 0 on a Hopf curve).
     pub bautin_points: Vec<BautinPoint>,
     /// The bistable zones of the points computed, in chart coordinates.
     pub zones: Vec<Polygon>,
-    /// Why there are no senses, for a notice.
-    pub error: Option<String>,
     /// Bumped on every restart.
     pub restarts: u64,
-    /// Time spent in the steps [s].
-    pub busy_s: f64,
-    /// Longest step (one point) [s].
-    pub max_step_s: f64,
-    started: Option<Instant>,
-    /// Wall time from the restart to the last point [s].
-    pub finished_after_s: Option<f64>,
+}
+
+/// What one of the job's tasks is.
+#[derive(Clone, Copy)]
+enum SenseTask {
+    /// The points along the boundaries.
+    Marks,
+    /// Point `i`'s sense.
+    Point(usize),
+    /// The Bautin search.
+    Bautin,
+    /// Point `i`'s zone branch.
+    Zone(usize),
 }
 
 impl SenseJob {
     /// Restarts for the state's chart unless it already computes it; takes the state's wish for
-    /// the bistable zones.
+    /// the bistable zones (their branches start once every sense is known).
     pub fn sync(&mut self, state: &ExplorerState) {
         let t = target_of(state);
         if t != self.target {
             self.restart(t);
         }
         self.zones_wanted = state.zones_on;
+        self.start_zones();
     }
 
     fn restart(&mut self, target: Option<SenseTarget>) {
-        self.target = target;
-        self.job_id = crate::app::tasks::task_queue::new_job_id();
-        self.points.clear();
-        self.sensed.clear();
-        self.sensed_in_order.clear();
-        self.in_flight.clear();
-        self.zones.clear();
-        self.done = 0;
-        self.zone_queue.clear();
-        self.zone_done = 0;
-        self.branch = None;
-        self.bautin = None;
-        self.bautin_done = false;
-        self.bautin_points.clear();
-        self.busy_s = 0.0;
-        self.max_step_s = 0.0;
-        self.started = Some(Instant::now());
-        self.finished_after_s = None;
-        self.restarts += 1;
-        self.error = None;
-        if let Some(t) = &self.target {
-            match t.marks() {
-                Ok(p) => {
-                    self.sensed = vec![false; p.len()];
-                    self.points = p;
-                }
-                Err(e) => self.error = Some(format!("Senses: {e}")),
-            }
+        *self = SenseJob {
+            target,
+            restarts: self.restarts + 1,
+            zones_wanted: self.zones_wanted,
+            ..SenseJob::default()
+        };
+        if let Some(t) = target {
+            self.tasks = JobTasks::start("Senses", vec![Task::SenseMarks(t)]);
+            self.task_of.push(SenseTask::Marks);
         }
     }
 
@@ -156,194 +144,100 @@ impl SenseJob {
         matches!(self.target, Some(SenseTarget::Plane(_)))
     }
 
-    /// Whether points are left (senses, the Bautin search, or branches of wanted zones).
-    pub fn pending(&self) -> bool {
-        self.target.is_some()
-            && (self.done < self.points.len()
-                || !self.bautin_done
-                || (self.zones_wanted && self.zone_done < self.zone_queue.len()))
-    }
-
     /// (branches followed, branches in all) of the bistable zones; `None` before every sense is
     /// known or when the zones are not wanted.
     pub fn zone_progress(&self) -> Option<(usize, usize)> {
-        (self.zones_wanted && self.done == self.points.len() && self.target.is_some())
-            .then_some((self.zone_done, self.zone_queue.len()))
+        (self.zones_wanted && self.zones_started).then_some((self.zone_done, self.zone_queue.len()))
     }
 
     /// The points that hold their sense (or its error).
     pub fn sensed_points(&self) -> impl Iterator<Item = &SensePoint> {
         self.points
             .iter()
-            .zip(&self.sensed)
-            .filter_map(|(p, &s)| s.then_some(p))
+            .zip(&self.results)
+            .filter_map(|(p, r)| r.is_some().then_some(p))
     }
 
-    /// Computes while `budget` is not spent: with workers ready in `pool` the senses go to them,
-    /// one point per task, all at once (the Bautin search and the zones' branches, which follow
-    /// from every sense, run here); without, one point per step here (a point, once begun, runs
-    /// to its end). True while work is left.
-    pub fn advance(&mut self, budget: Duration, pool: &mut WorkerPool) -> bool {
-        let Some(t) = self.target else {
-            return false;
+    /// The sensed points as the Bautin and zone tasks carry them.
+    fn sensed_mark(&self, i: usize) -> Option<SensedMark> {
+        Some(SensedMark {
+            mark: SenseMark::of(self.points.get(i)?),
+            result: self.results.get(i)?.clone()?,
+        })
+    }
+
+    /// Adds a task of kind `what`.
+    fn push(&mut self, task: Task, what: SenseTask) {
+        if self.tasks.push(task).is_some() {
+            self.task_of.push(what);
+        }
+    }
+
+    /// The points along the boundaries are known: one task per point.
+    fn marks_found(&mut self, t: SenseTarget, marks: Vec<SenseMark>) {
+        if !self.points.is_empty() {
+            return;
+        }
+        self.points = marks.iter().map(SenseMark::point).collect();
+        self.results = vec![None; marks.len()];
+        for (i, mark) in marks.into_iter().enumerate() {
+            let task = Task::Sense(SensePointTask { target: t, mark });
+            self.push(task, SenseTask::Point(i));
+        }
+    }
+
+    /// Point `i`'s sense is known; once every one is, the Bautin search and the zones' queue.
+    fn sensed(&mut self, t: SenseTarget, i: usize, r: SenseResult) {
+        let Some(pt) = self.points.get_mut(i) else {
+            return;
         };
-        if pool.ready() > 0 {
-            self.dispatch(&t, pool);
+        if self.results[i].is_some() {
+            return;
         }
-        let start = Instant::now();
-        let mut stepped = false;
-        while self.pending() && start.elapsed() < budget {
-            let s = Instant::now();
-            if self.done < self.points.len() {
-                if pool.ready() > 0 || !self.sense_one_here(&t) {
-                    // the pool's points come back through `receive`
-                    break;
-                }
-            } else if !self.bautin_done {
-                self.bautin_step(&t);
-            } else {
-                self.zone_step(&t);
-            }
-            self.max_step_s = self.max_step_s.max(s.elapsed().as_secs_f64());
-            stepped = true;
-        }
-        if stepped {
-            self.busy_s += start.elapsed().as_secs_f64();
-            self.after_progress();
-        }
-        // the points out in the pool come back through `receive`, their reports waking the frame
-        let waiting_on_pool = pool.ready() > 0 && self.done < self.points.len();
-        self.pending() && !waiting_on_pool
-    }
-
-    /// Hands every point not yet sensed nor out to the pool.
-    fn dispatch(&mut self, t: &SenseTarget, pool: &mut WorkerPool) {
-        for i in 0..self.points.len() {
-            if self.sensed[i] || self.in_flight.iter().any(|(_, k)| *k == i) {
-                continue;
-            }
-            let task = Task::Sense(SensePointTask {
-                target: *t,
-                mark: SenseMark::of(&self.points[i]),
-            });
-            let id = pool.submit(task, self.job_id);
-            self.in_flight.push((id, i));
-        }
-    }
-
-    /// Takes this job's points among the pool's finished tasks; a lost one is computed again.
-    pub fn receive(&mut self, reports: &[Report]) {
-        let mut got = false;
-        for Report { id, result, .. } in reports.iter().filter(|r| r.last) {
-            let Some(k) = self.in_flight.iter().position(|(i, _)| i == id) else {
-                continue;
-            };
-            let (_, i) = self.in_flight.swap_remove(k);
-            if let Ok(TaskOutput::Sense(r)) = result
-                && let Some(pt) = self.points.get_mut(i)
-                && !self.sensed[i]
-            {
-                r.clone().apply(pt);
-                self.mark_sensed(i);
-                got = true;
-            }
-        }
-        if got {
-            self.after_progress();
-        }
-    }
-
-    /// Whether the pool's task `id` is one of this job's.
-    pub fn owns(&self, id: u64) -> bool {
-        self.in_flight.iter().any(|(i, _)| *i == id)
-    }
-
-    /// Senses the first point neither sensed nor out, here; false if there is none.
-    fn sense_one_here(&mut self, t: &SenseTarget) -> bool {
-        let out = |i: usize| self.in_flight.iter().any(|(_, k)| *k == i);
-        let Some(i) = (0..self.points.len()).find(|&i| !self.sensed[i] && !out(i)) else {
-            return false;
-        };
-        let pt = &mut self.points[i];
-        if let Err(e) = t.sense(pt) {
-            pt.error = Some(e);
-        }
-        self.mark_sensed(i);
-        true
-    }
-
-    /// Counts point `i` as sensed; once all are, queues the zones' branches.
-    fn mark_sensed(&mut self, i: usize) {
-        self.sensed[i] = true;
+        r.clone().apply(pt);
+        self.results[i] = Some(r);
         self.done += 1;
-        if self.done == self.points.len() {
-            // the subcritical points first (their zones lie next to the boundary)
-            let pts = &self.points;
-            let of = |want: Sense| -> Vec<usize> {
-                (0..pts.len())
-                    .filter(|&i| pts[i].sense == Some(want))
-                    .collect()
-            };
-            let mut q = of(Sense::Subcritical);
-            q.extend(of(Sense::Supercritical));
-            q.extend(of(Sense::Undecided));
-            self.zone_queue = q;
+        if self.done < self.points.len() {
+            return;
         }
+        let points = (0..self.points.len())
+            .filter_map(|i| self.sensed_mark(i))
+            .collect();
+        self.push(
+            Task::Bautin(BautinTask { target: t, points }),
+            SenseTask::Bautin,
+        );
+        // the subcritical points first (their zones lie next to the boundary)
+        let pts = &self.points;
+        let of = |want: Sense| -> Vec<usize> {
+            (0..pts.len())
+                .filter(|&i| pts[i].sense == Some(want))
+                .collect()
+        };
+        let mut q = of(Sense::Subcritical);
+        q.extend(of(Sense::Supercritical));
+        q.extend(of(Sense::Undecided));
+        self.zone_queue = q;
+        self.start_zones();
     }
 
-    /// One step of the current zone branch: its start, a continuation point, or its end.
-    fn zone_step(&mut self, t: &SenseTarget) {
-        let i = self.zone_queue[self.zone_done];
-        match self.branch.as_mut() {
-            None => match t.branch_at(&self.points[i]) {
-                Ok(b) => self.branch = Some(b),
-                Err(e) => {
-                    self.points[i].error = Some(SenseError::Branch(Box::new(e)));
-                    self.zone_done += 1;
-                }
-            },
-            Some(b) => {
-                if !b.step()
-                    && let Some(b) = self.branch.take()
-                {
-                    self.points[i].branch = Some(b.finish());
-                    self.zone_done += 1;
-                }
-            }
+    /// Starts the zones' branches once they are wanted and every sense is known (once).
+    fn start_zones(&mut self) {
+        let Some(t) = self.target else {
+            return;
+        };
+        if !self.zones_wanted || self.zones_started || self.done < self.points.len() {
+            return;
         }
-    }
-
-    /// The zones of the points so far, and the finish time once nothing is left.
-    fn after_progress(&mut self) {
-        self.sensed_in_order = self.sensed_points().cloned().collect();
-        self.zones = bistable_zones(&self.sensed_in_order);
-        if !self.pending() && self.finished_after_s.is_none() {
-            self.finished_after_s = self.started.map(|s| s.elapsed().as_secs_f64());
+        if self.points.is_empty() {
+            return;
         }
-    }
-
-    /// One step of the Bautin search: its start (the brackets of opposite senses), or one l₁ of
-    /// a bisection.
-    fn bautin_step(&mut self, t: &SenseTarget) {
-        match self.bautin.as_mut() {
-            None => {
-                let search = match t {
-                    SenseTarget::Chart(spec) => BautinSearch::new(spec, &self.points),
-                    SenseTarget::Plane(spec) => Ok(BautinSearch::for_plane(spec, &self.points)),
-                };
-                match search {
-                    Ok(b) => {
-                        self.bautin_done = b.remaining() == 0;
-                        self.bautin = Some(b);
-                    }
-                    Err(_) => self.bautin_done = true,
-                }
-            }
-            Some(b) => {
-                if !b.step() {
-                    self.bautin_done = true;
-                }
-                self.bautin_points = b.found.clone();
+        self.zones_started = true;
+        for k in 0..self.zone_queue.len() {
+            let i = self.zone_queue[k];
+            if let Some(point) = self.sensed_mark(i) {
+                let task = Task::ZoneBranch(ZoneBranchTask { target: t, point });
+                self.push(task, SenseTask::Zone(i));
             }
         }
     }
@@ -353,6 +247,44 @@ impl SenseJob {
         let n = |s: Sense| self.sensed_points().filter(|p| p.sense == Some(s)).count();
         let (sup, sub) = (n(Sense::Supercritical), n(Sense::Subcritical));
         (sup, sub, self.done - sup - sub)
+    }
+}
+
+impl PoolJob for SenseJob {
+    fn tasks(&self) -> &JobTasks {
+        &self.tasks
+    }
+
+    fn tasks_mut(&mut self) -> &mut JobTasks {
+        &mut self.tasks
+    }
+
+    fn apply(&mut self, out: Vec<(usize, TaskOutput)>) {
+        let Some(t) = self.target else {
+            return;
+        };
+        if out.is_empty() {
+            return;
+        }
+        for (k, o) in out {
+            match (o, self.task_of.get(k).copied()) {
+                (TaskOutput::SenseMarks(m), Some(SenseTask::Marks)) => self.marks_found(t, m),
+                (TaskOutput::Sense(r), Some(SenseTask::Point(i))) => self.sensed(t, i, r),
+                (TaskOutput::Bautin(found), Some(SenseTask::Bautin)) => self.bautin_points = found,
+                (TaskOutput::ZoneBranch(Some(z)), Some(SenseTask::Zone(i))) => {
+                    if let Some(pt) = self.points.get_mut(i) {
+                        pt.branch = z.branch;
+                        if let Some(e) = z.error {
+                            pt.error = Some(SenseError::Elsewhere(e));
+                        }
+                        self.zone_done += 1;
+                    }
+                }
+                _ => {}
+            }
+        }
+        self.sensed_in_order = self.sensed_points().cloned().collect();
+        self.zones = bistable_zones(&self.sensed_in_order);
     }
 }
 

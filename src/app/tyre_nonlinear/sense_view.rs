@@ -102,7 +102,7 @@ pub fn senses_status_ui(
         ui.label(format!(
             "mesh {} (coarse, for speed), longest point {:.2} s",
             crate::app::tyre_nonlinear::sense_job::PAGE_MESH,
-            job.max_step_s
+            job.tasks.max_step_s
         ));
     });
     ui.horizontal_wrapped(|ui| {

@@ -89,8 +89,9 @@ impl TyreBranchJob {
         };
         let made = s.check().and_then(|()| b.check()).and_then(|()| {
             let task = row_task(s, b.mesh);
-            // checked here too, so that a bad row says why at once
-            task.start().map_err(|e| e.to_string())?;
+            // checked here too (cheaply: the start's solves are the worker's), so that a bad
+            // row says why at once
+            task.validate().map_err(|e| e.to_string())?;
             Ok(task)
         });
         match made {

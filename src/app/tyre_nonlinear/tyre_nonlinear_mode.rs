@@ -102,7 +102,7 @@ impl TyreNonlinearMode {
 
     /// Takes the jobs' reports among the pool's.
     pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
-        self.senses.receive(reports);
+        self.senses.receive(reports, pool);
         self.sweep.receive(reports, pool);
         self.branches.receive(reports, pool);
         self.sliding.receive(reports, pool);
@@ -120,7 +120,7 @@ impl TyreNonlinearMode {
     pub fn notices(&self) -> Vec<String> {
         let mut out: Vec<String> = [
             &self.sweep.tasks.error,
-            &self.senses.error,
+            &self.senses.tasks.error,
             &self.branches.tasks.error,
             &self.sliding.tasks.error,
         ]

@@ -1,22 +1,22 @@
-//! The speed sweep of Fig 5.23c–d for the page: its independent parts (up sweep, down sweep, the
-//! basin-edge bisections: [`SweepPart`]) are tasks of the worker pool (issue 20), stepped here
-//! under the frame budget where the page has no workers. Each direction runs as a chain of
+//! The speed sweep of Fig 5.23c–d for the page: its plan (the speeds' linear stability, the parts
+//! that follow from it, the row's linearly unstable speeds: [`SweepPlanTask`]) and then its
+//! independent parts (up sweep, down sweep, the basin-edge bisections: [`SweepPart`]) are tasks
+//! of the worker pool (issue 20), stepped here under the frame budget where the page has no
+//! workers; nothing of it is computed on the UI thread. Each direction runs as a chain of
 //! chunks of [`LEG_CHUNK_SPEEDS`] speeds ([`SweepLegTask`]), each started from the one before's
 //! end state when it is done, so that the pool's queue can give a shorter job (the orbit branches)
 //! a worker between two chunks instead of after the whole direction. The result is put together
 //! from the pieces as they report ([`SweepResult::assemble`], the same as the single-thread sweep's),
 //! restarted when the settings change, and cancellable. The linear Hopf speeds of the row (the
 //! linearly unstable interval of Fig 5.23b) come from the exact crossings of the rig's row at l
-//! ([`DimensionalPlane::row_crossings`]).
+//! ([`crate::stability::plane::DimensionalPlane::unstable_intervals`]).
 
 use crate::app::state::tyre_sweep_state::TyreSweepSettings;
 use crate::app::tasks::{JobTasks, PoolJob};
-use crate::job::{SweepLegTask, SweepPartTask, Task, TaskOutput};
+use crate::job::{SweepLegTask, SweepPartTask, SweepPlan, SweepPlanTask, Task, TaskOutput};
 use crate::sim::sweep::{
-    Direction, LegCarry, SweepJob, SweepPart, SweepPiece, SweepPoint, SweepResult, SweepSpec,
+    Direction, LegCarry, SweepPart, SweepPiece, SweepPoint, SweepResult, SweepSpec,
 };
-use crate::stability::boundary::BoundaryKind;
-use crate::stability::plane::DimensionalPlane;
 
 /// Progressive sweep for one setting.
 #[derive(Default)]
@@ -62,45 +62,8 @@ enum PartTask {
     },
     /// Part `part`, a bisection.
     Edge { part: usize },
-}
-
-/// The intervals of v in `range` where the rig's straight rolling at (l, J_A+) is linearly
-/// unstable: the exact crossings of the row, each changing the unstable count.
-pub fn unstable_intervals(
-    s: &TyreSweepSettings,
-    range: (f64, f64),
-) -> Result<Vec<(f64, f64)>, String> {
-    let plane = DimensionalPlane::rig(s.extra_inertia_kgm2);
-    let crossings = plane
-        .row_crossings(s.caster_m, range)
-        .map_err(|e| e.to_string())?;
-    // the count at the range's start, then its changes
-    let p = plane
-        .params_at(range.0, s.caster_m)
-        .map_err(|e| e.to_string())?;
-    let mut count = crate::stability::chart::count_at(&p, p.v, p.l)
-        .map(|n| n as i32)
-        .ok_or("no exact count at the sweep's first speed")?;
-    let mut out = Vec::new();
-    let mut open = (count > 0).then_some(range.0);
-    for c in crossings
-        .iter()
-        .filter(|c| matches!(c.kind, BoundaryKind::Hopf | BoundaryKind::SaddleNode))
-    {
-        count += c.delta_unstable;
-        match (open, count > 0) {
-            (None, true) => open = Some(c.speed_m_per_s),
-            (Some(a), false) => {
-                out.push((a, c.speed_m_per_s));
-                open = None;
-            }
-            _ => {}
-        }
-    }
-    if let Some(a) = open {
-        out.push((a, range.1));
-    }
-    Ok(out)
+    /// The plan (the first task).
+    Plan,
 }
 
 impl TyreSweepJob {
@@ -111,66 +74,77 @@ impl TyreSweepJob {
         }
     }
 
-    /// Starts the sweep for `s` afresh (also after a cancel); the old parts' pool tasks are
-    /// cancelled by the shell (they are no longer this job's).
+    /// Starts the sweep for `s` afresh (also after a cancel): its plan first, in the pool; the
+    /// old parts' pool tasks are cancelled by the shell (they are no longer this job's).
     pub fn restart(&mut self, s: &TyreSweepSettings) {
         *self = TyreSweepJob {
             settings: Some(*s),
             restarts: self.restarts + 1,
             ..TyreSweepJob::default()
         };
-        let started = s.spec().and_then(|spec| {
-            let job = SweepJob::new(&spec).map_err(|e| e.to_string())?;
-            let margin = 0.05 * (s.to_m_per_s - s.from_m_per_s);
-            let intervals = unstable_intervals(
-                s,
-                ((s.from_m_per_s - margin).max(0.01), s.to_m_per_s + margin),
-            )?;
-            Ok((spec, job, intervals))
-        });
-        match started {
-            Ok((spec, job, intervals)) => {
-                self.linear = job.linear().to_vec();
-                let mut tasks = Vec::new();
-                for (k, &part) in job.parts().iter().enumerate() {
-                    let direction = match part {
-                        SweepPart::Up => Direction::Up,
-                        SweepPart::Down => Direction::Down,
-                        SweepPart::Edge(_) => {
-                            self.pieces.push(SweepPiece::Edge(None));
-                            self.chunk_points.push(Vec::new());
-                            self.task_of.push(PartTask::Edge { part: k });
-                            tasks.push(Task::SweepPart(SweepPartTask {
-                                spec: spec.clone(),
-                                part,
-                            }));
-                            continue;
-                        }
-                    };
-                    self.pieces.push(SweepPiece::Leg(Vec::new()));
-                    self.chunk_points.push(vec![Vec::new()]);
-                    let to = LEG_CHUNK_SPEEDS.min(spec.n);
-                    self.task_of.push(PartTask::Leg {
-                        part: k,
-                        direction,
-                        chunk: 0,
-                        to,
-                        chained: false,
-                    });
-                    tasks.push(Task::SweepLeg(SweepLegTask {
-                        spec: spec.clone(),
-                        direction,
-                        from: 0,
-                        to,
-                        carry: None,
-                    }));
-                }
+        match s.spec() {
+            Ok(spec) => {
+                let margin = 0.05 * (s.to_m_per_s - s.from_m_per_s);
+                let plan = Task::SweepPlan(SweepPlanTask {
+                    spec: spec.clone(),
+                    extra_inertia_kgm2: s.extra_inertia_kgm2,
+                    caster_m: s.caster_m,
+                    range_m_per_s: ((s.from_m_per_s - margin).max(0.01), s.to_m_per_s + margin),
+                });
                 self.spec = Some(spec);
-                self.tasks = JobTasks::start("Sweep", tasks);
-                self.unstable_intervals = intervals;
-                self.assemble();
+                self.task_of.push(PartTask::Plan);
+                self.tasks = JobTasks::start("Sweep", vec![plan]);
             }
             Err(e) => self.tasks = JobTasks::failed("Sweep", e),
+        }
+    }
+
+    /// The plan is known: the parts' tasks (each direction's first chunk, the bisections).
+    fn planned(&mut self, plan: SweepPlan) {
+        let Some(spec) = self.spec.clone() else {
+            return;
+        };
+        if !self.pieces.is_empty() {
+            return;
+        }
+        self.linear = plan.linear;
+        self.unstable_intervals = plan.unstable_intervals;
+        for (k, &part) in plan.parts.iter().enumerate() {
+            let direction = match part {
+                SweepPart::Up => Direction::Up,
+                SweepPart::Down => Direction::Down,
+                SweepPart::Edge(_) => {
+                    self.pieces.push(SweepPiece::Edge(None));
+                    self.chunk_points.push(Vec::new());
+                    let task = Task::SweepPart(SweepPartTask {
+                        spec: spec.clone(),
+                        part,
+                    });
+                    if self.tasks.push(task).is_some() {
+                        self.task_of.push(PartTask::Edge { part: k });
+                    }
+                    continue;
+                }
+            };
+            self.pieces.push(SweepPiece::Leg(Vec::new()));
+            self.chunk_points.push(vec![Vec::new()]);
+            let to = LEG_CHUNK_SPEEDS.min(spec.n);
+            let task = Task::SweepLeg(SweepLegTask {
+                spec: spec.clone(),
+                direction,
+                from: 0,
+                to,
+                carry: None,
+            });
+            if self.tasks.push(task).is_some() {
+                self.task_of.push(PartTask::Leg {
+                    part: k,
+                    direction,
+                    chunk: 0,
+                    to,
+                    chained: false,
+                });
+            }
         }
     }
 
@@ -268,6 +242,7 @@ impl PoolJob for TyreSweepJob {
         }
         for (k, o) in out {
             match (o, self.task_of.get(k).copied()) {
+                (TaskOutput::SweepPlan(p), Some(PartTask::Plan)) => self.planned(p),
                 (TaskOutput::SweepPiece(p), Some(PartTask::Edge { part })) => {
                     if let Some(slot) = self.pieces.get_mut(part) {
                         *slot = p;

@@ -14,10 +14,8 @@ use shimmy::sim::sweep::Direction;
 use web_time::Duration;
 
 /// The senses job on the string's (V, L) chart of Fig 4.10 (ζ = 0.01, Σ = 2), where the CLI finds
-/// both senses, and on the Fig 5.23 state (the rig's chart at J_A+ = 3.17): the points along the
-/// linear Hopf boundaries, one per step at the page's coarse mesh, each with a sense or a reason,
-/// drawn as runs of one sense; on the rig also the bistable zones from the subcritical points'
-/// branches, stepped one continuation point at a time.
+/// both senses: its points along the linear Hopf boundaries, their senses and the Bautin points
+/// between them are tasks, run in a pool of two and stepped here, the same numbers bit for bit.
 #[test]
 fn the_senses_job_in_a_pool_of_two_equals_the_stepped_one() {
     use shimmy::app::tyre_nonlinear::sense_job::SenseJob;
@@ -29,9 +27,9 @@ fn the_senses_job_in_a_pool_of_two_equals_the_stepped_one() {
         let mut job = SenseJob::default();
         job.sync(&state);
         let mut frames = 0;
-        while job.done < job.points.len() {
+        while job.pending() {
             let finished = pool.poll();
-            job.receive(&finished);
+            job.receive(&finished, pool);
             job.advance(Duration::from_millis(6), pool);
             frames += 1;
             assert!(frames < 1_000_000, "the senses end");
@@ -39,10 +37,12 @@ fn the_senses_job_in_a_pool_of_two_equals_the_stepped_one() {
                 std::thread::sleep(Duration::from_millis(1));
             }
         }
-        job.points
+        assert!(job.tasks.error.is_none(), "{:?}", job.tasks.error);
+        (job.points, job.bautin_points)
     };
-    let stepped = senses(&mut WorkerPool::with_workers(0));
-    let pooled = senses(&mut WorkerPool::with_workers(2));
+    let (stepped, stepped_bautin) = senses(&mut WorkerPool::with_workers(0));
+    let (pooled, pooled_bautin) = senses(&mut WorkerPool::with_workers(2));
+    assert!(stepped.len() >= 10, "{} points", stepped.len());
     assert_eq!(stepped.len(), pooled.len());
     for (a, b) in stepped.iter().zip(&pooled) {
         assert_eq!(a.sense, b.sense);
@@ -57,6 +57,15 @@ fn the_senses_job_in_a_pool_of_two_equals_the_stepped_one() {
         );
     }
     assert!(stepped.iter().filter(|p| p.sense.is_some()).count() >= stepped.len() / 2);
+    // both senses on the islands' boundaries: a Bautin point between them, found alike
+    assert!(!stepped_bautin.is_empty(), "no Bautin point");
+    assert_eq!(stepped_bautin, pooled_bautin);
+    for (a, b) in stepped_bautin.iter().zip(&pooled_bautin) {
+        assert_eq!(
+            [a.v.to_bits(), a.l.to_bits()],
+            [b.v.to_bits(), b.l.to_bits()]
+        );
+    }
 }
 
 #[test]
@@ -74,7 +83,10 @@ fn the_senses_job_steps_point_by_point_and_gives_both_senses() {
         let mut job = SenseJob::default();
         let mut here = WorkerPool::with_workers(0);
         job.sync(&state);
-        assert!(job.error.is_none(), "{name}: {:?}", job.error);
+        // the first task: the points along the boundaries
+        assert!(job.points.is_empty());
+        job.advance(Duration::from_millis(6), &mut here);
+        assert!(job.tasks.error.is_none(), "{name}: {:?}", job.tasks.error);
         let n = job.points.len();
         assert!(n >= 10, "{name}: {n} points");
         let mut frames = 0;

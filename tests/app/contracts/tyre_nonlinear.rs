@@ -63,9 +63,17 @@ fn the_fig_5_23_preset_opens_the_whole_set() {
     assert_eq!((m.kick_rad_per_s, m.mesh), (-0.1, 100));
     assert!(state.tyre_sweep_on && state.senses_on && !state.nonlinear_mode);
     assert_eq!(state.tyre_sweep, TyreSweepSettings::default());
-    let app = ExplorerApp::with_state(state.clone(), false);
-    let m = app.tyre_nl.as_ref().expect("the tyre's picture");
+    let mut app = ExplorerApp::with_state(state.clone(), false);
+    let m = app.tyre_nl.as_mut().expect("the tyre's picture");
     assert!(m.sweep.pending() && m.sweep.settings() == Some(&state.tyre_sweep));
+    // the sweep's plan, its first task (stepped here)
+    let mut here = here();
+    let mut frames = 0;
+    while m.sweep.unstable_intervals.is_empty() && frames < 10 {
+        m.sweep.advance(Duration::from_millis(50), &mut here);
+        frames += 1;
+    }
+    assert!(m.sweep.tasks.error.is_none(), "{:?}", m.sweep.tasks.error);
     // linearly unstable straight rolling at the point: the upper island
     assert!(
         m.sweep

@@ -18,6 +18,17 @@ fn the_sweep_job_gives_fig_5_23_in_slices() {
     let mut job = TyreSweepJob::default();
     job.sync(&s);
     assert!(job.tasks.error.is_none(), "{:?}", job.tasks.error);
+    // the plan is the first task: nothing is computed by the restart itself
+    assert!(job.unstable_intervals.is_empty() && job.result.linear.is_empty());
+    let (mut frames, mut last_done) = (0u64, 0usize);
+    while job.advance(Duration::from_millis(6), &mut here()) {
+        frames += 1;
+        assert!(frames < 1_000_000);
+        let (done, all) = job.progress();
+        assert!(done >= last_done && done <= all, "{done}/{all}");
+        last_done = done;
+    }
+    assert!(job.tasks.error.is_none(), "{:?}", job.tasks.error);
     assert_eq!(
         job.unstable_intervals.len(),
         1,
@@ -27,14 +38,6 @@ fn the_sweep_job_gives_fig_5_23_in_slices() {
     let (lo, hi) = job.unstable_intervals[0];
     eprintln!("linearly unstable {lo:.4}–{hi:.4} m/s");
     assert!((lo - 0.44).abs() <= 0.02 && (hi - 0.75).abs() <= 0.02);
-    let (mut frames, mut last_done) = (0u64, 0usize);
-    while job.advance(Duration::from_millis(6), &mut here()) {
-        frames += 1;
-        assert!(frames < 1_000_000);
-        let (done, all) = job.progress();
-        assert!(done >= last_done && done <= all, "{done}/{all}");
-        last_done = done;
-    }
     let (done, all) = job.progress();
     eprintln!(
         "sweep: {frames} frames, {} steps; progress {done}/{all}",

@@ -178,7 +178,8 @@ fn empty_chart(kind: ModelKind, v: (f64, f64), l: (f64, f64)) -> StabilityChart 
 /// JSON task messages, worked on, their replies read back and put in, last band first.
 #[allow(dead_code)] // used by the browser's run (wasm_core.rs)
 pub fn charts_through_task_messages() -> Vec<Vec<Vec<Option<u16>>>> {
-    use shimmy_core::job::{Task, TaskOutput, reply_of_json, run_json};
+    use shimmy_core::job::{Task, TaskOutput};
+    use shimmy_wire::{reply_of_json, run_json, task_json};
     CHART_WINDOWS
         .iter()
         .map(|&(kind, v, l)| {
@@ -189,7 +190,7 @@ pub fn charts_through_task_messages() -> Vec<Vec<Vec<Option<u16>>>> {
             }
             for b in bands.into_iter().rev() {
                 if let Ok(TaskOutput::ChartBand(out)) =
-                    reply_of_json(&run_json(&Task::ChartBand(b).to_json()))
+                    reply_of_json(&run_json(&task_json(&Task::ChartBand(b))))
                 {
                     c.put_band(out);
                 }

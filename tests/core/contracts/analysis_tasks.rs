@@ -6,10 +6,7 @@
 //! the sweep computed on one thread (for any chunk size); a sweep point of a diverged speed (NaN amplitude) crosses a message as NaN;
 //! bad inputs get a typed error back.
 
-use shimmy_core::job::{
-    JobError, JsonTaskRun, SweepLegTask, SweepPartTask, Task, TaskOutput, TyreBranchesTask,
-};
-use shimmy_core::job::{reply_of_json, run_json};
+use shimmy_core::job::{JobError, SweepLegTask, SweepPartTask, Task, TaskOutput, TyreBranchesTask};
 use shimmy_core::orbit::branch_curve::{BranchCurve, BranchCurves};
 use shimmy_core::orbit::fold_chart::{
     FoldChartJob, FoldChartPlan, FoldChartSpec, FoldPart, FoldPartTask, FoldStage,
@@ -19,6 +16,7 @@ use shimmy_core::orbit::tyre_cycles::{hopf_branches, rig_pure_rolling};
 use shimmy_core::sim::sweep::{
     Direction, LegCarry, SweepJob, SweepPart, SweepPiece, SweepPoint, SweepResult, SweepSpec,
 };
+use shimmy_wire::{JsonTaskRun, reply_of_json, run_json, task_json};
 
 /// The Fig 5.23 row (l = 0.3 m, J_A+ = 3.17 kg m²) at a coarse mesh, 40 points per branch.
 fn row_task() -> TyreBranchesTask {
@@ -38,7 +36,7 @@ fn branches_streamed_as_updates_add_up_to_the_branches_computed_here() {
     assert!(!direct.is_empty() && direct[0].points.len() > 10);
     assert!(direct[0].points.iter().all(|p| !p.multipliers.is_empty()));
     // stepped as a worker steps it, an update read back from JSON every few steps
-    let mut run = JsonTaskRun::new(&Task::TyreBranches(t).to_json());
+    let mut run = JsonTaskRun::new(&task_json(&Task::TyreBranches(t)));
     let mut curves = BranchCurves::default();
     let (mut steps, mut updates) = (0usize, 0usize);
     loop {
@@ -101,7 +99,7 @@ fn the_fold_chart_through_messages_equals_the_chart_computed_here() {
             .rev()
             .map(|(k, part)| {
                 let task = Task::FoldPart(FoldPartTask { spec, part });
-                match reply_of_json(&run_json(&task.to_json())) {
+                match reply_of_json(&run_json(&task_json(&task))) {
                     Ok(TaskOutput::FoldPart(o)) => (k, o),
                     other => panic!("not a fold chart part: {other:?}"),
                 }
@@ -141,7 +139,7 @@ fn chained(spec: &SweepSpec, direction: Direction, size: usize) -> Vec<SweepPoin
             to,
             carry: carry.take(),
         });
-        match reply_of_json(&run_json(&task.to_json())) {
+        match reply_of_json(&run_json(&task_json(&task))) {
             Ok(TaskOutput::SweepLeg(piece)) => {
                 assert!(piece.done && piece.points.len() == to - from, "{piece:?}");
                 points.extend(piece.points);
@@ -173,7 +171,7 @@ fn a_sweep_run_in_chained_chunks_through_messages_equals_the_sweep_computed_here
                         spec: spec.clone(),
                         part,
                     });
-                    match reply_of_json(&run_json(&t.to_json())) {
+                    match reply_of_json(&run_json(&task_json(&t))) {
                         Ok(TaskOutput::SweepPiece(p)) => p,
                         other => panic!("{part:?}: {other:?}"),
                     }
@@ -214,7 +212,7 @@ fn a_diverged_sweep_speed_crosses_a_message_as_nan() {
 
 #[test]
 fn bad_analysis_inputs_get_a_typed_error() {
-    let bad = |t: Task| match reply_of_json(&run_json(&t.to_json())) {
+    let bad = |t: Task| match reply_of_json(&run_json(&task_json(&t))) {
         Err(JobError::BadInput(why)) => why,
         other => panic!("{t:?} gave {other:?}"),
     };
@@ -322,7 +320,7 @@ fn the_rigid_diagram_streamed_adds_up_to_the_one_computed_here() {
         range: (0.05, 8.0),
         max_points: 120,
     });
-    let mut run = JsonTaskRun::new(&task.to_json());
+    let mut run = JsonTaskRun::new(&task_json(&task));
     let mut curves = BranchCurves::default();
     let mut cycles = None;
     let mut steps = 0usize;

@@ -3,10 +3,11 @@
 //! message that is not a task gets a typed error back, never a panic.
 
 use crate::common::charts::*;
-use shimmy_core::job::{JobError, Task, TaskOutput, reply_of_json, run_json};
+use shimmy_core::job::{JobError, Task, TaskOutput};
 use shimmy_core::model::ModelKind;
 use shimmy_core::stability::chart::StabilityChart;
 use shimmy_core::stability::plane::DimensionalPlane;
+use shimmy_wire::{reply_of_json, run_json, task_json};
 
 /// Every band of `chart` through the JSON round trip of a worker message, put back in.
 fn through_messages(mut chart: StabilityChart, rows_per_band: usize) -> StabilityChart {
@@ -16,7 +17,7 @@ fn through_messages(mut chart: StabilityChart, rows_per_band: usize) -> Stabilit
     }
     // answered out of order, as a pool may
     for band in bands.into_iter().rev() {
-        let reply = run_json(&Task::ChartBand(band).to_json());
+        let reply = run_json(&task_json(&Task::ChartBand(band)));
         match reply_of_json(&reply) {
             Ok(TaskOutput::ChartBand(out)) => chart.put_band(out),
             Ok(other) => panic!("not a band: {other:?}"),
@@ -67,7 +68,7 @@ fn a_message_that_is_not_a_task_gets_a_typed_error() {
         Err(JobError::BadInput(_))
     ));
     band.v_axis = vec![f64::NAN; 4];
-    let json = Task::ChartBand(band).to_json();
+    let json = task_json(&Task::ChartBand(band));
     assert!(matches!(
         reply_of_json(&run_json(&json)),
         Err(JobError::BadInput(_))
@@ -105,7 +106,7 @@ fn sense_points_through_messages_equal_the_one_thread_senses() {
             target,
             mark: SenseMark::of(mark),
         });
-        let Ok(TaskOutput::Sense(r)) = reply_of_json(&run_json(&task.to_json())) else {
+        let Ok(TaskOutput::Sense(r)) = reply_of_json(&run_json(&task_json(&task))) else {
             panic!("no sense result");
         };
         let mut there = mark.clone();
@@ -127,4 +128,122 @@ fn sense_points_through_messages_equal_the_one_thread_senses() {
         sensed += usize::from(here.sense.is_some());
     }
     assert!(sensed >= 2, "{sensed} of {} points sensed", marks.len());
+}
+
+/// What follows the senses, through messages: the Bautin points between the sensed points of
+/// the string's chart (ζ = 0.01, Σ = 2, where both senses occur) and one sensed point's branch to
+/// its folds come back from their tasks equal, bit for bit, to the searches run to their end here
+/// ([`bautin_points`], [`BranchScan`] stepped and finished), the points having crossed as their
+/// marks and senses.
+#[test]
+fn the_bautin_search_and_a_zone_branch_through_messages_equal_the_ones_run_here() {
+    use shimmy_core::job::{
+        BautinTask, SenseMark, SensePointTask, SenseTarget, SensedMark, ZoneBranchTask,
+    };
+    use shimmy_core::model::ModelParams;
+    use shimmy_core::orbit::bautin::bautin_points;
+    use shimmy_core::orbit::chart_sense::{ChartSenseSpec, chart_senses};
+    let base = ModelParams {
+        zeta: 0.01,
+        sigma: 2.0,
+        ..ModelParams::new(ModelKind::String)
+    };
+    let spec = ChartSenseSpec {
+        mesh: 20,
+        check_orbit: false,
+        ..ChartSenseSpec::new(base, (0.01, 0.5), (0.0, 6.0), 12)
+    };
+    let target = SenseTarget::Chart(spec);
+    let here = chart_senses(&spec).unwrap();
+    let points: Vec<SensedMark> = here
+        .iter()
+        .map(|p| {
+            let task = Task::Sense(SensePointTask {
+                target,
+                mark: SenseMark::of(p),
+            });
+            let Ok(TaskOutput::Sense(result)) = reply_of_json(&run_json(&task_json(&task))) else {
+                panic!("no sense result");
+            };
+            SensedMark {
+                mark: SenseMark::of(p),
+                result,
+            }
+        })
+        .collect();
+    let (found_here, _) = bautin_points(&spec, &here).unwrap();
+    let task = Task::Bautin(BautinTask {
+        target,
+        points: points.clone(),
+    });
+    let Ok(TaskOutput::Bautin(found)) = reply_of_json(&run_json(&task_json(&task))) else {
+        panic!("no Bautin result");
+    };
+    assert!(!found_here.is_empty(), "both senses: a Bautin point");
+    assert_eq!(found, found_here);
+    for (a, b) in found.iter().zip(&found_here) {
+        assert_eq!(
+            [a.v.to_bits(), a.l.to_bits()],
+            [b.v.to_bits(), b.l.to_bits()]
+        );
+        assert_eq!(
+            a.l1_bracket.map(f64::to_bits),
+            b.l1_bracket.map(f64::to_bits)
+        );
+    }
+    // a subcritical point's branch
+    let k = here
+        .iter()
+        .position(|p| p.sense == Some(shimmy_core::orbit::criticality::Sense::Subcritical))
+        .expect("a subcritical point");
+    let mut scan = target.branch_at(&here[k]).unwrap();
+    while scan.step() {}
+    let mark_here = scan.finish();
+    let task = Task::ZoneBranch(ZoneBranchTask {
+        target,
+        point: points[k].clone(),
+    });
+    let Ok(TaskOutput::ZoneBranch(Some(z))) = reply_of_json(&run_json(&task_json(&task))) else {
+        panic!("no zone branch");
+    };
+    assert_eq!(z.error, None);
+    let mark = z.branch.expect("a branch");
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    let pairs = |v: &[(f64, f64)]| v.iter().flat_map(|&(a, b)| [a, b]).collect::<Vec<_>>();
+    assert_eq!(bits(&mark.folds), bits(&mark_here.folds));
+    assert_eq!(
+        bits(&pairs(&mark.stable_cycles)),
+        bits(&pairs(&mark_here.stable_cycles))
+    );
+    assert_eq!(
+        bits(&pairs(&mark.bistable)),
+        bits(&pairs(&mark_here.bistable))
+    );
+    assert_eq!(mark.orbits.len(), mark_here.orbits.len());
+    for (a, b) in mark.orbits.iter().zip(&mark_here.orbits) {
+        assert_eq!(
+            (a.value.to_bits(), a.amplitude_psi_rad.to_bits(), a.stable),
+            (b.value.to_bits(), b.amplitude_psi_rad.to_bits(), b.stable)
+        );
+    }
+    assert_eq!(mark.end.to_string(), mark_here.end.to_string());
+    assert!(
+        mark.orbits.len() > 2,
+        "the branch has {} orbits ({})",
+        mark.orbits.len(),
+        mark.end
+    );
+    // a mark off the chart's mesh range is a typed error, not a hang
+    let mut bad = target;
+    if let SenseTarget::Chart(s) = &mut bad {
+        s.mesh = 5;
+    }
+    let task = Task::ZoneBranch(ZoneBranchTask {
+        target: bad,
+        point: points[k].clone(),
+    });
+    assert!(matches!(
+        reply_of_json(&run_json(&task_json(&task))),
+        Err(JobError::BadInput(why)) if why.contains("mesh")
+    ));
 }

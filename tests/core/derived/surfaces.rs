@@ -6,12 +6,13 @@
 //! resultant scan of `DimensionalPlane::row_crossings`), and the job stepped with its reports
 //! against the computation in one go.
 
-use shimmy_core::job::{JsonTaskRun, Task, TaskOutput, reply_of_json};
+use shimmy_core::job::{Task, TaskOutput};
 use shimmy_core::model::{ModelKind, ModelParams};
 use shimmy_core::stability::boundary::{BoundaryKind, boundaries};
 use shimmy_core::stability::spectrum::newton;
 use shimmy_core::stability::surface::{SurfaceSpec, Surfaces, ThirdParam, surfaces};
 use shimmy_core::stability::{C64, char_fn};
+use shimmy_wire::{JsonTaskRun, reply_of_json, task_json};
 use std::sync::OnceLock;
 
 /// Fig 4.5's stack: the brush tyre, V 0–0.3, L 0–5, ζ 0–0.1, 41 slices.
@@ -334,7 +335,7 @@ fn the_surface_task_reported_step_by_step_equals_the_stack_in_one_go() {
     let mut spec = SurfaceSpec::fig_5_8(&[1.0]);
     spec.slices = 9;
     let whole = surfaces(spec.clone()).expect("the stack");
-    let mut run = JsonTaskRun::new(&Task::Surface(Box::new(spec.clone())).to_json());
+    let mut run = JsonTaskRun::new(&task_json(&Task::Surface(Box::new(spec.clone()))));
     let mut got = Surfaces::empty(ThirdParam::Zeta);
     let mut reports = 0;
     loop {

@@ -50,6 +50,33 @@ fn straight_rolling_is_linearly_unstable_for_about_0_44_to_0_75() {
     assert_eq!((hopf[0].delta_unstable, hopf[1].delta_unstable), (2, -2));
 }
 
+/// Panel (b)'s shaded speeds as the page's sweep plan gets them: the row's count at its first
+/// speed, then its changes at the crossings: one interval, about 0.44–0.75 m/s, whose ends are
+/// the two Hopf speeds above; none on a row past both (l = 0.6 m is linearly stable here, the
+/// count 0 at 0.2 m/s and no crossing changing it to a positive one would be an interval).
+#[test]
+fn the_rows_linearly_unstable_speeds_are_one_interval_about_0_44_to_0_75() {
+    let plane = DimensionalPlane::rig(JA_PLUS);
+    let got = plane.unstable_intervals(L, (0.1, 1.5)).expect("intervals");
+    assert_eq!(got.len(), 1, "{got:?}");
+    let (lo, hi) = got[0];
+    assert!(
+        (lo - 0.44).abs() <= 0.05 && (hi - 0.75).abs() <= 0.05,
+        "{got:?}"
+    );
+    let hopf: Vec<f64> = plane
+        .row_crossings(L, (0.1, 1.5))
+        .expect("row crossings")
+        .iter()
+        .filter(|c| c.kind == BoundaryKind::Hopf)
+        .map(|c| c.speed_m_per_s)
+        .collect();
+    assert_eq!(hopf, vec![lo, hi]);
+    // the count inside is the one the intervals say
+    assert!(plane.count_at(0.5 * (lo + hi), L).is_some_and(|n| n > 0));
+    assert_eq!(plane.count_at(0.5 * lo, L), Some(0));
+}
+
 fn at(points: &[SweepPoint], d: Direction, v: f64) -> &SweepPoint {
     points
         .iter()

@@ -131,8 +131,20 @@ pub const MAX_BRANCH_POINTS: usize = 5000;
 pub const MAX_BRANCH_MESH: usize = 400;
 
 impl TyreBranchesTask {
-    /// The job, once the task checks out.
+    /// The job, once the task checks out ([`Self::validate`]; the start finds the row's Hopf
+    /// points on the meshed field, a worker's work).
     pub fn start(&self) -> Result<TyreBranchesRun, JobError> {
+        self.validate()?;
+        let settings = long_branch_settings(param::V, self.range_m_per_s, self.max_points);
+        let job = hopf_branches(&self.config, settings).map_err(|e| JobError::BadInput(e.0))?;
+        Ok(TyreBranchesRun {
+            job,
+            cursor: UpdateCursor::default(),
+        })
+    }
+
+    /// Checks the task's inputs (cheap: no solve), so that a page can say at once what is wrong.
+    pub fn validate(&self) -> Result<(), JobError> {
         let (a, b) = self.range_m_per_s;
         if !(a.is_finite() && b.is_finite() && 0.0 < a && a < b && b <= 100.0) {
             return Err(JobError::BadInput(format!(
@@ -156,15 +168,7 @@ impl TyreBranchesTask {
                 "orbit branches of a sliding tyre (pure rolling only)".into(),
             ));
         }
-        self.config
-            .validate()
-            .map_err(|e| JobError::BadInput(e.0))?;
-        let settings = long_branch_settings(param::V, self.range_m_per_s, self.max_points);
-        let job = hopf_branches(&self.config, settings).map_err(|e| JobError::BadInput(e.0))?;
-        Ok(TyreBranchesRun {
-            job,
-            cursor: UpdateCursor::default(),
-        })
+        self.config.validate().map_err(|e| JobError::BadInput(e.0))
     }
 }
 

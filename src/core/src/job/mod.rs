@@ -11,8 +11,10 @@
 mod analyses;
 mod chart_band;
 mod sense_point;
+mod sense_tasks;
 mod sliding_task;
 mod surface_task;
+mod sweep_plan;
 mod task;
 mod task_run;
 mod threads;
@@ -23,9 +25,11 @@ pub use analyses::{
 };
 pub use chart_band::{ChartBand, ChartBandJob, ChartBandOutput};
 pub use sense_point::{SenseMark, SensePointTask, SenseResult, SenseTarget};
+pub use sense_tasks::{BautinTask, SensedMark, ZoneBranch, ZoneBranchTask};
 pub use sliding_task::SlidingBranchRun;
 pub use surface_task::SurfaceRun;
-pub use task::{JsonTaskRun, Report, Task, TaskOutput, reply_of_json, run_json};
+pub use sweep_plan::{SweepPlan, SweepPlanTask};
+pub use task::{Report, Task, TaskOutput};
 pub use task_run::{MAX_TASK_STEPS, TaskRun};
 pub use threads::{fold_chart_on_threads, run_on_threads};
 

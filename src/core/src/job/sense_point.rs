@@ -135,8 +135,15 @@ pub struct SensePointTask {
 impl SensePointTask {
     /// Checks what a message may carry: a tyre chart, a finite point.
     pub fn validate(&self) -> Result<(), JobError> {
-        let m = &self.mark;
-        let mesh = match &self.target {
+        self.target.validate()?;
+        self.mark.validate()
+    }
+}
+
+impl SenseTarget {
+    /// Checks what a message may carry: a mesh in range (the rest is the study's to check).
+    pub fn validate(&self) -> Result<(), JobError> {
+        let mesh = match self {
             SenseTarget::Chart(s) => s.mesh,
             SenseTarget::Plane(s) => s.mesh,
         };
@@ -145,7 +152,14 @@ impl SensePointTask {
                 "a sense point at mesh {mesh} (20–400)"
             )));
         }
-        if ![m.v, m.l, m.omega].iter().all(|x| x.is_finite()) {
+        Ok(())
+    }
+}
+
+impl SenseMark {
+    /// Checks what a message may carry: a finite point.
+    pub fn validate(&self) -> Result<(), JobError> {
+        if ![self.v, self.l, self.omega].iter().all(|x| x.is_finite()) {
             return Err(JobError::BadInput(
                 "a sense point with a non-finite coordinate".into(),
             ));

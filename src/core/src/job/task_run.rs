@@ -7,7 +7,11 @@
 use super::analyses::{
     RigidBranchesRun, SweepLegPiece, SweepPartTask, TyreBranchesRun, start_fold_part,
 };
-use super::{ChartBandJob, Job, JobError, Progress, SensePointTask, SenseResult, Task, TaskOutput};
+use super::sense_tasks::{BautinRun, MarksRun, ZoneBranchRun};
+use super::{
+    ChartBandJob, Job, JobError, Progress, SensePointTask, SenseResult, SweepPlan, SweepPlanTask,
+    Task, TaskOutput,
+};
 use crate::orbit::fold_chart::FoldPartJob;
 use crate::orbit::rigid::RigidFamily;
 use crate::sim::sweep::{SLICE_S, SweepBranch, SweepPartRun};
@@ -18,9 +22,13 @@ pub const MAX_TASK_STEPS: usize = 1_000_000;
 
 enum Run {
     ChartBand(ChartBandJob),
+    SenseMarks(Box<MarksRun>),
     Sense(Box<SensePointTask>, Option<SenseResult>),
+    Bautin(Box<BautinRun>),
+    ZoneBranch(Box<ZoneBranchRun>),
     SweepPart(Box<SweepPartRun>),
     SweepLeg(Box<SweepBranch>),
+    SweepPlan(Box<SweepPlanTask>, Option<SweepPlan>),
     TyreBranches(Box<TyreBranchesRun>),
     FoldPart(Box<FoldPartJob<RigidFamily>>),
     RigidBranches(Box<RigidBranchesRun>),
@@ -40,12 +48,19 @@ impl TaskRun {
     pub fn new(task: Task) -> Result<Self, JobError> {
         let run = match task {
             Task::ChartBand(band) => Run::ChartBand(ChartBandJob::new(band)?),
+            Task::SenseMarks(t) => Run::SenseMarks(Box::new(MarksRun::start(t)?)),
             Task::Sense(t) => {
                 t.validate()?;
                 Run::Sense(Box::new(t), None)
             }
+            Task::Bautin(t) => Run::Bautin(Box::new(BautinRun::start(t)?)),
+            Task::ZoneBranch(t) => Run::ZoneBranch(Box::new(ZoneBranchRun::start(t)?)),
             Task::SweepPart(t) => Run::SweepPart(Box::new(SweepPartTask::start(&t)?)),
             Task::SweepLeg(t) => Run::SweepLeg(Box::new(t.start()?)),
+            Task::SweepPlan(t) => {
+                t.validate()?;
+                Run::SweepPlan(Box::new(t), None)
+            }
             Task::TyreBranches(t) => Run::TyreBranches(Box::new(t.start()?)),
             Task::FoldPart(t) => Run::FoldPart(Box::new(start_fold_part(t)?)),
             Task::RigidBranches(t) => Run::RigidBranches(Box::new(t.start()?)),
@@ -75,13 +90,23 @@ impl TaskRun {
                 let p = job.step()?;
                 (!p.finished(), (p.done, p.total))
             }
+            Run::SenseMarks(r) => {
+                r.step()?;
+                (false, (1, 1))
+            }
             Run::Sense(t, out) => {
                 // one point: a single bounded step (its Newton solves and branch are bounded)
                 *out = Some(SenseResult::compute(&t.target, &t.mark));
                 (false, (1, 1))
             }
+            Run::Bautin(r) => (r.step(), r.progress()),
+            Run::ZoneBranch(r) => (r.step(), r.progress()),
             Run::SweepPart(r) => (r.step(), r.progress()),
             Run::SweepLeg(b) => (b.step(SLICE_S), b.progress()),
+            Run::SweepPlan(t, out) => {
+                *out = Some(t.plan()?);
+                (false, (1, 1))
+            }
             Run::TyreBranches(r) => {
                 let going = r.job.step();
                 let (done, left) = r.job.progress();
@@ -131,8 +156,12 @@ impl TaskRun {
     pub fn report(&mut self) -> TaskOutput {
         match &mut self.run {
             Run::ChartBand(job) => TaskOutput::ChartBand(job.output().clone()),
+            Run::SenseMarks(r) => TaskOutput::SenseMarks(r.report()),
             Run::Sense(_, out) => TaskOutput::Sense(out.clone().unwrap_or_default()),
+            Run::Bautin(r) => TaskOutput::Bautin(r.report()),
+            Run::ZoneBranch(r) => TaskOutput::ZoneBranch(r.report()),
             Run::SweepPart(r) => TaskOutput::SweepPiece(r.piece()),
+            Run::SweepPlan(_, out) => TaskOutput::SweepPlan(out.clone().unwrap_or_default()),
             Run::SweepLeg(b) => {
                 let done = self.progress.finished();
                 TaskOutput::SweepLeg(SweepLegPiece {

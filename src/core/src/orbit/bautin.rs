@@ -14,13 +14,13 @@ use super::normal_form::normal_form;
 use super::plane_sense::{PlaneSenseSpec, plane_scan};
 use super::sense_error::{BracketFailure, SenseError};
 use crate::stability::boundary::{BoundaryPoint, BoundarySpec, boundaries};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Bisections of one bracket (it shrinks to 1/2¹² of the marks' spacing).
 const BISECTIONS: usize = 12;
 
 /// A Bautin point.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct BautinPoint {
     /// V on the linear boundary.

@@ -22,7 +22,7 @@ use crate::model::presets::TABLE_4_1;
 use crate::model::{ModelParams, TyreDimensional};
 use crate::sim::tyre::TyreSimConfig;
 use crate::stability::boundary::{BoundaryKind, BoundarySpec, boundaries};
-use serde::{Deserialize, Serialize, Serializer};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
 use std::fmt;
 
 /// What to compute.
@@ -138,7 +138,7 @@ pub enum Scanned {
 }
 
 /// One orbit of a [`BranchMark`].
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct BranchOrbit {
     /// The scanned coordinate (chart units).
@@ -153,7 +153,7 @@ pub struct BranchOrbit {
 }
 
 /// The branch born at a boundary point, followed along the scanned coordinate (chart units).
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct BranchMark {
     /// The folds met (values of the scanned coordinate).
@@ -182,6 +182,18 @@ pub enum MarkEnd {
     NotStarted(SolveError),
     /// It ended by itself.
     Ended(BranchEnd),
+    /// How it ended, in words: as a worker reported it ([`MarkEnd::reported`]).
+    Reported(String),
+}
+
+impl MarkEnd {
+    /// The same end as a worker's message carries it: in words (stopped stays stopped).
+    pub fn reported(&self) -> MarkEnd {
+        match self {
+            MarkEnd::Stopped => MarkEnd::Stopped,
+            e => MarkEnd::Reported(e.to_string()),
+        }
+    }
 }
 
 impl fmt::Display for MarkEnd {
@@ -190,6 +202,7 @@ impl fmt::Display for MarkEnd {
             MarkEnd::Stopped => f.write_str("stopped"),
             MarkEnd::NotStarted(e) => write!(f, "the branch could not be started: {e}"),
             MarkEnd::Ended(e) => e.fmt(f),
+            MarkEnd::Reported(why) => f.write_str(why),
         }
     }
 }
@@ -198,6 +211,18 @@ impl fmt::Display for MarkEnd {
 impl Serialize for MarkEnd {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         s.collect_str(self)
+    }
+}
+
+/// From its sentence: "stopped", or [`MarkEnd::Reported`] (a worker's message).
+impl<'de> Deserialize<'de> for MarkEnd {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let why = String::deserialize(d)?;
+        Ok(if why == MarkEnd::Stopped.to_string() {
+            MarkEnd::Stopped
+        } else {
+            MarkEnd::Reported(why)
+        })
     }
 }
 

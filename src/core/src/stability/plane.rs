@@ -171,6 +171,44 @@ impl DimensionalPlane {
         )
     }
 
+    /// The intervals of v in `range` where the row's straight rolling at `caster_m` is linearly
+    /// unstable (Fig 5.23b's shaded speeds), ascending: the exact count at the range's start, then
+    /// its changes at the row's exact crossings ([`Self::row_crossings`]). An error in words if
+    /// the row is rejected or its first speed lies on a boundary.
+    pub fn unstable_intervals(
+        &self,
+        caster_m: f64,
+        range: (f64, f64),
+    ) -> Result<Vec<(f64, f64)>, String> {
+        let crossings = self
+            .row_crossings(caster_m, range)
+            .map_err(|e| e.to_string())?;
+        let mut count = self
+            .count_at(range.0, caster_m)
+            .map(i32::from)
+            .ok_or("no exact count at the row's first speed")?;
+        let mut out = Vec::new();
+        let mut open = (count > 0).then_some(range.0);
+        for c in crossings
+            .iter()
+            .filter(|c| matches!(c.kind, BoundaryKind::Hopf | BoundaryKind::SaddleNode))
+        {
+            count += c.delta_unstable;
+            match (open, count > 0) {
+                (None, true) => open = Some(c.speed_m_per_s),
+                (Some(a), false) => {
+                    out.push((a, c.speed_m_per_s));
+                    open = None;
+                }
+                _ => {}
+            }
+        }
+        if let Some(a) = open {
+            out.push((a, range.1));
+        }
+        Ok(out)
+    }
+
     /// The crossings of `rows` cell-centred rows of the window (rows the model rejects are skipped).
     pub fn crossings(
         &self,
