@@ -606,6 +606,15 @@ try {
       const hash = await pa.evaluate(() => location.hash);
       check('the Fig 5.23 preset opens the rig chart at J_A+ = 3.17, the sweep and the senses', /^steer:/.test(d0.params || '') && /rig=3\.17/.test(hash) && /sweep=1/.test(hash) && /senses=1/.test(hash) && /pending=true/.test(d0.tyre || ''),
         `${d0.params} | ${d0.tyre}`);
+      // a worker killed while the branches run (the pool's restart), early: they take about 20 s
+      // on the one worker beside the sweep and the senses; the lost task goes to the fresh
+      // worker, the branches finish, and the pool says that a worker died and was restarted
+      let killed = false;
+      await pa.waitForFunction(() => /branchPoints=([2-9]\d|\d{3})/.test(document.body.dataset.tyre || '') && /branchesPending=true/.test(document.body.dataset.tyre || ''), null, { timeout: 240000 }).catch(() => {});
+      const dw = await data(pa);
+      if (/^1 Web Worker$/.test(dw.workers || '')) {
+        killed = await pa.evaluate(() => { if (!/branchesPending=true/.test(document.body.dataset.tyre || '')) return false; document.body.dataset.killWorker = '0'; return true; });
+      }
       let progressed = true;
       await pa.waitForFunction(() => /:points=([3-9]|\d\d)/.test(document.body.dataset.tyre || ''), null, { timeout: 240000 }).catch(() => { progressed = false; });
       const d1 = await data(pa);
@@ -634,20 +643,13 @@ try {
       // the pure-rolling orbit branches of the row (mesh 20): one branch joining the two Hopf
       // speeds; a click on its large stable orbit (v = 0.5 m/s, A_ψ ≈ 0.6 rad) starts the simulation
       // on that orbit in pure rolling
-      // a worker killed while the branches run (the pool's restart): the lost task goes to the
-      // fresh worker, the branches finish, and the pool says that a worker died and was restarted
-      let killed = false;
-      if (/^1 Web Worker$/.test(d4.workers || '')) {
-        await pa.waitForFunction(() => /branchPoints=([2-9]\d|\d{3})/.test(document.body.dataset.tyre || '') && /branchesPending=true/.test(document.body.dataset.tyre || ''), null, { timeout: 240000 }).catch(() => {});
-        killed = await pa.evaluate(() => { if (!/branchesPending=true/.test(document.body.dataset.tyre || '')) return false; document.body.dataset.killWorker = '0'; return true; });
-      }
       let branched = true;
       await pa.waitForFunction(() => /branchesPending=false/.test(document.body.dataset.tyre || ''), null, { timeout: 300000 }).catch(() => { branched = false; });
       const d5 = await data(pa);
       check('the orbit branches of the row are computed in the pool (one branch, over 100 points)', branched && tfield(d5, 'branches') === 1 && tfield(d5, 'branchPoints') > 100,
         `${d5.tyre}; ${((Date.now() - t0) / 1000).toFixed(1)} s after the preset`);
-      check('a worker killed mid-task is restarted once and its task finishes there', !/^1 Web Worker$/.test(d4.workers || '') || (killed && /1 died and 1 restarted/.test(d5.workers || '') && !/Orbit branches:/.test(d5.notice || '')),
-        `before: ${d4.workers}; killed during the branches: ${killed}; after: ${d5.workers}; notice: ${d5.notice || 'none'}`);
+      check('a worker killed mid-task is restarted once and its task finishes there', !/^1 Web Worker$/.test(dw.workers || '') || (killed && /1 died and 1 restarted/.test(d5.workers || '') && !/Orbit branches:/.test(d5.notice || '')),
+        `before: ${dw.workers}; killed during the branches: ${killed}; after: ${d5.workers}; notice: ${d5.notice || 'none'}`);
       // where the panel shows its plots behind tabs (a laptop's height), the orbits' tab first
       const shown = JSON.parse((await data(pa)).widgets || '{}');
       if (Array.isArray(shown['sweep.tab2'])) { await clickWidget(pa, 'sweep.tab2'); await frames(pa, 3, 30000); }
