@@ -6,11 +6,12 @@
 
 use crate::app::pool::WorkerPool;
 use crate::app::state::explorer_state::ChartKey;
+use crate::app::tasks::JobTasks;
 use crate::app::tasks::task_queue::new_job_id;
 use crate::job::Report;
-use crate::job::{Task, TaskOutput};
+use crate::job::{CrossingRowsTask, Task, TaskOutput};
 use crate::model::ParamError;
-use crate::stability::boundary::{Boundaries, BoundarySpec, boundaries};
+use crate::stability::boundary::{Boundaries, BoundarySpec};
 use crate::stability::chart::{ChartSpec, StabilityChart};
 use crate::stability::crossing_lines::{CrossingLine, RowGrid, crossing_lines};
 use crate::stability::plane::PlaneCrossing;
@@ -41,6 +42,9 @@ const BANDS_PER_LEVEL: usize = 16;
 /// Rows of the rig chart scanned for boundary crossings (l resolution 2 mm in the 0.3 m window).
 pub const CROSSING_ROWS: usize = 150;
 
+/// Bands of the rig chart's crossing rows (tasks of the pool, a few rows each).
+const CROSSING_BANDS: usize = 10;
+
 /// Progressive computation of the chart for one key.
 pub struct ChartJob {
     key: ChartKey,
@@ -63,7 +67,12 @@ pub struct ChartJob {
     pub crossings: Vec<PlaneCrossing>,
     /// The crossings joined row to row into the boundaries' lines (rebuilt as rows arrive).
     pub crossing_lines: Vec<CrossingLine>,
-    crossing_rows_done: usize,
+    /// The boundaries' tasks (started after the coarse chart): the (V, L) window's curves, or
+    /// the rig chart's crossing rows in bands.
+    lines: JobTasks,
+    lines_started: bool,
+    /// Each band's crossings so far (joined in row order into `crossings`).
+    crossing_bands: Vec<Vec<PlaneCrossing>>,
     /// Bands out in the pool: task id, first row, and whether of the refinement ahead.
     in_flight: Vec<(u64, usize, bool)>,
     /// Its number in the pool's queue.
@@ -91,7 +100,9 @@ impl ChartJob {
             boundaries: None,
             crossings: Vec::new(),
             crossing_lines: Vec::new(),
-            crossing_rows_done: 0,
+            lines: JobTasks::default(),
+            lines_started: false,
+            crossing_bands: Vec::new(),
             in_flight: Vec::new(),
             job_id: new_job_id(),
             started: Instant::now(),
@@ -151,26 +162,66 @@ impl ChartJob {
         self.levels[2]
     }
 
-    /// Scans one more row of the rig chart for crossings; false when there is nothing left.
-    fn scan_crossing_row(&mut self) -> bool {
-        let ChartKey::Rig(r) = self.key else {
-            return false;
-        };
-        if self.shown.is_none() || self.crossing_rows_done >= CROSSING_ROWS {
-            return false;
+    /// Starts the boundaries' tasks once the coarse chart is shown (once per key): the (V, L)
+    /// window's curves as one task, the rig chart's [`CROSSING_ROWS`] rows in
+    /// [`CROSSING_BANDS`] bands.
+    fn start_lines(&mut self) {
+        if self.lines_started || self.shown.is_none() {
+            return;
         }
-        let h = (r.l_m.1 - r.l_m.0) / CROSSING_ROWS as f64;
-        let l = r.l_m.0 + (self.crossing_rows_done as f64 + 0.5) * h;
-        if let Ok(xs) = r.plane().row_crossings(l, r.v_m_per_s) {
-            self.crossings.extend(xs);
+        self.lines_started = true;
+        match self.key {
+            ChartKey::Dimensionless(base, w) => {
+                if self.boundaries.is_none() {
+                    let spec = BoundarySpec::new(base, w.v, w.l);
+                    self.lines = JobTasks::start("Boundaries", vec![Task::Boundaries(spec)]);
+                }
+            }
+            ChartKey::Rig(r) => {
+                let per = CROSSING_ROWS.div_ceil(CROSSING_BANDS);
+                let tasks: Vec<Task> = (0..CROSSING_ROWS)
+                    .step_by(per)
+                    .map(|from| {
+                        Task::CrossingRows(CrossingRowsTask {
+                            plane: r.plane(),
+                            v_range_m_per_s: r.v_m_per_s,
+                            l_range_m: r.l_m,
+                            rows: CROSSING_ROWS,
+                            from,
+                            to: (from + per).min(CROSSING_ROWS),
+                        })
+                    })
+                    .collect();
+                self.crossing_bands = vec![Vec::new(); tasks.len()];
+                self.lines = JobTasks::start("Boundaries", tasks);
+            }
+        }
+    }
+
+    /// Takes the boundaries' tasks' outputs: the curves, or a band's crossings (the lines
+    /// rebuilt from every band's, in row order).
+    fn apply_lines(&mut self, out: Vec<(usize, TaskOutput)>) {
+        let mut bands_changed = false;
+        for (k, o) in out {
+            match o {
+                TaskOutput::Boundaries(b) => self.boundaries = b,
+                TaskOutput::CrossingRows(xs) => {
+                    if let Some(band) = self.crossing_bands.get_mut(k) {
+                        *band = xs;
+                        bands_changed = true;
+                    }
+                }
+                _ => {}
+            }
+        }
+        if let (true, ChartKey::Rig(r)) = (bands_changed, self.key) {
+            self.crossings = self.crossing_bands.concat();
             self.crossing_lines = crossing_lines(
                 &self.crossings,
                 r.v_m_per_s.1 - r.v_m_per_s.0,
                 RowGrid::centred(r.l_m, CROSSING_ROWS),
             );
         }
-        self.crossing_rows_done += 1;
-        true
     }
 
     /// Advances the work: with workers ready in `pool`, hands the refinement's rows to them in
@@ -184,19 +235,22 @@ impl ChartJob {
         if pool.ready() > 0 {
             self.dispatch(pool);
         }
+        // the boundaries first (the view needs them; in the pool, or here), then the finer grid
+        self.start_lines();
+        let (lines_here, out) = self.lines.advance(budget, pool);
+        self.apply_lines(out);
         loop {
-            // the rig's boundary rows first (cheap, and the view needs them), then the finer grid
-            let scanned = self.scan_crossing_row();
-            if !scanned {
-                if pool.ready() > 0 || !self.in_flight.is_empty() {
-                    // the pool's bands come back through `receive`; rows it has not taken yet
-                    // are not counted here as well
-                    if pool.ready() > 0 || !self.count_here(2) {
-                        break;
-                    }
-                } else if !self.count_here(2) {
+            if start.elapsed() >= budget {
+                break;
+            }
+            if pool.ready() > 0 || !self.in_flight.is_empty() {
+                // the pool's bands come back through `receive`; rows it has not taken yet
+                // are not counted here as well
+                if pool.ready() > 0 || !self.count_here(2) {
                     break;
                 }
+            } else if !self.count_here(2) {
+                break;
             }
             if start.elapsed() >= budget {
                 break;
@@ -209,12 +263,17 @@ impl ChartJob {
             && all_out(&self.working)
             && (self.level + 1 >= self.levels.len()
                 || (self.ahead.is_some() && all_out(&self.ahead)));
-        (self.working.is_some() && !waiting_on_pool) || self.crossings_pending()
+        (self.working.is_some() && !waiting_on_pool) || lines_here || self.lines.waiting()
     }
 
     /// Whether any work remains (here or in the pool).
     pub fn pending(&self) -> bool {
-        self.working.is_some() || self.crossings_pending()
+        self.working.is_some() || self.lines_pending()
+    }
+
+    /// Whether the boundaries' curves or the rig chart's crossings are still to come.
+    pub fn lines_pending(&self) -> bool {
+        self.error.is_none() && (!self.lines_started || self.lines.pending())
     }
 
     /// Counts up to `rows` rows here; false when there was none to count (no refinement in
@@ -248,8 +307,10 @@ impl ChartJob {
     }
 
     /// Takes this job's bands among the pool's finished tasks (the others' are not its own); a
-    /// lost band is handed out again.
-    pub fn receive(&mut self, reports: &[Report]) {
+    /// lost band is handed out again; and its boundaries' tasks' reports.
+    pub fn receive(&mut self, reports: &[Report], pool: &mut WorkerPool) {
+        let out = self.lines.receive(reports, pool);
+        self.apply_lines(out);
         for Report {
             id, result, busy_s, ..
         } in reports.iter().filter(|r| r.last)
@@ -278,7 +339,7 @@ impl ChartJob {
 
     /// Whether the pool's task `id` is one of this job's.
     pub fn owns(&self, id: u64) -> bool {
-        self.in_flight.iter().any(|(i, _, _)| *i == id)
+        self.in_flight.iter().any(|(i, _, _)| *i == id) || self.lines.owns(id)
     }
 
     /// Shows the refinement once complete and starts the next (the one ahead, if the pool has
@@ -292,9 +353,6 @@ impl ChartJob {
                 b.2 = false;
             }
             self.generation += 1;
-            if let (None, ChartKey::Dimensionless(base, w)) = (&self.boundaries, self.key) {
-                self.boundaries = boundaries(&BoundarySpec::new(base, w.v, w.l)).ok();
-            }
             if self.level + 1 < self.levels.len() {
                 self.level += 1;
                 match self.ahead.take() {
@@ -305,13 +363,6 @@ impl ChartJob {
                 self.finished_after_s = Some(self.started.elapsed().as_secs_f64());
             }
         }
-    }
-
-    /// True while rows of the rig chart remain to be scanned for crossings.
-    pub fn crossings_pending(&self) -> bool {
-        matches!(self.key, ChartKey::Rig(_))
-            && self.error.is_none()
-            && self.crossing_rows_done < CROSSING_ROWS
     }
 
     /// Progress of the refinement in progress (0..1), `None` when done.

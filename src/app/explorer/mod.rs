@@ -356,7 +356,7 @@ impl eframe::App for ExplorerApp {
         let budget = chart_budget(wall_dt);
         // the pool's reports go to their jobs; a stale job's tasks are dropped or cancelled
         let reports = self.pool.poll();
-        self.chart.receive(&reports);
+        self.chart.receive(&reports, &mut self.pool);
         if let Some(m) = self.tyre_nl.as_mut() {
             m.receive(&reports, &mut self.pool);
         }

@@ -210,7 +210,7 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
         .clone()
         .or_else(|| app.notice.clone())
         .unwrap_or_default();
-    let done = (app.chart.progress().is_none() && !app.chart.crossings_pending()).to_string();
+    let done = (app.chart.progress().is_none() && !app.chart.lines_pending()).to_string();
     // the chart job's own wall time (its start to its finest grid in, the frame showing it not
     // included) and its bands' time on the workers
     let chart_job = format!(

@@ -10,7 +10,7 @@ pub fn finish(job: &mut ChartJob, pool: &mut WorkerPool) -> usize {
     let mut frames = 0;
     loop {
         let done = pool.poll();
-        job.receive(&done);
+        job.receive(&done, pool);
         job.advance(Duration::from_millis(50), pool);
         if !job.pending() {
             return frames;

@@ -247,3 +247,66 @@ fn the_bautin_search_and_a_zone_branch_through_messages_equal_the_ones_run_here(
         Err(JobError::BadInput(why)) if why.contains("mesh")
     ));
 }
+
+/// A chart's boundary lines through messages: the rig chart's 150 crossing rows (Fig 5.10's
+/// window at J_A+ = 3.17) in 10 bands, answered last band first and joined in row order, equal
+/// the rows scanned one after the other ([`DimensionalPlane::crossings`]) bit for bit; the
+/// string's (V, L) curves of Fig 4.10 from their task equal the ones traced here; a band outside
+/// its window's rows is a typed error.
+#[test]
+fn a_charts_boundaries_and_crossing_rows_through_messages_equal_the_ones_traced_here() {
+    use shimmy_core::job::CrossingRowsTask;
+    use shimmy_core::model::ModelParams;
+    use shimmy_core::stability::boundary::{BoundarySpec, boundaries};
+    let plane = DimensionalPlane::rig(3.17);
+    let (v, l) = ((0.05, 1.5), (0.0, 0.3));
+    let here = plane.crossings(v, l, 150);
+    let band = |from: usize, to: usize| {
+        Task::CrossingRows(CrossingRowsTask {
+            plane,
+            v_range_m_per_s: v,
+            l_range_m: l,
+            rows: 150,
+            from,
+            to,
+        })
+    };
+    let mut bands: Vec<_> = (0..150)
+        .step_by(15)
+        .rev()
+        .map(
+            |from| match reply_of_json(&run_json(&task_json(&band(from, from + 15)))) {
+                Ok(TaskOutput::CrossingRows(xs)) => (from, xs),
+                other => panic!("not a band's crossings: {other:?}"),
+            },
+        )
+        .collect();
+    bands.sort_by_key(|(from, _)| *from);
+    let there: Vec<_> = bands.into_iter().flat_map(|(_, xs)| xs).collect();
+    assert!(here.len() > 150, "{} crossings", here.len());
+    assert_eq!(there, here);
+    let bits = |xs: &[shimmy_core::stability::plane::PlaneCrossing]| {
+        xs.iter()
+            .map(|c| (c.speed_m_per_s.to_bits(), c.caster_m.to_bits()))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(bits(&there), bits(&here));
+    let base = ModelParams {
+        zeta: 0.01,
+        sigma: 2.0,
+        ..ModelParams::new(ModelKind::String)
+    };
+    let spec = BoundarySpec::new(base, (0.0, 1.0), (0.0, 6.0));
+    let Ok(TaskOutput::Boundaries(Some(b))) =
+        reply_of_json(&run_json(&task_json(&Task::Boundaries(spec))))
+    else {
+        panic!("no boundaries");
+    };
+    assert_eq!(Some(b), boundaries(&spec).ok());
+    for (from, to) in [(140, 151), (20, 20)] {
+        assert!(matches!(
+            reply_of_json(&run_json(&task_json(&band(from, to)))),
+            Err(JobError::BadInput(why)) if why.contains("rows")
+        ));
+    }
+}

@@ -9,6 +9,7 @@
 //! result equals the single-thread one bit for bit.
 
 mod analyses;
+mod boundary_tasks;
 mod chart_band;
 mod sense_point;
 mod sense_tasks;
@@ -23,6 +24,7 @@ pub use analyses::{
     MAX_BRANCH_MESH, MAX_BRANCH_POINTS, RigidBranchesRun, RigidBranchesTask, RigidBranchesUpdate,
     SweepLegPiece, SweepLegTask, SweepPartTask, TyreBranchesRun, TyreBranchesTask,
 };
+pub use boundary_tasks::{CrossingRowsTask, MAX_CROSSING_ROWS};
 pub use chart_band::{ChartBand, ChartBandJob, ChartBandOutput};
 pub use sense_point::{SenseMark, SensePointTask, SenseResult, SenseTarget};
 pub use sense_tasks::{BautinTask, SensedMark, ZoneBranch, ZoneBranchTask};

@@ -8,8 +8,9 @@ use super::analyses::{
     TyreBranchesTask,
 };
 use super::{
-    BautinTask, ChartBand, ChartBandOutput, JobError, Progress, SenseMark, SensePointTask,
-    SenseResult, SenseTarget, SweepPlan, SweepPlanTask, TaskRun, ZoneBranch, ZoneBranchTask,
+    BautinTask, ChartBand, ChartBandOutput, CrossingRowsTask, JobError, Progress, SenseMark,
+    SensePointTask, SenseResult, SenseTarget, SweepPlan, SweepPlanTask, TaskRun, ZoneBranch,
+    ZoneBranchTask,
 };
 use crate::orbit::branch_curve::BranchesUpdate;
 use crate::orbit::fold_chart::{FoldPartOutput, FoldPartTask};
@@ -21,6 +22,10 @@ use serde::{Deserialize, Serialize};
 pub enum Task {
     /// Rows of a stability chart.
     ChartBand(ChartBand),
+    /// The Hopf and saddle-node curves of a (V, L) window.
+    Boundaries(crate::stability::boundary::BoundarySpec),
+    /// A band of a (v, l) chart's rows scanned for boundary crossings.
+    CrossingRows(CrossingRowsTask),
     /// The points along a tyre chart's Hopf boundaries whose senses are wanted.
     SenseMarks(SenseTarget),
     /// The sense of one point of a tyre chart's Hopf boundaries.
@@ -52,6 +57,10 @@ pub enum Task {
 pub enum TaskOutput {
     /// The rows' counts.
     ChartBand(ChartBandOutput),
+    /// The curves (`None` where there are none to trace).
+    Boundaries(Option<crate::stability::boundary::Boundaries>),
+    /// The band's crossings so far, in row order.
+    CrossingRows(Vec<crate::stability::plane::PlaneCrossing>),
     /// The points along the boundaries.
     SenseMarks(Vec<SenseMark>),
     /// The point's sense.

@@ -7,6 +7,7 @@
 use super::analyses::{
     RigidBranchesRun, SweepLegPiece, SweepPartTask, TyreBranchesRun, start_fold_part,
 };
+use super::boundary_tasks::{CrossingRowsRun, trace_boundaries, validate_boundaries};
 use super::sense_tasks::{BautinRun, MarksRun, ZoneBranchRun};
 use super::{
     ChartBandJob, Job, JobError, Progress, SensePointTask, SenseResult, SweepPlan, SweepPlanTask,
@@ -15,6 +16,7 @@ use super::{
 use crate::orbit::fold_chart::FoldPartJob;
 use crate::orbit::rigid::RigidFamily;
 use crate::sim::sweep::{SLICE_S, SweepBranch, SweepPartRun};
+use crate::stability::boundary::{Boundaries, BoundarySpec};
 
 /// Steps a task may take before it is stopped ([`JobError::WorkBound`]); each step is itself
 /// bounded (a chart row, one shooting residual, a second of simulated time).
@@ -22,6 +24,8 @@ pub const MAX_TASK_STEPS: usize = 1_000_000;
 
 enum Run {
     ChartBand(ChartBandJob),
+    Boundaries(Box<BoundarySpec>, Option<Option<Boundaries>>),
+    CrossingRows(Box<CrossingRowsRun>),
     SenseMarks(Box<MarksRun>),
     Sense(Box<SensePointTask>, Option<SenseResult>),
     Bautin(Box<BautinRun>),
@@ -48,6 +52,11 @@ impl TaskRun {
     pub fn new(task: Task) -> Result<Self, JobError> {
         let run = match task {
             Task::ChartBand(band) => Run::ChartBand(ChartBandJob::new(band)?),
+            Task::Boundaries(spec) => {
+                validate_boundaries(&spec)?;
+                Run::Boundaries(Box::new(spec), None)
+            }
+            Task::CrossingRows(t) => Run::CrossingRows(Box::new(CrossingRowsRun::start(t)?)),
             Task::SenseMarks(t) => Run::SenseMarks(Box::new(MarksRun::start(t)?)),
             Task::Sense(t) => {
                 t.validate()?;
@@ -90,6 +99,11 @@ impl TaskRun {
                 let p = job.step()?;
                 (!p.finished(), (p.done, p.total))
             }
+            Run::Boundaries(spec, out) => {
+                *out = Some(trace_boundaries(spec));
+                (false, (1, 1))
+            }
+            Run::CrossingRows(r) => (r.step(), r.progress()),
             Run::SenseMarks(r) => {
                 r.step()?;
                 (false, (1, 1))
@@ -156,6 +170,8 @@ impl TaskRun {
     pub fn report(&mut self) -> TaskOutput {
         match &mut self.run {
             Run::ChartBand(job) => TaskOutput::ChartBand(job.output().clone()),
+            Run::Boundaries(_, out) => TaskOutput::Boundaries(out.clone().flatten()),
+            Run::CrossingRows(r) => TaskOutput::CrossingRows(r.report()),
             Run::SenseMarks(r) => TaskOutput::SenseMarks(r.report()),
             Run::Sense(_, out) => TaskOutput::Sense(out.clone().unwrap_or_default()),
             Run::Bautin(r) => TaskOutput::Bautin(r.report()),

@@ -42,7 +42,7 @@ pub enum DimensionalPlane {
 }
 
 /// Where a row of the plane meets a stability boundary.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "schemars", derive(schemars::JsonSchema))]
 pub struct PlaneCrossing {
     /// Towing speed [m/s].

@@ -82,7 +82,7 @@ pub struct Boundaries {
 }
 
 /// What to trace.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BoundarySpec {
     /// Parameters other than V, L.
     pub base: ModelParams,
