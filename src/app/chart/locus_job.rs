@@ -1,17 +1,23 @@
 //! The root locus of the operating point's caster length (Figs 5.15–5.17): the core's
-//! [`RootLocus`] advanced a point at a time under a per-frame budget, restarted only when what it
-//! depends on changes (the chart's parameters or window, the caster length), not when the
-//! operating point's speed moves (that only moves the view's marker).
+//! [`RootLocus`] in bands of [`LOCUS_BAND_POINTS`] points, tasks of the worker pool (issue 20;
+//! stepped here a point at a time under the frame budget where the page has no workers), joined
+//! in order as they come; restarted only when what it depends on changes (the chart's parameters
+//! or window, the caster length), not when the operating point's speed moves (that only moves the
+//! view's marker).
 
 use crate::app::state::explorer_state::{ChartKey, ExplorerState};
+use crate::app::tasks::{JobTasks, PoolJob};
+use crate::job::{LocusBand, LocusBandTask, Task, TaskOutput};
 use crate::stability::Region;
 use crate::stability::locus::{LocusLine, RootLocus};
-use web_time::{Duration, Instant};
 
 /// Points along the speed axis.
 pub const LOCUS_POINTS: usize = 80;
 /// Roots kept per point (the seed's figures follow two or three).
 pub const LOCUS_ROOTS: usize = 4;
+
+/// Points per band (a task of the pool).
+pub const LOCUS_BAND_POINTS: usize = 10;
 
 /// Highest ω/ω_n searched (the seed's modal figures show f/f_n ≤ 1).
 pub const LOCUS_F_OVER_FN_MAX: f64 = 2.0;
@@ -61,14 +67,13 @@ impl LocusKey {
 /// The locus and the time it took.
 pub struct LocusJob {
     key: LocusKey,
-    /// The points so far.
+    /// The locus: its spec, and the bands' points so far joined in order.
     pub locus: RootLocus,
+    /// Its bands' tasks, their figures (busy time, longest step) and error.
+    pub tasks: JobTasks,
+    bands: Vec<LocusBand>,
     /// Bumped when a point is added.
     pub generation: u64,
-    /// Main-thread time spent on it so far [s].
-    pub busy_s: f64,
-    /// The longest single call of [`LocusJob::advance`] [s] (the budget plus at most one point).
-    pub longest_slice_s: f64,
 }
 
 impl LocusJob {
@@ -86,12 +91,19 @@ impl LocusJob {
             },
         )
         .up_to_frequency_ratio(LOCUS_F_OVER_FN_MAX);
+        let tasks: Vec<Task> = (0..locus.n)
+            .step_by(LOCUS_BAND_POINTS)
+            .map(|first| {
+                let end = (first + LOCUS_BAND_POINTS).min(locus.n);
+                Task::LocusBand(LocusBandTask::of(&locus, first, end))
+            })
+            .collect();
         LocusJob {
             key,
+            bands: vec![LocusBand::default(); tasks.len()],
+            tasks: JobTasks::start("Root locus", tasks),
             locus,
             generation: 0,
-            busy_s: 0.0,
-            longest_slice_s: 0.0,
         }
     }
 
@@ -100,7 +112,8 @@ impl LocusJob {
         &self.key
     }
 
-    /// Restarts the job if the state's key differs from its own; true if it did.
+    /// Restarts the job if the state's key differs from its own; true if it did (the old
+    /// bands' pool tasks are cancelled by the shell: they are no longer this job's).
     pub fn sync(&mut self, state: &ExplorerState) -> bool {
         let key = LocusKey::of(state);
         if key != self.key {
@@ -111,17 +124,45 @@ impl LocusJob {
         }
     }
 
-    /// Computes points while less than `budget` has been spent this call (a point is not split:
-    /// one takes ≈ 1–10 ms); returns true while points remain.
-    pub fn advance(&mut self, budget: Duration) -> bool {
-        let start = Instant::now();
-        while !self.locus.is_complete() && start.elapsed() < budget {
-            let _ = self.locus.step();
+    /// Points computed or failed.
+    pub fn done(&self) -> usize {
+        self.bands
+            .iter()
+            .map(|b| b.points.len() + b.failed.len())
+            .sum()
+    }
+
+    /// Whether every band has ended.
+    pub fn is_complete(&self) -> bool {
+        !self.tasks.pending()
+    }
+
+    /// Share of the points done (0..1).
+    pub fn progress(&self) -> f32 {
+        self.done() as f32 / self.locus.n.max(1) as f32
+    }
+}
+
+impl PoolJob for LocusJob {
+    fn tasks(&self) -> &JobTasks {
+        &self.tasks
+    }
+
+    fn tasks_mut(&mut self) -> &mut JobTasks {
+        &mut self.tasks
+    }
+
+    fn apply(&mut self, out: Vec<(usize, TaskOutput)>) {
+        let mut changed = false;
+        for (k, o) in out {
+            if let (TaskOutput::LocusBand(b), Some(band)) = (o, self.bands.get_mut(k)) {
+                *band = b;
+                changed = true;
+            }
+        }
+        if changed {
+            self.locus.points = self.bands.iter().flat_map(|b| b.points.clone()).collect();
             self.generation += 1;
         }
-        let spent = start.elapsed().as_secs_f64();
-        self.busy_s += spent;
-        self.longest_slice_s = self.longest_slice_s.max(spent);
-        !self.locus.is_complete()
     }
 }

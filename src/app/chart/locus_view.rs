@@ -53,9 +53,9 @@ pub fn locus_view_ui(
             ui.horizontal_wrapped(|ui| {
                 ui.label(egui::RichText::new(title).strong());
                 export = crate::app::export::request::export_buttons_ui(ui, "locus");
-                if !locus.is_complete() {
+                if !job.is_complete() {
                     ui.add(
-                        egui::ProgressBar::new(locus.progress())
+                        egui::ProgressBar::new(job.progress())
                             .desired_width(90.0)
                             .text("roots"),
                     );

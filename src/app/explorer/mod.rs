@@ -364,13 +364,20 @@ impl eframe::App for ExplorerApp {
             m.receive(&reports, &mut self.pool);
         }
         self.surface.receive(&reports, &mut self.pool);
-        let (chart, tyre, rigid, surface) =
-            (&self.chart, &self.tyre_nl, &self.nonlinear, &self.surface);
+        self.locus.receive(&reports, &mut self.pool);
+        let (chart, tyre, rigid, surface, locus) = (
+            &self.chart,
+            &self.tyre_nl,
+            &self.nonlinear,
+            &self.surface,
+            &self.locus,
+        );
         self.pool.retain(|id| {
             chart.owns(id)
                 || tyre.as_ref().is_some_and(|m| m.owns(id))
                 || rigid.as_ref().is_some_and(|m| m.owns(id))
                 || surface.owns(id)
+                || locus.owns(id)
         });
         let analysis = analysis_budget(wall_dt);
         if let Some(m) = self.nonlinear.as_mut() {
@@ -388,7 +395,7 @@ impl eframe::App for ExplorerApp {
             // the chart first; the root locus in the frames the chart leaves free
             let start = web_time::Instant::now();
             let chart_busy = self.chart.advance(budget, &mut self.pool);
-            if chart_busy || self.locus.advance(budget) {
+            if chart_busy || self.locus.advance(budget, &mut self.pool) {
                 ui.ctx().request_repaint();
             }
             // the tyre's sweep, senses and branches take what the chart left of the analyses' budget

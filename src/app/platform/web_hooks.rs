@@ -337,12 +337,12 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
     };
     let locus = &app.locus;
     let locus = format!(
-        "points={}/{}:done={}:busyMs={:.1}:longestSliceMs={:.1}",
+        "points={}/{}:done={}:busyMs={:.1}:maxStepMs={:.1}",
         locus.locus.points.len(),
         locus.locus.n,
-        locus.locus.is_complete(),
-        1e3 * locus.busy_s,
-        1e3 * locus.longest_slice_s
+        locus.is_complete(),
+        1e3 * locus.tasks.busy_s,
+        1e3 * locus.tasks.max_step_s
     );
     let layout = format!(
         "{}:tab={}:hero={:?}",

@@ -2,6 +2,7 @@ use serde_json::Value;
 use shimmy::app::ExplorerState;
 use shimmy::app::chart::locus_job::{LocusJob, LocusKey};
 use shimmy::app::state::explorer_state::RigChart;
+use shimmy::app::tasks::PoolJob;
 use std::time::Duration;
 
 pub(crate) fn cli(args: &str) -> Value {
@@ -17,9 +18,11 @@ pub(crate) fn rig_state(extra: f64, v: f64, l: f64) -> ExplorerState {
     s
 }
 
-/// Runs the job to its end in 6 ms slices.
+/// Runs the job to its end in 6 ms slices, here (no workers).
 pub(crate) fn run_job(state: &ExplorerState) -> LocusJob {
     let mut job = LocusJob::new(LocusKey::of(state));
-    while job.advance(Duration::from_millis(6)) {}
+    let mut here = crate::common::pool::here();
+    while job.advance(Duration::from_millis(6), &mut here) {}
+    assert!(job.is_complete());
     job
 }

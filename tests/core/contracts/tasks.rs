@@ -310,3 +310,59 @@ fn a_charts_boundaries_and_crossing_rows_through_messages_equal_the_ones_traced_
         ));
     }
 }
+
+/// A root locus in bands through messages: the rig's belt-speed locus at l = 0.03 m (Fig 5.15's
+/// row, J_A+ = 0) in 8 bands of 5 points, answered last band first and joined in order, equals
+/// the locus run to its end here point by point, bit for bit; a band past the locus's points is a
+/// typed error.
+#[test]
+fn a_root_locus_in_bands_through_messages_equals_the_locus_run_here() {
+    use shimmy_core::job::LocusBandTask;
+    use shimmy_core::stability::Region;
+    use shimmy_core::stability::locus::{LocusLine, RootLocus};
+    let line = LocusLine::PlaneSpeed {
+        plane: DimensionalPlane::rig(0.0),
+        caster_m: 0.03,
+    };
+    let region = Region {
+        im_max: 20.0,
+        ..Region::default()
+    };
+    let mut here = RootLocus::new(line, 0.05, 1.5, 40, 4, region).up_to_frequency_ratio(2.0);
+    let spec = here.clone();
+    while here.step().is_some() {}
+    let mut bands: Vec<_> = (0..40)
+        .step_by(5)
+        .rev()
+        .map(|first| {
+            let task = Task::LocusBand(LocusBandTask::of(&spec, first, first + 5));
+            match reply_of_json(&run_json(&task_json(&task))) {
+                Ok(TaskOutput::LocusBand(b)) => (first, b),
+                other => panic!("not a locus band: {other:?}"),
+            }
+        })
+        .collect();
+    bands.sort_by_key(|(first, _)| *first);
+    let points: Vec<_> = bands.iter().flat_map(|(_, b)| b.points.clone()).collect();
+    let failed = bands.iter().map(|(_, b)| b.failed.len()).sum::<usize>();
+    assert!(here.points.len() >= 35, "{} points", here.points.len());
+    assert_eq!(
+        (points.len(), failed),
+        (here.points.len(), here.failed.len())
+    );
+    assert_eq!(points, here.points);
+    for (a, b) in points.iter().zip(&here.points) {
+        let bits = |p: &shimmy_core::stability::locus::LocusPoint| {
+            p.roots
+                .iter()
+                .map(|r| (r.re.to_bits(), r.im.to_bits(), r.f_over_fn.to_bits()))
+                .collect::<Vec<_>>()
+        };
+        assert_eq!((a.x.to_bits(), bits(a)), (b.x.to_bits(), bits(b)));
+    }
+    let task = Task::LocusBand(LocusBandTask::of(&spec, 38, 41));
+    assert!(matches!(
+        reply_of_json(&run_json(&task_json(&task))),
+        Err(JobError::BadInput(why)) if why.contains("locus points")
+    ));
+}

@@ -11,6 +11,7 @@
 mod analyses;
 mod boundary_tasks;
 mod chart_band;
+mod locus_band;
 mod sense_point;
 mod sense_tasks;
 mod sliding_task;
@@ -26,6 +27,7 @@ pub use analyses::{
 };
 pub use boundary_tasks::{CrossingRowsTask, MAX_CROSSING_ROWS};
 pub use chart_band::{ChartBand, ChartBandJob, ChartBandOutput};
+pub use locus_band::{LocusBand, LocusBandTask, MAX_LOCUS_POINTS};
 pub use sense_point::{SenseMark, SensePointTask, SenseResult, SenseTarget};
 pub use sense_tasks::{BautinTask, SensedMark, ZoneBranch, ZoneBranchTask};
 pub use sliding_task::SlidingBranchRun;

@@ -8,9 +8,9 @@ use super::analyses::{
     TyreBranchesTask,
 };
 use super::{
-    BautinTask, ChartBand, ChartBandOutput, CrossingRowsTask, JobError, Progress, SenseMark,
-    SensePointTask, SenseResult, SenseTarget, SweepPlan, SweepPlanTask, TaskRun, ZoneBranch,
-    ZoneBranchTask,
+    BautinTask, ChartBand, ChartBandOutput, CrossingRowsTask, JobError, LocusBand, LocusBandTask,
+    Progress, SenseMark, SensePointTask, SenseResult, SenseTarget, SweepPlan, SweepPlanTask,
+    TaskRun, ZoneBranch, ZoneBranchTask,
 };
 use crate::orbit::branch_curve::BranchesUpdate;
 use crate::orbit::fold_chart::{FoldPartOutput, FoldPartTask};
@@ -26,6 +26,8 @@ pub enum Task {
     Boundaries(crate::stability::boundary::BoundarySpec),
     /// A band of a (v, l) chart's rows scanned for boundary crossings.
     CrossingRows(CrossingRowsTask),
+    /// A band of a root locus's points.
+    LocusBand(LocusBandTask),
     /// The points along a tyre chart's Hopf boundaries whose senses are wanted.
     SenseMarks(SenseTarget),
     /// The sense of one point of a tyre chart's Hopf boundaries.
@@ -61,6 +63,8 @@ pub enum TaskOutput {
     Boundaries(Option<crate::stability::boundary::Boundaries>),
     /// The band's crossings so far, in row order.
     CrossingRows(Vec<crate::stability::plane::PlaneCrossing>),
+    /// The locus band's points so far.
+    LocusBand(LocusBand),
     /// The points along the boundaries.
     SenseMarks(Vec<SenseMark>),
     /// The point's sense.

@@ -17,6 +17,7 @@ use crate::orbit::fold_chart::FoldPartJob;
 use crate::orbit::rigid::RigidFamily;
 use crate::sim::sweep::{SLICE_S, SweepBranch, SweepPartRun};
 use crate::stability::boundary::{Boundaries, BoundarySpec};
+use crate::stability::locus::RootLocus;
 
 /// Steps a task may take before it is stopped ([`JobError::WorkBound`]); each step is itself
 /// bounded (a chart row, one shooting residual, a second of simulated time).
@@ -26,6 +27,7 @@ enum Run {
     ChartBand(ChartBandJob),
     Boundaries(Box<BoundarySpec>, Option<Option<Boundaries>>),
     CrossingRows(Box<CrossingRowsRun>),
+    LocusBand(Box<RootLocus>),
     SenseMarks(Box<MarksRun>),
     Sense(Box<SensePointTask>, Option<SenseResult>),
     Bautin(Box<BautinRun>),
@@ -57,6 +59,7 @@ impl TaskRun {
                 Run::Boundaries(Box::new(spec), None)
             }
             Task::CrossingRows(t) => Run::CrossingRows(Box::new(CrossingRowsRun::start(t)?)),
+            Task::LocusBand(t) => Run::LocusBand(Box::new(t.start()?)),
             Task::SenseMarks(t) => Run::SenseMarks(Box::new(MarksRun::start(t)?)),
             Task::Sense(t) => {
                 t.validate()?;
@@ -104,6 +107,14 @@ impl TaskRun {
                 (false, (1, 1))
             }
             Run::CrossingRows(r) => (r.step(), r.progress()),
+            Run::LocusBand(l) => {
+                // one point (one eigenvalue problem)
+                let _ = l.step();
+                {
+                    let done = l.points.len() + l.failed.len();
+                    (!l.is_complete(), (done, done + l.remaining()))
+                }
+            }
             Run::SenseMarks(r) => {
                 r.step()?;
                 (false, (1, 1))
@@ -172,6 +183,7 @@ impl TaskRun {
             Run::ChartBand(job) => TaskOutput::ChartBand(job.output().clone()),
             Run::Boundaries(_, out) => TaskOutput::Boundaries(out.clone().flatten()),
             Run::CrossingRows(r) => TaskOutput::CrossingRows(r.report()),
+            Run::LocusBand(l) => TaskOutput::LocusBand(super::locus_band::band_of(l)),
             Run::SenseMarks(r) => TaskOutput::SenseMarks(r.report()),
             Run::Sense(_, out) => TaskOutput::Sense(out.clone().unwrap_or_default()),
             Run::Bautin(r) => TaskOutput::Bautin(r.report()),

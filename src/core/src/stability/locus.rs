@@ -7,10 +7,11 @@
 use super::plane::DimensionalPlane;
 use super::spectrum::{Region, Root, SpectrumError, spectrum};
 use crate::model::{ModelParams, ParamError};
+use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// One root of a locus point: λ and its frequency relative to ω_n.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LocusRoot {
     /// Re λ (dimensionless time of the model).
     pub re: f64,
@@ -22,7 +23,7 @@ pub struct LocusRoot {
 }
 
 /// The rightmost roots at one point of a locus.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LocusPoint {
     /// The value of the varied parameter (a belt speed [m/s] on the rig's line).
     pub x: f64,
@@ -88,7 +89,7 @@ pub fn locus_point(
 }
 
 /// The line a locus follows.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum LocusLine {
     /// The dimensionless towing speed V of `base` (its L and the rest fixed).
     Speed {
@@ -153,6 +154,8 @@ pub struct RootLocus {
     /// The points that failed: value and why.
     pub failed: Vec<(f64, LocusError)>,
     next: usize,
+    /// The point after the last one this locus computes ([`RootLocus::band`]; `n` for all).
+    end: usize,
 }
 
 impl RootLocus {
@@ -169,6 +172,18 @@ impl RootLocus {
             points: Vec::new(),
             failed: Vec::new(),
             next: 0,
+            end: n.max(2),
+        }
+    }
+
+    /// The same locus computing only its points `first .. end` (a band of them, for a worker:
+    /// the points are independent, and each is computed as the whole locus computes it).
+    pub fn band(self, first: usize, end: usize) -> Self {
+        let end = end.min(self.n);
+        RootLocus {
+            next: first.min(end),
+            end,
+            ..self
         }
     }
 
@@ -223,7 +238,12 @@ impl RootLocus {
 
     /// True when every point was computed (or failed).
     pub fn is_complete(&self) -> bool {
-        self.next >= self.n
+        self.next >= self.end
+    }
+
+    /// Points left to compute.
+    pub fn remaining(&self) -> usize {
+        self.end.saturating_sub(self.next)
     }
 
     /// Share of the points done (0..1).

@@ -39,7 +39,7 @@ impl Root {
 }
 
 /// The part of the complex plane searched for roots.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Region {
     /// Roots with Re λ > re_min are listed.
     pub re_min: f64,
