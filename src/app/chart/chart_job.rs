@@ -2,7 +2,8 @@
 //! restarted when a parameter changes. Its rows go to the worker pool in bands (issue 20: the
 //! page's Web Workers, the window's threads) where it has workers ready, else they are counted
 //! here under a per-frame time budget; either way each row is counted by the same code, so the
-//! chart is the same bit for bit.
+//! chart is the same bit for bit. Its boundary lines are tasks too, once the coarse chart is
+//! shown: the (V, L) window's curves, or the rig chart's crossing rows in bands.
 
 use crate::app::pool::WorkerPool;
 use crate::app::state::explorer_state::ChartKey;
@@ -63,7 +64,7 @@ pub struct ChartJob {
     pub error: Option<String>,
     /// Hopf and saddle-node curves of a (V, L) window (traced once per key, after the coarse chart).
     pub boundaries: Option<Boundaries>,
-    /// Boundary crossings of the rig chart's rows, filled row by row after the coarse chart.
+    /// Boundary crossings of the rig chart's rows, filled band by band (pool tasks) after the coarse chart.
     pub crossings: Vec<PlaneCrossing>,
     /// The crossings joined row to row into the boundaries' lines (rebuilt as rows arrive).
     pub crossing_lines: Vec<CrossingLine>,
