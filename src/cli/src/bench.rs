@@ -264,7 +264,53 @@ pub fn pooled_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
             rate: Some((n as f64, "fold points")),
         });
     }
+    figs.extend(pooled_locus_figures(now_ms, reps));
     figs
+}
+
+/// The page's root locus (the rig at J_A+ = 0, l = 0.03 m: Fig 5.15's row; 80 points, 4 roots,
+/// |Im λ| < 20 up to f/f_n = 2) in the page's 8 bands of 10 points, on 1, 2 and all threads.
+fn pooled_locus_figures(now_ms: &dyn Fn() -> f64, reps: usize) -> Vec<Figure> {
+    use crate::job::{LocusBandTask, Task, TaskOutput, run_on_threads};
+    use crate::stability::Region;
+    use crate::stability::locus::{LocusLine, RootLocus};
+    use crate::stability::plane::DimensionalPlane;
+    let line = LocusLine::PlaneSpeed {
+        plane: DimensionalPlane::rig(0.0),
+        caster_m: 0.03,
+    };
+    let region = Region {
+        im_max: 20.0,
+        ..Region::default()
+    };
+    let locus = RootLocus::new(line, 0.05, 1.5, 80, 4, region).up_to_frequency_ratio(2.0);
+    threads_list()
+        .into_iter()
+        .map(|t| {
+            let (ms, n) = best_of(reps, now_ms, || {
+                let tasks = (0..80)
+                    .step_by(10)
+                    .map(|first| Task::LocusBand(LocusBandTask::of(&locus, first, first + 10)))
+                    .collect();
+                run_on_threads(tasks, t)
+                    .into_iter()
+                    .flatten()
+                    .map(|o| match o {
+                        TaskOutput::LocusBand(b) => b.points.len(),
+                        _ => 0,
+                    })
+                    .sum::<usize>()
+            });
+            Figure {
+                name: format!(
+                    "root locus, rig l = 0.03 m, 80 points in 10-point tasks, {t} thread{}",
+                    if t == 1 { "" } else { "s" }
+                ),
+                ms,
+                rate: Some((n as f64 / ms * 1e3, "points/s")),
+            }
+        })
+        .collect()
 }
 
 /// 1, 2 and all threads (fewer where the machine has fewer).
