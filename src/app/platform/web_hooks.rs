@@ -280,7 +280,13 @@ pub fn publish(app: &ExplorerApp, ctx: &egui::Context, handles: &Handles) {
                 1e3 * m.sweep.tasks.max_step_s,
                 m.sweep.restarts,
                 m.senses.done,
-                m.senses.points.len(),
+                // "?" while the points along the boundaries are still coming (their task), so
+                // that "senses=0/0" never reads as all done
+                if m.senses.points.is_empty() && m.senses.pending() {
+                    "?".to_string()
+                } else {
+                    m.senses.points.len().to_string()
+                },
                 sup,
                 sub,
                 none,
