@@ -18,12 +18,15 @@
 #   before: profile `release` (thin LTO, 4 codegen units), all of wgpu's backends, -O2: 9.45 MB (3.38 MB gz)
 #   then:   profile `web` (Cargo.toml): fat LTO, 1 codegen unit; opt-level "z" for the GPU, shader,
 #           text-shaping and serialisation crates (wgpu*, naga, harfrust, skrifa, epaint, eframe,
-#           egui_plot, ron, ...), 3 for shimmy, the numeric crates (nalgebra, simba, rustfft, libm,
+#           egui_plot, ron, ...), 3 for shimmy-core, the numeric crates (nalgebra, simba, rustfft, libm,
 #           num-*, ...) and egui/vello_cpu/fearless_simd (they grow at "z"); wgpu's WebGL2 backend
 #           only; -O2: 6.92 MB (2.65 MB gz); then the app's own subset fonts (src/app/widgets/fonts.rs) and
 #           no eframe persistence (ron): 5.99 MB (2.26 MB gz); with the tyre page, classroom panels
 #           and orbit branches: 6.35 MB (2.39 MB gz)
-#   now:    the WebGPU build 4.70 MB (1.75 MB gz), the WebGL2 build 6.35 MB (2.39 MB gz)
+#   then:   the WebGPU build 4.70 MB (1.75 MB gz), the WebGL2 build 6.35 MB (2.39 MB gz); with the
+#           worker pool and issues 21-23's features 5.81 MB (2.11 MB gz) and 7.47 MB (2.75 MB gz)
+#   now:    the app crate (shimmy) at "s" instead of 3 (shimmy-core's numerics stay at 3): WebGPU
+#           4.89 MB (1.91 MB gz), WebGL2 6.53 MB (2.53 MB gz)
 # index.html gets each .wasm's size (meta shimmy-wasm-bytes-<build>): its loading indicator's total
 # when a server sends the .wasm gzip-encoded.
 set -euo pipefail
