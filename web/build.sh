@@ -25,8 +25,8 @@
 #           and orbit branches: 6.35 MB (2.39 MB gz)
 #   then:   the WebGPU build 4.70 MB (1.75 MB gz), the WebGL2 build 6.35 MB (2.39 MB gz); with the
 #           worker pool and issues 21-23's features 5.81 MB (2.11 MB gz) and 7.47 MB (2.75 MB gz)
-#   now:    the app crate (shimmy) at "s" instead of 3 (shimmy-core's numerics stay at 3): WebGPU
-#           4.89 MB (1.91 MB gz), WebGL2 6.53 MB (2.53 MB gz)
+#   now:    the app crate (shimmy) at "z" instead of 3 (shimmy-core's numerics stay at 3): WebGPU
+#           4.72 MB (1.85 MB gz), WebGL2 6.36 MB (2.47 MB gz)
 # index.html gets each .wasm's size (meta shimmy-wasm-bytes-<build>): its loading indicator's total
 # when a server sends the .wasm gzip-encoded.
 set -euo pipefail
